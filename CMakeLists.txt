@@ -1,0 +1,44 @@
+cmake_minimum_required(VERSION 3.16)
+project(cdsp VERSION 0.1.0 DESCRIPTION "Curvature-domain shape processing" LANGUAGES CXX)
+
+option(CDSP_BUILD_TESTS "Build the GoogleTest suites (run with ctest)" ON)
+option(CDSP_BUILD_EXAMPLES "Build the command-line programs" ON)
+option(CDSP_BUILD_BENCHMARKS "Build the Google Benchmark programs" ON)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+  set_property(CACHE CMAKE_BUILD_TYPE PROPERTY STRINGS Debug Release RelWithDebInfo)
+endif()
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+
+list(APPEND CMAKE_MODULE_PATH "${PROJECT_SOURCE_DIR}/cmake")
+include(GNUInstallDirs)
+include(CdspDependencies)
+include(CdspHelpers)
+include(CdspTestData)
+
+add_subdirectory(curvature)
+add_subdirectory(io)
+
+# Umbrella target: everything the library offers.
+add_library(cdsp INTERFACE)
+add_library(cdsp::cdsp ALIAS cdsp)
+target_link_libraries(cdsp INTERFACE cdsp::curvature cdsp::io)
+install(TARGETS cdsp EXPORT cdspTargets)
+
+if(CDSP_BUILD_EXAMPLES)
+  add_subdirectory(examples)
+endif()
+if(CDSP_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+if(CDSP_BUILD_BENCHMARKS)
+  add_subdirectory(benchmarks)
+endif()
+
+include(CdspPackage)

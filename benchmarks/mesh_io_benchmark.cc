@@ -1,0 +1,60 @@
+// Reading, validating and writing real meshes, next to OpenMesh's reader.
+//
+//   build/benchmarks/mesh_io_benchmark --benchmark_repetitions=5
+//       --benchmark_report_aggregates_only=true
+#include <OpenMesh/Core/IO/MeshIO.hh>
+#include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <string>
+
+#include "io/mesh_io.h"
+#include "io/mesh_validation.h"
+#include "io/openmesh_conversion.h"
+
+namespace cdsp {
+namespace {
+
+const std::string kBunny00 = std::string(CDSP_CGAL_MESH_DIR) + "/bunny00.off";
+const std::string kIgea = std::string(CDSP_SHARED_MESH_DIR) + "/igea.ply";
+
+void BM_ReadMeshCdsp(benchmark::State& state, const std::string& path) {
+  for (auto _ : state) benchmark::DoNotOptimize(ReadMesh(path));
+}
+
+void BM_ReadMeshOpenMesh(benchmark::State& state, const std::string& path) {
+  for (auto _ : state) {
+    OpenMeshTriangleMesh mesh;
+    if (!OpenMesh::IO::read_mesh(mesh, path)) state.SkipWithError("read failed");
+    benchmark::DoNotOptimize(mesh.n_vertices());
+  }
+}
+
+void BM_ValidateMesh(benchmark::State& state, const std::string& path) {
+  const Mesh mesh = ReadMesh(path);
+  for (auto _ : state) benchmark::DoNotOptimize(ValidateMesh(mesh));
+}
+
+void BM_WriteMesh(benchmark::State& state, const std::string& path,
+                  const char* extension, bool binary) {
+  const Mesh mesh = ReadMesh(path);
+  const std::string target =
+      "/tmp/cdsp-benchmark-" + std::to_string(::getpid()) + extension;
+  WriteOptions options;
+  options.binary = binary;
+  for (auto _ : state) WriteMesh(target, mesh, options);
+  ::unlink(target.c_str());
+}
+
+BENCHMARK_CAPTURE(BM_ReadMeshCdsp, bunny00_off, kBunny00)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReadMeshOpenMesh, bunny00_off, kBunny00)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReadMeshCdsp, igea_ply, kIgea)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReadMeshOpenMesh, igea_ply, kIgea)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ValidateMesh, igea_ply, kIgea)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_WriteMesh, igea_ascii_ply, kIgea, ".ply", false)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_WriteMesh, igea_binary_ply, kIgea, ".ply", true)->Unit(benchmark::kMillisecond);
+
+}  // namespace
+}  // namespace cdsp
+
+BENCHMARK_MAIN();

@@ -1,0 +1,35 @@
+# Helpers shared by the module folders.
+
+# Warnings for cdsp's own code (dependencies' headers are system headers).
+add_library(cdsp_warnings INTERFACE)
+target_compile_options(cdsp_warnings INTERFACE
+  $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
+
+# cdsp_add_module(NAME SOURCES ... [HEADERS ...] [DEPENDS ...])
+# A static library cdsp_NAME with the alias cdsp::NAME, exported and
+# installed with its headers under include/cdsp/NAME.
+function(cdsp_add_module name)
+  cmake_parse_arguments(ARG "" "" "SOURCES;HEADERS;DEPENDS" ${ARGN})
+  set(target cdsp_${name})
+  add_library(${target} ${ARG_SOURCES} ${ARG_HEADERS})
+  add_library(cdsp::${name} ALIAS ${target})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+  target_include_directories(${target} PUBLIC
+    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/cdsp>)
+  target_link_libraries(${target} PUBLIC ${ARG_DEPENDS}
+    PRIVATE $<BUILD_INTERFACE:cdsp_warnings>)
+  install(TARGETS ${target} EXPORT cdspTargets
+    ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}
+    LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  install(FILES ${ARG_HEADERS}
+    DESTINATION ${CMAKE_INSTALL_INCLUDEDIR}/cdsp/${name})
+endfunction()
+
+# GCC 12 flags OpenMesh's own PropertyT<Vec3d>::push_back (it appends a
+# default-constructed vector) as maybe-uninitialized: a false positive
+# inside its headers, reported in every file that instantiates them.
+function(cdsp_openmesh_sources)
+  set_source_files_properties(${ARGN} PROPERTIES
+    COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+endfunction()

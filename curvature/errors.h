@@ -1,0 +1,25 @@
+#ifndef CDSP_CURVATURE_ERRORS_H_
+#define CDSP_CURVATURE_ERRORS_H_
+
+#include <stdexcept>
+#include <string>
+
+namespace cdsp {
+
+/// Base class of every exception cdsp throws. Programs catch it, print
+/// `what()` on one line and exit with a non-zero code.
+class Error : public std::runtime_error {
+ public:
+  explicit Error(const std::string& message) : std::runtime_error(message) {}
+};
+
+/// Input that cdsp cannot work with: a malformed mesh, an option out of its
+/// range, a vertex id that does not exist.
+class InvalidInputError : public Error {
+ public:
+  explicit InvalidInputError(const std::string& message) : Error(message) {}
+};
+
+}  // namespace cdsp
+
+#endif  // CDSP_CURVATURE_ERRORS_H_

@@ -1,0 +1,52 @@
+#include "examples/program_support.h"
+
+#include <gflags/gflags.h>
+
+#include <cstdio>
+#include <cstdlib>
+#include <exception>
+#include <new>
+
+#include "curvature/errors.h"
+#include "io/io_errors.h"
+
+namespace cdsp::program {
+
+std::string VersionText() {
+  const std::string blas = LibraryServingSymbol("dgemm_");
+  return std::string(CDSP_VERSION) +
+         "; BLAS (dgemm_): " + (blas.empty() ? "none loaded" : blas);
+}
+
+void ParseCommandLine(const std::string& usage, int* argc, char*** argv) {
+  gflags::SetUsageMessage(usage);
+  gflags::SetVersionString(VersionText());
+  gflags::ParseCommandLineFlags(argc, argv, /*remove_flags=*/true);
+  if (*argc > 1) {
+    std::fprintf(stderr, "%s: error: unexpected argument '%s' (see --help)\n",
+                 gflags::ProgramInvocationShortName(), (*argv)[1]);
+    std::exit(kExitUsage);
+  }
+}
+
+int RunProgram(const char* program, const std::function<int()>& body) {
+  auto fail = [&](ExitCode code, const char* message) {
+    std::fprintf(stderr, "%s: error: %s\n", program, message);
+    return code;
+  };
+  try {
+    return body();
+  } catch (const MeshParseError& e) {
+    return fail(kExitInvalidInput, e.what());
+  } catch (const IoError& e) {
+    return fail(kExitFileSystem, e.what());
+  } catch (const InvalidInputError& e) {
+    return fail(kExitInvalidInput, e.what());
+  } catch (const std::bad_alloc&) {
+    return fail(kExitInternal, "out of memory");
+  } catch (const std::exception& e) {
+    return fail(kExitInternal, e.what());
+  }
+}
+
+}  // namespace cdsp::program

@@ -1,0 +1,35 @@
+#ifndef CDSP_EXAMPLES_PROGRAM_SUPPORT_H_
+#define CDSP_EXAMPLES_PROGRAM_SUPPORT_H_
+
+#include <functional>
+#include <string>
+
+#include "examples/symbol_probe.h"
+
+namespace cdsp::program {
+
+/// Exit codes shared by every cdsp program.
+enum ExitCode {
+  kExitOk = 0,
+  kExitUsage = 1,         ///< bad command line (gflags' own code for it)
+  kExitInvalidInput = 2,  ///< input refused: unparsable or invalid mesh, bad option value
+  kExitFileSystem = 3,    ///< a file could not be opened, read or written
+  kExitInternal = 4,      ///< anything else: a bug, or out of memory
+};
+
+/// "cdsp VERSION; BLAS (dgemm_): LIBRARY" — the version every program's
+/// --version prints, with the BLAS library CHOLMOD's dense kernels call.
+std::string VersionText();
+
+/// Parses the command line with gflags (after setting usage and version
+/// text) and refuses positional arguments. Returns on success; exits with
+/// kExitUsage otherwise.
+void ParseCommandLine(const std::string& usage, int* argc, char*** argv);
+
+/// Runs `body`, turning every exception into one line on stderr,
+/// "PROGRAM: error: MESSAGE", and the matching exit code.
+int RunProgram(const char* program, const std::function<int()>& body);
+
+}  // namespace cdsp::program
+
+#endif  // CDSP_EXAMPLES_PROGRAM_SUPPORT_H_

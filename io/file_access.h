@@ -1,0 +1,22 @@
+#ifndef CDSP_IO_FILE_ACCESS_H_
+#define CDSP_IO_FILE_ACCESS_H_
+
+#include <string>
+#include <string_view>
+
+namespace cdsp {
+
+/// The whole content of the file at `path`, opened read-only. Throws IoError
+/// naming the path and the reason (missing, a folder, no permission).
+std::string ReadFileContent(const std::string& path);
+
+/// Writes `content` to `path` atomically: into a temporary file in the same
+/// folder, flushed to disk, then renamed over `path`. On failure the
+/// temporary file is removed, `path` is untouched, and IoError is thrown.
+/// A new file gets the usual permissions (0666 less the umask); an existing
+/// file keeps its own.
+void WriteFileAtomically(const std::string& path, std::string_view content);
+
+}  // namespace cdsp
+
+#endif  // CDSP_IO_FILE_ACCESS_H_

@@ -1,0 +1,65 @@
+#include "io/openmesh_conversion.h"
+
+#include <string>
+#include <vector>
+
+#include "curvature/errors.h"
+
+namespace cdsp {
+
+OpenMeshTriangleMesh ToOpenMesh(const Mesh& mesh) {
+  OpenMeshTriangleMesh result;
+  result.reserve(mesh.num_vertices(), 3 * mesh.num_faces(), mesh.num_faces());
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    const auto p = mesh.vertex(v);
+    result.add_vertex(OpenMeshTriangleMesh::Point(p.x(), p.y(), p.z()));
+  }
+  std::vector<OpenMesh::VertexHandle> corners(3);
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    for (int c = 0; c < 3; ++c) {
+      const int index = mesh.faces[f][c];
+      if (index < 0 || index >= mesh.num_vertices()) {
+        throw InvalidInputError("face " + std::to_string(f) +
+                                " refers to vertex " + std::to_string(index) +
+                                " of " + std::to_string(mesh.num_vertices()));
+      }
+      corners[c] = OpenMesh::VertexHandle(index);
+    }
+    if (!result.add_face(corners).is_valid()) {
+      throw InvalidInputError(
+          "OpenMesh cannot add face " + std::to_string(f) +
+          ": the mesh is non-manifold or inconsistently oriented there");
+    }
+  }
+  return result;
+}
+
+Mesh FromOpenMesh(const OpenMeshTriangleMesh& mesh) {
+  if (mesh.has_vertex_status() || mesh.has_face_status()) {
+    for (const auto v : mesh.all_vertices())
+      if (mesh.has_vertex_status() && mesh.status(v).deleted())
+        throw InvalidInputError("the OpenMesh mesh has deleted vertices; call garbage_collection() first");
+    for (const auto f : mesh.all_faces())
+      if (mesh.has_face_status() && mesh.status(f).deleted())
+        throw InvalidInputError("the OpenMesh mesh has deleted faces; call garbage_collection() first");
+  }
+  Mesh result;
+  result.positions.reserve(3 * mesh.n_vertices());
+  for (const auto v : mesh.all_vertices()) {
+    const auto& p = mesh.point(v);
+    result.positions.insert(result.positions.end(), {p[0], p[1], p[2]});
+  }
+  result.faces.reserve(mesh.n_faces());
+  for (const auto f : mesh.all_faces()) {
+    std::array<int, 3> face;
+    int c = 0;
+    for (const auto v : mesh.fv_range(f)) {
+      if (c == 3) throw InvalidInputError("the OpenMesh mesh has a face that is not a triangle");
+      face[c++] = v.idx();
+    }
+    result.faces.push_back(face);
+  }
+  return result;
+}
+
+}  // namespace cdsp

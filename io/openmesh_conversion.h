@@ -1,0 +1,32 @@
+#ifndef CDSP_IO_OPENMESH_CONVERSION_H_
+#define CDSP_IO_OPENMESH_CONVERSION_H_
+
+#include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+
+#include "curvature/mesh.h"
+
+namespace cdsp {
+
+/// OpenMesh traits with double-precision points and normals.
+struct OpenMeshDoubleTraits : public OpenMesh::DefaultTraits {
+  using Point = OpenMesh::Vec3d;
+  using Normal = OpenMesh::Vec3d;
+};
+
+/// The OpenMesh triangle mesh cdsp converts to and from, for use with
+/// OpenMesh's own algorithms (smoothers, decimaters, ...).
+using OpenMeshTriangleMesh = OpenMesh::TriMesh_ArrayKernelT<OpenMeshDoubleTraits>;
+
+/// Copies `mesh` into OpenMesh: vertex i becomes vertex handle i, face f
+/// face handle f. Throws InvalidInputError when OpenMesh's halfedge
+/// structure cannot hold a face (non-manifold or inconsistently oriented
+/// meshes; ValidateMesh reports these first).
+OpenMeshTriangleMesh ToOpenMesh(const Mesh& mesh);
+
+/// Copies an OpenMesh triangle mesh back, in handle order. Elements marked
+/// deleted but not yet garbage-collected are refused (InvalidInputError).
+Mesh FromOpenMesh(const OpenMeshTriangleMesh& mesh);
+
+}  // namespace cdsp
+
+#endif  // CDSP_IO_OPENMESH_CONVERSION_H_

@@ -1,0 +1,50 @@
+find_package(GTest QUIET)
+if(NOT GTest_FOUND)
+  message(FATAL_ERROR "CDSP_BUILD_TESTS needs GoogleTest (Debian packages "
+    "libgtest-dev libgmock-dev). Run scripts/setup.sh, or configure with "
+    "-DCDSP_BUILD_TESTS=OFF.")
+endif()
+include(GoogleTest)
+
+add_library(cdsp_test_support STATIC test_support.cc test_support.h)
+target_include_directories(cdsp_test_support PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cdsp_test_support PUBLIC GTest::gtest PRIVATE cdsp_warnings)
+target_compile_definitions(cdsp_test_support PRIVATE
+  CDSP_SHARED_MESH_DIR="${CDSP_SHARED_MESH_DIR}"
+  CDSP_CGAL_MESH_DIR="${CDSP_CGAL_MESH_DIR}")
+
+set(suites
+  edge_incidence_test.cc
+  mesh_io_test.cc
+  mesh_statistics_test.cc
+  mesh_validation_test.cc
+  procedural_shapes_test.cc
+  real_meshes_test.cc)
+if(CDSP_BUILD_EXAMPLES)
+  list(APPEND suites programs_test.cc)
+endif()
+add_executable(cdsp_tests ${suites})
+cdsp_openmesh_sources(real_meshes_test.cc mesh_statistics_test.cc)
+target_link_libraries(cdsp_tests PRIVATE
+  cdsp::cdsp cdsp_test_support GTest::gtest_main cdsp_warnings)
+if(CDSP_BUILD_EXAMPLES)
+  target_compile_definitions(cdsp_tests PRIVATE CDSP_CHECK="$<TARGET_FILE:cdsp_check>")
+  add_dependencies(cdsp_tests cdsp_check)
+endif()
+gtest_discover_tests(cdsp_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+
+# Link order is what this one tests, so it is its own program.
+if(TARGET cdsp_symbol_probe)
+  add_executable(blas_link_test blas_link_test.cc)
+  target_link_libraries(blas_link_test PRIVATE
+    cdsp::blas Ceres::ceres cdsp_symbol_probe GTest::gtest_main cdsp_warnings)
+  gtest_discover_tests(blas_link_test)
+endif()
+
+# The installed package, used from a project outside this tree.
+add_test(NAME package_consumer COMMAND ${CMAKE_COMMAND}
+  -DCDSP_BUILD_DIR=${PROJECT_BINARY_DIR}
+  -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package_consumer
+  -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_consumer
+  -DTEST_MESH=${CDSP_SHARED_MESH_DIR}/bunny_3k.off
+  -P ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run_test.cmake)

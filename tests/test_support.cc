@@ -1,0 +1,103 @@
+#include "tests/test_support.h"
+
+#include <dirent.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <fstream>
+#include <sstream>
+#include <vector>
+
+namespace cdsp::testing {
+namespace {
+
+std::string RequireFile(const std::string& path) {
+  if (!FileExists(path)) {
+    ADD_FAILURE() << "test mesh " << path
+                  << " is missing (run scripts/setup.sh; see README)";
+  }
+  return path;
+}
+
+void RemoveTree(const std::string& path) {
+  if (DIR* dir = ::opendir(path.c_str())) {
+    while (const dirent* entry = ::readdir(dir)) {
+      const std::string name = entry->d_name;
+      if (name == "." || name == "..") continue;
+      const std::string child = path + "/" + name;
+      struct stat info;
+      if (::lstat(child.c_str(), &info) == 0 && S_ISDIR(info.st_mode)) {
+        ::chmod(child.c_str(), 0700);
+        RemoveTree(child);
+      } else {
+        ::unlink(child.c_str());
+      }
+    }
+    ::closedir(dir);
+  }
+  ::rmdir(path.c_str());
+}
+
+}  // namespace
+
+std::string SharedMesh(const std::string& name) {
+  return RequireFile(std::string(CDSP_SHARED_MESH_DIR) + "/" + name);
+}
+
+std::string CgalMesh(const std::string& name) {
+  return RequireFile(std::string(CDSP_CGAL_MESH_DIR) + "/" + name);
+}
+
+ScratchFolder::ScratchFolder() {
+  const char* base = std::getenv("TMPDIR");
+  std::string pattern = std::string(base != nullptr ? base : "/tmp") + "/cdsp-test-XXXXXX";
+  if (::mkdtemp(pattern.data()) == nullptr) {
+    ADD_FAILURE() << "cannot create a scratch folder";
+  }
+  path_ = pattern;
+}
+
+ScratchFolder::~ScratchFolder() {
+  ::chmod(path_.c_str(), 0700);
+  RemoveTree(path_);
+}
+
+std::string ScratchFolder::File(const std::string& name) const {
+  return path_ + "/" + name;
+}
+
+std::string ScratchFolder::Write(const std::string& name,
+                                 const std::string& content) const {
+  const std::string path = File(name);
+  std::ofstream(path, std::ios::binary) << content;
+  return path;
+}
+
+std::vector<std::string> ScratchFolder::Entries() const {
+  std::vector<std::string> names;
+  if (DIR* dir = ::opendir(path_.c_str())) {
+    while (const dirent* entry = ::readdir(dir)) {
+      const std::string name = entry->d_name;
+      if (name != "." && name != "..") names.push_back(name);
+    }
+    ::closedir(dir);
+  }
+  std::sort(names.begin(), names.end());
+  return names;
+}
+
+std::string FileBytes(const std::string& path) {
+  std::ifstream in(path, std::ios::binary);
+  std::ostringstream bytes;
+  bytes << in.rdbuf();
+  return bytes.str();
+}
+
+bool FileExists(const std::string& path) {
+  struct stat info;
+  return ::stat(path.c_str(), &info) == 0;
+}
+
+}  // namespace cdsp::testing
