@@ -2,10 +2,10 @@
 //
 //   build/benchmarks/mesh_io_benchmark --benchmark_repetitions=5
 //       --benchmark_report_aggregates_only=true
-#include <OpenMesh/Core/IO/MeshIO.hh>
 #include <benchmark/benchmark.h>
 #include <unistd.h>
 
+#include <OpenMesh/Core/IO/MeshIO.hh>
 #include <string>
 
 #include "io/mesh_io.h"
@@ -25,7 +25,8 @@ void BM_ReadMeshCdsp(benchmark::State& state, const std::string& path) {
 void BM_ReadMeshOpenMesh(benchmark::State& state, const std::string& path) {
   for (auto _ : state) {
     OpenMeshTriangleMesh mesh;
-    if (!OpenMesh::IO::read_mesh(mesh, path)) state.SkipWithError("read failed");
+    if (!OpenMesh::IO::read_mesh(mesh, path))
+      state.SkipWithError("read failed");
     benchmark::DoNotOptimize(mesh.n_vertices());
   }
 }
@@ -46,13 +47,20 @@ void BM_WriteMesh(benchmark::State& state, const std::string& path,
   ::unlink(target.c_str());
 }
 
-BENCHMARK_CAPTURE(BM_ReadMeshCdsp, bunny00_off, kBunny00)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ReadMeshOpenMesh, bunny00_off, kBunny00)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ReadMeshCdsp, igea_ply, kIgea)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ReadMeshOpenMesh, igea_ply, kIgea)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ValidateMesh, igea_ply, kIgea)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_WriteMesh, igea_ascii_ply, kIgea, ".ply", false)->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_WriteMesh, igea_binary_ply, kIgea, ".ply", true)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReadMeshCdsp, bunny00_off, kBunny00)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReadMeshOpenMesh, bunny00_off, kBunny00)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReadMeshCdsp, igea_ply, kIgea)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ReadMeshOpenMesh, igea_ply, kIgea)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ValidateMesh, igea_ply, kIgea)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_WriteMesh, igea_ascii_ply, kIgea, ".ply", false)
+    ->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_WriteMesh, igea_binary_ply, kIgea, ".ply", true)
+    ->Unit(benchmark::kMillisecond);
 
 }  // namespace
 }  // namespace cdsp

@@ -16,7 +16,8 @@ EdgeIncidence BuildEdgeIncidence(const Mesh& mesh) {
   std::vector<int> bucket_offsets(n + 1, 0);
   for (const auto& t : mesh.faces) {
     if (is_degenerate(t)) continue;
-    for (int c = 0; c < 3; ++c) ++bucket_offsets[std::min(t[c], t[(c + 1) % 3]) + 1];
+    for (int c = 0; c < 3; ++c)
+      ++bucket_offsets[std::min(t[c], t[(c + 1) % 3]) + 1];
   }
   for (int v = 0; v < n; ++v) bucket_offsets[v + 1] += bucket_offsets[v];
 
@@ -31,7 +32,8 @@ EdgeIncidence BuildEdgeIncidence(const Mesh& mesh) {
     if (is_degenerate(t)) continue;
     for (int c = 0; c < 3; ++c) {
       const int from = t[c], to = t[(c + 1) % 3];
-      sides[fill[std::min(from, to)]++] = {std::max(from, to), EdgeUse{f, c, from < to}};
+      sides[fill[std::min(from, to)]++] = {std::max(from, to),
+                                           EdgeUse{f, c, from < to}};
     }
   }
 
@@ -42,13 +44,16 @@ EdgeIncidence BuildEdgeIncidence(const Mesh& mesh) {
   for (int low = 0; low < n; ++low) {
     const auto begin = sides.begin() + bucket_offsets[low];
     const auto end = sides.begin() + bucket_offsets[low + 1];
-    for (auto i = begin; i != end; ++i) {  // insertion sort: stable, tiny buckets
-      for (auto j = i; j != begin && (j - 1)->high > j->high; --j) std::iter_swap(j - 1, j);
+    for (auto i = begin; i != end;
+         ++i) {  // insertion sort: stable, tiny buckets
+      for (auto j = i; j != begin && (j - 1)->high > j->high; --j)
+        std::iter_swap(j - 1, j);
     }
     for (auto i = begin; i != end; ++i) {
       if (i == begin || i->high != (i - 1)->high) {
         incidence.edges.push_back({low, i->high});
-        incidence.use_offsets.push_back(static_cast<int>(incidence.uses.size()));
+        incidence.use_offsets.push_back(
+            static_cast<int>(incidence.uses.size()));
       }
       incidence.uses.push_back(i->use);
     }

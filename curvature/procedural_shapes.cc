@@ -21,7 +21,8 @@ void Require(bool condition, const std::string& message) {
 void AddVertex(ShapeWithCurvature& shape, const Eigen::Vector3d& p, double k1,
                double k2, const Eigen::Vector3d& d1,
                const Eigen::Vector3d& d2) {
-  shape.mesh.positions.insert(shape.mesh.positions.end(), {p.x(), p.y(), p.z()});
+  shape.mesh.positions.insert(shape.mesh.positions.end(),
+                              {p.x(), p.y(), p.z()});
   shape.k1.push_back(k1);
   shape.k2.push_back(k2);
   shape.d1.push_back(d1);
@@ -45,10 +46,10 @@ ShapeWithCurvature Icosphere(int subdivisions, double radius) {
   Require(radius > 0, "Icosphere: radius must be positive");
 
   const double t = (1.0 + std::sqrt(5.0)) / 2.0;
-  std::vector<Eigen::Vector3d> points = {
-      {-1, t, 0}, {1, t, 0}, {-1, -t, 0}, {1, -t, 0},
-      {0, -1, t}, {0, 1, t}, {0, -1, -t}, {0, 1, -t},
-      {t, 0, -1}, {t, 0, 1}, {-t, 0, -1}, {-t, 0, 1}};
+  std::vector<Eigen::Vector3d> points = {{-1, t, 0},  {1, t, 0},   {-1, -t, 0},
+                                         {1, -t, 0},  {0, -1, t},  {0, 1, t},
+                                         {0, -1, -t}, {0, 1, -t},  {t, 0, -1},
+                                         {t, 0, 1},   {-t, 0, -1}, {-t, 0, 1}};
   std::vector<std::array<int, 3>> faces = {
       {0, 11, 5}, {0, 5, 1},  {0, 1, 7},   {0, 7, 10}, {0, 10, 11},
       {1, 5, 9},  {5, 11, 4}, {11, 10, 2}, {10, 7, 6}, {7, 1, 8},
@@ -103,9 +104,8 @@ ShapeWithCurvature Torus(double major_radius, double minor_radius,
       const Eigen::Vector3d p((R + r * std::cos(v)) * std::cos(u),
                               (R + r * std::cos(v)) * std::sin(u),
                               r * std::sin(v));
-      const Eigen::Vector3d along_minor(-std::sin(v) * std::cos(u),
-                                        -std::sin(v) * std::sin(u),
-                                        std::cos(v));
+      const Eigen::Vector3d along_minor(
+          -std::sin(v) * std::cos(u), -std::sin(v) * std::sin(u), std::cos(v));
       const Eigen::Vector3d along_major(-std::sin(u), std::cos(u), 0);
       AddVertex(shape, p, 1 / r, std::cos(v) / (R + r * std::cos(v)),
                 along_minor, along_major);
@@ -196,8 +196,8 @@ ShapeWithCurvature HeightField(const HeightFunction& f, double half_extent,
         return Eigen::Vector3d(t.x(), t.y(), t.x() * g.x() + t.y() * g.y())
             .normalized();
       };
-      const bool umbilic = std::abs(lambda(1) - lambda(0)) <=
-                           1e-12 * (1 + std::abs(lambda(0)));
+      const bool umbilic =
+          std::abs(lambda(1) - lambda(0)) <= 1e-12 * (1 + std::abs(lambda(0)));
       AddVertex(shape, {x, y, f.value(x, y)}, -lambda(0), -lambda(1),
                 umbilic ? Eigen::Vector3d::Zero() : tangent(0),
                 umbilic ? Eigen::Vector3d::Zero() : tangent(1));

@@ -32,12 +32,12 @@ void PrintStatistics(const MeshStatistics& s) {
               s.boundary_loops);
   std::printf("  components      %d\n", s.connected_components);
   std::printf("  Euler char.     %d\n", s.euler_characteristic);
-  std::printf("  bounding box    (%.6g, %.6g, %.6g) to (%.6g, %.6g, %.6g), "
-              "diagonal %.6g\n",
-              s.bounding_box_min.x(), s.bounding_box_min.y(),
-              s.bounding_box_min.z(), s.bounding_box_max.x(),
-              s.bounding_box_max.y(), s.bounding_box_max.z(),
-              s.bounding_box_diagonal);
+  std::printf(
+      "  bounding box    (%.6g, %.6g, %.6g) to (%.6g, %.6g, %.6g), "
+      "diagonal %.6g\n",
+      s.bounding_box_min.x(), s.bounding_box_min.y(), s.bounding_box_min.z(),
+      s.bounding_box_max.x(), s.bounding_box_max.y(), s.bounding_box_max.z(),
+      s.bounding_box_diagonal);
   std::printf("  edge length     min %.6g, mean %.6g, max %.6g\n",
               s.edge_length_min, s.edge_length_mean, s.edge_length_max);
   std::printf("  face area       total %.6g, min %.6g\n", s.total_area,

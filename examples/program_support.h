@@ -11,10 +11,11 @@ namespace cdsp::program {
 /// Exit codes shared by every cdsp program.
 enum ExitCode {
   kExitOk = 0,
-  kExitUsage = 1,         ///< bad command line (gflags' own code for it)
-  kExitInvalidInput = 2,  ///< input refused: unparsable or invalid mesh, bad option value
-  kExitFileSystem = 3,    ///< a file could not be opened, read or written
-  kExitInternal = 4,      ///< anything else: a bug, or out of memory
+  kExitUsage = 1,  ///< bad command line (gflags' own code for it)
+  kExitInvalidInput =
+      2,  ///< input refused: unparsable or invalid mesh, bad option value
+  kExitFileSystem = 3,  ///< a file could not be opened, read or written
+  kExitInternal = 4,    ///< anything else: a bug, or out of memory
 };
 
 /// "cdsp VERSION; BLAS (dgemm_): LIBRARY" — the version every program's

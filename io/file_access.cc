@@ -45,8 +45,8 @@ std::string ReadFileContent(const std::string& path) {
   if (fd < 0) throw IoError(path, "cannot open: " + Reason(errno));
   struct stat info;
   const int stat_error = ::fstat(fd, &info) != 0 ? errno
-                         : S_ISDIR(info.st_mode)     ? EISDIR
-                                                     : 0;
+                         : S_ISDIR(info.st_mode) ? EISDIR
+                                                 : 0;
   if (stat_error != 0) {
     const int error = stat_error;
     ::close(fd);
@@ -80,16 +80,19 @@ void WriteFileAtomically(const std::string& path, std::string_view content) {
     throw IoError(path, "cannot write: it exists and is not a regular file");
   }
   const std::size_t slash = path.rfind('/');
-  const std::string folder = slash == std::string::npos ? "" : path.substr(0, slash + 1);
-  const std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const std::string folder =
+      slash == std::string::npos ? "" : path.substr(0, slash + 1);
+  const std::string name =
+      slash == std::string::npos ? path : path.substr(slash + 1);
   // O_EXCL with a fresh name per attempt; the kernel applies the umask to
   // the 0666 mode, so no process-wide state is touched.
   static std::atomic<unsigned> counter{0};
   int fd = -1;
   std::string temporary_path;
   for (int attempt = 0; fd < 0; ++attempt) {
-    temporary_path = folder + "." + name + ".tmp-" + std::to_string(::getpid()) +
-                     "-" + std::to_string(counter++);
+    temporary_path = folder + "." + name + ".tmp-" +
+                     std::to_string(::getpid()) + "-" +
+                     std::to_string(counter++);
     fd = ::open(temporary_path.c_str(), O_WRONLY | O_CREAT | O_EXCL | O_CLOEXEC,
                 0666);
     if (fd < 0 && (errno != EEXIST || attempt > 100)) {
@@ -103,7 +106,8 @@ void WriteFileAtomically(const std::string& path, std::string_view content) {
   if (exists && ::fchmod(fd, existing.st_mode & 07777) != 0) fail(errno);
   std::size_t written = 0;
   while (written < content.size()) {
-    const ssize_t n = ::write(fd, content.data() + written, content.size() - written);
+    const ssize_t n =
+        ::write(fd, content.data() + written, content.size() - written);
     if (n < 0 && errno == EINTR) continue;
     if (n < 0) fail(errno);
     written += static_cast<std::size_t>(n);

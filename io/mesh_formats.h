@@ -14,9 +14,11 @@ namespace cdsp::internal {
 /// indices that may be out of range.
 struct PolygonSoup {
   std::vector<double> positions;
-  std::vector<int> face_offsets = {0};  ///< polygon f is face_indices[offsets[f] .. offsets[f+1])
+  std::vector<int> face_offsets = {
+      0};  ///< polygon f is face_indices[offsets[f] .. offsets[f+1])
   std::vector<int> face_indices;
-  std::vector<int> face_lines;  ///< line of each face in a text file; empty for binary files
+  std::vector<int>
+      face_lines;  ///< line of each face in a text file; empty for binary files
   VertexAttributes attributes;
 
   int num_faces() const { return static_cast<int>(face_offsets.size()) - 1; }

@@ -78,7 +78,8 @@ void CheckWritable(const std::string& path, const Mesh& mesh, MeshFormat format,
       }
     }
   }
-  if (options.binary && format != MeshFormat::kPly && format != MeshFormat::kStl)
+  if (options.binary && format != MeshFormat::kPly &&
+      format != MeshFormat::kStl)
     fail("binary output exists for .ply and .stl only");
   if (attributes == nullptr) return;
   if (format != MeshFormat::kPly &&
@@ -128,9 +129,10 @@ MeshFormat MeshFormatFromPath(const std::string& path) {
   if (extension == ".off") return MeshFormat::kOff;
   if (extension == ".ply") return MeshFormat::kPly;
   if (extension == ".stl") return MeshFormat::kStl;
-  throw IoError(path, (extension.empty() ? std::string("no file extension")
-                                         : "unknown extension '" + extension + "'") +
-                          " (cdsp reads and writes .obj, .off, .ply, .stl)");
+  throw IoError(path,
+                (extension.empty() ? std::string("no file extension")
+                                   : "unknown extension '" + extension + "'") +
+                    " (cdsp reads and writes .obj, .off, .ply, .stl)");
 }
 
 Mesh ReadMesh(const std::string& path, const ReadOptions& options,
@@ -139,10 +141,18 @@ Mesh ReadMesh(const std::string& path, const ReadOptions& options,
   const std::string content = ReadFileContent(path);
   internal::PolygonSoup soup;
   switch (format) {
-    case MeshFormat::kObj: soup = internal::ParseObj(path, content); break;
-    case MeshFormat::kOff: soup = internal::ParseOff(path, content); break;
-    case MeshFormat::kPly: soup = internal::ParsePly(path, content); break;
-    case MeshFormat::kStl: soup = internal::ParseStl(path, content); break;
+    case MeshFormat::kObj:
+      soup = internal::ParseObj(path, content);
+      break;
+    case MeshFormat::kOff:
+      soup = internal::ParseOff(path, content);
+      break;
+    case MeshFormat::kPly:
+      soup = internal::ParsePly(path, content);
+      break;
+    case MeshFormat::kStl:
+      soup = internal::ParseStl(path, content);
+      break;
   }
   if (attributes != nullptr) *attributes = std::move(soup.attributes);
   Mesh mesh = TriangulateSoup(path, soup, options.triangulate);
@@ -154,17 +164,24 @@ Mesh ReadMesh(const std::string& path, const ReadOptions& options,
 }
 
 void WriteMesh(const std::string& path, const Mesh& mesh,
-               const WriteOptions& options, const VertexAttributes* attributes) {
+               const WriteOptions& options,
+               const VertexAttributes* attributes) {
   const MeshFormat format = MeshFormatFromPath(path);
   CheckWritable(path, mesh, format, options, attributes);
   std::string content;
   switch (format) {
-    case MeshFormat::kObj: internal::FormatObj(mesh, content); break;
-    case MeshFormat::kOff: internal::FormatOff(mesh, content); break;
+    case MeshFormat::kObj:
+      internal::FormatObj(mesh, content);
+      break;
+    case MeshFormat::kOff:
+      internal::FormatOff(mesh, content);
+      break;
     case MeshFormat::kPly:
       internal::FormatPly(mesh, attributes, options.binary, content);
       break;
-    case MeshFormat::kStl: internal::FormatStl(mesh, options.binary, content); break;
+    case MeshFormat::kStl:
+      internal::FormatStl(mesh, options.binary, content);
+      break;
   }
   WriteFileAtomically(path, content);
 }

@@ -27,7 +27,8 @@ struct ScalarProperty {
 
 /// Optional per-vertex data that PLY files carry beside positions.
 struct VertexAttributes {
-  std::vector<std::array<std::uint8_t, 3>> colors;  ///< empty, or RGB per vertex
+  std::vector<std::array<std::uint8_t, 3>>
+      colors;  ///< empty, or RGB per vertex
   std::vector<ScalarProperty> scalars;
 };
 

@@ -22,7 +22,8 @@ MeshStatistics ComputeMeshStatistics(const Mesh& mesh) {
   for (const auto& face : mesh.faces)
     for (int v : face) referenced[v] = true;
   int referenced_count = 0;
-  Eigen::Vector3d low = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
+  Eigen::Vector3d low =
+      Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
   Eigen::Vector3d high = -low;
   for (int v = 0; v < stats.vertices; ++v) {
     if (!referenced[v]) continue;
@@ -66,7 +67,8 @@ MeshStatistics ComputeMeshStatistics(const Mesh& mesh) {
   }
   stats.euler_characteristic = referenced_count - stats.edges + stats.faces;
   stats.genus = (2 * stats.connected_components - stats.boundary_loops -
-                 stats.euler_characteristic) / 2;
+                 stats.euler_characteristic) /
+                2;
 
   constexpr double kDegrees = 180.0 / 3.14159265358979323846;
   int measured = 0;
@@ -74,7 +76,8 @@ MeshStatistics ComputeMeshStatistics(const Mesh& mesh) {
   stats.face_area_min = std::numeric_limits<double>::infinity();
   stats.min_angle_degrees = 180;
   for (const auto& face : mesh.faces) {
-    if (face[0] == face[1] || face[1] == face[2] || face[2] == face[0]) continue;
+    if (face[0] == face[1] || face[1] == face[2] || face[2] == face[0])
+      continue;
     const Eigen::Vector3d p[3] = {mesh.vertex(face[0]), mesh.vertex(face[1]),
                                   mesh.vertex(face[2])};
     const double area = 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm();
@@ -82,8 +85,10 @@ MeshStatistics ComputeMeshStatistics(const Mesh& mesh) {
     stats.face_area_min = std::min(stats.face_area_min, area);
     double smallest = 180, lengths[3];
     for (int c = 0; c < 3; ++c) {
-      const Eigen::Vector3d u = p[(c + 1) % 3] - p[c], w = p[(c + 2) % 3] - p[c];
-      smallest = std::min(smallest, std::atan2(u.cross(w).norm(), u.dot(w)) * kDegrees);
+      const Eigen::Vector3d u = p[(c + 1) % 3] - p[c],
+                            w = p[(c + 2) % 3] - p[c];
+      smallest = std::min(smallest,
+                          std::atan2(u.cross(w).norm(), u.dot(w)) * kDegrees);
       lengths[c] = u.norm();
     }
     // R = abc / (4A), r = 2A / (a + b + c).

@@ -153,9 +153,8 @@ MeshValidation ValidateMesh(const Mesh& mesh) {
                           c = mesh.vertex(t[2]);
     if (!a.allFinite() || !b.allFinite() || !c.allFinite()) continue;
     const double twice_area = (b - a).cross(c - a).norm();
-    const double longest = std::max({(b - a).squaredNorm(),
-                                     (c - b).squaredNorm(),
-                                     (a - c).squaredNorm()});
+    const double longest = std::max(
+        {(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
     if (twice_area <= kZeroAreaRatio * longest) {
       zero_area.Add([&] { return FaceText(mesh, f); });
     }
@@ -177,8 +176,8 @@ MeshValidation ValidateMesh(const Mesh& mesh) {
     const int uses = incidence.num_uses(e);
     const auto [a, b] = incidence.edges[e];
     auto edge_text = [&, a = a, b = b] {
-      std::string text = "edge " + std::to_string(a) + "-" +
-                         std::to_string(b) + " in faces";
+      std::string text =
+          "edge " + std::to_string(a) + "-" + std::to_string(b) + " in faces";
       for (int k = 0; k < uses; ++k)
         text += " " + std::to_string(incidence.use(e, k).face);
       return text;

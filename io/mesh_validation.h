@@ -11,25 +11,27 @@ namespace cdsp {
 /// What can be wrong with a mesh. All but kUnreferencedVertex are errors:
 /// cdsp refuses such a mesh rather than guess a repair.
 enum class MeshProblemKind {
-  kNoFaces,                  ///< the file has no faces at all
-  kNotATriangle,             ///< a face with more than three vertices
-  kTooFewVertices,           ///< a face with fewer than three vertices
-  kIndexOutOfRange,          ///< a face refers to a vertex that does not exist
-  kNonFiniteCoordinate,      ///< a NaN or infinite coordinate
-  kRepeatedIndex,            ///< a face uses one vertex twice
-  kZeroArea,                 ///< a face whose corners are (numerically) collinear
-  kNonManifoldEdge,          ///< an edge shared by more than two faces
-  kNonManifoldVertex,        ///< a vertex whose faces form several fans
-  kInconsistentOrientation,  ///< two faces traverse their common edge the same way
+  kNoFaces,              ///< the file has no faces at all
+  kNotATriangle,         ///< a face with more than three vertices
+  kTooFewVertices,       ///< a face with fewer than three vertices
+  kIndexOutOfRange,      ///< a face refers to a vertex that does not exist
+  kNonFiniteCoordinate,  ///< a NaN or infinite coordinate
+  kRepeatedIndex,        ///< a face uses one vertex twice
+  kZeroArea,             ///< a face whose corners are (numerically) collinear
+  kNonManifoldEdge,      ///< an edge shared by more than two faces
+  kNonManifoldVertex,    ///< a vertex whose faces form several fans
+  kInconsistentOrientation,  ///< two faces traverse their common edge the same
+                             ///< way
   kUnreferencedVertex,       ///< a vertex no face uses (allowed: kept in place)
 };
 
 /// One kind of problem, how often it occurs and where it first does.
 struct MeshProblem {
   MeshProblemKind kind;
-  int count = 0;          ///< number of faces, edges or vertices affected
-  std::string first;      ///< the first occurrence, e.g. "face 1203 (line 1210) has 4 vertices"
-  std::string message;    ///< one line: count, what, and the first occurrence
+  int count = 0;      ///< number of faces, edges or vertices affected
+  std::string first;  ///< the first occurrence, e.g. "face 1203 (line 1210) has
+                      ///< 4 vertices"
+  std::string message;  ///< one line: count, what, and the first occurrence
 
   bool is_error() const { return kind != MeshProblemKind::kUnreferencedVertex; }
 };

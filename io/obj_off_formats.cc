@@ -35,7 +35,8 @@ PolygonSoup ParseObj(const std::string& path, std::string_view text) {
     if (keyword == "v") {
       ReadPosition(path, scanner, soup);
     } else if (keyword == "f") {
-      const long long defined = static_cast<long long>(soup.positions.size() / 3);
+      const long long defined =
+          static_cast<long long>(soup.positions.size() / 3);
       std::string_view token;
       while (scanner.NextToken(&token)) {
         // "i", "i/t", "i//n" or "i/t/n": only the position index matters.
@@ -49,10 +50,10 @@ PolygonSoup ParseObj(const std::string& path, std::string_view text) {
         }
         // Negative indices are relative to the vertices defined so far.
         const long long zero_based = index > 0 ? index - 1 : defined + index;
-        soup.face_indices.push_back(
-            zero_based > INT32_MAX || zero_based < INT32_MIN
-                ? -1
-                : static_cast<int>(zero_based));
+        soup.face_indices.push_back(zero_based > INT32_MAX ||
+                                            zero_based < INT32_MIN
+                                        ? -1
+                                        : static_cast<int>(zero_based));
       }
       soup.EndFace(scanner.line_number());
     }
@@ -74,9 +75,9 @@ PolygonSoup ParseOff(const std::string& path, std::string_view text) {
   // position always comes first on a vertex line.
   if (header.size() < 3 || header.substr(header.size() - 3) != "OFF" ||
       header.find_first_of("0123456789") != std::string_view::npos) {
-    throw MeshParseError(path, scanner.line_number(),
-                         "expected the header 'OFF', found '" +
-                             std::string(header) + "'");
+    throw MeshParseError(
+        path, scanner.line_number(),
+        "expected the header 'OFF', found '" + std::string(header) + "'");
   }
   std::string_view token;
   long long counts[3] = {0, 0, 0};
@@ -117,23 +118,22 @@ PolygonSoup ParseOff(const std::string& path, std::string_view text) {
   for (long long v = 0; v < num_vertices; ++v) {
     if (!scanner.NextContentLine('#')) {
       throw MeshParseError(path, scanner.line_number(),
-                           "the file ends after " + std::to_string(v) +
-                               " of " + std::to_string(num_vertices) +
-                               " vertices");
+                           "the file ends after " + std::to_string(v) + " of " +
+                               std::to_string(num_vertices) + " vertices");
     }
     ReadPosition(path, scanner, soup);
   }
   for (long long f = 0; f < num_faces; ++f) {
     if (!scanner.NextContentLine('#')) {
       throw MeshParseError(path, scanner.line_number(),
-                           "the file ends after " + std::to_string(f) +
-                               " of " + std::to_string(num_faces) + " faces");
+                           "the file ends after " + std::to_string(f) + " of " +
+                               std::to_string(num_faces) + " faces");
     }
     long long size;
     if (!scanner.NextToken(&token) || !ParseNumber(token, &size) || size < 0) {
-      throw MeshParseError(path, scanner.line_number(),
-                           "expected the vertex count of face " +
-                               std::to_string(f));
+      throw MeshParseError(
+          path, scanner.line_number(),
+          "expected the vertex count of face " + std::to_string(f));
     }
     for (long long k = 0; k < size; ++k) {
       long long index;
@@ -142,8 +142,9 @@ PolygonSoup ParseOff(const std::string& path, std::string_view text) {
                              "face " + std::to_string(f) + " should list " +
                                  std::to_string(size) + " vertex indices");
       }
-      soup.face_indices.push_back(
-          index > INT32_MAX || index < INT32_MIN ? -1 : static_cast<int>(index));
+      soup.face_indices.push_back(index > INT32_MAX || index < INT32_MIN
+                                      ? -1
+                                      : static_cast<int>(index));
     }
     // The rest of the line may hold a face color.
     soup.EndFace(scanner.line_number());

@@ -38,10 +38,14 @@ Mesh FromOpenMesh(const OpenMeshTriangleMesh& mesh) {
   if (mesh.has_vertex_status() || mesh.has_face_status()) {
     for (const auto v : mesh.all_vertices())
       if (mesh.has_vertex_status() && mesh.status(v).deleted())
-        throw InvalidInputError("the OpenMesh mesh has deleted vertices; call garbage_collection() first");
+        throw InvalidInputError(
+            "the OpenMesh mesh has deleted vertices; call garbage_collection() "
+            "first");
     for (const auto f : mesh.all_faces())
       if (mesh.has_face_status() && mesh.status(f).deleted())
-        throw InvalidInputError("the OpenMesh mesh has deleted faces; call garbage_collection() first");
+        throw InvalidInputError(
+            "the OpenMesh mesh has deleted faces; call garbage_collection() "
+            "first");
   }
   Mesh result;
   result.positions.reserve(3 * mesh.n_vertices());
@@ -54,7 +58,9 @@ Mesh FromOpenMesh(const OpenMeshTriangleMesh& mesh) {
     std::array<int, 3> face;
     int c = 0;
     for (const auto v : mesh.fv_range(f)) {
-      if (c == 3) throw InvalidInputError("the OpenMesh mesh has a face that is not a triangle");
+      if (c == 3)
+        throw InvalidInputError(
+            "the OpenMesh mesh has a face that is not a triangle");
       face[c++] = v.idx();
     }
     result.faces.push_back(face);

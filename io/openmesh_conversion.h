@@ -15,7 +15,8 @@ struct OpenMeshDoubleTraits : public OpenMesh::DefaultTraits {
 
 /// The OpenMesh triangle mesh cdsp converts to and from, for use with
 /// OpenMesh's own algorithms (smoothers, decimaters, ...).
-using OpenMeshTriangleMesh = OpenMesh::TriMesh_ArrayKernelT<OpenMeshDoubleTraits>;
+using OpenMeshTriangleMesh =
+    OpenMesh::TriMesh_ArrayKernelT<OpenMeshDoubleTraits>;
 
 /// Copies `mesh` into OpenMesh: vertex i becomes vertex handle i, face f
 /// face handle f. Throws InvalidInputError when OpenMesh's halfedge

@@ -13,15 +13,31 @@
 namespace cdsp::internal {
 namespace {
 
-enum class PlyType { kInt8, kUint8, kInt16, kUint16, kInt32, kUint32, kFloat32, kFloat64 };
+enum class PlyType {
+  kInt8,
+  kUint8,
+  kInt16,
+  kUint16,
+  kInt32,
+  kUint32,
+  kFloat32,
+  kFloat64
+};
 
 bool PlyTypeFromName(std::string_view name, PlyType* type) {
-  struct Entry { const char* a; const char* b; PlyType type; };
-  static const Entry kTypes[] = {
-      {"char", "int8", PlyType::kInt8},       {"uchar", "uint8", PlyType::kUint8},
-      {"short", "int16", PlyType::kInt16},    {"ushort", "uint16", PlyType::kUint16},
-      {"int", "int32", PlyType::kInt32},      {"uint", "uint32", PlyType::kUint32},
-      {"float", "float32", PlyType::kFloat32}, {"double", "float64", PlyType::kFloat64}};
+  struct Entry {
+    const char* a;
+    const char* b;
+    PlyType type;
+  };
+  static const Entry kTypes[] = {{"char", "int8", PlyType::kInt8},
+                                 {"uchar", "uint8", PlyType::kUint8},
+                                 {"short", "int16", PlyType::kInt16},
+                                 {"ushort", "uint16", PlyType::kUint16},
+                                 {"int", "int32", PlyType::kInt32},
+                                 {"uint", "uint32", PlyType::kUint32},
+                                 {"float", "float32", PlyType::kFloat32},
+                                 {"double", "float64", PlyType::kFloat64}};
   for (const auto& entry : kTypes) {
     if (name == entry.a || name == entry.b) {
       *type = entry.type;
@@ -33,10 +49,18 @@ bool PlyTypeFromName(std::string_view name, PlyType* type) {
 
 int PlyTypeSize(PlyType type) {
   switch (type) {
-    case PlyType::kInt8: case PlyType::kUint8: return 1;
-    case PlyType::kInt16: case PlyType::kUint16: return 2;
-    case PlyType::kInt32: case PlyType::kUint32: case PlyType::kFloat32: return 4;
-    case PlyType::kFloat64: return 8;
+    case PlyType::kInt8:
+    case PlyType::kUint8:
+      return 1;
+    case PlyType::kInt16:
+    case PlyType::kUint16:
+      return 2;
+    case PlyType::kInt32:
+    case PlyType::kUint32:
+    case PlyType::kFloat32:
+      return 4;
+    case PlyType::kFloat64:
+      return 8;
   }
   return 0;
 }
@@ -75,7 +99,8 @@ class PlyBodyReader {
         data_(data),
         offset_(body),
         swap_(encoding != PlyEncoding::kAscii &&
-              (encoding == PlyEncoding::kLittleEndian) != HostIsLittleEndian()) {}
+              (encoding == PlyEncoding::kLittleEndian) !=
+                  HostIsLittleEndian()) {}
 
   // `element` and `item` say what is being read, for the error message.
   double Read(PlyType type, const std::string& element, long long item) {
@@ -115,29 +140,38 @@ class PlyBodyReader {
       long long integer;
       if (ParseNumber(token, &integer)) return static_cast<double>(integer);
     }
-    throw MeshParseError(path_, line(),
-                         "bad number '" + std::string(token) + "' in " +
-                             Context(element, item));
+    throw MeshParseError(
+        path_, line(),
+        "bad number '" + std::string(token) + "' in " + Context(element, item));
   }
 
   double ReadBinary(PlyType type, const std::string& element, long long item) {
     const int size = PlyTypeSize(type);
     if (offset_ + size > data_.size()) {
-      throw MeshParseError(path_, 0, "the file ends in " + Context(element, item));
+      throw MeshParseError(path_, 0,
+                           "the file ends in " + Context(element, item));
     }
     unsigned char bytes[8];
     std::memcpy(bytes, data_.data() + offset_, size);
     offset_ += size;
     if (swap_) std::reverse(bytes, bytes + size);
     switch (type) {
-      case PlyType::kInt8: return Decode<std::int8_t>(bytes);
-      case PlyType::kUint8: return Decode<std::uint8_t>(bytes);
-      case PlyType::kInt16: return Decode<std::int16_t>(bytes);
-      case PlyType::kUint16: return Decode<std::uint16_t>(bytes);
-      case PlyType::kInt32: return Decode<std::int32_t>(bytes);
-      case PlyType::kUint32: return Decode<std::uint32_t>(bytes);
-      case PlyType::kFloat32: return Decode<float>(bytes);
-      case PlyType::kFloat64: return Decode<double>(bytes);
+      case PlyType::kInt8:
+        return Decode<std::int8_t>(bytes);
+      case PlyType::kUint8:
+        return Decode<std::uint8_t>(bytes);
+      case PlyType::kInt16:
+        return Decode<std::int16_t>(bytes);
+      case PlyType::kUint16:
+        return Decode<std::uint16_t>(bytes);
+      case PlyType::kInt32:
+        return Decode<std::int32_t>(bytes);
+      case PlyType::kUint32:
+        return Decode<std::uint32_t>(bytes);
+      case PlyType::kFloat32:
+        return Decode<float>(bytes);
+      case PlyType::kFloat64:
+        return Decode<double>(bytes);
     }
     return 0;
   }
@@ -247,6 +281,28 @@ int FindProperty(const PlyElement& element, std::string_view name) {
 PolygonSoup ParsePly(const std::string& path, std::string_view data) {
   const PlyHeader header = ParsePlyHeader(path, data);
   PlyBodyReader reader(path, data, header.body, header.encoding, header.lines);
+  // Refuse counts the file cannot hold before allocating for them: each
+  // item takes at least its fixed-size values (binary) or two characters
+  // per value (text).
+  std::size_t least_bytes = 0;
+  for (const PlyElement& element : header.elements) {
+    std::size_t item_bytes = 0;
+    for (const PlyProperty& property : element.properties) {
+      item_bytes += header.encoding == PlyEncoding::kAscii
+                        ? 2
+                        : PlyTypeSize(property.is_list ? property.count_type
+                                                       : property.type);
+    }
+    least_bytes += item_bytes * static_cast<std::size_t>(element.count);
+    if (least_bytes > data.size() - header.body) {
+      throw MeshParseError(path, 0,
+                           "the header announces " +
+                               std::to_string(element.count) +
+                               " items of element '" + element.name +
+                               "', more than the file can hold");
+    }
+  }
+
   PolygonSoup soup;
   bool have_vertices = false;
   for (const PlyElement& element : header.elements) {
@@ -269,14 +325,16 @@ PolygonSoup ParsePly(const std::string& path, std::string_view data) {
       for (int k = 0; k < 3; ++k) {
         const int p = FindProperty(element, names[k]);
         if (p < 0 || element.properties[p].is_list) {
-          throw MeshParseError(path, 0, std::string("the vertex element has no '") +
-                                            names[k] + "' property");
+          throw MeshParseError(path, 0,
+                               std::string("the vertex element has no '") +
+                                   names[k] + "' property");
         }
         coordinate[p] = k;
       }
       const char* channels[3] = {"red", "green", "blue"};
       bool has_color = true;
-      for (int k = 0; k < 3; ++k) has_color &= FindProperty(element, channels[k]) >= 0;
+      for (int k = 0; k < 3; ++k)
+        has_color &= FindProperty(element, channels[k]) >= 0;
       for (std::size_t p = 0; p < element.properties.size(); ++p) {
         const PlyProperty& property = element.properties[p];
         if (property.is_list || coordinate[p] >= 0) continue;
@@ -297,14 +355,16 @@ PolygonSoup ParsePly(const std::string& path, std::string_view data) {
         throw MeshParseError(path, 0,
                              "the face element has no 'vertex_indices' list");
       }
-      soup.face_indices.reserve(std::min<std::size_t>(3 * element.count, data.size()));
+      soup.face_indices.reserve(
+          std::min<std::size_t>(3 * element.count, data.size()));
     }
 
     for (long long item = 0; item < element.count; ++item) {
       for (std::size_t p = 0; p < element.properties.size(); ++p) {
         const PlyProperty& property = element.properties[p];
         if (property.is_list) {
-          const double count = reader.Read(property.count_type, element.name, item);
+          const double count =
+              reader.Read(property.count_type, element.name, item);
           if (count < 0 || count > 1e6) {
             throw MeshParseError(path, reader.line(),
                                  "bad list length in element '" + element.name +
@@ -313,9 +373,8 @@ PolygonSoup ParsePly(const std::string& path, std::string_view data) {
           for (int k = 0; k < static_cast<int>(count); ++k) {
             const double value = reader.Read(property.type, element.name, item);
             if (static_cast<int>(p) == face_list) {
-              soup.face_indices.push_back(std::abs(value) > INT32_MAX
-                                              ? -1
-                                              : static_cast<int>(value));
+              soup.face_indices.push_back(
+                  std::abs(value) > INT32_MAX ? -1 : static_cast<int>(value));
             }
           }
           continue;
@@ -364,7 +423,8 @@ void FormatPly(const Mesh& mesh, const VertexAttributes* attributes,
   out += binary ? "format binary_little_endian 1.0\n" : "format ascii 1.0\n";
   out += "element vertex " + std::to_string(mesh.num_vertices()) + "\n";
   out += "property double x\nproperty double y\nproperty double z\n";
-  if (colors) out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
+  if (colors)
+    out += "property uchar red\nproperty uchar green\nproperty uchar blue\n";
   if (attributes != nullptr) {
     for (const auto& scalar : attributes->scalars)
       out += "property double " + scalar.name + "\n";
@@ -406,7 +466,8 @@ void FormatPly(const Mesh& mesh, const VertexAttributes* attributes,
   for (const auto& face : mesh.faces) {
     if (binary) {
       out += static_cast<char>(3);
-      for (int index : face) AppendLittleEndian(static_cast<std::int32_t>(index), out);
+      for (int index : face)
+        AppendLittleEndian(static_cast<std::int32_t>(index), out);
     } else {
       out += '3';
       for (int index : face) {

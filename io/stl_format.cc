@@ -32,7 +32,8 @@ class VertexWelder {
   struct Key {
     std::uint64_t bits[3];
     bool operator==(const Key& o) const {
-      return bits[0] == o.bits[0] && bits[1] == o.bits[1] && bits[2] == o.bits[2];
+      return bits[0] == o.bits[0] && bits[1] == o.bits[1] &&
+             bits[2] == o.bits[2];
     }
   };
   struct KeyHash {
@@ -57,10 +58,12 @@ class VertexWelder {
 PolygonSoup ParseBinaryStl(std::string_view data) {
   PolygonSoup soup;
   VertexWelder welder(soup);
-  const std::size_t count = (data.size() - kBinaryHeaderBytes) / kBinaryTriangleBytes;
+  const std::size_t count =
+      (data.size() - kBinaryHeaderBytes) / kBinaryTriangleBytes;
   for (std::size_t t = 0; t < count; ++t) {
     // 12 bytes normal, 3 × 12 bytes corners, 2 bytes attribute.
-    const char* corner = data.data() + kBinaryHeaderBytes + t * kBinaryTriangleBytes + 12;
+    const char* corner =
+        data.data() + kBinaryHeaderBytes + t * kBinaryTriangleBytes + 12;
     for (int c = 0; c < 3; ++c, corner += 12) {
       float xyz[3];
       std::memcpy(xyz, corner, sizeof xyz);
@@ -123,7 +126,8 @@ PolygonSoup ParseStl(const std::string& path, std::string_view data) {
   if (data.size() >= kBinaryHeaderBytes) {
     std::uint32_t count;
     std::memcpy(&count, data.data() + 80, sizeof count);
-    if (data.size() == kBinaryHeaderBytes + std::size_t{count} * kBinaryTriangleBytes) {
+    if (data.size() ==
+        kBinaryHeaderBytes + std::size_t{count} * kBinaryTriangleBytes) {
       return ParseBinaryStl(data);
     }
   }
@@ -156,7 +160,8 @@ void FormatStl(const Mesh& mesh, bool binary, std::string& out) {
       for (int k = 0; k < 3; ++k) values[k] = static_cast<float>(n[k]);
       for (int c = 0; c < 3; ++c)
         for (int k = 0; k < 3; ++k)
-          values[3 + 3 * c + k] = static_cast<float>(mesh.positions[3 * face[c] + k]);
+          values[3 + 3 * c + k] =
+              static_cast<float>(mesh.positions[3 * face[c] + k]);
       out.append(reinterpret_cast<const char*>(values), sizeof values);
       out.append(2, '\0');
     }

@@ -24,8 +24,9 @@ struct Parabola {
 double SolveWith(ceres::LinearSolverType solver) {
   double x[2] = {1, 1};
   ceres::Problem problem;
-  problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Parabola, 2, 2>(new Parabola),
-                           nullptr, x);
+  problem.AddResidualBlock(
+      new ceres::AutoDiffCostFunction<Parabola, 2, 2>(new Parabola), nullptr,
+      x);
   ceres::Solver::Options options;
   options.linear_solver_type = solver;
   options.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
@@ -42,7 +43,8 @@ TEST(BlasLink, OpenBlasServesDgemmInASolverProgram) {
   EXPECT_FALSE(program::LibraryServingSymbol("cholmod_analyze").empty());
   const std::string library = program::LibraryServingSymbol("dgemm_");
   EXPECT_NE(library.find("openblas"), std::string::npos) << library;
-  EXPECT_EQ(program::LibraryServingSymbol("dpotrf_").find("atlas"), std::string::npos);
+  EXPECT_EQ(program::LibraryServingSymbol("dpotrf_").find("atlas"),
+            std::string::npos);
 }
 
 }  // namespace

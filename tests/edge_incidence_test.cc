@@ -15,7 +15,8 @@ TEST(EdgeIncidence, TwoTriangles) {
   ASSERT_EQ(incidence.num_edges(), 5);
   EXPECT_EQ(incidence.edges, (std::vector<std::array<int, 2>>{
                                  {0, 1}, {0, 2}, {1, 2}, {1, 3}, {2, 3}}));
-  // The shared edge 1-2: face 0 runs 1→2 (corner 1), face 1 runs 2→1 (corner 0).
+  // The shared edge 1-2: face 0 runs 1→2 (corner 1), face 1 runs 2→1 (corner
+  // 0).
   ASSERT_EQ(incidence.num_uses(2), 2);
   EXPECT_EQ(incidence.use(2, 0).face, 0);
   EXPECT_EQ(incidence.use(2, 0).corner, 1);

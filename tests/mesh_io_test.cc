@@ -32,7 +32,8 @@ Mesh AwkwardMesh() {
   mesh.positions = {1.0 / 3.0, -2.0 / 7.0, 1e-300};
   for (double x : torus.positions) mesh.positions.push_back(x + noise(random));
   mesh.positions.insert(mesh.positions.end(), {0.1, 0.2, -5e17});
-  for (const auto& f : torus.faces) mesh.faces.push_back({f[0] + 1, f[1] + 1, f[2] + 1});
+  for (const auto& f : torus.faces)
+    mesh.faces.push_back({f[0] + 1, f[1] + 1, f[2] + 1});
   return mesh;
 }
 
@@ -44,7 +45,8 @@ void ExpectSameMesh(const Mesh& expected, const Mesh& actual) {
   EXPECT_TRUE(expected.faces == actual.faces);
 }
 
-class RoundTrip : public ::testing::TestWithParam<std::pair<const char*, bool>> {};
+class RoundTrip
+    : public ::testing::TestWithParam<std::pair<const char*, bool>> {};
 
 TEST_P(RoundTrip, KeepsEveryVertexBitExact) {
   const auto [extension, binary] = GetParam();
@@ -78,7 +80,8 @@ TEST(MeshIo, BinaryPlyStoresTheDoublesThemselves) {
   EXPECT_EQ(first[1], -2.0 / 7.0);
   EXPECT_EQ(first[2], 1e-300);
   // 3 doubles per vertex, then 1 + 3 × 4 bytes per face.
-  EXPECT_EQ(bytes.size(), body + 24 * mesh.num_vertices() + 13 * mesh.num_faces());
+  EXPECT_EQ(bytes.size(),
+            body + 24 * mesh.num_vertices() + 13 * mesh.num_faces());
 }
 
 TEST(MeshIo, StlRoundTripKeepsEveryCorner) {
@@ -113,7 +116,8 @@ TEST(MeshIo, PlyAttributesRoundTrip) {
   const Mesh mesh = AwkwardMesh();
   VertexAttributes attributes;
   for (int v = 0; v < mesh.num_vertices(); ++v) {
-    attributes.colors.push_back({std::uint8_t(v % 256), std::uint8_t(255 - v % 256), 7});
+    attributes.colors.push_back(
+        {std::uint8_t(v % 256), std::uint8_t(255 - v % 256), 7});
   }
   attributes.scalars.push_back({"k1", {}});
   attributes.scalars.push_back({"k2", {}});
@@ -143,16 +147,21 @@ TEST(MeshIo, RefusesAttributesItCannotWrite) {
   const Mesh mesh = AwkwardMesh();
   VertexAttributes colors;
   colors.colors.resize(mesh.num_vertices());
-  EXPECT_THROW(WriteMesh(folder.File("m.obj"), mesh, {}, &colors), InvalidInputError);
+  EXPECT_THROW(WriteMesh(folder.File("m.obj"), mesh, {}, &colors),
+               InvalidInputError);
   VertexAttributes short_scalar;
   short_scalar.scalars.push_back({"k1", {1, 2, 3}});
-  EXPECT_THROW(WriteMesh(folder.File("m.ply"), mesh, {}, &short_scalar), InvalidInputError);
+  EXPECT_THROW(WriteMesh(folder.File("m.ply"), mesh, {}, &short_scalar),
+               InvalidInputError);
   VertexAttributes bad_name;
-  bad_name.scalars.push_back({"two words", std::vector<double>(mesh.num_vertices())});
-  EXPECT_THROW(WriteMesh(folder.File("m.ply"), mesh, {}, &bad_name), InvalidInputError);
+  bad_name.scalars.push_back(
+      {"two words", std::vector<double>(mesh.num_vertices())});
+  EXPECT_THROW(WriteMesh(folder.File("m.ply"), mesh, {}, &bad_name),
+               InvalidInputError);
   WriteOptions binary;
   binary.binary = true;
-  EXPECT_THROW(WriteMesh(folder.File("m.off"), mesh, binary), InvalidInputError);
+  EXPECT_THROW(WriteMesh(folder.File("m.off"), mesh, binary),
+               InvalidInputError);
   Mesh broken = mesh;
   broken.faces[3][1] = mesh.num_vertices();
   EXPECT_THROW(WriteMesh(folder.File("m.ply"), broken), InvalidInputError);
@@ -216,7 +225,8 @@ std::string BigEndianPly() {
 TEST(MeshIo, BigEndianPlyWithExtraProperties) {
   ScratchFolder folder;
   VertexAttributes attributes;
-  const Mesh mesh = ReadMesh(folder.Write("m.ply", BigEndianPly()), {}, &attributes);
+  const Mesh mesh =
+      ReadMesh(folder.Write("m.ply", BigEndianPly()), {}, &attributes);
   ASSERT_EQ(mesh.num_vertices(), 3);
   ASSERT_EQ(mesh.num_faces(), 1);
   EXPECT_EQ(mesh.faces[0], (std::array<int, 3>{0, 1, 2}));
@@ -228,7 +238,8 @@ TEST(MeshIo, BigEndianPlyWithExtraProperties) {
 
 TEST(MeshIo, ReadsTheOriginalStanfordPly) {
   VertexAttributes attributes;
-  const Mesh mesh = ReadMesh(testing::SharedMesh("bun_zipper.ply"), {}, &attributes);
+  const Mesh mesh =
+      ReadMesh(testing::SharedMesh("bun_zipper.ply"), {}, &attributes);
   EXPECT_EQ(mesh.num_vertices(), 35947);
   EXPECT_EQ(mesh.num_faces(), 69451);
   ASSERT_EQ(attributes.scalars.size(), 2u);
@@ -251,42 +262,59 @@ void ExpectParseError(const std::string& name, const std::string& content,
   } catch (const MeshParseError& e) {
     EXPECT_EQ(e.path(), line > 0 ? path + ":" + std::to_string(line) : path);
     EXPECT_EQ(e.line(), line);
-    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find(fragment), std::string::npos)
+        << e.what();
     EXPECT_EQ(std::string(e.what()).rfind(path, 0), 0u) << e.what();
   }
 }
 
 TEST(MeshIoErrors, UnparsableContent) {
-  ExpectParseError("a.obj", "v 0 0 0\nv 1 0\n", 2, "expected three coordinates");
-  ExpectParseError("b.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 x 3\n", 4, "bad face index 'x'");
-  ExpectParseError("c.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", 4, "start at 1");
+  ExpectParseError("a.obj", "v 0 0 0\nv 1 0\n", 2,
+                   "expected three coordinates");
+  ExpectParseError("b.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 x 3\n", 4,
+                   "bad face index 'x'");
+  ExpectParseError("c.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 0 1 2\n", 4,
+                   "start at 1");
   ExpectParseError("a.off", "PFF\n3 1 0\n", 1, "expected the header 'OFF'");
-  ExpectParseError("b.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n", 4, "ends after 2 of 3 vertices");
+  ExpectParseError("b.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n", 4,
+                   "ends after 2 of 3 vertices");
   ExpectParseError("c.off", "OFF BINARY\n", 1, "binary OFF is not supported");
   ExpectParseError("d.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1\n", 6,
                    "face 0 should list 3 vertex indices");
   ExpectParseError("e.off", "", 0, "empty");
-  ExpectParseError("a.ply", "ply\nformat ascii 1.0\nelement vertex 1\n", 3, "no 'end_header'");
-  ExpectParseError("b.ply", "ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\n", 4,
-                   "unknown property type 'quad'");
-  ExpectParseError("c.ply",
-                   "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\n"
-                   "property float y\nproperty float z\nend_header\n0 0 0\n1 zero 0\n",
-                   9, "bad number 'zero'");
+  ExpectParseError("a.ply", "ply\nformat ascii 1.0\nelement vertex 1\n", 3,
+                   "no 'end_header'");
+  ExpectParseError("b.ply",
+                   "ply\nformat ascii 1.0\nelement vertex 1\nproperty quad x\n",
+                   4, "unknown property type 'quad'");
+  ExpectParseError(
+      "c.ply",
+      "ply\nformat ascii 1.0\nelement vertex 2\nproperty float x\n"
+      "property float y\nproperty float z\nend_header\n0 0 0\n1 zero 0\n",
+      9, "bad number 'zero'");
   std::string truncated = BigEndianPly();
   truncated.resize(truncated.size() - 3);
   ExpectParseError("d.ply", truncated, 0, "the file ends in element 'face' 0");
-  ExpectParseError("e.ply",
-                   "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\n"
-                   "property float y\nproperty float z\nelement tristrips 1\n"
-                   "property list int int vertex_indices\nend_header\n3 0 1 2\n",
-                   0, "triangle strips");
+  ExpectParseError(
+      "e.ply",
+      "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\n"
+      "property float y\nproperty float z\nelement tristrips 1\n"
+      "property list int int vertex_indices\nend_header\n3 0 1 2\n",
+      0, "triangle strips");
   ExpectParseError("f.ply",
                    "ply\nformat ascii 1.0\nelement vertex 0\nproperty float x\n"
                    "property float y\nend_header\n",
                    0, "no 'z' property");
+  ExpectParseError(
+      "g.ply",
+      "ply\nformat binary_little_endian 1.0\nelement vertex 100000000\n"
+      "property double x\nproperty double y\nproperty double z\nend_header\n",
+      0,
+      "announces 100000000 items of element 'vertex', more than the file can "
+      "hold");
   ExpectParseError("a.stl", "hello", 0, "neither ASCII STL");
-  ExpectParseError("b.stl", "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n", 2,
+  ExpectParseError("b.stl",
+                   "solid x\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\n", 2,
                    "not closed");
 }
 
@@ -296,21 +324,25 @@ TEST(MeshIoErrors, MissingFileUnknownExtensionAndFolders) {
     ReadMesh(folder.File("absent.obj"));
     ADD_FAILURE();
   } catch (const IoError& e) {
-    EXPECT_EQ(std::string(e.what()),
-              folder.File("absent.obj") + ": cannot open: No such file or directory");
+    EXPECT_EQ(
+        std::string(e.what()),
+        folder.File("absent.obj") + ": cannot open: No such file or directory");
   }
   try {
     ReadMesh(folder.Write("mesh.xyz", "1 2 3\n"));
     ADD_FAILURE();
   } catch (const IoError& e) {
-    EXPECT_NE(std::string(e.what()).find("unknown extension '.xyz'"), std::string::npos);
+    EXPECT_NE(std::string(e.what()).find("unknown extension '.xyz'"),
+              std::string::npos);
   }
   EXPECT_THROW(ReadMesh(folder.Write("noextension", "")), IoError);
   ::mkdir(folder.File("folder.obj").c_str(), 0700);
   EXPECT_THROW(ReadMesh(folder.File("folder.obj")), IoError);
   EXPECT_THROW(WriteMesh(folder.File("folder.obj"), AwkwardMesh()), IoError);
-  EXPECT_THROW(WriteMesh(folder.File("missing/mesh.obj"), AwkwardMesh()), IoError);
-  EXPECT_EQ(folder.Entries(), (std::vector<std::string>{"folder.obj", "mesh.xyz", "noextension"}));
+  EXPECT_THROW(WriteMesh(folder.File("missing/mesh.obj"), AwkwardMesh()),
+               IoError);
+  EXPECT_EQ(folder.Entries(), (std::vector<std::string>{
+                                  "folder.obj", "mesh.xyz", "noextension"}));
 }
 
 TEST(MeshIoErrors, ReadingLeavesTheInputUntouched) {
@@ -356,7 +388,8 @@ TEST(AtomicWrite, AFailedWriteLeavesNothingAndTouchesNothing) {
     try {
       WriteMesh(path, large);
     } catch (const IoError& e) {
-      EXPECT_NE(std::string(e.what()).find("File too large"), std::string::npos) << e.what();
+      EXPECT_NE(std::string(e.what()).find("File too large"), std::string::npos)
+          << e.what();
       return true;
     }
     return false;

@@ -4,8 +4,8 @@
 
 #include <cmath>
 
-#include "curvature/procedural_shapes.h"
 #include "curvature/errors.h"
+#include "curvature/procedural_shapes.h"
 #include "io/openmesh_conversion.h"
 
 namespace cdsp {
@@ -38,8 +38,9 @@ TEST(MeshStatistics, ComponentsAndGenus) {
   const Mesh torus = Torus(3, 1, 20, 10).mesh;
   const int offset = mesh.num_vertices();
   for (int v = 0; v < torus.num_vertices(); ++v) {
-    mesh.positions.insert(mesh.positions.end(),
-                          {torus.vertex(v).x() + 10, torus.vertex(v).y(), torus.vertex(v).z()});
+    mesh.positions.insert(
+        mesh.positions.end(),
+        {torus.vertex(v).x() + 10, torus.vertex(v).y(), torus.vertex(v).z()});
   }
   for (const auto& f : torus.faces)
     mesh.faces.push_back({f[0] + offset, f[1] + offset, f[2] + offset});

@@ -37,7 +37,8 @@ void ExpectInvalid(const std::string& name, const std::string& content,
     ADD_FAILURE() << "no error";
   } catch (const InvalidMeshError& e) {
     EXPECT_EQ(e.path(), path);
-    EXPECT_EQ(std::string(e.what()).rfind(path + ": invalid mesh: ", 0), 0u) << e.what();
+    EXPECT_EQ(std::string(e.what()).rfind(path + ": invalid mesh: ", 0), 0u)
+        << e.what();
     bool found = false;
     for (const auto& p : e.problems()) {
       if (p.kind != kind) continue;
@@ -60,7 +61,8 @@ TEST(Validation, FacesThatAreNotTriangles) {
   ExpectInvalid("m.off", quads, MeshProblemKind::kNotATriangle, 2,
                 "face 0 (line 7) has 4 vertices");
   ExpectInvalid("m.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nf 1 2 3 4\n",
-                MeshProblemKind::kNotATriangle, 1, "face 0 (line 5) has 4 vertices");
+                MeshProblemKind::kNotATriangle, 1,
+                "face 0 (line 5) has 4 vertices");
   // Asked to, the reader splits them into fans instead.
   ScratchFolder folder;
   ReadOptions triangulate;
@@ -74,7 +76,8 @@ TEST(Validation, FacesThatAreNotTriangles) {
 
 TEST(Validation, FacesWithTooFewVertices) {
   ExpectInvalid("m.off", Off(kSquare, {"3 0 1 2", "2 0 1"}),
-                MeshProblemKind::kTooFewVertices, 1, "face 1 (line 8) has 2 vertices");
+                MeshProblemKind::kTooFewVertices, 1,
+                "face 1 (line 8) has 2 vertices");
 }
 
 TEST(Validation, IndexOutOfRange) {
@@ -87,10 +90,13 @@ TEST(Validation, IndexOutOfRange) {
 }
 
 TEST(Validation, NonFiniteCoordinates) {
-  ExpectInvalid("m.off", Off({"0 0 0", "1 nan 0", "0 1 inf", "1 1 0"}, {"3 0 1 2", "3 1 3 2"}),
-                MeshProblemKind::kNonFiniteCoordinate, 2, "vertex 1 at (1, nan, 0)");
+  ExpectInvalid(
+      "m.off",
+      Off({"0 0 0", "1 nan 0", "0 1 inf", "1 1 0"}, {"3 0 1 2", "3 1 3 2"}),
+      MeshProblemKind::kNonFiniteCoordinate, 2, "vertex 1 at (1, nan, 0)");
   ExpectInvalid("m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 -inf\nf 1 2 3\n",
-                MeshProblemKind::kNonFiniteCoordinate, 1, "vertex 2 at (0, 1, -inf)");
+                MeshProblemKind::kNonFiniteCoordinate, 1,
+                "vertex 2 at (0, 1, -inf)");
 }
 
 TEST(Validation, DegenerateFaces) {
@@ -100,14 +106,19 @@ TEST(Validation, DegenerateFaces) {
   ExpectInvalid("m.obj", "v 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\nf 3 3 1\n",
                 MeshProblemKind::kRepeatedIndex, 1, "face 1 (2, 2, 0)");
   // Collinear corners, exactly and up to rounding.
-  ExpectInvalid("m.off", Off({"0 0 0", "1 0 0", "2 0 0", "0 1 0"}, {"3 0 1 2", "3 0 1 3"}),
-                MeshProblemKind::kZeroArea, 1, "face 0 (0, 1, 2)");
-  ExpectInvalid("m.off", Off({"0 0 0", "0.1 0.2 0.3", "0.7 1.4 2.1", "0 1 0"},
-                             {"3 0 1 3", "3 0 2 1"}),
+  ExpectInvalid(
+      "m.off",
+      Off({"0 0 0", "1 0 0", "2 0 0", "0 1 0"}, {"3 0 1 2", "3 0 1 3"}),
+      MeshProblemKind::kZeroArea, 1, "face 0 (0, 1, 2)");
+  ExpectInvalid("m.off",
+                Off({"0 0 0", "0.1 0.2 0.3", "0.7 1.4 2.1", "0 1 0"},
+                    {"3 0 1 3", "3 0 2 1"}),
                 MeshProblemKind::kZeroArea, 1, "face 1 (0, 2, 1)");
   // Duplicate positions make a zero-area face as well.
-  ExpectInvalid("m.off", Off({"0 0 0", "1 0 0", "1 0 0", "0 1 0"}, {"3 0 1 3", "3 0 2 1"}),
-                MeshProblemKind::kZeroArea, 1, "face 1 (0, 2, 1)");
+  ExpectInvalid(
+      "m.off",
+      Off({"0 0 0", "1 0 0", "1 0 0", "0 1 0"}, {"3 0 1 3", "3 0 2 1"}),
+      MeshProblemKind::kZeroArea, 1, "face 1 (0, 2, 1)");
 }
 
 TEST(Validation, NeedleTrianglesAreNotDegenerate) {
@@ -121,44 +132,52 @@ TEST(Validation, NonManifoldEdge) {
   ExpectInvalid("m.off",
                 Off({"0 0 0", "1 0 0", "0 1 0", "0 -1 0", "0 0 1"},
                     {"3 0 1 2", "3 1 0 3", "3 0 1 4"}),
-                MeshProblemKind::kNonManifoldEdge, 1, "edge 0-1 in faces 0 1 2");
+                MeshProblemKind::kNonManifoldEdge, 1,
+                "edge 0-1 in faces 0 1 2");
 }
 
 TEST(Validation, NonManifoldVertex) {
   // Two triangles that share only vertex 0 (a bow tie).
   ExpectInvalid("m.off",
-                Off({"0 0 0", "1 0 0", "1 1 0", "-1 0 0", "-1 -1 0"}, {"3 0 1 2", "3 0 3 4"}),
-                MeshProblemKind::kNonManifoldVertex, 1, "vertex 0 has 2 separate fans of faces");
+                Off({"0 0 0", "1 0 0", "1 1 0", "-1 0 0", "-1 -1 0"},
+                    {"3 0 1 2", "3 0 3 4"}),
+                MeshProblemKind::kNonManifoldVertex, 1,
+                "vertex 0 has 2 separate fans of faces");
   // Three cones meeting at one apex count as three fans.
   Mesh cones;
   cones.positions = {0, 0, 0};
   for (int k = 0; k < 3; ++k) {
     const double z = k + 1;
-    cones.positions.insert(cones.positions.end(), {1, 0, z, 0, 1, z, -1, -1, z});
+    cones.positions.insert(cones.positions.end(),
+                           {1, 0, z, 0, 1, z, -1, -1, z});
     const int b = 1 + 3 * k;
-    cones.faces.insert(cones.faces.end(), {{0, b, b + 1}, {0, b + 1, b + 2}, {0, b + 2, b}});
+    cones.faces.insert(cones.faces.end(),
+                       {{0, b, b + 1}, {0, b + 1, b + 2}, {0, b + 2, b}});
   }
   const MeshValidation validation = ValidateMesh(cones);
   ASSERT_EQ(validation.errors().size(), 1u);
-  EXPECT_EQ(validation.errors()[0].first, "vertex 0 has 3 separate fans of faces");
+  EXPECT_EQ(validation.errors()[0].first,
+            "vertex 0 has 3 separate fans of faces");
 }
 
 TEST(Validation, InconsistentOrientation) {
   // Face 1 runs along edge 1-2 in the same direction as face 0.
   ExpectInvalid("m.off", Off(kSquare, {"3 0 1 2", "3 1 2 3"}),
-                MeshProblemKind::kInconsistentOrientation, 1, "edge 1-2 in faces 0 1");
+                MeshProblemKind::kInconsistentOrientation, 1,
+                "edge 1-2 in faces 0 1");
   ExpectInvalid("m.ply",
                 "ply\nformat ascii 1.0\nelement vertex 4\nproperty double x\n"
                 "property double y\nproperty double z\nelement face 2\n"
                 "property list uchar int vertex_indices\nend_header\n"
                 "0 0 0\n1 0 0\n1 1 0\n0 1 0\n3 0 1 2\n3 0 3 2\n",
-                MeshProblemKind::kInconsistentOrientation, 1, "edge 0-2 in faces 0 1");
+                MeshProblemKind::kInconsistentOrientation, 1,
+                "edge 0-2 in faces 0 1");
 }
 
 TEST(Validation, UnreferencedVerticesAreAllowedAndKept) {
   ScratchFolder folder;
-  const std::string path =
-      folder.Write("m.off", Off({"0 0 0", "5 5 5", "1 0 0", "0 1 0", "6 6 6"}, {"3 0 2 3"}));
+  const std::string path = folder.Write(
+      "m.off", Off({"0 0 0", "5 5 5", "1 0 0", "0 1 0", "6 6 6"}, {"3 0 2 3"}));
   const Mesh mesh = ReadMesh(path);
   ASSERT_EQ(mesh.num_vertices(), 5);
   EXPECT_EQ(mesh.positions[3], 5);
@@ -173,7 +192,8 @@ TEST(Validation, UnreferencedVerticesAreAllowedAndKept) {
 
 TEST(Validation, BoundariesAndSeveralComponentsAreAllowed) {
   Mesh two_triangles;
-  two_triangles.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0, 5, 0, 0, 6, 0, 0, 5, 1, 0};
+  two_triangles.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0,
+                             5, 0, 0, 6, 0, 0, 5, 1, 0};
   two_triangles.faces = {{0, 1, 2}, {3, 4, 5}};
   const MeshValidation validation = ValidateMesh(two_triangles);
   EXPECT_TRUE(validation.ok());
@@ -189,9 +209,10 @@ TEST(Validation, ReportsEveryProblemAtOnce) {
   EXPECT_FALSE(validation.ok());
   std::vector<MeshProblemKind> kinds;
   for (const auto& p : validation.problems) kinds.push_back(p.kind);
-  EXPECT_EQ(kinds, (std::vector<MeshProblemKind>{MeshProblemKind::kRepeatedIndex,
-                                                 MeshProblemKind::kNonManifoldEdge,
-                                                 MeshProblemKind::kUnreferencedVertex}));
+  EXPECT_EQ(kinds, (std::vector<MeshProblemKind>{
+                       MeshProblemKind::kRepeatedIndex,
+                       MeshProblemKind::kNonManifoldEdge,
+                       MeshProblemKind::kUnreferencedVertex}));
   EXPECT_EQ(validation.errors().size(), 2u);
 }
 

@@ -61,7 +61,8 @@ TEST(Torus, TopologyAndCurvature) {
   EXPECT_TRUE(ValidateMesh(shape.mesh).ok());
   EXPECT_EQ(ComputeMeshStatistics(shape.mesh).genus, 1);
   EXPECT_GT(SignedVolume(shape.mesh), 0);
-  EXPECT_NEAR(SignedVolume(shape.mesh), 2 * kPi * kPi * R * r * r, 0.05 * 2 * kPi * kPi * R);
+  EXPECT_NEAR(SignedVolume(shape.mesh), 2 * kPi * kPi * R * r * r,
+              0.05 * 2 * kPi * kPi * R);
   for (int v = 0; v < shape.mesh.num_vertices(); ++v) {
     const Eigen::Vector3d p = shape.mesh.vertex(v);
     const double rho = std::hypot(p.x(), p.y());
@@ -101,7 +102,8 @@ TEST(OpenCylinder, TopologyCurvatureAndDirections) {
   // Outward: the normal of face 0 points away from the axis.
   const auto& f = shape.mesh.faces[0];
   const Eigen::Vector3d a = shape.mesh.vertex(f[0]);
-  const Eigen::Vector3d n = (shape.mesh.vertex(f[1]) - a).cross(shape.mesh.vertex(f[2]) - a);
+  const Eigen::Vector3d n =
+      (shape.mesh.vertex(f[1]) - a).cross(shape.mesh.vertex(f[2]) - a);
   EXPECT_GT(n.dot(Eigen::Vector3d(a.x(), a.y(), 0)), 0);
 }
 
@@ -121,7 +123,9 @@ TEST(HeightField, GaussianBumpCurvature) {
   // Upward face normals.
   for (const auto& f : shape.mesh.faces) {
     const Eigen::Vector3d a = shape.mesh.vertex(f[0]);
-    EXPECT_GT((shape.mesh.vertex(f[1]) - a).cross(shape.mesh.vertex(f[2]) - a).z(), 0);
+    EXPECT_GT(
+        (shape.mesh.vertex(f[1]) - a).cross(shape.mesh.vertex(f[2]) - a).z(),
+        0);
   }
   // Against finite differences of the normal: moving along a unit principal
   // direction d, the upward normal turns by κ d (convex positive).
@@ -135,8 +139,10 @@ TEST(HeightField, GaussianBumpCurvature) {
     ExpectUnitOrthogonalTangents(shape, v, normal(p.x(), p.y()));
     for (int k = 0; k < 2; ++k) {
       const Eigen::Vector3d d = k == 0 ? shape.d1[v] : shape.d2[v];
-      const Eigen::Vector3d dn = (normal(p.x() + h * d.x(), p.y() + h * d.y()) -
-                                  normal(p.x() - h * d.x(), p.y() - h * d.y())) / (2 * h);
+      const Eigen::Vector3d dn =
+          (normal(p.x() + h * d.x(), p.y() + h * d.y()) -
+           normal(p.x() - h * d.x(), p.y() - h * d.y())) /
+          (2 * h);
       EXPECT_NEAR(dn.dot(d), k == 0 ? shape.k1[v] : shape.k2[v], 1e-6) << v;
     }
     EXPECT_GE(shape.k1[v], shape.k2[v]);

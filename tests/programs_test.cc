@@ -20,17 +20,20 @@ struct ProgramRun {
 
 std::string Quote(const std::string& text) {
   std::string quoted = "'";
-  for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  for (char c : text)
+    quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return quoted + "'";
 }
 
-ProgramRun RunProgram(const std::string& program, const std::string& arguments) {
+ProgramRun RunProgram(const std::string& program,
+                      const std::string& arguments) {
   ScratchFolder folder;
   const std::string command = Quote(program) + " " + arguments + " >" +
-                              Quote(folder.File("out")) + " 2>" + Quote(folder.File("err"));
+                              Quote(folder.File("out")) + " 2>" +
+                              Quote(folder.File("err"));
   const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, FileBytes(folder.File("out")),
-          FileBytes(folder.File("err"))};
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1,
+          FileBytes(folder.File("out")), FileBytes(folder.File("err"))};
 }
 
 bool Contains(const std::string& text, const std::string& fragment) {
@@ -50,8 +53,10 @@ TEST(CdspCheck, ValidMeshWithHolesAndIsolatedVertices) {
   const std::string before = FileBytes(path);
   const ProgramRun run = RunProgram(CDSP_CHECK, "--input=" + Quote(path));
   EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
-  EXPECT_TRUE(Contains(run.out, "vertices        35947 (1113 unreferenced)")) << run.out;
-  EXPECT_TRUE(Contains(run.out, "boundary        223 edges in 5 loops")) << run.out;
+  EXPECT_TRUE(Contains(run.out, "vertices        35947 (1113 unreferenced)"))
+      << run.out;
+  EXPECT_TRUE(Contains(run.out, "boundary        223 edges in 5 loops"))
+      << run.out;
   EXPECT_TRUE(Contains(run.out, "genus           0")) << run.out;
   EXPECT_TRUE(Contains(run.out, "note: 1113 unreferenced vertices")) << run.out;
   EXPECT_TRUE(Contains(run.out, "\nvalid\n")) << run.out;
@@ -59,10 +64,13 @@ TEST(CdspCheck, ValidMeshWithHolesAndIsolatedVertices) {
 }
 
 TEST(CdspCheck, NonManifoldMeshFails) {
-  const ProgramRun run =
-      RunProgram(CDSP_CHECK, "--input=" + Quote(testing::SharedMesh("bun_zipper_res2.ply")));
+  const ProgramRun run = RunProgram(
+      CDSP_CHECK,
+      "--input=" + Quote(testing::SharedMesh("bun_zipper_res2.ply")));
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_TRUE(Contains(run.out, "error: 150 non-manifold edges (first: edge 2-443")) << run.out;
+  EXPECT_TRUE(
+      Contains(run.out, "error: 150 non-manifold edges (first: edge 2-443"))
+      << run.out;
   EXPECT_TRUE(Contains(run.out, "invalid: 1 kind of error")) << run.out;
 }
 
@@ -82,16 +90,20 @@ TEST(CdspCheck, ErrorsAreOneLineWithFileAndExitCode) {
       {"", 1, "cdsp_check: error: --input=MESH is required\n"},
       {"--input=" + quad, 2,
        "cdsp_check: error: " + quad +
-           ": invalid mesh: 1 face is not a triangle (first: face 0 (line 5) has 4 "
+           ": invalid mesh: 1 face is not a triangle (first: face 0 (line 5) "
+           "has 4 "
            "vertices) (--triangulate splits them)\n"},
       {"--input=" + bad, 2,
        "cdsp_check: error: " + bad + ":4: expected three coordinates\n"},
       {"--input=" + absent, 3,
-       "cdsp_check: error: " + absent + ": cannot open: No such file or directory\n"},
+       "cdsp_check: error: " + absent +
+           ": cannot open: No such file or directory\n"},
       {"--input=" + cases_folder + "/x.xyz", 3,
        "cdsp_check: error: " + cases_folder +
-           "/x.xyz: unknown extension '.xyz' (cdsp reads and writes .obj, .off, .ply, .stl)\n"},
-      {"--input=" + quad + " extra", 1, "cdsp_check: error: unexpected argument 'extra' (see --help)\n"},
+           "/x.xyz: unknown extension '.xyz' (cdsp reads and writes .obj, "
+           ".off, .ply, .stl)\n"},
+      {"--input=" + quad + " extra", 1,
+       "cdsp_check: error: unexpected argument 'extra' (see --help)\n"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.arguments);
@@ -99,11 +111,13 @@ TEST(CdspCheck, ErrorsAreOneLineWithFileAndExitCode) {
     EXPECT_EQ(run.exit_code, c.exit_code);
     EXPECT_EQ(run.err, c.message);
   }
-  const ProgramRun split = RunProgram(CDSP_CHECK, "--triangulate --input=" + quad);
+  const ProgramRun split =
+      RunProgram(CDSP_CHECK, "--triangulate --input=" + quad);
   EXPECT_EQ(split.exit_code, 0) << split.out;
   EXPECT_TRUE(Contains(split.out, "faces           2")) << split.out;
   // Nothing was written next to the inputs.
-  EXPECT_EQ(folder.Entries(), (std::vector<std::string>{"bad.off", "quad.obj"}));
+  EXPECT_EQ(folder.Entries(),
+            (std::vector<std::string>{"bad.off", "quad.obj"}));
 }
 
 }  // namespace

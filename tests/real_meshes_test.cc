@@ -1,7 +1,8 @@
 // The real test meshes: counts, topology and validation, and a comparison
 // with what OpenMesh's own reader makes of them.
-#include <OpenMesh/Core/IO/MeshIO.hh>
 #include <gtest/gtest.h>
+
+#include <OpenMesh/Core/IO/MeshIO.hh>
 
 #include "io/io_errors.h"
 #include "io/mesh_io.h"
@@ -52,8 +53,9 @@ TEST_P(RealMesh, AgreesWithOpenMeshOnValidMeshes) {
   EXPECT_TRUE(converted.faces == mesh.faces);
   double worst = 0;
   for (std::size_t i = 0; i < mesh.positions.size(); ++i) {
-    worst = std::max(worst, std::abs(converted.positions[i] - mesh.positions[i]) /
-                                (1 + std::abs(mesh.positions[i])));
+    worst =
+        std::max(worst, std::abs(converted.positions[i] - mesh.positions[i]) /
+                            (1 + std::abs(mesh.positions[i])));
   }
   EXPECT_LT(worst, 1e-7);
 }
@@ -63,7 +65,8 @@ INSTANTIATE_TEST_SUITE_P(
     ::testing::Values(Expected{"bunny00.off", false, 37706, 75408, 0, 0, 0},
                       Expected{"fandisk.off", false, 6475, 12946, 0, 0, 0},
                       Expected{"bunny_3k.off", true, 3485, 6966, 0, 0, 0},
-                      Expected{"bun_zipper.ply", true, 35947, 69451, 1113, 5, 0},
+                      Expected{"bun_zipper.ply", true, 35947, 69451, 1113, 5,
+                               0},
                       Expected{"fandisk.obj", true, 6475, 12946, 0, 0, 0},
                       Expected{"rocker-arm.obj", true, 10044, 20088, 0, 0, 1},
                       Expected{"igea.ply", true, 134345, 268686, 0, 0, 0},

@@ -52,7 +52,8 @@ std::string CgalMesh(const std::string& name) {
 
 ScratchFolder::ScratchFolder() {
   const char* base = std::getenv("TMPDIR");
-  std::string pattern = std::string(base != nullptr ? base : "/tmp") + "/cdsp-test-XXXXXX";
+  std::string pattern =
+      std::string(base != nullptr ? base : "/tmp") + "/cdsp-test-XXXXXX";
   if (::mkdtemp(pattern.data()) == nullptr) {
     ADD_FAILURE() << "cannot create a scratch folder";
   }
