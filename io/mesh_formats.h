@@ -44,6 +44,11 @@ void FormatStl(const Mesh& mesh, bool binary, std::string& out);
 /// Appends the shortest decimal text that reads back as exactly `value`.
 void AppendNumber(double value, std::string& out);
 void AppendNumber(long long value, std::string& out);
+/// Appends `count` values separated by single spaces.
+void AppendNumbers(const double* values, int count, std::string& out);
+/// Appends a face's three indices plus `offset`, separated by spaces.
+void AppendIndices(const std::array<int, 3>& face, int offset,
+                   std::string& out);
 
 }  // namespace cdsp::internal
 

@@ -200,5 +200,20 @@ void AppendNumber(long long value, std::string& out) {
   out.append(buffer, result.ptr);
 }
 
+void AppendNumbers(const double* values, int count, std::string& out) {
+  for (int k = 0; k < count; ++k) {
+    if (k > 0) out += ' ';
+    AppendNumber(values[k], out);
+  }
+}
+
+void AppendIndices(const std::array<int, 3>& face, int offset,
+                   std::string& out) {
+  for (int k = 0; k < 3; ++k) {
+    if (k > 0) out += ' ';
+    AppendNumber(static_cast<long long>(face[k]) + offset, out);
+  }
+}
+
 }  // namespace internal
 }  // namespace cdsp

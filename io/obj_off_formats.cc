@@ -156,19 +156,13 @@ void FormatObj(const Mesh& mesh, std::string& out) {
   out += "# " + std::to_string(mesh.num_vertices()) + " vertices, " +
          std::to_string(mesh.num_faces()) + " faces\n";
   for (int v = 0; v < mesh.num_vertices(); ++v) {
-    out += 'v';
-    for (int k = 0; k < 3; ++k) {
-      out += ' ';
-      AppendNumber(mesh.positions[3 * v + k], out);
-    }
+    out += "v ";
+    AppendNumbers(&mesh.positions[3 * v], 3, out);
     out += '\n';
   }
   for (const auto& face : mesh.faces) {
-    out += 'f';
-    for (int index : face) {
-      out += ' ';
-      AppendNumber(static_cast<long long>(index) + 1, out);
-    }
+    out += "f ";
+    AppendIndices(face, 1, out);  // OBJ counts from 1
     out += '\n';
   }
 }
@@ -178,18 +172,12 @@ void FormatOff(const Mesh& mesh, std::string& out) {
   out += std::to_string(mesh.num_vertices()) + " " +
          std::to_string(mesh.num_faces()) + " 0\n";
   for (int v = 0; v < mesh.num_vertices(); ++v) {
-    for (int k = 0; k < 3; ++k) {
-      if (k > 0) out += ' ';
-      AppendNumber(mesh.positions[3 * v + k], out);
-    }
+    AppendNumbers(&mesh.positions[3 * v], 3, out);
     out += '\n';
   }
   for (const auto& face : mesh.faces) {
-    out += '3';
-    for (int index : face) {
-      out += ' ';
-      AppendNumber(static_cast<long long>(index), out);
-    }
+    out += "3 ";
+    AppendIndices(face, 0, out);
     out += '\n';
   }
 }

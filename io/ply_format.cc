@@ -432,36 +432,31 @@ void FormatPly(const Mesh& mesh, const VertexAttributes* attributes,
   out += "element face " + std::to_string(mesh.num_faces()) + "\n";
   out += "property list uchar int vertex_indices\nend_header\n";
 
+  static const std::vector<ScalarProperty> kNoScalars;
+  const auto& scalars = attributes != nullptr ? attributes->scalars : kNoScalars;
   for (int v = 0; v < mesh.num_vertices(); ++v) {
-    for (int k = 0; k < 3; ++k) {
-      if (binary) {
+    if (binary) {
+      for (int k = 0; k < 3; ++k)
         AppendLittleEndian(mesh.positions[3 * v + k], out);
-      } else {
-        if (k > 0) out += ' ';
-        AppendNumber(mesh.positions[3 * v + k], out);
-      }
-    }
-    if (colors) {
-      for (std::uint8_t channel : attributes->colors[v]) {
-        if (binary) {
+      if (colors)
+        for (std::uint8_t channel : attributes->colors[v])
           out += static_cast<char>(channel);
-        } else {
+      for (const auto& scalar : scalars)
+        AppendLittleEndian(scalar.values[v], out);
+    } else {
+      AppendNumbers(&mesh.positions[3 * v], 3, out);
+      if (colors) {
+        for (std::uint8_t channel : attributes->colors[v]) {
           out += ' ';
           AppendNumber(static_cast<long long>(channel), out);
         }
       }
-    }
-    if (attributes != nullptr) {
-      for (const auto& scalar : attributes->scalars) {
-        if (binary) {
-          AppendLittleEndian(scalar.values[v], out);
-        } else {
-          out += ' ';
-          AppendNumber(scalar.values[v], out);
-        }
+      for (const auto& scalar : scalars) {
+        out += ' ';
+        AppendNumber(scalar.values[v], out);
       }
+      out += '\n';
     }
-    if (!binary) out += '\n';
   }
   for (const auto& face : mesh.faces) {
     if (binary) {
@@ -469,11 +464,8 @@ void FormatPly(const Mesh& mesh, const VertexAttributes* attributes,
       for (int index : face)
         AppendLittleEndian(static_cast<std::int32_t>(index), out);
     } else {
-      out += '3';
-      for (int index : face) {
-        out += ' ';
-        AppendNumber(static_cast<long long>(index), out);
-      }
+      out += "3 ";
+      AppendIndices(face, 0, out);
       out += '\n';
     }
   }

@@ -169,19 +169,12 @@ void FormatStl(const Mesh& mesh, bool binary, std::string& out) {
   }
   out += "solid cdsp\n";
   for (const auto& face : mesh.faces) {
-    const Eigen::Vector3d n = normal(face);
-    out += "facet normal";
-    for (int k = 0; k < 3; ++k) {
-      out += ' ';
-      AppendNumber(n[k], out);
-    }
+    out += "facet normal ";
+    AppendNumbers(normal(face).data(), 3, out);
     out += "\n outer loop\n";
     for (int c = 0; c < 3; ++c) {
-      out += "  vertex";
-      for (int k = 0; k < 3; ++k) {
-        out += ' ';
-        AppendNumber(mesh.positions[3 * face[c] + k], out);
-      }
+      out += "  vertex ";
+      AppendNumbers(&mesh.positions[3 * face[c]], 3, out);
       out += '\n';
     }
     out += " endloop\nendfacet\n";
