@@ -47,4 +47,5 @@ add_test(NAME package_consumer COMMAND ${CMAKE_COMMAND}
   -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package_consumer
   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_consumer
   -DTEST_MESH=${CDSP_SHARED_MESH_DIR}/bunny_3k.off
+  "-DCONSUMER_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
   -P ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run_test.cmake)

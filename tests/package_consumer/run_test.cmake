@@ -1,5 +1,6 @@
 # Installs cdsp from CDSP_BUILD_DIR into a fresh prefix, then configures,
-# builds and runs the consumer project against that prefix only.
+# builds and runs the consumer project against that prefix only, with the
+# compiler flags cdsp was built with (sanitizer builds need them).
 file(REMOVE_RECURSE "${WORK_DIR}")
 set(prefix "${WORK_DIR}/prefix")
 
@@ -14,6 +15,7 @@ endfunction()
 run(${CMAKE_COMMAND} --install "${CDSP_BUILD_DIR}" --prefix "${prefix}")
 run(${CMAKE_COMMAND} -S "${CONSUMER_SOURCE_DIR}" -B "${WORK_DIR}/build"
     -DCMAKE_BUILD_TYPE=Release "-DCMAKE_PREFIX_PATH=${prefix}"
+    "-DCMAKE_CXX_FLAGS=${CONSUMER_CXX_FLAGS}"
     -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
 run(${CMAKE_COMMAND} --build "${WORK_DIR}/build")
 run("${WORK_DIR}/build/consumer" "${TEST_MESH}")
