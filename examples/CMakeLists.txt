@@ -12,7 +12,7 @@ target_link_libraries(cdsp_program_support
   PUBLIC cdsp::blas cdsp::io cdsp_symbol_probe gflags
   PRIVATE cdsp_warnings)
 target_compile_definitions(cdsp_program_support
-  PRIVATE CDSP_VERSION="cdsp ${PROJECT_VERSION}")
+  PRIVATE CDSP_VERSION="${PROJECT_VERSION}")
 
 function(cdsp_add_program name)
   add_executable(${name} ${name}.cc)

@@ -15,11 +15,11 @@ namespace cdsp::program {
 std::string VersionText() {
   const std::string blas = LibraryServingSymbol("dgemm_");
   return std::string(CDSP_VERSION) +
-         "; BLAS (dgemm_): " + (blas.empty() ? "none loaded" : blas);
+         "\nBLAS (dgemm_): " + (blas.empty() ? "none loaded" : blas);
 }
 
 void ParseCommandLine(const std::string& usage, int* argc, char*** argv) {
-  gflags::SetUsageMessage(usage);
+  gflags::SetUsageMessage(usage + "\n(--helpshort lists this program's own flags)");
   gflags::SetVersionString(VersionText());
   gflags::ParseCommandLineFlags(argc, argv, /*remove_flags=*/true);
   if (*argc > 1) {

@@ -18,8 +18,8 @@ enum ExitCode {
   kExitInternal = 4,    ///< anything else: a bug, or out of memory
 };
 
-/// "cdsp VERSION; BLAS (dgemm_): LIBRARY" — the version every program's
-/// --version prints, with the BLAS library CHOLMOD's dense kernels call.
+/// "VERSION\nBLAS (dgemm_): LIBRARY": what every program's --version prints
+/// after its name, with the BLAS library CHOLMOD's dense kernels call.
 std::string VersionText();
 
 /// Parses the command line with gflags (after setting usage and version

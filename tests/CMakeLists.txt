@@ -28,7 +28,8 @@ cdsp_openmesh_sources(real_meshes_test.cc mesh_statistics_test.cc)
 target_link_libraries(cdsp_tests PRIVATE
   cdsp::cdsp cdsp_test_support GTest::gtest_main cdsp_warnings)
 if(CDSP_BUILD_EXAMPLES)
-  target_compile_definitions(cdsp_tests PRIVATE CDSP_CHECK="$<TARGET_FILE:cdsp_check>")
+  target_compile_definitions(cdsp_tests PRIVATE
+    CDSP_CHECK="$<TARGET_FILE:cdsp_check>" CDSP_VERSION="${PROJECT_VERSION}")
   add_dependencies(cdsp_tests cdsp_check)
 endif()
 gtest_discover_tests(cdsp_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)

@@ -43,7 +43,7 @@ bool Contains(const std::string& text, const std::string& fragment) {
 TEST(CdspCheck, VersionNamesOpenBlas) {
   const ProgramRun run = RunProgram(CDSP_CHECK, "--version");
   EXPECT_EQ(run.exit_code, 0);
-  EXPECT_TRUE(Contains(run.out, "cdsp 0.")) << run.out;
+  EXPECT_EQ(run.out.rfind("cdsp_check version " CDSP_VERSION "\n", 0), 0u) << run.out;
   EXPECT_TRUE(Contains(run.out, "BLAS (dgemm_): ")) << run.out;
   EXPECT_TRUE(Contains(run.out, "openblas")) << run.out;
 }
