@@ -20,6 +20,18 @@ class InvalidInputError : public Error {
   explicit InvalidInputError(const std::string& message) : Error(message) {}
 };
 
+/// Geometry on which a quantity is undefined: a region of zero area, a face
+/// of zero area, an edge of zero length. `vertex()` is where it was met.
+class DegenerateGeometryError : public InvalidInputError {
+ public:
+  DegenerateGeometryError(int vertex, const std::string& message)
+      : InvalidInputError(message), vertex_(vertex) {}
+  int vertex() const { return vertex_; }
+
+ private:
+  int vertex_;
+};
+
 }  // namespace cdsp
 
 #endif  // CDSP_CURVATURE_ERRORS_H_

@@ -1,0 +1,161 @@
+#include "curvature/curvature_tensor.h"
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <algorithm>
+#include <cmath>
+
+#include "curvature/discrete_geometry.h"
+
+namespace cdsp {
+
+TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology,
+                                     const RegionSet& regions, int v,
+                                     const double* const* positions,
+                                     CurvatureTensor* tensor,
+                                     std::vector<Eigen::Matrix3d>* derivative) {
+  const int* deps = regions.dependencies_of(v);
+  const int num_deps = regions.num_dependencies(v);
+  if (regions.face_offsets[v] == regions.face_offsets[v + 1])
+    return TensorStatus::kEmptyRegion;
+  // Dependencies are sorted: a vertex's slot is found by bisection.
+  auto slot = [&](int vertex) {
+    return static_cast<int>(std::lower_bound(deps, deps + num_deps, vertex) - deps);
+  };
+  auto point = [&](int s) { return Eigen::Map<const Eigen::Vector3d>(positions[s]); };
+
+  const bool with_derivative = derivative != nullptr;
+  // ∂|B|/∂x per dependency, and ∂K̂/∂x (K̂ = |B| K) accumulated in `derivative`.
+  std::vector<Eigen::Vector3d> area_gradient;
+  if (with_derivative) {
+    area_gradient.assign(num_deps, Eigen::Vector3d::Zero());
+    derivative->assign(3 * num_deps, Eigen::Matrix3d::Zero());
+  }
+
+  // |B| = Σ_f B_f A_f (Eq. 25, 26).
+  double area = 0;
+  for (int k = regions.face_offsets[v]; k < regions.face_offsets[v + 1]; ++k) {
+    const RegionElement& element = regions.faces[k];
+    const double fraction = element.hits / 3.0;
+    const auto& face = topology.faces[element.index];
+    const int s[3] = {slot(face[0]), slot(face[1]), slot(face[2])};
+    double face_area;
+    if (with_derivative) {
+      Eigen::Vector3d gradient[3];
+      if (!TriangleAreaGradient(point(s[0]), point(s[1]), point(s[2]), &face_area, gradient))
+        return TensorStatus::kDegenerateFace;
+      for (int c = 0; c < 3; ++c) area_gradient[s[c]] += fraction * gradient[c];
+    } else {
+      face_area = TriangleArea(point(s[0]), point(s[1]), point(s[2]));
+      if (!(face_area > 0)) return TensorStatus::kDegenerateFace;
+    }
+    area += fraction * face_area;
+  }
+
+  // K̂ = Σ_e β |e ∩ B| ē ēᵀ and its derivative (Eq. 22–24, 27).
+  Eigen::Matrix3d weighted = Eigen::Matrix3d::Zero();
+  for (int k = regions.edge_offsets[v]; k < regions.edge_offsets[v + 1]; ++k) {
+    const RegionElement& element = regions.edges[k];
+    const double fraction = element.hits / 2.0;
+    const TopologyEdge& edge = topology.edges[element.index];
+    const int s[4] = {slot(edge.from), slot(edge.to), slot(edge.opposite0), slot(edge.opposite1)};
+    const Hinge hinge{point(s[0]), point(s[1]), point(s[2]), point(s[3])};
+    const Eigen::Vector3d e = hinge.q - hinge.p;
+    const double length2 = e.squaredNorm();
+    const double length = std::sqrt(length2);
+    double beta;
+    Eigen::Vector3d beta_gradient[4];
+    if (!(with_derivative ? DihedralAngleGradient(hinge, &beta, beta_gradient)
+                          : DihedralAngle(hinge, &beta)))
+      return TensorStatus::kDegenerateFace;
+    const Eigen::Matrix3d outer = e * e.transpose() / length2;  // ē ēᵀ
+    const double inside = fraction * length;                    // |e ∩ B|
+    weighted += beta * inside * outer;
+    if (!with_derivative) continue;
+
+    for (int j = 0; j < 4; ++j)
+      for (int c = 0; c < 3; ++c)
+        (*derivative)[3 * s[j] + c] += beta_gradient[j][c] * inside * outer;
+    // The endpoints also move |e ∩ B| and ē ēᵀ: ∂/∂q = −∂/∂p.
+    const Eigen::Vector3d unit = e / length;
+    for (int c = 0; c < 3; ++c) {
+      // ∂(e eᵀ)/∂q_c = E_c eᵀ + e E_cᵀ; ∂|e|²/∂q_c = 2 e_c.
+      Eigen::Matrix3d d_outer = -outer * (2 * e[c] / length2);
+      d_outer.row(c) += e.transpose() / length2;
+      d_outer.col(c) += e / length2;
+      const Eigen::Matrix3d d_q = beta * (fraction * unit[c] * outer + inside * d_outer);
+      (*derivative)[3 * s[1] + c] += d_q;
+      (*derivative)[3 * s[0] + c] -= d_q;
+    }
+  }
+
+  tensor->area = area;
+  tensor->matrix = weighted / area;
+  if (with_derivative) {
+    // ∂K = (∂K̂ − K ∂|B|) / |B| (Eq. 21).
+    for (int j = 0; j < num_deps; ++j)
+      for (int c = 0; c < 3; ++c)
+        (*derivative)[3 * j + c] =
+            ((*derivative)[3 * j + c] - tensor->matrix * area_gradient[j][c]) / area;
+  }
+  return TensorStatus::kOk;
+}
+
+PrincipalCurvatures DecomposeCurvatureTensor(const Eigen::Matrix3d& tensor,
+                                             const Eigen::Vector3d& surface_normal) {
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(tensor);
+  PrincipalCurvatures result;
+  result.eigenvalues = solver.eigenvalues();
+  result.eigenvectors = solver.eigenvectors();
+  const Eigen::Vector3d& lambda = result.eigenvalues;
+  int normal = 0;
+  if (surface_normal.squaredNorm() > 0) {
+    const Eigen::Vector3d alignment = (result.eigenvectors.transpose() * surface_normal).cwiseAbs();
+    alignment.maxCoeff(&normal);
+  } else {
+    lambda.cwiseAbs().minCoeff(&normal);
+  }
+  const int a = (normal + 1) % 3, b = (normal + 2) % 3;
+  result.normal_index = normal;
+  result.k1_index = lambda[a] >= lambda[b] ? a : b;
+  result.k2_index = lambda[a] >= lambda[b] ? b : a;
+  result.k1 = lambda[result.k1_index];
+  result.k2 = lambda[result.k2_index];
+  if (surface_normal.squaredNorm() == 0) {
+    // The swap: the eigenvector of κ1's eigenvalue spans the minimal direction.
+    result.d1 = result.eigenvectors.col(result.k2_index);
+    result.d2 = result.eigenvectors.col(result.k1_index);
+    result.normal = result.eigenvectors.col(normal);
+    return result;
+  }
+  result.normal = surface_normal.normalized();
+  Eigen::Matrix<double, 3, 2> tangent;
+  tangent.col(0) = result.normal.unitOrthogonal();
+  tangent.col(1) = result.normal.cross(tangent.col(0));
+  const Eigen::Matrix2d restricted = tangent.transpose() * tensor * tangent;
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> plane(restricted);
+  // Ascending: the smaller restricted eigenvalue's vector is κ1's direction.
+  result.d1 = (tangent * plane.eigenvectors().col(0)).normalized();
+  result.d2 = (tangent * plane.eigenvectors().col(1)).normalized();
+  return result;
+}
+
+Eigen::Vector3d RegionFaceNormal(const MeshTopology& topology,
+                                 const RegionSet& regions, int v,
+                                 const double* const* positions) {
+  const int* deps = regions.dependencies_of(v);
+  const int num_deps = regions.num_dependencies(v);
+  auto point = [&](int vertex) {
+    const int s = static_cast<int>(std::lower_bound(deps, deps + num_deps, vertex) - deps);
+    return Eigen::Map<const Eigen::Vector3d>(positions[s]);
+  };
+  Eigen::Vector3d normal = Eigen::Vector3d::Zero();
+  for (int k = regions.face_offsets[v]; k < regions.face_offsets[v + 1]; ++k) {
+    const auto& f = topology.faces[regions.faces[k].index];
+    const Eigen::Vector3d a = point(f[0]);
+    normal += (point(f[1]) - a).cross(point(f[2]) - a);
+  }
+  return normal;
+}
+
+}  // namespace cdsp

@@ -1,0 +1,66 @@
+#ifndef CDSP_CURVATURE_REGIONS_H_
+#define CDSP_CURVATURE_REGIONS_H_
+
+#include <vector>
+
+#include "curvature/mesh.h"
+#include "curvature/mesh_topology.h"
+
+namespace cdsp {
+
+/// A face or edge of a region with the part of it that lies inside: a face
+/// counts with fraction hits/3 (1/3, 2/3 or 1), an edge with hits/2 (1/2 or
+/// 1), where `hits` is how many of its vertices are region members.
+struct RegionElement {
+  int index;
+  int hits;
+};
+
+/// The regions B(v) of every vertex at one scale (paper §3.1).
+///
+/// B(v) is the union of the barycentric cells of its members: the vertices
+/// reachable from v through vertices within distance `radius` of v (v
+/// itself always). The barycentric cell of a vertex is a third of each
+/// incident face and half of each incident edge, so radius 0 gives the
+/// smallest scale. Membership is topology: it is computed once from a
+/// reference shape and kept while vertices move.
+struct RegionSet {
+  double radius = 0;
+  /// Interior edges inside B(v) (boundary edges have β = 0 and are left
+  /// out): edges[edge_offsets[v] .. edge_offsets[v+1]).
+  std::vector<int> edge_offsets;
+  std::vector<RegionElement> edges;
+  /// Faces inside B(v), for its area.
+  std::vector<int> face_offsets;
+  std::vector<RegionElement> faces;
+  /// The vertices that move K(v), sorted: every vertex of a face that
+  /// touches B(v) (at the smallest scale, the closed one-ring).
+  std::vector<int> dependency_offsets;
+  std::vector<int> dependencies;
+  /// Members of B(v), sorted.
+  std::vector<int> member_offsets;
+  std::vector<int> members;
+
+  int num_regions() const { return static_cast<int>(edge_offsets.size()) - 1; }
+  int num_dependencies(int v) const {
+    return dependency_offsets[v + 1] - dependency_offsets[v];
+  }
+  const int* dependencies_of(int v) const {
+    return dependencies.data() + dependency_offsets[v];
+  }
+};
+
+/// Regions of every vertex of `reference` within `radius` (0: the smallest
+/// scale). Unreferenced vertices get empty regions.
+RegionSet BuildRegions(const Mesh& reference, const MeshTopology& topology,
+                       double radius);
+
+/// The mesh's average one-ring radius ρ̄, the unit of relative scales: the
+/// mean, over vertices with neighbours, of each vertex's mean distance to
+/// its one-ring neighbours (on a regular mesh, the mean edge length). A
+/// scale of 4 (the paper's cross-scale example) is a radius of 4 ρ̄.
+double AverageOneRingRadius(const Mesh& mesh, const MeshTopology& topology);
+
+}  // namespace cdsp
+
+#endif  // CDSP_CURVATURE_REGIONS_H_
