@@ -14,12 +14,15 @@ target_compile_definitions(cdsp_test_support PRIVATE
   CDSP_CGAL_MESH_DIR="${CDSP_CGAL_MESH_DIR}")
 
 set(suites
+  curvature_tensor_test.cc
+  discrete_geometry_test.cc
   edge_incidence_test.cc
   mesh_io_test.cc
   mesh_statistics_test.cc
   mesh_validation_test.cc
   procedural_shapes_test.cc
-  real_meshes_test.cc)
+  real_meshes_test.cc
+  topology_regions_test.cc)
 if(CDSP_BUILD_EXAMPLES)
   list(APPEND suites programs_test.cc)
 endif()

@@ -1,0 +1,240 @@
+// The curvature tensor: values and directions on shapes with exact
+// curvatures, signs, degenerate input, and the analytic derivative against
+// central differences.
+#include "curvature/curvature_tensor.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+
+#include <cmath>
+#include <random>
+#include <sstream>
+
+#include "curvature/curvature_field.h"
+#include "curvature/errors.h"
+#include "curvature/procedural_shapes.h"
+#include "io/mesh_io.h"
+#include "tests/test_support.h"
+
+namespace cdsp {
+namespace {
+
+constexpr double kPi = 3.14159265358979323846;
+
+struct Analysis {
+  MeshTopology topology;
+  RegionSet regions;
+  CurvatureField field;
+};
+
+Analysis Analyze(const Mesh& mesh, double scale) {
+  Analysis a{BuildTopology(mesh), {}, {}};
+  a.regions = BuildRegions(mesh, a.topology, scale * AverageOneRingRadius(mesh, a.topology));
+  a.field = ComputeCurvatureField(mesh, a.topology, a.regions);
+  return a;
+}
+
+std::vector<const double*> PositionsOf(const RegionSet& regions, int v,
+                                       const std::vector<double>& positions) {
+  std::vector<const double*> pointers;
+  for (int k = 0; k < regions.num_dependencies(v); ++k)
+    pointers.push_back(&positions[3 * regions.dependencies_of(v)[k]]);
+  return pointers;
+}
+
+TEST(CurvatureTensor, SphereIsUmbilicConvexAndFlipsWithOrientation) {
+  const ShapeWithCurvature sphere = Icosphere(5, 2);
+  const Analysis a = Analyze(sphere.mesh, 2);
+  Mesh inside_out = sphere.mesh;
+  for (auto& f : inside_out.faces) std::swap(f[1], f[2]);
+  const Analysis b = Analyze(inside_out, 2);
+  for (int v = 0; v < sphere.mesh.num_vertices(); ++v) {
+    // 2% at twice the one-ring radius on a level-5 icosphere: the
+    // estimator's bias from the mesh's irregular (valence-5) vertices; the
+    // accuracy tables in docs/curvature-accuracy.md give the figures.
+    EXPECT_NEAR(a.field.k1[v], 0.5, 0.01) << v;
+    EXPECT_NEAR(a.field.k2[v], 0.5, 0.01) << v;
+    EXPECT_GT(a.field.normal[v].dot(sphere.mesh.vertex(v)), 0.999 * 2);
+    // Seen from the other side the sphere is concave, and the normal flips.
+    EXPECT_NEAR(b.field.k1[v], -a.field.k2[v], 1e-12);
+    EXPECT_NEAR(b.field.k2[v], -a.field.k1[v], 1e-12);
+    EXPECT_LT(b.field.normal[v].dot(sphere.mesh.vertex(v)), 0);
+  }
+}
+
+TEST(CurvatureTensor, CylinderValuesAndDirections) {
+  const int around = 60;
+  const ShapeWithCurvature cylinder = OpenCylinder(0.5, 3, around, 30);
+  const MeshTopology topology = BuildTopology(cylinder.mesh);
+  for (double scale : {0.0, 2.0}) {
+    const Analysis a = Analyze(cylinder.mesh, scale);
+    int checked = 0;
+    for (int v = 0; v < cylinder.mesh.num_vertices(); ++v) {
+      const double z = cylinder.mesh.vertex(v).z();
+      if (std::abs(z) > 1.2) continue;  // regions clipped by the open ends
+      ++checked;
+      // Each axial edge bends by 2π/N over a chord of 2r sin(π/N) per
+      // face: κ1 = (1/r)(π/N)/sin(π/N), 4.6e-4 relative at N = 60.
+      const double expected = 2 * (kPi / around) / std::sin(kPi / around);
+      EXPECT_NEAR(a.field.k1[v], expected, 1e-9) << v;
+      EXPECT_NEAR(a.field.k2[v], 0, 1e-12) << v;
+      // κ1 is the curvature around the axis, κ2 the one along it: the
+      // tensor's eigenvector of κ1's eigenvalue is the axis itself.
+      EXPECT_GT(std::abs(a.field.d1[v].dot(cylinder.d1[v])), 1 - 1e-8) << v;
+      EXPECT_GT(std::abs(a.field.d2[v].z()), 1 - 1e-8) << v;
+      const Eigen::Vector3d radial(cylinder.mesh.vertex(v).x(), cylinder.mesh.vertex(v).y(), 0);
+      EXPECT_GT(a.field.normal[v].dot(radial.normalized()), 1 - 1e-8) << v;
+      EXPECT_NEAR(a.field.d1[v].cross(a.field.d2[v]).dot(a.field.normal[v]), 1, 1e-12);
+    }
+    EXPECT_GT(checked, 1000);
+  }
+}
+
+TEST(CurvatureTensor, TorusIncludingItsSaddles) {
+  const ShapeWithCurvature torus = Torus(3, 1, 240, 80);
+  const Analysis a = Analyze(torus.mesh, 0);
+  for (int v = 0; v < torus.mesh.num_vertices(); ++v) {
+    // Second-order convergence on this regular grid: 2.2e-3 (κ1) and
+    // 5.6e-3 (κ2) at 120 × 40 fall by 4 at twice the resolution.
+    EXPECT_NEAR(a.field.k1[v], torus.k1[v], 1e-3) << v;
+    EXPECT_NEAR(a.field.k2[v], torus.k2[v], 2e-3) << v;
+    EXPECT_GT(std::abs(a.field.d1[v].dot(torus.d1[v])), 1 - 1e-5) << v;
+  }
+}
+
+TEST(CurvatureTensor, HeightFieldBump) {
+  const ShapeWithCurvature bump = HeightField(GaussianBump(0.5, 0.5), 1.5, 90);
+  const Analysis a = Analyze(bump.mesh, 0);
+  for (int v = 0; v < bump.mesh.num_vertices(); ++v) {
+    const Eigen::Vector3d p = bump.mesh.vertex(v);
+    if (std::abs(p.x()) > 1.3 || std::abs(p.y()) > 1.3) continue;
+    // The diagonal split of each grid square biases the estimate by a few
+    // percent of |κ| ≤ 2 at this resolution.
+    EXPECT_NEAR(a.field.k1[v], bump.k1[v], 0.03) << v;
+    EXPECT_NEAR(a.field.k2[v], bump.k2[v], 0.03) << v;
+    if (bump.k1[v] - bump.k2[v] > 0.3) {
+      EXPECT_GT(std::abs(a.field.d1[v].dot(bump.d1[v])), 0.99) << v;
+    }
+  }
+}
+
+TEST(CurvatureTensor, DegenerateGeometryIsReportedNotNaN) {
+  ShapeWithCurvature shape = Icosphere(2, 1);
+  Mesh& mesh = shape.mesh;
+  const MeshTopology topology = BuildTopology(mesh);
+  const RegionSet regions = BuildRegions(mesh, topology, 0);
+  // Collapse face 0 onto a line: its vertices' regions are degenerate.
+  const auto face = mesh.faces[0];
+  mesh.vertex(face[2]) = 0.5 * (mesh.vertex(face[0]) + mesh.vertex(face[1]));
+  CurvatureTensor tensor;
+  std::vector<Eigen::Matrix3d> derivative;
+  const auto positions = PositionsOf(regions, face[0], mesh.positions);
+  EXPECT_EQ(EvaluateCurvatureTensor(topology, regions, face[0], positions.data(), &tensor),
+            TensorStatus::kDegenerateFace);
+  EXPECT_EQ(EvaluateCurvatureTensor(topology, regions, face[0], positions.data(), &tensor,
+                                    &derivative),
+            TensorStatus::kDegenerateFace);
+  try {
+    ComputeCurvatureField(mesh, topology, regions);
+    ADD_FAILURE();
+  } catch (const DegenerateGeometryError& e) {
+    EXPECT_NE(std::string(e.what()).find("vertex"), std::string::npos);
+  }
+  // An unreferenced vertex has no region: zero, not NaN.
+  Mesh extra = Icosphere(2, 1).mesh;
+  extra.positions.insert(extra.positions.end(), {5, 5, 5});
+  const MeshTopology extra_topology = BuildTopology(extra);
+  const CurvatureField field =
+      ComputeCurvatureField(extra, extra_topology, BuildRegions(extra, extra_topology, 0));
+  EXPECT_EQ(field.k1.back(), 0);
+  EXPECT_EQ(field.area.back(), 0);
+}
+
+// ---------------------------------------------------------------------------
+// The derivative, against central differences.
+
+double Perturbed(Mesh& mesh, double amount, unsigned seed) {
+  const MeshTopology topology = BuildTopology(mesh);
+  const double rho = AverageOneRingRadius(mesh, topology);
+  std::mt19937 random(seed);
+  std::normal_distribution<double> noise(0, amount * rho);
+  for (double& x : mesh.positions) x += noise(random);
+  return rho;
+}
+
+// Largest entry-wise difference between the analytic and numeric
+// derivatives of K over `vertices`, relative to the largest entry.
+void ExpectDerivativeMatches(const Mesh& mesh, double radius, int samples,
+                             const char* name) {
+  SCOPED_TRACE(name);
+  const MeshTopology topology = BuildTopology(mesh);
+  const RegionSet regions = BuildRegions(mesh, topology, radius);
+  std::mt19937 random(11);
+  std::uniform_int_distribution<int> pick(0, mesh.num_vertices() - 1);
+  const double h = 1e-6 * AverageOneRingRadius(mesh, topology);
+  double worst = 0;
+  for (int sample = 0; sample < samples; ++sample) {
+    const int v = pick(random);
+    std::vector<double> positions = mesh.positions;
+    const auto pointers = PositionsOf(regions, v, positions);
+    CurvatureTensor tensor;
+    std::vector<Eigen::Matrix3d> analytic;
+    ASSERT_EQ(EvaluateCurvatureTensor(topology, regions, v, pointers.data(), &tensor, &analytic),
+              TensorStatus::kOk);
+    CurvatureTensor plain;
+    ASSERT_EQ(EvaluateCurvatureTensor(topology, regions, v, pointers.data(), &plain),
+              TensorStatus::kOk);
+    EXPECT_TRUE(plain.matrix.isApprox(tensor.matrix, 1e-14));
+    double largest = 0, error = 0;
+    for (int k = 0; k < regions.num_dependencies(v); ++k) {
+      for (int c = 0; c < 3; ++c) {
+        double& x = positions[3 * regions.dependencies_of(v)[k] + c];
+        const double saved = x;
+        CurvatureTensor plus, minus;
+        x = saved + h;
+        EvaluateCurvatureTensor(topology, regions, v, pointers.data(), &plus);
+        x = saved - h;
+        EvaluateCurvatureTensor(topology, regions, v, pointers.data(), &minus);
+        x = saved;
+        const Eigen::Matrix3d numeric = (plus.matrix - minus.matrix) / (2 * h);
+        largest = std::max(largest, numeric.cwiseAbs().maxCoeff());
+        error = std::max(error, (numeric - analytic[3 * k + c]).cwiseAbs().maxCoeff());
+      }
+    }
+    ASSERT_GT(largest, 0);
+    worst = std::max(worst, error / largest);
+  }
+  EXPECT_LE(worst, 1e-6);
+  std::ostringstream text;
+  text << std::scientific << worst;
+  ::testing::Test::RecordProperty(std::string(name) + "_worst_relative_error", text.str());
+}
+
+TEST(CurvatureTensorDerivative, ProceduralShapes) {
+  for (double scale : {0.0, 2.0, 4.0}) {
+    Mesh sphere = Icosphere(3, 1).mesh;
+    const double rho_s = Perturbed(sphere, 0.05, 1);
+    ExpectDerivativeMatches(sphere, scale * rho_s, 40, "icosphere");
+    Mesh torus = Torus(3, 1, 40, 16).mesh;
+    const double rho_t = Perturbed(torus, 0.05, 2);
+    ExpectDerivativeMatches(torus, scale * rho_t, 40, "torus");
+    Mesh cylinder = OpenCylinder(1, 2, 24, 8).mesh;
+    const double rho_c = Perturbed(cylinder, 0.05, 3);
+    ExpectDerivativeMatches(cylinder, scale * rho_c, 40, "cylinder");
+    Mesh bump = HeightField(GaussianBump(0.5, 0.5), 1.5, 24).mesh;
+    const double rho_b = Perturbed(bump, 0.05, 4);
+    ExpectDerivativeMatches(bump, scale * rho_b, 40, "height field");
+  }
+}
+
+TEST(CurvatureTensorDerivative, RealMeshes) {
+  for (const char* name : {"bunny_3k.off", "fandisk.obj"}) {
+    Mesh mesh = ReadMesh(testing::SharedMesh(name));
+    const double rho = Perturbed(mesh, 0.02, 7);
+    for (double scale : {0.0, 2.0, 4.0}) ExpectDerivativeMatches(mesh, scale * rho, 30, name);
+  }
+}
+
+}  // namespace
+}  // namespace cdsp

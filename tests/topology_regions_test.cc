@@ -1,0 +1,135 @@
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <set>
+
+#include "curvature/errors.h"
+#include "curvature/mesh_topology.h"
+#include "curvature/procedural_shapes.h"
+#include "curvature/regions.h"
+#include "io/mesh_statistics.h"
+
+namespace cdsp {
+namespace {
+
+TEST(MeshTopology, HingesAreConsistentWithTheFaces) {
+  const Mesh mesh = OpenCylinder(1, 2, 12, 4).mesh;
+  const MeshTopology topology = BuildTopology(mesh);
+  EXPECT_EQ(topology.num_edges(), ComputeMeshStatistics(mesh).edges);
+  int boundary = 0;
+  for (const TopologyEdge& edge : topology.edges) {
+    // face0 runs from → to → opposite0; face1 runs to → from → opposite1.
+    const auto& f0 = mesh.faces[edge.face0];
+    const int c = std::find(f0.begin(), f0.end(), edge.from) - f0.begin();
+    ASSERT_LT(c, 3);
+    EXPECT_EQ(f0[(c + 1) % 3], edge.to);
+    EXPECT_EQ(f0[(c + 2) % 3], edge.opposite0);
+    if (edge.is_boundary()) {
+      ++boundary;
+      EXPECT_EQ(edge.opposite1, -1);
+      EXPECT_TRUE(topology.boundary_vertex[edge.from]);
+      continue;
+    }
+    const auto& f1 = mesh.faces[edge.face1];
+    const int d = std::find(f1.begin(), f1.end(), edge.to) - f1.begin();
+    ASSERT_LT(d, 3);
+    EXPECT_EQ(f1[(d + 1) % 3], edge.from);
+    EXPECT_EQ(f1[(d + 2) % 3], edge.opposite1);
+  }
+  EXPECT_EQ(boundary, 2 * 12);
+  // Every vertex lists its faces and edges.
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    for (int k = topology.vertex_face_offsets[v]; k < topology.vertex_face_offsets[v + 1]; ++k) {
+      const auto& f = mesh.faces[topology.vertex_faces[k]];
+      EXPECT_NE(std::find(f.begin(), f.end(), v), f.end());
+    }
+    EXPECT_EQ(topology.vertex_edge_offsets[v + 1] - topology.vertex_edge_offsets[v],
+              topology.boundary_vertex[v] ? 4 : 6);
+  }
+}
+
+TEST(MeshTopology, RefusesWhatItCannotRepresent) {
+  Mesh mesh;
+  mesh.positions.resize(15);
+  mesh.faces = {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}};
+  EXPECT_THROW(BuildTopology(mesh), InvalidInputError);
+  mesh.faces = {{0, 1, 2}, {1, 2, 3}};
+  EXPECT_THROW(BuildTopology(mesh), InvalidInputError);
+  mesh.faces = {{0, 1, 1}};
+  EXPECT_THROW(BuildTopology(mesh), InvalidInputError);
+  mesh.faces = {{0, 1, 9}};
+  EXPECT_THROW(BuildTopology(mesh), InvalidInputError);
+}
+
+TEST(Regions, SmallestScaleIsTheBarycentricCell) {
+  const Mesh mesh = Torus(3, 1, 16, 8).mesh;
+  const MeshTopology topology = BuildTopology(mesh);
+  const RegionSet regions = BuildRegions(mesh, topology, 0);
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    // Members: v alone. Faces: the incident ones, each a third. Edges: the
+    // incident ones, each a half. Dependencies: the closed one-ring.
+    EXPECT_EQ(regions.member_offsets[v + 1] - regions.member_offsets[v], 1);
+    std::set<int> faces, edges, ring = {v};
+    for (int k = regions.face_offsets[v]; k < regions.face_offsets[v + 1]; ++k) {
+      EXPECT_EQ(regions.faces[k].hits, 1);
+      faces.insert(regions.faces[k].index);
+    }
+    for (int k = regions.edge_offsets[v]; k < regions.edge_offsets[v + 1]; ++k) {
+      EXPECT_EQ(regions.edges[k].hits, 1);
+      edges.insert(regions.edges[k].index);
+    }
+    std::set<int> incident_faces(topology.vertex_faces.begin() + topology.vertex_face_offsets[v],
+                                 topology.vertex_faces.begin() + topology.vertex_face_offsets[v + 1]);
+    std::set<int> incident_edges(topology.vertex_edges.begin() + topology.vertex_edge_offsets[v],
+                                 topology.vertex_edges.begin() + topology.vertex_edge_offsets[v + 1]);
+    for (int e : incident_edges) ring.insert(topology.Neighbor(e, v));
+    EXPECT_EQ(faces, incident_faces);
+    EXPECT_EQ(edges, incident_edges);
+    EXPECT_EQ(std::set<int>(regions.dependencies_of(v),
+                            regions.dependencies_of(v) + regions.num_dependencies(v)),
+              ring);
+  }
+}
+
+TEST(Regions, LargerScalesAreUnionsOfCellsWithinTheRadius) {
+  const Mesh mesh = Icosphere(3, 1).mesh;
+  const MeshTopology topology = BuildTopology(mesh);
+  const double radius = 2.5 * AverageOneRingRadius(mesh, topology);
+  const RegionSet regions = BuildRegions(mesh, topology, radius);
+  for (int v = 0; v < mesh.num_vertices(); v += 7) {
+    // On a convex sphere every vertex within the radius is reachable
+    // through such vertices, so members = the vertices within the radius.
+    std::vector<int> expected;
+    for (int w = 0; w < mesh.num_vertices(); ++w)
+      if ((mesh.vertex(w) - mesh.vertex(v)).norm() <= radius) expected.push_back(w);
+    const std::vector<int> members(regions.members.begin() + regions.member_offsets[v],
+                                   regions.members.begin() + regions.member_offsets[v + 1]);
+    EXPECT_EQ(members, expected);
+    EXPECT_GT(members.size(), 7u);
+    // Fractions: the number of a face's (edge's) vertices that are members.
+    for (int k = regions.face_offsets[v]; k < regions.face_offsets[v + 1]; ++k) {
+      int hits = 0;
+      for (int w : mesh.faces[regions.faces[k].index])
+        hits += std::binary_search(members.begin(), members.end(), w);
+      EXPECT_EQ(regions.faces[k].hits, hits);
+    }
+    for (int k = regions.edge_offsets[v]; k < regions.edge_offsets[v + 1]; ++k) {
+      const TopologyEdge& e = topology.edges[regions.edges[k].index];
+      EXPECT_EQ(regions.edges[k].hits,
+                int(std::binary_search(members.begin(), members.end(), e.from)) +
+                    int(std::binary_search(members.begin(), members.end(), e.to)));
+    }
+  }
+}
+
+TEST(Regions, AverageOneRingRadiusOfARegularGrid) {
+  // A flat unit grid: interior vertices have 4 neighbours at 1 and 2 at √2.
+  const ShapeWithCurvature plane = HeightField(GaussianBump(0, 1), 10, 20);
+  const MeshTopology topology = BuildTopology(plane.mesh);
+  const double rho = AverageOneRingRadius(plane.mesh, topology);
+  EXPECT_GT(rho, 1.0);
+  EXPECT_LT(rho, (4 + 2 * std::sqrt(2.0)) / 6 + 1e-12);
+}
+
+}  // namespace
+}  // namespace cdsp
