@@ -14,6 +14,7 @@ target_compile_definitions(cdsp_test_support PRIVATE
   CDSP_CGAL_MESH_DIR="${CDSP_CGAL_MESH_DIR}")
 
 set(suites
+  curvature_edits_test.cc
   curvature_tensor_test.cc
   discrete_geometry_test.cc
   edge_incidence_test.cc

@@ -1,0 +1,103 @@
+#ifndef CDSP_CURVATURE_CURVATURE_EDITS_H_
+#define CDSP_CURVATURE_CURVATURE_EDITS_H_
+
+#include <Eigen/Core>
+#include <cstdint>
+#include <vector>
+
+#include "curvature/curvature_field.h"
+#include "curvature/mesh.h"
+#include "curvature/regions.h"
+
+namespace cdsp {
+
+/// Target principal curvatures κ̂1, κ̂2 at one scale: what the
+/// reconstruction should achieve. `mask` says per vertex which targets
+/// are set (kTargetK1 | kTargetK2); a vertex with mask 0 has no curvature
+/// term at this scale.
+struct TargetField {
+  double radius = 0;  ///< the scale (region radius) the targets are for
+  std::vector<double> k1;
+  std::vector<double> k2;
+  std::vector<std::uint8_t> mask;
+
+  int size() const { return static_cast<int>(k1.size()); }
+};
+
+inline constexpr std::uint8_t kTargetK1 = 1;
+inline constexpr std::uint8_t kTargetK2 = 2;
+
+/// Several target fields at once, one per scale (paper §5, multi-scale
+/// editing): the curvature energy sums over all of them.
+using MultiScaleTargets = std::vector<TargetField>;
+
+/// Targets equal to `field` (the current curvatures), at its scale. Every
+/// vertex with a region gets both targets, or only those in `selection`
+/// when given (one flag per vertex).
+TargetField TargetsFromField(const CurvatureField& field,
+                             const std::vector<bool>* selection = nullptr);
+
+/// Which principal curvature an edit changes.
+enum class Which { kK1, kK2, kBoth };
+
+/// Where and on what an edit acts: `which` curvature, at the vertices
+/// flagged in `selection` (all when null). Every other target keeps its
+/// current value.
+struct EditScope {
+  Which which = Which::kBoth;
+  const std::vector<bool>* selection = nullptr;
+};
+
+/// Vertices within `radius` of `center` (a ball region).
+std::vector<bool> SelectBall(const Mesh& mesh, const Eigen::Vector3d& center,
+                             double radius);
+/// The vertices `ids`. Throws InvalidInputError for an id that does not
+/// exist.
+std::vector<bool> SelectVertices(int num_vertices, const std::vector<int>& ids);
+
+// The edits. Each changes `targets` in place and afterwards keeps κ̂1 ≥ κ̂2
+// where both are set (swapping the pair where an edit crossed them: the
+// surface's κ1 is its larger curvature by definition).
+
+/// κ̂ → a κ̂.
+void ScaleCurvature(TargetField& targets, double factor, const EditScope& scope = {});
+/// κ̂ → c.
+void SetCurvature(TargetField& targets, double value, const EditScope& scope = {});
+/// κ̂ → −κ̂.
+void NegateCurvature(TargetField& targets, const EditScope& scope = {});
+/// κ̂ → min(max(κ̂, low), high); pass ±infinity for a one-sided clamp.
+/// Throws InvalidInputError when low > high.
+void ClampCurvature(TargetField& targets, double low, double high,
+                    const EditScope& scope = {});
+/// Feature enhancement (paper §5): of κ̂1, κ̂2, the one of larger magnitude,
+/// κ_a, moves away from zero by λ (|κ_a| − |κ_b|). `scope.which` is ignored.
+void EnhanceFeatures(TargetField& targets, double lambda, const EditScope& scope = {});
+/// Cross-scale: the targets become the curvatures of `coarse`, a field
+/// measured at a larger scale (the paper uses 4 × the one-ring radius).
+void SetFromField(TargetField& targets, const CurvatureField& coarse,
+                  const EditScope& scope = {});
+
+/// The bilateral filter of curvatures (paper Eq. 15, with κ_j in the
+/// numerator where the paper misprints κ_i):
+///   κ̂_i = Σ_j φc(|v_i − v_j|) φs(|κ_i − κ_j|) κ_j / Σ_j φc(…) φs(…),
+/// j over `neighbourhoods` (BuildRegions members: vertices reachable within
+/// its radius), φc and φs Gaussians of widths `spatial_sigma` and
+/// `range_sigma`, applied to κ1 and κ2 separately, `iterations` times.
+struct BilateralOptions {
+  double spatial_sigma = 0;
+  double range_sigma = 0;
+  int iterations = 1;
+};
+void BilateralFilter(TargetField& targets, const Mesh& mesh,
+                     const RegionSet& neighbourhoods,
+                     const BilateralOptions& options, const EditScope& scope = {});
+
+/// Plain Laplacian smoothing of curvatures, the bilateral filter's
+/// baseline: each step replaces κ̂_i by the mean over its one-ring
+/// neighbours, `iterations` times.
+void LaplacianSmoothing(TargetField& targets, const MeshTopology& topology,
+                        int iterations, const EditScope& scope = {});
+
+}  // namespace cdsp
+
+#endif  // CDSP_CURVATURE_CURVATURE_EDITS_H_
