@@ -18,6 +18,8 @@ cdsp_require(gflags libgflags-dev)
 cdsp_require(OpenBLAS libopenblas-dev)
 cdsp_require(METIS libmetis-dev)
 cdsp_require(CHOLMOD libsuitesparse-dev)
+cdsp_require(OSMesa libosmesa6-dev)
+cdsp_require(PNG libpng-dev)
 
 # CHOLMOD's dense kernels must run on OpenBLAS, but Debian's libceres links
 # ATLAS's libf77blas, whose dgemm_ would win the symbol lookup. cdsp::blas

@@ -6,14 +6,15 @@ target_compile_options(cdsp_warnings INTERFACE
   $<$<CXX_COMPILER_ID:GNU,Clang>:-Wall -Wextra -Wpedantic>)
 
 # cdsp_add_module(NAME SOURCES ... [HEADERS ...] [DEPENDS ...])
-# A static library cdsp_NAME with the alias cdsp::NAME, exported and
-# installed with its headers under include/cdsp/NAME.
+# A static library libcdsp_NAME (target cdsp_NAME_library, alias
+# cdsp::NAME; programs may carry the plain names), exported and installed
+# with its headers under include/cdsp/NAME.
 function(cdsp_add_module name)
   cmake_parse_arguments(ARG "" "" "SOURCES;HEADERS;DEPENDS" ${ARGN})
-  set(target cdsp_${name})
+  set(target cdsp_${name}_library)
   add_library(${target} ${ARG_SOURCES} ${ARG_HEADERS})
   add_library(cdsp::${name} ALIAS ${target})
-  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name})
+  set_target_properties(${target} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME cdsp_${name})
   target_include_directories(${target} PUBLIC
     $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
     $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/cdsp>)

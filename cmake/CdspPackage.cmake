@@ -14,5 +14,5 @@ install(FILES
   ${PROJECT_BINARY_DIR}/cdspConfig.cmake
   ${PROJECT_BINARY_DIR}/cdspConfigVersion.cmake
   cmake/FindOpenBLAS.cmake cmake/FindMETIS.cmake cmake/FindCHOLMOD.cmake
-  cmake/CdspFindLibrary.cmake
+  cmake/FindOSMesa.cmake cmake/CdspFindLibrary.cmake
   DESTINATION ${CDSP_CMAKE_DIR})

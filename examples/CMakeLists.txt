@@ -21,3 +21,4 @@ function(cdsp_add_program name)
 endfunction()
 
 cdsp_add_program(cdsp_check)
+cdsp_add_program(cdsp_curvature)

@@ -7,6 +7,7 @@
 #include <atomic>
 #include <cerrno>
 #include <cstring>
+#include <memory>
 #include <string>
 
 #include "io/io_errors.h"
@@ -73,7 +74,12 @@ std::string ReadFileContent(const std::string& path) {
   return content;
 }
 
-void WriteFileAtomically(const std::string& path, std::string_view content) {
+namespace {
+
+// Writes `content` into a new temporary file beside `path`, flushed to disk
+// and closed, ready to be renamed over `path`.
+std::unique_ptr<TemporaryFile> WriteTemporary(const std::string& path,
+                                              std::string_view content) {
   struct stat existing;
   const bool exists = ::stat(path.c_str(), &existing) == 0;
   if (exists && !S_ISREG(existing.st_mode)) {
@@ -99,7 +105,7 @@ void WriteFileAtomically(const std::string& path, std::string_view content) {
       throw IoError(path, "cannot write: " + Reason(errno));
     }
   }
-  TemporaryFile temporary(fd, temporary_path);
+  auto temporary = std::make_unique<TemporaryFile>(fd, temporary_path);
   auto fail = [&](int error) {
     throw IoError(path, "cannot write: " + Reason(error));
   };
@@ -113,9 +119,26 @@ void WriteFileAtomically(const std::string& path, std::string_view content) {
     written += static_cast<std::size_t>(n);
   }
   if (::fsync(fd) != 0) fail(errno);
-  if (temporary.Close() != 0) fail(errno);
-  if (::rename(temporary.path().c_str(), path.c_str()) != 0) fail(errno);
-  temporary.Release();
+  if (temporary->Close() != 0) fail(errno);
+  return temporary;
+}
+
+}  // namespace
+
+void WriteFileAtomically(const std::string& path, std::string_view content) {
+  WriteFilesAtomically({{path, std::string(content)}});
+}
+
+void WriteFilesAtomically(const std::vector<FileContent>& files) {
+  std::vector<std::unique_ptr<TemporaryFile>> temporaries;
+  for (const FileContent& file : files)
+    temporaries.push_back(WriteTemporary(file.path, file.content));
+  for (std::size_t i = 0; i < files.size(); ++i) {
+    if (::rename(temporaries[i]->path().c_str(), files[i].path.c_str()) != 0) {
+      throw IoError(files[i].path, "cannot write: " + Reason(errno));
+    }
+    temporaries[i]->Release();
+  }
 }
 
 }  // namespace cdsp

@@ -3,6 +3,7 @@
 
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace cdsp {
 
@@ -16,6 +17,19 @@ std::string ReadFileContent(const std::string& path);
 /// A new file gets the usual permissions (0666 less the umask); an existing
 /// file keeps its own.
 void WriteFileAtomically(const std::string& path, std::string_view content);
+
+/// A file to write: its path and all of its bytes.
+struct FileContent {
+  std::string path;
+  std::string content;
+};
+
+/// Writes several files as one: each goes to a temporary file beside its
+/// target, and only when every one is complete are they renamed into place.
+/// On failure no temporary file is left and no target has been touched
+/// (short of a rename itself failing midway, which a full disk or a missing
+/// folder does not cause).
+void WriteFilesAtomically(const std::vector<FileContent>& files);
 
 }  // namespace cdsp
 

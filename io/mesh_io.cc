@@ -163,27 +163,23 @@ Mesh ReadMesh(const std::string& path, const ReadOptions& options,
   return mesh;
 }
 
-void WriteMesh(const std::string& path, const Mesh& mesh,
-               const WriteOptions& options,
-               const VertexAttributes* attributes) {
+std::string MeshFileContent(const std::string& path, const Mesh& mesh,
+                            const WriteOptions& options, const VertexAttributes* attributes) {
   const MeshFormat format = MeshFormatFromPath(path);
   CheckWritable(path, mesh, format, options, attributes);
   std::string content;
   switch (format) {
-    case MeshFormat::kObj:
-      internal::FormatObj(mesh, content);
-      break;
-    case MeshFormat::kOff:
-      internal::FormatOff(mesh, content);
-      break;
-    case MeshFormat::kPly:
-      internal::FormatPly(mesh, attributes, options.binary, content);
-      break;
-    case MeshFormat::kStl:
-      internal::FormatStl(mesh, options.binary, content);
-      break;
+    case MeshFormat::kObj: internal::FormatObj(mesh, content); break;
+    case MeshFormat::kOff: internal::FormatOff(mesh, content); break;
+    case MeshFormat::kPly: internal::FormatPly(mesh, attributes, options.binary, content); break;
+    case MeshFormat::kStl: internal::FormatStl(mesh, options.binary, content); break;
   }
-  WriteFileAtomically(path, content);
+  return content;
+}
+
+void WriteMesh(const std::string& path, const Mesh& mesh, const WriteOptions& options,
+               const VertexAttributes* attributes) {
+  WriteFileAtomically(path, MeshFileContent(path, mesh, options, attributes));
 }
 
 namespace internal {

@@ -79,6 +79,13 @@ void WriteMesh(const std::string& path, const Mesh& mesh,
                const WriteOptions& options = {},
                const VertexAttributes* attributes = nullptr);
 
+/// The bytes WriteMesh would write to `path`, without writing them: for
+/// programs that prepare several outputs and write them together
+/// (WriteFilesAtomically). Throws as WriteMesh does before writing.
+std::string MeshFileContent(const std::string& path, const Mesh& mesh,
+                            const WriteOptions& options = {},
+                            const VertexAttributes* attributes = nullptr);
+
 }  // namespace cdsp
 
 #endif  // CDSP_IO_MESH_IO_H_

@@ -1,0 +1,34 @@
+#ifndef CDSP_IO_MESH_RENDER_H_
+#define CDSP_IO_MESH_RENDER_H_
+
+#include <array>
+#include <cstdint>
+#include <vector>
+
+#include "curvature/mesh.h"
+#include "io/image.h"
+
+namespace cdsp {
+
+/// How RenderMesh looks at a mesh. The camera looks at the centre of the
+/// bounding box along −z (y up) after the mesh is turned by `azimuth` about
+/// y and then by `elevation` about x; the projection is orthographic and
+/// fits the bounding sphere into the image.
+struct RenderOptions {
+  int width = 800;
+  int height = 800;
+  double azimuth_degrees = 0;
+  double elevation_degrees = 0;
+  std::array<std::uint8_t, 3> background = {255, 255, 255};
+};
+
+/// Renders `mesh` off screen (OpenGL through OSMesa) with one color per
+/// vertex, shaded by a light at the camera (two-sided, so open surfaces
+/// show both sides). Throws cdsp::Error when no OpenGL context can be made
+/// and InvalidInputError for colors of the wrong count or a bad size.
+RgbImage RenderMesh(const Mesh& mesh, const std::vector<std::array<std::uint8_t, 3>>& colors,
+                    const RenderOptions& options = {});
+
+}  // namespace cdsp
+
+#endif  // CDSP_IO_MESH_RENDER_H_
