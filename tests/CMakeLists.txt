@@ -15,6 +15,7 @@ target_compile_definitions(cdsp_test_support PRIVATE
 
 set(suites
   curvature_edits_test.cc
+  curvature_plots_test.cc
   curvature_tensor_test.cc
   discrete_geometry_test.cc
   edge_incidence_test.cc
@@ -33,8 +34,10 @@ target_link_libraries(cdsp_tests PRIVATE
   cdsp::cdsp cdsp_test_support GTest::gtest_main cdsp_warnings)
 if(CDSP_BUILD_EXAMPLES)
   target_compile_definitions(cdsp_tests PRIVATE
-    CDSP_CHECK="$<TARGET_FILE:cdsp_check>" CDSP_VERSION="${PROJECT_VERSION}")
-  add_dependencies(cdsp_tests cdsp_check)
+    CDSP_CHECK="$<TARGET_FILE:cdsp_check>"
+    CDSP_CURVATURE="$<TARGET_FILE:cdsp_curvature>"
+    CDSP_VERSION="${PROJECT_VERSION}")
+  add_dependencies(cdsp_tests cdsp_check cdsp_curvature)
 endif()
 gtest_discover_tests(cdsp_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
 

@@ -2,9 +2,12 @@
 #include <gtest/gtest.h>
 #include <sys/wait.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <string>
 
+#include "io/image.h"
+#include "io/mesh_io.h"
 #include "tests/test_support.h"
 
 namespace cdsp {
@@ -118,6 +121,64 @@ TEST(CdspCheck, ErrorsAreOneLineWithFileAndExitCode) {
   // Nothing was written next to the inputs.
   EXPECT_EQ(folder.Entries(),
             (std::vector<std::string>{"bad.off", "quad.obj"}));
+}
+
+}  // namespace
+}  // namespace cdsp
+
+namespace cdsp {
+namespace {
+
+TEST(CdspCurvature, WritesTableMeshPictureAndHistogram) {
+  testing::ScratchFolder folder;
+  const std::string input = testing::SharedMesh("bunny_3k.off");
+  const ProgramRun run = RunProgram(
+      CDSP_CURVATURE, "--input=" + Quote(input) + " --out=" + Quote(folder.path()) +
+                          " --scale=2 --width=120 --height=90 --plot=k1");
+  ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+  EXPECT_TRUE(Contains(run.out, "3485 vertices")) << run.out;
+  EXPECT_TRUE(Contains(run.out, "  k1  min")) << run.out;
+  EXPECT_EQ(folder.Entries(), (std::vector<std::string>{"bunny_3k_curvature.csv", "bunny_3k_curvature.ply",
+                                                        "bunny_3k_curvature.png", "bunny_3k_histogram.svg"}));
+  const std::string csv = FileBytes(folder.File("bunny_3k_curvature.csv"));
+  EXPECT_EQ(csv.rfind("vertex,k1,k2,", 0), 0u);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3485 + 1);
+  VertexAttributes attributes;
+  const Mesh plot = ReadMesh(folder.File("bunny_3k_curvature.ply"), {}, &attributes);
+  EXPECT_EQ(plot.num_vertices(), 3485);
+  EXPECT_EQ(attributes.colors.size(), 3485u);
+  ASSERT_EQ(attributes.scalars.size(), 4u);
+  EXPECT_EQ(attributes.scalars[0].name, "k1");
+  const RgbImage image = DecodePng(FileBytes(folder.File("bunny_3k_curvature.png")));
+  EXPECT_EQ(image.width, 120);
+  EXPECT_EQ(image.height, 90);
+  EXPECT_EQ(FileBytes(folder.File("bunny_3k_histogram.svg")).rfind("<svg", 0), 0u);
+}
+
+TEST(CdspCurvature, BadInputWritesNothing) {
+  testing::ScratchFolder folder;
+  const std::string out = " --out=" + Quote(folder.path());
+  const std::string bunny = Quote(testing::SharedMesh("bunny_3k.off"));
+  struct Case {
+    std::string arguments;
+    int exit_code;
+    std::string fragment;
+  };
+  const Case cases[] = {
+      {"--input=" + Quote(testing::SharedMesh("bun_zipper_res2.ply")) + out, 2, "150 non-manifold edges"},
+      {"--input=" + bunny + " --scale=2 --radius=1" + out, 1, "give --scale or --radius, not both"},
+      {"--input=" + bunny + " --plot=curl" + out, 2, "--plot must be k1, k2, mean or gaussian"},
+      {"--input=" + bunny + " --out=" + Quote(folder.File("missing")), 3, "cannot write"},
+      {"--input=" + bunny + " --width=0" + out, 2, "image size"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.arguments);
+    const ProgramRun run = RunProgram(CDSP_CURVATURE, c.arguments);
+    EXPECT_EQ(run.exit_code, c.exit_code) << run.err;
+    EXPECT_TRUE(Contains(run.err, c.fragment)) << run.err;
+    EXPECT_EQ(std::count(run.err.begin(), run.err.end(), '\n'), 1) << run.err;
+    EXPECT_TRUE(folder.Entries().empty());
+  }
 }
 
 }  // namespace
