@@ -5,10 +5,14 @@ if(NOT benchmark_FOUND)
     "-DCDSP_BUILD_BENCHMARKS=OFF.")
 endif()
 
-add_executable(mesh_io_benchmark mesh_io_benchmark.cc)
+function(cdsp_add_benchmark name)
+  add_executable(${name} ${name}.cc)
+  target_link_libraries(${name} PRIVATE cdsp::cdsp benchmark::benchmark cdsp_warnings)
+  target_compile_definitions(${name} PRIVATE
+    CDSP_SHARED_MESH_DIR="${CDSP_SHARED_MESH_DIR}"
+    CDSP_CGAL_MESH_DIR="${CDSP_CGAL_MESH_DIR}")
+endfunction()
+
+cdsp_add_benchmark(mesh_io_benchmark)
 cdsp_openmesh_sources(mesh_io_benchmark.cc)
-target_link_libraries(mesh_io_benchmark PRIVATE
-  cdsp::cdsp benchmark::benchmark cdsp_warnings)
-target_compile_definitions(mesh_io_benchmark PRIVATE
-  CDSP_SHARED_MESH_DIR="${CDSP_SHARED_MESH_DIR}"
-  CDSP_CGAL_MESH_DIR="${CDSP_CGAL_MESH_DIR}")
+cdsp_add_benchmark(curvature_benchmark)

@@ -10,6 +10,7 @@ macro(cdsp_require package debian_package)
   endif()
 endmacro()
 
+find_package(Threads REQUIRED)
 cdsp_require(Eigen3 libeigen3-dev 3.3 NO_MODULE)
 cdsp_require(OpenMesh libopenmesh-dev)
 cdsp_require(Ceres libceres-dev 2.1)

@@ -5,4 +5,4 @@ cdsp_add_module(curvature
   HEADERS
     curvature_edits.h curvature_field.h curvature_tensor.h discrete_geometry.h edge_incidence.h
     errors.h mesh.h mesh_topology.h procedural_shapes.h regions.h score.h
-  DEPENDS Eigen3::Eigen)
+  DEPENDS Eigen3::Eigen Threads::Threads)

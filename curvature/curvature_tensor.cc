@@ -9,6 +9,15 @@
 
 namespace cdsp {
 
+bool EdgeTensorTerm(const Hinge& hinge, Eigen::Matrix3d* term) {
+  double beta;
+  if (!DihedralAngle(hinge, &beta)) return false;
+  const Eigen::Vector3d e = hinge.q - hinge.p;
+  // β |e| ē ēᵀ = β e eᵀ / |e|.
+  *term = (beta / e.norm()) * (e * e.transpose());
+  return true;
+}
+
 TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology,
                                      const RegionSet& regions, int v,
                                      const double* const* positions,
@@ -36,8 +45,8 @@ TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology,
   double area = 0;
   for (int k = regions.face_offsets[v]; k < regions.face_offsets[v + 1]; ++k) {
     const RegionElement& element = regions.faces[k];
-    const double fraction = element.hits / 3.0;
-    const auto& face = topology.faces[element.index];
+    const double fraction = element.hits() / 3.0;
+    const auto& face = topology.faces[element.index()];
     const int s[3] = {slot(face[0]), slot(face[1]), slot(face[2])};
     double face_area;
     if (with_derivative) {
@@ -56,22 +65,26 @@ TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology,
   Eigen::Matrix3d weighted = Eigen::Matrix3d::Zero();
   for (int k = regions.edge_offsets[v]; k < regions.edge_offsets[v + 1]; ++k) {
     const RegionElement& element = regions.edges[k];
-    const double fraction = element.hits / 2.0;
-    const TopologyEdge& edge = topology.edges[element.index];
+    const double fraction = element.hits() / 2.0;
+    const TopologyEdge& edge = topology.edges[element.index()];
     const int s[4] = {slot(edge.from), slot(edge.to), slot(edge.opposite0), slot(edge.opposite1)};
     const Hinge hinge{point(s[0]), point(s[1]), point(s[2]), point(s[3])};
+    if (!with_derivative) {
+      Eigen::Matrix3d term;
+      if (!EdgeTensorTerm(hinge, &term)) return TensorStatus::kDegenerateFace;
+      weighted += fraction * term;
+      continue;
+    }
+    // The same term as EdgeTensorTerm, from the pieces its derivative needs.
     const Eigen::Vector3d e = hinge.q - hinge.p;
     const double length2 = e.squaredNorm();
     const double length = std::sqrt(length2);
     double beta;
     Eigen::Vector3d beta_gradient[4];
-    if (!(with_derivative ? DihedralAngleGradient(hinge, &beta, beta_gradient)
-                          : DihedralAngle(hinge, &beta)))
-      return TensorStatus::kDegenerateFace;
+    if (!DihedralAngleGradient(hinge, &beta, beta_gradient)) return TensorStatus::kDegenerateFace;
     const Eigen::Matrix3d outer = e * e.transpose() / length2;  // ē ēᵀ
     const double inside = fraction * length;                    // |e ∩ B|
     weighted += beta * inside * outer;
-    if (!with_derivative) continue;
 
     for (int j = 0; j < 4; ++j)
       for (int c = 0; c < 3; ++c)
@@ -151,7 +164,7 @@ Eigen::Vector3d RegionFaceNormal(const MeshTopology& topology,
   };
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();
   for (int k = regions.face_offsets[v]; k < regions.face_offsets[v + 1]; ++k) {
-    const auto& f = topology.faces[regions.faces[k].index];
+    const auto& f = topology.faces[regions.faces[k].index()];
     const Eigen::Vector3d a = point(f[0]);
     normal += (point(f[1]) - a).cross(point(f[2]) - a);
   }

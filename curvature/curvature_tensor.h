@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "curvature/discrete_geometry.h"
 #include "curvature/mesh_topology.h"
 #include "curvature/regions.h"
 
@@ -18,6 +19,11 @@ struct CurvatureTensor {
   Eigen::Matrix3d matrix = Eigen::Matrix3d::Zero();
   double area = 0;  ///< |B|
 };
+
+/// One edge's term of Eq. 4 before its fraction inside B: β(e) |e| ē ēᵀ.
+/// Returns false when a face of the hinge has zero area or the edge zero
+/// length.
+bool EdgeTensorTerm(const Hinge& hinge, Eigen::Matrix3d* term);
 
 /// Why a tensor could not be evaluated.
 enum class TensorStatus {

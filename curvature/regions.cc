@@ -1,18 +1,26 @@
 #include "curvature/regions.h"
 
 #include <algorithm>
+#include <exception>
+#include <mutex>
+#include <thread>
+
+#include "curvature/errors.h"
 
 namespace cdsp {
 
-RegionSet BuildRegions(const Mesh& reference, const MeshTopology& topology,
-                       double radius) {
+namespace {
+
+// The regions of vertices [first, last), with offsets from 0.
+RegionSet BuildRegionRange(const Mesh& reference, const MeshTopology& topology,
+                           double radius, int first, int last) {
   const int n = topology.num_vertices;
   RegionSet regions;
   regions.radius = radius;
-  regions.edge_offsets.reserve(n + 1);
-  regions.face_offsets.reserve(n + 1);
-  regions.dependency_offsets.reserve(n + 1);
-  regions.member_offsets.reserve(n + 1);
+  regions.edge_offsets.reserve(last - first + 1);
+  regions.face_offsets.reserve(last - first + 1);
+  regions.dependency_offsets.reserve(last - first + 1);
+  regions.member_offsets.reserve(last - first + 1);
   regions.edge_offsets.push_back(0);
   regions.face_offsets.push_back(0);
   regions.dependency_offsets.push_back(0);
@@ -26,7 +34,16 @@ RegionSet BuildRegions(const Mesh& reference, const MeshTopology& topology,
   std::vector<int> members, touched_faces, touched_edges, dependencies;
   const double radius2 = radius * radius;
 
-  for (int v = 0; v < n; ++v) {
+  for (int v = first; v < last; ++v) {
+    // Regions of one mesh are alike in size: after a sample, reserve for
+    // all so that the arrays grow without repeated copying.
+    if (v - first == 256 && last - first > 512) {
+      const double grow = 1.1 * (last - first) / 256.0;
+      regions.edges.reserve(static_cast<std::size_t>(grow * regions.edges.size()));
+      regions.faces.reserve(static_cast<std::size_t>(grow * regions.faces.size()));
+      regions.dependencies.reserve(static_cast<std::size_t>(grow * regions.dependencies.size()));
+      regions.members.reserve(static_cast<std::size_t>(grow * regions.members.size()));
+    }
     // Breadth-first through vertices within the radius.
     members.assign(1, v);
     is_member[v] = 1;
@@ -53,8 +70,6 @@ RegionSet BuildRegions(const Mesh& reference, const MeshTopology& topology,
         if (edge_hits[e]++ == 0) touched_edges.push_back(e);
       }
     }
-    std::sort(touched_faces.begin(), touched_faces.end());
-    std::sort(touched_edges.begin(), touched_edges.end());
     for (int f : touched_faces) {
       regions.faces.push_back({f, face_hits[f]});
       face_hits[f] = 0;
@@ -81,6 +96,74 @@ RegionSet BuildRegions(const Mesh& reference, const MeshTopology& topology,
     regions.face_offsets.push_back(static_cast<int>(regions.faces.size()));
     regions.dependency_offsets.push_back(static_cast<int>(regions.dependencies.size()));
     regions.member_offsets.push_back(static_cast<int>(regions.members.size()));
+  }
+  return regions;
+}
+
+// Appends `part` (offsets from 0) to `whole`.
+void AppendRegions(const RegionSet& part, RegionSet& whole) {
+  auto append = [](const auto& items, const std::vector<int>& offsets, auto& all_items,
+                   std::vector<int>& all_offsets) {
+    const int base = static_cast<int>(all_items.size());
+    all_items.insert(all_items.end(), items.begin(), items.end());
+    for (std::size_t k = 1; k < offsets.size(); ++k) all_offsets.push_back(base + offsets[k]);
+  };
+  append(part.edges, part.edge_offsets, whole.edges, whole.edge_offsets);
+  append(part.faces, part.face_offsets, whole.faces, whole.face_offsets);
+  append(part.dependencies, part.dependency_offsets, whole.dependencies, whole.dependency_offsets);
+  append(part.members, part.member_offsets, whole.members, whole.member_offsets);
+}
+
+}  // namespace
+
+RegionSet BuildRegions(const Mesh& reference, const MeshTopology& topology, double radius) {
+  // Regions are independent: build ranges of vertices on all cores and
+  // join them in order, so the result does not depend on the thread count.
+  const int n = topology.num_vertices;
+  if (topology.faces.size() >= (1u << 30) || topology.edges.size() >= (1u << 30))
+    throw InvalidInputError("BuildRegions: more than 2^30 faces or edges");
+  const int threads = static_cast<int>(std::clamp<unsigned>(
+      std::min<unsigned>(std::thread::hardware_concurrency(), n / 2048 + 1), 1, 16));
+  std::vector<RegionSet> parts(threads);
+  std::vector<std::thread> workers;
+  std::exception_ptr failure;
+  std::mutex failure_mutex;
+  for (int t = 0; t < threads; ++t) {
+    workers.emplace_back([&, t] {
+      try {
+        parts[t] = BuildRegionRange(reference, topology, radius,
+                                    static_cast<int>(static_cast<long long>(n) * t / threads),
+                                    static_cast<int>(static_cast<long long>(n) * (t + 1) / threads));
+      } catch (...) {
+        std::lock_guard<std::mutex> lock(failure_mutex);
+        failure = std::current_exception();
+      }
+    });
+  }
+  for (auto& worker : workers) worker.join();
+  if (failure) std::rethrow_exception(failure);
+  if (threads == 1) return std::move(parts[0]);
+  RegionSet regions;
+  regions.radius = radius;
+  std::size_t edges = 0, faces = 0, dependencies = 0, members = 0;
+  for (const RegionSet& part : parts) {
+    edges += part.edges.size();
+    faces += part.faces.size();
+    dependencies += part.dependencies.size();
+    members += part.members.size();
+  }
+  regions.edges.reserve(edges);
+  regions.faces.reserve(faces);
+  regions.dependencies.reserve(dependencies);
+  regions.members.reserve(members);
+  for (auto* offsets : {&regions.edge_offsets, &regions.face_offsets, &regions.dependency_offsets,
+                        &regions.member_offsets}) {
+    offsets->reserve(n + 1);
+    offsets->push_back(0);
+  }
+  for (RegionSet& part : parts) {
+    AppendRegions(part, regions);
+    part = RegionSet();  // free as we go
   }
   return regions;
 }

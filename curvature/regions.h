@@ -1,6 +1,7 @@
 #ifndef CDSP_CURVATURE_REGIONS_H_
 #define CDSP_CURVATURE_REGIONS_H_
 
+#include <cstdint>
 #include <vector>
 
 #include "curvature/mesh.h"
@@ -10,10 +11,17 @@ namespace cdsp {
 
 /// A face or edge of a region with the part of it that lies inside: a face
 /// counts with fraction hits/3 (1/3, 2/3 or 1), an edge with hits/2 (1/2 or
-/// 1), where `hits` is how many of its vertices are region members.
-struct RegionElement {
-  int index;
-  int hits;
+/// 1), where `hits` is how many of its vertices are region members. Packed
+/// into 32 bits: regions at coarse scales hold hundreds of elements each.
+class RegionElement {
+ public:
+  RegionElement(int index, int hits)
+      : packed_((static_cast<std::uint32_t>(index) << 2) | static_cast<std::uint32_t>(hits)) {}
+  int index() const { return static_cast<int>(packed_ >> 2); }
+  int hits() const { return static_cast<int>(packed_ & 3u); }
+
+ private:
+  std::uint32_t packed_;
 };
 
 /// The regions B(v) of every vertex at one scale (paper §3.1).
@@ -27,7 +35,7 @@ struct RegionElement {
 struct RegionSet {
   double radius = 0;
   /// Interior edges inside B(v) (boundary edges have β = 0 and are left
-  /// out): edges[edge_offsets[v] .. edge_offsets[v+1]).
+  /// out): edges[edge_offsets[v] .. edge_offsets[v+1]), in discovery order.
   std::vector<int> edge_offsets;
   std::vector<RegionElement> edges;
   /// Faces inside B(v), for its area.

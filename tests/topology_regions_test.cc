@@ -71,12 +71,12 @@ TEST(Regions, SmallestScaleIsTheBarycentricCell) {
     EXPECT_EQ(regions.member_offsets[v + 1] - regions.member_offsets[v], 1);
     std::set<int> faces, edges, ring = {v};
     for (int k = regions.face_offsets[v]; k < regions.face_offsets[v + 1]; ++k) {
-      EXPECT_EQ(regions.faces[k].hits, 1);
-      faces.insert(regions.faces[k].index);
+      EXPECT_EQ(regions.faces[k].hits(), 1);
+      faces.insert(regions.faces[k].index());
     }
     for (int k = regions.edge_offsets[v]; k < regions.edge_offsets[v + 1]; ++k) {
-      EXPECT_EQ(regions.edges[k].hits, 1);
-      edges.insert(regions.edges[k].index);
+      EXPECT_EQ(regions.edges[k].hits(), 1);
+      edges.insert(regions.edges[k].index());
     }
     std::set<int> incident_faces(topology.vertex_faces.begin() + topology.vertex_face_offsets[v],
                                  topology.vertex_faces.begin() + topology.vertex_face_offsets[v + 1]);
@@ -109,13 +109,13 @@ TEST(Regions, LargerScalesAreUnionsOfCellsWithinTheRadius) {
     // Fractions: the number of a face's (edge's) vertices that are members.
     for (int k = regions.face_offsets[v]; k < regions.face_offsets[v + 1]; ++k) {
       int hits = 0;
-      for (int w : mesh.faces[regions.faces[k].index])
+      for (int w : mesh.faces[regions.faces[k].index()])
         hits += std::binary_search(members.begin(), members.end(), w);
-      EXPECT_EQ(regions.faces[k].hits, hits);
+      EXPECT_EQ(regions.faces[k].hits(), hits);
     }
     for (int k = regions.edge_offsets[v]; k < regions.edge_offsets[v + 1]; ++k) {
-      const TopologyEdge& e = topology.edges[regions.edges[k].index];
-      EXPECT_EQ(regions.edges[k].hits,
+      const TopologyEdge& e = topology.edges[regions.edges[k].index()];
+      EXPECT_EQ(regions.edges[k].hits(),
                 int(std::binary_search(members.begin(), members.end(), e.from)) +
                     int(std::binary_search(members.begin(), members.end(), e.to)));
     }
