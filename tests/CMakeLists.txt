@@ -16,6 +16,7 @@ target_compile_definitions(cdsp_test_support PRIVATE
 set(suites
   curvature_edits_test.cc
   curvature_plots_test.cc
+  curvature_real_meshes_test.cc
   curvature_tensor_test.cc
   discrete_geometry_test.cc
   edge_incidence_test.cc
@@ -29,7 +30,7 @@ if(CDSP_BUILD_EXAMPLES)
   list(APPEND suites programs_test.cc)
 endif()
 add_executable(cdsp_tests ${suites})
-cdsp_openmesh_sources(real_meshes_test.cc mesh_statistics_test.cc)
+cdsp_openmesh_sources(real_meshes_test.cc mesh_statistics_test.cc curvature_real_meshes_test.cc)
 target_link_libraries(cdsp_tests PRIVATE
   cdsp::cdsp cdsp_test_support GTest::gtest_main cdsp_warnings)
 if(CDSP_BUILD_EXAMPLES)

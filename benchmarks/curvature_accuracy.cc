@@ -1,0 +1,94 @@
+// Accuracy of the curvature estimate on shapes with exact curvatures, at
+// three resolutions and three scales: the tables of
+// docs/curvature-accuracy.md.
+//
+//   build/benchmarks/curvature_accuracy
+#include <cmath>
+#include <cstdio>
+#include <string>
+#include <vector>
+
+#include "curvature/curvature_field.h"
+#include "curvature/procedural_shapes.h"
+
+namespace cdsp {
+namespace {
+
+struct Errors {
+  double max1 = 0, rms1 = 0, max2 = 0, rms2 = 0, min_k1 = 1e300, max_k1 = -1e300;
+  int vertices = 0;
+};
+
+// Errors over the vertices `keep` accepts (regions clipped by a boundary
+// measure something else).
+template <typename Keep>
+Errors Measure(const ShapeWithCurvature& shape, double radius, Keep keep) {
+  const MeshTopology topology = BuildTopology(shape.mesh);
+  const CurvatureField field =
+      ComputeCurvatureField(shape.mesh, topology, BuildRegions(shape.mesh, topology, radius));
+  Errors e;
+  for (int v = 0; v < field.size(); ++v) {
+    if (!keep(shape.mesh.vertex(v), radius)) continue;
+    const double d1 = std::abs(field.k1[v] - shape.k1[v]);
+    const double d2 = std::abs(field.k2[v] - shape.k2[v]);
+    e.max1 = std::max(e.max1, d1);
+    e.max2 = std::max(e.max2, d2);
+    e.rms1 += d1 * d1;
+    e.rms2 += d2 * d2;
+    e.min_k1 = std::min(e.min_k1, field.k1[v]);
+    e.max_k1 = std::max(e.max_k1, field.k1[v]);
+    ++e.vertices;
+  }
+  e.rms1 = std::sqrt(e.rms1 / e.vertices);
+  e.rms2 = std::sqrt(e.rms2 / e.vertices);
+  return e;
+}
+
+template <typename Make, typename Keep>
+void Table(const char* title, const std::vector<std::string>& resolutions, Make make, Keep keep) {
+  std::printf("\n### %s\n\n", title);
+  std::printf("| mesh | vertices | scale | κ1 max | κ1 RMS | κ2 max | κ2 RMS |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|\n");
+  for (std::size_t r = 0; r < resolutions.size(); ++r) {
+    const ShapeWithCurvature shape = make(static_cast<int>(r));
+    const MeshTopology topology = BuildTopology(shape.mesh);
+    const double one_ring = AverageOneRingRadius(shape.mesh, topology);
+    for (double scale : {0.0, 2.0, 4.0}) {
+      const Errors e = Measure(shape, scale * one_ring, keep);
+      std::printf("| %s | %d | %g ρ̄ | %.2e | %.2e | %.2e | %.2e |\n", resolutions[r].c_str(),
+                  shape.mesh.num_vertices(), scale, e.max1, e.rms1, e.max2, e.rms2);
+    }
+  }
+}
+
+void Run() {
+  auto everywhere = [](const Eigen::Vector3d&, double) { return true; };
+  Table("Sphere, radius 1 (κ1 = κ2 = 1)", {"icosphere 3", "icosphere 4", "icosphere 5"},
+        [](int r) { return Icosphere(3 + r, 1); }, everywhere);
+  const int torus_sizes[3][2] = {{60, 20}, {120, 40}, {240, 80}};
+  Table("Torus R = 3, r = 1 (κ1 = 1, κ2 = cos v / (3 + cos v))",
+        {"60 × 20", "120 × 40", "240 × 80"},
+        [&](int r) { return Torus(3, 1, torus_sizes[r][0], torus_sizes[r][1]); }, everywhere);
+  // Height 4, open ends: leave out vertices whose regions reach an end.
+  Table("Open cylinder r = 1, height 4 (κ1 = 1, κ2 = 0); vertices whose regions reach an end left out",
+        {"30 × 20", "60 × 40", "120 × 80"},
+        [](int r) { return OpenCylinder(1, 4, 30 << r, 20 << r); },
+        [](const Eigen::Vector3d& p, double radius) { return std::abs(p.z()) < 2 - radius - 0.25; });
+
+  std::printf("\n### Torus R = 3, r = 1 at an absolute radius of 0.5\n\n");
+  std::printf("| mesh | vertices | κ1 min | κ1 max |\n|---|---:|---:|---:|\n");
+  for (const auto& size : torus_sizes) {
+    const ShapeWithCurvature torus = Torus(3, 1, size[0], size[1]);
+    const Errors e = Measure(torus, 0.5, everywhere);
+    std::printf("| %d × %d | %d | %.4f | %.4f |\n", size[0], size[1], torus.mesh.num_vertices(),
+                e.min_k1, e.max_k1);
+  }
+}
+
+}  // namespace
+}  // namespace cdsp
+
+int main() {
+  cdsp::Run();
+  return 0;
+}
