@@ -50,9 +50,9 @@ TEST(CurvatureTensor, SphereIsUmbilicConvexAndFlipsWithOrientation) {
   for (auto& f : inside_out.faces) std::swap(f[1], f[2]);
   const Analysis b = Analyze(inside_out, 2);
   for (int v = 0; v < sphere.mesh.num_vertices(); ++v) {
-    // 2% at twice the one-ring radius on a level-5 icosphere: the
-    // estimator's bias from the mesh's irregular (valence-5) vertices; the
-    // accuracy tables in docs/curvature-accuracy.md give the figures.
+    // At twice the one-ring radius on a level-5 icosphere the worst vertex
+    // is 0.6% off (docs/curvature-accuracy.md); the bound leaves room for
+    // nothing else.
     EXPECT_NEAR(a.field.k1[v], 0.5, 0.01) << v;
     EXPECT_NEAR(a.field.k2[v], 0.5, 0.01) << v;
     EXPECT_GT(a.field.normal[v].dot(sphere.mesh.vertex(v)), 0.999 * 2);
@@ -100,6 +100,69 @@ TEST(CurvatureTensor, TorusIncludingItsSaddles) {
     EXPECT_NEAR(a.field.k1[v], torus.k1[v], 1e-3) << v;
     EXPECT_NEAR(a.field.k2[v], torus.k2[v], 2e-3) << v;
     EXPECT_GT(std::abs(a.field.d1[v].dot(torus.d1[v])), 1 - 1e-5) << v;
+  }
+}
+
+// Largest and RMS error of κ1 and κ2 over every vertex.
+struct Error {
+  double max = 0, rms = 0;
+};
+Error CurvatureError(const ShapeWithCurvature& shape, double scale) {
+  const Analysis a = Analyze(shape.mesh, scale);
+  Error e;
+  for (int v = 0; v < shape.mesh.num_vertices(); ++v) {
+    for (double d : {a.field.k1[v] - shape.k1[v], a.field.k2[v] - shape.k2[v]}) {
+      e.max = std::max(e.max, std::abs(d));
+      e.rms += d * d;
+    }
+  }
+  e.rms = std::sqrt(e.rms / (2 * shape.mesh.num_vertices()));
+  return e;
+}
+
+TEST(CurvatureTensor, TorusConvergesAtSecondOrder) {
+  // Doubling the resolution divides the error by about 4 at every scale
+  // measured in one-ring radii (ρ̄ halves with the edges). Measured ratios:
+  // 0.25 at the smallest scale; 0.26–0.35 at 2 and 4 ρ̄, where the coarsest
+  // mesh (regions spanning a third of the tube) is not yet asymptotic.
+  for (double scale : {0.0, 2.0, 4.0}) {
+    SCOPED_TRACE(scale);
+    const double bound = scale == 0 ? 0.27 : 0.37;
+    const Error coarse = CurvatureError(Torus(3, 1, 60, 20), scale);
+    const Error middle = CurvatureError(Torus(3, 1, 120, 40), scale);
+    const Error fine = CurvatureError(Torus(3, 1, 240, 80), scale);
+    EXPECT_LT(middle.max, bound * coarse.max);
+    EXPECT_LT(fine.max, bound * middle.max);
+    EXPECT_LT(middle.rms, bound * coarse.rms);
+    EXPECT_LT(fine.rms, bound * middle.rms);
+  }
+}
+
+TEST(CurvatureTensor, IcosphereRmsErrorFallsWithResolution) {
+  // The twelve valence-5 vertices keep a 14% error at the smallest scale
+  // whatever the level; the RMS error halves per level (their share of
+  // the vertices quarters).
+  const Error levels[3] = {CurvatureError(Icosphere(3, 1), 0), CurvatureError(Icosphere(4, 1), 0),
+                           CurvatureError(Icosphere(5, 1), 0)};
+  for (int l = 0; l < 3; ++l) EXPECT_NEAR(levels[l].max, 0.145, 0.005) << l;
+  EXPECT_LT(levels[1].rms, 0.6 * levels[0].rms);
+  EXPECT_LT(levels[2].rms, 0.6 * levels[1].rms);
+  // Two one-ring radii smooth the irregular vertices away.
+  EXPECT_LT(CurvatureError(Icosphere(5, 1), 2).max, 0.007);
+}
+
+TEST(CurvatureTensor, CylinderMatchesItsClosedFormAtEveryResolutionAndScale) {
+  for (int around : {30, 60, 120}) {
+    const ShapeWithCurvature cylinder = OpenCylinder(1, 4, around, around * 2 / 3);
+    const double expected = (kPi / around) / std::sin(kPi / around);
+    for (double scale : {0.0, 2.0, 4.0}) {
+      const Analysis a = Analyze(cylinder.mesh, scale);
+      for (int v = 0; v < cylinder.mesh.num_vertices(); ++v) {
+        if (std::abs(cylinder.mesh.vertex(v).z()) > 1) continue;  // away from the ends
+        EXPECT_NEAR(a.field.k1[v], expected, 1e-9) << around << " " << scale << " " << v;
+        EXPECT_NEAR(a.field.k2[v], 0, 1e-12);
+      }
+    }
   }
 }
 
