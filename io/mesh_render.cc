@@ -25,7 +25,11 @@ class OffscreenContext {
       throw Error("OSMesa: cannot bind the image buffer");
     }
   }
-  ~OffscreenContext() { OSMesaDestroyContext(context_); }
+  ~OffscreenContext() {
+    // Unbind first: Mesa frees the framebuffer it made for the binding only then.
+    OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
+    OSMesaDestroyContext(context_);
+  }
   OffscreenContext(const OffscreenContext&) = delete;
   OffscreenContext& operator=(const OffscreenContext&) = delete;
   const std::vector<std::uint8_t>& buffer() const { return buffer_; }

@@ -40,7 +40,11 @@ if(CDSP_BUILD_EXAMPLES)
     CDSP_VERSION="${PROJECT_VERSION}")
   add_dependencies(cdsp_tests cdsp_check cdsp_curvature)
 endif()
-gtest_discover_tests(cdsp_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES)
+# Sanitizer builds read the suppressions; other builds ignore the variable.
+set(CDSP_TEST_ENVIRONMENT
+  "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_suppressions.txt:print_suppressions=0")
+gtest_discover_tests(cdsp_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
+  PROPERTIES ENVIRONMENT "${CDSP_TEST_ENVIRONMENT}")
 
 # Link order is what this one tests, so it is its own program.
 if(TARGET cdsp_symbol_probe)
