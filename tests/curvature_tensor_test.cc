@@ -182,6 +182,44 @@ TEST(CurvatureTensor, HeightFieldBump) {
   }
 }
 
+TEST(DecomposeCurvatureTensor, TheSwapAndTheNormalChoice) {
+  // Eigenvalues 0 (x), 1 (y), 2 (z): the normal is x, κ1 = 2, κ2 = 1, and
+  // by the swap κ1's direction is the eigenvector of κ2's eigenvalue.
+  const Eigen::Matrix3d tensor = Eigen::Vector3d(0, 1, 2).asDiagonal();
+  for (const Eigen::Vector3d& hint : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(3, 0.1, 0)}) {
+    const PrincipalCurvatures p = DecomposeCurvatureTensor(tensor, hint);
+    // With a hint, directions lie in the plane orthogonal to it, here tilted
+    // by atan(0.1 / 3) from the eigenvectors: cos = 0.99944.
+    const double tolerance = hint.isZero() ? 1e-12 : 1e-3;
+    EXPECT_EQ(p.k1, 2);
+    EXPECT_EQ(p.k2, 1);
+    EXPECT_NEAR(std::abs(p.d1.y()), 1, tolerance);
+    EXPECT_NEAR(std::abs(p.d2.z()), 1, tolerance);
+    EXPECT_NEAR(std::abs(p.normal.x()), 1, tolerance);
+    EXPECT_EQ(p.eigenvalues[p.normal_index], 0);
+  }
+  // A cylinder-like tensor, eigenvalues {0, 0, 1}: only the surface normal
+  // tells the normal (y) from the zero-curvature tangent (x).
+  const Eigen::Matrix3d cylinder = Eigen::Vector3d(0, 0, 1).asDiagonal();
+  const PrincipalCurvatures p = DecomposeCurvatureTensor(cylinder, Eigen::Vector3d(0, 2, 0));
+  EXPECT_EQ(p.k1, 1);
+  EXPECT_EQ(p.k2, 0);
+  EXPECT_NEAR(std::abs(p.d1.x()), 1, 1e-12);  // around the axis z
+  EXPECT_NEAR(std::abs(p.d2.z()), 1, 1e-12);
+  EXPECT_NEAR(std::abs(p.normal.y()), 1, 1e-12);
+}
+
+TEST(RegionFaceNormal, PointsAlongTheSurfaceNormal) {
+  const Mesh sphere = Icosphere(3, 1).mesh;
+  const MeshTopology topology = BuildTopology(sphere);
+  const RegionSet regions = BuildRegions(sphere, topology, 0);
+  for (int v = 0; v < sphere.num_vertices(); v += 11) {
+    const auto positions = PositionsOf(regions, v, sphere.positions);
+    const Eigen::Vector3d n = RegionFaceNormal(topology, regions, v, positions.data());
+    EXPECT_GT(n.normalized().dot(sphere.vertex(v)), 0.999);
+  }
+}
+
 TEST(CurvatureTensor, DegenerateGeometryIsReportedNotNaN) {
   ShapeWithCurvature shape = Icosphere(2, 1);
   Mesh& mesh = shape.mesh;
