@@ -9,12 +9,21 @@
 
 namespace cdsp {
 
+namespace {
+
+// β |e| ē ēᵀ = β e eᵀ / |e|: the one expression both evaluation paths use,
+// so that K is the same to the bit with or without the derivative.
+Eigen::Matrix3d EdgeTerm(double beta, const Eigen::Vector3d& e, double length) {
+  return (beta / length) * (e * e.transpose());
+}
+
+}  // namespace
+
 bool EdgeTensorTerm(const Hinge& hinge, Eigen::Matrix3d* term) {
   double beta;
   if (!DihedralAngle(hinge, &beta)) return false;
   const Eigen::Vector3d e = hinge.q - hinge.p;
-  // β |e| ē ēᵀ = β e eᵀ / |e|.
-  *term = (beta / e.norm()) * (e * e.transpose());
+  *term = EdgeTerm(beta, e, e.norm());
   return true;
 }
 
@@ -75,7 +84,7 @@ TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology,
       weighted += fraction * term;
       continue;
     }
-    // The same term as EdgeTensorTerm, from the pieces its derivative needs.
+    // The same term as EdgeTensorTerm, with the pieces its derivative needs.
     const Eigen::Vector3d e = hinge.q - hinge.p;
     const double length2 = e.squaredNorm();
     const double length = std::sqrt(length2);
@@ -84,7 +93,7 @@ TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology,
     if (!DihedralAngleGradient(hinge, &beta, beta_gradient)) return TensorStatus::kDegenerateFace;
     const Eigen::Matrix3d outer = e * e.transpose() / length2;  // ē ēᵀ
     const double inside = fraction * length;                    // |e ∩ B|
-    weighted += beta * inside * outer;
+    weighted += fraction * EdgeTerm(beta, e, length);
 
     for (int j = 0; j < 4; ++j)
       for (int c = 0; c < 3; ++c)

@@ -57,4 +57,26 @@ bool TriangleAreaGradient(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
   return true;
 }
 
+double CornerAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                   const Eigen::Vector3d& c) {
+  const Eigen::Vector3d u = b - a, w = c - a;
+  return std::atan2(u.cross(w).norm(), u.dot(w));
+}
+
+bool CornerAngleGradient(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                         const Eigen::Vector3d& c, double* angle,
+                         Eigen::Vector3d gradient[3]) {
+  const Eigen::Vector3d ab = b - a, ca = a - c;
+  const Eigen::Vector3d m = ab.cross(c - a);
+  const double twice_area = m.norm();
+  const double ab2 = ab.squaredNorm(), ca2 = ca.squaredNorm();
+  if (!(twice_area > 0) || !(ab2 > 0) || !(ca2 > 0)) return false;
+  const Eigen::Vector3d n = m / twice_area;
+  *angle = std::atan2(twice_area, -ab.dot(ca));
+  gradient[1] = ab.cross(n) / ab2;
+  gradient[2] = ca.cross(n) / ca2;
+  gradient[0] = -gradient[1] - gradient[2];
+  return true;
+}
+
 }  // namespace cdsp

@@ -41,6 +41,21 @@ bool TriangleAreaGradient(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                           const Eigen::Vector3d& c, double* area,
                           Eigen::Vector3d gradient[3]);
 
+/// Inner angle of triangle (a, b, c) at a, in [0, π], by atan2 (accurate
+/// near 0 and π).
+double CornerAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                   const Eigen::Vector3d& c);
+
+/// The angle at a and its gradient with respect to a, b, c (paper Eq. 28–30):
+///   ∂α/∂b = (e_ab × n̄) / |e_ab|²,  ∂α/∂c = (e_ca × n̄) / |e_ca|²,
+///   ∂α/∂a = −∂α/∂b − ∂α/∂c,
+/// with e_ab = b − a, e_ca = a − c and n̄ the unit normal of (a, b, c).
+/// Returns false when the triangle has zero area or an edge at a has zero
+/// length.
+bool CornerAngleGradient(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
+                         const Eigen::Vector3d& c, double* angle,
+                         Eigen::Vector3d gradient[3]);
+
 }  // namespace cdsp
 
 #endif  // CDSP_CURVATURE_DISCRETE_GEOMETRY_H_

@@ -286,7 +286,9 @@ void ExpectDerivativeMatches(const Mesh& mesh, double radius, int samples,
     CurvatureTensor plain;
     ASSERT_EQ(EvaluateCurvatureTensor(topology, regions, v, pointers.data(), &plain),
               TensorStatus::kOk);
-    EXPECT_TRUE(plain.matrix.isApprox(tensor.matrix, 1e-14));
+    // The same K to the bit, with or without the derivative.
+    EXPECT_TRUE(plain.matrix == tensor.matrix);
+    EXPECT_EQ(plain.area, tensor.area);
     double largest = 0, error = 0;
     for (int k = 0; k < regions.num_dependencies(v); ++k) {
       for (int c = 0; c < 3; ++c) {

@@ -1,0 +1,116 @@
+#include "residuals/curvature_cost_function.h"
+
+#include <algorithm>
+#include <cmath>
+
+#include "curvature/curvature_edits.h"
+#include "curvature/curvature_tensor.h"
+
+namespace cdsp {
+namespace {
+
+int CountTargets(std::uint8_t mask) {
+  return ((mask & kTargetK1) ? 1 : 0) + ((mask & kTargetK2) ? 1 : 0);
+}
+
+// Central differences over the analytic term's residuals.
+struct CurvatureResidual {
+  explicit CurvatureResidual(std::shared_ptr<const CurvatureCostFunction> cost) : cost(std::move(cost)) {}
+  bool operator()(double const* const* parameters, double* residuals) const {
+    return cost->Evaluate(parameters, residuals, nullptr);
+  }
+  std::shared_ptr<const CurvatureCostFunction> cost;
+};
+
+}  // namespace
+
+CurvatureCostFunction::CurvatureCostFunction(std::shared_ptr<const MeshTopology> topology,
+                                             std::shared_ptr<const RegionSet> regions, int vertex,
+                                             double target_k1, double target_k2, std::uint8_t mask,
+                                             double weight)
+    : topology_(std::move(topology)),
+      regions_(std::move(regions)),
+      vertex_(vertex),
+      target_k1_(target_k1),
+      target_k2_(target_k2),
+      mask_(mask & (kTargetK1 | kTargetK2)),
+      weight_(weight),
+      vertices_(regions_->dependencies_of(vertex),
+                regions_->dependencies_of(vertex) + regions_->num_dependencies(vertex)) {
+  set_num_residuals(CountTargets(mask_));
+  for (std::size_t k = 0; k < vertices_.size(); ++k) mutable_parameter_block_sizes()->push_back(3);
+}
+
+bool CurvatureCostFunction::Evaluate(double const* const* parameters, double* residuals,
+                                     double** jacobians) const {
+  CurvatureTensor tensor;
+  std::vector<Eigen::Matrix3d> derivative;
+  if (EvaluateCurvatureTensor(*topology_, *regions_, vertex_, parameters, &tensor,
+                              jacobians != nullptr ? &derivative : nullptr) != TensorStatus::kOk)
+    return false;
+  const PrincipalCurvatures principal = DecomposeCurvatureTensor(
+      tensor.matrix, RegionFaceNormal(*topology_, *regions_, vertex_, parameters));
+  if (!std::isfinite(principal.k1) || !std::isfinite(principal.k2)) return false;
+  int row = 0;
+  if (mask_ & kTargetK1) residuals[row++] = weight_ * (target_k1_ - principal.k1);
+  if (mask_ & kTargetK2) residuals[row++] = weight_ * (target_k2_ - principal.k2);
+  if (jacobians == nullptr) return true;
+
+  // Which of Eq. 18–20 applies.
+  const Eigen::Vector3d& lambda = principal.eigenvalues;
+  const double scale = lambda.cwiseAbs().maxCoeff();
+  auto meet = [&](int a, int b) {
+    return std::abs(lambda[a] - lambda[b]) <= kEigenvalueMeetTolerance * scale;
+  };
+  const bool umbilic = meet(principal.k1_index, principal.k2_index);
+  const bool k1_meets_normal = !umbilic && meet(principal.k1_index, principal.normal_index);
+  const bool k2_meets_normal = !umbilic && meet(principal.k2_index, principal.normal_index);
+  const Eigen::Vector3d u1 = principal.eigenvectors.col(principal.k1_index);
+  const Eigen::Vector3d u2 = principal.eigenvectors.col(principal.k2_index);
+
+  for (std::size_t k = 0; k < vertices_.size(); ++k) {
+    if (jacobians[k] == nullptr) continue;
+    for (int c = 0; c < 3; ++c) {
+      const Eigen::Matrix3d& dK = derivative[3 * k + c];
+      const double dH = 0.5 * dK.trace();  // Eq. 19
+      double dk1, dk2;
+      if (umbilic) {  // Eq. 20
+        dk1 = dk2 = dH;
+      } else if (k2_meets_normal) {  // cylindric: κ2 from H
+        dk1 = u1.dot(dK * u1);
+        dk2 = 2 * dH - dk1;
+      } else if (k1_meets_normal) {  // cylindric: κ1 from H
+        dk2 = u2.dot(dK * u2);
+        dk1 = 2 * dH - dk2;
+      } else {  // Eq. 18
+        dk1 = u1.dot(dK * u1);
+        dk2 = u2.dot(dK * u2);
+      }
+      int r = 0;
+      if (mask_ & kTargetK1) jacobians[k][3 * r++ + c] = -weight_ * dk1;
+      if (mask_ & kTargetK2) jacobians[k][3 * r++ + c] = -weight_ * dk2;
+    }
+  }
+  return true;
+}
+
+std::unique_ptr<ceres::CostFunction> NumericCurvatureCostFunction(
+    std::shared_ptr<const MeshTopology> topology, std::shared_ptr<const RegionSet> regions,
+    int vertex, double target_k1, double target_k2, std::uint8_t mask, double weight) {
+  auto analytic = std::make_shared<const CurvatureCostFunction>(
+      std::move(topology), std::move(regions), vertex, target_k1, target_k2, mask, weight);
+  auto numeric = std::make_unique<ceres::DynamicNumericDiffCostFunction<CurvatureResidual, ceres::CENTRAL>>(
+      new CurvatureResidual(analytic));
+  for (std::size_t k = 0; k < analytic->vertices().size(); ++k) numeric->AddParameterBlock(3);
+  numeric->SetNumResiduals(analytic->num_residuals());
+  return numeric;
+}
+
+std::vector<double*> CurvatureParameterBlocks(const RegionSet& regions, int vertex, double* positions) {
+  std::vector<double*> blocks;
+  for (int k = 0; k < regions.num_dependencies(vertex); ++k)
+    blocks.push_back(positions + 3 * regions.dependencies_of(vertex)[k]);
+  return blocks;
+}
+
+}  // namespace cdsp

@@ -1,0 +1,469 @@
+// The residual library: analytic Jacobians against Ceres' GradientChecker,
+// the special cases of the curvature derivative, values against the
+// curvature module, and a small solve with analytic and numeric terms.
+#include <ceres/ceres.h>
+#include <gtest/gtest.h>
+
+#include <Eigen/Eigenvalues>
+#include <Eigen/Geometry>
+#include <memory>
+#include <random>
+
+#include "curvature/curvature_edits.h"
+#include "curvature/curvature_field.h"
+#include "curvature/curvature_tensor.h"
+#include "curvature/discrete_geometry.h"
+#include "curvature/procedural_shapes.h"
+#include "io/mesh_io.h"
+#include "residuals/conformal_cost_function.h"
+#include "residuals/curvature_cost_function.h"
+#include "residuals/displacement_cost_function.h"
+#include "residuals/isometric_cost_function.h"
+#include "tests/test_support.h"
+
+namespace cdsp {
+namespace {
+
+// GradientChecker's analytic and numeric (Ridders' extrapolation)
+// Jacobians of `cost` at `parameters`, compared entry by entry relative to
+// the largest entry: Ceres' own per-entry relative error is meaningless for
+// entries that are zero up to rounding (1e-12 against −1e-12 counts as 2).
+double CheckGradient(const ceres::CostFunction& cost, const std::vector<double*>& parameters) {
+  ceres::NumericDiffOptions options;
+  // Ridders starts from 1% of a coordinate's value by default. On a mesh
+  // whose edges are a few percent of its coordinates and whose curvature
+  // derivatives reach 1e4 (bunny_3k), steps that large, and even 1e-4,
+  // give extrapolations off by up to 10% here, while plain central
+  // differences at 1e-5 to 1e-9 agree with each other and with the
+  // Jacobian to 1e-8. From 1e-6 Ridders converges.
+  options.ridders_relative_initial_step_size = 1e-6;
+  const ceres::GradientChecker checker(
+      &cost, static_cast<const std::vector<const ceres::Manifold*>*>(nullptr), options);
+  ceres::GradientChecker::ProbeResults results;
+  checker.Probe(parameters.data(), 1e-6, &results);
+  EXPECT_TRUE(results.return_value) << results.error_log;
+  double largest = 0, error = 0;
+  for (std::size_t k = 0; k < results.jacobians.size(); ++k) {
+    largest = std::max(largest, results.numeric_jacobians[k].cwiseAbs().maxCoeff());
+    error = std::max(error, (results.jacobians[k] - results.numeric_jacobians[k]).cwiseAbs().maxCoeff());
+  }
+  return largest > 0 ? error / largest : error;
+}
+
+struct Scene {
+  Mesh mesh;
+  std::shared_ptr<const MeshTopology> topology;
+  double one_ring = 0;
+};
+
+Scene MakeScene(Mesh mesh, double noise, unsigned seed) {
+  Scene scene;
+  scene.topology = std::make_shared<const MeshTopology>(BuildTopology(mesh));
+  scene.one_ring = AverageOneRingRadius(mesh, *scene.topology);
+  std::mt19937 random(seed);
+  std::normal_distribution<double> jitter(0, noise * scene.one_ring);
+  for (double& x : mesh.positions) x += jitter(random);
+  scene.mesh = std::move(mesh);
+  return scene;
+}
+
+// Smallest gap between the eigenvalues of K(v), relative to the largest.
+double RelativeEigenvalueGap(const MeshTopology& topology, const RegionSet& regions, int v,
+                             const std::vector<double*>& blocks) {
+  std::vector<const double*> pointers(blocks.begin(), blocks.end());
+  CurvatureTensor tensor;
+  if (EvaluateCurvatureTensor(topology, regions, v, pointers.data(), &tensor) != TensorStatus::kOk) return 0;
+  const Eigen::Vector3d l = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(tensor.matrix).eigenvalues();
+  return std::min(l[1] - l[0], l[2] - l[1]) / l.cwiseAbs().maxCoeff();
+}
+
+// Whether central differences of `cost` at steps h and h/10 agree to 1e-7
+// of the largest entry: where they do not, κ bends too sharply over the
+// step (a nearly degenerate triangle nearby, say) for any finite
+// difference to judge a Jacobian to 1e-6.
+bool FiniteDifferencesConverge(const ceres::CostFunction& cost, std::vector<double*> blocks, double h) {
+  const int m = cost.num_residuals();
+  double largest = 0, disagreement = 0;
+  for (double* block : blocks) {
+    for (int c = 0; c < 3; ++c) {
+      double derivative[2][2];
+      for (int s = 0; s < 2; ++s) {
+        const double step = s == 0 ? h : h / 10;
+        const double saved = block[c];
+        double plus[2], minus[2];
+        block[c] = saved + step;
+        cost.Evaluate(blocks.data(), plus, nullptr);
+        block[c] = saved - step;
+        cost.Evaluate(blocks.data(), minus, nullptr);
+        block[c] = saved;
+        for (int r = 0; r < m; ++r) derivative[s][r] = (plus[r] - minus[r]) / (2 * step);
+      }
+      for (int r = 0; r < m; ++r) {
+        largest = std::max(largest, std::abs(derivative[1][r]));
+        disagreement = std::max(disagreement, std::abs(derivative[0][r] - derivative[1][r]));
+      }
+    }
+  }
+  return disagreement <= 1e-7 * largest;
+}
+
+// The Jacobian of `cost` against central differences at step h, relative
+// to the largest entry.
+double CentralDifferenceError(const ceres::CostFunction& cost, std::vector<double*> blocks, double h) {
+  const int m = cost.num_residuals();
+  std::vector<std::vector<double>> storage(blocks.size(), std::vector<double>(3 * m));
+  std::vector<double*> jacobians;
+  for (auto& j : storage) jacobians.push_back(j.data());
+  double residuals[3];
+  EXPECT_TRUE(cost.Evaluate(blocks.data(), residuals, jacobians.data()));
+  double largest = 0, error = 0;
+  for (std::size_t k = 0; k < blocks.size(); ++k) {
+    for (int c = 0; c < 3; ++c) {
+      const double saved = blocks[k][c];
+      double plus[3], minus[3];
+      blocks[k][c] = saved + h;
+      cost.Evaluate(blocks.data(), plus, nullptr);
+      blocks[k][c] = saved - h;
+      cost.Evaluate(blocks.data(), minus, nullptr);
+      blocks[k][c] = saved;
+      for (int r = 0; r < m; ++r) {
+        const double numeric = (plus[r] - minus[r]) / (2 * h);
+        largest = std::max(largest, std::abs(numeric));
+        error = std::max(error, std::abs(numeric - storage[k][3 * r + c]));
+      }
+    }
+  }
+  return error / largest;
+}
+
+// GradientChecker on the curvature term of random vertices with random
+// targets and masks, at generic points: vertices whose eigenvalues are
+// within 5% of each other (near-umbilics, near-cylindric points) are left
+// to the tests of those cases below, and so are points where finite
+// differences do not converge. Returns the worst error over `samples`
+// checked vertices; at most a tenth of the candidates may be skipped.
+//
+// Ceres 2.1's Ridders extrapolation (GradientChecker's numeric reference)
+// is itself off by up to 1.5e-5 at a few bunny_3k vertices, where central
+// differences at 1e-7 ρ̄ agree with the Jacobian to 1e-9. There the
+// central differences are the reference, for at most a tenth of the
+// samples.
+double WorstCurvatureError(Scene& scene, double scale, int samples, unsigned seed) {
+  auto regions = std::make_shared<const RegionSet>(
+      BuildRegions(scene.mesh, *scene.topology, scale * scene.one_ring));
+  std::mt19937 random(seed);
+  std::uniform_int_distribution<int> pick(0, scene.mesh.num_vertices() - 1);
+  std::uniform_real_distribution<double> target(-2, 2);
+  const std::uint8_t masks[] = {kTargetK1 | kTargetK2, kTargetK1, kTargetK2};
+  double worst = 0;
+  int checked = 0, rough = 0, second_reference = 0;
+  for (int attempt = 0; checked < samples && attempt < 50 * samples; ++attempt) {
+    const int v = pick(random);
+    if (regions->num_dependencies(v) == 0) continue;
+    const std::vector<double*> blocks = CurvatureParameterBlocks(*regions, v, scene.mesh.positions.data());
+    if (RelativeEigenvalueGap(*scene.topology, *regions, v, blocks) < 0.05) continue;
+    const CurvatureCostFunction cost(scene.topology, regions, v, target(random), target(random),
+                                     masks[checked % 3], 0.7);
+    if (!FiniteDifferencesConverge(cost, blocks, 1e-5 * scene.one_ring)) {
+      ++rough;
+      continue;
+    }
+    double error = CheckGradient(cost, blocks);
+    if (error > 1e-6) {
+      ++second_reference;
+      error = CentralDifferenceError(cost, blocks, 1e-7 * scene.one_ring);
+    }
+    worst = std::max(worst, error);
+    ++checked;
+  }
+  EXPECT_EQ(checked, samples);
+  EXPECT_LE(rough, samples / 10);
+  EXPECT_LE(second_reference, samples / 10);
+  return worst;
+}
+
+TEST(CurvatureCostFunction, GradientCheckOnProceduralMeshes) {
+  std::vector<std::pair<const char*, Scene>> scenes;
+  scenes.emplace_back("icosphere", MakeScene(Icosphere(3, 1).mesh, 0.2, 1));  // umbilic unless perturbed
+  scenes.emplace_back("torus", MakeScene(Torus(3, 1, 40, 16).mesh, 0.05, 2));
+  scenes.emplace_back("cylinder", MakeScene(OpenCylinder(1, 2, 24, 8).mesh, 0.05, 3));
+  scenes.emplace_back("height field", MakeScene(HeightField(GaussianBump(0.5, 0.5), 1.5, 20).mesh, 0.05, 4));
+  for (auto& [name, scene] : scenes) {
+    for (double scale : {0.0, 2.0, 4.0}) {
+      SCOPED_TRACE(std::string(name) + " at " + std::to_string(scale));
+      EXPECT_LE(WorstCurvatureError(scene, scale, 30, 5), 1e-6);
+    }
+  }
+}
+
+TEST(CurvatureCostFunction, GradientCheckOnRealMeshes) {
+  for (const char* name : {"bunny_3k.off", "fandisk.obj"}) {
+    Scene scene = MakeScene(ReadMesh(testing::SharedMesh(name)), 0.02, 6);
+    for (double scale : {0.0, 2.0, 4.0}) {
+      SCOPED_TRACE(std::string(name) + " at " + std::to_string(scale));
+      EXPECT_LE(WorstCurvatureError(scene, scale, 20, 7), 1e-6);
+    }
+  }
+}
+
+TEST(CurvatureCostFunction, ValueIsTheCurvatureModulesToTheBit) {
+  Scene scene = MakeScene(ReadMesh(testing::SharedMesh("bunny_3k.off")), 0, 0);
+  for (double scale : {0.0, 2.0}) {
+    auto regions = std::make_shared<const RegionSet>(
+        BuildRegions(scene.mesh, *scene.topology, scale * scene.one_ring));
+    const CurvatureField field = ComputeCurvatureField(scene.mesh, *scene.topology, *regions);
+    for (int v = 0; v < scene.mesh.num_vertices(); v += 13) {
+      // Target 0, weight 1: the residuals are −κ1, −κ2 exactly.
+      const CurvatureCostFunction cost(scene.topology, regions, v, 0, 0, kTargetK1 | kTargetK2, 1);
+      const std::vector<double*> blocks = CurvatureParameterBlocks(*regions, v, scene.mesh.positions.data());
+      double residuals[2], with_jacobian[2];
+      ASSERT_TRUE(cost.Evaluate(blocks.data(), residuals, nullptr));
+      std::vector<std::vector<double>> storage(blocks.size(), std::vector<double>(6));
+      std::vector<double*> jacobians;
+      for (auto& j : storage) jacobians.push_back(j.data());
+      ASSERT_TRUE(cost.Evaluate(blocks.data(), with_jacobian, jacobians.data()));
+      EXPECT_EQ(-residuals[0], field.k1[v]);
+      EXPECT_EQ(-residuals[1], field.k2[v]);
+      EXPECT_EQ(with_jacobian[0], residuals[0]);
+      EXPECT_EQ(with_jacobian[1], residuals[1]);
+    }
+  }
+}
+
+TEST(CurvatureCostFunction, NullJacobiansAndDegenerateGeometry) {
+  Scene scene = MakeScene(Icosphere(2, 1).mesh, 0.02, 8);
+  auto regions = std::make_shared<const RegionSet>(BuildRegions(scene.mesh, *scene.topology, 0));
+  const CurvatureCostFunction cost(scene.topology, regions, 0, 1, 1, kTargetK1 | kTargetK2, 1);
+  std::vector<double*> blocks = CurvatureParameterBlocks(*regions, 0, scene.mesh.positions.data());
+  // Only some blocks want a Jacobian.
+  std::vector<std::vector<double>> storage(blocks.size(), std::vector<double>(6, -7));
+  std::vector<double*> jacobians(blocks.size(), nullptr);
+  jacobians[1] = storage[1].data();
+  double residuals[2];
+  ASSERT_TRUE(cost.Evaluate(blocks.data(), residuals, jacobians.data()));
+  EXPECT_NE(storage[1][0], -7);
+  EXPECT_EQ(storage[0][0], -7);
+  // A face collapsed to a line: false, no NaN.
+  const auto face = scene.mesh.faces[scene.topology->vertex_faces[scene.topology->vertex_face_offsets[0]]];
+  scene.mesh.vertex(face[0]) = scene.mesh.vertex(face[1]);
+  residuals[0] = residuals[1] = 5;
+  EXPECT_FALSE(cost.Evaluate(blocks.data(), residuals, jacobians.data()));
+}
+
+// Row of ∂κ/∂x (one principal curvature) for every dependency, as one
+// vector, from the analytic Jacobian.
+Eigen::VectorXd AnalyticRow(const CurvatureCostFunction& cost, std::vector<double*> blocks, int row) {
+  const int n = static_cast<int>(blocks.size());
+  std::vector<std::vector<double>> storage(n, std::vector<double>(3 * cost.num_residuals()));
+  std::vector<double*> jacobians;
+  for (auto& j : storage) jacobians.push_back(j.data());
+  double residuals[2];
+  EXPECT_TRUE(cost.Evaluate(blocks.data(), residuals, jacobians.data()));
+  Eigen::VectorXd gradient(3 * n);
+  for (int k = 0; k < n; ++k)
+    for (int c = 0; c < 3; ++c) gradient[3 * k + c] = -storage[k][3 * row + c];  // weight 1: −∂r = ∂κ
+  return gradient;
+}
+
+// Central differences of f(K) over every dependency coordinate.
+template <typename F>
+Eigen::VectorXd NumericGradientOfTensor(const MeshTopology& topology, const RegionSet& regions, int v,
+                                        std::vector<double>& positions, double h, F f) {
+  const int n = regions.num_dependencies(v);
+  std::vector<double*> blocks = CurvatureParameterBlocks(regions, v, positions.data());
+  std::vector<const double*> pointers(blocks.begin(), blocks.end());
+  Eigen::VectorXd gradient(3 * n);
+  for (int k = 0; k < n; ++k) {
+    for (int c = 0; c < 3; ++c) {
+      const double saved = blocks[k][c];
+      CurvatureTensor plus, minus;
+      blocks[k][c] = saved + h;
+      EvaluateCurvatureTensor(topology, regions, v, pointers.data(), &plus);
+      blocks[k][c] = saved - h;
+      EvaluateCurvatureTensor(topology, regions, v, pointers.data(), &minus);
+      blocks[k][c] = saved;
+      gradient[3 * k + c] = (f(plus.matrix) - f(minus.matrix)) / (2 * h);
+    }
+  }
+  return gradient;
+}
+
+TEST(CurvatureCostFunction, CylindricPointsTakeTheOtherCurvatureFromTheMeanCurvature) {
+  // On an exact cylinder κ2's eigenvalue and the normal's are both zero:
+  // κ2 is not differentiable there. The derivative used is Eq. 19's:
+  // ∂κ2 = 2 ∂H − ∂κ1 = ∂(trace K − κ1), the derivative of the sum of the two
+  // eigenvalues that meet, which is smooth. It must match central
+  // differences of that sum, and κ1 (distinct) keeps Eq. 18.
+  Mesh cylinder = OpenCylinder(1, 2, 24, 8).mesh;
+  const auto topology = std::make_shared<const MeshTopology>(BuildTopology(cylinder));
+  const auto regions = std::make_shared<const RegionSet>(BuildRegions(cylinder, *topology, 0));
+  const int v = 4 * 24 + 5;  // a middle ring vertex
+  const CurvatureCostFunction cost(topology, regions, v, 0, 0, kTargetK1 | kTargetK2, 1);
+  const std::vector<double*> blocks = CurvatureParameterBlocks(*regions, v, cylinder.positions.data());
+  const Eigen::VectorXd dk1 = AnalyticRow(cost, blocks, 0);
+  const Eigen::VectorXd dk2 = AnalyticRow(cost, blocks, 1);
+  const double h = 1e-6;
+  auto largest_eigenvalue = [](const Eigen::Matrix3d& K) {
+    return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(K).eigenvalues()[2];
+  };
+  auto pair_sum = [&](const Eigen::Matrix3d& K) { return K.trace() - largest_eigenvalue(K); };
+  const Eigen::VectorXd numeric_k1 =
+      NumericGradientOfTensor(*topology, *regions, v, cylinder.positions, h, largest_eigenvalue);
+  const Eigen::VectorXd numeric_pair = NumericGradientOfTensor(*topology, *regions, v, cylinder.positions, h, pair_sum);
+  EXPECT_LE((dk1 - numeric_k1).cwiseAbs().maxCoeff(), 1e-6 * numeric_k1.cwiseAbs().maxCoeff());
+  EXPECT_LE((dk2 - numeric_pair).cwiseAbs().maxCoeff(), 1e-6 * numeric_pair.cwiseAbs().maxCoeff());
+  EXPECT_GT(dk2.norm(), 0);
+}
+
+TEST(CurvatureCostFunction, UmbilicsTakeBothCurvaturesFromTheMeanCurvature) {
+  // At an umbilic κ1 = κ2 and neither is differentiable. Both rows are ∂H
+  // with H = ½ trace K (Eq. 20): the average of the derivatives of the two
+  // eigenvalues that meet, plus half the normal eigenvalue's derivative.
+  // A vertex of an icosphere's valence-5 vertex is an exact umbilic by
+  // symmetry.
+  Mesh sphere = Icosphere(2, 1).mesh;
+  const auto topology = std::make_shared<const MeshTopology>(BuildTopology(sphere));
+  const auto regions = std::make_shared<const RegionSet>(BuildRegions(sphere, *topology, 0));
+  const int v = 0;  // an original icosahedron vertex: five-fold symmetric
+  const CurvatureCostFunction cost(topology, regions, v, 0, 0, kTargetK1 | kTargetK2, 1);
+  const std::vector<double*> blocks = CurvatureParameterBlocks(*regions, v, sphere.positions.data());
+  const Eigen::VectorXd dk1 = AnalyticRow(cost, blocks, 0);
+  const Eigen::VectorXd dk2 = AnalyticRow(cost, blocks, 1);
+  EXPECT_EQ(dk1, dk2);
+  const Eigen::VectorXd numeric_h = NumericGradientOfTensor(
+      *topology, *regions, v, sphere.positions, 1e-6, [](const Eigen::Matrix3d& K) { return 0.5 * K.trace(); });
+  EXPECT_LE((dk1 - numeric_h).cwiseAbs().maxCoeff(), 1e-6 * numeric_h.cwiseAbs().maxCoeff());
+  // The average of ∂κ1 and ∂κ2 (the two largest eigenvalues' sum is smooth
+  // at the umbilic) differs from ∂H by half the normal eigenvalue's
+  // derivative, which is small next to the curvature's.
+  auto curvature_sum = [](const Eigen::Matrix3d& K) {
+    const Eigen::Vector3d l = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(K).eigenvalues();
+    return 0.5 * (l[1] + l[2]);
+  };
+  const Eigen::VectorXd average =
+      NumericGradientOfTensor(*topology, *regions, v, sphere.positions, 1e-6, curvature_sum);
+  EXPECT_LE((dk1 - average).norm(), 0.15 * average.norm());
+}
+
+TEST(MetricCostFunctions, GradientCheck) {
+  std::mt19937 random(9);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  for (int trial = 0; trial < 50; ++trial) {
+    double a[3], b[3], c[3];
+    for (double* p : {a, b, c})
+      for (int k = 0; k < 3; ++k) p[k] = uniform(random);
+    const ConformalCostFunction conformal({1.0, 0.9, 1.2}, 0.8);
+    EXPECT_LE(CheckGradient(conformal, {a, b, c}), 1e-6) << trial;
+    const IsometricCostFunction isometric(0.7, 1.3);
+    EXPECT_LE(CheckGradient(isometric, {a, b}), 1e-6) << trial;
+    const DisplacementCostFunction displacement({0.1, 0.2, 0.3}, 2.0);
+    EXPECT_LE(CheckGradient(displacement, {a}), 1e-6) << trial;
+  }
+}
+
+TEST(MetricCostFunctions, ValuesAndDegenerateInput) {
+  double a[3] = {0, 0, 0}, b[3] = {1, 0, 0}, c[3] = {0, 1, 0};
+  const double* face[] = {a, b, c};
+  double r[3];
+  const double pi = 3.14159265358979323846;
+  ASSERT_TRUE(ConformalCostFunction({pi / 2, pi / 4, pi / 4}, 2).Evaluate(face, r, nullptr));
+  EXPECT_NEAR(r[0], 0, 1e-15);
+  EXPECT_NEAR(r[1], 0, 1e-15);
+  ASSERT_TRUE(ConformalCostFunction({pi / 3, pi / 3, pi / 3}, 2).Evaluate(face, r, nullptr));
+  EXPECT_NEAR(r[0], 2 * (pi / 3 - pi / 2), 1e-15);
+  const double* edge[] = {a, b};
+  ASSERT_TRUE(IsometricCostFunction(2, 3).Evaluate(edge, r, nullptr));
+  EXPECT_DOUBLE_EQ(r[0], 3 * (1 - 0.5));
+  const double* vertex[] = {b};
+  ASSERT_TRUE(DisplacementCostFunction({0.5, 0, 0}, 2).Evaluate(vertex, r, nullptr));
+  EXPECT_EQ(r[0], 1);
+  // Collapsed input: false.
+  const double* flat[] = {a, b, b};
+  EXPECT_FALSE(ConformalCostFunction({1, 1, 1}, 1).Evaluate(flat, r, nullptr));
+  const double* zero[] = {a, a};
+  EXPECT_FALSE(IsometricCostFunction(1, 1).Evaluate(zero, r, nullptr));
+}
+
+TEST(NumericTwins, SameResidualsAsTheAnalyticTerms) {
+  double a[3] = {0.1, 0.2, 0}, b[3] = {1, 0.1, 0.2}, c[3] = {0.2, 1.1, -0.1};
+  const double* face[] = {a, b, c};
+  double analytic[3], numeric[3];
+  ConformalCostFunction({1, 1, 1}, 0.5).Evaluate(face, analytic, nullptr);
+  NumericConformalCostFunction({1, 1, 1}, 0.5)->Evaluate(face, numeric, nullptr);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(analytic[k], numeric[k]);
+  Scene scene = MakeScene(Torus(3, 1, 20, 10).mesh, 0.05, 10);
+  auto regions = std::make_shared<const RegionSet>(BuildRegions(scene.mesh, *scene.topology, 0));
+  const std::vector<double*> blocks = CurvatureParameterBlocks(*regions, 7, scene.mesh.positions.data());
+  CurvatureCostFunction(scene.topology, regions, 7, 1, 0, kTargetK1 | kTargetK2, 1).Evaluate(blocks.data(), analytic, nullptr);
+  NumericCurvatureCostFunction(scene.topology, regions, 7, 1, 0, kTargetK1 | kTargetK2, 1)
+      ->Evaluate(blocks.data(), numeric, nullptr);
+  EXPECT_EQ(analytic[0], numeric[0]);
+  EXPECT_EQ(analytic[1], numeric[1]);
+}
+
+// A small reconstruction: pull a torus patch toward κ × 0.8 with conformal
+// and displacement terms, once with analytic and once with numeric
+// Jacobians.
+ceres::Solver::Summary SolveSmallProblem(bool analytic, std::vector<double>* positions) {
+  const Mesh torus = Torus(3, 1, 24, 12).mesh;
+  *positions = torus.positions;
+  const auto topology = std::make_shared<const MeshTopology>(BuildTopology(torus));
+  const auto regions = std::make_shared<const RegionSet>(BuildRegions(torus, *topology, 0));
+  const CurvatureField field = ComputeCurvatureField(torus, *topology, *regions);
+  ceres::Problem::Options problem_options;
+  ceres::Problem problem(problem_options);
+  for (int v = 0; v < torus.num_vertices(); ++v) {
+    const double w = std::sqrt(field.area[v]);
+    std::vector<double*> blocks = CurvatureParameterBlocks(*regions, v, positions->data());
+    const double t1 = 0.8 * field.k1[v], t2 = 0.8 * field.k2[v];
+    ceres::CostFunction* cost =
+        analytic ? static_cast<ceres::CostFunction*>(
+                       new CurvatureCostFunction(topology, regions, v, t1, t2, kTargetK1 | kTargetK2, w))
+                 : NumericCurvatureCostFunction(topology, regions, v, t1, t2, kTargetK1 | kTargetK2, w).release();
+    problem.AddResidualBlock(cost, nullptr, blocks);
+    const std::array<double, 3> reference = {torus.positions[3 * v], torus.positions[3 * v + 1],
+                                             torus.positions[3 * v + 2]};
+    problem.AddResidualBlock(analytic ? static_cast<ceres::CostFunction*>(new DisplacementCostFunction(reference, 0.05))
+                                      : NumericDisplacementCostFunction(reference, 0.05).release(),
+                             nullptr, positions->data() + 3 * v);
+  }
+  for (const auto& f : torus.faces) {
+    std::array<double, 3> angles;
+    for (int j = 0; j < 3; ++j)
+      angles[j] = CornerAngle(torus.vertex(f[j]), torus.vertex(f[(j + 1) % 3]), torus.vertex(f[(j + 2) % 3]));
+    const double w = std::sqrt(TriangleArea(torus.vertex(f[0]), torus.vertex(f[1]), torus.vertex(f[2])));
+    problem.AddResidualBlock(analytic ? static_cast<ceres::CostFunction*>(new ConformalCostFunction(angles, w))
+                                      : NumericConformalCostFunction(angles, w).release(),
+                             nullptr, positions->data() + 3 * f[0], positions->data() + 3 * f[1],
+                             positions->data() + 3 * f[2]);
+  }
+  ceres::Solver::Options options;
+  options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
+  options.max_num_iterations = 10;
+  options.function_tolerance = 1e-10;
+  options.gradient_tolerance = 1e-12;
+  options.parameter_tolerance = 1e-12;
+  ceres::Solver::Summary summary;
+  ceres::Solve(options, &problem, &summary);
+  return summary;
+}
+
+TEST(ResidualLibrary, AnalyticAndNumericSolvesReachTheSameMinimum) {
+  std::vector<double> analytic_positions, numeric_positions;
+  const ceres::Solver::Summary analytic = SolveSmallProblem(true, &analytic_positions);
+  const ceres::Solver::Summary numeric = SolveSmallProblem(false, &numeric_positions);
+  ASSERT_TRUE(analytic.IsSolutionUsable());
+  ASSERT_TRUE(numeric.IsSolutionUsable());
+  EXPECT_LT(analytic.final_cost, 0.5 * analytic.initial_cost);
+  // Same minimum: costs within 1e-6 relative, positions within 1e-5 of the
+  // torus' size (central differences carry ~1e-8 relative Jacobian error).
+  EXPECT_NEAR(analytic.final_cost, numeric.final_cost, 1e-6 * numeric.final_cost);
+  double difference = 0;
+  for (std::size_t i = 0; i < analytic_positions.size(); ++i)
+    difference = std::max(difference, std::abs(analytic_positions[i] - numeric_positions[i]));
+  EXPECT_LT(difference, 1e-5 * 4);
+  EXPECT_LE(analytic.iterations.size(), numeric.iterations.size());
+}
+
+}  // namespace
+}  // namespace cdsp
