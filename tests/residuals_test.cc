@@ -377,6 +377,16 @@ TEST(MetricCostFunctions, ValuesAndDegenerateInput) {
   const double* vertex[] = {b};
   ASSERT_TRUE(DisplacementCostFunction({0.5, 0, 0}, 2).Evaluate(vertex, r, nullptr));
   EXPECT_EQ(r[0], 1);
+  // Jacobians for some blocks only.
+  double j1[9] = {0}, j_edge[3] = {0};
+  double* some[] = {nullptr, j1, nullptr};
+  ASSERT_TRUE(ConformalCostFunction({1, 1, 1}, 1).Evaluate(face, r, some));
+  EXPECT_NE(j1[0] * j1[0] + j1[1] * j1[1] + j1[4] * j1[4], 0);
+  double* edge_jacobians[] = {nullptr, j_edge};
+  ASSERT_TRUE(IsometricCostFunction(2, 3).Evaluate(edge, r, edge_jacobians));
+  EXPECT_DOUBLE_EQ(j_edge[0], -3.0 / 2);
+  double* none[] = {nullptr};
+  EXPECT_TRUE(DisplacementCostFunction({0, 0, 0}, 1).Evaluate(vertex, r, none));
   // Collapsed input: false.
   const double* flat[] = {a, b, b};
   EXPECT_FALSE(ConformalCostFunction({1, 1, 1}, 1).Evaluate(flat, r, nullptr));
