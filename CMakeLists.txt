@@ -24,11 +24,12 @@ include(CdspTestData)
 add_subdirectory(curvature)
 add_subdirectory(io)
 add_subdirectory(residuals)
+add_subdirectory(solver)
 
 # Umbrella target: everything the library offers.
 add_library(cdsp INTERFACE)
 add_library(cdsp::cdsp ALIAS cdsp)
-target_link_libraries(cdsp INTERFACE cdsp::curvature cdsp::io cdsp::residuals)
+target_link_libraries(cdsp INTERFACE cdsp::curvature cdsp::io cdsp::residuals cdsp::solver)
 install(TARGETS cdsp EXPORT cdspTargets)
 
 if(CDSP_BUILD_EXAMPLES)

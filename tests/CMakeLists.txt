@@ -25,6 +25,7 @@ set(suites
   mesh_validation_test.cc
   procedural_shapes_test.cc
   real_meshes_test.cc
+  reconstruction_test.cc
   residuals_test.cc
   topology_regions_test.cc)
 if(CDSP_BUILD_EXAMPLES)

@@ -1,0 +1,132 @@
+#ifndef CDSP_SOLVER_RECONSTRUCTION_H_
+#define CDSP_SOLVER_RECONSTRUCTION_H_
+
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "curvature/curvature_edits.h"
+#include "curvature/errors.h"
+#include "curvature/mesh.h"
+
+namespace cdsp {
+
+/// A reconstruction that did not produce a usable shape: Ceres failed, the
+/// positions became NaN, or faces collapsed or flipped. Never returned as a
+/// result.
+class SolverError : public Error {
+ public:
+  explicit SolverError(const std::string& message) : Error(message) {}
+};
+
+/// Which metric term keeps the triangles in shape (paper §3.2).
+enum class MetricTerm {
+  kConformal,  ///< inner angles (Eq. 7): the shape may scale
+  kIsometric,  ///< edge lengths (Eq. 6): lengths and areas kept too
+};
+
+enum class JacobianMode { kAnalytic, kNumeric };
+
+/// One line of progress: after every Levenberg–Marquardt iteration and
+/// after every outer (metric evolution) iteration.
+struct ProgressEvent {
+  bool outer = false;  ///< true: an outer iteration finished
+  int outer_iteration = 0;
+  int lm_iteration = 0;
+  double cost = 0;
+  double step_norm = 0;
+  double sigma = 0;    ///< overall σ after the outer iteration (outer events)
+  double seconds = 0;  ///< since the start of the reconstruction
+};
+
+/// How the reconstruction runs. The energy is (paper Eq. 9, with the metric
+/// term chosen by `metric`)
+///   E = ½ (k_c E_c + k_metric E_metric + k_d E_d),
+/// and the weights are made free of the mesh's size and resolution:
+///   k_c = curvature_weight,
+///   k_metric = metric_weight / S,
+///   k_d = displacement_weight / (n S),
+/// with S the reference shape's total area and n its number of referenced
+/// vertices (E_c and E_metric are area integrals, E_d a plain sum over
+/// vertices). Scaling a mesh by s scales the solution by s.
+struct ReconstructionOptions {
+  double curvature_weight = 1;
+  double metric_weight = 100;
+  double displacement_weight = 1;
+  MetricTerm metric = MetricTerm::kConformal;
+
+  /// Metric evolution (§4): after each converged solve the reference angles,
+  /// lengths, positions and areas are reset to the new shape and the solve
+  /// repeats, up to this many solves, stopping early when σ gains less than
+  /// `min_sigma_gain`. A solve that lowers σ is undone and ends the loop.
+  int max_outer_iterations = 4;
+  double min_sigma_gain = 1e-3;
+
+  /// Levenberg–Marquardt per outer iteration, with the convergence test of
+  /// Eq. 14 mapped onto Ceres: function_tolerance = ε (Ceres' relative
+  /// change of the cost, Eq. 14's first test), parameter_tolerance = ε
+  /// (relative step), and gradient_tolerance = ε² (1 + F0), F0 the initial
+  /// cost. Eq. 14's gradient bound ε^(1/3) (1 + F) is too loose for Ceres'
+  /// absolute gradient test with residuals weighted by sqrt(area): it ends
+  /// each solve after one step (measured: a unit sphere with κ → 0.5 reached
+  /// radius 1.77, σ 0.983, in 3 LM iterations; with ε², radius 1.995,
+  /// σ 0.9998, in 10).
+  int max_lm_iterations = 50;
+  double epsilon = 1e-6;
+  int threads = 0;  ///< 0: all cores
+  JacobianMode jacobian = JacobianMode::kAnalytic;
+
+  /// Called for every ProgressEvent when set (the library prints nothing).
+  std::function<void(const ProgressEvent&)> progress;
+};
+
+/// What happened, for the report.
+struct ReconstructionReport {
+  std::vector<double> sigma_per_scale;  ///< in the order of the targets
+  double sigma = 0;                     ///< overall (Eq. 16)
+  double initial_sigma = 0;             ///< before any solve: 0
+  std::vector<double> sigma_per_outer_iteration;
+  int outer_iterations = 0;
+  int lm_iterations = 0;
+  /// Energies per term (½ k Σ, as Ceres' cost) before the first and after
+  /// the last solve.
+  double curvature_energy_before = 0, curvature_energy_after = 0;
+  double metric_energy_before = 0, metric_energy_after = 0;
+  double displacement_energy_before = 0, displacement_energy_after = 0;
+  /// Inner angles, original against result, in degrees.
+  double angle_change_rms_degrees = 0;
+  double angle_change_max_degrees = 0;
+  /// Largest vertex displacement divided by the bounding-box diagonal.
+  double max_displacement_relative = 0;
+  int flipped_faces = 0;
+  int degenerate_faces = 0;
+  double jacobian_seconds = 0;
+  double residual_seconds = 0;
+  double linear_solver_seconds = 0;
+  double total_seconds = 0;
+  double peak_memory_mb = 0;
+  int fixed_vertices = 0;
+  int free_vertices = 0;
+};
+
+struct ReconstructionResult {
+  Mesh mesh;  ///< same vertices and faces as the input, new positions
+  ReconstructionReport report;
+};
+
+/// Rebuilds the surface whose curvatures best match `targets` (paper §4):
+/// Levenberg–Marquardt with sparse normal Cholesky (CHOLMOD) on one
+/// parameter block per vertex, the curvature terms of every scale with
+/// targets, the metric and displacement terms, `fixed` vertices held
+/// constant (their positions are bit-identical in the result), inside the
+/// metric-evolution loop. Unreferenced vertices stay where they are.
+///
+/// Throws InvalidInputError for an invalid mesh or targets that do not fit
+/// it, and SolverError when no usable shape results.
+ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targets,
+                                 const std::vector<bool>& fixed,
+                                 const ReconstructionOptions& options = {});
+
+}  // namespace cdsp
+
+#endif  // CDSP_SOLVER_RECONSTRUCTION_H_

@@ -1,0 +1,175 @@
+// The reconstruction solver on shapes whose answer is known.
+#include "solver/reconstruction.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <cmath>
+
+#include "curvature/curvature_field.h"
+#include "curvature/procedural_shapes.h"
+#include "io/mesh_io.h"
+#include "io/mesh_statistics.h"
+#include "tests/test_support.h"
+
+namespace cdsp {
+namespace {
+
+TargetField CurrentCurvature(const Mesh& mesh) {
+  const MeshTopology topology = BuildTopology(mesh);
+  return TargetsFromField(ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, 0)));
+}
+
+std::vector<bool> NoneFixed(const Mesh& mesh) { return std::vector<bool>(mesh.num_vertices(), false); }
+
+double TotalArea(const Mesh& mesh) { return ComputeMeshStatistics(mesh).total_area; }
+
+TEST(Reconstruct, SphereWithConstantCurvatureTakesItsRadius) {
+  // κ → 1/2 on a unit sphere: a sphere of radius 2. The estimator's own
+  // bias on this mesh (≈1% at the valence-5 vertices) bounds how exactly.
+  const Mesh sphere = Icosphere(3, 1).mesh;
+  TargetField targets = CurrentCurvature(sphere);
+  SetCurvature(targets, 0.5);
+  const ReconstructionResult result = Reconstruct(sphere, {targets}, NoneFixed(sphere));
+  double radius = 0;
+  for (int v = 0; v < sphere.num_vertices(); ++v) radius += result.mesh.vertex(v).norm() / sphere.num_vertices();
+  EXPECT_NEAR(radius, 2, 0.02);
+  EXPECT_GT(result.report.sigma, 0.999);
+  EXPECT_LT(result.report.angle_change_rms_degrees, 0.1);  // a sphere scaled, not reshaped
+  EXPECT_EQ(result.report.flipped_faces, 0);
+}
+
+TEST(Reconstruct, HemisphereHalvedConformalKeepsAnglesIsometricKeepsArea) {
+  // Paper Figure 4. Both meet the targets; the conformal term lets areas
+  // grow and keeps the angles, the isometric one keeps lengths (so area)
+  // and pays in angles. (A conformal solution need not be a uniform
+  // scaling: caps of different opening are conformally equivalent, and
+  // the displacement term favours the nearer one.)
+  const Mesh hemisphere = ReadMesh(testing::SharedMesh("hemisphere.off"));
+  TargetField targets = CurrentCurvature(hemisphere);
+  ScaleCurvature(targets, 0.5);
+  ReconstructionOptions conformal;
+  conformal.metric = MetricTerm::kConformal;
+  ReconstructionOptions isometric;
+  isometric.metric = MetricTerm::kIsometric;
+  const ReconstructionResult a = Reconstruct(hemisphere, {targets}, NoneFixed(hemisphere), conformal);
+  const ReconstructionResult b = Reconstruct(hemisphere, {targets}, NoneFixed(hemisphere), isometric);
+  const double area = TotalArea(hemisphere);
+  EXPECT_GT(a.report.sigma, 0.99);
+  EXPECT_GT(b.report.sigma, 0.99);
+  EXPECT_GT(TotalArea(a.mesh), 1.2 * area);       // measured 1.28
+  EXPECT_LT(a.report.angle_change_rms_degrees, 1);  // measured 0.51
+  EXPECT_NEAR(TotalArea(b.mesh), area, 0.02 * area);  // measured 0.993
+  EXPECT_GT(b.report.angle_change_rms_degrees, 3);    // measured 6.0
+}
+
+TEST(Reconstruct, FlatteningABumpWithItsBoundaryFixed) {
+  // κ1, κ2 → 0 on a Gaussian bump whose boundary is held: it flattens.
+  const Mesh bump = HeightField(GaussianBump(0.3, 0.5), 1.5, 24).mesh;
+  TargetField targets = CurrentCurvature(bump);
+  SetCurvature(targets, 0, {Which::kK1});
+  SetCurvature(targets, 0, {Which::kK2});
+  std::vector<bool> fixed(bump.num_vertices(), false);
+  const MeshTopology topology = BuildTopology(bump);
+  for (int v = 0; v < bump.num_vertices(); ++v) fixed[v] = topology.boundary_vertex[v];
+  const ReconstructionResult result = Reconstruct(bump, {targets}, fixed);
+  double before = 0, after = 0;
+  for (int v = 0; v < bump.num_vertices(); ++v) {
+    before = std::max(before, bump.vertex(v).z());
+    after = std::max(after, result.mesh.vertex(v).z());
+  }
+  EXPECT_LT(after, 0.5 * before);
+  EXPECT_GT(result.report.sigma, 0.5);
+}
+
+TEST(Reconstruct, FixedVerticesStayBitIdentical) {
+  const Mesh bunny = ReadMesh(testing::SharedMesh("bunny_3k.off"));
+  TargetField targets = CurrentCurvature(bunny);
+  ScaleCurvature(targets, 0.7);
+  std::vector<bool> fixed(bunny.num_vertices(), false);
+  double low = 1e300;
+  for (int v = 0; v < bunny.num_vertices(); ++v) low = std::min(low, bunny.vertex(v).y());
+  int count = 0;
+  for (int v = 0; v < bunny.num_vertices(); ++v) {
+    fixed[v] = bunny.vertex(v).y() < low + 0.01;
+    count += fixed[v];
+  }
+  ReconstructionOptions options;
+  options.max_outer_iterations = 2;
+  const ReconstructionResult result = Reconstruct(bunny, {targets}, fixed, options);
+  ASSERT_GT(count, 10);
+  EXPECT_EQ(result.report.fixed_vertices, count);
+  for (int v = 0; v < bunny.num_vertices(); ++v) {
+    if (!fixed[v]) continue;
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(result.mesh.positions[3 * v + c], bunny.positions[3 * v + c]);
+  }
+  EXPECT_NE(result.mesh.positions, bunny.positions);
+  // σ never falls from one outer iteration to the next.
+  const auto& sigmas = result.report.sigma_per_outer_iteration;
+  for (std::size_t k = 1; k < sigmas.size(); ++k) EXPECT_GE(sigmas[k], sigmas[k - 1]);
+}
+
+TEST(Reconstruct, ScalingTheMeshScalesTheResult) {
+  // The default weights are free of the mesh's size: ×1000 in, ×1000 out.
+  const Mesh sphere = Icosphere(2, 1).mesh;
+  Mesh big = sphere;
+  for (double& x : big.positions) x *= 1000;
+  TargetField small_targets = CurrentCurvature(sphere);
+  ScaleCurvature(small_targets, 0.8, {Which::kK1});
+  TargetField big_targets = CurrentCurvature(big);
+  ScaleCurvature(big_targets, 0.8, {Which::kK1});
+  ReconstructionOptions options;
+  options.threads = 1;
+  const ReconstructionResult a = Reconstruct(sphere, {small_targets}, NoneFixed(sphere), options);
+  const ReconstructionResult b = Reconstruct(big, {big_targets}, NoneFixed(big), options);
+  EXPECT_NEAR(a.report.sigma, b.report.sigma, 1e-6);
+  double worst = 0;
+  for (std::size_t i = 0; i < sphere.positions.size(); ++i)
+    worst = std::max(worst, std::abs(b.mesh.positions[i] / 1000 - a.mesh.positions[i]));
+  EXPECT_LT(worst, 1e-6);
+}
+
+TEST(Reconstruct, OneThreadRunsAreIdenticalAndAnalyticMatchesNumeric) {
+  const Mesh torus = Torus(3, 1, 20, 10).mesh;
+  TargetField targets = CurrentCurvature(torus);
+  ClampCurvature(targets, -0.2, 0.8);
+  ReconstructionOptions options;
+  options.threads = 1;
+  options.max_outer_iterations = 2;
+  const ReconstructionResult first = Reconstruct(torus, {targets}, NoneFixed(torus), options);
+  const ReconstructionResult second = Reconstruct(torus, {targets}, NoneFixed(torus), options);
+  EXPECT_EQ(first.mesh.positions, second.mesh.positions);
+  options.jacobian = JacobianMode::kNumeric;
+  const ReconstructionResult numeric = Reconstruct(torus, {targets}, NoneFixed(torus), options);
+  EXPECT_NEAR(numeric.report.sigma, first.report.sigma, 1e-4);
+}
+
+TEST(Reconstruct, RefusesBadInput) {
+  const Mesh sphere = Icosphere(1, 1).mesh;
+  TargetField targets = CurrentCurvature(sphere);
+  EXPECT_THROW(Reconstruct(sphere, {targets}, std::vector<bool>(3, false)), InvalidInputError);
+  EXPECT_THROW(Reconstruct(sphere, {}, NoneFixed(sphere)), InvalidInputError);
+  TargetField bad = targets;
+  bad.k1[4] = std::nan("");
+  EXPECT_THROW(Reconstruct(sphere, {bad}, NoneFixed(sphere)), InvalidInputError);
+  ReconstructionOptions negative;
+  negative.metric_weight = -1;
+  EXPECT_THROW(Reconstruct(sphere, {targets}, NoneFixed(sphere), negative), InvalidInputError);
+}
+
+TEST(Reconstruct, ReportsProgress) {
+  const Mesh sphere = Icosphere(2, 1).mesh;
+  TargetField targets = CurrentCurvature(sphere);
+  SetCurvature(targets, 0.8);
+  int lm = 0, outer = 0;
+  ReconstructionOptions options;
+  options.progress = [&](const ProgressEvent& e) { (e.outer ? outer : lm)++; };
+  const ReconstructionResult result = Reconstruct(sphere, {targets}, NoneFixed(sphere), options);
+  EXPECT_EQ(outer, result.report.outer_iterations);
+  EXPECT_GE(lm, result.report.lm_iterations);
+  EXPECT_GT(result.report.linear_solver_seconds, 0);
+  EXPECT_GT(result.report.peak_memory_mb, 0);
+}
+
+}  // namespace
+}  // namespace cdsp
