@@ -22,3 +22,5 @@ endfunction()
 
 cdsp_add_program(cdsp_check)
 cdsp_add_program(cdsp_curvature)
+cdsp_add_program(cdsp_edit)
+target_link_libraries(cdsp_edit PRIVATE cdsp::solver)

@@ -42,6 +42,8 @@ int RunProgram(const char* program, const std::function<int()>& body) {
     return fail(kExitFileSystem, e.what());
   } catch (const InvalidInputError& e) {
     return fail(kExitInvalidInput, e.what());
+  } catch (const Error& e) {  // a failed solve
+    return fail(kExitSolverFailed, e.what());
   } catch (const std::bad_alloc&) {
     return fail(kExitInternal, "out of memory");
   } catch (const std::exception& e) {

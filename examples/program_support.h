@@ -16,6 +16,7 @@ enum ExitCode {
       2,  ///< input refused: unparsable or invalid mesh, bad option value
   kExitFileSystem = 3,  ///< a file could not be opened, read or written
   kExitInternal = 4,    ///< anything else: a bug, or out of memory
+  kExitSolverFailed = 5,  ///< the reconstruction produced no usable shape
 };
 
 /// "VERSION\nBLAS (dgemm_): LIBRARY": what every program's --version prints

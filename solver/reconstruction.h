@@ -51,7 +51,7 @@ struct ProgressEvent {
 /// vertices). Scaling a mesh by s scales the solution by s.
 struct ReconstructionOptions {
   double curvature_weight = 1;
-  double metric_weight = 100;
+  double metric_weight = 1000;
   double displacement_weight = 1;
   MetricTerm metric = MetricTerm::kConformal;
 

@@ -39,8 +39,9 @@ if(CDSP_BUILD_EXAMPLES)
   target_compile_definitions(cdsp_tests PRIVATE
     CDSP_CHECK="$<TARGET_FILE:cdsp_check>"
     CDSP_CURVATURE="$<TARGET_FILE:cdsp_curvature>"
+    CDSP_EDIT="$<TARGET_FILE:cdsp_edit>"
     CDSP_VERSION="${PROJECT_VERSION}")
-  add_dependencies(cdsp_tests cdsp_check cdsp_curvature)
+  add_dependencies(cdsp_tests cdsp_check cdsp_curvature cdsp_edit)
 endif()
 # Sanitizer builds read the suppressions; other builds ignore the variable.
 set(CDSP_TEST_ENVIRONMENT

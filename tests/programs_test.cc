@@ -183,3 +183,81 @@ TEST(CdspCurvature, BadInputWritesNothing) {
 
 }  // namespace
 }  // namespace cdsp
+
+namespace cdsp {
+namespace {
+
+// The number after "key": in a JSON text (top-level keys are unique here).
+double JsonNumber(const std::string& json, const std::string& key) {
+  const std::size_t at = json.find("\"" + key + "\":");
+  EXPECT_NE(at, std::string::npos) << key;
+  return at == std::string::npos ? 0 : std::stod(json.substr(at + key.size() + 3));
+}
+
+TEST(CdspEdit, ClampsABunnyEndToEnd) {
+  testing::ScratchFolder folder;
+  const std::string input = testing::SharedMesh("bunny_3k.off");
+  const std::string before = FileBytes(input);
+  const ProgramRun run = RunProgram(
+      CDSP_EDIT, "--input=" + Quote(input) + " --output=" + Quote(folder.File("out.ply")) +
+                     " --report=" + Quote(folder.File("report.json")) + " --plots=" + Quote(folder.path()) +
+                     " --op=clamp --min=-50 --max=100 --fix_below=y:0.04 --outer_iterations=2"
+                     " --lm_iterations=10 --threads=1");
+  ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+  EXPECT_TRUE(Contains(run.out, "sigma ")) << run.out;
+  EXPECT_EQ(FileBytes(input), before);
+  const Mesh result = ReadMesh(folder.File("out.ply"));
+  const Mesh original = ReadMesh(input);
+  EXPECT_EQ(result.num_vertices(), original.num_vertices());
+  EXPECT_EQ(result.faces, original.faces);
+  const std::string report = FileBytes(folder.File("report.json"));
+  const double sigma = JsonNumber(report, "sigma");
+  EXPECT_GT(sigma, 0.3);
+  EXPECT_LE(sigma, 1);
+  EXPECT_EQ(JsonNumber(report, "vertices"), 3485);
+  EXPECT_EQ(JsonNumber(report, "flipped_faces"), 0);
+  EXPECT_GE(JsonNumber(report, "lm_iterations"), JsonNumber(report, "outer_iterations"));
+  EXPECT_GT(JsonNumber(report, "fixed_vertices"), 0);
+  // Fixed vertices (y < 0.04) did not move.
+  for (int v = 0; v < original.num_vertices(); ++v)
+    if (original.vertex(v).y() < 0.04) {
+      EXPECT_EQ(result.vertex(v), original.vertex(v)) << v;
+    }
+  for (const char* name : {"bunny_3k_original.png", "bunny_3k_target.png", "bunny_3k_achieved.png",
+                           "bunny_3k_achieved.ply"})
+    EXPECT_TRUE(testing::FileExists(folder.File(name))) << name;
+}
+
+TEST(CdspEdit, RefusesBadRequestsAndWritesNothing) {
+  testing::ScratchFolder folder;
+  const std::string copy = folder.Write("in.off", FileBytes(testing::SharedMesh("bunny_3k.off")));
+  const std::string before = FileBytes(copy);
+  const std::string in = " --input=" + Quote(copy);
+  const std::string out = " --output=" + Quote(folder.File("out.off"));
+  struct Case {
+    std::string arguments;
+    int exit_code;
+    std::string fragment;
+  };
+  const Case cases[] = {
+      {in + " --output=" + Quote(copy) + " --op=clamp", 1, "never overwrites its input"},
+      {in + out, 1, "--input, --output and --op are required"},
+      {in + out + " --op=twist", 2, "--op must be"},
+      {in + out + " --op=clamp --min=2 --max=1", 2, "clamp: the lower bound"},
+      {in + out + " --op=clamp --fix_below=w:1", 2, "--fix_below must be AXIS:VALUE"},
+      {in + out + " --op=scale --factor=0.5 --metric=rigid", 2, "--metric must be"},
+      {in + " --output=" + Quote(folder.File("out.xyz")) + " --op=negate", 3, "unknown extension"},
+      {in + out + " --op=set --region_vertices=" + Quote(folder.File("missing.txt")), 3, "cannot open"},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.arguments);
+    const ProgramRun run = RunProgram(CDSP_EDIT, c.arguments);
+    EXPECT_EQ(run.exit_code, c.exit_code) << run.err;
+    EXPECT_TRUE(Contains(run.err, c.fragment)) << run.err;
+    EXPECT_EQ(folder.Entries(), std::vector<std::string>{"in.off"});
+  }
+  EXPECT_EQ(FileBytes(copy), before);
+}
+
+}  // namespace
+}  // namespace cdsp

@@ -48,9 +48,12 @@ TEST(Reconstruct, HemisphereHalvedConformalKeepsAnglesIsometricKeepsArea) {
   const Mesh hemisphere = ReadMesh(testing::SharedMesh("hemisphere.off"));
   TargetField targets = CurrentCurvature(hemisphere);
   ScaleCurvature(targets, 0.5);
+  // A softer metric than the default, so that both terms can meet the
+  // targets and the difference between them shows.
   ReconstructionOptions conformal;
   conformal.metric = MetricTerm::kConformal;
-  ReconstructionOptions isometric;
+  conformal.metric_weight = 100;
+  ReconstructionOptions isometric = conformal;
   isometric.metric = MetricTerm::kIsometric;
   const ReconstructionResult a = Reconstruct(hemisphere, {targets}, NoneFixed(hemisphere), conformal);
   const ReconstructionResult b = Reconstruct(hemisphere, {targets}, NoneFixed(hemisphere), isometric);

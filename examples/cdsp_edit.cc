@@ -1,0 +1,343 @@
+// cdsp_edit: edit a mesh's principal curvatures and rebuild the surface.
+//
+//   cdsp_edit --input=MESH --output=MESH --op=OP [edit flags] [--report=FILE.json]
+//             [--plots=DIR] [--fix_below=y:VALUE | --fix_boundary | --fix_vertices=FILE]
+//
+// OP is one of scale (--factor), set (--value), negate, clamp (--min, --max),
+// enhance (--lambda), cross_scale (--coarse_scale), bilateral
+// (--spatial_sigma, --range_sigma, --filter_iterations) and laplacian
+// (--filter_iterations); --which=k1|k2|both picks the curvature,
+// --region_center=x,y,z with --region_radius=R or --region_vertices=FILE
+// limits the edit. Every output is written together at the end, or none.
+#include <gflags/gflags.h>
+
+#include <cmath>
+#include <cstdio>
+#include <limits>
+#include <sstream>
+#include <string>
+
+#include "curvature/curvature_edits.h"
+#include "curvature/curvature_field.h"
+#include "curvature/errors.h"
+#include "curvature/mesh_topology.h"
+#include "curvature/regions.h"
+#include "examples/program_support.h"
+#include "io/curvature_plots.h"
+#include "io/file_access.h"
+#include "io/image.h"
+#include "io/io_errors.h"
+#include "io/json_writer.h"
+#include "io/mesh_io.h"
+#include "io/mesh_render.h"
+#include "solver/reconstruction.h"
+
+DEFINE_string(input, "", "Mesh to edit (.obj, .off, .ply, .stl).");
+DEFINE_string(output, "", "Where to write the result (format by extension; not the input).");
+DEFINE_string(report, "", "JSON report to write (optional).");
+DEFINE_string(plots, "", "Folder for curvature plots of the original, target and result (optional).");
+DEFINE_string(op, "", "The edit: scale, set, negate, clamp, enhance, cross_scale, bilateral, laplacian.");
+DEFINE_string(which, "both", "Curvature the edit changes: k1, k2 or both.");
+DEFINE_double(factor, 1, "scale: κ → factor κ.");
+DEFINE_double(value, 0, "set: κ → value.");
+DEFINE_double(min, -std::numeric_limits<double>::infinity(), "clamp: lower bound (default none).");
+DEFINE_double(max, std::numeric_limits<double>::infinity(), "clamp: upper bound (default none).");
+DEFINE_double(lambda, 0.5, "enhance: gain λ of the dominant curvature.");
+DEFINE_double(coarse_scale, 4, "cross_scale: the coarse scale, in average one-ring radii.");
+DEFINE_double(spatial_sigma, 2, "bilateral: spatial Gaussian width, in average one-ring radii.");
+DEFINE_double(range_sigma, 0, "bilateral: curvature Gaussian width (0: the median |κ|).");
+DEFINE_int32(filter_iterations, 10, "bilateral, laplacian: smoothing steps.");
+DEFINE_double(scale, 0, "Scale of the targets, in average one-ring radii (0: smallest).");
+DEFINE_string(region_center, "", "Edit only within --region_radius of this point x,y,z.");
+DEFINE_double(region_radius, 0, "Radius of the edit region (with --region_center).");
+DEFINE_string(region_vertices, "", "Edit only these vertices (a file of vertex ids).");
+DEFINE_string(fix_below, "", "Fix vertices with a coordinate below a value, as AXIS:VALUE (x, y or z).");
+DEFINE_bool(fix_boundary, false, "Fix every boundary vertex.");
+DEFINE_string(fix_vertices, "", "Fix these vertices (a file of vertex ids).");
+DEFINE_string(metric, "conformal", "Metric term: conformal (angles) or isometric (lengths).");
+DEFINE_double(curvature_weight, 1, "Weight of the curvature term.");
+DEFINE_double(metric_weight, 1000, "Weight of the metric term (relative to the mesh's area).");
+DEFINE_double(displacement_weight, 1, "Weight of the displacement term (relative to area and size).");
+DEFINE_int32(outer_iterations, 4, "Most metric-evolution iterations.");
+DEFINE_int32(lm_iterations, 50, "Most Levenberg-Marquardt iterations per outer iteration.");
+DEFINE_int32(threads, 0, "Threads (0: all cores).");
+DEFINE_string(jacobian, "analytic", "Jacobians: analytic or numeric.");
+DEFINE_bool(quiet, false, "Print only the result line.");
+DEFINE_bool(verbose, false, "Print every Levenberg-Marquardt iteration.");
+
+namespace cdsp {
+namespace {
+
+std::vector<int> ReadVertexIds(const std::string& path, int num_vertices) {
+  std::istringstream in(ReadFileContent(path));
+  std::vector<int> ids;
+  std::string token;
+  while (in >> token) {
+    char* end = nullptr;
+    const long id = std::strtol(token.c_str(), &end, 10);
+    if (*end != '\0') throw InvalidInputError(path + ": '" + token + "' is not a vertex id");
+    if (id < 0 || id >= num_vertices)
+      throw InvalidInputError(path + ": vertex " + token + " does not exist (the mesh has " +
+                              std::to_string(num_vertices) + " vertices)");
+    ids.push_back(static_cast<int>(id));
+  }
+  return ids;
+}
+
+std::string BaseName(const std::string& path) {
+  const std::size_t slash = path.rfind('/');
+  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const std::size_t dot = name.rfind('.');
+  return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
+}
+
+// The same file, whether or not `b` exists yet.
+bool SameFile(const std::string& a, const std::string& b) {
+  auto resolve = [](const std::string& path) {
+    char* real = ::realpath(path.c_str(), nullptr);
+    if (real != nullptr) {
+      std::string out = real;
+      std::free(real);
+      return out;
+    }
+    const std::size_t slash = path.rfind('/');
+    const std::string folder = slash == std::string::npos ? "." : path.substr(0, slash);
+    char* dir = ::realpath(folder.c_str(), nullptr);
+    std::string out = (dir != nullptr ? std::string(dir) : folder) + "/" +
+                      (slash == std::string::npos ? path : path.substr(slash + 1));
+    std::free(dir);
+    return out;
+  };
+  return resolve(a) == resolve(b);
+}
+
+Which ParseWhich() {
+  if (FLAGS_which == "k1") return Which::kK1;
+  if (FLAGS_which == "k2") return Which::kK2;
+  if (FLAGS_which == "both") return Which::kBoth;
+  throw InvalidInputError("--which must be k1, k2 or both, not '" + FLAGS_which + "'");
+}
+
+std::vector<bool> FixedVertices(const Mesh& mesh, const MeshTopology& topology) {
+  std::vector<bool> fixed(mesh.num_vertices(), false);
+  if (!FLAGS_fix_below.empty()) {
+    const std::size_t colon = FLAGS_fix_below.find(':');
+    const std::string axis = FLAGS_fix_below.substr(0, colon);
+    char* end = nullptr;
+    const double value = colon == std::string::npos ? 0 : std::strtod(FLAGS_fix_below.c_str() + colon + 1, &end);
+    const int c = axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : -1;
+    if (c < 0 || colon == std::string::npos || end == nullptr || *end != '\0' || end == FLAGS_fix_below.c_str() + colon + 1)
+      throw InvalidInputError("--fix_below must be AXIS:VALUE with AXIS x, y or z, not '" + FLAGS_fix_below + "'");
+    for (int v = 0; v < mesh.num_vertices(); ++v)
+      if (mesh.positions[3 * v + c] < value) fixed[v] = true;
+  }
+  if (FLAGS_fix_boundary)
+    for (int v = 0; v < mesh.num_vertices(); ++v)
+      if (topology.boundary_vertex[v]) fixed[v] = true;
+  if (!FLAGS_fix_vertices.empty())
+    for (int v : ReadVertexIds(FLAGS_fix_vertices, mesh.num_vertices())) fixed[v] = true;
+  return fixed;
+}
+
+// The plots of the paper's Figure 5: original, target and achieved mean
+// curvature with one color range.
+void AddPlots(const Mesh& original, const Mesh& result, const CurvatureField& before,
+              const TargetField& targets, const CurvatureField& after, std::vector<FileContent>& files) {
+  auto mean = [](const std::vector<double>& k1, const std::vector<double>& k2) {
+    std::vector<double> h(k1.size());
+    for (std::size_t v = 0; v < k1.size(); ++v) h[v] = 0.5 * (k1[v] + k2[v]);
+    return h;
+  };
+  const std::vector<double> fields[3] = {mean(before.k1, before.k2), mean(targets.k1, targets.k2),
+                                         mean(after.k1, after.k2)};
+  std::vector<double> magnitudes;
+  for (double h : fields[0]) magnitudes.push_back(std::abs(h));
+  double range = Percentile(magnitudes, 95);
+  if (!(range > 0)) range = 1;
+  const char* names[3] = {"original", "target", "achieved"};
+  WriteOptions binary;
+  binary.binary = true;
+  const std::string stem = FLAGS_plots + "/" + BaseName(FLAGS_input) + "_";
+  for (int k = 0; k < 3; ++k) {
+    const Mesh& shape = k == 2 ? result : original;
+    VertexAttributes attributes;
+    attributes.colors = DivergingColors(fields[k], range);
+    attributes.scalars = {{"H", fields[k]}};
+    files.push_back({stem + names[k] + ".ply",
+                     MeshFileContent(stem + names[k] + ".ply", shape, binary, &attributes)});
+    files.push_back({stem + names[k] + ".png", EncodePng(RenderMesh(shape, attributes.colors))});
+  }
+}
+
+int Edit() {
+  if (FLAGS_input.empty() || FLAGS_output.empty() || FLAGS_op.empty()) {
+    std::fprintf(stderr, "cdsp_edit: error: --input, --output and --op are required\n");
+    return program::kExitUsage;
+  }
+  if (SameFile(FLAGS_input, FLAGS_output)) {
+    std::fprintf(stderr, "cdsp_edit: error: --output is the input file; cdsp_edit never overwrites its input\n");
+    return program::kExitUsage;
+  }
+  if (!FLAGS_region_center.empty() && !FLAGS_region_vertices.empty()) {
+    std::fprintf(stderr, "cdsp_edit: error: give --region_center or --region_vertices, not both\n");
+    return program::kExitUsage;
+  }
+  MeshFormatFromPath(FLAGS_output);  // an unknown extension fails before any work
+  const Which which = ParseWhich();
+  ReconstructionOptions options;
+  if (FLAGS_metric == "conformal") options.metric = MetricTerm::kConformal;
+  else if (FLAGS_metric == "isometric") options.metric = MetricTerm::kIsometric;
+  else throw InvalidInputError("--metric must be conformal or isometric, not '" + FLAGS_metric + "'");
+  if (FLAGS_jacobian == "analytic") options.jacobian = JacobianMode::kAnalytic;
+  else if (FLAGS_jacobian == "numeric") options.jacobian = JacobianMode::kNumeric;
+  else throw InvalidInputError("--jacobian must be analytic or numeric, not '" + FLAGS_jacobian + "'");
+  options.curvature_weight = FLAGS_curvature_weight;
+  options.metric_weight = FLAGS_metric_weight;
+  options.displacement_weight = FLAGS_displacement_weight;
+  options.max_outer_iterations = FLAGS_outer_iterations;
+  options.max_lm_iterations = FLAGS_lm_iterations;
+  options.threads = FLAGS_threads;
+  if (FLAGS_scale < 0) throw InvalidInputError("--scale must not be negative");
+
+  const Mesh mesh = ReadMesh(FLAGS_input);
+  const MeshTopology topology = BuildTopology(mesh);
+  const double one_ring = AverageOneRingRadius(mesh, topology);
+  const RegionSet regions = BuildRegions(mesh, topology, FLAGS_scale * one_ring);
+  const CurvatureField field = ComputeCurvatureField(mesh, topology, regions);
+
+  std::vector<bool> selection;
+  if (!FLAGS_region_center.empty()) {
+    Eigen::Vector3d center;
+    char comma1, comma2;
+    std::istringstream text(FLAGS_region_center);
+    if (!(text >> center.x() >> comma1 >> center.y() >> comma2 >> center.z()) || comma1 != ',' || comma2 != ',')
+      throw InvalidInputError("--region_center must be x,y,z, not '" + FLAGS_region_center + "'");
+    if (!(FLAGS_region_radius > 0)) throw InvalidInputError("--region_radius must be positive with --region_center");
+    selection = SelectBall(mesh, center, FLAGS_region_radius);
+  } else if (!FLAGS_region_vertices.empty()) {
+    selection = SelectVertices(mesh.num_vertices(), ReadVertexIds(FLAGS_region_vertices, mesh.num_vertices()));
+  }
+  const EditScope scope{which, selection.empty() ? nullptr : &selection};
+
+  TargetField targets = TargetsFromField(field);
+  const std::string& op = FLAGS_op;
+  if (op == "scale") ScaleCurvature(targets, FLAGS_factor, scope);
+  else if (op == "set") SetCurvature(targets, FLAGS_value, scope);
+  else if (op == "negate") NegateCurvature(targets, scope);
+  else if (op == "clamp") ClampCurvature(targets, FLAGS_min, FLAGS_max, scope);
+  else if (op == "enhance") EnhanceFeatures(targets, FLAGS_lambda, scope);
+  else if (op == "cross_scale") {
+    if (!(FLAGS_coarse_scale > FLAGS_scale)) throw InvalidInputError("--coarse_scale must exceed --scale");
+    SetFromField(targets, ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, FLAGS_coarse_scale * one_ring)), scope);
+  } else if (op == "bilateral" || op == "laplacian") {
+    if (op == "laplacian") {
+      LaplacianSmoothing(targets, topology, FLAGS_filter_iterations, scope);
+    } else {
+      std::vector<double> magnitudes;
+      for (int v = 0; v < field.size(); ++v)
+        if (field.area[v] > 0) magnitudes.push_back(std::abs(field.mean(v)));
+      BilateralOptions bilateral;
+      bilateral.spatial_sigma = FLAGS_spatial_sigma * one_ring;
+      bilateral.range_sigma = FLAGS_range_sigma > 0 ? FLAGS_range_sigma : Percentile(magnitudes, 50);
+      bilateral.iterations = FLAGS_filter_iterations;
+      const RegionSet neighbourhoods = BuildRegions(mesh, topology, 2 * bilateral.spatial_sigma);
+      BilateralFilter(targets, mesh, neighbourhoods, bilateral, scope);
+    }
+  } else {
+    throw InvalidInputError("--op must be scale, set, negate, clamp, enhance, cross_scale, bilateral or laplacian, not '" + op + "'");
+  }
+
+  const std::vector<bool> fixed = FixedVertices(mesh, topology);
+  if (!FLAGS_quiet) {
+    int count = 0;
+    for (bool f : fixed) count += f;
+    std::printf("%s: %d vertices (%d fixed), op %s, scale %g (radius %.4g)\n", FLAGS_input.c_str(),
+                mesh.num_vertices(), count, op.c_str(), FLAGS_scale, FLAGS_scale * one_ring);
+  }
+  options.progress = [](const ProgressEvent& e) {
+    if (FLAGS_quiet) return;
+    if (e.outer) {
+      std::printf("outer %d: sigma %.4f, cost %.6g, %.1f s\n", e.outer_iteration + 1, e.sigma, e.cost, e.seconds);
+    } else if (FLAGS_verbose) {
+      std::printf("  lm %d: cost %.6g, step %.3g, %.1f s\n", e.lm_iteration, e.cost, e.step_norm, e.seconds);
+    }
+    std::fflush(stdout);
+  };
+  const ReconstructionResult result = Reconstruct(mesh, {targets}, fixed, options);
+  const ReconstructionReport& r = result.report;
+
+  std::vector<FileContent> files;
+  files.push_back({FLAGS_output, MeshFileContent(FLAGS_output, result.mesh)});
+  if (!FLAGS_plots.empty()) {
+    const CurvatureField achieved = ComputeCurvatureField(result.mesh, topology, regions);
+    AddPlots(mesh, result.mesh, field, targets, achieved, files);
+  }
+  if (!FLAGS_report.empty()) {
+    JsonWriter json;
+    json.BeginObject();
+    json.Key("sigma").Value(r.sigma);
+    json.Key("sigma_per_scale").Value(r.sigma_per_scale);
+    json.Key("sigma_per_outer_iteration").Value(r.sigma_per_outer_iteration);
+    json.Key("input").Value(FLAGS_input);
+    json.Key("output").Value(FLAGS_output);
+    json.Key("vertices").Value(mesh.num_vertices());
+    json.Key("faces").Value(mesh.num_faces());
+    json.Key("fixed_vertices").Value(r.fixed_vertices);
+    json.Key("op").Value(op);
+    json.Key("which").Value(FLAGS_which);
+    json.Key("scale").Value(FLAGS_scale);
+    json.Key("region_radius").Value(FLAGS_scale * one_ring);
+    json.Key("outer_iterations").Value(r.outer_iterations);
+    json.Key("lm_iterations").Value(r.lm_iterations);
+    json.Key("energies").BeginObject();
+    json.Key("curvature_before").Value(r.curvature_energy_before);
+    json.Key("curvature_after").Value(r.curvature_energy_after);
+    json.Key("metric_before").Value(r.metric_energy_before);
+    json.Key("metric_after").Value(r.metric_energy_after);
+    json.Key("displacement_before").Value(r.displacement_energy_before);
+    json.Key("displacement_after").Value(r.displacement_energy_after);
+    json.EndObject();
+    json.Key("angle_change_rms_degrees").Value(r.angle_change_rms_degrees);
+    json.Key("angle_change_max_degrees").Value(r.angle_change_max_degrees);
+    json.Key("max_displacement_relative").Value(r.max_displacement_relative);
+    json.Key("flipped_faces").Value(r.flipped_faces);
+    json.Key("degenerate_faces").Value(r.degenerate_faces);
+    json.Key("seconds").BeginObject();
+    json.Key("jacobian").Value(r.jacobian_seconds);
+    json.Key("residual").Value(r.residual_seconds);
+    json.Key("linear_solver").Value(r.linear_solver_seconds);
+    json.Key("total").Value(r.total_seconds);
+    json.EndObject();
+    json.Key("peak_memory_mb").Value(r.peak_memory_mb);
+    json.Key("options").BeginObject();
+    json.Key("metric").Value(FLAGS_metric);
+    json.Key("curvature_weight").Value(options.curvature_weight);
+    json.Key("metric_weight").Value(options.metric_weight);
+    json.Key("displacement_weight").Value(options.displacement_weight);
+    json.Key("max_outer_iterations").Value(options.max_outer_iterations);
+    json.Key("max_lm_iterations").Value(options.max_lm_iterations);
+    json.Key("threads").Value(options.threads);
+    json.Key("jacobian").Value(FLAGS_jacobian);
+    json.EndObject();
+    json.EndObject();
+    files.push_back({FLAGS_report, json.str()});
+  }
+  WriteFilesAtomically(files);
+  std::printf("sigma %.4f, %d outer and %d LM iterations, %.1f s; wrote %s\n", r.sigma, r.outer_iterations,
+              r.lm_iterations, r.total_seconds, FLAGS_output.c_str());
+  return program::kExitOk;
+}
+
+}  // namespace
+}  // namespace cdsp
+
+int main(int argc, char** argv) {
+  // CHOLMOD's OpenMP threads otherwise spin against Ceres' threads.
+  ::setenv("OMP_WAIT_POLICY", "passive", 0);
+  cdsp::program::ParseCommandLine(
+      "Edits the principal curvatures of a mesh and rebuilds the surface that "
+      "best matches them.\nUsage: cdsp_edit --input=MESH --output=MESH --op=OP "
+      "[--report=FILE.json] [--plots=DIR] [edit and solver flags]",
+      &argc, &argv);
+  return cdsp::program::RunProgram("cdsp_edit", cdsp::Edit);
+}
