@@ -228,6 +228,19 @@ TEST(CdspEdit, ClampsABunnyEndToEnd) {
     EXPECT_TRUE(testing::FileExists(folder.File(name))) << name;
 }
 
+TEST(CdspEdit, AFailedSolveExitsWithFiveAndWritesNothing) {
+  // A soft metric lets this clamp flip faces (8, measured): reported, not
+  // returned.
+  testing::ScratchFolder folder;
+  const ProgramRun run = RunProgram(
+      CDSP_EDIT, "--input=" + Quote(testing::SharedMesh("bunny_3k.off")) + " --output=" +
+                     Quote(folder.File("out.off")) + " --report=" + Quote(folder.File("r.json")) +
+                     " --op=clamp --min=-50 --max=100 --fix_below=y:0.04 --metric_weight=100 --threads=1 --quiet");
+  EXPECT_EQ(run.exit_code, 5) << run.out << run.err;
+  EXPECT_TRUE(Contains(run.err, "flipped")) << run.err;
+  EXPECT_TRUE(folder.Entries().empty());
+}
+
 TEST(CdspEdit, RefusesBadRequestsAndWritesNothing) {
   testing::ScratchFolder folder;
   const std::string copy = folder.Write("in.off", FileBytes(testing::SharedMesh("bunny_3k.off")));

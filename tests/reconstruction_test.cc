@@ -147,6 +147,25 @@ TEST(Reconstruct, OneThreadRunsAreIdenticalAndAnalyticMatchesNumeric) {
   EXPECT_NEAR(numeric.report.sigma, first.report.sigma, 1e-4);
 }
 
+TEST(Reconstruct, TwoScalesAtOnce) {
+  // Keep the fine curvature, lower the coarse one in a cap (Figure 6b's
+  // kind of edit): σ is reported per scale, and the coarse scale moves.
+  const Mesh sphere = Icosphere(3, 1).mesh;
+  const MeshTopology topology = BuildTopology(sphere);
+  const double rho = AverageOneRingRadius(sphere, topology);
+  const TargetField fine = CurrentCurvature(sphere);
+  const std::vector<bool> cap = SelectBall(sphere, {0, 0, 1}, 0.6);
+  TargetField coarse =
+      TargetsFromField(ComputeCurvatureField(sphere, topology, BuildRegions(sphere, topology, 3 * rho)), &cap);
+  SetCurvature(coarse, 0.5);
+  ReconstructionOptions options;
+  options.max_outer_iterations = 2;
+  const ReconstructionResult result = Reconstruct(sphere, {fine, coarse}, NoneFixed(sphere), options);
+  ASSERT_EQ(result.report.sigma_per_scale.size(), 2u);
+  EXPECT_GT(result.report.sigma_per_scale[1], 0.2);
+  EXPECT_GT(result.report.sigma, 0);
+}
+
 TEST(Reconstruct, RefusesBadInput) {
   const Mesh sphere = Icosphere(1, 1).mesh;
   TargetField targets = CurrentCurvature(sphere);
