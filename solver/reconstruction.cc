@@ -18,6 +18,7 @@
 #include "residuals/curvature_cost_function.h"
 #include "residuals/displacement_cost_function.h"
 #include "residuals/isometric_cost_function.h"
+#include "residuals/orientation_guard.h"
 
 namespace cdsp {
 namespace {
@@ -193,6 +194,14 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
                                         : NumericIsometricCostFunction(length, w).release();
         terms.metric.push_back(problem.AddResidualBlock(cost, nullptr, &x[3 * e.from], &x[3 * e.to]));
       }
+    }
+    // No accepted step may turn a face by 90° or more from the input's
+    // orientation (see OrientationGuard), over all outer iterations.
+    for (const auto& f : mesh.faces) {
+      const Eigen::Vector3d normal =
+          (mesh.vertex(f[1]) - mesh.vertex(f[0])).cross(mesh.vertex(f[2]) - mesh.vertex(f[0]));
+      problem.AddResidualBlock(new OrientationGuard({normal.x(), normal.y(), normal.z()}), nullptr, &x[3 * f[0]],
+                               &x[3 * f[1]], &x[3 * f[2]]);
     }
     for (int v = 0; v < n; ++v) {
       if (!referenced[v]) continue;

@@ -228,17 +228,43 @@ TEST(CdspEdit, ClampsABunnyEndToEnd) {
     EXPECT_TRUE(testing::FileExists(folder.File(name))) << name;
 }
 
-TEST(CdspEdit, AFailedSolveExitsWithFiveAndWritesNothing) {
-  // A soft metric lets this clamp flip faces (8, measured): reported, not
-  // returned.
+TEST(CdspEdit, SoftMetricDoesNotFoldFaces) {
+  // With a metric weight of 100 this clamp folded 8 faces before the
+  // orientation guard; now no accepted step folds one.
   testing::ScratchFolder folder;
   const ProgramRun run = RunProgram(
       CDSP_EDIT, "--input=" + Quote(testing::SharedMesh("bunny_3k.off")) + " --output=" +
                      Quote(folder.File("out.off")) + " --report=" + Quote(folder.File("r.json")) +
                      " --op=clamp --min=-50 --max=100 --fix_below=y:0.04 --metric_weight=100 --threads=1 --quiet");
-  EXPECT_EQ(run.exit_code, 5) << run.out << run.err;
-  EXPECT_TRUE(Contains(run.err, "flipped")) << run.err;
-  EXPECT_TRUE(folder.Entries().empty());
+  ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
+  EXPECT_EQ(JsonNumber(FileBytes(folder.File("r.json")), "flipped_faces"), 0);
+}
+
+TEST(CdspEdit, EveryEditReachesItsScoreOnBunny3k) {
+  // σ after two outer iterations with the default weights, base fixed. The
+  // bounds are 0.05 below the values measured when they were set
+  // (docs/solver.md); a fall below one is a regression.
+  struct Case {
+    const char* flags;
+    double bound;
+  };
+  const Case cases[] = {
+      {"--op=scale --which=k1 --factor=2", 0.47},    {"--op=set --which=k1 --value=100", 0.41},
+      {"--op=set --which=k2 --value=0", 0.62},        {"--op=negate --which=k2", 0.43},
+      {"--op=clamp --min=-50 --max=100", 0.60},       {"--op=enhance --lambda=0.5", 0.63},
+      {"--op=cross_scale --coarse_scale=4", 0.64},    {"--op=bilateral", 0.58},
+      {"--op=laplacian", 0.57},
+  };
+  for (const Case& c : cases) {
+    SCOPED_TRACE(c.flags);
+    testing::ScratchFolder folder;
+    const ProgramRun run = RunProgram(
+        CDSP_EDIT, "--input=" + Quote(testing::SharedMesh("bunny_3k.off")) + " --output=" +
+                       Quote(folder.File("out.off")) + " --report=" + Quote(folder.File("r.json")) +
+                       " --fix_below=y:0.04 --outer_iterations=2 --quiet " + c.flags);
+    ASSERT_EQ(run.exit_code, 0) << run.err;
+    EXPECT_GE(JsonNumber(FileBytes(folder.File("r.json")), "sigma"), c.bound);
+  }
 }
 
 TEST(CdspEdit, RefusesBadRequestsAndWritesNothing) {

@@ -85,6 +85,41 @@ TEST(Reconstruct, FlatteningABumpWithItsBoundaryFixed) {
   EXPECT_GT(result.report.sigma, 0.5);
 }
 
+TEST(Reconstruct, ZeroMinimalCurvatureMakesACapCylinderLike) {
+  // An elliptic cap z = −(a x² + b y²)/2 with a = 1.2 > b = 0.5: κ1 ≈ a
+  // along x, κ2 ≈ b along y. κ2 → 0 straightens the y direction (the cap
+  // becomes cylinder-like) while κ1 stays.
+  HeightFunction cap;
+  const double a = 1.2, b = 0.5;
+  cap.value = [=](double x, double y) { return -(a * x * x + b * y * y) / 2; };
+  cap.gradient = [=](double x, double y) { return Eigen::Vector2d(-a * x, -b * y); };
+  cap.hessian = [=](double, double) {
+    Eigen::Matrix2d h;
+    h << -a, 0, 0, -b;
+    return h;
+  };
+  const Mesh mesh = HeightField(cap, 0.6, 24).mesh;
+  TargetField targets = CurrentCurvature(mesh);
+  SetCurvature(targets, 0, {Which::kK2});
+  const ReconstructionResult result = Reconstruct(mesh, {targets}, NoneFixed(mesh));
+  const MeshTopology topology = BuildTopology(mesh);
+  const CurvatureField before = ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, 0));
+  const CurvatureField after = ComputeCurvatureField(result.mesh, topology, BuildRegions(mesh, topology, 0));
+  double k1_before = 0, k1_after = 0, k2_before = 0, k2_after = 0;
+  int interior = 0;
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    if (topology.boundary_vertex[v]) continue;
+    k1_before += before.k1[v];
+    k1_after += after.k1[v];
+    k2_before += before.k2[v];
+    k2_after += after.k2[v];
+    ++interior;
+  }
+  EXPECT_LT(std::abs(k2_after), 0.2 * std::abs(k2_before));  // straightened
+  EXPECT_NEAR(k1_after / interior, k1_before / interior, 0.2 * k1_before / interior);  // kept
+  EXPECT_GT(result.report.sigma, 0.8);
+}
+
 TEST(Reconstruct, FixedVerticesStayBitIdentical) {
   const Mesh bunny = ReadMesh(testing::SharedMesh("bunny_3k.off"));
   TargetField targets = CurrentCurvature(bunny);

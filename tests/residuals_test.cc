@@ -19,6 +19,7 @@
 #include "residuals/curvature_cost_function.h"
 #include "residuals/displacement_cost_function.h"
 #include "residuals/isometric_cost_function.h"
+#include "residuals/orientation_guard.h"
 #include "tests/test_support.h"
 
 namespace cdsp {
@@ -392,6 +393,24 @@ TEST(MetricCostFunctions, ValuesAndDegenerateInput) {
   EXPECT_FALSE(ConformalCostFunction({1, 1, 1}, 1).Evaluate(flat, r, nullptr));
   const double* zero[] = {a, a};
   EXPECT_FALSE(IsometricCostFunction(1, 1).Evaluate(zero, r, nullptr));
+}
+
+TEST(OrientationGuard, FailsOnlyWhenTheFaceTurnsOver) {
+  double a[3] = {0, 0, 0}, b[3] = {1, 0, 0}, c[3] = {0, 1, 0};
+  const double* face[] = {a, b, c};
+  const OrientationGuard guard({0, 0, 1});
+  double r = 7, j[3][3];
+  double* jacobians[] = {j[0], j[1], j[2]};
+  EXPECT_TRUE(guard.Evaluate(face, &r, jacobians));
+  EXPECT_EQ(r, 0);
+  EXPECT_EQ(j[1][2], 0);
+  c[2] = 5;  // tilted by 79°: still the same side
+  EXPECT_TRUE(guard.Evaluate(face, &r, nullptr));
+  c[1] = -1;  // folded over
+  c[2] = 0;
+  EXPECT_FALSE(guard.Evaluate(face, &r, nullptr));
+  c[1] = 0;  // collapsed onto a line
+  EXPECT_FALSE(guard.Evaluate(face, &r, nullptr));
 }
 
 TEST(NumericTwins, SameResidualsAsTheAnalyticTerms) {
