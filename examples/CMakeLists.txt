@@ -14,6 +14,12 @@ target_link_libraries(cdsp_program_support
 target_compile_definitions(cdsp_program_support
   PRIVATE CDSP_VERSION="${PROJECT_VERSION}")
 
+find_package(nlohmann_json 3 QUIET)
+if(NOT nlohmann_json_FOUND)
+  message(FATAL_ERROR "cdsp_edit needs nlohmann-json (Debian package nlohmann-json3-dev). "
+    "Run scripts/setup.sh, or configure with -DCDSP_BUILD_EXAMPLES=OFF.")
+endif()
+
 function(cdsp_add_program name)
   add_executable(${name} ${name}.cc)
   target_link_libraries(${name} PRIVATE cdsp_program_support cdsp_warnings)
@@ -23,4 +29,4 @@ endfunction()
 cdsp_add_program(cdsp_check)
 cdsp_add_program(cdsp_curvature)
 cdsp_add_program(cdsp_edit)
-target_link_libraries(cdsp_edit PRIVATE cdsp::solver)
+target_link_libraries(cdsp_edit PRIVATE cdsp::solver nlohmann_json::nlohmann_json)

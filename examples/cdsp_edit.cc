@@ -4,12 +4,15 @@
 //             [--plots=DIR] [--fix_below=y:VALUE | --fix_boundary | --fix_vertices=FILE]
 //
 // OP is one of scale (--factor), set (--value), negate, clamp (--min, --max),
+// (or --spec=FILE.json for several scales and regions, docs/solver.md)
 // enhance (--lambda), cross_scale (--coarse_scale), bilateral
 // (--spatial_sigma, --range_sigma, --filter_iterations) and laplacian
 // (--filter_iterations); --which=k1|k2|both picks the curvature,
 // --region_center=x,y,z with --region_radius=R or --region_vertices=FILE
 // limits the edit. Every output is written together at the end, or none.
 #include <gflags/gflags.h>
+
+#include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <cstdio>
@@ -37,6 +40,7 @@ DEFINE_string(output, "", "Where to write the result (format by extension; not t
 DEFINE_string(report, "", "JSON report to write (optional).");
 DEFINE_string(plots, "", "Folder for curvature plots of the original, target and result (optional).");
 DEFINE_string(op, "", "The edit: scale, set, negate, clamp, enhance, cross_scale, bilateral, laplacian.");
+DEFINE_string(spec, "", "A JSON file of targets at several scales and edits in several regions (instead of --op; see docs/solver.md).");
 DEFINE_string(which, "both", "Curvature the edit changes: k1, k2 or both.");
 DEFINE_double(factor, 1, "scale: κ → factor κ.");
 DEFINE_double(value, 0, "set: κ → value.");
@@ -111,11 +115,154 @@ bool SameFile(const std::string& a, const std::string& b) {
   return resolve(a) == resolve(b);
 }
 
-Which ParseWhich() {
-  if (FLAGS_which == "k1") return Which::kK1;
-  if (FLAGS_which == "k2") return Which::kK2;
-  if (FLAGS_which == "both") return Which::kBoth;
-  throw InvalidInputError("--which must be k1, k2 or both, not '" + FLAGS_which + "'");
+Which ParseWhich(const std::string& text, const std::string& where) {
+  if (text == "k1") return Which::kK1;
+  if (text == "k2") return Which::kK2;
+  if (text == "both") return Which::kBoth;
+  throw InvalidInputError(where + " must be k1, k2 or both, not '" + text + "'");
+}
+
+// What the edits need to know of the mesh.
+struct Analysis {
+  const Mesh& mesh;
+  const MeshTopology& topology;
+  double one_ring;
+};
+
+// One edit, from flags or from a spec file.
+struct EditDescription {
+  std::string op;
+  Which which = Which::kBoth;
+  double factor = 1, value = 0;
+  double min = -std::numeric_limits<double>::infinity(), max = std::numeric_limits<double>::infinity();
+  double lambda = 0.5, coarse_scale = 4, spatial_sigma = 2, range_sigma = 0;
+  int iterations = 10;
+  std::vector<bool> selection;  // empty: everywhere
+};
+
+EditDescription EditFromFlags() {
+  EditDescription e;
+  e.op = FLAGS_op;
+  e.which = ParseWhich(FLAGS_which, "--which");
+  e.factor = FLAGS_factor;
+  e.value = FLAGS_value;
+  e.min = FLAGS_min;
+  e.max = FLAGS_max;
+  e.lambda = FLAGS_lambda;
+  e.coarse_scale = FLAGS_coarse_scale;
+  e.spatial_sigma = FLAGS_spatial_sigma;
+  e.range_sigma = FLAGS_range_sigma;
+  e.iterations = FLAGS_filter_iterations;
+  return e;
+}
+
+// Applies `edit` to `targets` (at their own scale).
+void ApplyEdit(const EditDescription& edit, const Analysis& a, TargetField& targets) {
+  const EditScope scope{edit.which, edit.selection.empty() ? nullptr : &edit.selection};
+  const std::string& op = edit.op;
+  if (op == "scale") {
+    ScaleCurvature(targets, edit.factor, scope);
+  } else if (op == "set") {
+    SetCurvature(targets, edit.value, scope);
+  } else if (op == "negate") {
+    NegateCurvature(targets, scope);
+  } else if (op == "clamp") {
+    ClampCurvature(targets, edit.min, edit.max, scope);
+  } else if (op == "enhance") {
+    EnhanceFeatures(targets, edit.lambda, scope);
+  } else if (op == "cross_scale") {
+    const double radius = edit.coarse_scale * a.one_ring;
+    if (!(radius > targets.radius)) throw InvalidInputError("cross_scale: the coarse scale must exceed the targets' scale");
+    SetFromField(targets, ComputeCurvatureField(a.mesh, a.topology, BuildRegions(a.mesh, a.topology, radius)), scope);
+  } else if (op == "laplacian") {
+    LaplacianSmoothing(targets, a.topology, edit.iterations, scope);
+  } else if (op == "bilateral") {
+    std::vector<double> magnitudes;
+    for (int v = 0; v < targets.size(); ++v)
+      if (targets.mask[v] != 0) magnitudes.push_back(std::abs(0.5 * (targets.k1[v] + targets.k2[v])));
+    BilateralOptions bilateral;
+    bilateral.spatial_sigma = edit.spatial_sigma * a.one_ring;
+    bilateral.range_sigma = edit.range_sigma > 0 ? edit.range_sigma : Percentile(magnitudes, 50);
+    bilateral.iterations = edit.iterations;
+    BilateralFilter(targets, a.mesh, BuildRegions(a.mesh, a.topology, 2 * bilateral.spatial_sigma), bilateral, scope);
+  } else {
+    throw InvalidInputError("the edit must be scale, set, negate, clamp, enhance, cross_scale, bilateral or laplacian, not '" + op + "'");
+  }
+}
+
+// A region of a spec: {"center": [x, y, z], "radius": r} or {"vertices": [ids]}.
+std::vector<bool> SpecRegion(const nlohmann::json& region, const Mesh& mesh, const std::string& where) {
+  for (const auto& [key, value] : region.items()) {
+    if (key != "center" && key != "radius" && key != "vertices")
+      throw InvalidInputError(where + ": unknown key '" + key + "'");
+  }
+  if (region.contains("vertices")) {
+    if (region.contains("center")) throw InvalidInputError(where + ": give center and radius, or vertices");
+    try {
+      return SelectVertices(mesh.num_vertices(), region.at("vertices").get<std::vector<int>>());
+    } catch (const InvalidInputError& error) {
+      throw InvalidInputError(where + ": " + error.what());
+    }
+  }
+  const auto center = region.at("center").get<std::vector<double>>();
+  const double radius = region.at("radius").get<double>();
+  if (center.size() != 3 || !(radius > 0)) throw InvalidInputError(where + ": center needs 3 numbers and radius > 0");
+  return SelectBall(mesh, {center[0], center[1], center[2]}, radius);
+}
+
+// The targets a spec file describes (docs/solver.md).
+MultiScaleTargets TargetsFromSpec(const std::string& path, const Analysis& a) {
+  const std::string text = ReadFileContent(path);
+  try {
+    const nlohmann::json spec = nlohmann::json::parse(text);
+    for (const auto& [key, value] : spec.items())
+      if (key != "scales") throw InvalidInputError(path + ": unknown key '" + key + "'");
+    MultiScaleTargets targets;
+    int s = 0;
+    for (const nlohmann::json& entry : spec.at("scales")) {
+      const std::string where = path + ": scales[" + std::to_string(s++) + "]";
+      for (const auto& [key, value] : entry.items())
+        if (key != "scale" && key != "region" && key != "edits")
+          throw InvalidInputError(where + ": unknown key '" + key + "'");
+      const double scale = entry.value("scale", 0.0);
+      if (!(scale >= 0)) throw InvalidInputError(where + ": scale must not be negative");
+      const CurvatureField field =
+          ComputeCurvatureField(a.mesh, a.topology, BuildRegions(a.mesh, a.topology, scale * a.one_ring));
+      std::vector<bool> region;
+      if (entry.contains("region")) region = SpecRegion(entry.at("region"), a.mesh, where + ".region");
+      TargetField t = TargetsFromField(field, region.empty() ? nullptr : &region);
+      int k = 0;
+      for (const nlohmann::json& item : entry.value("edits", nlohmann::json::array())) {
+        const std::string edit_where = where + ".edits[" + std::to_string(k++) + "]";
+        EditDescription e;
+        for (const auto& [key, value] : item.items()) {
+          if (key == "op") e.op = value.get<std::string>();
+          else if (key == "which") e.which = ParseWhich(value.get<std::string>(), edit_where + ".which");
+          else if (key == "factor") e.factor = value.get<double>();
+          else if (key == "value") e.value = value.get<double>();
+          else if (key == "min") e.min = value.is_null() ? e.min : value.get<double>();
+          else if (key == "max") e.max = value.is_null() ? e.max : value.get<double>();
+          else if (key == "lambda") e.lambda = value.get<double>();
+          else if (key == "coarse_scale") e.coarse_scale = value.get<double>();
+          else if (key == "spatial_sigma") e.spatial_sigma = value.get<double>();
+          else if (key == "range_sigma") e.range_sigma = value.get<double>();
+          else if (key == "iterations") e.iterations = value.get<int>();
+          else if (key == "region") e.selection = SpecRegion(value, a.mesh, edit_where + ".region");
+          else throw InvalidInputError(edit_where + ": unknown key '" + key + "'");
+        }
+        try {
+          ApplyEdit(e, a, t);
+        } catch (const InvalidInputError& error) {
+          throw InvalidInputError(edit_where + ": " + error.what());
+        }
+      }
+      targets.push_back(std::move(t));
+    }
+    if (targets.empty()) throw InvalidInputError(path + ": no scales");
+    return targets;
+  } catch (const nlohmann::json::exception& e) {
+    throw InvalidInputError(path + ": " + e.what());
+  }
 }
 
 std::vector<bool> FixedVertices(const Mesh& mesh, const MeshTopology& topology) {
@@ -170,8 +317,12 @@ void AddPlots(const Mesh& original, const Mesh& result, const CurvatureField& be
 }
 
 int Edit() {
-  if (FLAGS_input.empty() || FLAGS_output.empty() || FLAGS_op.empty()) {
-    std::fprintf(stderr, "cdsp_edit: error: --input, --output and --op are required\n");
+  if (FLAGS_input.empty() || FLAGS_output.empty() || (FLAGS_op.empty() && FLAGS_spec.empty())) {
+    std::fprintf(stderr, "cdsp_edit: error: --input, --output and --op (or --spec) are required\n");
+    return program::kExitUsage;
+  }
+  if (!FLAGS_op.empty() && !FLAGS_spec.empty()) {
+    std::fprintf(stderr, "cdsp_edit: error: give --op or --spec, not both\n");
     return program::kExitUsage;
   }
   if (SameFile(FLAGS_input, FLAGS_output)) {
@@ -183,7 +334,6 @@ int Edit() {
     return program::kExitUsage;
   }
   MeshFormatFromPath(FLAGS_output);  // an unknown extension fails before any work
-  const Which which = ParseWhich();
   ReconstructionOptions options;
   if (FLAGS_metric == "conformal") options.metric = MetricTerm::kConformal;
   else if (FLAGS_metric == "isometric") options.metric = MetricTerm::kIsometric;
@@ -204,8 +354,11 @@ int Edit() {
   const double one_ring = AverageOneRingRadius(mesh, topology);
   const RegionSet regions = BuildRegions(mesh, topology, FLAGS_scale * one_ring);
   const CurvatureField field = ComputeCurvatureField(mesh, topology, regions);
+  const Analysis analysis{mesh, topology, one_ring};
 
   std::vector<bool> selection;
+  if (!FLAGS_spec.empty() && (!FLAGS_region_center.empty() || !FLAGS_region_vertices.empty()))
+    throw InvalidInputError("--spec carries its own regions; drop --region_center and --region_vertices");
   if (!FLAGS_region_center.empty()) {
     Eigen::Vector3d center;
     char comma1, comma2;
@@ -217,34 +370,18 @@ int Edit() {
   } else if (!FLAGS_region_vertices.empty()) {
     selection = SelectVertices(mesh.num_vertices(), ReadVertexIds(FLAGS_region_vertices, mesh.num_vertices()));
   }
-  const EditScope scope{which, selection.empty() ? nullptr : &selection};
-
-  TargetField targets = TargetsFromField(field);
-  const std::string& op = FLAGS_op;
-  if (op == "scale") ScaleCurvature(targets, FLAGS_factor, scope);
-  else if (op == "set") SetCurvature(targets, FLAGS_value, scope);
-  else if (op == "negate") NegateCurvature(targets, scope);
-  else if (op == "clamp") ClampCurvature(targets, FLAGS_min, FLAGS_max, scope);
-  else if (op == "enhance") EnhanceFeatures(targets, FLAGS_lambda, scope);
-  else if (op == "cross_scale") {
-    if (!(FLAGS_coarse_scale > FLAGS_scale)) throw InvalidInputError("--coarse_scale must exceed --scale");
-    SetFromField(targets, ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, FLAGS_coarse_scale * one_ring)), scope);
-  } else if (op == "bilateral" || op == "laplacian") {
-    if (op == "laplacian") {
-      LaplacianSmoothing(targets, topology, FLAGS_filter_iterations, scope);
-    } else {
-      std::vector<double> magnitudes;
-      for (int v = 0; v < field.size(); ++v)
-        if (field.area[v] > 0) magnitudes.push_back(std::abs(field.mean(v)));
-      BilateralOptions bilateral;
-      bilateral.spatial_sigma = FLAGS_spatial_sigma * one_ring;
-      bilateral.range_sigma = FLAGS_range_sigma > 0 ? FLAGS_range_sigma : Percentile(magnitudes, 50);
-      bilateral.iterations = FLAGS_filter_iterations;
-      const RegionSet neighbourhoods = BuildRegions(mesh, topology, 2 * bilateral.spatial_sigma);
-      BilateralFilter(targets, mesh, neighbourhoods, bilateral, scope);
-    }
+  MultiScaleTargets targets;
+  std::string op;
+  if (!FLAGS_spec.empty()) {
+    targets = TargetsFromSpec(FLAGS_spec, analysis);
+    op = "spec";
   } else {
-    throw InvalidInputError("--op must be scale, set, negate, clamp, enhance, cross_scale, bilateral or laplacian, not '" + op + "'");
+    EditDescription edit = EditFromFlags();
+    edit.selection = selection;
+    TargetField fine = TargetsFromField(field);
+    ApplyEdit(edit, analysis, fine);
+    targets.push_back(std::move(fine));
+    op = edit.op;
   }
 
   const std::vector<bool> fixed = FixedVertices(mesh, topology);
@@ -263,14 +400,16 @@ int Edit() {
     }
     std::fflush(stdout);
   };
-  const ReconstructionResult result = Reconstruct(mesh, {targets}, fixed, options);
+  const ReconstructionResult result = Reconstruct(mesh, targets, fixed, options);
   const ReconstructionReport& r = result.report;
 
   std::vector<FileContent> files;
   files.push_back({FLAGS_output, MeshFileContent(FLAGS_output, result.mesh)});
   if (!FLAGS_plots.empty()) {
-    const CurvatureField achieved = ComputeCurvatureField(result.mesh, topology, regions);
-    AddPlots(mesh, result.mesh, field, targets, achieved, files);
+    // The first scale's targets, measured at that scale.
+    const RegionSet plot_regions = BuildRegions(mesh, topology, targets[0].radius);
+    AddPlots(mesh, result.mesh, ComputeCurvatureField(mesh, topology, plot_regions), targets[0],
+             ComputeCurvatureField(result.mesh, topology, plot_regions), files);
   }
   if (!FLAGS_report.empty()) {
     JsonWriter json;
@@ -284,7 +423,8 @@ int Edit() {
     json.Key("faces").Value(mesh.num_faces());
     json.Key("fixed_vertices").Value(r.fixed_vertices);
     json.Key("op").Value(op);
-    json.Key("which").Value(FLAGS_which);
+    json.Key("which").Value(FLAGS_spec.empty() ? FLAGS_which : std::string("spec"));
+    json.Key("spec").Value(FLAGS_spec);
     json.Key("scale").Value(FLAGS_scale);
     json.Key("region_radius").Value(FLAGS_scale * one_ring);
     json.Key("outer_iterations").Value(r.outer_iterations);

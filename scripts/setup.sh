@@ -13,7 +13,7 @@ packages=(
   build-essential cmake pkg-config
   libceres-dev libeigen3-dev libsuitesparse-dev libgoogle-glog-dev
   libgflags-dev libopenmesh-dev libgtest-dev libgmock-dev libbenchmark-dev
-  libopenblas-dev libmetis-dev libosmesa6-dev libpng-dev
+  libopenblas-dev libmetis-dev libosmesa6-dev libpng-dev nlohmann-json3-dev
   libcgal-demo
 )
 

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <chrono>
 #include <cmath>
+#include <limits>
 #include <memory>
 #include <thread>
 
@@ -264,7 +265,10 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
     const double gain = sigma - best_sigma;
     current = std::move(candidate);
     best_sigma = sigma;
-    for (std::size_t s = 0; s < targets.size(); ++s) best_per_scale[s] = score.per_scale[s].sigma();
+    for (std::size_t s = 0; s < targets.size(); ++s) {
+      best_per_scale[s] = score.per_scale[s].defined() ? score.per_scale[s].sigma()
+                                                       : std::numeric_limits<double>::quiet_NaN();
+    }
     report.sigma_per_outer_iteration.push_back(sigma);
     report.outer_iterations = outer + 1;
     report.curvature_energy_after = Energy(problem, terms.curvature);

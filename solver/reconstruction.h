@@ -82,7 +82,9 @@ struct ReconstructionOptions {
 
 /// What happened, for the report.
 struct ReconstructionReport {
-  std::vector<double> sigma_per_scale;  ///< in the order of the targets
+  /// In the order of the targets; NaN where σ is undefined (the scale's
+  /// targets equal the original curvatures, as for "keep the fine scale").
+  std::vector<double> sigma_per_scale;
   double sigma = 0;                     ///< overall (Eq. 16)
   double initial_sigma = 0;             ///< before any solve: 0
   std::vector<double> sigma_per_outer_iteration;

@@ -267,6 +267,49 @@ TEST(CdspEdit, EveryEditReachesItsScoreOnBunny3k) {
   }
 }
 
+TEST(CdspEdit, SpecFileWithTwoScalesAndARegion) {
+  testing::ScratchFolder folder;
+  const std::string spec = folder.Write(
+      "spec.json",
+      R"({"scales": [
+            {"scale": 0},
+            {"scale": 3, "region": {"center": [0, 0.1, 0], "radius": 0.04},
+             "edits": [{"op": "scale", "which": "both", "factor": 0.5}]}]})");
+  const ProgramRun run = RunProgram(
+      CDSP_EDIT, "--input=" + Quote(testing::SharedMesh("bunny_3k.off")) + " --output=" +
+                     Quote(folder.File("out.off")) + " --report=" + Quote(folder.File("r.json")) +
+                     " --spec=" + Quote(spec) + " --fix_below=y:0.04 --outer_iterations=2 --quiet");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string report = FileBytes(folder.File("r.json"));
+  // The kept fine scale has no σ (its targets are the original); the
+  // coarse one moved.
+  EXPECT_TRUE(Contains(report, "\"sigma_per_scale\":[null,")) << report;
+  EXPECT_GT(JsonNumber(report, "sigma"), 0.1);
+  struct Case {
+    std::string text;
+    std::string fragment;
+  };
+  const Case bad[] = {
+      {R"({"scales": [{"scale": 0, "edits": [{"op": "scale", "factr": 2}]}]})",
+       "scales[0].edits[0]: unknown key 'factr'"},
+      {R"({"scales": [)", "parse error"},
+      {R"({"scales": [{"scale": 0, "edits": [{"op": "twist"}]}]})", "the edit must be"},
+      {R"({"scales": [{"scale": 0, "region": {"vertices": [99999]}}]})", "vertex 99999 does not exist"},
+      {R"({"scales": []})", "no scales"},
+  };
+  for (const Case& c : bad) {
+    SCOPED_TRACE(c.text);
+    testing::ScratchFolder empty;
+    const ProgramRun failed = RunProgram(
+        CDSP_EDIT, "--input=" + Quote(testing::SharedMesh("bunny_3k.off")) + " --output=" +
+                       Quote(empty.File("out.off")) + " --spec=" + Quote(empty.Write("s.json", c.text)));
+    EXPECT_EQ(failed.exit_code, 2) << failed.err;
+    EXPECT_TRUE(Contains(failed.err, c.fragment)) << failed.err;
+    EXPECT_TRUE(Contains(failed.err, "s.json")) << failed.err;
+    EXPECT_EQ(empty.Entries(), std::vector<std::string>{"s.json"});
+  }
+}
+
 TEST(CdspEdit, RefusesBadRequestsAndWritesNothing) {
   testing::ScratchFolder folder;
   const std::string copy = folder.Write("in.off", FileBytes(testing::SharedMesh("bunny_3k.off")));
@@ -280,8 +323,9 @@ TEST(CdspEdit, RefusesBadRequestsAndWritesNothing) {
   };
   const Case cases[] = {
       {in + " --output=" + Quote(copy) + " --op=clamp", 1, "never overwrites its input"},
-      {in + out, 1, "--input, --output and --op are required"},
-      {in + out + " --op=twist", 2, "--op must be"},
+      {in + out, 1, "--input, --output and --op (or --spec) are required"},
+      {in + out + " --op=clamp --spec=x.json", 1, "give --op or --spec, not both"},
+      {in + out + " --op=twist", 2, "the edit must be"},
       {in + out + " --op=clamp --min=2 --max=1", 2, "clamp: the lower bound"},
       {in + out + " --op=clamp --fix_below=w:1", 2, "--fix_below must be AXIS:VALUE"},
       {in + out + " --op=scale --factor=0.5 --metric=rigid", 2, "--metric must be"},
