@@ -458,6 +458,30 @@ int Edit() {
     json.Key("max_lm_iterations").Value(options.max_lm_iterations);
     json.Key("threads").Value(options.threads);
     json.Key("jacobian").Value(FLAGS_jacobian);
+    json.Key("min_sigma_gain").Value(options.min_sigma_gain);
+    json.Key("epsilon").Value(options.epsilon);
+    json.EndObject();
+    if (FLAGS_spec.empty()) {
+      // The edit's own parameters (the flags; unused ones keep their defaults).
+      json.Key("edit").BeginObject();
+      json.Key("factor").Value(FLAGS_factor);
+      json.Key("value").Value(FLAGS_value);
+      json.Key("min").Value(FLAGS_min);
+      json.Key("max").Value(FLAGS_max);
+      json.Key("lambda").Value(FLAGS_lambda);
+      json.Key("coarse_scale").Value(FLAGS_coarse_scale);
+      json.Key("spatial_sigma").Value(FLAGS_spatial_sigma);
+      json.Key("range_sigma").Value(FLAGS_range_sigma);
+      json.Key("filter_iterations").Value(FLAGS_filter_iterations);
+      json.Key("region_center").Value(FLAGS_region_center);
+      json.Key("region_radius").Value(FLAGS_region_radius);
+      json.Key("region_vertices").Value(FLAGS_region_vertices);
+      json.EndObject();
+    }
+    json.Key("fixed").BeginObject();
+    json.Key("below").Value(FLAGS_fix_below);
+    json.Key("boundary").Value(FLAGS_fix_boundary);
+    json.Key("vertices_file").Value(FLAGS_fix_vertices);
     json.EndObject();
     json.EndObject();
     files.push_back({FLAGS_report, json.str()});
