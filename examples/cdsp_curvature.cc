@@ -53,13 +53,6 @@ DEFINE_bool(histogram_log, false, "Log-scale count axis for the histogram.");
 namespace cdsp {
 namespace {
 
-std::string BaseName(const std::string& path) {
-  const std::size_t slash = path.rfind('/');
-  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  const std::size_t dot = name.rfind('.');
-  return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
-}
-
 void PrintSummary(const char* name, const std::vector<double>& values) {
   std::printf("  %-3s min %10.4g  p5 %10.4g  p50 %10.4g  p95 %10.4g  max %10.4g\n", name,
               Percentile(values, 0), Percentile(values, 5), Percentile(values, 50),
@@ -132,7 +125,7 @@ int Analyse() {
     attributes.scalars[3].values.push_back(field.gaussian(v));
   }
 
-  const std::string stem = FLAGS_out + "/" + BaseName(FLAGS_input);
+  const std::string stem = FLAGS_out + "/" + program::FileStem(FLAGS_input);
   WriteOptions binary;
   binary.binary = true;
   std::vector<FileContent> files;
@@ -152,7 +145,7 @@ int Analyse() {
   histogram.log_counts = FLAGS_histogram_log;
   histogram.low = Percentile(k2, 0.5);
   histogram.high = Percentile(k1, 99.5);
-  histogram.title = BaseName(FLAGS_input) + ": principal curvatures";
+  histogram.title = program::FileStem(FLAGS_input) + ": principal curvatures";
   files.push_back({stem + "_histogram.svg",
                    HistogramSvg({{"k1", k1, "#b40426"}, {"k2", k2, "#3b4cc0"}}, histogram)});
   WriteFilesAtomically(files);

@@ -89,13 +89,6 @@ std::vector<int> ReadVertexIds(const std::string& path, int num_vertices) {
   return ids;
 }
 
-std::string BaseName(const std::string& path) {
-  const std::size_t slash = path.rfind('/');
-  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
-  const std::size_t dot = name.rfind('.');
-  return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
-}
-
 // The same file, whether or not `b` exists yet.
 bool SameFile(const std::string& a, const std::string& b) {
   auto resolve = [](const std::string& path) {
@@ -305,7 +298,7 @@ void AddPlots(const Mesh& original, const Mesh& result, const CurvatureField& be
   const char* names[3] = {"original", "target", "achieved"};
   WriteOptions binary;
   binary.binary = true;
-  const std::string stem = FLAGS_plots + "/" + BaseName(FLAGS_input) + "_";
+  const std::string stem = FLAGS_plots + "/" + program::FileStem(FLAGS_input) + "_";
   for (int k = 0; k < 3; ++k) {
     const Mesh& shape = k == 2 ? result : original;
     VertexAttributes attributes;

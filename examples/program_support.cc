@@ -29,6 +29,13 @@ void ParseCommandLine(const std::string& usage, int* argc, char*** argv) {
   }
 }
 
+std::string FileStem(const std::string& path) {
+  const std::size_t slash = path.rfind('/');
+  std::string name = slash == std::string::npos ? path : path.substr(slash + 1);
+  const std::size_t dot = name.rfind('.');
+  return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
+}
+
 int RunProgram(const char* program, const std::function<int()>& body) {
   auto fail = [&](ExitCode code, const char* message) {
     std::fprintf(stderr, "%s: error: %s\n", program, message);

@@ -28,6 +28,10 @@ std::string VersionText();
 /// kExitUsage otherwise.
 void ParseCommandLine(const std::string& usage, int* argc, char*** argv);
 
+/// The file name of `path` without its folder and extension
+/// ("out/bunny00.off" → "bunny00"), for naming derived outputs.
+std::string FileStem(const std::string& path);
+
 /// Runs `body`, turning every exception into one line on stderr,
 /// "PROGRAM: error: MESSAGE", and the matching exit code.
 int RunProgram(const char* program, const std::function<int()>& body);
