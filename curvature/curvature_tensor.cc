@@ -32,14 +32,10 @@ TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology,
                                      const double* const* positions,
                                      CurvatureTensor* tensor,
                                      std::vector<Eigen::Matrix3d>* derivative) {
-  const int* deps = regions.dependencies_of(v);
   const int num_deps = regions.num_dependencies(v);
   if (regions.face_offsets[v] == regions.face_offsets[v + 1])
     return TensorStatus::kEmptyRegion;
-  // Dependencies are sorted: a vertex's slot is found by bisection.
-  auto slot = [&](int vertex) {
-    return static_cast<int>(std::lower_bound(deps, deps + num_deps, vertex) - deps);
-  };
+  auto slot = [&](int vertex) { return regions.dependency_slot(v, vertex); };
   auto point = [&](int s) { return Eigen::Map<const Eigen::Vector3d>(positions[s]); };
 
   const bool with_derivative = derivative != nullptr;
@@ -165,11 +161,8 @@ PrincipalCurvatures DecomposeCurvatureTensor(const Eigen::Matrix3d& tensor,
 Eigen::Vector3d RegionFaceNormal(const MeshTopology& topology,
                                  const RegionSet& regions, int v,
                                  const double* const* positions) {
-  const int* deps = regions.dependencies_of(v);
-  const int num_deps = regions.num_dependencies(v);
   auto point = [&](int vertex) {
-    const int s = static_cast<int>(std::lower_bound(deps, deps + num_deps, vertex) - deps);
-    return Eigen::Map<const Eigen::Vector3d>(positions[s]);
+    return Eigen::Map<const Eigen::Vector3d>(positions[regions.dependency_slot(v, vertex)]);
   };
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();
   for (int k = regions.face_offsets[v]; k < regions.face_offsets[v + 1]; ++k) {

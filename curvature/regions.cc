@@ -168,6 +168,11 @@ RegionSet BuildRegions(const Mesh& reference, const MeshTopology& topology, doub
   return regions;
 }
 
+int RegionSet::dependency_slot(int v, int vertex) const {
+  const int* begin = dependencies_of(v);
+  return static_cast<int>(std::lower_bound(begin, begin + num_dependencies(v), vertex) - begin);
+}
+
 double AverageOneRingRadius(const Mesh& mesh, const MeshTopology& topology) {
   double sum = 0;
   int counted = 0;

@@ -56,6 +56,8 @@ struct RegionSet {
   const int* dependencies_of(int v) const {
     return dependencies.data() + dependency_offsets[v];
   }
+  /// The position of `vertex` among region v's (sorted) dependencies.
+  int dependency_slot(int v, int vertex) const;
 };
 
 /// Regions of every vertex of `reference` within `radius` (0: the smallest

@@ -346,8 +346,6 @@ int Edit() {
   const Mesh mesh = ReadMesh(FLAGS_input);
   const MeshTopology topology = BuildTopology(mesh);
   const double one_ring = AverageOneRingRadius(mesh, topology);
-  const RegionSet regions = BuildRegions(mesh, topology, FLAGS_scale * one_ring);
-  const CurvatureField field = ComputeCurvatureField(mesh, topology, regions);
   const Analysis analysis{mesh, topology, one_ring};
 
   std::vector<bool> selection;
@@ -372,7 +370,9 @@ int Edit() {
   } else {
     EditDescription edit = EditFromFlags();
     edit.selection = selection;
-    TargetField fine = TargetsFromField(field);
+    // The spec path builds its own fields, one per scale.
+    TargetField fine = TargetsFromField(ComputeCurvatureField(
+        mesh, topology, BuildRegions(mesh, topology, FLAGS_scale * one_ring)));
     ApplyEdit(edit, analysis, fine);
     targets.push_back(std::move(fine));
     op = edit.op;
