@@ -19,3 +19,13 @@ cdsp_add_benchmark(curvature_benchmark)
 add_executable(curvature_accuracy curvature_accuracy.cc)
 target_link_libraries(curvature_accuracy PRIVATE cdsp::curvature cdsp_warnings)
 cdsp_add_benchmark(residuals_benchmark)
+
+# The reconstruction harness (a gflags program; see docs/benchmarks.md).
+find_package(nlohmann_json 3 REQUIRED)
+add_executable(cdsp_bench cdsp_bench.cc)
+target_link_libraries(cdsp_bench PRIVATE
+  cdsp::cdsp CHOLMOD::CHOLMOD gflags glog::glog nlohmann_json::nlohmann_json cdsp_warnings)
+target_compile_definitions(cdsp_bench PRIVATE
+  CDSP_SHARED_MESH_DIR="${CDSP_SHARED_MESH_DIR}"
+  CDSP_CGAL_MESH_DIR="${CDSP_CGAL_MESH_DIR}")
+cdsp_openmesh_sources(cdsp_bench.cc)

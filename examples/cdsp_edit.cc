@@ -67,6 +67,9 @@ DEFINE_int32(outer_iterations, 4, "Most metric-evolution iterations.");
 DEFINE_int32(lm_iterations, 50, "Most Levenberg-Marquardt iterations per outer iteration.");
 DEFINE_int32(threads, 0, "Threads (0: all cores).");
 DEFINE_string(jacobian, "analytic", "Jacobians: analytic or numeric.");
+DEFINE_string(ordering, "nested_dissection",
+              "Elimination order of the sparse Cholesky factorization: nested_dissection (METIS) or "
+              "solver_default (Ceres' minimum degree).");
 DEFINE_bool(quiet, false, "Print only the result line.");
 DEFINE_bool(verbose, false, "Print every Levenberg-Marquardt iteration.");
 
@@ -335,6 +338,10 @@ int Edit() {
   if (FLAGS_jacobian == "analytic") options.jacobian = JacobianMode::kAnalytic;
   else if (FLAGS_jacobian == "numeric") options.jacobian = JacobianMode::kNumeric;
   else throw InvalidInputError("--jacobian must be analytic or numeric, not '" + FLAGS_jacobian + "'");
+  if (FLAGS_ordering == "nested_dissection") options.ordering = FillOrdering::kNestedDissection;
+  else if (FLAGS_ordering == "solver_default") options.ordering = FillOrdering::kSolverDefault;
+  else
+    throw InvalidInputError("--ordering must be nested_dissection or solver_default, not '" + FLAGS_ordering + "'");
   options.curvature_weight = FLAGS_curvature_weight;
   options.metric_weight = FLAGS_metric_weight;
   options.displacement_weight = FLAGS_displacement_weight;
@@ -452,6 +459,7 @@ int Edit() {
     json.Key("max_lm_iterations").Value(options.max_lm_iterations);
     json.Key("threads").Value(options.threads);
     json.Key("jacobian").Value(FLAGS_jacobian);
+    json.Key("ordering").Value(FLAGS_ordering);
     json.Key("min_sigma_gain").Value(options.min_sigma_gain);
     json.Key("epsilon").Value(options.epsilon);
     json.EndObject();

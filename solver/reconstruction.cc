@@ -20,6 +20,7 @@
 #include "residuals/displacement_cost_function.h"
 #include "residuals/isometric_cost_function.h"
 #include "residuals/orientation_guard.h"
+#include "solver/vertex_ordering.h"
 
 namespace cdsp {
 namespace {
@@ -70,6 +71,25 @@ class ProgressCallback : public ceres::IterationCallback {
   const ReconstructionOptions& options_;
   int outer_;
   Clock::time_point start_;
+};
+
+// The free vertices each residual block depends on, as compressed rows.
+class ResidualVertices {
+ public:
+  explicit ResidualVertices(const std::vector<bool>& is_free) : is_free_(is_free) {}
+  // Returns how many of them are free.
+  int Add(const int* first, const int* last) {
+    for (const int* v = first; v != last; ++v)
+      if (is_free_[*v]) vertices_.push_back(*v);
+    offsets_.push_back(static_cast<int>(vertices_.size()));
+    return offsets_.back() - offsets_.end()[-2];
+  }
+  const std::vector<int>& offsets() const { return offsets_; }
+  const std::vector<int>& vertices() const { return vertices_; }
+
+ private:
+  const std::vector<bool>& is_free_;
+  std::vector<int> offsets_{0}, vertices_;
 };
 
 struct ScaleData {
@@ -138,6 +158,8 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
     total_area += original_areas[v];
     referenced_count += referenced[v];
   }
+  std::vector<bool> is_free(n);
+  for (int v = 0; v < n; ++v) is_free[v] = referenced[v] && !fixed[v];
   const double k_c = options.curvature_weight;
   const double k_metric = options.metric_weight / total_area;
   const double k_d = options.displacement_weight / (referenced_count * total_area);
@@ -146,6 +168,7 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
   Mesh current = mesh;
   double best_sigma = 0;
   std::vector<double> best_per_scale(targets.size(), 0);
+  std::vector<int> elimination_positions;
   for (int outer = 0; outer < options.max_outer_iterations; ++outer) {
     // The reference of this outer iteration is the current shape.
     const Mesh& reference = current;
@@ -154,6 +177,8 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
     ceres::Problem::Options problem_options;
     ceres::Problem problem(problem_options);
     Terms terms;
+    ResidualVertices coupling(is_free);
+    long jacobian_nonzeros = 0;
     for (std::size_t s = 0; s < targets.size(); ++s) {
       const TargetField& t = targets[s];
       for (int v = 0; v < n; ++v) {
@@ -166,6 +191,9 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
                       .release();
         terms.curvature.push_back(problem.AddResidualBlock(
             cost, nullptr, CurvatureParameterBlocks(*scales[s].regions, v, x.data())));
+        const int* dependencies = scales[s].regions->dependencies_of(v);
+        jacobian_nonzeros += 3L * cost->num_residuals() *
+                             coupling.Add(dependencies, dependencies + scales[s].regions->num_dependencies(v));
       }
     }
     if (options.metric == MetricTerm::kConformal) {
@@ -181,6 +209,7 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
                                         : NumericConformalCostFunction(angles, w).release();
         terms.metric.push_back(
             problem.AddResidualBlock(cost, nullptr, &x[3 * f[0]], &x[3 * f[1]], &x[3 * f[2]]));
+        jacobian_nonzeros += 3L * 3 * coupling.Add(f.data(), f.data() + 3);
       }
     } else {
       for (const TopologyEdge& e : topology->edges) {
@@ -194,6 +223,8 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
                                         ? new IsometricCostFunction(length, w)
                                         : NumericIsometricCostFunction(length, w).release();
         terms.metric.push_back(problem.AddResidualBlock(cost, nullptr, &x[3 * e.from], &x[3 * e.to]));
+        const int ends[] = {e.from, e.to};
+        jacobian_nonzeros += 3L * coupling.Add(ends, ends + 2);
       }
     }
     // No accepted step may turn a face by 90° or more from the input's
@@ -203,6 +234,7 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
           (mesh.vertex(f[1]) - mesh.vertex(f[0])).cross(mesh.vertex(f[2]) - mesh.vertex(f[0]));
       problem.AddResidualBlock(new OrientationGuard({normal.x(), normal.y(), normal.z()}), nullptr, &x[3 * f[0]],
                                &x[3 * f[1]], &x[3 * f[2]]);
+      jacobian_nonzeros += 3L * coupling.Add(f.data(), f.data() + 3);
     }
     for (int v = 0; v < n; ++v) {
       if (!referenced[v]) continue;
@@ -213,6 +245,16 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
                                       : NumericDisplacementCostFunction(at, std::sqrt(k_d)).release();
       terms.displacement.push_back(problem.AddResidualBlock(cost, nullptr, &x[3 * v]));
       if (fixed[v]) problem.SetParameterBlockConstant(&x[3 * v]);
+      jacobian_nonzeros += 3L * 3 * coupling.Add(&v, &v + 1);
+    }
+    SolveInspection inspection;
+    inspection.outer_iteration = outer;
+    inspection.problem = &problem;
+    for (int v = 0; v < n; ++v)
+      if (is_free[v]) inspection.free_blocks.push_back(&x[3 * v]);
+    if (outer == 0) {
+      report.unknowns = 3 * static_cast<int>(inspection.free_blocks.size());
+      report.jacobian_nonzeros = jacobian_nonzeros;
     }
     if (outer == 0) {
       report.curvature_energy_before = Energy(problem, terms.curvature);
@@ -221,6 +263,29 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
     }
 
     ceres::Solver::Options solver;
+    if (options.ordering == FillOrdering::kNestedDissection && !inspection.free_blocks.empty()) {
+      // One group per free vertex, numbered in elimination order: Ceres then
+      // eliminates in exactly this order (constrained minimum degree with
+      // singleton groups). Fixed blocks are constant and drop out.
+      // The residuals' structure is the same in every outer iteration.
+      if (elimination_positions.empty()) {
+        std::vector<int> free_index(n, -1);
+        for (int v = 0, k = 0; v < n; ++v)
+          if (is_free[v]) free_index[v] = k++;
+        std::vector<int> vertices(coupling.vertices().size());
+        for (std::size_t i = 0; i < vertices.size(); ++i) vertices[i] = free_index[coupling.vertices()[i]];
+        elimination_positions = NestedDissectionPositions(BuildCouplingGraph(
+            static_cast<int>(inspection.free_blocks.size()), coupling.offsets(), vertices));
+      }
+      inspection.elimination_positions = elimination_positions;
+      auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
+      for (std::size_t k = 0; k < inspection.free_blocks.size(); ++k)
+        ordering->AddElementToGroup(inspection.free_blocks[k], inspection.elimination_positions[k]);
+      const int last = static_cast<int>(inspection.free_blocks.size());
+      for (int v = 0; v < n; ++v)
+        if (referenced[v] && fixed[v]) ordering->AddElementToGroup(&x[3 * v], last);
+      solver.linear_solver_ordering = ordering;
+    }
     solver.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
     solver.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
     solver.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
@@ -244,10 +309,19 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
     for (double value : x) {
       if (!std::isfinite(value)) throw SolverError("the solver produced non-finite positions");
     }
-    report.lm_iterations += static_cast<int>(summary.iterations.size()) - 1;
+    const int lm_iterations = static_cast<int>(summary.iterations.size()) - 1;
+    report.lm_iterations += lm_iterations;
+    report.lm_iterations_per_outer_iteration.push_back(lm_iterations);
+    report.jacobian_evaluations += summary.num_jacobian_evaluations;
+    report.residual_evaluations += summary.num_residual_evaluations;
+    if (options.inspect_solve) {
+      inspection.trust_region_radius = summary.iterations.back().trust_region_radius;
+      options.inspect_solve(inspection);
+    }
     report.jacobian_seconds += summary.jacobian_evaluation_time_in_seconds;
     report.residual_seconds += summary.residual_evaluation_time_in_seconds;
     report.linear_solver_seconds += summary.linear_solver_time_in_seconds;
+    report.minimizer_seconds += summary.minimizer_time_in_seconds;
 
     Mesh candidate = current;
     candidate.positions = x;

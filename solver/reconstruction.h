@@ -9,6 +9,10 @@
 #include "curvature/errors.h"
 #include "curvature/mesh.h"
 
+namespace ceres {
+class Problem;
+}  // namespace ceres
+
 namespace cdsp {
 
 /// A reconstruction that did not produce a usable shape: Ceres failed, the
@@ -26,6 +30,30 @@ enum class MetricTerm {
 };
 
 enum class JacobianMode { kAnalytic, kNumeric };
+
+/// The elimination order of the sparse Cholesky factorization, the
+/// reconstruction's largest cost.
+enum class FillOrdering {
+  /// Nested dissection (METIS) of the vertices' coupling graph, postordered
+  /// (see vertex_ordering.h), handed to Ceres as one ordering group per
+  /// vertex.
+  kNestedDissection,
+  /// Ceres' own choice (approximate minimum degree on the parameter blocks).
+  kSolverDefault,
+};
+
+/// What `ReconstructionOptions::inspect_solve` sees after each solve.
+struct SolveInspection {
+  int outer_iteration = 0;
+  ceres::Problem* problem = nullptr;  ///< at the solve's final positions
+  /// The parameter blocks of the free vertices, in vertex order.
+  std::vector<double*> free_blocks;
+  /// With kNestedDissection: the elimination position of each free block.
+  std::vector<int> elimination_positions;
+  /// Levenberg–Marquardt's final trust-region radius (the damping is its
+  /// inverse).
+  double trust_region_radius = 0;
+};
 
 /// One line of progress: after every Levenberg–Marquardt iteration and
 /// after every outer (metric evolution) iteration.
@@ -75,9 +103,13 @@ struct ReconstructionOptions {
   double epsilon = 1e-6;
   int threads = 0;  ///< 0: all cores
   JacobianMode jacobian = JacobianMode::kAnalytic;
+  FillOrdering ordering = FillOrdering::kNestedDissection;
 
   /// Called for every ProgressEvent when set (the library prints nothing).
   std::function<void(const ProgressEvent&)> progress;
+  /// Called after each outer iteration's solve when set, before the problem
+  /// is destroyed (benchmarks read its Jacobian).
+  std::function<void(const SolveInspection&)> inspect_solve;
 };
 
 /// What happened, for the report.
@@ -89,7 +121,12 @@ struct ReconstructionReport {
   double initial_sigma = 0;             ///< before any solve: 0
   std::vector<double> sigma_per_outer_iteration;
   int outer_iterations = 0;
-  int lm_iterations = 0;
+  int lm_iterations = 0;  ///< successful and unsuccessful steps, all solves
+  std::vector<int> lm_iterations_per_outer_iteration;
+  int jacobian_evaluations = 0;
+  int residual_evaluations = 0;
+  int unknowns = 0;           ///< 3 × free vertices
+  long jacobian_nonzeros = 0;  ///< of the first solve's Jacobian
   /// Energies per term (½ k Σ, as Ceres' cost) before the first and after
   /// the last solve.
   double curvature_energy_before = 0, curvature_energy_after = 0;
@@ -105,6 +142,7 @@ struct ReconstructionReport {
   double jacobian_seconds = 0;
   double residual_seconds = 0;
   double linear_solver_seconds = 0;
+  double minimizer_seconds = 0;  ///< inside Levenberg–Marquardt, all solves
   double total_seconds = 0;
   double peak_memory_mb = 0;
   int fixed_vertices = 0;

@@ -1,0 +1,512 @@
+// cdsp_bench: the reconstruction benchmark harness.
+//
+// Runs (mesh, edit) cases and reports, per case: size of the problem, LM
+// iterations, where the time goes, σ, peak memory, the analytic Jacobian's
+// speed-up over numeric differentiation, and the distance to the linear
+// algebra floor: one bare CHOLMOD supernodal factorization of the final
+// normal matrix JᵀJ + μD. See docs/benchmarks.md.
+//
+// Every run is a child process (this program started again with
+// --run_case), so that its peak RSS is its own and OpenMP reads the wait
+// policy from its environment at start-up.
+
+#include <ceres/ceres.h>
+#include <gflags/gflags.h>
+#include <glog/logging.h>
+#include <cholmod.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include <Eigen/SparseCore>
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <functional>
+#include <iostream>
+#include <map>
+#include <nlohmann/json.hpp>
+#include <numeric>
+#include <sstream>
+#include <string>
+#include <vector>
+
+#include "curvature/curvature_edits.h"
+#include "curvature/curvature_field.h"
+#include "curvature/mesh_topology.h"
+#include "curvature/procedural_shapes.h"
+#include "curvature/regions.h"
+#include "io/curvature_plots.h"
+#include "io/file_access.h"
+#include "io/mesh_io.h"
+#include "io/openmesh_conversion.h"  // before the subdivider, which needs its types
+#include <OpenMesh/Tools/Subdivider/Uniform/Sqrt3T.hh>
+#include "solver/reconstruction.h"
+
+DEFINE_string(case, "suite",
+              "What to run: demo (the README's command), scaling (icospheres), suite (everything), "
+              "or a comma-separated list of case names (--list shows them).");
+DEFINE_bool(list, false, "List the cases and exit.");
+DEFINE_string(json, "", "Write the results as a JSON list of case objects to this file.");
+DEFINE_string(numeric, "small",
+              "Numeric-Jacobian solves beside the analytic ones: all, small (cases up to "
+              "--numeric_max_vertices), none.");
+DEFINE_int32(numeric_max_vertices, 50000, "Largest case solved with numeric Jacobians under --numeric=small.");
+DEFINE_int32(repetitions, 1, "Solves per case and Jacobian mode; the tables show medians.");
+DEFINE_string(ordering, "nested_dissection", "Fill ordering: nested_dissection or solver_default.");
+DEFINE_string(omp_wait_policy, "passive", "OMP_WAIT_POLICY of the solves (passive, active, or empty: unset).");
+DEFINE_int32(threads, 0, "Solver threads (0: all cores).");
+DEFINE_int32(outer_iterations, 4, "Most metric-evolution iterations.");
+DEFINE_int32(lm_iterations, 50, "Most Levenberg-Marquardt iterations per outer iteration.");
+DEFINE_double(metric_weight, 1000, "Weight of the metric term.");
+DEFINE_bool(floor, true, "Time the bare factorizations of the final normal matrix.");
+DEFINE_string(run_case, "", "(internal) run this one case in this process and print its JSON.");
+DEFINE_string(jacobian, "analytic", "(internal, with --run_case) analytic or numeric.");
+
+namespace cdsp {
+namespace {
+
+using Clock = std::chrono::steady_clock;
+using nlohmann::json;
+
+double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+
+std::string MeshPath(const std::string& folder, const std::string& name) { return folder + "/" + name; }
+
+// ---------------------------------------------------------------------------
+// Cases
+
+struct Problem {
+  Mesh mesh;
+  MultiScaleTargets targets;
+  std::vector<bool> fixed;
+};
+
+struct Case {
+  std::string name;
+  std::string description;
+  std::function<Problem()> make;
+  bool in_scaling = false;
+};
+
+TargetField SmallestScaleTargets(const Mesh& mesh) {
+  const MeshTopology topology = BuildTopology(mesh);
+  const RegionSet regions = BuildRegions(mesh, topology, 0);
+  return TargetsFromField(ComputeCurvatureField(mesh, topology, regions));
+}
+
+// Both curvatures clamped to [5th percentile of κ2, 95th percentile of κ1]:
+// a smallest-scale edit that touches every part of any mesh.
+Problem PercentileClamp(Mesh mesh) {
+  Problem p;
+  TargetField t = SmallestScaleTargets(mesh);
+  ClampCurvature(t, Percentile(t.k2, 5), Percentile(t.k1, 95));
+  p.fixed.assign(mesh.num_vertices(), false);
+  p.targets = {std::move(t)};
+  p.mesh = std::move(mesh);
+  return p;
+}
+
+Mesh ReadValid(const std::string& path) { return ReadMesh(path); }
+
+Mesh Sqrt3Subdivided(const Mesh& mesh, int steps) {
+  OpenMeshTriangleMesh om = ToOpenMesh(mesh);
+  OpenMesh::Subdivider::Uniform::Sqrt3T<OpenMeshTriangleMesh> subdivider;
+  subdivider.attach(om);
+  subdivider(static_cast<std::size_t>(steps));
+  subdivider.detach();
+  om.garbage_collection();
+  return FromOpenMesh(om);
+}
+
+std::vector<Case> AllCases() {
+  const std::string cgal = CDSP_CGAL_MESH_DIR, shared = CDSP_SHARED_MESH_DIR;
+  std::vector<Case> cases;
+  cases.push_back({"demo", "bunny00, clamp [-54, 88], base (y < -0.48) fixed: the README's command", [cgal] {
+                     Problem p;
+                     p.mesh = ReadValid(MeshPath(cgal, "bunny00.off"));
+                     TargetField t = SmallestScaleTargets(p.mesh);
+                     ClampCurvature(t, -54, 88);
+                     p.targets = {std::move(t)};
+                     p.fixed.resize(p.mesh.num_vertices());
+                     for (int v = 0; v < p.mesh.num_vertices(); ++v) p.fixed[v] = p.mesh.vertex(v).y() < -0.48;
+                     return p;
+                   }});
+  for (int level = 4; level <= 7; ++level) {
+    const int vertices = 10 * (1 << (2 * level)) + 2;
+    cases.push_back({"icosphere_" + std::to_string(vertices),
+                     "unit icosphere, " + std::to_string(level) + " subdivisions, κ → 0.8 κ",
+                     [level] {
+                       Problem p;
+                       p.mesh = Icosphere(level, 1).mesh;
+                       TargetField t = SmallestScaleTargets(p.mesh);
+                       ScaleCurvature(t, 0.8);
+                       p.targets = {std::move(t)};
+                       p.fixed.assign(p.mesh.num_vertices(), false);
+                       return p;
+                     },
+                     true});
+  }
+  const auto clamp_case = [&](const std::string& name, const std::string& path) {
+    cases.push_back({name, path.substr(path.rfind('/') + 1) + ", clamp to [p5(κ2), p95(κ1)]",
+                     [path] { return PercentileClamp(ReadValid(path)); }});
+  };
+  clamp_case("bunny00", MeshPath(cgal, "bunny00.off"));
+  clamp_case("armadillo", MeshPath(cgal, "armadillo.off"));
+  clamp_case("refined_elephant", MeshPath(cgal, "refined_elephant.off"));
+  clamp_case("igea", MeshPath(shared, "igea.ply"));
+  cases.push_back({"bunny00_sqrt3x2", "bunny00 after two √3 subdivisions, clamp to [p5(κ2), p95(κ1)]", [cgal] {
+                     return PercentileClamp(Sqrt3Subdivided(ReadValid(MeshPath(cgal, "bunny00.off")), 2));
+                   }});
+  return cases;
+}
+
+// ---------------------------------------------------------------------------
+// The floor: bare CHOLMOD factorizations of JᵀJ + μD
+
+struct FactorTiming {
+  double seconds = 0;   // median of three numeric factorizations
+  double nonzeros = 0;  // of L
+  double flops = 0;
+};
+
+struct FinalSystem {
+  ceres::CRSMatrix jacobian;
+  std::vector<int> positions;  // elimination position per free vertex (empty: none given)
+  double radius = 0;
+};
+
+class CholmodFloor {
+ public:
+  explicit CholmodFloor(const FinalSystem& system) {
+    cholmod_start(&common_);
+    common_.supernodal = CHOLMOD_SUPERNODAL;
+    const ceres::CRSMatrix& j = system.jacobian;
+    Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor, int>> jacobian(
+        j.num_rows, j.num_cols, static_cast<int>(j.values.size()), j.rows.data(), j.cols.data(), j.values.data());
+    Eigen::SparseMatrix<double, Eigen::ColMajor, int> normal = jacobian.transpose() * jacobian;
+    for (int k = 0; k < normal.cols(); ++k) {
+      // Levenberg–Marquardt's damping, as Ceres applies it.
+      const double d = std::clamp(normal.coeff(k, k), 1e-6, 1e32);
+      normal.coeffRef(k, k) += d / system.radius;
+    }
+    upper_ = normal.triangularView<Eigen::Upper>();
+    upper_.makeCompressed();
+    matrix_.nrow = matrix_.ncol = upper_.rows();
+    matrix_.nzmax = upper_.nonZeros();
+    matrix_.p = upper_.outerIndexPtr();
+    matrix_.i = upper_.innerIndexPtr();
+    matrix_.nz = nullptr;
+    matrix_.x = upper_.valuePtr();
+    matrix_.z = nullptr;
+    matrix_.stype = 1;
+    matrix_.itype = CHOLMOD_INT;
+    matrix_.xtype = CHOLMOD_REAL;
+    matrix_.dtype = CHOLMOD_DOUBLE;
+    matrix_.sorted = 1;
+    matrix_.packed = 1;
+  }
+  ~CholmodFloor() { cholmod_finish(&common_); }
+  CholmodFloor(const CholmodFloor&) = delete;
+  CholmodFloor& operator=(const CholmodFloor&) = delete;
+
+  // With the vertices eliminated in `positions` order (three unknowns each).
+  FactorTiming Given(const std::vector<int>& positions) {
+    std::vector<int> perm(3 * positions.size());
+    for (std::size_t k = 0; k < positions.size(); ++k)
+      for (int c = 0; c < 3; ++c) perm[3 * positions[k] + c] = static_cast<int>(3 * k + c);
+    common_.nmethods = 1;
+    common_.method[0].ordering = CHOLMOD_GIVEN;
+    return Factorize(perm.data());
+  }
+  // With CHOLMOD's own ordering method (CHOLMOD_AMD, CHOLMOD_METIS, ...).
+  FactorTiming Method(int ordering) {
+    common_.nmethods = 1;
+    common_.method[0].ordering = ordering;
+    return Factorize(nullptr);
+  }
+
+ private:
+  FactorTiming Factorize(int* perm) {
+    cholmod_factor* factor = cholmod_analyze_p(&matrix_, perm, nullptr, 0, &common_);
+    FactorTiming timing;
+    timing.nonzeros = common_.lnz;
+    timing.flops = common_.fl;
+    std::vector<double> seconds;
+    for (int run = 0; run < 3; ++run) {
+      const Clock::time_point start = Clock::now();
+      cholmod_factorize(&matrix_, factor, &common_);
+      seconds.push_back(Seconds(start));
+    }
+    std::sort(seconds.begin(), seconds.end());
+    timing.seconds = seconds[1];
+    if (common_.status != CHOLMOD_OK) timing.seconds = std::nan("");
+    cholmod_free_factor(&factor, &common_);
+    return timing;
+  }
+
+  cholmod_common common_;
+  Eigen::SparseMatrix<double, Eigen::ColMajor, int> upper_;
+  cholmod_sparse matrix_{};
+};
+
+// ---------------------------------------------------------------------------
+// One run (child process)
+
+json RunCase(const Case& c) {
+  const Clock::time_point start = Clock::now();
+  Problem p = c.make();
+  const double setup_seconds = Seconds(start);
+  ReconstructionOptions options;
+  options.jacobian = FLAGS_jacobian == "numeric" ? JacobianMode::kNumeric : JacobianMode::kAnalytic;
+  options.ordering =
+      FLAGS_ordering == "solver_default" ? FillOrdering::kSolverDefault : FillOrdering::kNestedDissection;
+  options.threads = FLAGS_threads;
+  options.max_outer_iterations = FLAGS_outer_iterations;
+  options.max_lm_iterations = FLAGS_lm_iterations;
+  options.metric_weight = FLAGS_metric_weight;
+  options.progress = [](const ProgressEvent& e) {
+    if (e.outer) std::fprintf(stderr, "  outer %d: σ %.4f (%.1f s)\n", e.outer_iteration + 1, e.sigma, e.seconds);
+  };
+  FinalSystem system;
+  const bool floor = FLAGS_floor && options.jacobian == JacobianMode::kAnalytic;
+  if (floor) {
+    options.inspect_solve = [&system](const SolveInspection& inspection) {
+      ceres::Problem::EvaluateOptions evaluate;
+      evaluate.parameter_blocks = inspection.free_blocks;
+      inspection.problem->Evaluate(evaluate, nullptr, nullptr, nullptr, &system.jacobian);
+      system.positions = inspection.elimination_positions;
+      system.radius = inspection.trust_region_radius;
+    };
+  }
+  const ReconstructionResult result = Reconstruct(p.mesh, p.targets, p.fixed, options);
+  const ReconstructionReport& r = result.report;
+  json row;
+  row["case"] = c.name;
+  row["jacobian"] = FLAGS_jacobian;
+  row["ordering"] = FLAGS_ordering;
+  row["vertices"] = p.mesh.num_vertices();
+  row["unknowns"] = r.unknowns;
+  row["jacobian_nonzeros"] = r.jacobian_nonzeros;
+  row["outer_iterations"] = r.outer_iterations;
+  row["lm_iterations"] = r.lm_iterations;
+  row["lm_iterations_per_outer"] = r.lm_iterations_per_outer_iteration;
+  row["jacobian_evaluations"] = r.jacobian_evaluations;
+  row["residual_evaluations"] = r.residual_evaluations;
+  row["jacobian_seconds"] = r.jacobian_seconds;
+  row["residual_seconds"] = r.residual_seconds;
+  row["linear_solver_seconds"] = r.linear_solver_seconds;
+  row["minimizer_seconds"] = r.minimizer_seconds;
+  row["setup_seconds"] = setup_seconds;
+  row["total_seconds"] = r.total_seconds;
+  row["lm_iteration_seconds"] = r.minimizer_seconds / std::max(1, r.lm_iterations);
+  row["sigma"] = r.sigma;
+  row["angle_change_rms_degrees"] = r.angle_change_rms_degrees;
+  rusage usage;
+  getrusage(RUSAGE_SELF, &usage);
+  row["peak_rss_mb"] = usage.ru_maxrss / 1024.0;  // before the floor's own matrices
+  if (floor && system.radius > 0) {
+    CholmodFloor cholmod(system);
+    const FactorTiming amd = cholmod.Method(CHOLMOD_AMD);
+    const FactorTiming metis = cholmod.Method(CHOLMOD_METIS);
+    const FactorTiming solver = system.positions.empty() ? amd : cholmod.Given(system.positions);
+    row["factorization_seconds"] = solver.seconds;
+    row["factor_nonzeros"] = solver.nonzeros;
+    row["factor_flops"] = solver.flops;
+    row["factorization_seconds_amd"] = amd.seconds;
+    row["factor_nonzeros_amd"] = amd.nonzeros;
+    row["factorization_seconds_metis"] = metis.seconds;
+    row["factor_nonzeros_metis"] = metis.nonzeros;
+    row["floor_ratio"] = row["lm_iteration_seconds"].get<double>() / solver.seconds;
+  }
+  return row;
+}
+
+// ---------------------------------------------------------------------------
+// The driver (parent process)
+
+// Runs one case in a child process and returns its JSON row.
+json RunChild(const std::string& name, const std::string& jacobian) {
+  int out[2];
+  PCHECK(pipe(out) == 0);
+  const pid_t pid = fork();
+  PCHECK(pid >= 0);
+  if (pid == 0) {
+    close(out[0]);
+    dup2(out[1], STDOUT_FILENO);
+    if (FLAGS_omp_wait_policy.empty()) unsetenv("OMP_WAIT_POLICY");
+    else setenv("OMP_WAIT_POLICY", FLAGS_omp_wait_policy.c_str(), 1);
+    std::vector<std::string> args = {"cdsp_bench",
+                                     "--run_case=" + name,
+                                     "--jacobian=" + jacobian,
+                                     "--ordering=" + FLAGS_ordering,
+                                     "--threads=" + std::to_string(FLAGS_threads),
+                                     "--outer_iterations=" + std::to_string(FLAGS_outer_iterations),
+                                     "--lm_iterations=" + std::to_string(FLAGS_lm_iterations),
+                                     "--metric_weight=" + std::to_string(FLAGS_metric_weight),
+                                     std::string("--floor=") + (FLAGS_floor ? "true" : "false")};
+    std::vector<char*> argv;
+    for (std::string& a : args) argv.push_back(a.data());
+    argv.push_back(nullptr);
+    execv("/proc/self/exe", argv.data());
+    std::perror("cdsp_bench: cannot start a run");
+    _exit(127);
+  }
+  close(out[1]);
+  std::string text;
+  char buffer[4096];
+  for (ssize_t got; (got = read(out[0], buffer, sizeof buffer)) > 0;) text.append(buffer, got);
+  close(out[0]);
+  int status = 0;
+  waitpid(pid, &status, 0);
+  if (!WIFEXITED(status) || WEXITSTATUS(status) != 0 || text.empty()) {
+    json failed;
+    failed["case"] = name;
+    failed["jacobian"] = jacobian;
+    failed["error"] = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
+                                          : "exit status " + std::to_string(WEXITSTATUS(status));
+    return failed;
+  }
+  return json::parse(text);
+}
+
+double Median(std::vector<double> values) {
+  std::sort(values.begin(), values.end());
+  const std::size_t n = values.size();
+  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
+}
+
+// The median of each numeric field over repetitions (integers and lists from
+// the first run: they do not change between runs).
+json MedianRow(const std::vector<json>& runs) {
+  json row = runs.front();
+  if (runs.size() == 1 || row.contains("error")) return row;
+  for (auto& [key, value] : row.items()) {
+    if (!value.is_number_float()) continue;
+    std::vector<double> values;
+    for (const json& run : runs)
+      if (run.contains(key)) values.push_back(run[key].get<double>());
+    value = Median(values);
+  }
+  row["repetitions"] = runs.size();
+  return row;
+}
+
+std::string Fixed(const json& row, const char* key, int digits) {
+  if (!row.contains(key) || !row[key].is_number()) return "-";
+  std::ostringstream out;
+  out.setf(std::ios::fixed);
+  out.precision(digits);
+  out << row[key].get<double>();
+  return out.str();
+}
+
+void PrintTable(const std::vector<json>& rows) {
+  std::printf("%-18s %8s %8s %10s %5s %8s %8s %8s %8s %8s %8s %6s %7s %7s %8s\n", "case", "vertices", "unknowns",
+              "J nnz", "LM", "jac s", "res s", "linear s", "total s", "LM it s", "factor s", "floor×", "J spd",
+              "sigma", "RSS MB");
+  for (const json& row : rows) {
+    if (row.contains("error")) {
+      std::printf("%-18s %s\n", row["case"].get<std::string>().c_str(), row["error"].get<std::string>().c_str());
+      continue;
+    }
+    std::printf("%-18s %8d %8d %10ld %5d %8s %8s %8s %8s %8s %8s %6s %7s %7s %8s\n",
+                row["case"].get<std::string>().c_str(), row["vertices"].get<int>(), row["unknowns"].get<int>(),
+                row["jacobian_nonzeros"].get<long>(), row["lm_iterations"].get<int>(),
+                Fixed(row, "jacobian_seconds", 2).c_str(), Fixed(row, "residual_seconds", 2).c_str(),
+                Fixed(row, "linear_solver_seconds", 2).c_str(), Fixed(row, "total_seconds", 1).c_str(),
+                Fixed(row, "lm_iteration_seconds", 3).c_str(), Fixed(row, "factorization_seconds", 3).c_str(),
+                Fixed(row, "floor_ratio", 2).c_str(), Fixed(row, "jacobian_speedup", 1).c_str(),
+                Fixed(row, "sigma", 4).c_str(), Fixed(row, "peak_rss_mb", 0).c_str());
+  }
+}
+
+// The cases --case names.
+std::vector<Case> Selected(const std::vector<Case>& all) {
+  std::vector<Case> chosen;
+  const std::string& want = FLAGS_case;
+  if (want == "suite") return all;
+  if (want == "scaling") {
+    for (const Case& c : all)
+      if (c.in_scaling) chosen.push_back(c);
+    return chosen;
+  }
+  std::stringstream list(want);
+  for (std::string name; std::getline(list, name, ',');) {
+    const auto found = std::find_if(all.begin(), all.end(), [&](const Case& c) { return c.name == name; });
+    if (found == all.end()) {
+      std::fprintf(stderr, "cdsp_bench: no case '%s' (--list shows them)\n", name.c_str());
+      std::exit(1);
+    }
+    chosen.push_back(*found);
+  }
+  return chosen;
+}
+
+int Main() {
+  const std::vector<Case> all = AllCases();
+  if (FLAGS_list) {
+    for (const Case& c : all) std::printf("%-18s %s\n", c.name.c_str(), c.description.c_str());
+    return 0;
+  }
+  if (!FLAGS_run_case.empty()) {
+    const auto found = std::find_if(all.begin(), all.end(), [](const Case& c) { return c.name == FLAGS_run_case; });
+    if (found == all.end()) return 1;
+    std::cout << RunCase(*found).dump() << std::endl;
+    return 0;
+  }
+  if (FLAGS_numeric != "all" && FLAGS_numeric != "small" && FLAGS_numeric != "none") {
+    std::fprintf(stderr, "cdsp_bench: --numeric must be all, small or none\n");
+    return 1;
+  }
+  std::vector<json> rows;
+  for (const Case& c : Selected(all)) {
+    std::vector<json> results;
+    for (const std::string& mode : {std::string("analytic"), std::string("numeric")}) {
+      std::vector<json> runs;
+      for (int k = 0; k < FLAGS_repetitions; ++k) {
+        std::fprintf(stderr, "%s (%s Jacobians), run %d of %d\n", c.name.c_str(), mode.c_str(), k + 1,
+                     FLAGS_repetitions);
+        runs.push_back(RunChild(c.name, mode));
+        if (runs.back().contains("error")) break;
+      }
+      results.push_back(MedianRow(runs));
+      const json& first = results.front();
+      const bool numeric = FLAGS_numeric == "all" ||
+                           (FLAGS_numeric == "small" && first.contains("vertices") &&
+                            first["vertices"].get<int>() <= FLAGS_numeric_max_vertices);
+      if (!numeric || first.contains("error")) break;
+    }
+    json row = results.front();
+    if (results.size() == 2 && !results[1].contains("error")) {
+      const json& numeric = results[1];
+      const auto per_evaluation = [](const json& r) {
+        return r["jacobian_seconds"].get<double>() / std::max(1, r["jacobian_evaluations"].get<int>());
+      };
+      row["jacobian_speedup"] = per_evaluation(numeric) / per_evaluation(row);
+      row["solve_speedup"] = numeric["total_seconds"].get<double>() / row["total_seconds"].get<double>();
+      row["numeric"] = numeric;
+    }
+    rows.push_back(row);
+    PrintTable({row});
+  }
+  std::printf("\n");
+  PrintTable(rows);
+  if (!FLAGS_json.empty()) WriteFileAtomically(FLAGS_json, json(rows).dump(2) + "\n");
+  return 0;
+}
+
+}  // namespace
+}  // namespace cdsp
+
+int main(int argc, char** argv) {
+  gflags::SetUsageMessage(
+      "Benchmarks the reconstruction: time, iterations, memory, σ, analytic against numeric Jacobians and the "
+      "distance to a bare sparse Cholesky factorization.\nUsage: cdsp_bench [--case=demo|scaling|suite|NAME,...] "
+      "[--json=FILE] [--repetitions=N]");
+  gflags::ParseCommandLineFlags(&argc, &argv, true);
+  google::InitGoogleLogging(argv[0]);
+  return cdsp::Main();
+}
