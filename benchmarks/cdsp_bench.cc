@@ -49,6 +49,7 @@ DEFINE_string(case, "suite",
               "What to run: demo (the README's command), scaling (icospheres), suite (everything), "
               "or a comma-separated list of case names (--list shows them).");
 DEFINE_bool(list, false, "List the cases and exit.");
+DEFINE_string(plot, "", "Write an SVG of time per LM iteration and peak memory against vertices to this file.");
 DEFINE_string(json, "", "Write the results as a JSON list of case objects to this file.");
 DEFINE_string(numeric, "small",
               "Numeric-Jacobian solves beside the analytic ones: all, small (cases up to "
@@ -58,8 +59,13 @@ DEFINE_int32(repetitions, 1, "Solves per case and Jacobian mode; the tables show
 DEFINE_string(ordering, "nested_dissection", "Fill ordering: nested_dissection or solver_default.");
 DEFINE_string(omp_wait_policy, "passive", "OMP_WAIT_POLICY of the solves (passive, active, or empty: unset).");
 DEFINE_int32(threads, 0, "Solver threads (0: all cores).");
-DEFINE_int32(outer_iterations, 4, "Most metric-evolution iterations.");
-DEFINE_int32(lm_iterations, 50, "Most Levenberg-Marquardt iterations per outer iteration.");
+DEFINE_int32(outer_iterations, cdsp::ReconstructionOptions{}.max_outer_iterations, "Most metric-evolution iterations.");
+DEFINE_int32(lm_steps, cdsp::ReconstructionOptions{}.max_lm_steps,
+             "End each outer iteration after this many accepted Levenberg-Marquardt steps (0: at convergence).");
+DEFINE_int32(lm_iterations, cdsp::ReconstructionOptions{}.max_lm_iterations,
+             "Most Levenberg-Marquardt iterations per outer iteration, rejected steps included.");
+DEFINE_double(min_sigma_gain, cdsp::ReconstructionOptions{}.min_sigma_gain,
+              "Stop the metric evolution when an outer iteration gains less σ than this.");
 DEFINE_double(metric_weight, 1000, "Weight of the metric term.");
 DEFINE_bool(floor, true, "Time the bare factorizations of the final normal matrix.");
 DEFINE_string(run_case, "", "(internal) run this one case in this process and print its JSON.");
@@ -266,6 +272,8 @@ json RunCase(const Case& c) {
   options.threads = FLAGS_threads;
   options.max_outer_iterations = FLAGS_outer_iterations;
   options.max_lm_iterations = FLAGS_lm_iterations;
+  options.max_lm_steps = FLAGS_lm_steps;
+  options.min_sigma_gain = FLAGS_min_sigma_gain;
   options.metric_weight = FLAGS_metric_weight;
   options.progress = [](const ProgressEvent& e) {
     if (e.outer) std::fprintf(stderr, "  outer %d: σ %.4f (%.1f s)\n", e.outer_iteration + 1, e.sigma, e.seconds);
@@ -287,6 +295,9 @@ json RunCase(const Case& c) {
   row["case"] = c.name;
   row["jacobian"] = FLAGS_jacobian;
   row["ordering"] = FLAGS_ordering;
+  row["max_lm_iterations"] = FLAGS_lm_iterations;
+  row["max_lm_steps"] = FLAGS_lm_steps;
+  row["max_outer_iterations"] = FLAGS_outer_iterations;
   row["vertices"] = p.mesh.num_vertices();
   row["unknowns"] = r.unknowns;
   row["jacobian_nonzeros"] = r.jacobian_nonzeros;
@@ -327,6 +338,13 @@ json RunCase(const Case& c) {
 // ---------------------------------------------------------------------------
 // The driver (parent process)
 
+// A double as a flag value that parses back to the same number.
+std::string Exact(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.17g", value);
+  return text;
+}
+
 // Runs one case in a child process and returns its JSON row.
 json RunChild(const std::string& name, const std::string& jacobian) {
   int out[2];
@@ -345,7 +363,9 @@ json RunChild(const std::string& name, const std::string& jacobian) {
                                      "--threads=" + std::to_string(FLAGS_threads),
                                      "--outer_iterations=" + std::to_string(FLAGS_outer_iterations),
                                      "--lm_iterations=" + std::to_string(FLAGS_lm_iterations),
-                                     "--metric_weight=" + std::to_string(FLAGS_metric_weight),
+                                     "--lm_steps=" + std::to_string(FLAGS_lm_steps),
+                                     "--metric_weight=" + Exact(FLAGS_metric_weight),
+                                     "--min_sigma_gain=" + Exact(FLAGS_min_sigma_gain),
                                      std::string("--floor=") + (FLAGS_floor ? "true" : "false")};
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
@@ -423,6 +443,91 @@ void PrintTable(const std::vector<json>& rows) {
   }
 }
 
+// Least-squares fit of log y = a + b log x: returns the exponent b.
+double PowerLawExponent(const std::vector<double>& x, const std::vector<double>& y) {
+  const int n = static_cast<int>(x.size());
+  if (n < 2) return std::nan("");
+  double sx = 0, sy = 0, sxx = 0, sxy = 0;
+  for (int i = 0; i < n; ++i) {
+    const double lx = std::log(x[i]), ly = std::log(y[i]);
+    sx += lx, sy += ly, sxx += lx * lx, sxy += lx * ly;
+  }
+  return (n * sxy - sx * sy) / (n * sxx - sx * sx);
+}
+
+struct Series {
+  std::string label, colour;
+  std::vector<double> x, y;
+};
+
+// A log-log plot of the series against vertices, with a fitted line each.
+std::string LogLogSvg(const std::vector<Series>& series, const std::string& y_label) {
+  const double width = 640, height = 420, left = 70, right = 20, top = 20, bottom = 50;
+  double x0 = 1e300, x1 = 0, y0 = 1e300, y1 = 0;
+  for (const Series& s : series)
+    for (std::size_t i = 0; i < s.x.size(); ++i) {
+      x0 = std::min(x0, s.x[i]), x1 = std::max(x1, s.x[i]);
+      y0 = std::min(y0, s.y[i]), y1 = std::max(y1, s.y[i]);
+    }
+  const double lx0 = std::floor(std::log10(x0)), lx1 = std::ceil(std::log10(x1));
+  const double ly0 = std::floor(std::log10(y0)), ly1 = std::ceil(std::log10(y1));
+  const auto px = [&](double x) { return left + (std::log10(x) - lx0) / (lx1 - lx0) * (width - left - right); };
+  const auto py = [&](double y) { return height - bottom - (std::log10(y) - ly0) / (ly1 - ly0) * (height - top - bottom); };
+  std::ostringstream svg;
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
+      << "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  for (double e = lx0; e <= lx1; ++e)
+    svg << "<line x1=\"" << px(std::pow(10, e)) << "\" y1=\"" << top << "\" x2=\"" << px(std::pow(10, e)) << "\" y2=\""
+        << height - bottom << "\" stroke=\"#ddd\"/><text x=\"" << px(std::pow(10, e)) << "\" y=\"" << height - bottom + 16
+        << "\" text-anchor=\"middle\">1e" << e << "</text>\n";
+  for (double e = ly0; e <= ly1; ++e)
+    svg << "<line x1=\"" << left << "\" y1=\"" << py(std::pow(10, e)) << "\" x2=\"" << width - right << "\" y2=\""
+        << py(std::pow(10, e)) << "\" stroke=\"#ddd\"/><text x=\"" << left - 6 << "\" y=\"" << py(std::pow(10, e)) + 4
+        << "\" text-anchor=\"end\">1e" << e << "</text>\n";
+  svg << "<text x=\"" << (left + width - right) / 2 << "\" y=\"" << height - 12 << "\" text-anchor=\"middle\">vertices</text>\n"
+      << "<text transform=\"translate(16," << (top + height - bottom) / 2 << ") rotate(-90)\" text-anchor=\"middle\">"
+      << y_label << "</text>\n";
+  int legend = 0;
+  for (const Series& s : series) {
+    for (std::size_t i = 0; i < s.x.size(); ++i)
+      svg << "<circle cx=\"" << px(s.x[i]) << "\" cy=\"" << py(s.y[i]) << "\" r=\"4\" fill=\"" << s.colour << "\"/>\n";
+    const double b = PowerLawExponent(s.x, s.y);
+    if (std::isfinite(b)) {
+      double a = 0;
+      for (std::size_t i = 0; i < s.x.size(); ++i) a += std::log(s.y[i]) - b * std::log(s.x[i]);
+      a /= s.x.size();
+      const double xa = *std::min_element(s.x.begin(), s.x.end()), xb = *std::max_element(s.x.begin(), s.x.end());
+      svg << "<line x1=\"" << px(xa) << "\" y1=\"" << py(std::exp(a + b * std::log(xa))) << "\" x2=\"" << px(xb)
+          << "\" y2=\"" << py(std::exp(a + b * std::log(xb))) << "\" stroke=\"" << s.colour << "\"/>\n";
+    }
+    char text[160];
+    std::snprintf(text, sizeof text, "%s (exponent %.2f)", s.label.c_str(), b);
+    svg << "<text x=\"" << left + 10 << "\" y=\"" << top + 16 + 16 * legend++ << "\" fill=\"" << s.colour << "\">" << text
+        << "</text>\n";
+  }
+  svg << "</svg>\n";
+  return svg.str();
+}
+
+// Prints the exponents of time and memory against vertices and writes the plot.
+void ReportScaling(const std::vector<json>& rows) {
+  Series lm{"seconds per LM iteration", "#1f77b4", {}, {}}, factor{"bare factorization, seconds", "#2ca02c", {}, {}},
+      memory{"peak RSS, MB", "#d62728", {}, {}};
+  for (const json& row : rows) {
+    if (row.contains("error") || row["case"] == "demo") continue;
+    const double v = row["vertices"].get<double>();
+    lm.x.push_back(v), lm.y.push_back(row["lm_iteration_seconds"].get<double>());
+    memory.x.push_back(v), memory.y.push_back(row["peak_rss_mb"].get<double>());
+    if (row.contains("factorization_seconds")) factor.x.push_back(v), factor.y.push_back(row["factorization_seconds"].get<double>());
+  }
+  if (lm.x.size() < 2) return;
+  std::printf("\nscaling over %zu cases: time per LM iteration ~ n^%.2f, bare factorization ~ n^%.2f, peak RSS ~ n^%.2f\n",
+              lm.x.size(), PowerLawExponent(lm.x, lm.y), PowerLawExponent(factor.x, factor.y),
+              PowerLawExponent(memory.x, memory.y));
+  if (!FLAGS_plot.empty())
+    WriteFileAtomically(FLAGS_plot, LogLogSvg({lm, factor, memory}, "seconds / MB"));
+}
+
 // The cases --case names.
 std::vector<Case> Selected(const std::vector<Case>& all) {
   std::vector<Case> chosen;
@@ -494,6 +599,7 @@ int Main() {
   }
   std::printf("\n");
   PrintTable(rows);
+  ReportScaling(rows);
   if (!FLAGS_json.empty()) WriteFileAtomically(FLAGS_json, json(rows).dump(2) + "\n");
   return 0;
 }

@@ -63,8 +63,13 @@ DEFINE_string(metric, "conformal", "Metric term: conformal (angles) or isometric
 DEFINE_double(curvature_weight, 1, "Weight of the curvature term.");
 DEFINE_double(metric_weight, 1000, "Weight of the metric term (relative to the mesh's area).");
 DEFINE_double(displacement_weight, 1, "Weight of the displacement term (relative to area and size).");
-DEFINE_int32(outer_iterations, 4, "Most metric-evolution iterations.");
-DEFINE_int32(lm_iterations, 50, "Most Levenberg-Marquardt iterations per outer iteration.");
+DEFINE_int32(outer_iterations, cdsp::ReconstructionOptions{}.max_outer_iterations, "Most metric-evolution iterations.");
+DEFINE_int32(lm_steps, cdsp::ReconstructionOptions{}.max_lm_steps,
+             "End each outer iteration after this many accepted Levenberg-Marquardt steps (0: at convergence).");
+DEFINE_int32(lm_iterations, cdsp::ReconstructionOptions{}.max_lm_iterations,
+             "Most Levenberg-Marquardt iterations per outer iteration, rejected steps included.");
+DEFINE_double(min_sigma_gain, cdsp::ReconstructionOptions{}.min_sigma_gain,
+              "Stop the metric evolution when an outer iteration gains less σ than this.");
 DEFINE_int32(threads, 0, "Threads (0: all cores).");
 DEFINE_string(jacobian, "analytic", "Jacobians: analytic or numeric.");
 DEFINE_string(ordering, "nested_dissection",
@@ -347,6 +352,8 @@ int Edit() {
   options.displacement_weight = FLAGS_displacement_weight;
   options.max_outer_iterations = FLAGS_outer_iterations;
   options.max_lm_iterations = FLAGS_lm_iterations;
+  options.max_lm_steps = FLAGS_lm_steps;
+  options.min_sigma_gain = FLAGS_min_sigma_gain;
   options.threads = FLAGS_threads;
   if (FLAGS_scale < 0) throw InvalidInputError("--scale must not be negative");
 
@@ -457,6 +464,8 @@ int Edit() {
     json.Key("displacement_weight").Value(options.displacement_weight);
     json.Key("max_outer_iterations").Value(options.max_outer_iterations);
     json.Key("max_lm_iterations").Value(options.max_lm_iterations);
+    json.Key("max_lm_steps").Value(options.max_lm_steps);
+    json.Key("min_sigma_gain").Value(options.min_sigma_gain);
     json.Key("threads").Value(options.threads);
     json.Key("jacobian").Value(FLAGS_jacobian);
     json.Key("ordering").Value(FLAGS_ordering);
@@ -498,8 +507,7 @@ int Edit() {
 }  // namespace cdsp
 
 int main(int argc, char** argv) {
-  // CHOLMOD's OpenMP threads otherwise spin against Ceres' threads.
-  ::setenv("OMP_WAIT_POLICY", "passive", 0);
+  cdsp::program::UsePassiveOpenMpWaiting(argv);
   cdsp::program::ParseCommandLine(
       "Edits the principal curvatures of a mesh and rebuilds the surface that "
       "best matches them.\nUsage: cdsp_edit --input=MESH --output=MESH --op=OP "

@@ -7,6 +7,8 @@
 #include <exception>
 #include <new>
 
+#include <unistd.h>
+
 #include "curvature/errors.h"
 #include "io/io_errors.h"
 
@@ -16,6 +18,13 @@ std::string VersionText() {
   const std::string blas = LibraryServingSymbol("dgemm_");
   return std::string(CDSP_VERSION) +
          "\nBLAS (dgemm_): " + (blas.empty() ? "none loaded" : blas);
+}
+
+void UsePassiveOpenMpWaiting(char** argv) {
+  if (std::getenv("OMP_WAIT_POLICY") != nullptr) return;
+  ::setenv("OMP_WAIT_POLICY", "passive", 1);
+  ::execv("/proc/self/exe", argv);
+  // Could not start again (no /proc): run on with the runtime's default.
 }
 
 void ParseCommandLine(const std::string& usage, int* argc, char*** argv) {

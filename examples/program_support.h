@@ -23,6 +23,13 @@ enum ExitCode {
 /// after its name, with the BLAS library CHOLMOD's dense kernels call.
 std::string VersionText();
 
+/// Makes sure OpenMP's idle threads sleep instead of spinning (CHOLMOD's
+/// OpenMP threads otherwise compete with the solver's own on few cores).
+/// The OpenMP runtime reads OMP_WAIT_POLICY once, when it is loaded, so
+/// when the variable is unset this sets it and starts the program again
+/// with the same arguments. Call first in main(); a user's own setting wins.
+void UsePassiveOpenMpWaiting(char** argv);
+
 /// Parses the command line with gflags (after setting usage and version
 /// text) and refuses positional arguments. Returns on success; exits with
 /// kExitUsage otherwise.

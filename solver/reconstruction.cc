@@ -92,6 +92,20 @@ class ResidualVertices {
   std::vector<int> offsets_{0}, vertices_;
 };
 
+// Ends a solve after a number of accepted steps.
+class StepLimit : public ceres::IterationCallback {
+ public:
+  explicit StepLimit(int steps) : steps_(steps) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
+    if (summary.iteration > 0 && summary.step_is_successful && ++taken_ >= steps_)
+      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    return ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  int steps_, taken_ = 0;
+};
+
 struct ScaleData {
   std::shared_ptr<const RegionSet> regions;
   CurvatureField original;
@@ -135,7 +149,7 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
   }
   if (!(options.curvature_weight >= 0) || !(options.metric_weight >= 0) || !(options.displacement_weight >= 0))
     throw InvalidInputError("reconstruction: weights must not be negative");
-  if (options.max_outer_iterations < 1 || options.max_lm_iterations < 1)
+  if (options.max_outer_iterations < 1 || options.max_lm_iterations < 1 || options.max_lm_steps < 0)
     throw InvalidInputError("reconstruction: iteration limits must be at least 1");
 
   const auto topology = std::make_shared<const MeshTopology>(BuildTopology(mesh));
@@ -300,6 +314,8 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
     solver.logging_type = ceres::SILENT;
     ProgressCallback progress(options, outer, start);
     if (options.progress) solver.callbacks.push_back(&progress);
+    StepLimit step_limit(options.max_lm_steps);
+    if (options.max_lm_steps > 0) solver.callbacks.push_back(&step_limit);
     ceres::Solver::Summary summary;
     ceres::Solve(solver, &problem, &summary);
     if (!summary.IsSolutionUsable()) {

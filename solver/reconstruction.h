@@ -90,16 +90,23 @@ struct ReconstructionOptions {
   int max_outer_iterations = 4;
   double min_sigma_gain = 1e-3;
 
-  /// Levenberg–Marquardt per outer iteration, with the convergence test of
-  /// Eq. 14 mapped onto Ceres: function_tolerance = ε (Ceres' relative
-  /// change of the cost, Eq. 14's first test), parameter_tolerance = ε
-  /// (relative step), and gradient_tolerance = ε² (1 + F0), F0 the initial
-  /// cost. Eq. 14's gradient bound ε^(1/3) (1 + F) is too loose for Ceres'
+  /// Levenberg–Marquardt per outer iteration, at most `max_lm_iterations`
+  /// (rejected trial steps included), with the convergence test of Eq. 14
+  /// mapped onto Ceres: function_tolerance = ε (Ceres' relative change of
+  /// the cost, Eq. 14's first test), parameter_tolerance = ε (relative
+  /// step), and gradient_tolerance = ε² (1 + F0), F0 the initial cost.
+  /// Eq. 14's gradient bound ε^(1/3) (1 + F) is too loose for Ceres'
   /// absolute gradient test with residuals weighted by sqrt(area): it ends
-  /// each solve after one step (measured: a unit sphere with κ → 0.5 reached
-  /// radius 1.77, σ 0.983, in 3 LM iterations; with ε², radius 1.995,
-  /// σ 0.9998, in 10).
+  /// each solve after one step (measured: a unit sphere with κ → 0.5
+  /// reached radius 1.77, σ 0.983, in 3 LM iterations; with ε², radius
+  /// 1.995, σ 0.9998, in 10).
   int max_lm_iterations = 50;
+  /// When positive, each solve also ends after this many accepted steps and
+  /// the metric evolution carries on from there (with max_outer_iterations
+  /// raised to match). A solve's first accepted steps bring most of its σ,
+  /// so on some edits this reaches the same σ in far fewer iterations, and
+  /// on others a lower one: docs/solver.md has the measurements.
+  int max_lm_steps = 0;
   double epsilon = 1e-6;
   int threads = 0;  ///< 0: all cores
   JacobianMode jacobian = JacobianMode::kAnalytic;

@@ -26,6 +26,7 @@ set(suites
   procedural_shapes_test.cc
   real_meshes_test.cc
   reconstruction_test.cc
+  vertex_ordering_test.cc
   residuals_test.cc
   topology_regions_test.cc)
 if(CDSP_BUILD_EXAMPLES)

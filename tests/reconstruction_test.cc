@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 
 #include "curvature/curvature_field.h"
@@ -180,6 +181,44 @@ TEST(Reconstruct, OneThreadRunsAreIdenticalAndAnalyticMatchesNumeric) {
   options.jacobian = JacobianMode::kNumeric;
   const ReconstructionResult numeric = Reconstruct(torus, {targets}, NoneFixed(torus), options);
   EXPECT_NEAR(numeric.report.sigma, first.report.sigma, 1e-4);
+}
+
+TEST(Reconstruct, TheFillOrderingChangesSpeedNotResult) {
+  // The bunny with its base fixed: the ordering groups cover free vertices
+  // only, and both orders solve the same linear systems.
+  const Mesh bunny = ReadMesh(testing::SharedMesh("bunny_3k.off"));
+  TargetField targets = CurrentCurvature(bunny);
+  ScaleCurvature(targets, 0.7);
+  std::vector<bool> fixed(bunny.num_vertices());
+  double low = 1e300;
+  for (int v = 0; v < bunny.num_vertices(); ++v) low = std::min(low, bunny.vertex(v).y());
+  for (int v = 0; v < bunny.num_vertices(); ++v) fixed[v] = bunny.vertex(v).y() < low + 0.01;
+  ReconstructionOptions options;
+  options.max_outer_iterations = 1;
+  options.max_lm_iterations = 5;
+  int inspected = 0;
+  options.inspect_solve = [&](const SolveInspection& inspection) {
+    ++inspected;
+    EXPECT_EQ(inspection.elimination_positions.size(), inspection.free_blocks.size());
+    EXPECT_GT(inspection.trust_region_radius, 0);
+  };
+  const ReconstructionResult nested = Reconstruct(bunny, {targets}, fixed, options);
+  EXPECT_EQ(inspected, 1);
+  options.ordering = FillOrdering::kSolverDefault;
+  options.inspect_solve = nullptr;
+  const ReconstructionResult other = Reconstruct(bunny, {targets}, fixed, options);
+  EXPECT_EQ(nested.report.lm_iterations, other.report.lm_iterations);
+  EXPECT_NEAR(nested.report.sigma, other.report.sigma, 1e-8);
+  double worst = 0;
+  for (std::size_t i = 0; i < bunny.positions.size(); ++i)
+    worst = std::max(worst, std::abs(nested.mesh.positions[i] - other.mesh.positions[i]));
+  EXPECT_LT(worst, 1e-9);
+  EXPECT_GT(nested.report.sigma, 0.1);
+  const int free = static_cast<int>(std::count(fixed.begin(), fixed.end(), false));
+  EXPECT_EQ(nested.report.unknowns, 3 * free);
+  EXPECT_GT(nested.report.jacobian_nonzeros, 0);
+  ASSERT_EQ(nested.report.lm_iterations_per_outer_iteration.size(), 1u);
+  EXPECT_EQ(nested.report.lm_iterations_per_outer_iteration[0], nested.report.lm_iterations);
 }
 
 TEST(Reconstruct, TwoScalesAtOnce) {
