@@ -68,6 +68,8 @@ DEFINE_double(min_sigma_gain, cdsp::ReconstructionOptions{}.min_sigma_gain,
               "Stop the metric evolution when an outer iteration gains less σ than this.");
 DEFINE_double(metric_weight, 1000, "Weight of the metric term.");
 DEFINE_bool(floor, true, "Time the bare factorizations of the final normal matrix.");
+DEFINE_int32(floor_alternatives_max_vertices, 100000,
+             "Largest case whose floor is also timed with CHOLMOD's AMD and METIS orderings.");
 DEFINE_string(run_case, "", "(internal) run this one case in this process and print its JSON.");
 DEFINE_string(jacobian, "analytic", "(internal, with --run_case) analytic or numeric.");
 
@@ -240,14 +242,19 @@ class CholmodFloor {
     FactorTiming timing;
     timing.nonzeros = common_.lnz;
     timing.flops = common_.fl;
+    // A first factorization allocates the factor (Ceres keeps it between
+    // iterations), so it does not count; then the median of three, or of
+    // one when it is long.
+    cholmod_factorize(&matrix_, factor, &common_);
     std::vector<double> seconds;
     for (int run = 0; run < 3; ++run) {
       const Clock::time_point start = Clock::now();
       cholmod_factorize(&matrix_, factor, &common_);
       seconds.push_back(Seconds(start));
+      if (seconds.back() > 10) break;
     }
     std::sort(seconds.begin(), seconds.end());
-    timing.seconds = seconds[1];
+    timing.seconds = seconds[seconds.size() / 2];
     if (common_.status != CHOLMOD_OK) timing.seconds = std::nan("");
     cholmod_free_factor(&factor, &common_);
     return timing;
@@ -320,16 +327,21 @@ json RunCase(const Case& c) {
   row["peak_rss_mb"] = usage.ru_maxrss / 1024.0;  // before the floor's own matrices
   if (floor && system.radius > 0) {
     CholmodFloor cholmod(system);
-    const FactorTiming amd = cholmod.Method(CHOLMOD_AMD);
-    const FactorTiming metis = cholmod.Method(CHOLMOD_METIS);
-    const FactorTiming solver = system.positions.empty() ? amd : cholmod.Given(system.positions);
+    // The solver's order: ours, or Ceres' minimum degree (CHOLMOD's AMD
+    // stands in for it).
+    const FactorTiming solver =
+        system.positions.empty() ? cholmod.Method(CHOLMOD_AMD) : cholmod.Given(system.positions);
     row["factorization_seconds"] = solver.seconds;
     row["factor_nonzeros"] = solver.nonzeros;
     row["factor_flops"] = solver.flops;
-    row["factorization_seconds_amd"] = amd.seconds;
-    row["factor_nonzeros_amd"] = amd.nonzeros;
-    row["factorization_seconds_metis"] = metis.seconds;
-    row["factor_nonzeros_metis"] = metis.nonzeros;
+    if (p.mesh.num_vertices() <= FLAGS_floor_alternatives_max_vertices) {
+      const FactorTiming amd = cholmod.Method(CHOLMOD_AMD);
+      const FactorTiming metis = cholmod.Method(CHOLMOD_METIS);
+      row["factorization_seconds_amd"] = amd.seconds;
+      row["factor_nonzeros_amd"] = amd.nonzeros;
+      row["factorization_seconds_metis"] = metis.seconds;
+      row["factor_nonzeros_metis"] = metis.nonzeros;
+    }
     row["floor_ratio"] = row["lm_iteration_seconds"].get<double>() / solver.seconds;
   }
   return row;
@@ -366,6 +378,8 @@ json RunChild(const std::string& name, const std::string& jacobian) {
                                      "--lm_steps=" + std::to_string(FLAGS_lm_steps),
                                      "--metric_weight=" + Exact(FLAGS_metric_weight),
                                      "--min_sigma_gain=" + Exact(FLAGS_min_sigma_gain),
+                                     "--floor_alternatives_max_vertices=" +
+                                         std::to_string(FLAGS_floor_alternatives_max_vertices),
                                      std::string("--floor=") + (FLAGS_floor ? "true" : "false")};
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());

@@ -221,6 +221,28 @@ TEST(Reconstruct, TheFillOrderingChangesSpeedNotResult) {
   EXPECT_EQ(nested.report.lm_iterations_per_outer_iteration[0], nested.report.lm_iterations);
 }
 
+TEST(Reconstruct, AStepLimitEndsEachSolveEarly) {
+  const Mesh sphere = Icosphere(3, 1).mesh;
+  TargetField targets = CurrentCurvature(sphere);
+  SetCurvature(targets, 0.5);
+  ReconstructionOptions options;
+  options.max_outer_iterations = 1;
+  const ReconstructionResult converged = Reconstruct(sphere, {targets}, NoneFixed(sphere), options);
+  options.max_lm_steps = 1;
+  int accepted = 0;
+  options.progress = [&](const ProgressEvent& e) {
+    if (!e.outer && e.lm_iteration > 0) ++accepted;  // rejected steps report too; none on this sphere
+  };
+  const ReconstructionResult limited = Reconstruct(sphere, {targets}, NoneFixed(sphere), options);
+  EXPECT_EQ(limited.report.lm_iterations, 1);
+  EXPECT_EQ(accepted, 1);
+  EXPECT_GT(converged.report.lm_iterations, 1);
+  EXPECT_GT(limited.report.sigma, 0);
+  EXPECT_LT(limited.report.sigma, converged.report.sigma);
+  options.max_lm_steps = -1;
+  EXPECT_THROW(Reconstruct(sphere, {targets}, NoneFixed(sphere), options), InvalidInputError);
+}
+
 TEST(Reconstruct, TwoScalesAtOnce) {
   // Keep the fine curvature, lower the coarse one in a cap (Figure 6b's
   // kind of edit): σ is reported per scale, and the coarse scale moves.
