@@ -43,6 +43,7 @@
 #include "io/mesh_io.h"
 #include "io/openmesh_conversion.h"  // before the subdivider, which needs its types
 #include <OpenMesh/Tools/Subdivider/Uniform/Sqrt3T.hh>
+#include "examples/solver_flags.h"
 #include "solver/reconstruction.h"
 
 DEFINE_string(case, "suite",
@@ -56,28 +57,19 @@ DEFINE_string(numeric, "small",
               "--numeric_max_vertices), none.");
 DEFINE_int32(numeric_max_vertices, 50000, "Largest case solved with numeric Jacobians under --numeric=small.");
 DEFINE_int32(repetitions, 1, "Solves per case and Jacobian mode; the tables show medians.");
-DEFINE_string(ordering, "nested_dissection", "Fill ordering: nested_dissection or solver_default.");
 DEFINE_string(omp_wait_policy, "passive", "OMP_WAIT_POLICY of the solves (passive, active, or empty: unset).");
-DEFINE_int32(threads, 0, "Solver threads (0: all cores).");
-DEFINE_int32(outer_iterations, cdsp::ReconstructionOptions{}.max_outer_iterations, "Most metric-evolution iterations.");
-DEFINE_int32(lm_steps, cdsp::ReconstructionOptions{}.max_lm_steps,
-             "End each outer iteration after this many accepted Levenberg-Marquardt steps (0: at convergence).");
-DEFINE_int32(lm_iterations, cdsp::ReconstructionOptions{}.max_lm_iterations,
-             "Most Levenberg-Marquardt iterations per outer iteration, rejected steps included.");
-DEFINE_double(min_sigma_gain, cdsp::ReconstructionOptions{}.min_sigma_gain,
-              "Stop the metric evolution when an outer iteration gains less σ than this.");
-DEFINE_double(metric_weight, 1000, "Weight of the metric term.");
 DEFINE_bool(floor, true, "Time the bare factorizations of the final normal matrix.");
 DEFINE_int32(floor_alternatives_max_vertices, 100000,
              "Largest case whose floor is also timed with CHOLMOD's AMD and METIS orderings.");
 DEFINE_string(run_case, "", "(internal) run this one case in this process and print its JSON.");
-DEFINE_string(jacobian, "analytic", "(internal, with --run_case) analytic or numeric.");
 
 namespace cdsp {
 namespace {
 
 using Clock = std::chrono::steady_clock;
 using nlohmann::json;
+
+std::vector<std::string> g_arguments;  // this program's command line
 
 double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
 
@@ -272,16 +264,7 @@ json RunCase(const Case& c) {
   const Clock::time_point start = Clock::now();
   Problem p = c.make();
   const double setup_seconds = Seconds(start);
-  ReconstructionOptions options;
-  options.jacobian = FLAGS_jacobian == "numeric" ? JacobianMode::kNumeric : JacobianMode::kAnalytic;
-  options.ordering =
-      FLAGS_ordering == "solver_default" ? FillOrdering::kSolverDefault : FillOrdering::kNestedDissection;
-  options.threads = FLAGS_threads;
-  options.max_outer_iterations = FLAGS_outer_iterations;
-  options.max_lm_iterations = FLAGS_lm_iterations;
-  options.max_lm_steps = FLAGS_lm_steps;
-  options.min_sigma_gain = FLAGS_min_sigma_gain;
-  options.metric_weight = FLAGS_metric_weight;
+  ReconstructionOptions options = program::SolverOptionsFromFlags();
   options.progress = [](const ProgressEvent& e) {
     if (e.outer) std::fprintf(stderr, "  outer %d: σ %.4f (%.1f s)\n", e.outer_iteration + 1, e.sigma, e.seconds);
   };
@@ -302,9 +285,9 @@ json RunCase(const Case& c) {
   row["case"] = c.name;
   row["jacobian"] = FLAGS_jacobian;
   row["ordering"] = FLAGS_ordering;
-  row["max_lm_iterations"] = FLAGS_lm_iterations;
-  row["max_lm_steps"] = FLAGS_lm_steps;
-  row["max_outer_iterations"] = FLAGS_outer_iterations;
+  row["max_lm_iterations"] = options.max_lm_iterations;
+  row["max_lm_steps"] = options.max_lm_steps;
+  row["max_outer_iterations"] = options.max_outer_iterations;
   row["vertices"] = p.mesh.num_vertices();
   row["unknowns"] = r.unknowns;
   row["jacobian_nonzeros"] = r.jacobian_nonzeros;
@@ -350,13 +333,6 @@ json RunCase(const Case& c) {
 // ---------------------------------------------------------------------------
 // The driver (parent process)
 
-// A double as a flag value that parses back to the same number.
-std::string Exact(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.17g", value);
-  return text;
-}
-
 // Runs one case in a child process and returns its JSON row.
 json RunChild(const std::string& name, const std::string& jacobian) {
   int out[2];
@@ -368,19 +344,10 @@ json RunChild(const std::string& name, const std::string& jacobian) {
     dup2(out[1], STDOUT_FILENO);
     if (FLAGS_omp_wait_policy.empty()) unsetenv("OMP_WAIT_POLICY");
     else setenv("OMP_WAIT_POLICY", FLAGS_omp_wait_policy.c_str(), 1);
-    std::vector<std::string> args = {"cdsp_bench",
-                                     "--run_case=" + name,
-                                     "--jacobian=" + jacobian,
-                                     "--ordering=" + FLAGS_ordering,
-                                     "--threads=" + std::to_string(FLAGS_threads),
-                                     "--outer_iterations=" + std::to_string(FLAGS_outer_iterations),
-                                     "--lm_iterations=" + std::to_string(FLAGS_lm_iterations),
-                                     "--lm_steps=" + std::to_string(FLAGS_lm_steps),
-                                     "--metric_weight=" + Exact(FLAGS_metric_weight),
-                                     "--min_sigma_gain=" + Exact(FLAGS_min_sigma_gain),
-                                     "--floor_alternatives_max_vertices=" +
-                                         std::to_string(FLAGS_floor_alternatives_max_vertices),
-                                     std::string("--floor=") + (FLAGS_floor ? "true" : "false")};
+    // The same command line, run as one case: later flags win.
+    std::vector<std::string> args = g_arguments;
+    args.push_back("--run_case=" + name);
+    args.push_back("--jacobian=" + jacobian);
     std::vector<char*> argv;
     for (std::string& a : args) argv.push_back(a.data());
     argv.push_back(nullptr);
@@ -625,7 +592,8 @@ int main(int argc, char** argv) {
   gflags::SetUsageMessage(
       "Benchmarks the reconstruction: time, iterations, memory, σ, analytic against numeric Jacobians and the "
       "distance to a bare sparse Cholesky factorization.\nUsage: cdsp_bench [--case=demo|scaling|suite|NAME,...] "
-      "[--json=FILE] [--repetitions=N]");
+      "[--json=FILE] [--repetitions=N] [solver flags: --helpmatch=solver_flags]");
+  cdsp::g_arguments.assign(argv, argv + argc);
   gflags::ParseCommandLineFlags(&argc, &argv, true);
   google::InitGoogleLogging(argv[0]);
   return cdsp::Main();

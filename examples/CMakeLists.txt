@@ -14,6 +14,10 @@ target_link_libraries(cdsp_program_support
 target_compile_definitions(cdsp_program_support
   PRIVATE CDSP_VERSION="${PROJECT_VERSION}")
 
+# The reconstruction's flags, for the programs that solve.
+add_library(cdsp_solver_flags STATIC solver_flags.cc solver_flags.h)
+target_link_libraries(cdsp_solver_flags PUBLIC cdsp_program_support cdsp::solver PRIVATE cdsp_warnings)
+
 find_package(nlohmann_json 3 QUIET)
 if(NOT nlohmann_json_FOUND)
   message(FATAL_ERROR "cdsp_edit needs nlohmann-json (Debian package nlohmann-json3-dev). "
@@ -29,4 +33,4 @@ endfunction()
 cdsp_add_program(cdsp_check)
 cdsp_add_program(cdsp_curvature)
 cdsp_add_program(cdsp_edit)
-target_link_libraries(cdsp_edit PRIVATE cdsp::solver nlohmann_json::nlohmann_json)
+target_link_libraries(cdsp_edit PRIVATE cdsp_solver_flags nlohmann_json::nlohmann_json)

@@ -27,6 +27,7 @@
 #include "curvature/mesh_topology.h"
 #include "curvature/regions.h"
 #include "examples/program_support.h"
+#include "examples/solver_flags.h"
 #include "io/curvature_plots.h"
 #include "io/file_access.h"
 #include "io/image.h"
@@ -59,22 +60,6 @@ DEFINE_string(region_vertices, "", "Edit only these vertices (a file of vertex i
 DEFINE_string(fix_below, "", "Fix vertices with a coordinate below a value, as AXIS:VALUE (x, y or z).");
 DEFINE_bool(fix_boundary, false, "Fix every boundary vertex.");
 DEFINE_string(fix_vertices, "", "Fix these vertices (a file of vertex ids).");
-DEFINE_string(metric, "conformal", "Metric term: conformal (angles) or isometric (lengths).");
-DEFINE_double(curvature_weight, 1, "Weight of the curvature term.");
-DEFINE_double(metric_weight, 1000, "Weight of the metric term (relative to the mesh's area).");
-DEFINE_double(displacement_weight, 1, "Weight of the displacement term (relative to area and size).");
-DEFINE_int32(outer_iterations, cdsp::ReconstructionOptions{}.max_outer_iterations, "Most metric-evolution iterations.");
-DEFINE_int32(lm_steps, cdsp::ReconstructionOptions{}.max_lm_steps,
-             "End each outer iteration after this many accepted Levenberg-Marquardt steps (0: at convergence).");
-DEFINE_int32(lm_iterations, cdsp::ReconstructionOptions{}.max_lm_iterations,
-             "Most Levenberg-Marquardt iterations per outer iteration, rejected steps included.");
-DEFINE_double(min_sigma_gain, cdsp::ReconstructionOptions{}.min_sigma_gain,
-              "Stop the metric evolution when an outer iteration gains less σ than this.");
-DEFINE_int32(threads, 0, "Threads (0: all cores).");
-DEFINE_string(jacobian, "analytic", "Jacobians: analytic or numeric.");
-DEFINE_string(ordering, "nested_dissection",
-              "Elimination order of the sparse Cholesky factorization: nested_dissection (METIS) or "
-              "solver_default (Ceres' minimum degree).");
 DEFINE_bool(quiet, false, "Print only the result line.");
 DEFINE_bool(verbose, false, "Print every Levenberg-Marquardt iteration.");
 
@@ -336,25 +321,7 @@ int Edit() {
     return program::kExitUsage;
   }
   MeshFormatFromPath(FLAGS_output);  // an unknown extension fails before any work
-  ReconstructionOptions options;
-  if (FLAGS_metric == "conformal") options.metric = MetricTerm::kConformal;
-  else if (FLAGS_metric == "isometric") options.metric = MetricTerm::kIsometric;
-  else throw InvalidInputError("--metric must be conformal or isometric, not '" + FLAGS_metric + "'");
-  if (FLAGS_jacobian == "analytic") options.jacobian = JacobianMode::kAnalytic;
-  else if (FLAGS_jacobian == "numeric") options.jacobian = JacobianMode::kNumeric;
-  else throw InvalidInputError("--jacobian must be analytic or numeric, not '" + FLAGS_jacobian + "'");
-  if (FLAGS_ordering == "nested_dissection") options.ordering = FillOrdering::kNestedDissection;
-  else if (FLAGS_ordering == "solver_default") options.ordering = FillOrdering::kSolverDefault;
-  else
-    throw InvalidInputError("--ordering must be nested_dissection or solver_default, not '" + FLAGS_ordering + "'");
-  options.curvature_weight = FLAGS_curvature_weight;
-  options.metric_weight = FLAGS_metric_weight;
-  options.displacement_weight = FLAGS_displacement_weight;
-  options.max_outer_iterations = FLAGS_outer_iterations;
-  options.max_lm_iterations = FLAGS_lm_iterations;
-  options.max_lm_steps = FLAGS_lm_steps;
-  options.min_sigma_gain = FLAGS_min_sigma_gain;
-  options.threads = FLAGS_threads;
+  ReconstructionOptions options = program::SolverOptionsFromFlags();
   if (FLAGS_scale < 0) throw InvalidInputError("--scale must not be negative");
 
   const Mesh mesh = ReadMesh(FLAGS_input);
@@ -465,7 +432,6 @@ int Edit() {
     json.Key("max_outer_iterations").Value(options.max_outer_iterations);
     json.Key("max_lm_iterations").Value(options.max_lm_iterations);
     json.Key("max_lm_steps").Value(options.max_lm_steps);
-    json.Key("min_sigma_gain").Value(options.min_sigma_gain);
     json.Key("threads").Value(options.threads);
     json.Key("jacobian").Value(FLAGS_jacobian);
     json.Key("ordering").Value(FLAGS_ordering);

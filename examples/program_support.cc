@@ -28,7 +28,8 @@ void UsePassiveOpenMpWaiting(char** argv) {
 }
 
 void ParseCommandLine(const std::string& usage, int* argc, char*** argv) {
-  gflags::SetUsageMessage(usage + "\n(--helpshort lists this program's own flags)");
+  gflags::SetUsageMessage(usage + "\n(--helpshort lists this program's own flags; --helpmatch=solver_flags the "
+                                  "solver's, for the programs that solve)");
   gflags::SetVersionString(VersionText());
   gflags::ParseCommandLineFlags(argc, argv, /*remove_flags=*/true);
   if (*argc > 1) {

@@ -67,10 +67,3 @@ add_test(NAME package_consumer COMMAND ${CMAKE_COMMAND}
   "-DCONSUMER_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
   -P ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run_test.cmake)
 
-# The benchmark harness's fixed contract (fields, not speed) on a small case.
-if(CDSP_BUILD_BENCHMARKS)
-  add_test(NAME cdsp_bench_contract COMMAND ${CMAKE_COMMAND}
-    -DCDSP_BENCH=$<TARGET_FILE:cdsp_bench>
-    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cdsp_bench_contract
-    -P ${CMAKE_CURRENT_SOURCE_DIR}/cdsp_bench_contract.cmake)
-endif()

@@ -1,0 +1,56 @@
+#include "examples/solver_flags.h"
+
+#include <gflags/gflags.h>
+
+#include <string>
+
+#include "curvature/errors.h"
+
+namespace {
+const cdsp::ReconstructionOptions kDefaults;
+}  // namespace
+
+DEFINE_string(metric, "conformal", "Metric term: conformal (angles) or isometric (lengths).");
+DEFINE_double(curvature_weight, kDefaults.curvature_weight, "Weight of the curvature term.");
+DEFINE_double(metric_weight, kDefaults.metric_weight, "Weight of the metric term (relative to the mesh's area).");
+DEFINE_double(displacement_weight, kDefaults.displacement_weight,
+              "Weight of the displacement term (relative to area and size).");
+DEFINE_int32(outer_iterations, kDefaults.max_outer_iterations, "Most metric-evolution iterations.");
+DEFINE_int32(lm_iterations, kDefaults.max_lm_iterations,
+             "Most Levenberg-Marquardt iterations per outer iteration, rejected steps included.");
+DEFINE_int32(lm_steps, kDefaults.max_lm_steps,
+             "End each outer iteration after this many accepted Levenberg-Marquardt steps (0: at convergence).");
+DEFINE_double(min_sigma_gain, kDefaults.min_sigma_gain,
+              "Stop the metric evolution when an outer iteration gains less σ than this.");
+DEFINE_int32(threads, kDefaults.threads, "Threads (0: all cores).");
+DEFINE_string(jacobian, "analytic", "Jacobians: analytic or numeric.");
+DEFINE_string(ordering, "nested_dissection",
+              "Elimination order of the sparse Cholesky factorization: nested_dissection (METIS) or "
+              "solver_default (Ceres' minimum degree).");
+
+namespace cdsp::program {
+
+ReconstructionOptions SolverOptionsFromFlags() {
+  ReconstructionOptions options;
+  if (FLAGS_metric == "conformal") options.metric = MetricTerm::kConformal;
+  else if (FLAGS_metric == "isometric") options.metric = MetricTerm::kIsometric;
+  else throw InvalidInputError("--metric must be conformal or isometric, not '" + FLAGS_metric + "'");
+  if (FLAGS_jacobian == "analytic") options.jacobian = JacobianMode::kAnalytic;
+  else if (FLAGS_jacobian == "numeric") options.jacobian = JacobianMode::kNumeric;
+  else throw InvalidInputError("--jacobian must be analytic or numeric, not '" + FLAGS_jacobian + "'");
+  if (FLAGS_ordering == "nested_dissection") options.ordering = FillOrdering::kNestedDissection;
+  else if (FLAGS_ordering == "solver_default") options.ordering = FillOrdering::kSolverDefault;
+  else
+    throw InvalidInputError("--ordering must be nested_dissection or solver_default, not '" + FLAGS_ordering + "'");
+  options.curvature_weight = FLAGS_curvature_weight;
+  options.metric_weight = FLAGS_metric_weight;
+  options.displacement_weight = FLAGS_displacement_weight;
+  options.max_outer_iterations = FLAGS_outer_iterations;
+  options.max_lm_iterations = FLAGS_lm_iterations;
+  options.max_lm_steps = FLAGS_lm_steps;
+  options.min_sigma_gain = FLAGS_min_sigma_gain;
+  options.threads = FLAGS_threads;
+  return options;
+}
+
+}  // namespace cdsp::program

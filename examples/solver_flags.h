@@ -1,0 +1,25 @@
+#ifndef CDSP_EXAMPLES_SOLVER_FLAGS_H_
+#define CDSP_EXAMPLES_SOLVER_FLAGS_H_
+
+#include <gflags/gflags_declare.h>
+
+#include "solver/reconstruction.h"
+
+// The reconstruction's flags, shared by the programs that solve: the energy
+// (--metric, --curvature_weight, --metric_weight, --displacement_weight)
+// and the solver (--outer_iterations, --lm_iterations, --lm_steps,
+// --min_sigma_gain, --threads, --jacobian, --ordering). Defaults are
+// ReconstructionOptions' own.
+DECLARE_string(metric);
+DECLARE_string(jacobian);
+DECLARE_string(ordering);
+
+namespace cdsp::program {
+
+/// ReconstructionOptions from the flags. Throws InvalidInputError for a
+/// value that names nothing.
+ReconstructionOptions SolverOptionsFromFlags();
+
+}  // namespace cdsp::program
+
+#endif  // CDSP_EXAMPLES_SOLVER_FLAGS_H_
