@@ -150,7 +150,7 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
   if (!(options.curvature_weight >= 0) || !(options.metric_weight >= 0) || !(options.displacement_weight >= 0))
     throw InvalidInputError("reconstruction: weights must not be negative");
   if (options.max_outer_iterations < 1 || options.max_lm_iterations < 1 || options.max_lm_steps < 0)
-    throw InvalidInputError("reconstruction: iteration limits must be at least 1");
+    throw InvalidInputError("reconstruction: iteration limits must be at least 1 (the step limit at least 0)");
 
   const auto topology = std::make_shared<const MeshTopology>(BuildTopology(mesh));
   // Regions and original curvatures per target scale: topology, kept fixed.
