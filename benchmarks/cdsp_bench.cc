@@ -26,9 +26,7 @@
 #include <cstdlib>
 #include <functional>
 #include <iostream>
-#include <map>
 #include <nlohmann/json.hpp>
-#include <numeric>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -73,12 +71,10 @@ std::vector<std::string> g_arguments;  // this program's command line
 
 double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
 
-std::string MeshPath(const std::string& folder, const std::string& name) { return folder + "/" + name; }
-
 // ---------------------------------------------------------------------------
 // Cases
 
-struct Problem {
+struct CaseInput {
   Mesh mesh;
   MultiScaleTargets targets;
   std::vector<bool> fixed;
@@ -87,7 +83,7 @@ struct Problem {
 struct Case {
   std::string name;
   std::string description;
-  std::function<Problem()> make;
+  std::function<CaseInput()> make;
   bool in_scaling = false;
 };
 
@@ -99,8 +95,8 @@ TargetField SmallestScaleTargets(const Mesh& mesh) {
 
 // Both curvatures clamped to [5th percentile of κ2, 95th percentile of κ1]:
 // a smallest-scale edit that touches every part of any mesh.
-Problem PercentileClamp(Mesh mesh) {
-  Problem p;
+CaseInput PercentileClamp(Mesh mesh) {
+  CaseInput p;
   TargetField t = SmallestScaleTargets(mesh);
   ClampCurvature(t, Percentile(t.k2, 5), Percentile(t.k1, 95));
   p.fixed.assign(mesh.num_vertices(), false);
@@ -108,8 +104,6 @@ Problem PercentileClamp(Mesh mesh) {
   p.mesh = std::move(mesh);
   return p;
 }
-
-Mesh ReadValid(const std::string& path) { return ReadMesh(path); }
 
 Mesh Sqrt3Subdivided(const Mesh& mesh, int steps) {
   OpenMeshTriangleMesh om = ToOpenMesh(mesh);
@@ -125,8 +119,8 @@ std::vector<Case> AllCases() {
   const std::string cgal = CDSP_CGAL_MESH_DIR, shared = CDSP_SHARED_MESH_DIR;
   std::vector<Case> cases;
   cases.push_back({"demo", "bunny00, clamp [-54, 88], base (y < -0.48) fixed: the README's command", [cgal] {
-                     Problem p;
-                     p.mesh = ReadValid(MeshPath(cgal, "bunny00.off"));
+                     CaseInput p;
+                     p.mesh = ReadMesh(cgal + "/bunny00.off");
                      TargetField t = SmallestScaleTargets(p.mesh);
                      ClampCurvature(t, -54, 88);
                      p.targets = {std::move(t)};
@@ -139,7 +133,7 @@ std::vector<Case> AllCases() {
     cases.push_back({"icosphere_" + std::to_string(vertices),
                      "unit icosphere, " + std::to_string(level) + " subdivisions, κ → 0.8 κ",
                      [level] {
-                       Problem p;
+                       CaseInput p;
                        p.mesh = Icosphere(level, 1).mesh;
                        TargetField t = SmallestScaleTargets(p.mesh);
                        ScaleCurvature(t, 0.8);
@@ -151,14 +145,14 @@ std::vector<Case> AllCases() {
   }
   const auto clamp_case = [&](const std::string& name, const std::string& path) {
     cases.push_back({name, path.substr(path.rfind('/') + 1) + ", clamp to [p5(κ2), p95(κ1)]",
-                     [path] { return PercentileClamp(ReadValid(path)); }});
+                     [path] { return PercentileClamp(ReadMesh(path)); }});
   };
-  clamp_case("bunny00", MeshPath(cgal, "bunny00.off"));
-  clamp_case("armadillo", MeshPath(cgal, "armadillo.off"));
-  clamp_case("refined_elephant", MeshPath(cgal, "refined_elephant.off"));
-  clamp_case("igea", MeshPath(shared, "igea.ply"));
+  clamp_case("bunny00", cgal + "/bunny00.off");
+  clamp_case("armadillo", cgal + "/armadillo.off");
+  clamp_case("refined_elephant", cgal + "/refined_elephant.off");
+  clamp_case("igea", shared + "/igea.ply");
   cases.push_back({"bunny00_sqrt3x2", "bunny00 after two √3 subdivisions, clamp to [p5(κ2), p95(κ1)]", [cgal] {
-                     return PercentileClamp(Sqrt3Subdivided(ReadValid(MeshPath(cgal, "bunny00.off")), 2));
+                     return PercentileClamp(Sqrt3Subdivided(ReadMesh(cgal + "/bunny00.off"), 2));
                    }});
   return cases;
 }
@@ -262,7 +256,7 @@ class CholmodFloor {
 
 json RunCase(const Case& c) {
   const Clock::time_point start = Clock::now();
-  Problem p = c.make();
+  CaseInput p = c.make();
   const double setup_seconds = Seconds(start);
   ReconstructionOptions options = program::SolverOptionsFromFlags();
   options.progress = [](const ProgressEvent& e) {
@@ -509,6 +503,17 @@ void ReportScaling(const std::vector<json>& rows) {
     WriteFileAtomically(FLAGS_plot, LogLogSvg({lm, factor, memory}, "seconds / MB"));
 }
 
+// The median row of --repetitions runs of one case (stops at a failed run).
+json RunRepeated(const std::string& name, const std::string& mode) {
+  std::vector<json> runs;
+  for (int k = 0; k < FLAGS_repetitions; ++k) {
+    std::fprintf(stderr, "%s (%s Jacobians), run %d of %d\n", name.c_str(), mode.c_str(), k + 1, FLAGS_repetitions);
+    runs.push_back(RunChild(name, mode));
+    if (runs.back().contains("error")) return runs.back();
+  }
+  return MedianRow(runs);
+}
+
 // The cases --case names.
 std::vector<Case> Selected(const std::vector<Case>& all) {
   std::vector<Case> chosen;
@@ -548,33 +553,26 @@ int Main() {
     return 1;
   }
   std::vector<json> rows;
+  bool failed = false;
   for (const Case& c : Selected(all)) {
-    std::vector<json> results;
-    for (const std::string& mode : {std::string("analytic"), std::string("numeric")}) {
-      std::vector<json> runs;
-      for (int k = 0; k < FLAGS_repetitions; ++k) {
-        std::fprintf(stderr, "%s (%s Jacobians), run %d of %d\n", c.name.c_str(), mode.c_str(), k + 1,
-                     FLAGS_repetitions);
-        runs.push_back(RunChild(c.name, mode));
-        if (runs.back().contains("error")) break;
+    json row = RunRepeated(c.name, "analytic");
+    const bool numeric = FLAGS_numeric == "all" ||
+                         (FLAGS_numeric == "small" && row.contains("vertices") &&
+                          row["vertices"].get<int>() <= FLAGS_numeric_max_vertices);
+    if (numeric && !row.contains("error")) {
+      const json other = RunRepeated(c.name, "numeric");
+      if (other.contains("error")) {
+        row["numeric"] = other;
+      } else {
+        const auto per_evaluation = [](const json& r) {
+          return r["jacobian_seconds"].get<double>() / std::max(1, r["jacobian_evaluations"].get<int>());
+        };
+        row["jacobian_speedup"] = per_evaluation(other) / per_evaluation(row);
+        row["solve_speedup"] = other["total_seconds"].get<double>() / row["total_seconds"].get<double>();
+        row["numeric"] = other;
       }
-      results.push_back(MedianRow(runs));
-      const json& first = results.front();
-      const bool numeric = FLAGS_numeric == "all" ||
-                           (FLAGS_numeric == "small" && first.contains("vertices") &&
-                            first["vertices"].get<int>() <= FLAGS_numeric_max_vertices);
-      if (!numeric || first.contains("error")) break;
     }
-    json row = results.front();
-    if (results.size() == 2 && !results[1].contains("error")) {
-      const json& numeric = results[1];
-      const auto per_evaluation = [](const json& r) {
-        return r["jacobian_seconds"].get<double>() / std::max(1, r["jacobian_evaluations"].get<int>());
-      };
-      row["jacobian_speedup"] = per_evaluation(numeric) / per_evaluation(row);
-      row["solve_speedup"] = numeric["total_seconds"].get<double>() / row["total_seconds"].get<double>();
-      row["numeric"] = numeric;
-    }
+    failed = failed || row.contains("error") || (row.contains("numeric") && row["numeric"].contains("error"));
     rows.push_back(row);
     PrintTable({row});
   }
@@ -582,7 +580,7 @@ int Main() {
   PrintTable(rows);
   ReportScaling(rows);
   if (!FLAGS_json.empty()) WriteFileAtomically(FLAGS_json, json(rows).dump(2) + "\n");
-  return 0;
+  return failed ? 1 : 0;
 }
 
 }  // namespace
