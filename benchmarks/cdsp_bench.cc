@@ -239,8 +239,7 @@ class CholmodFloor {
       seconds.push_back(Seconds(start));
       if (seconds.back() > 10) break;
     }
-    std::sort(seconds.begin(), seconds.end());
-    timing.seconds = seconds[seconds.size() / 2];
+    timing.seconds = Percentile(seconds, 50);
     if (common_.status != CHOLMOD_OK) timing.seconds = std::nan("");
     cholmod_free_factor(&factor, &common_);
     return timing;
@@ -367,12 +366,6 @@ json RunChild(const std::string& name, const std::string& jacobian) {
   return json::parse(text);
 }
 
-double Median(std::vector<double> values) {
-  std::sort(values.begin(), values.end());
-  const std::size_t n = values.size();
-  return n % 2 ? values[n / 2] : 0.5 * (values[n / 2 - 1] + values[n / 2]);
-}
-
 // The median of each numeric field over repetitions (integers and lists from
 // the first run: they do not change between runs).
 json MedianRow(const std::vector<json>& runs) {
@@ -383,7 +376,7 @@ json MedianRow(const std::vector<json>& runs) {
     std::vector<double> values;
     for (const json& run : runs)
       if (run.contains(key)) values.push_back(run[key].get<double>());
-    value = Median(values);
+    value = Percentile(values, 50);
   }
   row["repetitions"] = runs.size();
   return row;
