@@ -32,5 +32,5 @@ endfunction()
 # inside its headers, reported in every file that instantiates them.
 function(cdsp_openmesh_sources)
   set_source_files_properties(${ARGN} PROPERTIES
-    COMPILE_OPTIONS "-Wno-maybe-uninitialized")
+    COMPILE_OPTIONS "$<$<CXX_COMPILER_ID:GNU>:-Wno-maybe-uninitialized>")
 endfunction()

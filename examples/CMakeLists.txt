@@ -34,3 +34,10 @@ cdsp_add_program(cdsp_check)
 cdsp_add_program(cdsp_curvature)
 cdsp_add_program(cdsp_edit)
 target_link_libraries(cdsp_edit PRIVATE cdsp_solver_flags nlohmann_json::nlohmann_json)
+
+# cdsp's energy in a Ceres problem of the program's own (the embedding API,
+# solver/shape_energy.h); the package test builds it against the installed
+# package too.
+add_executable(embed_in_problem embed_in_problem.cc)
+target_include_directories(embed_in_problem PRIVATE ${PROJECT_SOURCE_DIR})
+target_link_libraries(embed_in_problem PRIVATE cdsp::blas cdsp::io cdsp::solver cdsp_warnings)

@@ -135,12 +135,10 @@ MeshFormat MeshFormatFromPath(const std::string& path) {
                     " (cdsp reads and writes .obj, .off, .ply, .stl)");
 }
 
-Mesh ReadMesh(const std::string& path, const ReadOptions& options,
-              VertexAttributes* attributes) {
-  const MeshFormat format = MeshFormatFromPath(path);
-  const std::string content = ReadFileContent(path);
+Mesh ParseMesh(const std::string& path, std::string_view content, const ReadOptions& options,
+               VertexAttributes* attributes) {
   internal::PolygonSoup soup;
-  switch (format) {
+  switch (MeshFormatFromPath(path)) {
     case MeshFormat::kObj:
       soup = internal::ParseObj(path, content);
       break;
@@ -161,6 +159,12 @@ Mesh ReadMesh(const std::string& path, const ReadOptions& options,
     if (!validation.ok()) throw InvalidMeshError(path, validation.errors());
   }
   return mesh;
+}
+
+Mesh ReadMesh(const std::string& path, const ReadOptions& options,
+              VertexAttributes* attributes) {
+  MeshFormatFromPath(path);  // an unknown extension fails before the file is read
+  return ParseMesh(path, ReadFileContent(path), options, attributes);
 }
 
 std::string MeshFileContent(const std::string& path, const Mesh& mesh,

@@ -4,6 +4,7 @@
 #include <array>
 #include <cstdint>
 #include <string>
+#include <string_view>
 #include <vector>
 
 #include "curvature/mesh.h"
@@ -56,6 +57,14 @@ struct ReadOptions {
 /// opened for reading.
 Mesh ReadMesh(const std::string& path, const ReadOptions& options = {},
               VertexAttributes* attributes = nullptr);
+
+/// Parses `content`, the bytes of a mesh file named `path`, as ReadMesh
+/// does: the format comes from `path`'s extension, which also names the
+/// input in error messages. Throws as ReadMesh does, without touching any
+/// file.
+Mesh ParseMesh(const std::string& path, std::string_view content,
+               const ReadOptions& options = {},
+               VertexAttributes* attributes = nullptr);
 
 struct WriteOptions {
   /// Binary encoding: little-endian PLY (bit-exact doubles) or binary STL

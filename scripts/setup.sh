@@ -3,7 +3,8 @@
 # configures and builds cdsp in Release into build/ (or $CDSP_BUILD_DIR).
 #
 #   scripts/setup.sh            install what is missing, configure, build
-#   scripts/setup.sh --deps     install what is missing only
+#   scripts/setup.sh --deps [PACKAGE...]
+#                               install what is missing only (and PACKAGEs)
 #
 # Idempotent: when every package is present it makes no apt call, and the
 # build step is an incremental rebuild.
@@ -16,6 +17,8 @@ packages=(
   libopenblas-dev libmetis-dev libosmesa6-dev libpng-dev nlohmann-json3-dev
   libcgal-demo
 )
+
+if [[ "${1:-}" == "--deps" ]]; then packages+=("${@:2}"); fi
 
 root_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir=${CDSP_BUILD_DIR:-"$root_dir/build"}

@@ -10,16 +10,7 @@
 #include <memory>
 #include <thread>
 
-#include "curvature/curvature_field.h"
 #include "curvature/discrete_geometry.h"
-#include "curvature/mesh_topology.h"
-#include "curvature/regions.h"
-#include "curvature/score.h"
-#include "residuals/conformal_cost_function.h"
-#include "residuals/curvature_cost_function.h"
-#include "residuals/displacement_cost_function.h"
-#include "residuals/isometric_cost_function.h"
-#include "residuals/orientation_guard.h"
 #include "solver/vertex_ordering.h"
 
 namespace cdsp {
@@ -35,20 +26,6 @@ double PeakMemoryMb() {
   rusage usage;
   getrusage(RUSAGE_SELF, &usage);
   return usage.ru_maxrss / 1024.0;  // kilobytes on Linux
-}
-
-// The residual blocks of each term, to evaluate their energies apart.
-struct Terms {
-  std::vector<ceres::ResidualBlockId> curvature, metric, displacement;
-};
-
-double Energy(ceres::Problem& problem, const std::vector<ceres::ResidualBlockId>& blocks) {
-  if (blocks.empty()) return 0;
-  ceres::Problem::EvaluateOptions options;
-  options.residual_blocks = blocks;
-  double cost = 0;
-  problem.Evaluate(options, &cost, nullptr, nullptr, nullptr);
-  return cost;
 }
 
 // Reports each Levenberg–Marquardt iteration.
@@ -106,11 +83,6 @@ class StepLimit : public ceres::IterationCallback {
   int steps_, taken_ = 0;
 };
 
-struct ScaleData {
-  std::shared_ptr<const RegionSet> regions;
-  CurvatureField original;
-};
-
 // Faces whose normal turned by more than 90° from `before`, and faces of
 // (numerically) zero area in `after`.
 void CountBadFaces(const Mesh& before, const Mesh& after, int* flipped, int* degenerate) {
@@ -137,46 +109,12 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
     throw InvalidInputError("reconstruction: " + std::to_string(fixed.size()) +
                             " fixed flags for " + std::to_string(n) + " vertices");
   }
-  if (targets.empty()) throw InvalidInputError("reconstruction: no curvature targets");
-  for (const TargetField& t : targets) {
-    if (t.size() != n || static_cast<int>(t.mask.size()) != n || static_cast<int>(t.k2.size()) != n)
-      throw InvalidInputError("reconstruction: targets for " + std::to_string(t.size()) +
-                              " vertices on a mesh of " + std::to_string(n));
-    for (int v = 0; v < n; ++v) {
-      if ((t.mask[v] & kTargetK1 && !std::isfinite(t.k1[v])) || (t.mask[v] & kTargetK2 && !std::isfinite(t.k2[v])))
-        throw InvalidInputError("reconstruction: the target of vertex " + std::to_string(v) + " is not finite");
-    }
-  }
-  if (!(options.curvature_weight >= 0) || !(options.metric_weight >= 0) || !(options.displacement_weight >= 0))
-    throw InvalidInputError("reconstruction: weights must not be negative");
   if (options.max_outer_iterations < 1 || options.max_lm_iterations < 1 || options.max_lm_steps < 0)
     throw InvalidInputError("reconstruction: iteration limits must be at least 1 (the step limit at least 0)");
-
-  const auto topology = std::make_shared<const MeshTopology>(BuildTopology(mesh));
-  // Regions and original curvatures per target scale: topology, kept fixed.
-  std::vector<ScaleData> scales;
-  for (const TargetField& t : targets) {
-    ScaleData s;
-    s.regions = std::make_shared<const RegionSet>(BuildRegions(mesh, *topology, t.radius));
-    s.original = ComputeCurvatureField(mesh, *topology, *s.regions);
-    scales.push_back(std::move(s));
-  }
-  const auto cells = std::make_shared<const RegionSet>(BuildRegions(mesh, *topology, 0));
-  const std::vector<double> original_areas = ComputeCurvatureField(mesh, *topology, *cells).area;
-  std::vector<bool> referenced(n, false);
-  for (const auto& f : mesh.faces)
-    for (int v : f) referenced[v] = true;
-  double total_area = 0;
-  int referenced_count = 0;
-  for (int v = 0; v < n; ++v) {
-    total_area += original_areas[v];
-    referenced_count += referenced[v];
-  }
+  const ShapeEnergy energy(mesh, targets, options);
+  const std::vector<bool>& referenced = energy.referenced();
   std::vector<bool> is_free(n);
   for (int v = 0; v < n; ++v) is_free[v] = referenced[v] && !fixed[v];
-  const double k_c = options.curvature_weight;
-  const double k_metric = options.metric_weight / total_area;
-  const double k_d = options.displacement_weight / (referenced_count * total_area);
 
   ReconstructionReport report;
   Mesh current = mesh;
@@ -186,80 +124,24 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
   for (int outer = 0; outer < options.max_outer_iterations; ++outer) {
     // The reference of this outer iteration is the current shape.
     const Mesh& reference = current;
-    const std::vector<double> reference_areas = ComputeCurvatureField(reference, *topology, *cells).area;
     std::vector<double> x = reference.positions;
     ceres::Problem::Options problem_options;
     ceres::Problem problem(problem_options);
-    Terms terms;
+    const EnergyBlocks terms = energy.AddTo(problem, x.data(), reference);
+    for (int v = 0; v < n; ++v)
+      if (referenced[v] && fixed[v]) problem.SetParameterBlockConstant(&x[3 * v]);
+    // The free vertices each block couples, and the Jacobian's non-zeros.
     ResidualVertices coupling(is_free);
     long jacobian_nonzeros = 0;
-    for (std::size_t s = 0; s < targets.size(); ++s) {
-      const TargetField& t = targets[s];
-      for (int v = 0; v < n; ++v) {
-        if (t.mask[v] == 0 || scales[s].regions->num_dependencies(v) == 0) continue;
-        const double w = std::sqrt(k_c * reference_areas[v]);
-        ceres::CostFunction* cost =
-            options.jacobian == JacobianMode::kAnalytic
-                ? new CurvatureCostFunction(topology, scales[s].regions, v, t.k1[v], t.k2[v], t.mask[v], w)
-                : NumericCurvatureCostFunction(topology, scales[s].regions, v, t.k1[v], t.k2[v], t.mask[v], w)
-                      .release();
-        terms.curvature.push_back(problem.AddResidualBlock(
-            cost, nullptr, CurvatureParameterBlocks(*scales[s].regions, v, x.data())));
-        const int* dependencies = scales[s].regions->dependencies_of(v);
-        jacobian_nonzeros += 3L * cost->num_residuals() *
-                             coupling.Add(dependencies, dependencies + scales[s].regions->num_dependencies(v));
+    int block = 0;
+    for (const auto* term : {&terms.curvature, &terms.metric, &terms.guard, &terms.displacement}) {
+      for (ceres::ResidualBlockId id : *term) {
+        const int* first = terms.vertices.data() + terms.vertex_offsets[block];
+        const int* last = terms.vertices.data() + terms.vertex_offsets[block + 1];
+        jacobian_nonzeros += 3L * problem.GetCostFunctionForResidualBlock(id)->num_residuals() *
+                             coupling.Add(first, last);
+        ++block;
       }
-    }
-    if (options.metric == MetricTerm::kConformal) {
-      for (const auto& f : reference.faces) {
-        std::array<double, 3> angles;
-        for (int j = 0; j < 3; ++j)
-          angles[j] = CornerAngle(reference.vertex(f[j]), reference.vertex(f[(j + 1) % 3]),
-                                  reference.vertex(f[(j + 2) % 3]));
-        const double w = std::sqrt(k_metric * TriangleArea(reference.vertex(f[0]), reference.vertex(f[1]),
-                                                           reference.vertex(f[2])));
-        ceres::CostFunction* cost = options.jacobian == JacobianMode::kAnalytic
-                                        ? new ConformalCostFunction(angles, w)
-                                        : NumericConformalCostFunction(angles, w).release();
-        terms.metric.push_back(
-            problem.AddResidualBlock(cost, nullptr, &x[3 * f[0]], &x[3 * f[1]], &x[3 * f[2]]));
-        jacobian_nonzeros += 3L * 3 * coupling.Add(f.data(), f.data() + 3);
-      }
-    } else {
-      for (const TopologyEdge& e : topology->edges) {
-        // The edge's barycentric area: a third of each adjacent face.
-        double area = TriangleArea(reference.vertex(e.from), reference.vertex(e.to), reference.vertex(e.opposite0));
-        if (!e.is_boundary())
-          area += TriangleArea(reference.vertex(e.to), reference.vertex(e.from), reference.vertex(e.opposite1));
-        const double length = (reference.vertex(e.to) - reference.vertex(e.from)).norm();
-        const double w = std::sqrt(k_metric * area / 3);
-        ceres::CostFunction* cost = options.jacobian == JacobianMode::kAnalytic
-                                        ? new IsometricCostFunction(length, w)
-                                        : NumericIsometricCostFunction(length, w).release();
-        terms.metric.push_back(problem.AddResidualBlock(cost, nullptr, &x[3 * e.from], &x[3 * e.to]));
-        const int ends[] = {e.from, e.to};
-        jacobian_nonzeros += 3L * coupling.Add(ends, ends + 2);
-      }
-    }
-    // No accepted step may turn a face by 90° or more from the input's
-    // orientation (see OrientationGuard), over all outer iterations.
-    for (const auto& f : mesh.faces) {
-      const Eigen::Vector3d normal =
-          (mesh.vertex(f[1]) - mesh.vertex(f[0])).cross(mesh.vertex(f[2]) - mesh.vertex(f[0]));
-      problem.AddResidualBlock(new OrientationGuard({normal.x(), normal.y(), normal.z()}), nullptr, &x[3 * f[0]],
-                               &x[3 * f[1]], &x[3 * f[2]]);
-      jacobian_nonzeros += 3L * coupling.Add(f.data(), f.data() + 3);
-    }
-    for (int v = 0; v < n; ++v) {
-      if (!referenced[v]) continue;
-      const std::array<double, 3> at = {reference.positions[3 * v], reference.positions[3 * v + 1],
-                                        reference.positions[3 * v + 2]};
-      ceres::CostFunction* cost = options.jacobian == JacobianMode::kAnalytic
-                                      ? new DisplacementCostFunction(at, std::sqrt(k_d))
-                                      : NumericDisplacementCostFunction(at, std::sqrt(k_d)).release();
-      terms.displacement.push_back(problem.AddResidualBlock(cost, nullptr, &x[3 * v]));
-      if (fixed[v]) problem.SetParameterBlockConstant(&x[3 * v]);
-      jacobian_nonzeros += 3L * 3 * coupling.Add(&v, &v + 1);
     }
     SolveInspection inspection;
     inspection.outer_iteration = outer;
@@ -271,9 +153,9 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
       report.jacobian_nonzeros = jacobian_nonzeros;
     }
     if (outer == 0) {
-      report.curvature_energy_before = Energy(problem, terms.curvature);
-      report.metric_energy_before = Energy(problem, terms.metric);
-      report.displacement_energy_before = Energy(problem, terms.displacement);
+      report.curvature_energy_before = BlocksCost(problem, terms.curvature);
+      report.metric_energy_before = BlocksCost(problem, terms.metric);
+      report.displacement_energy_before = BlocksCost(problem, terms.displacement);
     }
 
     ceres::Solver::Options solver;
@@ -339,17 +221,14 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
     report.linear_solver_seconds += summary.linear_solver_time_in_seconds;
     report.minimizer_seconds += summary.minimizer_time_in_seconds;
 
-    Mesh candidate = current;
-    candidate.positions = x;
-    std::vector<CurvatureField> achieved;
+    Score score;
     try {
-      for (const ScaleData& s : scales) achieved.push_back(ComputeCurvatureField(candidate, *topology, *s.regions));
+      score = energy.Evaluate(x.data());
     } catch (const DegenerateGeometryError& e) {
       throw SolverError(std::string("the solve made the mesh degenerate: ") + e.what());
     }
-    std::vector<CurvatureField> original;
-    for (const ScaleData& s : scales) original.push_back(s.original);
-    const Score score = ComputeScore(targets, original, achieved, original_areas);
+    Mesh candidate = current;
+    candidate.positions = x;
     const double sigma = score.overall.sigma();
     if (outer > 0 && sigma < best_sigma) break;  // never lower σ: keep the previous shape
     const double gain = sigma - best_sigma;
@@ -361,9 +240,9 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
     }
     report.sigma_per_outer_iteration.push_back(sigma);
     report.outer_iterations = outer + 1;
-    report.curvature_energy_after = Energy(problem, terms.curvature);
-    report.metric_energy_after = Energy(problem, terms.metric);
-    report.displacement_energy_after = Energy(problem, terms.displacement);
+    report.curvature_energy_after = BlocksCost(problem, terms.curvature);
+    report.metric_energy_after = BlocksCost(problem, terms.metric);
+    report.displacement_energy_after = BlocksCost(problem, terms.displacement);
     if (options.progress) {
       ProgressEvent event;
       event.outer = true;
@@ -405,8 +284,8 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
     high = high.cwiseMax(mesh.vertex(v));
     largest = std::max(largest, (current.vertex(v) - mesh.vertex(v)).norm());
     report.fixed_vertices += fixed[v];
+    report.free_vertices += is_free[v];
   }
-  report.free_vertices = referenced_count - report.fixed_vertices;
   report.max_displacement_relative = largest / (high - low).norm();
   report.total_seconds = Seconds(start);
   report.peak_memory_mb = PeakMemoryMb();

@@ -8,6 +8,7 @@
 #include "curvature/curvature_edits.h"
 #include "curvature/errors.h"
 #include "curvature/mesh.h"
+#include "solver/shape_energy.h"
 
 namespace ceres {
 class Problem;
@@ -22,14 +23,6 @@ class SolverError : public Error {
  public:
   explicit SolverError(const std::string& message) : Error(message) {}
 };
-
-/// Which metric term keeps the triangles in shape (paper §3.2).
-enum class MetricTerm {
-  kConformal,  ///< inner angles (Eq. 7): the shape may scale
-  kIsometric,  ///< edge lengths (Eq. 6): lengths and areas kept too
-};
-
-enum class JacobianMode { kAnalytic, kNumeric };
 
 /// The elimination order of the sparse Cholesky factorization, the
 /// reconstruction's largest cost.
@@ -67,22 +60,9 @@ struct ProgressEvent {
   double seconds = 0;  ///< since the start of the reconstruction
 };
 
-/// How the reconstruction runs. The energy is (paper Eq. 9, with the metric
-/// term chosen by `metric`)
-///   E = ½ (k_c E_c + k_metric E_metric + k_d E_d),
-/// and the weights are made free of the mesh's size and resolution:
-///   k_c = curvature_weight,
-///   k_metric = metric_weight / S,
-///   k_d = displacement_weight / (n S),
-/// with S the reference shape's total area and n its number of referenced
-/// vertices (E_c and E_metric are area integrals, E_d a plain sum over
-/// vertices). Scaling a mesh by s scales the solution by s.
-struct ReconstructionOptions {
-  double curvature_weight = 1;
-  double metric_weight = 1000;
-  double displacement_weight = 1;
-  MetricTerm metric = MetricTerm::kConformal;
-
+/// How the reconstruction runs: the energy's terms and weights
+/// (ShapeEnergyOptions, shape_energy.h), and how it is minimized.
+struct ReconstructionOptions : ShapeEnergyOptions {
   /// Metric evolution (§4): after each converged solve the reference angles,
   /// lengths, positions and areas are reset to the new shape and the solve
   /// repeats, up to this many solves, stopping early when σ gains less than
@@ -109,7 +89,6 @@ struct ReconstructionOptions {
   int max_lm_steps = 0;
   double epsilon = 1e-6;
   int threads = 0;  ///< 0: all cores
-  JacobianMode jacobian = JacobianMode::kAnalytic;
   FillOrdering ordering = FillOrdering::kNestedDissection;
 
   /// Called for every ProgressEvent when set (the library prints nothing).

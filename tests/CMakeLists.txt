@@ -28,6 +28,7 @@ set(suites
   reconstruction_test.cc
   vertex_ordering_test.cc
   residuals_test.cc
+  shape_energy_test.cc
   topology_regions_test.cc)
 if(CDSP_BUILD_EXAMPLES)
   list(APPEND suites programs_test.cc)
@@ -64,6 +65,9 @@ add_test(NAME package_consumer COMMAND ${CMAKE_COMMAND}
   -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package_consumer
   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_consumer
   -DTEST_MESH=${CDSP_SHARED_MESH_DIR}/bunny_3k.off
+  -DEMBED_MESH=${CDSP_SHARED_MESH_DIR}/sphere.obj
+  -DEMBED_EXAMPLE=${PROJECT_SOURCE_DIR}/examples/embed_in_problem.cc
   "-DCONSUMER_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
+  "-DCONSUMER_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
   -P ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run_test.cmake)
 

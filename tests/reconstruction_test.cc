@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <thread>
 
 #include "curvature/curvature_field.h"
 #include "curvature/procedural_shapes.h"
@@ -181,6 +182,33 @@ TEST(Reconstruct, OneThreadRunsAreIdenticalAndAnalyticMatchesNumeric) {
   options.jacobian = JacobianMode::kNumeric;
   const ReconstructionResult numeric = Reconstruct(torus, {targets}, NoneFixed(torus), options);
   EXPECT_NEAR(numeric.report.sigma, first.report.sigma, 1e-4);
+}
+
+TEST(Reconstruct, TwoSolvesAtOnceMatchTwoInTurn) {
+  // No hidden shared state: two different problems solved in two threads at
+  // once give bit for bit what they give one after the other.
+  const Mesh torus = Torus(3, 1, 20, 10).mesh;
+  const Mesh bunny = ReadMesh(testing::SharedMesh("bunny_3k.off"));
+  TargetField torus_targets = CurrentCurvature(torus);
+  ClampCurvature(torus_targets, -0.2, 0.8);
+  TargetField bunny_targets = CurrentCurvature(bunny);
+  ScaleCurvature(bunny_targets, 0.8);
+  ReconstructionOptions options;
+  options.threads = 1;
+  options.max_outer_iterations = 2;
+  options.max_lm_iterations = 8;
+  auto solve_torus = [&] { return Reconstruct(torus, {torus_targets}, NoneFixed(torus), options); };
+  auto solve_bunny = [&] { return Reconstruct(bunny, {bunny_targets}, NoneFixed(bunny), options); };
+  const ReconstructionResult torus_alone = solve_torus();
+  const ReconstructionResult bunny_alone = solve_bunny();
+  ReconstructionResult torus_together, bunny_together;
+  std::thread other([&] { bunny_together = solve_bunny(); });
+  torus_together = solve_torus();
+  other.join();
+  EXPECT_EQ(torus_together.mesh.positions, torus_alone.mesh.positions);
+  EXPECT_EQ(bunny_together.mesh.positions, bunny_alone.mesh.positions);
+  EXPECT_EQ(bunny_together.report.sigma, bunny_alone.report.sigma);
+  EXPECT_GT(bunny_alone.report.sigma, 0.5);
 }
 
 TEST(Reconstruct, TheFillOrderingChangesSpeedNotResult) {

@@ -1,0 +1,46 @@
+// Fuzz target: a two-iteration reconstruction (κ → κ/2) on any small OFF
+// mesh that survives validation, with the boundary fixed. The solve may
+// refuse (InvalidInputError) or fail (SolverError); when it returns, the
+// shape is finite and σ at most 1.
+#include <cmath>
+#include <cstdint>
+#include <cstdlib>
+#include <string_view>
+#include <vector>
+
+#include "curvature/curvature_edits.h"
+#include "curvature/curvature_field.h"
+#include "curvature/errors.h"
+#include "curvature/mesh_topology.h"
+#include "curvature/regions.h"
+#include "io/mesh_io.h"
+#include "solver/reconstruction.h"
+
+namespace {
+constexpr int kMaxVertices = 300;
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+  try {
+    const cdsp::Mesh mesh =
+        cdsp::ParseMesh("input.off", std::string_view(reinterpret_cast<const char*>(data), size));
+    if (mesh.num_vertices() > kMaxVertices) return 0;
+    const cdsp::MeshTopology topology = cdsp::BuildTopology(mesh);
+    cdsp::TargetField targets = cdsp::TargetsFromField(
+        cdsp::ComputeCurvatureField(mesh, topology, cdsp::BuildRegions(mesh, topology, 0)));
+    cdsp::ScaleCurvature(targets, 0.5);
+    std::vector<bool> fixed(mesh.num_vertices(), false);
+    for (int v = 0; v < mesh.num_vertices(); ++v) fixed[v] = topology.boundary_vertex[v];
+    cdsp::ReconstructionOptions options;
+    options.max_outer_iterations = 1;
+    options.max_lm_iterations = 2;
+    options.threads = 1;
+    const cdsp::ReconstructionResult result = cdsp::Reconstruct(mesh, {targets}, fixed, options);
+    for (double x : result.mesh.positions)
+      if (!std::isfinite(x)) std::abort();
+    if (!(result.report.sigma <= 1)) std::abort();
+  } catch (const cdsp::Error&) {
+    // refused or failed with a message
+  }
+  return 0;
+}

@@ -1,0 +1,169 @@
+#include "solver/shape_energy.h"
+
+#include <ceres/ceres.h>
+
+#include <array>
+#include <cmath>
+#include <string>
+
+#include "curvature/discrete_geometry.h"
+#include "residuals/conformal_cost_function.h"
+#include "residuals/curvature_cost_function.h"
+#include "residuals/displacement_cost_function.h"
+#include "residuals/isometric_cost_function.h"
+#include "residuals/orientation_guard.h"
+
+namespace cdsp {
+namespace {
+
+void CheckTargets(const Mesh& mesh, const MultiScaleTargets& targets) {
+  const int n = mesh.num_vertices();
+  if (targets.empty()) throw InvalidInputError("shape energy: no curvature targets");
+  for (const TargetField& t : targets) {
+    if (t.size() != n || static_cast<int>(t.mask.size()) != n || static_cast<int>(t.k2.size()) != n)
+      throw InvalidInputError("shape energy: targets for " + std::to_string(t.size()) + " vertices on a mesh of " +
+                              std::to_string(n));
+    for (int v = 0; v < n; ++v) {
+      if ((t.mask[v] & kTargetK1 && !std::isfinite(t.k1[v])) || (t.mask[v] & kTargetK2 && !std::isfinite(t.k2[v])))
+        throw InvalidInputError("shape energy: the target of vertex " + std::to_string(v) + " is not finite");
+    }
+  }
+}
+
+// Takes a cost function of either kind: the analytic one, or its numeric twin.
+template <typename Analytic, typename Numeric>
+ceres::CostFunction* Choose(JacobianMode mode, Analytic analytic, Numeric numeric) {
+  return mode == JacobianMode::kAnalytic ? analytic() : numeric().release();
+}
+
+}  // namespace
+
+ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets, const ShapeEnergyOptions& options)
+    : mesh_(mesh), targets_(std::move(targets)), options_(options) {
+  CheckTargets(mesh_, targets_);
+  if (!(options.curvature_weight >= 0) || !(options.metric_weight >= 0) || !(options.displacement_weight >= 0))
+    throw InvalidInputError("shape energy: weights must not be negative");
+  topology_ = std::make_shared<const MeshTopology>(BuildTopology(mesh_));
+  // Regions and original curvatures per target scale: topology, kept fixed.
+  for (const TargetField& t : targets_) {
+    regions_.push_back(std::make_shared<const RegionSet>(BuildRegions(mesh_, *topology_, t.radius)));
+    original_.push_back(ComputeCurvatureField(mesh_, *topology_, *regions_.back()));
+  }
+  cells_ = std::make_shared<const RegionSet>(BuildRegions(mesh_, *topology_, 0));
+  areas_ = ComputeCurvatureField(mesh_, *topology_, *cells_).area;
+  const int n = mesh_.num_vertices();
+  referenced_.assign(n, false);
+  for (const auto& f : mesh_.faces)
+    for (int v : f) referenced_[v] = true;
+  double total_area = 0;
+  int referenced_count = 0;
+  for (int v = 0; v < n; ++v) {
+    total_area += areas_[v];
+    referenced_count += referenced_[v];
+  }
+  k_curvature_ = options.curvature_weight;
+  k_metric_ = options.metric_weight / total_area;
+  k_displacement_ = options.displacement_weight / (referenced_count * total_area);
+}
+
+EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* positions) const {
+  return AddTo(problem, positions, mesh_);
+}
+
+EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x, const Mesh& reference) const {
+  const int n = mesh_.num_vertices();
+  if (reference.num_vertices() != n || reference.faces != mesh_.faces)
+    throw InvalidInputError("shape energy: the reference shape has other vertices or faces than the mesh");
+  const JacobianMode mode = options_.jacobian;
+  EnergyBlocks blocks;
+  auto depends_on = [&blocks](const int* first, const int* last) {
+    blocks.vertices.insert(blocks.vertices.end(), first, last);
+    blocks.vertex_offsets.push_back(static_cast<int>(blocks.vertices.size()));
+  };
+  const std::vector<double> reference_areas = ComputeCurvatureField(reference, *topology_, *cells_).area;
+  for (std::size_t s = 0; s < targets_.size(); ++s) {
+    const TargetField& t = targets_[s];
+    const RegionSet& regions = *regions_[s];
+    for (int v = 0; v < n; ++v) {
+      if (t.mask[v] == 0 || regions.num_dependencies(v) == 0) continue;
+      const double w = std::sqrt(k_curvature_ * reference_areas[v]);
+      ceres::CostFunction* cost = Choose(
+          mode, [&] { return new CurvatureCostFunction(topology_, regions_[s], v, t.k1[v], t.k2[v], t.mask[v], w); },
+          [&] { return NumericCurvatureCostFunction(topology_, regions_[s], v, t.k1[v], t.k2[v], t.mask[v], w); });
+      blocks.curvature.push_back(problem.AddResidualBlock(cost, nullptr, CurvatureParameterBlocks(regions, v, x)));
+      depends_on(regions.dependencies_of(v), regions.dependencies_of(v) + regions.num_dependencies(v));
+    }
+  }
+  if (options_.metric == MetricTerm::kConformal) {
+    for (const auto& f : reference.faces) {
+      std::array<double, 3> angles;
+      for (int j = 0; j < 3; ++j)
+        angles[j] = CornerAngle(reference.vertex(f[j]), reference.vertex(f[(j + 1) % 3]),
+                                reference.vertex(f[(j + 2) % 3]));
+      const double w =
+          std::sqrt(k_metric_ * TriangleArea(reference.vertex(f[0]), reference.vertex(f[1]), reference.vertex(f[2])));
+      ceres::CostFunction* cost = Choose(
+          mode, [&] { return new ConformalCostFunction(angles, w); },
+          [&] { return NumericConformalCostFunction(angles, w); });
+      blocks.metric.push_back(problem.AddResidualBlock(cost, nullptr, &x[3 * f[0]], &x[3 * f[1]], &x[3 * f[2]]));
+      depends_on(f.data(), f.data() + 3);
+    }
+  } else {
+    for (const TopologyEdge& e : topology_->edges) {
+      // The edge's barycentric area: a third of each adjacent face.
+      double area = TriangleArea(reference.vertex(e.from), reference.vertex(e.to), reference.vertex(e.opposite0));
+      if (!e.is_boundary())
+        area += TriangleArea(reference.vertex(e.to), reference.vertex(e.from), reference.vertex(e.opposite1));
+      const double length = (reference.vertex(e.to) - reference.vertex(e.from)).norm();
+      const double w = std::sqrt(k_metric_ * area / 3);
+      ceres::CostFunction* cost = Choose(
+          mode, [&] { return new IsometricCostFunction(length, w); },
+          [&] { return NumericIsometricCostFunction(length, w); });
+      blocks.metric.push_back(problem.AddResidualBlock(cost, nullptr, &x[3 * e.from], &x[3 * e.to]));
+      const int ends[] = {e.from, e.to};
+      depends_on(ends, ends + 2);
+    }
+  }
+  if (options_.orientation_guard) {
+    // Against the mesh's own orientation, whatever the reference.
+    for (const auto& f : mesh_.faces) {
+      const Eigen::Vector3d normal =
+          (mesh_.vertex(f[1]) - mesh_.vertex(f[0])).cross(mesh_.vertex(f[2]) - mesh_.vertex(f[0]));
+      blocks.guard.push_back(problem.AddResidualBlock(new OrientationGuard({normal.x(), normal.y(), normal.z()}),
+                                                      nullptr, &x[3 * f[0]], &x[3 * f[1]], &x[3 * f[2]]));
+      depends_on(f.data(), f.data() + 3);
+    }
+  }
+  for (int v = 0; v < n; ++v) {
+    if (!referenced_[v]) continue;
+    const std::array<double, 3> at = {reference.positions[3 * v], reference.positions[3 * v + 1],
+                                      reference.positions[3 * v + 2]};
+    const double w = std::sqrt(k_displacement_);
+    ceres::CostFunction* cost = Choose(
+        mode, [&] { return new DisplacementCostFunction(at, w); },
+        [&] { return NumericDisplacementCostFunction(at, w); });
+    blocks.displacement.push_back(problem.AddResidualBlock(cost, nullptr, &x[3 * v]));
+    depends_on(&v, &v + 1);
+  }
+  return blocks;
+}
+
+Score ShapeEnergy::Evaluate(const double* positions) const {
+  Mesh shape;
+  shape.positions.assign(positions, positions + 3 * mesh_.num_vertices());
+  shape.faces = mesh_.faces;
+  std::vector<CurvatureField> achieved;
+  for (const auto& regions : regions_) achieved.push_back(ComputeCurvatureField(shape, *topology_, *regions));
+  return ComputeScore(targets_, original_, achieved, areas_);
+}
+
+double BlocksCost(ceres::Problem& problem, const std::vector<ceres::ResidualBlockId>& blocks) {
+  if (blocks.empty()) return 0;
+  ceres::Problem::EvaluateOptions options;
+  options.residual_blocks = blocks;
+  double cost = 0;
+  problem.Evaluate(options, &cost, nullptr, nullptr, nullptr);
+  return cost;
+}
+
+}  // namespace cdsp

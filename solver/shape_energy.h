@@ -1,0 +1,122 @@
+#ifndef CDSP_SOLVER_SHAPE_ENERGY_H_
+#define CDSP_SOLVER_SHAPE_ENERGY_H_
+
+// cdsp's energy for one mesh, to add to any ceres::Problem: the one include
+// a program needs to mix cdsp's curvature, metric and displacement terms
+// with residuals of its own (examples/embed_in_problem.cc shows how).
+
+#include <ceres/problem.h>
+
+#include <memory>
+#include <vector>
+
+#include "curvature/curvature_edits.h"
+#include "curvature/curvature_field.h"
+#include "curvature/errors.h"
+#include "curvature/mesh.h"
+#include "curvature/mesh_topology.h"
+#include "curvature/regions.h"
+#include "curvature/score.h"
+
+namespace cdsp {
+
+/// Which metric term keeps the triangles in shape (paper §3.2).
+enum class MetricTerm {
+  kConformal,  ///< inner angles (Eq. 7): the shape may scale
+  kIsometric,  ///< edge lengths (Eq. 6): lengths and areas kept too
+};
+
+/// Hand-derived Jacobians (the paper's appendix) or central differences of
+/// the same residuals (for checks and comparisons).
+enum class JacobianMode { kAnalytic, kNumeric };
+
+/// The energy's terms and weights. The energy is (paper Eq. 9, with the
+/// metric term chosen by `metric`)
+///   E = ½ (k_c E_c + k_metric E_metric + k_d E_d),
+/// and the weights are made free of the mesh's size and resolution:
+///   k_c = curvature_weight,
+///   k_metric = metric_weight / S,
+///   k_d = displacement_weight / (n S),
+/// with S the mesh's total area and n its number of referenced vertices
+/// (E_c and E_metric are area integrals, E_d a plain sum over vertices).
+/// Scaling a mesh by s scales the solution by s.
+struct ShapeEnergyOptions {
+  double curvature_weight = 1;
+  double metric_weight = 1000;
+  double displacement_weight = 1;
+  MetricTerm metric = MetricTerm::kConformal;
+  JacobianMode jacobian = JacobianMode::kAnalytic;
+  /// Adds an OrientationGuard per face: Ceres then rejects every step that
+  /// turns a face by 90° or more from the mesh's orientation.
+  bool orientation_guard = true;
+};
+
+/// The residual blocks one ShapeEnergy::AddTo call added, per term.
+struct EnergyBlocks {
+  std::vector<ceres::ResidualBlockId> curvature, metric, guard, displacement;
+  /// The vertices each block depends on, as compressed rows, for the blocks
+  /// in the order curvature, metric, guard, displacement: block i's are
+  /// vertices[vertex_offsets[i] .. vertex_offsets[i + 1]).
+  std::vector<int> vertex_offsets{0}, vertices;
+};
+
+/// cdsp's energy on one mesh: its topology, the regions and original
+/// curvatures of each target scale, and the weights. Build it once; add its
+/// residuals to as many problems as needed (it is not modified by AddTo or
+/// Evaluate, so several threads may share it).
+class ShapeEnergy {
+ public:
+  /// Throws InvalidInputError when `targets` do not fit `mesh` (sizes, a
+  /// non-finite target), for negative weights or an empty `targets`, and
+  /// DegenerateGeometryError (an InvalidInputError) for a mesh whose
+  /// curvatures are undefined.
+  ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets, const ShapeEnergyOptions& options = {});
+
+  /// Adds the energy's residual blocks to `problem` over `positions`, a
+  /// buffer of 3 doubles per vertex of the mesh, owned by the caller, that
+  /// must outlive the problem: vertex v's parameter block is positions + 3v.
+  /// The metric term keeps `reference`'s angles or lengths, the curvature
+  /// and metric terms are weighted by its areas, and the displacement term
+  /// pulls each vertex towards its position in `reference` (the mesh
+  /// itself, or a later shape during metric evolution; same vertices and
+  /// faces). The problem takes ownership of the cost functions (Ceres'
+  /// default Problem::Options). Vertices the caller wants fixed are made
+  /// constant with problem.SetParameterBlockConstant; unreferenced vertices
+  /// get no block.
+  EnergyBlocks AddTo(ceres::Problem& problem, double* positions) const;
+  EnergyBlocks AddTo(ceres::Problem& problem, double* positions, const Mesh& reference) const;
+
+  /// σ (Eq. 16) of the shape at `positions` (3 doubles per vertex), per
+  /// target scale and overall. Throws DegenerateGeometryError when that
+  /// shape's curvatures are undefined (a collapsed face).
+  Score Evaluate(const double* positions) const;
+
+  const Mesh& mesh() const { return mesh_; }
+  const MeshTopology& topology() const { return *topology_; }
+  const MultiScaleTargets& targets() const { return targets_; }
+  const ShapeEnergyOptions& options() const { return options_; }
+  /// The mesh's smallest-scale areas (σ's weights).
+  const std::vector<double>& areas() const { return areas_; }
+  /// The vertices that belong to a face.
+  const std::vector<bool>& referenced() const { return referenced_; }
+
+ private:
+  Mesh mesh_;
+  MultiScaleTargets targets_;
+  ShapeEnergyOptions options_;
+  std::shared_ptr<const MeshTopology> topology_;
+  std::vector<std::shared_ptr<const RegionSet>> regions_;  ///< per target scale
+  std::vector<CurvatureField> original_;                   ///< per target scale
+  std::shared_ptr<const RegionSet> cells_;                  ///< radius 0
+  std::vector<double> areas_;
+  std::vector<bool> referenced_;
+  double k_curvature_ = 0, k_metric_ = 0, k_displacement_ = 0;
+};
+
+/// Ceres' cost (½ Σ of squared residuals) of `blocks` at the problem's
+/// current parameter values; 0 for no blocks.
+double BlocksCost(ceres::Problem& problem, const std::vector<ceres::ResidualBlockId>& blocks);
+
+}  // namespace cdsp
+
+#endif  // CDSP_SOLVER_SHAPE_ENERGY_H_
