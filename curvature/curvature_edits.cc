@@ -65,6 +65,11 @@ void Smooth(TargetField& targets, const EditScope& scope, int iterations,
   KeepOrdered(targets);
 }
 
+void RequireFinite(double value, const char* what) {
+  if (!std::isfinite(value))
+    throw InvalidInputError(std::string(what) + " must be a finite number, not " + std::to_string(value));
+}
+
 }  // namespace
 
 TargetField TargetsFromField(const CurvatureField& field, const std::vector<bool>* selection) {
@@ -104,10 +109,12 @@ std::vector<bool> SelectVertices(int num_vertices, const std::vector<int>& ids) 
 }
 
 void ScaleCurvature(TargetField& targets, double factor, const EditScope& scope) {
+  RequireFinite(factor, "scale: the factor");
   ForEachTarget(targets, scope, [&](double k) { return factor * k; });
 }
 
 void SetCurvature(TargetField& targets, double value, const EditScope& scope) {
+  RequireFinite(value, "set: the value");
   ForEachTarget(targets, scope, [&](double) { return value; });
 }
 
@@ -124,6 +131,7 @@ void ClampCurvature(TargetField& targets, double low, double high, const EditSco
 }
 
 void EnhanceFeatures(TargetField& targets, double lambda, const EditScope& scope) {
+  RequireFinite(lambda, "enhance: the gain");
   CheckSelection(targets, scope);
   for (int v = 0; v < targets.size(); ++v) {
     if (!Selected(scope, v) || targets.mask[v] != (kTargetK1 | kTargetK2)) continue;

@@ -32,6 +32,13 @@ class DegenerateGeometryError : public InvalidInputError {
   int vertex_;
 };
 
+/// Work that would not fit in memory, refused before it starts (the
+/// reconstruction's memory estimate, ReconstructionOptions::memory_limit_mb).
+class InsufficientMemoryError : public Error {
+ public:
+  explicit InsufficientMemoryError(const std::string& message) : Error(message) {}
+};
+
 }  // namespace cdsp
 
 #endif  // CDSP_CURVATURE_ERRORS_H_

@@ -148,6 +148,7 @@ int Analyse() {
   histogram.title = program::FileStem(FLAGS_input) + ": principal curvatures";
   files.push_back({stem + "_histogram.svg",
                    HistogramSvg({{"k1", k1, "#b40426"}, {"k2", k2, "#3b4cc0"}}, histogram)});
+  const program::interrupts::WritingOutputs writing;
   WriteFilesAtomically(files);
   for (const FileContent& file : files) std::printf("  wrote %s\n", file.path.c_str());
   return program::kExitOk;
@@ -162,5 +163,6 @@ int main(int argc, char** argv) {
       "colored mesh, a rendering and a histogram.\n"
       "Usage: cdsp_curvature --input=MESH [--scale=S | --radius=R] [--out=DIR]",
       &argc, &argv);
+  cdsp::program::interrupts::Install("cdsp_curvature", 0);  // nothing to wait for
   return cdsp::program::RunProgram("cdsp_curvature", cdsp::Analyse);
 }

@@ -9,11 +9,14 @@
 // (--spatial_sigma, --range_sigma, --filter_iterations) and laplacian
 // (--filter_iterations); --which=k1|k2|both picks the curvature,
 // --region_center=x,y,z with --region_radius=R or --region_vertices=FILE
-// limits the edit. Every output is written together at the end, or none.
+// limits the edit. Every output is written together at the end, or none:
+// Ctrl-C or SIGTERM stops the solve and writes nothing (--save_interrupted=FILE
+// keeps the best shape reached so far there).
 #include <gflags/gflags.h>
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -60,6 +63,9 @@ DEFINE_string(region_vertices, "", "Edit only these vertices (a file of vertex i
 DEFINE_string(fix_below, "", "Fix vertices with a coordinate below a value, as AXIS:VALUE (x, y or z).");
 DEFINE_bool(fix_boundary, false, "Fix every boundary vertex.");
 DEFINE_string(fix_vertices, "", "Fix these vertices (a file of vertex ids).");
+DEFINE_string(save_interrupted, "",
+              "When interrupted (Ctrl-C, SIGTERM), write the best shape reached so far to this file (never to "
+              "--output; the other outputs are not written).");
 DEFINE_bool(quiet, false, "Print only the result line.");
 DEFINE_bool(verbose, false, "Print every Levenberg-Marquardt iteration.");
 
@@ -177,6 +183,13 @@ void ApplyEdit(const EditDescription& edit, const Analysis& a, TargetField& targ
   }
 }
 
+// A region that selects nothing is a mistake, not an edit of nothing.
+std::vector<bool> RequireSomeVertex(std::vector<bool> selection, const std::string& what) {
+  if (std::find(selection.begin(), selection.end(), true) == selection.end())
+    throw InvalidInputError(what + " contains no vertex of the mesh");
+  return selection;
+}
+
 // A region of a spec: {"center": [x, y, z], "radius": r} or {"vertices": [ids]}.
 std::vector<bool> SpecRegion(const nlohmann::json& region, const Mesh& mesh, const std::string& where) {
   for (const auto& [key, value] : region.items()) {
@@ -186,7 +199,8 @@ std::vector<bool> SpecRegion(const nlohmann::json& region, const Mesh& mesh, con
   if (region.contains("vertices")) {
     if (region.contains("center")) throw InvalidInputError(where + ": give center and radius, or vertices");
     try {
-      return SelectVertices(mesh.num_vertices(), region.at("vertices").get<std::vector<int>>());
+      return RequireSomeVertex(SelectVertices(mesh.num_vertices(), region.at("vertices").get<std::vector<int>>()),
+                               where);
     } catch (const InvalidInputError& error) {
       throw InvalidInputError(where + ": " + error.what());
     }
@@ -194,7 +208,7 @@ std::vector<bool> SpecRegion(const nlohmann::json& region, const Mesh& mesh, con
   const auto center = region.at("center").get<std::vector<double>>();
   const double radius = region.at("radius").get<double>();
   if (center.size() != 3 || !(radius > 0)) throw InvalidInputError(where + ": center needs 3 numbers and radius > 0");
-  return SelectBall(mesh, {center[0], center[1], center[2]}, radius);
+  return RequireSomeVertex(SelectBall(mesh, {center[0], center[1], center[2]}, radius), where);
 }
 
 // The targets a spec file describes (docs/solver.md).
@@ -320,7 +334,15 @@ int Edit() {
     std::fprintf(stderr, "cdsp_edit: error: give --region_center or --region_vertices, not both\n");
     return program::kExitUsage;
   }
-  MeshFormatFromPath(FLAGS_output);  // an unknown extension fails before any work
+  if (!FLAGS_save_interrupted.empty() &&
+      (SameFile(FLAGS_save_interrupted, FLAGS_input) || SameFile(FLAGS_save_interrupted, FLAGS_output))) {
+    std::fprintf(stderr, "cdsp_edit: error: --save_interrupted must name a file other than --input and --output\n");
+    return program::kExitUsage;
+  }
+  // Unknown extensions fail before any work.
+  MeshFormatFromPath(FLAGS_output);
+  if (!FLAGS_save_interrupted.empty()) MeshFormatFromPath(FLAGS_save_interrupted);
+  program::interrupts::SetWaitForProgram(!FLAGS_save_interrupted.empty());
   ReconstructionOptions options = program::SolverOptionsFromFlags();
   if (FLAGS_scale < 0) throw InvalidInputError("--scale must not be negative");
 
@@ -339,9 +361,12 @@ int Edit() {
     if (!(text >> center.x() >> comma1 >> center.y() >> comma2 >> center.z()) || comma1 != ',' || comma2 != ',')
       throw InvalidInputError("--region_center must be x,y,z, not '" + FLAGS_region_center + "'");
     if (!(FLAGS_region_radius > 0)) throw InvalidInputError("--region_radius must be positive with --region_center");
-    selection = SelectBall(mesh, center, FLAGS_region_radius);
+    selection = RequireSomeVertex(SelectBall(mesh, center, FLAGS_region_radius),
+                                  "the region (--region_center, --region_radius)");
   } else if (!FLAGS_region_vertices.empty()) {
-    selection = SelectVertices(mesh.num_vertices(), ReadVertexIds(FLAGS_region_vertices, mesh.num_vertices()));
+    selection = RequireSomeVertex(
+        SelectVertices(mesh.num_vertices(), ReadVertexIds(FLAGS_region_vertices, mesh.num_vertices())),
+        FLAGS_region_vertices);
   }
   MultiScaleTargets targets;
   std::string op;
@@ -375,8 +400,20 @@ int Edit() {
     }
     std::fflush(stdout);
   };
+  options.interrupted = [] { return program::interrupts::Interrupted(); };
   const ReconstructionResult result = Reconstruct(mesh, targets, fixed, options);
   const ReconstructionReport& r = result.report;
+  if (program::interrupts::Interrupted()) {
+    if (FLAGS_save_interrupted.empty()) {
+      std::fprintf(stderr, "cdsp_edit: stopped after %d LM iterations; nothing written\n", r.lm_iterations);
+    } else {
+      const program::interrupts::WritingOutputs writing;
+      WriteFilesAtomically({{FLAGS_save_interrupted, MeshFileContent(FLAGS_save_interrupted, result.mesh)}});
+      std::fprintf(stderr, "cdsp_edit: stopped after %d LM iterations (sigma %.4f); wrote the best shape so far to %s, "
+                   "nothing else\n", r.lm_iterations, r.sigma, FLAGS_save_interrupted.c_str());
+    }
+    return program::interrupts::ExitCode();
+  }
 
   std::vector<FileContent> files;
   files.push_back({FLAGS_output, MeshFileContent(FLAGS_output, result.mesh)});
@@ -424,6 +461,8 @@ int Edit() {
     json.Key("total").Value(r.total_seconds);
     json.EndObject();
     json.Key("peak_memory_mb").Value(r.peak_memory_mb);
+    json.Key("estimated_memory_mb").Value(r.estimated_memory_mb);
+    json.Key("factor_nonzeros").Value(r.factor_nonzeros);
     json.Key("options").BeginObject();
     json.Key("metric").Value(FLAGS_metric);
     json.Key("curvature_weight").Value(options.curvature_weight);
@@ -436,6 +475,7 @@ int Edit() {
     json.Key("jacobian").Value(FLAGS_jacobian);
     json.Key("ordering").Value(FLAGS_ordering);
     json.Key("min_sigma_gain").Value(options.min_sigma_gain);
+    json.Key("memory_limit_mb").Value(options.memory_limit_mb);
     json.Key("epsilon").Value(options.epsilon);
     json.EndObject();
     if (FLAGS_spec.empty()) {
@@ -463,6 +503,7 @@ int Edit() {
     json.EndObject();
     files.push_back({FLAGS_report, json.str()});
   }
+  const program::interrupts::WritingOutputs writing;
   WriteFilesAtomically(files);
   std::printf("sigma %.4f, %d outer and %d LM iterations, %.1f s; wrote %s\n", r.sigma, r.outer_iterations,
               r.lm_iterations, r.total_seconds, FLAGS_output.c_str());
@@ -479,5 +520,8 @@ int main(int argc, char** argv) {
       "best matches them.\nUsage: cdsp_edit --input=MESH --output=MESH --op=OP "
       "[--report=FILE.json] [--plots=DIR] [edit and solver flags]",
       &argc, &argv);
+  // An interrupted solve stops at its next iteration; 1.5 s covers one on
+  // meshes up to about 50k vertices, larger ones end without waiting.
+  cdsp::program::interrupts::Install("cdsp_edit", 1.5);
   return cdsp::program::RunProgram("cdsp_edit", cdsp::Edit);
 }

@@ -15,7 +15,7 @@ enum ExitCode {
   kExitInvalidInput =
       2,  ///< input refused: unparsable or invalid mesh, bad option value
   kExitFileSystem = 3,  ///< a file could not be opened, read or written
-  kExitInternal = 4,    ///< anything else: a bug, or out of memory
+  kExitInternal = 4,    ///< out of memory (or refused as too large), or a bug
   kExitSolverFailed = 5,  ///< the reconstruction produced no usable shape
 };
 
@@ -38,6 +38,40 @@ void ParseCommandLine(const std::string& usage, int* argc, char*** argv);
 /// The file name of `path` without its folder and extension
 /// ("out/bunny00.off" → "bunny00"), for naming derived outputs.
 std::string FileStem(const std::string& path);
+
+/// Ctrl-C (SIGINT) and SIGTERM for programs that run long. Install() in
+/// main() catches both (a signal the caller ignores stays ignored) and
+/// hands them to a watcher thread, so no work is cut off mid-write.
+///
+/// On the first signal, Interrupted() turns true (the reconstruction polls
+/// it through ReconstructionOptions::interrupted and returns its best shape
+/// so far), a note goes to stderr, and the program gets `grace_seconds` to
+/// stop by itself; after that it ends with exit code 128 + the signal and
+/// "nothing written". With SetWaitForProgram(true) (the program saves the
+/// best shape so far) there is no time limit, and a second signal ends the
+/// program at once. A forced end never happens inside a WritingOutputs
+/// scope: once writing began, the program finishes.
+namespace interrupts {
+void Install(const char* program, double grace_seconds);
+bool Interrupted();
+/// The signal received (SIGINT or SIGTERM), 0 before any.
+int Signal();
+/// "SIGINT" or "SIGTERM".
+const char* SignalName();
+/// What a program that stopped on a signal returns: 128 + the signal.
+int ExitCode();
+void SetWaitForProgram(bool wait);
+
+/// While one exists, a forced end waits; from its creation on, the
+/// program is committed to finishing (its outputs are being written).
+class WritingOutputs {
+ public:
+  WritingOutputs();
+  ~WritingOutputs();
+  WritingOutputs(const WritingOutputs&) = delete;
+  WritingOutputs& operator=(const WritingOutputs&) = delete;
+};
+}  // namespace interrupts
 
 /// Runs `body`, turning every exception into one line on stderr,
 /// "PROGRAM: error: MESSAGE", and the matching exit code.

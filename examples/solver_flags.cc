@@ -2,7 +2,9 @@
 
 #include <gflags/gflags.h>
 
+#include <cmath>
 #include <string>
+#include <utility>
 
 #include "curvature/errors.h"
 
@@ -27,6 +29,8 @@ DEFINE_string(jacobian, "analytic", "Jacobians: analytic or numeric.");
 DEFINE_string(ordering, "nested_dissection",
               "Elimination order of the sparse Cholesky factorization: nested_dissection (METIS) or "
               "solver_default (Ceres' minimum degree).");
+DEFINE_double(memory_limit_mb, kDefaults.memory_limit_mb,
+              "Refuse a solve estimated to need more memory than this, in MB (0: what the machine has available).");
 
 namespace cdsp::program {
 
@@ -42,6 +46,20 @@ ReconstructionOptions SolverOptionsFromFlags() {
   else if (FLAGS_ordering == "solver_default") options.ordering = FillOrdering::kSolverDefault;
   else
     throw InvalidInputError("--ordering must be nested_dissection or solver_default, not '" + FLAGS_ordering + "'");
+  auto require = [](bool ok, const std::string& message) {
+    if (!ok) throw InvalidInputError(message);
+  };
+  for (const auto& [name, value] : {std::pair<const char*, double>{"--curvature_weight", FLAGS_curvature_weight},
+                                    {"--metric_weight", FLAGS_metric_weight},
+                                    {"--displacement_weight", FLAGS_displacement_weight},
+                                    {"--memory_limit_mb", FLAGS_memory_limit_mb}})
+    require(value >= 0 && std::isfinite(value),
+            std::string(name) + " must be a finite number, not negative (it is " + std::to_string(value) + ")");
+  require(FLAGS_outer_iterations >= 1 && FLAGS_lm_iterations >= 1,
+          "--outer_iterations and --lm_iterations must be at least 1");
+  require(FLAGS_lm_steps >= 0, "--lm_steps must not be negative");
+  require(FLAGS_threads >= 0, "--threads must not be negative");
+  options.memory_limit_mb = FLAGS_memory_limit_mb;
   options.curvature_weight = FLAGS_curvature_weight;
   options.metric_weight = FLAGS_metric_weight;
   options.displacement_weight = FLAGS_displacement_weight;

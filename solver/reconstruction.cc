@@ -2,10 +2,13 @@
 
 #include <ceres/ceres.h>
 #include <sys/resource.h>
+#include <unistd.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <memory>
 #include <thread>
@@ -20,6 +23,46 @@ using Clock = std::chrono::steady_clock;
 
 double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
+}
+
+// Measured constants of the memory estimate (docs/solver.md): the factor's
+// supernodal padding and workspace, and the per-vertex objects (residual
+// blocks, cost functions, regions, evaluation buffers).
+constexpr double kFactorBytesPerNonzero = 10;
+constexpr double kBytesPerFreeVertex = 4096;
+
+// Resident memory now, from /proc/self/statm.
+double CurrentMemoryMb() {
+  long pages = 0, resident = 0;
+  if (std::FILE* file = std::fopen("/proc/self/statm", "r")) {
+    if (std::fscanf(file, "%ld %ld", &pages, &resident) != 2) resident = 0;
+    std::fclose(file);
+  }
+  return resident * (sysconf(_SC_PAGESIZE) / 1048576.0);
+}
+
+// What the machine can still give: MemAvailable, and a cgroup's limit when
+// one is set. 0 when unknown.
+double AvailableMemoryMb() {
+  double available = 0;
+  if (std::FILE* file = std::fopen("/proc/meminfo", "r")) {
+    char key[64];
+    double kb = 0;
+    while (std::fscanf(file, "%63s %lf kB", key, &kb) == 2)
+      if (std::string(key) == "MemAvailable:") available = kb / 1024;
+    std::fclose(file);
+  }
+  double max = 0, current = 0;
+  std::FILE* limit = std::fopen("/sys/fs/cgroup/memory.max", "r");
+  std::FILE* usage = std::fopen("/sys/fs/cgroup/memory.current", "r");
+  if (limit != nullptr && usage != nullptr && std::fscanf(limit, "%lf", &max) == 1 &&
+      std::fscanf(usage, "%lf", &current) == 1) {
+    const double cgroup_free = (max - current) / 1048576;
+    if (available == 0 || cgroup_free < available) available = std::max(cgroup_free, 0.0);
+  }
+  if (limit != nullptr) std::fclose(limit);
+  if (usage != nullptr) std::fclose(usage);
+  return available;
 }
 
 double PeakMemoryMb() {
@@ -69,6 +112,18 @@ class ResidualVertices {
   std::vector<int> offsets_{0}, vertices_;
 };
 
+// Ends a solve, at its last accepted iterate, when asked to stop.
+class InterruptCheck : public ceres::IterationCallback {
+ public:
+  explicit InterruptCheck(const std::function<bool()>& interrupted) : interrupted_(interrupted) {}
+  ceres::CallbackReturnType operator()(const ceres::IterationSummary&) override {
+    return interrupted_() ? ceres::SOLVER_TERMINATE_SUCCESSFULLY : ceres::SOLVER_CONTINUE;
+  }
+
+ private:
+  const std::function<bool()>& interrupted_;
+};
+
 // Ends a solve after a number of accepted steps.
 class StepLimit : public ceres::IterationCallback {
  public:
@@ -82,6 +137,36 @@ class StepLimit : public ceres::IterationCallback {
  private:
   int steps_, taken_ = 0;
 };
+
+// Memory the solver will need, from the matrices it is about to allocate
+// (scalar non-zeros: 3 × 3 per block of vertices): the Jacobian and JᵀJ in
+// compressed rows (8-byte value, 4-byte column), the supernodal factor
+// (values, padded), and what Ceres keeps per parameter and residual.
+// Refuses when it exceeds `limit_mb` (0: the memory available now, plus
+// what the process already holds).
+void CheckMemory(const CouplingGraph& graph, long jacobian_nonzeros, double factor_nonzeros, double limit_mb,
+                 ReconstructionReport& report) {
+  const double free = graph.num_vertices();
+  const double normal_nonzeros = 9 * graph.neighbours.size() / 2.0 + 6 * free;
+  const double scalar_factor = 9 * (factor_nonzeros - free) + 6 * free;
+  const double bytes = 12.0 * jacobian_nonzeros + 12 * normal_nonzeros + kFactorBytesPerNonzero * scalar_factor +
+                       kBytesPerFreeVertex * free;
+  const double held_mb = CurrentMemoryMb();
+  const double needed_mb = bytes / (1 << 20);
+  report.estimated_memory_mb = held_mb + needed_mb;
+  report.factor_nonzeros = scalar_factor;
+  const double limit = limit_mb > 0 ? limit_mb : AvailableMemoryMb() + held_mb;
+  if (limit > 0 && report.estimated_memory_mb > limit) {
+    char message[400];
+    std::snprintf(message, sizeof message,
+                  "reconstruction: the solve needs about %.0f MB more (%.0f free vertices: %.3g M Jacobian and "
+                  "%.3g M factor non-zeros) on top of the %.0f MB in use, but %s %.0f MB; use a coarser mesh, fix "
+                  "more vertices, or set the limit",
+                  needed_mb, free, jacobian_nonzeros / 1e6, scalar_factor / 1e6, held_mb,
+                  limit_mb > 0 ? "the limit is" : "the machine has", limit);
+    throw InsufficientMemoryError(message);
+  }
+}
 
 // Faces whose normal turned by more than 90° from `before`, and faces of
 // (numerically) zero area in `after`.
@@ -115,6 +200,8 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
   const std::vector<bool>& referenced = energy.referenced();
   std::vector<bool> is_free(n);
   for (int v = 0; v < n; ++v) is_free[v] = referenced[v] && !fixed[v];
+  if (std::find(is_free.begin(), is_free.end(), true) == is_free.end())
+    throw InvalidInputError("reconstruction: every vertex is fixed; there is nothing to solve");
 
   ReconstructionReport report;
   Mesh current = mesh;
@@ -122,6 +209,10 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
   std::vector<double> best_per_scale(targets.size(), 0);
   std::vector<int> elimination_positions;
   for (int outer = 0; outer < options.max_outer_iterations; ++outer) {
+    if (options.interrupted && options.interrupted()) {
+      report.interrupted = true;
+      break;
+    }
     // The reference of this outer iteration is the current shape.
     const Mesh& reference = current;
     std::vector<double> x = reference.positions;
@@ -158,21 +249,27 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
       report.displacement_energy_before = BlocksCost(problem, terms.displacement);
     }
 
+    if (outer == 0 && !inspection.free_blocks.empty()) {
+      // The free vertices' coupling graph gives both the elimination order
+      // and, before the solver allocates its matrices, their size. The
+      // residuals' structure is the same in every outer iteration.
+      std::vector<int> free_index(n, -1);
+      for (int v = 0, k = 0; v < n; ++v)
+        if (is_free[v]) free_index[v] = k++;
+      std::vector<int> vertices(coupling.vertices().size());
+      for (std::size_t i = 0; i < vertices.size(); ++i) vertices[i] = free_index[coupling.vertices()[i]];
+      const CouplingGraph graph =
+          BuildCouplingGraph(static_cast<int>(inspection.free_blocks.size()), coupling.offsets(), vertices);
+      double factor_nonzeros = 0;
+      elimination_positions = NestedDissectionPositions(graph, &factor_nonzeros);
+      CheckMemory(graph, jacobian_nonzeros, factor_nonzeros, options.memory_limit_mb, report);
+    }
     ceres::Solver::Options solver;
     if (options.ordering == FillOrdering::kNestedDissection && !inspection.free_blocks.empty()) {
       // One group per free vertex, numbered in elimination order: Ceres then
       // eliminates in exactly this order (constrained minimum degree with
       // singleton groups). Fixed blocks are constant and drop out.
       // The residuals' structure is the same in every outer iteration.
-      if (elimination_positions.empty()) {
-        std::vector<int> free_index(n, -1);
-        for (int v = 0, k = 0; v < n; ++v)
-          if (is_free[v]) free_index[v] = k++;
-        std::vector<int> vertices(coupling.vertices().size());
-        for (std::size_t i = 0; i < vertices.size(); ++i) vertices[i] = free_index[coupling.vertices()[i]];
-        elimination_positions = NestedDissectionPositions(BuildCouplingGraph(
-            static_cast<int>(inspection.free_blocks.size()), coupling.offsets(), vertices));
-      }
       inspection.elimination_positions = elimination_positions;
       auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
       for (std::size_t k = 0; k < inspection.free_blocks.size(); ++k)
@@ -190,12 +287,17 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
                                              : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     double initial_cost = 0;
     problem.Evaluate(ceres::Problem::EvaluateOptions(), &initial_cost, nullptr, nullptr, nullptr);
+    if (!std::isfinite(initial_cost))
+      throw SolverError("the energy is not finite at the start of outer iteration " + std::to_string(outer + 1) +
+                        " (targets far beyond the mesh's curvatures?)");
     solver.function_tolerance = options.epsilon;
     solver.gradient_tolerance = options.epsilon * options.epsilon * (1 + initial_cost);
     solver.parameter_tolerance = options.epsilon;
     solver.logging_type = ceres::SILENT;
     ProgressCallback progress(options, outer, start);
     if (options.progress) solver.callbacks.push_back(&progress);
+    InterruptCheck interrupt_check(options.interrupted);
+    if (options.interrupted) solver.callbacks.push_back(&interrupt_check);
     StepLimit step_limit(options.max_lm_steps);
     if (options.max_lm_steps > 0) solver.callbacks.push_back(&step_limit);
     ceres::Solver::Summary summary;
@@ -230,7 +332,13 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
     Mesh candidate = current;
     candidate.positions = x;
     const double sigma = score.overall.sigma();
-    if (outer > 0 && sigma < best_sigma) break;  // never lower σ: keep the previous shape
+    if (!std::isfinite(sigma))
+      throw SolverError("σ is not finite after outer iteration " + std::to_string(outer + 1) +
+                        " (targets far beyond the mesh's curvatures?)");
+    if (outer > 0 && sigma < best_sigma) {  // never lower σ: keep the previous shape
+      report.interrupted = options.interrupted && options.interrupted();
+      break;
+    }
     const double gain = sigma - best_sigma;
     current = std::move(candidate);
     best_sigma = sigma;
@@ -251,6 +359,10 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
       event.sigma = sigma;
       event.seconds = Seconds(start);
       options.progress(event);
+    }
+    if (options.interrupted && options.interrupted()) {
+      report.interrupted = true;
+      break;
     }
     if (outer > 0 && gain < options.min_sigma_gain) break;
   }

@@ -89,6 +89,13 @@ struct ReconstructionOptions : ShapeEnergyOptions {
   int max_lm_steps = 0;
   double epsilon = 1e-6;
   int threads = 0;  ///< 0: all cores
+  /// The memory the solve may use, in MB; 0: what the machine has available
+  /// when it starts (MemAvailable, or a cgroup's limit). Before the solver
+  /// allocates its matrices, their size is estimated from the Jacobian's
+  /// non-zeros and the factor's symbolic analysis (report
+  /// estimated_memory_mb), and a solve that would not fit is refused with
+  /// InsufficientMemoryError instead of being killed.
+  double memory_limit_mb = 0;
   FillOrdering ordering = FillOrdering::kNestedDissection;
 
   /// Called for every ProgressEvent when set (the library prints nothing).
@@ -96,6 +103,11 @@ struct ReconstructionOptions : ShapeEnergyOptions {
   /// Called after each outer iteration's solve when set, before the problem
   /// is destroyed (benchmarks read its Jacobian).
   std::function<void(const SolveInspection&)> inspect_solve;
+  /// Polled after every Levenberg–Marquardt iteration and before each
+  /// solve when set: once it returns true the reconstruction stops at the
+  /// last accepted iterate and returns the best shape so far with
+  /// `report.interrupted` set (a program's Ctrl-C handling sets it).
+  std::function<bool()> interrupted;
 };
 
 /// What happened, for the report.
@@ -131,8 +143,16 @@ struct ReconstructionReport {
   double minimizer_seconds = 0;  ///< inside Levenberg–Marquardt, all solves
   double total_seconds = 0;
   double peak_memory_mb = 0;
+  /// The peak memory the solve was admitted with (see memory_limit_mb):
+  /// what the process held before the solver's matrices, plus their
+  /// estimate; and the scalar non-zeros of the factor it counts.
+  double estimated_memory_mb = 0;
+  double factor_nonzeros = 0;
   int fixed_vertices = 0;
   int free_vertices = 0;
+  /// `options.interrupted` stopped the reconstruction early: the result is
+  /// the best shape reached until then, not a converged one.
+  bool interrupted = false;
 };
 
 struct ReconstructionResult {

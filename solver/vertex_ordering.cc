@@ -44,10 +44,11 @@ CouplingGraph BuildCouplingGraph(int num_vertices, const std::vector<int>& resid
   return graph;
 }
 
-std::vector<int> NestedDissectionPositions(const CouplingGraph& graph) {
+std::vector<int> NestedDissectionPositions(const CouplingGraph& graph, double* factor_nonzeros) {
   const int n = graph.num_vertices();
   std::vector<int> position(n);
   std::iota(position.begin(), position.end(), 0);
+  if (factor_nonzeros != nullptr) *factor_nonzeros = n;
   if (n < 2 || graph.neighbours.empty()) return position;
   // CHOLMOD runs METIS and then postorders the elimination tree. The
   // postorder matters as much as the dissection: Ceres factorizes in the
@@ -79,6 +80,7 @@ std::vector<int> NestedDissectionPositions(const CouplingGraph& graph) {
   }
   const int* order = static_cast<const int*>(symbolic->Perm);
   for (int k = 0; k < n; ++k) position[order[k]] = k;
+  if (factor_nonzeros != nullptr) *factor_nonzeros = common.lnz;
   cholmod_free_factor(&symbolic, &common);
   cholmod_finish(&common);
   return position;

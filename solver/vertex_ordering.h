@@ -25,8 +25,10 @@ CouplingGraph BuildCouplingGraph(int num_vertices, const std::vector<int>& resid
 
 /// Nested dissection of the graph (METIS, through CHOLMOD) with its
 /// elimination tree postordered: the position of each vertex in the
-/// elimination order.
-std::vector<int> NestedDissectionPositions(const CouplingGraph& graph);
+/// elimination order. When `factor_nonzeros` is given, it receives the
+/// non-zeros of the graph's Cholesky factor in that order (diagonal
+/// included; CHOLMOD's symbolic count).
+std::vector<int> NestedDissectionPositions(const CouplingGraph& graph, double* factor_nonzeros = nullptr);
 
 }  // namespace cdsp
 

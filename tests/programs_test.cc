@@ -1,6 +1,5 @@
 // The programs, run as a user runs them: output, exit codes, and files.
 #include <gtest/gtest.h>
-#include <sys/wait.h>
 
 #include <algorithm>
 #include <cstdlib>
@@ -14,30 +13,10 @@ namespace cdsp {
 namespace {
 
 using testing::FileBytes;
+using testing::ProgramRun;
+using testing::Quote;
+using testing::RunProgram;
 using testing::ScratchFolder;
-
-struct ProgramRun {
-  int exit_code;
-  std::string out, err;
-};
-
-std::string Quote(const std::string& text) {
-  std::string quoted = "'";
-  for (char c : text)
-    quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
-  return quoted + "'";
-}
-
-ProgramRun RunProgram(const std::string& program,
-                      const std::string& arguments) {
-  ScratchFolder folder;
-  const std::string command = Quote(program) + " " + arguments + " >" +
-                              Quote(folder.File("out")) + " 2>" +
-                              Quote(folder.File("err"));
-  const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1,
-          FileBytes(folder.File("out")), FileBytes(folder.File("err"))};
-}
 
 bool Contains(const std::string& text, const std::string& fragment) {
   return text.find(fragment) != std::string::npos;

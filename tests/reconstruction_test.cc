@@ -303,6 +303,33 @@ TEST(Reconstruct, RefusesBadInput) {
   EXPECT_THROW(Reconstruct(sphere, {targets}, NoneFixed(sphere), negative), InvalidInputError);
 }
 
+TEST(Reconstruct, AnInterruptStopsAtTheBestShapeSoFar) {
+  const Mesh sphere = Icosphere(3, 1).mesh;
+  TargetField targets = CurrentCurvature(sphere);
+  SetCurvature(targets, 0.5);
+  ReconstructionOptions options;
+  int lm_events = 0;
+  options.progress = [&](const ProgressEvent& e) { lm_events += !e.outer; };
+  options.interrupted = [&] { return lm_events >= 3; };
+  const ReconstructionResult stopped = Reconstruct(sphere, {targets}, NoneFixed(sphere), options);
+  EXPECT_TRUE(stopped.report.interrupted);
+  EXPECT_EQ(stopped.report.outer_iterations, 1);
+  EXPECT_EQ(stopped.report.lm_iterations, 2);  // events for iterations 0, 1, 2
+  EXPECT_GT(stopped.report.sigma, 0.1);        // on its way, not there
+  EXPECT_LT(stopped.report.sigma, 0.999);
+  EXPECT_NE(stopped.mesh.positions, sphere.positions);
+  // Asked before anything ran: the input itself, nothing solved.
+  options.interrupted = [] { return true; };
+  const ReconstructionResult at_once = Reconstruct(sphere, {targets}, NoneFixed(sphere), options);
+  EXPECT_TRUE(at_once.report.interrupted);
+  EXPECT_EQ(at_once.report.lm_iterations, 0);
+  EXPECT_EQ(at_once.mesh.positions, sphere.positions);
+  EXPECT_EQ(at_once.report.sigma, 0);
+  // Never asked: a full solve.
+  options.interrupted = [] { return false; };
+  EXPECT_FALSE(Reconstruct(sphere, {targets}, NoneFixed(sphere), options).report.interrupted);
+}
+
 TEST(Reconstruct, ReportsProgress) {
   const Mesh sphere = Icosphere(2, 1).mesh;
   TargetField targets = CurrentCurvature(sphere);

@@ -2,6 +2,7 @@
 
 #include <dirent.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -99,6 +100,21 @@ std::string FileBytes(const std::string& path) {
 bool FileExists(const std::string& path) {
   struct stat info;
   return ::stat(path.c_str(), &info) == 0;
+}
+
+std::string Quote(const std::string& text) {
+  std::string quoted = "'";
+  for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  return quoted + "'";
+}
+
+ProgramRun RunProgram(const std::string& program, const std::string& arguments, const std::string& folder) {
+  ScratchFolder capture;
+  const std::string command = (folder.empty() ? "" : "cd " + Quote(folder) + " && ") + Quote(program) + " " +
+                              arguments + " >" + Quote(capture.File("out")) + " 2>" + Quote(capture.File("err"));
+  const int status = std::system(command.c_str());
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, FileBytes(capture.File("out")),
+          FileBytes(capture.File("err"))};
 }
 
 }  // namespace cdsp::testing

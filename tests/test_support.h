@@ -2,7 +2,7 @@
 #define CDSP_TESTS_TEST_SUPPORT_H_
 
 // Shared by the test suites: where the real meshes are, scratch folders,
-// and small file helpers.
+// small file helpers, and running the programs.
 
 #include <gtest/gtest.h>
 
@@ -37,6 +37,19 @@ class ScratchFolder {
 /// The bytes of a file ("" when it cannot be read).
 std::string FileBytes(const std::string& path);
 bool FileExists(const std::string& path);
+
+/// `text` in single quotes for the shell.
+std::string Quote(const std::string& text);
+
+/// What a program printed and returned.
+struct ProgramRun {
+  int exit_code;  ///< -1 when it did not exit normally
+  std::string out, err;
+};
+
+/// Runs `program` with shell-quoted `arguments`, in `folder` when given.
+ProgramRun RunProgram(const std::string& program, const std::string& arguments,
+                      const std::string& folder = "");
 
 }  // namespace cdsp::testing
 
