@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <utility>
 
@@ -67,7 +68,7 @@ void Smooth(TargetField& targets, const EditScope& scope, int iterations,
 
 void RequireFinite(double value, const char* what) {
   if (!std::isfinite(value))
-    throw InvalidInputError(std::string(what) + " must be a finite number, not " + std::to_string(value));
+    throw InvalidInputError(std::string(what) + " must be a finite number, not " + (std::isnan(value) ? "nan" : value > 0 ? "inf" : "-inf"));
 }
 
 }  // namespace
@@ -124,8 +125,9 @@ void NegateCurvature(TargetField& targets, const EditScope& scope) {
 
 void ClampCurvature(TargetField& targets, double low, double high, const EditScope& scope) {
   if (!(low <= high)) {
-    throw InvalidInputError("clamp: the lower bound " + std::to_string(low) +
-                            " is above the upper bound " + std::to_string(high));
+    char message[160];
+    std::snprintf(message, sizeof message, "clamp: the lower bound %g is above the upper bound %g", low, high);
+    throw InvalidInputError(message);
   }
   ForEachTarget(targets, scope, [&](double k) { return std::clamp(k, low, high); });
 }

@@ -73,6 +73,7 @@ int Analyse() {
   if (FLAGS_plot != "k1" && FLAGS_plot != "k2" && FLAGS_plot != "mean" && FLAGS_plot != "gaussian")
     throw InvalidInputError("--plot must be k1, k2, mean or gaussian, not '" + FLAGS_plot + "'");
   if (FLAGS_range < 0) throw InvalidInputError("--range must not be negative");
+  RequireWritableFolder(FLAGS_out);  // before the work, not after
   if (!(FLAGS_percentile > 0 && FLAGS_percentile <= 100))
     throw InvalidInputError("--percentile must be in (0, 100]");
 

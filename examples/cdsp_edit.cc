@@ -342,6 +342,10 @@ int Edit() {
   // Unknown extensions fail before any work.
   MeshFormatFromPath(FLAGS_output);
   if (!FLAGS_save_interrupted.empty()) MeshFormatFromPath(FLAGS_save_interrupted);
+  // Outputs that could not be written fail now, not after the solve.
+  for (const std::string* path : {&FLAGS_output, &FLAGS_report, &FLAGS_save_interrupted})
+    if (!path->empty()) RequireWritableLocation(*path);
+  if (!FLAGS_plots.empty()) RequireWritableFolder(FLAGS_plots);
   program::interrupts::SetWaitForProgram(!FLAGS_save_interrupted.empty());
   ReconstructionOptions options = program::SolverOptionsFromFlags();
   if (FLAGS_scale < 0) throw InvalidInputError("--scale must not be negative");

@@ -3,6 +3,7 @@
 #include <gflags/gflags.h>
 
 #include <cmath>
+#include <cstdio>
 #include <string>
 #include <utility>
 
@@ -33,6 +34,13 @@ DEFINE_double(memory_limit_mb, kDefaults.memory_limit_mb,
               "Refuse a solve estimated to need more memory than this, in MB (0: what the machine has available).");
 
 namespace cdsp::program {
+namespace {
+std::string Shortest(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%g", value);
+  return text;
+}
+}  // namespace
 
 ReconstructionOptions SolverOptionsFromFlags() {
   ReconstructionOptions options;
@@ -54,7 +62,7 @@ ReconstructionOptions SolverOptionsFromFlags() {
                                     {"--displacement_weight", FLAGS_displacement_weight},
                                     {"--memory_limit_mb", FLAGS_memory_limit_mb}})
     require(value >= 0 && std::isfinite(value),
-            std::string(name) + " must be a finite number, not negative (it is " + std::to_string(value) + ")");
+            std::string(name) + " must be a finite number, not negative (not " + Shortest(value) + ")");
   require(FLAGS_outer_iterations >= 1 && FLAGS_lm_iterations >= 1,
           "--outer_iterations and --lm_iterations must be at least 1");
   require(FLAGS_lm_steps >= 0, "--lm_steps must not be negative");

@@ -141,4 +141,24 @@ void WriteFilesAtomically(const std::vector<FileContent>& files) {
   }
 }
 
+namespace {
+// Why no file can be created in `folder` (an errno value), or 0.
+int FolderProblem(const std::string& folder) {
+  struct stat status;
+  if (::stat(folder.c_str(), &status) != 0) return errno;
+  if (!S_ISDIR(status.st_mode)) return ENOTDIR;
+  return ::access(folder.c_str(), W_OK) == 0 ? 0 : errno;
+}
+}  // namespace
+
+void RequireWritableFolder(const std::string& folder) {
+  if (const int error = FolderProblem(folder)) throw IoError(folder, "cannot write there: " + Reason(error));
+}
+
+void RequireWritableLocation(const std::string& path) {
+  const std::size_t slash = path.rfind('/');
+  const std::string folder = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
+  if (const int error = FolderProblem(folder)) throw IoError(path, "cannot write: " + Reason(error));
+}
+
 }  // namespace cdsp

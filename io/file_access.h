@@ -18,6 +18,14 @@ std::string ReadFileContent(const std::string& path);
 /// file keeps its own.
 void WriteFileAtomically(const std::string& path, std::string_view content);
 
+/// Throws IoError unless a file can be created at `path`: its folder (the
+/// current one for a bare name) exists, is a folder, and is writable. For
+/// programs to refuse a bad output path before their work, not after.
+void RequireWritableLocation(const std::string& path);
+
+/// Throws IoError unless `folder` exists, is a folder, and is writable.
+void RequireWritableFolder(const std::string& folder);
+
 /// A file to write: its path and all of its bytes.
 struct FileContent {
   std::string path;

@@ -161,7 +161,7 @@ void CheckMemory(const CouplingGraph& graph, long jacobian_nonzeros, double fact
     std::snprintf(message, sizeof message,
                   "reconstruction: the solve needs about %.0f MB more (%.0f free vertices: %.3g M Jacobian and "
                   "%.3g M factor non-zeros) on top of the %.0f MB in use, but %s %.0f MB; use a coarser mesh, fix "
-                  "more vertices, or set the limit",
+                  "more vertices, or raise the limit",
                   needed_mb, free, jacobian_nonzeros / 1e6, scalar_factor / 1e6, held_mb,
                   limit_mb > 0 ? "the limit is" : "the machine has", limit);
     throw InsufficientMemoryError(message);
@@ -306,9 +306,6 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
       throw SolverError("the solver failed in outer iteration " + std::to_string(outer + 1) + ": " +
                         summary.message);
     }
-    for (double value : x) {
-      if (!std::isfinite(value)) throw SolverError("the solver produced non-finite positions");
-    }
     const int lm_iterations = static_cast<int>(summary.iterations.size()) - 1;
     report.lm_iterations += lm_iterations;
     report.lm_iterations_per_outer_iteration.push_back(lm_iterations);
@@ -317,6 +314,9 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
     if (options.inspect_solve) {
       inspection.trust_region_radius = summary.iterations.back().trust_region_radius;
       options.inspect_solve(inspection);
+    }
+    for (double value : x) {
+      if (!std::isfinite(value)) throw SolverError("the solver produced non-finite positions");
     }
     report.jacobian_seconds += summary.jacobian_evaluation_time_in_seconds;
     report.residual_seconds += summary.residual_evaluation_time_in_seconds;

@@ -31,7 +31,7 @@ set(suites
   shape_energy_test.cc
   topology_regions_test.cc)
 if(CDSP_BUILD_EXAMPLES)
-  list(APPEND suites programs_test.cc)
+  list(APPEND suites programs_test.cc robustness_test.cc)
 endif()
 add_executable(cdsp_tests ${suites})
 cdsp_openmesh_sources(real_meshes_test.cc mesh_statistics_test.cc curvature_real_meshes_test.cc)
@@ -42,7 +42,9 @@ if(CDSP_BUILD_EXAMPLES)
     CDSP_CHECK="$<TARGET_FILE:cdsp_check>"
     CDSP_CURVATURE="$<TARGET_FILE:cdsp_curvature>"
     CDSP_EDIT="$<TARGET_FILE:cdsp_edit>"
-    CDSP_VERSION="${PROJECT_VERSION}")
+    CDSP_VERSION="${PROJECT_VERSION}"
+    CDSP_ROBUSTNESS_DOC="${PROJECT_SOURCE_DIR}/docs/robustness.md"
+    CDSP_ROBUSTNESS_INPUTS="${CMAKE_CURRENT_SOURCE_DIR}/robustness")
   add_dependencies(cdsp_tests cdsp_check cdsp_curvature cdsp_edit)
 endif()
 # Sanitizer builds read the suppressions; other builds ignore the variable.

@@ -6,6 +6,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
+#include <functional>
 #include <thread>
 
 #include "curvature/curvature_field.h"
@@ -328,6 +329,45 @@ TEST(Reconstruct, AnInterruptStopsAtTheBestShapeSoFar) {
   // Never asked: a full solve.
   options.interrupted = [] { return false; };
   EXPECT_FALSE(Reconstruct(sphere, {targets}, NoneFixed(sphere), options).report.interrupted);
+}
+
+TEST(Reconstruct, SolverFaultsAreErrorsNotResults) {
+  // Faults a healthy solve does not reach, injected after the solve (the
+  // inspection hook sees the positions before the solver checks them): each
+  // must end in SolverError, never in a returned shape.
+  const Mesh sphere = Icosphere(2, 1).mesh;
+  TargetField targets = CurrentCurvature(sphere);
+  ScaleCurvature(targets, 0.8);
+  const std::array<int, 3> face = sphere.faces[7];
+  auto solve_with = [&](const std::function<void(std::vector<double*>&)>& corrupt) -> std::string {
+    ReconstructionOptions options;
+    options.max_outer_iterations = 1;
+    options.max_lm_iterations = 3;
+    options.inspect_solve = [&](const SolveInspection& inspection) {
+      std::vector<double*> blocks = inspection.free_blocks;
+      corrupt(blocks);
+    };
+    try {
+      Reconstruct(sphere, {targets}, NoneFixed(sphere), options);
+    } catch (const SolverError& e) {
+      return e.what();
+    }
+    return "no error";
+  };
+  // A collapsed face: its three corners at one point.
+  const std::string collapsed = solve_with([&](std::vector<double*>& x) {
+    for (int c : {1, 2})
+      for (int i = 0; i < 3; ++i) x[face[c]][i] = x[face[0]][i];
+  });
+  EXPECT_EQ(collapsed.rfind("the solve made the mesh degenerate: ", 0), 0u) << collapsed;
+  // A NaN coordinate.
+  const std::string nan = solve_with([&](std::vector<double*>& x) { x[5][1] = std::nan(""); });
+  EXPECT_EQ(nan, "the solver produced non-finite positions");
+  // A flipped face: two of its corners swapped.
+  const std::string flipped = solve_with([&](std::vector<double*>& x) {
+    for (int i = 0; i < 3; ++i) std::swap(x[face[1]][i], x[face[2]][i]);
+  });
+  EXPECT_EQ(flipped.rfind("the result has ", 0), 0u) << flipped;
 }
 
 TEST(Reconstruct, ReportsProgress) {

@@ -77,9 +77,11 @@ std::string ScratchFolder::Write(const std::string& name,
   return path;
 }
 
-std::vector<std::string> ScratchFolder::Entries() const {
+std::vector<std::string> ScratchFolder::Entries() const { return EntriesOf(path_); }
+
+std::vector<std::string> ScratchFolder::EntriesOf(const std::string& folder) {
   std::vector<std::string> names;
-  if (DIR* dir = ::opendir(path_.c_str())) {
+  if (DIR* dir = ::opendir(folder.c_str())) {
     while (const dirent* entry = ::readdir(dir)) {
       const std::string name = entry->d_name;
       if (name != "." && name != "..") names.push_back(name);

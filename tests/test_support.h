@@ -29,6 +29,8 @@ class ScratchFolder {
   std::string Write(const std::string& name, const std::string& content) const;
   /// Names of the entries in the folder, sorted.
   std::vector<std::string> Entries() const;
+  /// Names of the entries in any folder, sorted (none when it cannot be read).
+  static std::vector<std::string> EntriesOf(const std::string& folder);
 
  private:
   std::string path_;
