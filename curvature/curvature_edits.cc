@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "curvature/errors.h"
+#include "curvature/mesh_topology.h"
 
 namespace cdsp {
 namespace {
@@ -88,6 +89,11 @@ TargetField TargetsFromField(const CurvatureField& field, const std::vector<bool
       targets.mask[v] = kTargetK1 | kTargetK2;
   }
   return targets;
+}
+
+TargetField MeshCurvatureTargets(const Mesh& mesh, double radius) {
+  const MeshTopology topology = BuildTopology(mesh);
+  return TargetsFromField(ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, radius)));
 }
 
 std::vector<bool> SelectBall(const Mesh& mesh, const Eigen::Vector3d& center, double radius) {

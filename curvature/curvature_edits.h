@@ -37,6 +37,10 @@ using MultiScaleTargets = std::vector<TargetField>;
 TargetField TargetsFromField(const CurvatureField& field,
                              const std::vector<bool>* selection = nullptr);
 
+/// The mesh's own curvatures at region radius `radius` (0: the smallest
+/// scale) as targets: the usual start of an edit.
+TargetField MeshCurvatureTargets(const Mesh& mesh, double radius = 0);
+
 /// Which principal curvature an edit changes.
 enum class Which { kK1, kK2, kBoth };
 

@@ -37,9 +37,7 @@ int Run(const char* input, const char* output) {
   const int n = mesh.num_vertices();
 
   // Targets: the mesh's own curvatures at the smallest scale, scaled.
-  const cdsp::MeshTopology topology = cdsp::BuildTopology(mesh);
-  cdsp::TargetField targets = cdsp::TargetsFromField(
-      cdsp::ComputeCurvatureField(mesh, topology, cdsp::BuildRegions(mesh, topology, 0)));
+  cdsp::TargetField targets = cdsp::MeshCurvatureTargets(mesh);
   cdsp::ScaleCurvature(targets, 0.8);
   const cdsp::ShapeEnergy energy(mesh, {targets});
 

@@ -26,8 +26,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
         cdsp::ParseMesh("input.off", std::string_view(reinterpret_cast<const char*>(data), size));
     if (mesh.num_vertices() > kMaxVertices) return 0;
     const cdsp::MeshTopology topology = cdsp::BuildTopology(mesh);
-    cdsp::TargetField targets = cdsp::TargetsFromField(
-        cdsp::ComputeCurvatureField(mesh, topology, cdsp::BuildRegions(mesh, topology, 0)));
+    cdsp::TargetField targets = cdsp::MeshCurvatureTargets(mesh);
     cdsp::ScaleCurvature(targets, 0.5);
     std::vector<bool> fixed(mesh.num_vertices(), false);
     for (int v = 0; v < mesh.num_vertices(); ++v) fixed[v] = topology.boundary_vertex[v];

@@ -47,9 +47,6 @@ if(CDSP_BUILD_EXAMPLES)
     CDSP_ROBUSTNESS_INPUTS="${CMAKE_CURRENT_SOURCE_DIR}/robustness")
   add_dependencies(cdsp_tests cdsp_check cdsp_curvature cdsp_edit)
 endif()
-# Sanitizer builds read the suppressions; other builds ignore the variable.
-set(CDSP_TEST_ENVIRONMENT
-  "LSAN_OPTIONS=suppressions=${CMAKE_CURRENT_SOURCE_DIR}/lsan_suppressions.txt:print_suppressions=0")
 gtest_discover_tests(cdsp_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
   PROPERTIES ENVIRONMENT "${CDSP_TEST_ENVIRONMENT}")
 

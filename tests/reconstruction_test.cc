@@ -18,11 +18,6 @@
 namespace cdsp {
 namespace {
 
-TargetField CurrentCurvature(const Mesh& mesh) {
-  const MeshTopology topology = BuildTopology(mesh);
-  return TargetsFromField(ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, 0)));
-}
-
 std::vector<bool> NoneFixed(const Mesh& mesh) { return std::vector<bool>(mesh.num_vertices(), false); }
 
 double TotalArea(const Mesh& mesh) { return ComputeMeshStatistics(mesh).total_area; }
@@ -31,7 +26,7 @@ TEST(Reconstruct, SphereWithConstantCurvatureTakesItsRadius) {
   // κ → 1/2 on a unit sphere: a sphere of radius 2. The estimator's own
   // bias on this mesh (≈1% at the valence-5 vertices) bounds how exactly.
   const Mesh sphere = Icosphere(3, 1).mesh;
-  TargetField targets = CurrentCurvature(sphere);
+  TargetField targets = MeshCurvatureTargets(sphere);
   SetCurvature(targets, 0.5);
   const ReconstructionResult result = Reconstruct(sphere, {targets}, NoneFixed(sphere));
   double radius = 0;
@@ -49,7 +44,7 @@ TEST(Reconstruct, HemisphereHalvedConformalKeepsAnglesIsometricKeepsArea) {
   // scaling: caps of different opening are conformally equivalent, and
   // the displacement term favours the nearer one.)
   const Mesh hemisphere = ReadMesh(testing::SharedMesh("hemisphere.off"));
-  TargetField targets = CurrentCurvature(hemisphere);
+  TargetField targets = MeshCurvatureTargets(hemisphere);
   ScaleCurvature(targets, 0.5);
   // A softer metric than the default, so that both terms can meet the
   // targets and the difference between them shows.
@@ -72,7 +67,7 @@ TEST(Reconstruct, HemisphereHalvedConformalKeepsAnglesIsometricKeepsArea) {
 TEST(Reconstruct, FlatteningABumpWithItsBoundaryFixed) {
   // κ1, κ2 → 0 on a Gaussian bump whose boundary is held: it flattens.
   const Mesh bump = HeightField(GaussianBump(0.3, 0.5), 1.5, 24).mesh;
-  TargetField targets = CurrentCurvature(bump);
+  TargetField targets = MeshCurvatureTargets(bump);
   SetCurvature(targets, 0, {Which::kK1});
   SetCurvature(targets, 0, {Which::kK2});
   std::vector<bool> fixed(bump.num_vertices(), false);
@@ -102,7 +97,7 @@ TEST(Reconstruct, ZeroMinimalCurvatureMakesACapCylinderLike) {
     return h;
   };
   const Mesh mesh = HeightField(cap, 0.6, 24).mesh;
-  TargetField targets = CurrentCurvature(mesh);
+  TargetField targets = MeshCurvatureTargets(mesh);
   SetCurvature(targets, 0, {Which::kK2});
   const ReconstructionResult result = Reconstruct(mesh, {targets}, NoneFixed(mesh));
   const MeshTopology topology = BuildTopology(mesh);
@@ -125,7 +120,7 @@ TEST(Reconstruct, ZeroMinimalCurvatureMakesACapCylinderLike) {
 
 TEST(Reconstruct, FixedVerticesStayBitIdentical) {
   const Mesh bunny = ReadMesh(testing::SharedMesh("bunny_3k.off"));
-  TargetField targets = CurrentCurvature(bunny);
+  TargetField targets = MeshCurvatureTargets(bunny);
   ScaleCurvature(targets, 0.7);
   std::vector<bool> fixed(bunny.num_vertices(), false);
   double low = 1e300;
@@ -155,9 +150,9 @@ TEST(Reconstruct, ScalingTheMeshScalesTheResult) {
   const Mesh sphere = Icosphere(2, 1).mesh;
   Mesh big = sphere;
   for (double& x : big.positions) x *= 1000;
-  TargetField small_targets = CurrentCurvature(sphere);
+  TargetField small_targets = MeshCurvatureTargets(sphere);
   ScaleCurvature(small_targets, 0.8, {Which::kK1});
-  TargetField big_targets = CurrentCurvature(big);
+  TargetField big_targets = MeshCurvatureTargets(big);
   ScaleCurvature(big_targets, 0.8, {Which::kK1});
   ReconstructionOptions options;
   options.threads = 1;
@@ -172,7 +167,7 @@ TEST(Reconstruct, ScalingTheMeshScalesTheResult) {
 
 TEST(Reconstruct, OneThreadRunsAreIdenticalAndAnalyticMatchesNumeric) {
   const Mesh torus = Torus(3, 1, 20, 10).mesh;
-  TargetField targets = CurrentCurvature(torus);
+  TargetField targets = MeshCurvatureTargets(torus);
   ClampCurvature(targets, -0.2, 0.8);
   ReconstructionOptions options;
   options.threads = 1;
@@ -190,9 +185,9 @@ TEST(Reconstruct, TwoSolvesAtOnceMatchTwoInTurn) {
   // once give bit for bit what they give one after the other.
   const Mesh torus = Torus(3, 1, 20, 10).mesh;
   const Mesh bunny = ReadMesh(testing::SharedMesh("bunny_3k.off"));
-  TargetField torus_targets = CurrentCurvature(torus);
+  TargetField torus_targets = MeshCurvatureTargets(torus);
   ClampCurvature(torus_targets, -0.2, 0.8);
-  TargetField bunny_targets = CurrentCurvature(bunny);
+  TargetField bunny_targets = MeshCurvatureTargets(bunny);
   ScaleCurvature(bunny_targets, 0.8);
   ReconstructionOptions options;
   options.threads = 1;
@@ -216,7 +211,7 @@ TEST(Reconstruct, TheFillOrderingChangesSpeedNotResult) {
   // The bunny with its base fixed: the ordering groups cover free vertices
   // only, and both orders solve the same linear systems.
   const Mesh bunny = ReadMesh(testing::SharedMesh("bunny_3k.off"));
-  TargetField targets = CurrentCurvature(bunny);
+  TargetField targets = MeshCurvatureTargets(bunny);
   ScaleCurvature(targets, 0.7);
   std::vector<bool> fixed(bunny.num_vertices());
   double low = 1e300;
@@ -252,7 +247,7 @@ TEST(Reconstruct, TheFillOrderingChangesSpeedNotResult) {
 
 TEST(Reconstruct, AStepLimitEndsEachSolveEarly) {
   const Mesh sphere = Icosphere(3, 1).mesh;
-  TargetField targets = CurrentCurvature(sphere);
+  TargetField targets = MeshCurvatureTargets(sphere);
   SetCurvature(targets, 0.5);
   ReconstructionOptions options;
   options.max_outer_iterations = 1;
@@ -278,7 +273,7 @@ TEST(Reconstruct, TwoScalesAtOnce) {
   const Mesh sphere = Icosphere(3, 1).mesh;
   const MeshTopology topology = BuildTopology(sphere);
   const double rho = AverageOneRingRadius(sphere, topology);
-  const TargetField fine = CurrentCurvature(sphere);
+  const TargetField fine = MeshCurvatureTargets(sphere);
   const std::vector<bool> cap = SelectBall(sphere, {0, 0, 1}, 0.6);
   TargetField coarse =
       TargetsFromField(ComputeCurvatureField(sphere, topology, BuildRegions(sphere, topology, 3 * rho)), &cap);
@@ -293,7 +288,7 @@ TEST(Reconstruct, TwoScalesAtOnce) {
 
 TEST(Reconstruct, RefusesBadInput) {
   const Mesh sphere = Icosphere(1, 1).mesh;
-  TargetField targets = CurrentCurvature(sphere);
+  TargetField targets = MeshCurvatureTargets(sphere);
   EXPECT_THROW(Reconstruct(sphere, {targets}, std::vector<bool>(3, false)), InvalidInputError);
   EXPECT_THROW(Reconstruct(sphere, {}, NoneFixed(sphere)), InvalidInputError);
   TargetField bad = targets;
@@ -306,7 +301,7 @@ TEST(Reconstruct, RefusesBadInput) {
 
 TEST(Reconstruct, AnInterruptStopsAtTheBestShapeSoFar) {
   const Mesh sphere = Icosphere(3, 1).mesh;
-  TargetField targets = CurrentCurvature(sphere);
+  TargetField targets = MeshCurvatureTargets(sphere);
   SetCurvature(targets, 0.5);
   ReconstructionOptions options;
   int lm_events = 0;
@@ -336,7 +331,7 @@ TEST(Reconstruct, SolverFaultsAreErrorsNotResults) {
   // inspection hook sees the positions before the solver checks them): each
   // must end in SolverError, never in a returned shape.
   const Mesh sphere = Icosphere(2, 1).mesh;
-  TargetField targets = CurrentCurvature(sphere);
+  TargetField targets = MeshCurvatureTargets(sphere);
   ScaleCurvature(targets, 0.8);
   const std::array<int, 3> face = sphere.faces[7];
   auto solve_with = [&](const std::function<void(std::vector<double*>&)>& corrupt) -> std::string {
@@ -372,7 +367,7 @@ TEST(Reconstruct, SolverFaultsAreErrorsNotResults) {
 
 TEST(Reconstruct, ReportsProgress) {
   const Mesh sphere = Icosphere(2, 1).mesh;
-  TargetField targets = CurrentCurvature(sphere);
+  TargetField targets = MeshCurvatureTargets(sphere);
   SetCurvature(targets, 0.8);
   int lm = 0, outer = 0;
   ReconstructionOptions options;

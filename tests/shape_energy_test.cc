@@ -12,11 +12,6 @@
 namespace cdsp {
 namespace {
 
-TargetField CurrentCurvature(const Mesh& mesh) {
-  const MeshTopology topology = BuildTopology(mesh);
-  return TargetsFromField(ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, 0)));
-}
-
 // Pulls one vertex to a point: the caller's own residual.
 struct Pull {
   template <typename T>
@@ -29,7 +24,7 @@ struct Pull {
 
 TEST(ShapeEnergy, BlocksCoverTheTermsAndNameTheirVertices) {
   const Mesh sphere = Icosphere(2, 1).mesh;
-  const ShapeEnergy energy(sphere, {CurrentCurvature(sphere)});
+  const ShapeEnergy energy(sphere, {MeshCurvatureTargets(sphere)});
   std::vector<double> x = sphere.positions;
   ceres::Problem problem;
   const EnergyBlocks blocks = energy.AddTo(problem, x.data());
@@ -67,7 +62,7 @@ TEST(ShapeEnergy, MixedWithTheCallersResidualAndSolverSettings) {
   // κ → κ/2 on a unit sphere while one vertex is pulled to a point of the
   // radius-2 sphere the targets describe: both are met.
   const Mesh sphere = Icosphere(2, 1).mesh;
-  TargetField targets = CurrentCurvature(sphere);
+  TargetField targets = MeshCurvatureTargets(sphere);
   ScaleCurvature(targets, 0.5);
   const ShapeEnergy energy(sphere, {targets});
   std::vector<double> x = sphere.positions;
@@ -94,7 +89,7 @@ TEST(ShapeEnergy, TheSameTermsAsTheReconstruction) {
   // One solve of Reconstruct equals ShapeEnergy in a problem with the same
   // solver settings: the embedding adds exactly the solver's energy.
   const Mesh torus = Torus(3, 1, 16, 8).mesh;
-  TargetField targets = CurrentCurvature(torus);
+  TargetField targets = MeshCurvatureTargets(torus);
   ClampCurvature(targets, -0.2, 0.8);
   ReconstructionOptions reconstruction;
   reconstruction.threads = 1;
@@ -129,14 +124,14 @@ TEST(ShapeEnergy, RefusesWhatDoesNotFit) {
   const Mesh sphere = Icosphere(1, 1).mesh;
   const Mesh other = Icosphere(2, 1).mesh;
   EXPECT_THROW(ShapeEnergy(sphere, {}), InvalidInputError);
-  EXPECT_THROW(ShapeEnergy(sphere, {CurrentCurvature(other)}), InvalidInputError);
+  EXPECT_THROW(ShapeEnergy(sphere, {MeshCurvatureTargets(other)}), InvalidInputError);
   ShapeEnergyOptions negative;
   negative.metric_weight = -1;
-  EXPECT_THROW(ShapeEnergy(sphere, {CurrentCurvature(sphere)}, negative), InvalidInputError);
-  TargetField nan = CurrentCurvature(sphere);
+  EXPECT_THROW(ShapeEnergy(sphere, {MeshCurvatureTargets(sphere)}, negative), InvalidInputError);
+  TargetField nan = MeshCurvatureTargets(sphere);
   nan.k1[3] = std::nan("");
   EXPECT_THROW(ShapeEnergy(sphere, {nan}), InvalidInputError);
-  const ShapeEnergy energy(sphere, {CurrentCurvature(sphere)});
+  const ShapeEnergy energy(sphere, {MeshCurvatureTargets(sphere)});
   std::vector<double> x = other.positions;
   ceres::Problem problem;
   EXPECT_THROW(energy.AddTo(problem, x.data(), other), InvalidInputError);
