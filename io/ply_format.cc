@@ -365,7 +365,8 @@ PolygonSoup ParsePly(const std::string& path, std::string_view data) {
         if (property.is_list) {
           const double count =
               reader.Read(property.count_type, element.name, item);
-          if (count < 0 || count > 1e6) {
+          // Not `count < 0 || count > 1e6`: a NaN passes that test.
+          if (!(count >= 0 && count <= 1e6) || count != std::floor(count)) {
             throw MeshParseError(path, reader.line(),
                                  "bad list length in element '" + element.name +
                                      "' " + std::to_string(item));
@@ -373,8 +374,11 @@ PolygonSoup ParsePly(const std::string& path, std::string_view data) {
           for (int k = 0; k < static_cast<int>(count); ++k) {
             const double value = reader.Read(property.type, element.name, item);
             if (static_cast<int>(p) == face_list) {
-              soup.face_indices.push_back(
-                  std::abs(value) > INT32_MAX ? -1 : static_cast<int>(value));
+              if (!(std::abs(value) <= INT32_MAX) || value != std::floor(value)) {
+                throw MeshParseError(path, reader.line(),
+                                     "face " + std::to_string(item) + " has a vertex index that is not an integer");
+              }
+              soup.face_indices.push_back(static_cast<int>(value));
             }
           }
           continue;
