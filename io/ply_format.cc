@@ -264,7 +264,8 @@ PlyHeader ParsePlyHeader(const std::string& path, std::string_view data) {
     }
   }
   if (!have_format) fail("the header has no 'format' line");
-  header.body = scanner.position();
+  // A file that ends with "end_header" and no newline has an empty body.
+  header.body = std::min(scanner.position(), data.size());
   header.lines = scanner.line_number();
   return header;
 }
