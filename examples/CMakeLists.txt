@@ -18,6 +18,11 @@ target_compile_definitions(cdsp_program_support
 add_library(cdsp_solver_flags STATIC solver_flags.cc solver_flags.h)
 target_link_libraries(cdsp_solver_flags PUBLIC cdsp_program_support cdsp::solver PRIVATE cdsp_warnings)
 
+# Curvature edits by name and parameters, for the programs that edit.
+add_library(cdsp_edit_description STATIC edit_description.cc edit_description.h)
+target_include_directories(cdsp_edit_description PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cdsp_edit_description PUBLIC cdsp::curvature cdsp::io PRIVATE cdsp_warnings)
+
 find_package(nlohmann_json 3 QUIET)
 if(NOT nlohmann_json_FOUND)
   message(FATAL_ERROR "cdsp_edit needs nlohmann-json (Debian package nlohmann-json3-dev). "
@@ -33,7 +38,7 @@ endfunction()
 cdsp_add_program(cdsp_check)
 cdsp_add_program(cdsp_curvature)
 cdsp_add_program(cdsp_edit)
-target_link_libraries(cdsp_edit PRIVATE cdsp_solver_flags nlohmann_json::nlohmann_json)
+target_link_libraries(cdsp_edit PRIVATE cdsp_solver_flags cdsp_edit_description nlohmann_json::nlohmann_json)
 
 # cdsp's energy in a Ceres problem of the program's own (the embedding API,
 # solver/shape_energy.h); the package test builds it against the installed
@@ -41,3 +46,10 @@ target_link_libraries(cdsp_edit PRIVATE cdsp_solver_flags nlohmann_json::nlohman
 add_executable(embed_in_problem embed_in_problem.cc)
 target_include_directories(embed_in_problem PRIVATE ${PROJECT_SOURCE_DIR})
 target_link_libraries(embed_in_problem PRIVATE cdsp::blas cdsp::io cdsp::solver cdsp_warnings)
+
+# The paper's experiments (docs/reproduction.md).
+cdsp_add_program(cdsp_reproduce)
+target_link_libraries(cdsp_reproduce PRIVATE cdsp_edit_description cdsp_solver_flags)
+target_compile_definitions(cdsp_reproduce PRIVATE
+  CDSP_SHARED_MESH_DIR="${CDSP_SHARED_MESH_DIR}"
+  CDSP_CGAL_MESH_DIR="${CDSP_CGAL_MESH_DIR}")

@@ -149,8 +149,7 @@ int Analyse() {
   histogram.title = program::FileStem(FLAGS_input) + ": principal curvatures";
   files.push_back({stem + "_histogram.svg",
                    HistogramSvg({{"k1", k1, "#b40426"}, {"k2", k2, "#3b4cc0"}}, histogram)});
-  const program::interrupts::WritingOutputs writing;
-  WriteFilesAtomically(files);
+  program::WriteOutputs(files);
   for (const FileContent& file : files) std::printf("  wrote %s\n", file.path.c_str());
   return program::kExitOk;
 }

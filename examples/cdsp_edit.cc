@@ -29,6 +29,7 @@
 #include "curvature/errors.h"
 #include "curvature/mesh_topology.h"
 #include "curvature/regions.h"
+#include "examples/edit_description.h"
 #include "examples/program_support.h"
 #include "examples/solver_flags.h"
 #include "io/curvature_plots.h"
@@ -72,6 +73,11 @@ DEFINE_bool(verbose, false, "Print every Levenberg-Marquardt iteration.");
 namespace cdsp {
 namespace {
 
+using program::Analysis;
+using program::ApplyEdit;
+using program::EditDescription;
+using program::ParseWhich;
+
 std::vector<int> ReadVertexIds(const std::string& path, int num_vertices) {
   std::istringstream in(ReadFileContent(path));
   std::vector<int> ids;
@@ -108,31 +114,6 @@ bool SameFile(const std::string& a, const std::string& b) {
   return resolve(a) == resolve(b);
 }
 
-Which ParseWhich(const std::string& text, const std::string& where) {
-  if (text == "k1") return Which::kK1;
-  if (text == "k2") return Which::kK2;
-  if (text == "both") return Which::kBoth;
-  throw InvalidInputError(where + " must be k1, k2 or both, not '" + text + "'");
-}
-
-// What the edits need to know of the mesh.
-struct Analysis {
-  const Mesh& mesh;
-  const MeshTopology& topology;
-  double one_ring;
-};
-
-// One edit, from flags or from a spec file.
-struct EditDescription {
-  std::string op;
-  Which which = Which::kBoth;
-  double factor = 1, value = 0;
-  double min = -std::numeric_limits<double>::infinity(), max = std::numeric_limits<double>::infinity();
-  double lambda = 0.5, coarse_scale = 4, spatial_sigma = 2, range_sigma = 0;
-  int iterations = 10;
-  std::vector<bool> selection;  // empty: everywhere
-};
-
 EditDescription EditFromFlags() {
   EditDescription e;
   e.op = FLAGS_op;
@@ -147,40 +128,6 @@ EditDescription EditFromFlags() {
   e.range_sigma = FLAGS_range_sigma;
   e.iterations = FLAGS_filter_iterations;
   return e;
-}
-
-// Applies `edit` to `targets` (at their own scale).
-void ApplyEdit(const EditDescription& edit, const Analysis& a, TargetField& targets) {
-  const EditScope scope{edit.which, edit.selection.empty() ? nullptr : &edit.selection};
-  const std::string& op = edit.op;
-  if (op == "scale") {
-    ScaleCurvature(targets, edit.factor, scope);
-  } else if (op == "set") {
-    SetCurvature(targets, edit.value, scope);
-  } else if (op == "negate") {
-    NegateCurvature(targets, scope);
-  } else if (op == "clamp") {
-    ClampCurvature(targets, edit.min, edit.max, scope);
-  } else if (op == "enhance") {
-    EnhanceFeatures(targets, edit.lambda, scope);
-  } else if (op == "cross_scale") {
-    const double radius = edit.coarse_scale * a.one_ring;
-    if (!(radius > targets.radius)) throw InvalidInputError("cross_scale: the coarse scale must exceed the targets' scale");
-    SetFromField(targets, ComputeCurvatureField(a.mesh, a.topology, BuildRegions(a.mesh, a.topology, radius)), scope);
-  } else if (op == "laplacian") {
-    LaplacianSmoothing(targets, a.topology, edit.iterations, scope);
-  } else if (op == "bilateral") {
-    std::vector<double> magnitudes;
-    for (int v = 0; v < targets.size(); ++v)
-      if (targets.mask[v] != 0) magnitudes.push_back(std::abs(0.5 * (targets.k1[v] + targets.k2[v])));
-    BilateralOptions bilateral;
-    bilateral.spatial_sigma = edit.spatial_sigma * a.one_ring;
-    bilateral.range_sigma = edit.range_sigma > 0 ? edit.range_sigma : Percentile(magnitudes, 50);
-    bilateral.iterations = edit.iterations;
-    BilateralFilter(targets, a.mesh, BuildRegions(a.mesh, a.topology, 2 * bilateral.spatial_sigma), bilateral, scope);
-  } else {
-    throw InvalidInputError("the edit must be scale, set, negate, clamp, enhance, cross_scale, bilateral or laplacian, not '" + op + "'");
-  }
 }
 
 // A region that selects nothing is a mistake, not an edit of nothing.
@@ -411,8 +358,7 @@ int Edit() {
     if (FLAGS_save_interrupted.empty()) {
       std::fprintf(stderr, "cdsp_edit: stopped after %d LM iterations; nothing written\n", r.lm_iterations);
     } else {
-      const program::interrupts::WritingOutputs writing;
-      WriteFilesAtomically({{FLAGS_save_interrupted, MeshFileContent(FLAGS_save_interrupted, result.mesh)}});
+      program::WriteOutputs({{FLAGS_save_interrupted, MeshFileContent(FLAGS_save_interrupted, result.mesh)}});
       std::fprintf(stderr, "cdsp_edit: stopped after %d LM iterations (sigma %.4f); wrote the best shape so far to %s, "
                    "nothing else\n", r.lm_iterations, r.sigma, FLAGS_save_interrupted.c_str());
     }
@@ -507,8 +453,7 @@ int Edit() {
     json.EndObject();
     files.push_back({FLAGS_report, json.str()});
   }
-  const program::interrupts::WritingOutputs writing;
-  WriteFilesAtomically(files);
+  program::WriteOutputs(files);
   std::printf("sigma %.4f, %d outer and %d LM iterations, %.1f s; wrote %s\n", r.sigma, r.outer_iterations,
               r.lm_iterations, r.total_seconds, FLAGS_output.c_str());
   return program::kExitOk;

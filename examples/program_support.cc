@@ -141,6 +141,11 @@ WritingOutputs::~WritingOutputs() {
 
 }  // namespace interrupts
 
+void WriteOutputs(const std::vector<FileContent>& files) {
+  const interrupts::WritingOutputs writing;
+  WriteFilesAtomically(files);
+}
+
 int RunProgram(const char* program, const std::function<int()>& body) {
   auto fail = [&](ExitCode code, const char* message) {
     std::fprintf(stderr, "%s: error: %s\n", program, message);

@@ -3,8 +3,10 @@
 
 #include <functional>
 #include <string>
+#include <vector>
 
 #include "examples/symbol_probe.h"
+#include "io/file_access.h"
 
 namespace cdsp::program {
 
@@ -72,6 +74,10 @@ class WritingOutputs {
   WritingOutputs& operator=(const WritingOutputs&) = delete;
 };
 }  // namespace interrupts
+
+/// Writes a run's outputs together (WriteFilesAtomically) inside a
+/// WritingOutputs scope, so that no interrupt cuts the writing short.
+void WriteOutputs(const std::vector<FileContent>& files);
 
 /// Runs `body`, turning every exception into one line on stderr,
 /// "PROGRAM: error: MESSAGE", and the matching exit code.

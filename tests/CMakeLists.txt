@@ -70,3 +70,12 @@ add_test(NAME package_consumer COMMAND ${CMAKE_COMMAND}
   "-DCONSUMER_CXX_COMPILER=${CMAKE_CXX_COMPILER}"
   -P ${CMAKE_CURRENT_SOURCE_DIR}/package_consumer/run_test.cmake)
 
+
+# The paper's experiments, reduced, each with a σ bound.
+if(CDSP_BUILD_EXAMPLES)
+  add_test(NAME cdsp_reproduce_reduced COMMAND ${CMAKE_COMMAND}
+    -DPROGRAM=$<TARGET_FILE:cdsp_reproduce>
+    -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cdsp_reproduce_reduced
+    -P ${CMAKE_CURRENT_SOURCE_DIR}/cdsp_reproduce_reduced.cmake)
+  set_tests_properties(cdsp_reproduce_reduced PROPERTIES ENVIRONMENT "${CDSP_TEST_ENVIRONMENT}")
+endif()

@@ -1,0 +1,47 @@
+# Runs cdsp_reproduce --reduced (every experiment on a small mesh, one outer
+# iteration of 8 LM iterations) and checks that each experiment ran, left no
+# flipped or degenerate face, and reached at least its bound below. The
+# bounds sit about 0.1 under what the reduced run reaches, so a change that
+# costs an experiment that much σ fails here; docs/reproduction.md has the
+# full run's values.
+set(bounds
+  fig2_k1_double 0.70  fig2_k1_constant 0.75  fig2_k2_zero 0.50
+  fig2_both_constant 0.75  fig2_k2_negate 0.50  fig2_cross_scale 0.80
+  fig5_clamp 0.60  fig5_cross_scale 0.50  fig5_enhance 0.60)
+
+file(REMOVE_RECURSE "${WORK_DIR}")
+file(MAKE_DIRECTORY "${WORK_DIR}")
+execute_process(COMMAND "${PROGRAM}" --reduced "--out=${WORK_DIR}" RESULT_VARIABLE result
+                OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT result EQUAL 0)
+  message(FATAL_ERROR "cdsp_reproduce --reduced failed (${result}):\n${out}\n${err}")
+endif()
+message(STATUS "${out}")
+file(READ "${WORK_DIR}/summary.json" summary)
+string(JSON count LENGTH "${summary}" experiments)
+list(LENGTH bounds pairs)
+math(EXPR expected "${pairs} / 2")
+if(NOT count EQUAL expected)
+  message(FATAL_ERROR "${count} experiments ran, ${expected} expected")
+endif()
+math(EXPR last "${count} - 1")
+foreach(i RANGE ${last})
+  string(JSON name GET "${summary}" experiments ${i} name)
+  string(JSON sigma GET "${summary}" experiments ${i} sigma)
+  string(JSON flipped GET "${summary}" experiments ${i} flipped_faces)
+  string(JSON degenerate GET "${summary}" experiments ${i} degenerate_faces)
+  list(FIND bounds ${name} at)
+  if(at LESS 0)
+    message(FATAL_ERROR "no bound for experiment ${name}")
+  endif()
+  math(EXPR at "${at} + 1")
+  list(GET bounds ${at} bound)
+  if(sigma LESS bound OR NOT flipped EQUAL 0 OR NOT degenerate EQUAL 0)
+    message(FATAL_ERROR "${name}: sigma ${sigma} (bound ${bound}), ${flipped} flipped, ${degenerate} degenerate faces")
+  endif()
+  foreach(image before after original target achieved)
+    if(NOT EXISTS "${WORK_DIR}/${name}_${image}.png")
+      message(FATAL_ERROR "${name}: no ${image} render")
+    endif()
+  endforeach()
+endforeach()
