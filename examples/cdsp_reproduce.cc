@@ -168,7 +168,7 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
   }
   options.interrupted = [] { return program::interrupts::Interrupted(); };
   const ReconstructionResult result = Reconstruct(mesh, {targets}, Fixed(mesh, topology, x.fixing), options);
-  if (result.report.interrupted) throw Error("interrupted");
+  if (result.report.interrupted) return {};  // the caller stops
   const CurvatureField after = ComputeCurvatureField(result.mesh, topology, BuildRegions(mesh, topology, 0));
 
   // Renders and plots: one view, one color range for the three plots.
@@ -231,6 +231,10 @@ int Reproduce() {
   for (const Experiment& x : experiments) {
     if (!only.empty() && std::find(only.begin(), only.end(), x.name) == only.end()) continue;
     const Outcome o = Run(x, files);
+    if (program::interrupts::Interrupted()) {
+      std::fprintf(stderr, "cdsp_reproduce: stopped in %s; nothing written\n", x.name.c_str());
+      return program::interrupts::ExitCode();
+    }
     std::printf("%-20s %-14s %8d %8.3f %8.3f %6d %8.1f\n", x.name.c_str(), o.mesh.c_str(), o.vertices, o.sigma,
                 x.paper_sigma, o.lm_iterations, o.seconds);
     std::fflush(stdout);
