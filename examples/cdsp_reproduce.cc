@@ -32,6 +32,7 @@
 #include "io/json_writer.h"
 #include "io/mesh_io.h"
 #include "io/mesh_render.h"
+#include "io/mesh_statistics.h"
 #include "solver/reconstruction.h"
 
 DEFINE_string(out, "", "Folder for the results (must exist).");
@@ -146,12 +147,7 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
   const Mesh mesh = ReadMesh(path);
   const MeshTopology topology = BuildTopology(mesh);
   const double one_ring = AverageOneRingRadius(mesh, topology);
-  Eigen::Vector3d low = mesh.vertex(0), high = low;
-  for (int v = 0; v < mesh.num_vertices(); ++v) {
-    low = low.cwiseMin(mesh.vertex(v));
-    high = high.cwiseMax(mesh.vertex(v));
-  }
-  const double size = 0.5 * (high - low).norm();
+  const double size = 0.5 * ComputeMeshStatistics(mesh).bounding_box_diagonal;
   const CurvatureField before = ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, 0));
   TargetField targets = TargetsFromField(before);
   program::EditDescription edit = x.edit(mesh, size);

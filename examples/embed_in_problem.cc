@@ -16,6 +16,7 @@
 
 #include "io/io_errors.h"
 #include "io/mesh_io.h"
+#include "io/mesh_statistics.h"
 #include "solver/shape_energy.h"
 
 namespace {
@@ -51,13 +52,9 @@ int Run(const char* input, const char* output) {
   for (int v = 0; v < n; ++v) by_height[v] = v;
   std::sort(by_height.begin(), by_height.end(),
             [&](int a, int b) { return mesh.positions[3 * a + 1] < mesh.positions[3 * b + 1]; });
-  Eigen::Vector3d low = mesh.vertex(0), high = low;
-  for (int v = 0; v < n; ++v) {
-    low = low.cwiseMin(mesh.vertex(v));
-    high = high.cwiseMax(mesh.vertex(v));
-  }
   const int top = by_height.back();
-  const Eigen::Vector3d goal = mesh.vertex(top) + Eigen::Vector3d(0, 0.1 * (high - low).norm(), 0);
+  const double diagonal = cdsp::ComputeMeshStatistics(mesh).bounding_box_diagonal;
+  const Eigen::Vector3d goal = mesh.vertex(top) + Eigen::Vector3d(0, 0.1 * diagonal, 0);
   problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PullToPoint, 3, 3>(new PullToPoint(goal, 10.0)), nullptr,
                            &positions[3 * top]);
   for (int k = 0; k < n / 10; ++k)
