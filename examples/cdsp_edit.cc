@@ -68,7 +68,6 @@ DEFINE_string(save_interrupted, "",
               "When interrupted (Ctrl-C, SIGTERM), write the best shape reached so far to this file (never to "
               "--output; the other outputs are not written).");
 DEFINE_bool(quiet, false, "Print only the result line.");
-DEFINE_bool(verbose, false, "Print every Levenberg-Marquardt iteration.");
 
 namespace cdsp {
 namespace {
@@ -342,15 +341,7 @@ int Edit() {
     std::printf("%s: %d vertices (%d fixed), op %s, scale %g (radius %.4g)\n", FLAGS_input.c_str(),
                 mesh.num_vertices(), count, op.c_str(), FLAGS_scale, FLAGS_scale * one_ring);
   }
-  options.progress = [](const ProgressEvent& e) {
-    if (FLAGS_quiet) return;
-    if (e.outer) {
-      std::printf("outer %d: sigma %.4f, cost %.6g, %.1f s\n", e.outer_iteration + 1, e.sigma, e.cost, e.seconds);
-    } else if (FLAGS_verbose) {
-      std::printf("  lm %d: cost %.6g, step %.3g, %.1f s\n", e.lm_iteration, e.cost, e.step_norm, e.seconds);
-    }
-    std::fflush(stdout);
-  };
+  if (!FLAGS_quiet) options.progress = program::PrintProgress;
   options.interrupted = [] { return program::interrupts::Interrupted(); };
   const ReconstructionResult result = Reconstruct(mesh, targets, fixed, options);
   const ReconstructionReport& r = result.report;
@@ -391,6 +382,7 @@ int Edit() {
     json.Key("region_radius").Value(FLAGS_scale * one_ring);
     json.Key("outer_iterations").Value(r.outer_iterations);
     json.Key("lm_iterations").Value(r.lm_iterations);
+    json.Key("rejected_lm_steps").Value(r.rejected_lm_steps);
     json.Key("energies").BeginObject();
     json.Key("curvature_before").Value(r.curvature_energy_before);
     json.Key("curvature_after").Value(r.curvature_energy_after);
@@ -401,6 +393,7 @@ int Edit() {
     json.EndObject();
     json.Key("angle_change_rms_degrees").Value(r.angle_change_rms_degrees);
     json.Key("angle_change_max_degrees").Value(r.angle_change_max_degrees);
+    json.Key("smallest_angle_degrees").Value(r.smallest_angle_degrees);
     json.Key("max_displacement_relative").Value(r.max_displacement_relative);
     json.Key("flipped_faces").Value(r.flipped_faces);
     json.Key("degenerate_faces").Value(r.degenerate_faces);

@@ -137,8 +137,8 @@ std::vector<double> MeanCurvature(const std::vector<double>& k1, const std::vect
 }
 
 struct Outcome {
-  double sigma = 0, seconds = 0, angle_rms = 0;
-  int lm_iterations = 0, flipped = 0, degenerate = 0, vertices = 0;
+  double sigma = 0, seconds = 0, angle_rms = 0, smallest_angle = 0;
+  int lm_iterations = 0, rejected_steps = 0, flipped = 0, degenerate = 0, vertices = 0;
   std::string mesh;
 };
 
@@ -163,6 +163,8 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
     options.max_lm_iterations = 8;
   }
   options.interrupted = [] { return program::interrupts::Interrupted(); };
+  options.progress = program::PrintProgress;
+  std::printf("%s: %s, %d vertices\n", x.name.c_str(), path.substr(path.rfind('/') + 1).c_str(), mesh.num_vertices());
   const ReconstructionResult result = Reconstruct(mesh, {targets}, Fixed(mesh, topology, x.fixing), options);
   if (result.report.interrupted) return {};  // the caller stops
   const CurvatureField after = ComputeCurvatureField(result.mesh, topology, BuildRegions(mesh, topology, 0));
@@ -190,6 +192,8 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
   o.seconds = result.report.total_seconds;
   o.angle_rms = result.report.angle_change_rms_degrees;
   o.lm_iterations = result.report.lm_iterations;
+  o.rejected_steps = result.report.rejected_lm_steps;
+  o.smallest_angle = result.report.smallest_angle_degrees;
   o.flipped = result.report.flipped_faces;
   o.degenerate = result.report.degenerate_faces;
   o.vertices = mesh.num_vertices();
@@ -222,8 +226,15 @@ int Reproduce() {
   json.BeginObject();
   json.Key("reduced").Value(FLAGS_reduced);
   json.Key("experiments").BeginArray();
-  std::printf("%-20s %-14s %8s %8s %8s %6s %8s\n", "experiment", "mesh", "vertices", "sigma", "paper", "LM", "seconds");
   std::vector<FileContent> files;
+  std::string table;
+  auto add_row = [&table](const char* format, auto... values) {
+    char row[256];
+    std::snprintf(row, sizeof row, format, values...);
+    table += row;
+  };
+  add_row("%-20s %-14s %8s %8s %8s %6s %8s %9s %8s\n", "experiment", "mesh", "vertices", "sigma", "paper", "LM",
+          "rejected", "min angle", "seconds");
   for (const Experiment& x : experiments) {
     if (!only.empty() && std::find(only.begin(), only.end(), x.name) == only.end()) continue;
     const Outcome o = Run(x, files);
@@ -231,9 +242,8 @@ int Reproduce() {
       std::fprintf(stderr, "cdsp_reproduce: stopped in %s; nothing written\n", x.name.c_str());
       return program::interrupts::ExitCode();
     }
-    std::printf("%-20s %-14s %8d %8.3f %8.3f %6d %8.1f\n", x.name.c_str(), o.mesh.c_str(), o.vertices, o.sigma,
-                x.paper_sigma, o.lm_iterations, o.seconds);
-    std::fflush(stdout);
+    add_row("%-20s %-14s %8d %8.3f %8.3f %6d %8d %9.2f %8.1f\n", x.name.c_str(), o.mesh.c_str(), o.vertices, o.sigma,
+            x.paper_sigma, o.lm_iterations, o.rejected_steps, o.smallest_angle, o.seconds);
     json.BeginObject();
     json.Key("name").Value(x.name);
     json.Key("figure").Value(x.figure);
@@ -243,6 +253,8 @@ int Reproduce() {
     json.Key("sigma").Value(o.sigma);
     json.Key("paper_sigma").Value(x.paper_sigma);
     json.Key("lm_iterations").Value(o.lm_iterations);
+    json.Key("rejected_lm_steps").Value(o.rejected_steps);
+    json.Key("smallest_angle_degrees").Value(o.smallest_angle);
     json.Key("angle_change_rms_degrees").Value(o.angle_rms);
     json.Key("flipped_faces").Value(o.flipped);
     json.Key("degenerate_faces").Value(o.degenerate);
@@ -253,6 +265,7 @@ int Reproduce() {
   json.EndObject();
   files.push_back({FLAGS_out + "/summary.json", json.str()});
   program::WriteOutputs(files);
+  std::printf("\n%s", table.c_str());
   std::printf("wrote %zu files to %s\n", files.size(), FLAGS_out.c_str());
   return program::kExitOk;
 }

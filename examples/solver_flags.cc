@@ -32,6 +32,7 @@ DEFINE_string(ordering, "nested_dissection",
               "solver_default (Ceres' minimum degree).");
 DEFINE_double(memory_limit_mb, kDefaults.memory_limit_mb,
               "Refuse a solve estimated to need more memory than this, in MB (0: what the machine has available).");
+DEFINE_bool(verbose, false, "Print every Levenberg-Marquardt iteration.");
 
 namespace cdsp::program {
 namespace {
@@ -77,6 +78,15 @@ ReconstructionOptions SolverOptionsFromFlags() {
   options.min_sigma_gain = FLAGS_min_sigma_gain;
   options.threads = FLAGS_threads;
   return options;
+}
+
+void PrintProgress(const ProgressEvent& e) {
+  if (e.outer) {
+    std::printf("outer %d: sigma %.4f, cost %.6g, %.1f s\n", e.outer_iteration + 1, e.sigma, e.cost, e.seconds);
+  } else if (FLAGS_verbose) {
+    std::printf("  lm %d: cost %.6g, step %.3g, %.1f s\n", e.lm_iteration, e.cost, e.step_norm, e.seconds);
+  }
+  std::fflush(stdout);
 }
 
 }  // namespace cdsp::program

@@ -9,7 +9,8 @@
 // (--metric, --curvature_weight, --metric_weight, --displacement_weight)
 // and the solver (--outer_iterations, --lm_iterations, --lm_steps,
 // --min_sigma_gain, --threads, --jacobian, --ordering). Defaults are
-// ReconstructionOptions' own.
+// ReconstructionOptions' own. --verbose makes PrintProgress show every
+// Levenberg-Marquardt iteration.
 DECLARE_string(metric);
 DECLARE_string(jacobian);
 DECLARE_string(ordering);
@@ -19,6 +20,10 @@ namespace cdsp::program {
 /// ReconstructionOptions from the flags. Throws InvalidInputError for a
 /// value that names nothing.
 ReconstructionOptions SolverOptionsFromFlags();
+
+/// Prints a ProgressEvent on stdout: every outer iteration's σ, and with
+/// --verbose every Levenberg-Marquardt iteration's cost and step.
+void PrintProgress(const ProgressEvent& event);
 
 }  // namespace cdsp::program
 

@@ -4,6 +4,7 @@
 #include <GL/osmesa.h>
 
 #include <Eigen/Geometry>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 #include <string>
@@ -41,7 +42,24 @@ class OffscreenContext {
 
 constexpr double kPi = 3.14159265358979323846;
 
+// Of the vertices that faces use (unreferenced ones do not show).
+Eigen::AlignedBox3d FaceBoundingBox(const Mesh& mesh) {
+  Eigen::AlignedBox3d box;
+  for (const auto& f : mesh.faces)
+    for (int v : f) box.extend(mesh.vertex(v));
+  return box;
+}
+
 }  // namespace
+
+void FrameMeshes(const std::vector<const Mesh*>& meshes, RenderOptions& options) {
+  Eigen::AlignedBox3d box;
+  for (const Mesh* mesh : meshes)
+    if (!mesh->faces.empty()) box.extend(FaceBoundingBox(*mesh));
+  if (box.isEmpty()) return;
+  options.frame_center = {box.center().x(), box.center().y(), box.center().z()};
+  options.frame_radius = std::max(0.5 * box.diagonal().norm(), 1e-300);
+}
 
 RgbImage RenderMesh(const Mesh& mesh, const std::vector<std::array<std::uint8_t, 3>>& colors,
                     const RenderOptions& options) {
@@ -52,18 +70,18 @@ RgbImage RenderMesh(const Mesh& mesh, const std::vector<std::array<std::uint8_t,
   if (options.width < 1 || options.height < 1 || options.width > 16384 || options.height > 16384) {
     throw InvalidInputError("render: the image size must be between 1 and 16384 pixels a side");
   }
-  // View: centre the bounding box, turn, scale the bounding sphere to fit.
-  Eigen::Vector3d low = Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector3d high = -low;
-  for (const auto& f : mesh.faces) {
-    for (int v : f) {
-      low = low.cwiseMin(mesh.vertex(v));
-      high = high.cwiseMax(mesh.vertex(v));
-    }
+  // View: centre the bounding box (or the frame), turn, scale the bounding
+  // sphere to fit.
+  Eigen::Vector3d center = Eigen::Vector3d::Zero();
+  double radius = 1;
+  if (options.frame_radius > 0) {
+    center = Eigen::Vector3d(options.frame_center[0], options.frame_center[1], options.frame_center[2]);
+    radius = options.frame_radius;
+  } else if (!mesh.faces.empty()) {
+    const Eigen::AlignedBox3d box = FaceBoundingBox(mesh);
+    center = box.center();
+    radius = std::max(0.5 * box.diagonal().norm(), 1e-300);
   }
-  const Eigen::Vector3d center =
-      mesh.faces.empty() ? Eigen::Vector3d(Eigen::Vector3d::Zero()) : Eigen::Vector3d(0.5 * (low + high));
-  const double radius = mesh.faces.empty() ? 1 : std::max(0.5 * (high - low).norm(), 1e-300);
   const Eigen::Matrix3d turn =
       (Eigen::AngleAxisd(options.elevation_degrees * kPi / 180, Eigen::Vector3d::UnitX()) *
        Eigen::AngleAxisd(options.azimuth_degrees * kPi / 180, Eigen::Vector3d::UnitY()))

@@ -309,6 +309,7 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
     const int lm_iterations = static_cast<int>(summary.iterations.size()) - 1;
     report.lm_iterations += lm_iterations;
     report.lm_iterations_per_outer_iteration.push_back(lm_iterations);
+    report.rejected_lm_steps += summary.num_unsuccessful_steps;
     report.jacobian_evaluations += summary.num_jacobian_evaluations;
     report.residual_evaluations += summary.num_residual_evaluations;
     if (options.inspect_solve) {
@@ -376,12 +377,14 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
   report.sigma_per_scale = best_per_scale;
   double angle_sum = 0;
   int angles = 0;
+  constexpr double kDegrees = 180 / 3.14159265358979323846;
+  report.smallest_angle_degrees = mesh.faces.empty() ? 0 : 180;
   for (const auto& f : mesh.faces) {
     for (int j = 0; j < 3; ++j) {
       const int a = f[j], b = f[(j + 1) % 3], c = f[(j + 2) % 3];
-      const double change = std::abs(CornerAngle(current.vertex(a), current.vertex(b), current.vertex(c)) -
-                                     CornerAngle(mesh.vertex(a), mesh.vertex(b), mesh.vertex(c))) *
-                            180 / 3.14159265358979323846;
+      const double after = CornerAngle(current.vertex(a), current.vertex(b), current.vertex(c));
+      const double change = std::abs(after - CornerAngle(mesh.vertex(a), mesh.vertex(b), mesh.vertex(c))) * kDegrees;
+      report.smallest_angle_degrees = std::min(report.smallest_angle_degrees, after * kDegrees);
       angle_sum += change * change;
       report.angle_change_max_degrees = std::max(report.angle_change_max_degrees, change);
       ++angles;

@@ -120,6 +120,9 @@ struct ReconstructionReport {
   std::vector<double> sigma_per_outer_iteration;
   int outer_iterations = 0;
   int lm_iterations = 0;  ///< successful and unsuccessful steps, all solves
+  /// The unsuccessful ones: steps that raised the cost, or that the
+  /// orientation guard refused (a face would have folded over).
+  int rejected_lm_steps = 0;
   std::vector<int> lm_iterations_per_outer_iteration;
   int jacobian_evaluations = 0;
   int residual_evaluations = 0;
@@ -133,6 +136,9 @@ struct ReconstructionReport {
   /// Inner angles, original against result, in degrees.
   double angle_change_rms_degrees = 0;
   double angle_change_max_degrees = 0;
+  /// The result's smallest inner angle, in degrees: near 0 when the solve
+  /// squeezed faces into slivers against the orientation guard.
+  double smallest_angle_degrees = 0;
   /// Largest vertex displacement divided by the bounding-box diagonal.
   double max_displacement_relative = 0;
   int flipped_faces = 0;

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
 #include <sstream>
 
 #include "curvature/curvature_field.h"
@@ -110,6 +111,26 @@ TEST(RenderMesh, ShowsTheColoredMeshOnTheBackground) {
     if (image.pixel(x, 24)[1] == 0 && image.pixel(x, 24)[0] < 150) ++rim;
   EXPECT_GT(rim, 0);
   EXPECT_THROW(RenderMesh(sphere, {}, options), InvalidInputError);
+}
+
+TEST(RenderMesh, AFrameGivesSeveralMeshesOneView) {
+  const Mesh small = Icosphere(3, 1).mesh, large = Icosphere(3, 2).mesh;
+  const std::vector<std::array<std::uint8_t, 3>> red(small.num_vertices(), {200, 0, 0});
+  auto width_on_middle_row = [&](const Mesh& mesh, const RenderOptions& options) {
+    const RgbImage image = RenderMesh(mesh, red, options);
+    int covered = 0;
+    for (int x = 0; x < image.width; ++x) covered += image.pixel(x, image.height / 2)[1] != 255;
+    return covered;
+  };
+  RenderOptions own;
+  own.width = own.height = 100;
+  // Each fitted to itself, the two spheres look the same.
+  EXPECT_EQ(width_on_middle_row(small, own), width_on_middle_row(large, own));
+  RenderOptions shared = own;
+  FrameMeshes({&small, &large}, shared);
+  EXPECT_NEAR(shared.frame_radius, 2 * std::sqrt(3.0), 1e-9);
+  const int small_width = width_on_middle_row(small, shared), large_width = width_on_middle_row(large, shared);
+  EXPECT_NEAR(2.0 * small_width / large_width, 1, 0.05);
 }
 
 }  // namespace

@@ -10,6 +10,7 @@
 #include <thread>
 
 #include "curvature/curvature_field.h"
+#include "curvature/discrete_geometry.h"
 #include "curvature/procedural_shapes.h"
 #include "io/mesh_io.h"
 #include "io/mesh_statistics.h"
@@ -35,6 +36,13 @@ TEST(Reconstruct, SphereWithConstantCurvatureTakesItsRadius) {
   EXPECT_GT(result.report.sigma, 0.999);
   EXPECT_LT(result.report.angle_change_rms_degrees, 0.1);  // a sphere scaled, not reshaped
   EXPECT_EQ(result.report.flipped_faces, 0);
+  double smallest = 180;
+  for (const auto& f : sphere.faces)
+    for (int j = 0; j < 3; ++j)
+      smallest = std::min(smallest, CornerAngle(sphere.vertex(f[j]), sphere.vertex(f[(j + 1) % 3]),
+                                                sphere.vertex(f[(j + 2) % 3])) * 180 / M_PI);
+  EXPECT_NEAR(result.report.smallest_angle_degrees, smallest, 0.2);
+  EXPECT_LE(result.report.rejected_lm_steps, result.report.lm_iterations);
 }
 
 TEST(Reconstruct, HemisphereHalvedConformalKeepsAnglesIsometricKeepsArea) {
@@ -375,6 +383,7 @@ TEST(Reconstruct, ReportsProgress) {
   const ReconstructionResult result = Reconstruct(sphere, {targets}, NoneFixed(sphere), options);
   EXPECT_EQ(outer, result.report.outer_iterations);
   EXPECT_GE(lm, result.report.lm_iterations);
+  EXPECT_GE(result.report.rejected_lm_steps, 0);
   EXPECT_GT(result.report.linear_solver_seconds, 0);
   EXPECT_GT(result.report.peak_memory_mb, 0);
 }
