@@ -23,6 +23,13 @@ add_library(cdsp_edit_description STATIC edit_description.cc edit_description.h)
 target_include_directories(cdsp_edit_description PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cdsp_edit_description PUBLIC cdsp::curvature cdsp::io PRIVATE cdsp_warnings)
 
+# Noise, the position-domain smoothers and error measures of the denoising
+# comparison (the paper's Figure 8).
+add_library(cdsp_denoising_comparison STATIC denoising_comparison.cc denoising_comparison.h)
+cdsp_openmesh_sources(denoising_comparison.cc)
+target_include_directories(cdsp_denoising_comparison PUBLIC ${PROJECT_SOURCE_DIR})
+target_link_libraries(cdsp_denoising_comparison PUBLIC cdsp::curvature cdsp::io PRIVATE cdsp_warnings)
+
 find_package(nlohmann_json 3 QUIET)
 if(NOT nlohmann_json_FOUND)
   message(FATAL_ERROR "cdsp_edit needs nlohmann-json (Debian package nlohmann-json3-dev). "
@@ -49,7 +56,7 @@ target_link_libraries(embed_in_problem PRIVATE cdsp::blas cdsp::io cdsp::solver 
 
 # The paper's experiments (docs/reproduction.md).
 cdsp_add_program(cdsp_reproduce)
-target_link_libraries(cdsp_reproduce PRIVATE cdsp_edit_description cdsp_solver_flags)
+target_link_libraries(cdsp_reproduce PRIVATE cdsp_edit_description cdsp_denoising_comparison cdsp_solver_flags)
 target_compile_definitions(cdsp_reproduce PRIVATE
   CDSP_SHARED_MESH_DIR="${CDSP_SHARED_MESH_DIR}"
   CDSP_CGAL_MESH_DIR="${CDSP_CGAL_MESH_DIR}")

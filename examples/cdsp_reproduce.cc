@@ -16,13 +16,17 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <optional>
 #include <sstream>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "curvature/curvature_field.h"
+#include "curvature/procedural_shapes.h"
 #include "curvature/mesh_topology.h"
 #include "curvature/regions.h"
+#include "examples/denoising_comparison.h"
 #include "examples/edit_description.h"
 #include "examples/program_support.h"
 #include "examples/solver_flags.h"
@@ -49,16 +53,41 @@ constexpr double kNoPaperValue = std::numeric_limits<double>::quiet_NaN();
 
 enum class Fixing { kNone, kLowest5Percent, kBoundary };
 
+// What an experiment's targets are built from.
+struct Setup {
+  const Mesh& mesh;
+  const MeshTopology& topology;
+  double one_ring;          // AverageOneRingRadius: the unit of scales
+  double size;              // half the bounding-box diagonal
+  const CurvatureField& before;  // at the smallest scale
+};
+using TargetBuilder = std::function<MultiScaleTargets(const Setup&)>;
+
 struct Experiment {
   std::string name;
   std::string figure;       // where the paper shows it
   std::string description;  // the edit, as the paper writes it
-  double paper_sigma;
-  std::string mesh, reduced_mesh;  // paths under the mesh folders
-  Fixing fixing;
-  // Builds the edit once the mesh is known (constants scale with its size).
-  std::function<program::EditDescription(const Mesh& mesh, double size)> edit;
+  double paper_sigma = kNoPaperValue;
+  std::string mesh, reduced_mesh;  // mesh specs (MeshFromSpec)
+  Fixing fixing = Fixing::kNone;
+  TargetBuilder targets;
+  std::optional<MetricTerm> metric;  // the experiment's own, whatever --metric says
+  bool k2_histogram = false;         // also NAME_k2_histogram.svg (Figure 7)
+  // > 0: a denoising comparison (Figure 8). The mesh gets Gaussian noise
+  // along its normals of this many mean edge lengths; the experiment's
+  // targets are built on the noisy mesh, and OpenMesh's Laplacian and
+  // Taubin smoothing run on it too.
+  double noise = 0;
 };
+
+// One edit at the smallest scale, as cdsp_edit --op makes it.
+TargetBuilder AtSmallestScale(std::function<program::EditDescription(const Setup&)> edit) {
+  return [edit](const Setup& s) {
+    TargetField targets = TargetsFromField(s.before);
+    program::ApplyEdit(edit(s), {s.mesh, s.topology, s.one_ring}, targets);
+    return MultiScaleTargets{targets};
+  };
+}
 
 program::EditDescription Op(const std::string& op, Which which = Which::kBoth) {
   program::EditDescription e;
@@ -67,54 +96,163 @@ program::EditDescription Op(const std::string& op, Which which = Which::kBoth) {
   return e;
 }
 
+TargetBuilder Simple(const std::string& op, Which which = Which::kBoth) {
+  return AtSmallestScale([=](const Setup&) { return Op(op, which); });
+}
+
+// The terrain's "center region": vertices within a quarter of the
+// horizontal extent of the highest vertex (y up), measured across x and z.
+std::vector<bool> PeakDisk(const Mesh& mesh) {
+  int peak = 0;
+  Eigen::Vector2d low(1e300, 1e300), high(-1e300, -1e300);
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    const Eigen::Vector3d p = mesh.vertex(v);
+    if (p.y() > mesh.vertex(peak).y()) peak = v;
+    low = low.cwiseMin(Eigen::Vector2d(p.x(), p.z()));
+    high = high.cwiseMax(Eigen::Vector2d(p.x(), p.z()));
+  }
+  const double radius = 0.25 * (high - low).norm();
+  const Eigen::Vector2d center(mesh.vertex(peak).x(), mesh.vertex(peak).z());
+  std::vector<bool> disk(mesh.num_vertices());
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    disk[v] = (Eigen::Vector2d(mesh.vertex(v).x(), mesh.vertex(v).z()) - center).norm() <= radius;
+  return disk;
+}
+
+// The area-weighted mean curvature (κ1 + κ2) / 2 of `field` over `where`.
+double MeanCurvatureOver(const CurvatureField& field, const std::vector<bool>& where) {
+  double sum = 0, area = 0;
+  for (int v = 0; v < field.size(); ++v) {
+    if (!where[v]) continue;
+    sum += field.area[v] * 0.5 * (field.k1[v] + field.k2[v]);
+    area += field.area[v];
+  }
+  return area > 0 ? sum / area : 0;
+}
+
+// Figure 6 (b): the original curvatures at the smallest scale, and at
+// `coarse_scale` one-ring radii both curvatures set, in the peak's disk,
+// to their mean there (the flanks' curvature spread evenly).
+MultiScaleTargets TerrainMultiScale(const Setup& s, double coarse_scale) {
+  const CurvatureField coarse =
+      ComputeCurvatureField(s.mesh, s.topology, BuildRegions(s.mesh, s.topology, coarse_scale * s.one_ring));
+  const std::vector<bool> disk = PeakDisk(s.mesh);
+  TargetField wide = TargetsFromField(coarse, &disk);
+  SetCurvature(wide, MeanCurvatureOver(coarse, disk));
+  return {TargetsFromField(s.before), wide};
+}
+
+// Figure 6 (d): both curvatures in the peak's disk set to their mean there,
+// at the smallest scale only.
+MultiScaleTargets TerrainSingleScale(const Setup& s) {
+  const std::vector<bool> disk = PeakDisk(s.mesh);
+  TargetField targets = TargetsFromField(s.before);
+  SetCurvature(targets, MeanCurvatureOver(s.before, disk), {Which::kBoth, &disk});
+  return {targets};
+}
+
 // The paper gives constants for its models; ours are scaled by 1 / size,
 // size the half-diagonal of the mesh's bounding box (a unit sphere: √3).
 std::vector<Experiment> Experiments() {
   const std::string blob = "cgal:blobby.off", bunny = "cgal:bunny00.off", small_bunny = "shared:bunny_3k.off";
+  const std::string hemisphere = "shared:hemisphere.off", fandisk = "shared:fandisk.obj";
+  const std::string terrain = "shared:mountain.obj", small_terrain = "generated:terrain";
   auto scale = [](double factor, Which which) {
-    return [=](const Mesh&, double) {
+    return AtSmallestScale([=](const Setup&) {
       program::EditDescription e = Op("scale", which);
       e.factor = factor;
       return e;
-    };
+    });
   };
   auto set = [](double value, Which which) {
-    return [=](const Mesh&, double size) {
+    return AtSmallestScale([=](const Setup& s) {
       program::EditDescription e = Op("set", which);
-      e.value = value / size;
+      e.value = value / s.size;
       return e;
-    };
+    });
   };
-  return {
-      {"fig2_k1_double", "Figure 2, Table 1", "κ1 → 2κ1", 0.950, blob, blob, Fixing::kLowest5Percent,
-       scale(2, Which::kK1)},
-      {"fig2_k1_constant", "Figure 2, Table 1", "κ1 → 2 (2 / size here)", 0.944, blob, blob,
-       Fixing::kLowest5Percent, set(2, Which::kK1)},
-      {"fig2_k2_zero", "Figure 2, Table 1", "κ2 → 0", 0.858, blob, blob, Fixing::kLowest5Percent,
-       [](const Mesh&, double) {
-         program::EditDescription e = Op("set", Which::kK2);
-         e.value = 0;
-         return e;
-       }},
-      {"fig2_both_constant", "Figure 2, Table 1", "κ1,2 → 1.5 (1.5 / size here)", 0.999, blob, blob,
-       Fixing::kLowest5Percent, set(1.5, Which::kBoth)},
-      {"fig2_k2_negate", "Figure 2, Table 1", "κ2 → −κ2", 0.988, blob, blob, Fixing::kLowest5Percent,
-       [](const Mesh&, double) { return Op("negate", Which::kK2); }},
-      {"fig2_cross_scale", "Figure 2, Table 1", "κ1,2 → κ'1,2 (4 one-ring radii)", 0.994, blob, blob,
-       Fixing::kLowest5Percent, [](const Mesh&, double) { return Op("cross_scale"); }},
-      {"fig5_clamp", "Figure 5, Table 1", "clamp κ1,2 to [p5 κ2, p95 κ1]", 0.821, bunny, small_bunny,
-       Fixing::kLowest5Percent, [](const Mesh&, double) { return Op("clamp"); }},
-      {"fig5_cross_scale", "Figure 5, Table 1", "cross-scale smoothing (4 one-ring radii)", 0.963, bunny, small_bunny,
-       Fixing::kLowest5Percent, [](const Mesh&, double) { return Op("cross_scale"); }},
-      {"fig5_enhance", "Figure 5, Table 1", "feature enhancement (λ 0.5)", 0.721, bunny, small_bunny,
-       Fixing::kLowest5Percent, [](const Mesh&, double) { return Op("enhance"); }},
+  auto make = [](std::string name, std::string figure, std::string description, double paper, std::string mesh,
+                 std::string reduced, Fixing fixing, TargetBuilder targets) {
+    Experiment x;
+    x.name = std::move(name);
+    x.figure = std::move(figure);
+    x.description = std::move(description);
+    x.paper_sigma = paper;
+    x.mesh = std::move(mesh);
+    x.reduced_mesh = std::move(reduced);
+    x.fixing = fixing;
+    x.targets = std::move(targets);
+    return x;
   };
+  const std::string t1 = "Figure 2, Table 1", t5 = "Figure 5, Table 1";
+  std::vector<Experiment> list = {
+      make("fig2_k1_double", t1, "κ1 → 2κ1", 0.950, blob, blob, Fixing::kLowest5Percent, scale(2, Which::kK1)),
+      make("fig2_k1_constant", t1, "κ1 → 2 (2 / size here)", 0.944, blob, blob, Fixing::kLowest5Percent,
+           set(2, Which::kK1)),
+      make("fig2_k2_zero", t1, "κ2 → 0", 0.858, blob, blob, Fixing::kLowest5Percent, set(0, Which::kK2)),
+      make("fig2_both_constant", t1, "κ1,2 → 1.5 (1.5 / size here)", 0.999, blob, blob, Fixing::kLowest5Percent,
+           set(1.5, Which::kBoth)),
+      make("fig2_k2_negate", t1, "κ2 → −κ2", 0.988, blob, blob, Fixing::kLowest5Percent, Simple("negate", Which::kK2)),
+      make("fig2_cross_scale", t1, "κ1,2 → κ'1,2 (4 one-ring radii)", 0.994, blob, blob, Fixing::kLowest5Percent,
+           Simple("cross_scale")),
+      make("fig4_conformal", "Figure 4", "κ × 0.5, conformal metric term", kNoPaperValue, hemisphere, hemisphere,
+           Fixing::kNone, scale(0.5, Which::kBoth)),
+      make("fig4_isometric", "Figure 4", "κ × 0.5, isometric metric term", kNoPaperValue, hemisphere, hemisphere,
+           Fixing::kNone, scale(0.5, Which::kBoth)),
+      make("fig5_clamp", t5, "clamp κ1,2 to [p5 κ2, p95 κ1]", 0.821, bunny, small_bunny, Fixing::kLowest5Percent,
+           AtSmallestScale([](const Setup& s) {  // the README's interval
+             program::EditDescription e = Op("clamp");
+             e.min = Percentile(s.before.k2, 5);
+             e.max = Percentile(s.before.k1, 95);
+             return e;
+           })),
+      make("fig5_cross_scale", t5, "cross-scale smoothing (4 one-ring radii)", 0.963, bunny, small_bunny,
+           Fixing::kLowest5Percent, Simple("cross_scale")),
+      make("fig5_enhance", t5, "feature enhancement (λ 0.5)", 0.721, bunny, small_bunny, Fixing::kLowest5Percent,
+           Simple("enhance")),
+      make("fig6_enhance", "Figure 6 (c)", "feature enhancement (λ 0.5), boundary fixed", kNoPaperValue, terrain,
+           small_terrain, Fixing::kBoundary, Simple("enhance")),
+      make("fig6_multi_scale", "Figure 6 (b)",
+           "original κ at the smallest scale; at 6 one-ring radii κ1,2 → their mean in the peak's disk",
+           kNoPaperValue, terrain, small_terrain, Fixing::kBoundary,
+           [](const Setup& s) { return TerrainMultiScale(s, 6); }),
+      make("fig6_single_scale", "Figure 6 (d)", "κ1,2 → their mean in the peak's disk (smallest scale)",
+           kNoPaperValue, terrain, small_terrain, Fixing::kBoundary, TerrainSingleScale),
+      make("fig7_one_sided_clamp", "Figure 7", "clamp κ1,2 to [−5 / size, ∞)", kNoPaperValue, fandisk, fandisk,
+           Fixing::kNone, AtSmallestScale([](const Setup& s) {
+             program::EditDescription e = Op("clamp");
+             e.min = -5 / s.size;
+             return e;
+           })),
+      make("fig8_bilateral", "Figure 8", "bilateral filter, 10 steps, on normal noise of 0.25 mean edge lengths",
+           kNoPaperValue, fandisk, fandisk, Fixing::kNone, Simple("bilateral")),
+  };
+  for (Experiment& x : list) {
+    if (x.name == "fig4_conformal") x.metric = MetricTerm::kConformal;
+    if (x.name == "fig4_isometric") x.metric = MetricTerm::kIsometric;
+    if (x.name == "fig7_one_sided_clamp") x.k2_histogram = true;
+    if (x.name == "fig8_bilateral") x.noise = 0.25;
+  }
+  return list;
 }
 
-std::string MeshPath(const std::string& spec) {
+// "cgal:NAME" and "shared:NAME" are files in the two mesh folders;
+// "generated:terrain" a small height field with a peak, y up (the reduced
+// stand-in for the terrain).
+Mesh MeshFromSpec(const std::string& spec, std::string* name) {
   const std::size_t colon = spec.find(':');
-  const std::string folder = spec.substr(0, colon) == "cgal" ? FLAGS_cgal_meshes : FLAGS_shared_meshes;
-  return folder + "/" + spec.substr(colon + 1);
+  const std::string kind = spec.substr(0, colon);
+  *name = spec.substr(colon + 1);
+  if (kind == "generated") {
+    Mesh mesh = HeightField(GaussianBump(0.6, 0.35), 1, 40).mesh;
+    for (int v = 0; v < mesh.num_vertices(); ++v) {  // z up → y up, a rotation (orientation kept)
+      const Eigen::Vector3d p = mesh.vertex(v);
+      mesh.positions[3 * v + 1] = p.z();
+      mesh.positions[3 * v + 2] = -p.y();
+    }
+    return mesh;
+  }
+  return ReadMesh((kind == "cgal" ? FLAGS_cgal_meshes : FLAGS_shared_meshes) + "/" + *name);
 }
 
 std::vector<bool> Fixed(const Mesh& mesh, const MeshTopology& topology, Fixing fixing) {
@@ -137,67 +275,115 @@ std::vector<double> MeanCurvature(const std::vector<double>& k1, const std::vect
 }
 
 struct Outcome {
-  double sigma = 0, seconds = 0, angle_rms = 0, smallest_angle = 0;
+  double sigma = 0, seconds = 0, angle_rms = 0, smallest_angle = 0, area_ratio = 0;
   int lm_iterations = 0, rejected_steps = 0, flipped = 0, degenerate = 0, vertices = 0;
   std::string mesh;
+  // Denoising: each method's error against the clean mesh, distances in
+  // mean edge lengths.
+  std::vector<std::pair<std::string, program::ShapeError>> errors;
 };
 
 Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
-  const std::string path = MeshPath(FLAGS_reduced ? x.reduced_mesh : x.mesh);
-  const Mesh mesh = ReadMesh(path);
-  const MeshTopology topology = BuildTopology(mesh);
-  const double one_ring = AverageOneRingRadius(mesh, topology);
-  const double size = 0.5 * ComputeMeshStatistics(mesh).bounding_box_diagonal;
-  const CurvatureField before = ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, 0));
-  TargetField targets = TargetsFromField(before);
-  program::EditDescription edit = x.edit(mesh, size);
-  if (edit.op == "clamp") {  // the README's interval: p5 of κ2, p95 of κ1
-    edit.min = Percentile(before.k2, 5);
-    edit.max = Percentile(before.k1, 95);
+  std::string mesh_name;
+  const Mesh original = MeshFromSpec(FLAGS_reduced ? x.reduced_mesh : x.mesh, &mesh_name);
+  const MeshTopology topology = BuildTopology(original);
+  const MeshStatistics statistics = ComputeMeshStatistics(original);
+  Mesh mesh = original;
+  if (x.noise > 0) {
+    const CurvatureField clean = ComputeCurvatureField(original, topology, BuildRegions(original, topology, 0));
+    mesh = program::AddNormalNoise(original, clean.normal, x.noise * statistics.edge_length_mean, 1);
   }
-  program::ApplyEdit(edit, {mesh, topology, one_ring}, targets);
+  const double one_ring = AverageOneRingRadius(mesh, topology);
+  const CurvatureField before = ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, 0));
+  const MultiScaleTargets targets =
+      x.targets({mesh, topology, one_ring, 0.5 * statistics.bounding_box_diagonal, before});
 
   ReconstructionOptions options = program::SolverOptionsFromFlags();
+  if (x.metric) options.metric = *x.metric;
   if (FLAGS_reduced) {
     options.max_outer_iterations = 1;
     options.max_lm_iterations = 8;
   }
   options.interrupted = [] { return program::interrupts::Interrupted(); };
   options.progress = program::PrintProgress;
-  std::printf("%s: %s, %d vertices\n", x.name.c_str(), path.substr(path.rfind('/') + 1).c_str(), mesh.num_vertices());
-  const ReconstructionResult result = Reconstruct(mesh, {targets}, Fixed(mesh, topology, x.fixing), options);
+  std::printf("%s: %s, %d vertices\n", x.name.c_str(), mesh_name.c_str(), mesh.num_vertices());
+  const ReconstructionResult result = Reconstruct(mesh, targets, Fixed(mesh, topology, x.fixing), options);
   if (result.report.interrupted) return {};  // the caller stops
-  const CurvatureField after = ComputeCurvatureField(result.mesh, topology, BuildRegions(mesh, topology, 0));
 
-  // Renders and plots: one view, one color range for the three plots.
+  // Plots at the coarsest target scale (the edited one), one color range.
+  const double radius = targets.back().radius;
+  const CurvatureField plot_before =
+      radius > 0 ? ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, radius)) : before;
+  const CurvatureField after = ComputeCurvatureField(result.mesh, topology, BuildRegions(mesh, topology, radius));
+  TargetField shown = targets.back();
+  for (int v = 0; v < shown.size(); ++v) {
+    if (shown.mask[v] == 0) {  // no target here: the original shows
+      shown.k1[v] = plot_before.k1[v];
+      shown.k2[v] = plot_before.k2[v];
+    }
+  }
   const std::string stem = FLAGS_out + "/" + x.name;
-  const std::vector<double> h[3] = {MeanCurvature(before.k1, before.k2), MeanCurvature(targets.k1, targets.k2),
+  const std::vector<double> h[3] = {MeanCurvature(plot_before.k1, plot_before.k2), MeanCurvature(shown.k1, shown.k2),
                                     MeanCurvature(after.k1, after.k2)};
   std::vector<double> magnitudes;
   for (double value : h[0]) magnitudes.push_back(std::abs(value));
   const double range = std::max(Percentile(magnitudes, 95), 1e-12);
+
+  // Every render of an experiment in one view.
+  std::vector<std::pair<std::string, Mesh>> shapes = {{"before", mesh}, {"after", result.mesh}};
+  Outcome o;
+  if (x.noise > 0) {
+    const Mesh laplacian = program::OpenMeshLaplaceSmoothing(mesh, 10);
+    const Mesh taubin = program::TaubinSmoothing(mesh, topology, 10);
+    for (const auto& [method, shape] : {std::pair<const char*, const Mesh*>{"noisy", &mesh},
+                                        {"bilateral", &result.mesh},
+                                        {"laplacian", &laplacian},
+                                        {"taubin", &taubin}}) {
+      program::ShapeError error = program::CompareToReference(*shape, original);
+      error.rms_distance /= statistics.edge_length_mean;
+      o.errors.emplace_back(method, error);
+    }
+    shapes.emplace_back("clean", original);
+    shapes.emplace_back("laplacian", laplacian);
+    shapes.emplace_back("taubin", taubin);
+  }
   RenderOptions view;
   view.width = view.height = 360;
+  std::vector<const Mesh*> framed;
+  for (const auto& shape : shapes) framed.push_back(&shape.second);
+  FrameMeshes(framed, view);
   const std::vector<std::array<std::uint8_t, 3>> gray(mesh.num_vertices(), {200, 200, 200});
-  files.push_back({stem + "_before.png", EncodePng(RenderMesh(mesh, gray, view))});
-  files.push_back({stem + "_after.png", EncodePng(RenderMesh(result.mesh, gray, view))});
+  for (const auto& [label, shape] : shapes)
+    files.push_back({stem + "_" + label + ".png", EncodePng(RenderMesh(shape, gray, view))});
   const char* names[3] = {"original", "target", "achieved"};
   for (int k = 0; k < 3; ++k)
     files.push_back({stem + "_" + names[k] + ".png",
                      EncodePng(RenderMesh(k == 2 ? result.mesh : mesh, DivergingColors(h[k], range), view))});
+  if (x.k2_histogram) {
+    HistogramOptions histogram;
+    histogram.log_counts = true;
+    histogram.title = x.name + ": κ2 before and after";
+    histogram.value_label = "κ2";
+    files.push_back({stem + "_k2_histogram.svg",
+                     HistogramSvg({{"before", before.k2, "#1f77b4"},
+                                   {"after", ComputeCurvatureField(result.mesh, topology,
+                                                                   BuildRegions(mesh, topology, 0)).k2,
+                                    "#d62728"}},
+                                  histogram)});
+  }
   files.push_back({stem + ".ply", MeshFileContent(stem + ".ply", result.mesh)});
 
-  Outcome o;
   o.sigma = result.report.sigma;
   o.seconds = result.report.total_seconds;
   o.angle_rms = result.report.angle_change_rms_degrees;
+  o.smallest_angle = result.report.smallest_angle_degrees;
+  o.area_ratio = ComputeMeshStatistics(result.mesh).total_area / ComputeMeshStatistics(mesh).total_area;
   o.lm_iterations = result.report.lm_iterations;
   o.rejected_steps = result.report.rejected_lm_steps;
-  o.smallest_angle = result.report.smallest_angle_degrees;
   o.flipped = result.report.flipped_faces;
   o.degenerate = result.report.degenerate_faces;
   o.vertices = mesh.num_vertices();
-  o.mesh = path.substr(path.rfind('/') + 1);
+  o.mesh = mesh_name;
   return o;
 }
 
@@ -235,6 +421,7 @@ int Reproduce() {
   };
   add_row("%-20s %-14s %8s %8s %8s %6s %8s %9s %8s\n", "experiment", "mesh", "vertices", "sigma", "paper", "LM",
           "rejected", "min angle", "seconds");
+  std::string denoising;
   for (const Experiment& x : experiments) {
     if (!only.empty() && std::find(only.begin(), only.end(), x.name) == only.end()) continue;
     const Outcome o = Run(x, files);
@@ -242,8 +429,16 @@ int Reproduce() {
       std::fprintf(stderr, "cdsp_reproduce: stopped in %s; nothing written\n", x.name.c_str());
       return program::interrupts::ExitCode();
     }
-    add_row("%-20s %-14s %8d %8.3f %8.3f %6d %8d %9.2f %8.1f\n", x.name.c_str(), o.mesh.c_str(), o.vertices, o.sigma,
-            x.paper_sigma, o.lm_iterations, o.rejected_steps, o.smallest_angle, o.seconds);
+    char paper[16] = "-";
+    if (std::isfinite(x.paper_sigma)) std::snprintf(paper, sizeof paper, "%.3f", x.paper_sigma);
+    add_row("%-20s %-14s %8d %8.3f %8s %6d %8d %9.2f %8.1f\n", x.name.c_str(), o.mesh.c_str(), o.vertices, o.sigma,
+            paper, o.lm_iterations, o.rejected_steps, o.smallest_angle, o.seconds);
+    for (const auto& [method, error] : o.errors) {
+      char row[160];
+      std::snprintf(row, sizeof row, "%-20s %-10s %12.3f %14.2f %13.2f\n", x.name.c_str(), method.c_str(),
+                    error.rms_distance, error.mean_normal_degrees, error.p95_normal_degrees);
+      denoising += row;
+    }
     json.BeginObject();
     json.Key("name").Value(x.name);
     json.Key("figure").Value(x.figure);
@@ -255,6 +450,19 @@ int Reproduce() {
     json.Key("lm_iterations").Value(o.lm_iterations);
     json.Key("rejected_lm_steps").Value(o.rejected_steps);
     json.Key("smallest_angle_degrees").Value(o.smallest_angle);
+    json.Key("area_ratio").Value(o.area_ratio);
+    if (!o.errors.empty()) {
+      json.Key("noise_mean_edge_lengths").Value(x.noise);
+      json.Key("against_clean").BeginObject();
+      for (const auto& [method, error] : o.errors) {
+        json.Key(method).BeginObject();
+        json.Key("rms_distance_mean_edge_lengths").Value(error.rms_distance);
+        json.Key("mean_normal_error_degrees").Value(error.mean_normal_degrees);
+        json.Key("p95_normal_error_degrees").Value(error.p95_normal_degrees);
+        json.EndObject();
+      }
+      json.EndObject();
+    }
     json.Key("angle_change_rms_degrees").Value(o.angle_rms);
     json.Key("flipped_faces").Value(o.flipped);
     json.Key("degenerate_faces").Value(o.degenerate);
@@ -266,6 +474,10 @@ int Reproduce() {
   files.push_back({FLAGS_out + "/summary.json", json.str()});
   program::WriteOutputs(files);
   std::printf("\n%s", table.c_str());
+  if (!denoising.empty()) {
+    std::printf("\nagainst the clean mesh (distances in mean edge lengths):\n%-20s %-10s %12s %14s %13s\n%s",
+                "experiment", "method", "RMS distance", "normal mean °", "normal p95 °", denoising.c_str());
+  }
   std::printf("wrote %zu files to %s\n", files.size(), FLAGS_out.c_str());
   return program::kExitOk;
 }
