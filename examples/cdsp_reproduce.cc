@@ -42,6 +42,7 @@
 DEFINE_string(out, "", "Folder for the results (must exist).");
 DEFINE_string(only, "", "Run only these experiments (comma-separated names; see --list).");
 DEFINE_bool(reduced, false, "Small meshes and few iterations: checks that every experiment runs.");
+DEFINE_double(noise, 0.1, "Figure 8: the noise's standard deviation, in mean edge lengths.");
 DEFINE_bool(list, false, "List the experiments and exit.");
 DEFINE_string(cgal_meshes, CDSP_CGAL_MESH_DIR, "Folder of the libcgal-demo meshes.");
 DEFINE_string(shared_meshes, CDSP_SHARED_MESH_DIR, "Folder of the shared test meshes.");
@@ -73,6 +74,7 @@ struct Experiment {
   TargetBuilder targets;
   std::optional<MetricTerm> metric;  // the experiment's own, whatever --metric says
   bool k2_histogram = false;         // also NAME_k2_histogram.svg (Figure 7)
+  double azimuth = 0, elevation = 0;  // the renders' view (RenderOptions)
   // > 0: a denoising comparison (Figure 8). The mesh gets Gaussian noise
   // along its normals of this many mean edge lengths; the experiment's
   // targets are built on the noisy mesh, and OpenMesh's Laplacian and
@@ -224,14 +226,21 @@ std::vector<Experiment> Experiments() {
              e.min = -5 / s.size;
              return e;
            })),
-      make("fig8_bilateral", "Figure 8", "bilateral filter, 10 steps, on normal noise of 0.25 mean edge lengths",
-           kNoPaperValue, fandisk, fandisk, Fixing::kNone, Simple("bilateral")),
+      make("fig8_bilateral_fandisk", "Figure 8", "bilateral filter, 10 steps, on normal noise (--noise)", kNoPaperValue,
+           fandisk, fandisk, Fixing::kNone, Simple("bilateral")),
+      make("fig8_bilateral_bunny", "Figure 8", "bilateral filter, 10 steps, on normal noise (--noise)", kNoPaperValue,
+           bunny, small_bunny, Fixing::kNone, Simple("bilateral")),
   };
   for (Experiment& x : list) {
     if (x.name == "fig4_conformal") x.metric = MetricTerm::kConformal;
     if (x.name == "fig4_isometric") x.metric = MetricTerm::kIsometric;
     if (x.name == "fig7_one_sided_clamp") x.k2_histogram = true;
-    if (x.name == "fig8_bilateral") x.noise = 0.25;
+    if (x.name.rfind("fig8_", 0) == 0) x.noise = FLAGS_noise;
+    if (x.mesh == fandisk) {  // the machine part's faces and fillets at an angle
+      x.azimuth = 40;
+      x.elevation = 25;
+    }
+    if (x.mesh == terrain) x.elevation = 35;  // from above the flanks
   }
   return list;
 }
@@ -349,6 +358,8 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
   }
   RenderOptions view;
   view.width = view.height = 360;
+  view.azimuth_degrees = x.azimuth;
+  view.elevation_degrees = x.elevation;
   std::vector<const Mesh*> framed;
   for (const auto& shape : shapes) framed.push_back(&shape.second);
   FrameMeshes(framed, view);
@@ -391,7 +402,7 @@ int Reproduce() {
   const std::vector<Experiment> experiments = Experiments();
   if (FLAGS_list) {
     for (const Experiment& x : experiments)
-      std::printf("%-20s %-18s %s\n", x.name.c_str(), x.figure.c_str(), x.description.c_str());
+      std::printf("%-22s %-18s %s\n", x.name.c_str(), x.figure.c_str(), x.description.c_str());
     return program::kExitOk;
   }
   if (FLAGS_out.empty()) {
@@ -419,7 +430,7 @@ int Reproduce() {
     std::snprintf(row, sizeof row, format, values...);
     table += row;
   };
-  add_row("%-20s %-14s %8s %8s %8s %6s %8s %9s %8s\n", "experiment", "mesh", "vertices", "sigma", "paper", "LM",
+  add_row("%-22s %-14s %8s %8s %8s %6s %8s %9s %8s\n", "experiment", "mesh", "vertices", "sigma", "paper", "LM",
           "rejected", "min angle", "seconds");
   std::string denoising;
   for (const Experiment& x : experiments) {
@@ -431,11 +442,11 @@ int Reproduce() {
     }
     char paper[16] = "-";
     if (std::isfinite(x.paper_sigma)) std::snprintf(paper, sizeof paper, "%.3f", x.paper_sigma);
-    add_row("%-20s %-14s %8d %8.3f %8s %6d %8d %9.2f %8.1f\n", x.name.c_str(), o.mesh.c_str(), o.vertices, o.sigma,
+    add_row("%-22s %-14s %8d %8.3f %8s %6d %8d %9.2f %8.1f\n", x.name.c_str(), o.mesh.c_str(), o.vertices, o.sigma,
             paper, o.lm_iterations, o.rejected_steps, o.smallest_angle, o.seconds);
     for (const auto& [method, error] : o.errors) {
       char row[160];
-      std::snprintf(row, sizeof row, "%-20s %-10s %12.3f %14.2f %13.2f\n", x.name.c_str(), method.c_str(),
+      std::snprintf(row, sizeof row, "%-22s %-10s %12.3f %14.2f %13.2f\n", x.name.c_str(), method.c_str(),
                     error.rms_distance, error.mean_normal_degrees, error.p95_normal_degrees);
       denoising += row;
     }
@@ -475,7 +486,7 @@ int Reproduce() {
   program::WriteOutputs(files);
   std::printf("\n%s", table.c_str());
   if (!denoising.empty()) {
-    std::printf("\nagainst the clean mesh (distances in mean edge lengths):\n%-20s %-10s %12s %14s %13s\n%s",
+    std::printf("\nagainst the clean mesh (distances in mean edge lengths):\n%-22s %-10s %12s %14s %13s\n%s",
                 "experiment", "method", "RMS distance", "normal mean °", "normal p95 °", denoising.c_str());
   }
   std::printf("wrote %zu files to %s\n", files.size(), FLAGS_out.c_str());

@@ -1,13 +1,19 @@
 # Runs cdsp_reproduce --reduced (every experiment on a small mesh, one outer
 # iteration of 8 LM iterations) and checks that each experiment ran, left no
-# flipped or degenerate face, and reached at least its bound below. The
+# flipped or degenerate face, and reached at least its bound below; that the
+# denoising experiments bring the normals closer to the clean mesh's than
+# the noise left them; and that every render exists. The
 # bounds sit about 0.1 under what the reduced run reaches, so a change that
 # costs an experiment that much σ fails here; docs/reproduction.md has the
 # full run's values.
 set(bounds
   fig2_k1_double 0.70  fig2_k1_constant 0.75  fig2_k2_zero 0.50
   fig2_both_constant 0.75  fig2_k2_negate 0.50  fig2_cross_scale 0.80
-  fig5_clamp 0.60  fig5_cross_scale 0.50  fig5_enhance 0.60)
+  fig4_conformal 0.90  fig4_isometric 0.30
+  fig5_clamp 0.60  fig5_cross_scale 0.50  fig5_enhance 0.60
+  fig6_enhance 0.30  fig6_multi_scale 0.20  fig6_single_scale 0.90
+  fig7_one_sided_clamp 0.85
+  fig8_bilateral_fandisk 0.75  fig8_bilateral_bunny 0.60)
 
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
@@ -39,9 +45,22 @@ foreach(i RANGE ${last})
   if(sigma LESS bound OR NOT flipped EQUAL 0 OR NOT degenerate EQUAL 0)
     message(FATAL_ERROR "${name}: sigma ${sigma} (bound ${bound}), ${flipped} flipped, ${degenerate} degenerate faces")
   endif()
-  foreach(image before after original target achieved)
+  set(images before after original target achieved)
+  string(JSON against ERROR_VARIABLE no_denoising GET "${summary}" experiments ${i} against_clean)
+  if(NOT no_denoising)
+    string(JSON noisy GET "${against}" noisy mean_normal_error_degrees)
+    string(JSON filtered GET "${against}" bilateral mean_normal_error_degrees)
+    if(NOT filtered LESS noisy)
+      message(FATAL_ERROR "${name}: normal error ${filtered}° after the filter, ${noisy}° before")
+    endif()
+    list(APPEND images clean laplacian taubin)
+  endif()
+  foreach(image ${images})
     if(NOT EXISTS "${WORK_DIR}/${name}_${image}.png")
       message(FATAL_ERROR "${name}: no ${image} render")
     endif()
   endforeach()
+  if(name STREQUAL "fig7_one_sided_clamp" AND NOT EXISTS "${WORK_DIR}/${name}_k2_histogram.svg")
+    message(FATAL_ERROR "${name}: no κ2 histogram")
+  endif()
 endforeach()
