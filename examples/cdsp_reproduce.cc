@@ -43,6 +43,7 @@ DEFINE_string(out, "", "Folder for the results (must exist).");
 DEFINE_string(only, "", "Run only these experiments (comma-separated names; see --list).");
 DEFINE_bool(reduced, false, "Small meshes and few iterations: checks that every experiment runs.");
 DEFINE_double(noise, 0.1, "Figure 8: the noise's standard deviation, in mean edge lengths.");
+DEFINE_int32(strip_size, 120, "Side of each picture in NAME_strip.png (every render and plot in a row), in pixels.");
 DEFINE_bool(list, false, "List the experiments and exit.");
 DEFINE_string(cgal_meshes, CDSP_CGAL_MESH_DIR, "Folder of the libcgal-demo meshes.");
 DEFINE_string(shared_meshes, CDSP_SHARED_MESH_DIR, "Folder of the shared test meshes.");
@@ -264,6 +265,21 @@ Mesh MeshFromSpec(const std::string& spec, std::string* name) {
   return ReadMesh((kind == "cgal" ? FLAGS_cgal_meshes : FLAGS_shared_meshes) + "/" + *name);
 }
 
+// The images in a row (all of one height).
+RgbImage SideBySide(const std::vector<RgbImage>& images) {
+  RgbImage row;
+  row.height = images.empty() ? 0 : images[0].height;
+  for (const RgbImage& image : images) row.width += image.width;
+  row.pixels.resize(3 * static_cast<std::size_t>(row.width) * row.height);
+  int left = 0;
+  for (const RgbImage& image : images) {
+    for (int y = 0; y < row.height; ++y)
+      std::copy_n(image.pixel(0, y), 3 * image.width, &row.pixels[3 * (static_cast<std::size_t>(y) * row.width + left)]);
+    left += image.width;
+  }
+  return row;
+}
+
 std::vector<bool> Fixed(const Mesh& mesh, const MeshTopology& topology, Fixing fixing) {
   std::vector<bool> fixed(mesh.num_vertices(), false);
   if (fixing == Fixing::kBoundary) {
@@ -352,7 +368,7 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
       error.rms_distance /= statistics.edge_length_mean;
       o.errors.emplace_back(method, error);
     }
-    shapes.emplace_back("clean", original);
+    shapes.insert(shapes.begin(), {"clean", original});
     shapes.emplace_back("laplacian", laplacian);
     shapes.emplace_back("taubin", taubin);
   }
@@ -364,12 +380,23 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
   for (const auto& shape : shapes) framed.push_back(&shape.second);
   FrameMeshes(framed, view);
   const std::vector<std::array<std::uint8_t, 3>> gray(mesh.num_vertices(), {200, 200, 200});
-  for (const auto& [label, shape] : shapes)
-    files.push_back({stem + "_" + label + ".png", EncodePng(RenderMesh(shape, gray, view))});
+  struct Picture {
+    std::string label;
+    const Mesh* shape;
+    std::vector<std::array<std::uint8_t, 3>> colors;
+  };
+  std::vector<Picture> pictures;
+  for (const auto& [label, shape] : shapes) pictures.push_back({label, &shape, gray});
   const char* names[3] = {"original", "target", "achieved"};
-  for (int k = 0; k < 3; ++k)
-    files.push_back({stem + "_" + names[k] + ".png",
-                     EncodePng(RenderMesh(k == 2 ? result.mesh : mesh, DivergingColors(h[k], range), view))});
+  for (int k = 0; k < 3; ++k) pictures.push_back({names[k], k == 2 ? &result.mesh : &mesh, DivergingColors(h[k], range)});
+  RenderOptions tile = view;
+  tile.width = tile.height = FLAGS_strip_size;
+  std::vector<RgbImage> tiles;
+  for (const Picture& picture : pictures) {
+    files.push_back({stem + "_" + picture.label + ".png", EncodePng(RenderMesh(*picture.shape, picture.colors, view))});
+    tiles.push_back(RenderMesh(*picture.shape, picture.colors, tile));
+  }
+  files.push_back({stem + "_strip.png", EncodePng(SideBySide(tiles))});
   if (x.k2_histogram) {
     HistogramOptions histogram;
     histogram.log_counts = true;

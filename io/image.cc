@@ -47,6 +47,7 @@ std::string EncodePng(const RgbImage& image) {
   png_set_write_fn(png, &out, AppendBytes, Flush);
   png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
                PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  png_set_compression_level(png, 9);  // small files for documentation; encoding time is negligible
   png_write_info(png, info);
   for (int y = 0; y < image.height; ++y)
     png_write_row(png, const_cast<png_bytep>(image.pixels.data() + 3 * y * image.width));
