@@ -436,6 +436,10 @@ int Reproduce() {
     std::fprintf(stderr, "cdsp_reproduce: error: --out=DIR is required\n");
     return program::kExitUsage;
   }
+  if (!(FLAGS_noise > 0 && std::isfinite(FLAGS_noise)))
+    throw InvalidInputError("--noise must be a positive number of mean edge lengths");
+  if (FLAGS_strip_size < 16 || FLAGS_strip_size > 2048)
+    throw InvalidInputError("--strip_size must be between 16 and 2048 pixels");
   RequireWritableFolder(FLAGS_out);
   std::vector<std::string> only;
   std::stringstream names(FLAGS_only);

@@ -92,7 +92,8 @@ std::uint64_t Checksum(const std::string& bytes) {  // FNV-1a
 
 const std::map<std::string, std::string>& Programs() {
   static const std::map<std::string, std::string> programs = {
-      {"cdsp_check", CDSP_CHECK}, {"cdsp_curvature", CDSP_CURVATURE}, {"cdsp_edit", CDSP_EDIT}};
+      {"cdsp_check", CDSP_CHECK}, {"cdsp_curvature", CDSP_CURVATURE}, {"cdsp_edit", CDSP_EDIT},
+      {"cdsp_reproduce", CDSP_REPRODUCE}};
   return programs;
 }
 
