@@ -103,7 +103,7 @@ TargetBuilder Simple(const std::string& op, Which which = Which::kBoth) {
   return AtSmallestScale([=](const Setup&) { return Op(op, which); });
 }
 
-// The terrain's "center region": vertices within a quarter of the
+// The terrain's "center region": vertices within an eighth of the
 // horizontal extent of the highest vertex (y up), measured across x and z.
 std::vector<bool> PeakDisk(const Mesh& mesh) {
   int peak = 0;
@@ -114,7 +114,7 @@ std::vector<bool> PeakDisk(const Mesh& mesh) {
     low = low.cwiseMin(Eigen::Vector2d(p.x(), p.z()));
     high = high.cwiseMax(Eigen::Vector2d(p.x(), p.z()));
   }
-  const double radius = 0.25 * (high - low).norm();
+  const double radius = 0.125 * (high - low).norm();
   const Eigen::Vector2d center(mesh.vertex(peak).x(), mesh.vertex(peak).z());
   std::vector<bool> disk(mesh.num_vertices());
   for (int v = 0; v < mesh.num_vertices(); ++v)
@@ -402,12 +402,10 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
     histogram.log_counts = true;
     histogram.title = x.name + ": κ2 before and after";
     histogram.value_label = "κ2";
+    const std::vector<double> k2_after =
+        radius > 0 ? ComputeCurvatureField(result.mesh, topology, BuildRegions(mesh, topology, 0)).k2 : after.k2;
     files.push_back({stem + "_k2_histogram.svg",
-                     HistogramSvg({{"before", before.k2, "#1f77b4"},
-                                   {"after", ComputeCurvatureField(result.mesh, topology,
-                                                                   BuildRegions(mesh, topology, 0)).k2,
-                                    "#d62728"}},
-                                  histogram)});
+                     HistogramSvg({{"before", before.k2, "#1f77b4"}, {"after", k2_after, "#d62728"}}, histogram)});
   }
   files.push_back({stem + ".ply", MeshFileContent(stem + ".ply", result.mesh)});
 
