@@ -303,6 +303,7 @@ struct Outcome {
   double sigma = 0, seconds = 0, angle_rms = 0, smallest_angle = 0, area_ratio = 0;
   int lm_iterations = 0, rejected_steps = 0, flipped = 0, degenerate = 0, vertices = 0;
   std::string mesh;
+  std::vector<double> sigma_per_scale;  // NaN where the targets equal the original
   // Denoising: each method's error against the clean mesh, distances in
   // mean edge lengths.
   std::vector<std::pair<std::string, program::ShapeError>> errors;
@@ -410,6 +411,7 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
   files.push_back({stem + ".ply", MeshFileContent(stem + ".ply", result.mesh)});
 
   o.sigma = result.report.sigma;
+  o.sigma_per_scale = result.report.sigma_per_scale;
   o.seconds = result.report.total_seconds;
   o.angle_rms = result.report.angle_change_rms_degrees;
   o.smallest_angle = result.report.smallest_angle_degrees;
@@ -487,6 +489,7 @@ int Reproduce() {
     json.Key("vertices").Value(o.vertices);
     json.Key("sigma").Value(o.sigma);
     json.Key("paper_sigma").Value(x.paper_sigma);
+    json.Key("sigma_per_scale").Value(o.sigma_per_scale);
     json.Key("lm_iterations").Value(o.lm_iterations);
     json.Key("rejected_lm_steps").Value(o.rejected_steps);
     json.Key("smallest_angle_degrees").Value(o.smallest_angle);
