@@ -254,7 +254,7 @@ Mesh MeshFromSpec(const std::string& spec, std::string* name) {
   const std::string kind = spec.substr(0, colon);
   *name = spec.substr(colon + 1);
   if (kind == "generated") {
-    Mesh mesh = HeightField(GaussianBump(0.6, 0.35), 1, 40).mesh;
+    Mesh mesh = HeightField(GaussianBump(0.6, 0.25), 1, 40).mesh;
     for (int v = 0; v < mesh.num_vertices(); ++v) {  // z up → y up, a rotation (orientation kept)
       const Eigen::Vector3d p = mesh.vertex(v);
       mesh.positions[3 * v + 1] = p.z();

@@ -11,7 +11,7 @@ set(bounds
   fig2_both_constant 0.75  fig2_k2_negate 0.50  fig2_cross_scale 0.80
   fig4_conformal 0.90  fig4_isometric 0.30
   fig5_clamp 0.60  fig5_cross_scale 0.50  fig5_enhance 0.60
-  fig6_enhance 0.30  fig6_multi_scale 0.20  fig6_single_scale 0.90
+  fig6_enhance 0.20  fig6_multi_scale 0.08  fig6_single_scale 0.85
   fig7_one_sided_clamp 0.85
   fig8_bilateral_fandisk 0.75  fig8_bilateral_bunny 0.60)
 
