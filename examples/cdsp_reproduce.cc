@@ -2,11 +2,14 @@
 //
 //   cdsp_reproduce --out=DIR [--only=NAME,...] [--reduced] [--list] [solver flags]
 //
-// Each experiment edits a mesh's curvatures, rebuilds the surface and
-// measures σ with the library's score on the result. For each it writes the
-// result mesh, before and after renders (same view) and the mean-curvature
-// plots original / target / achieved; DIR/summary.json collects σ (ours and
-// the paper's), the parameters and the times, and a table is printed.
+// Each experiment edits a mesh's curvatures (at one scale or two), rebuilds
+// the surface and measures σ with the library's score on the result. For
+// each it writes the result mesh, renders before and after in one view, the
+// mean-curvature plots original / target / achieved, and all of them in one
+// row (NAME_strip.png); Figure 7 adds a κ2 histogram, Figure 8 the noisy
+// input, OpenMesh's Laplacian and Taubin smoothing and their errors against
+// the clean mesh. DIR/summary.json collects σ (ours and the paper's), the
+// solve's figures and the times, and a table is printed at the end.
 // --reduced runs every experiment on a small mesh with few iterations (the
 // test of this program); docs/reproduction.md shows a full run.
 #include <gflags/gflags.h>
