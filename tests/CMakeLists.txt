@@ -31,13 +31,14 @@ set(suites
   shape_energy_test.cc
   topology_regions_test.cc)
 if(CDSP_BUILD_EXAMPLES)
-  list(APPEND suites programs_test.cc robustness_test.cc)
+  list(APPEND suites denoising_comparison_test.cc programs_test.cc robustness_test.cc)
 endif()
 add_executable(cdsp_tests ${suites})
 cdsp_openmesh_sources(real_meshes_test.cc mesh_statistics_test.cc curvature_real_meshes_test.cc)
 target_link_libraries(cdsp_tests PRIVATE
   cdsp::cdsp cdsp_test_support GTest::gtest_main cdsp_warnings)
 if(CDSP_BUILD_EXAMPLES)
+  target_link_libraries(cdsp_tests PRIVATE cdsp_denoising_comparison)
   target_compile_definitions(cdsp_tests PRIVATE
     CDSP_CHECK="$<TARGET_FILE:cdsp_check>"
     CDSP_CURVATURE="$<TARGET_FILE:cdsp_curvature>"
