@@ -70,18 +70,16 @@ RgbImage RenderMesh(const Mesh& mesh, const std::vector<std::array<std::uint8_t,
   if (options.width < 1 || options.height < 1 || options.width > 16384 || options.height > 16384) {
     throw InvalidInputError("render: the image size must be between 1 and 16384 pixels a side");
   }
-  // View: centre the bounding box (or the frame), turn, scale the bounding
-  // sphere to fit.
-  Eigen::Vector3d center = Eigen::Vector3d::Zero();
-  double radius = 1;
-  if (options.frame_radius > 0) {
-    center = Eigen::Vector3d(options.frame_center[0], options.frame_center[1], options.frame_center[2]);
-    radius = options.frame_radius;
-  } else if (!mesh.faces.empty()) {
-    const Eigen::AlignedBox3d box = FaceBoundingBox(mesh);
-    center = box.center();
-    radius = std::max(0.5 * box.diagonal().norm(), 1e-300);
+  // View: centre the frame (by default the mesh's bounding box), turn,
+  // scale the frame's sphere to fit. A mesh without faces shows nothing.
+  RenderOptions frame = options;
+  if (frame.frame_radius <= 0) {
+    frame.frame_center = {0, 0, 0};
+    frame.frame_radius = 1;
+    FrameMeshes({&mesh}, frame);
   }
+  const Eigen::Vector3d center(frame.frame_center[0], frame.frame_center[1], frame.frame_center[2]);
+  const double radius = frame.frame_radius;
   const Eigen::Matrix3d turn =
       (Eigen::AngleAxisd(options.elevation_degrees * kPi / 180, Eigen::Vector3d::UnitX()) *
        Eigen::AngleAxisd(options.azimuth_degrees * kPi / 180, Eigen::Vector3d::UnitY()))
