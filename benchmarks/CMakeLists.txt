@@ -9,7 +9,6 @@ function(cdsp_add_benchmark name)
   add_executable(${name} ${name}.cc)
   target_link_libraries(${name} PRIVATE cdsp::cdsp benchmark::benchmark cdsp_warnings)
   target_compile_definitions(${name} PRIVATE
-    CDSP_SHARED_MESH_DIR="${CDSP_SHARED_MESH_DIR}"
     CDSP_CGAL_MESH_DIR="${CDSP_CGAL_MESH_DIR}")
 endfunction()
 
@@ -28,7 +27,6 @@ if(TARGET cdsp_solver_flags)
   target_link_libraries(cdsp_bench PRIVATE
     cdsp_solver_flags CHOLMOD::CHOLMOD glog::glog nlohmann_json::nlohmann_json cdsp_warnings)
   target_compile_definitions(cdsp_bench PRIVATE
-    CDSP_SHARED_MESH_DIR="${CDSP_SHARED_MESH_DIR}"
     CDSP_CGAL_MESH_DIR="${CDSP_CGAL_MESH_DIR}")
   cdsp_openmesh_sources(cdsp_bench.cc)
   if(CDSP_BUILD_TESTS)

@@ -39,8 +39,7 @@
 #include "io/curvature_plots.h"
 #include "io/file_access.h"
 #include "io/mesh_io.h"
-#include "io/openmesh_conversion.h"  // before the subdivider, which needs its types
-#include <OpenMesh/Tools/Subdivider/Uniform/Sqrt3T.hh>
+#include "io/openmesh_conversion.h"
 #include "examples/solver_flags.h"
 #include "solver/reconstruction.h"
 
@@ -105,18 +104,8 @@ CaseInput PercentileClamp(Mesh mesh) {
   return p;
 }
 
-Mesh Sqrt3Subdivided(const Mesh& mesh, int steps) {
-  OpenMeshTriangleMesh om = ToOpenMesh(mesh);
-  OpenMesh::Subdivider::Uniform::Sqrt3T<OpenMeshTriangleMesh> subdivider;
-  subdivider.attach(om);
-  subdivider(static_cast<std::size_t>(steps));
-  subdivider.detach();
-  om.garbage_collection();
-  return FromOpenMesh(om);
-}
-
 std::vector<Case> AllCases() {
-  const std::string cgal = CDSP_CGAL_MESH_DIR, shared = CDSP_SHARED_MESH_DIR;
+  const std::string cgal = CDSP_CGAL_MESH_DIR;
   std::vector<Case> cases;
   cases.push_back({"demo", "bunny00, clamp [-54, 88], base (y < -0.48) fixed: the README's command", [cgal] {
                      CaseInput p;
@@ -150,9 +139,11 @@ std::vector<Case> AllCases() {
   clamp_case("bunny00", cgal + "/bunny00.off");
   clamp_case("armadillo", cgal + "/armadillo.off");
   clamp_case("refined_elephant", cgal + "/refined_elephant.off");
-  clamp_case("igea", shared + "/igea.ply");
+  cases.push_back({"refined_elephant_sqrt3", "refined_elephant after one √3 subdivision (133k vertices), clamp to "
+                   "[p5(κ2), p95(κ1)]",
+                   [cgal] { return PercentileClamp(Sqrt3Subdivide(ReadMesh(cgal + "/refined_elephant.off"), 1)); }});
   cases.push_back({"bunny00_sqrt3x2", "bunny00 after two √3 subdivisions, clamp to [p5(κ2), p95(κ1)]", [cgal] {
-                     return PercentileClamp(Sqrt3Subdivided(ReadMesh(cgal + "/bunny00.off"), 2));
+                     return PercentileClamp(Sqrt3Subdivide(ReadMesh(cgal + "/bunny00.off"), 2));
                    }});
   return cases;
 }

@@ -16,7 +16,24 @@ namespace cdsp {
 namespace {
 
 const std::string kBunny00 = std::string(CDSP_CGAL_MESH_DIR) + "/bunny00.off";
-const std::string kIgea = std::string(CDSP_SHARED_MESH_DIR) + "/igea.ply";
+
+// The large mesh: libcgal-demo's refined_elephant after one √3 subdivision
+// (133,388 vertices), written once as binary PLY into a temporary file
+// removed at exit.
+class LargePly {
+ public:
+  LargePly() : path_("/tmp/cdsp-benchmark-large-" + std::to_string(::getpid()) + ".ply") {
+    WriteOptions binary;
+    binary.binary = true;
+    WriteMesh(path_, Sqrt3Subdivide(ReadMesh(std::string(CDSP_CGAL_MESH_DIR) + "/refined_elephant.off"), 1), binary);
+  }
+  ~LargePly() { ::unlink(path_.c_str()); }
+  const std::string& path() const { return path_; }
+
+ private:
+  std::string path_;
+};
+const LargePly kLarge;
 
 void BM_ReadMeshCdsp(benchmark::State& state, const std::string& path) {
   for (auto _ : state) benchmark::DoNotOptimize(ReadMesh(path));
@@ -51,15 +68,15 @@ BENCHMARK_CAPTURE(BM_ReadMeshCdsp, bunny00_off, kBunny00)
     ->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ReadMeshOpenMesh, bunny00_off, kBunny00)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ReadMeshCdsp, igea_ply, kIgea)
+BENCHMARK_CAPTURE(BM_ReadMeshCdsp, large_ply, kLarge.path())
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ReadMeshOpenMesh, igea_ply, kIgea)
+BENCHMARK_CAPTURE(BM_ReadMeshOpenMesh, large_ply, kLarge.path())
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_ValidateMesh, igea_ply, kIgea)
+BENCHMARK_CAPTURE(BM_ValidateMesh, large_ply, kLarge.path())
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_WriteMesh, igea_ascii_ply, kIgea, ".ply", false)
+BENCHMARK_CAPTURE(BM_WriteMesh, large_ascii_ply, kLarge.path(), ".ply", false)
     ->Unit(benchmark::kMillisecond);
-BENCHMARK_CAPTURE(BM_WriteMesh, igea_binary_ply, kIgea, ".ply", true)
+BENCHMARK_CAPTURE(BM_WriteMesh, large_binary_ply, kLarge.path(), ".ply", true)
     ->Unit(benchmark::kMillisecond);
 
 }  // namespace

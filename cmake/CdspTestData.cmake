@@ -1,12 +1,12 @@
-# Test and benchmark meshes.
+# Test and benchmark meshes: every one comes with the project or its set-up.
 #
-# CDSP_SHARED_MESH_DIR: the meshes that sit beside the repository in
-#   ../shared/data/meshes (read in place, never copied).
 # CDSP_CGAL_MESH_DIR: the meshes of Debian's libcgal-demo (bunny00.off,
-#   fandisk.off, armadillo.off, ...), unpacked once from its data archive
-#   into the build tree.
-set(CDSP_SHARED_MESH_DIR "${PROJECT_SOURCE_DIR}/../shared/data/meshes"
-  CACHE PATH "Folder of the shared test meshes")
+#   fandisk.off, cow.off, refined_elephant.off, ...), unpacked once from its
+#   data archive into the build tree.
+# CDSP_FIXTURE_MESH_DIR: the small meshes the project writes itself
+#   (tests/meshes/, see its README).
+# Shapes with exact answers are generated in code (procedural_shapes.h).
+set(CDSP_FIXTURE_MESH_DIR "${PROJECT_SOURCE_DIR}/tests/meshes")
 set(CDSP_CGAL_DATA_ARCHIVE "/usr/share/doc/libcgal-dev/data.tar.gz"
   CACHE FILEPATH "libcgal-demo's data archive")
 set(CDSP_CGAL_MESH_DIR "${PROJECT_BINARY_DIR}/data/cgal/meshes")
@@ -23,11 +23,7 @@ if(NOT EXISTS "${CDSP_CGAL_MESH_DIR}/bunny00.off")
     file(REMOVE_RECURSE "${staging}")
   else()
     message(WARNING "${CDSP_CGAL_DATA_ARCHIVE} is missing (Debian package "
-      "libcgal-demo): the tests and benchmarks that read its meshes will fail. "
-      "Run scripts/setup.sh.")
+      "libcgal-demo): the tests, benchmarks and cdsp_reproduce runs that read "
+      "its meshes will fail. scripts/setup.sh installs it and configures again.")
   endif()
-endif()
-if(NOT EXISTS "${CDSP_SHARED_MESH_DIR}/bunny_3k.off")
-  message(WARNING "No shared meshes in ${CDSP_SHARED_MESH_DIR}: the tests "
-    "that read them will fail. Set CDSP_SHARED_MESH_DIR.")
 endif()

@@ -76,4 +76,10 @@ CurvatureField ComputeCurvatureField(const Mesh& mesh,
   return field;
 }
 
+std::vector<double> MeanCurvatures(const std::vector<double>& k1, const std::vector<double>& k2) {
+  std::vector<double> h(k1.size());
+  for (std::size_t v = 0; v < h.size(); ++v) h[v] = 0.5 * (k1[v] + k2[v]);
+  return h;
+}
+
 }  // namespace cdsp

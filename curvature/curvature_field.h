@@ -39,6 +39,9 @@ CurvatureField ComputeCurvatureField(const Mesh& mesh,
                                      const MeshTopology& topology,
                                      const RegionSet& regions);
 
+/// H = (κ1 + κ2) / 2 at every vertex, of a field's or targets' curvatures.
+std::vector<double> MeanCurvatures(const std::vector<double>& k1, const std::vector<double>& k2);
+
 }  // namespace cdsp
 
 #endif  // CDSP_CURVATURE_CURVATURE_FIELD_H_

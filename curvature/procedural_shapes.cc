@@ -4,8 +4,10 @@
 #include <Eigen/Geometry>
 #include <cmath>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <unordered_map>
+#include <utility>
 
 #include "curvature/errors.h"
 
@@ -89,6 +91,43 @@ ShapeWithCurvature Icosphere(int subdivisions, double radius) {
   return shape;
 }
 
+ShapeWithCurvature Hemisphere(int rings, double radius) {
+  Require(rings >= 1 && rings <= 2000,
+          "Hemisphere: rings must be in [1, 2000], got " + std::to_string(rings));
+  Require(radius > 0, "Hemisphere: radius must be positive");
+  ShapeWithCurvature shape;
+  auto add = [&](double polar, double azimuth) {
+    const Eigen::Vector3d p(std::sin(polar) * std::cos(azimuth),
+                            std::sin(polar) * std::sin(azimuth), std::cos(polar));
+    AddVertex(shape, radius * p, 1 / radius, 1 / radius,
+              Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
+  };
+  add(0, 0);
+  for (int i = 1; i <= rings; ++i)
+    for (int k = 0; k < 6 * i; ++k) add(0.5 * kPi * i / rings, 2 * kPi * k / (6 * i));
+  // Ring i starts at vertex 1 + 3i(i − 1).
+  auto at = [](int ring, int k) {
+    return ring == 0 ? 0 : 1 + 3 * ring * (ring - 1) + k % (6 * ring);
+  };
+  for (int k = 0; k < 6; ++k) shape.mesh.faces.push_back({0, at(1, k), at(1, k + 1)});
+  // Between ring i (inner, n_a vertices) and ring i + 1 (n_b), walk both
+  // by azimuth and close a triangle on whichever vertex comes next; seen
+  // from outside, azimuth runs counter-clockwise, so the faces face out.
+  for (int i = 1; i < rings; ++i) {
+    const int n_a = 6 * i, n_b = 6 * (i + 1);
+    for (int a = 0, b = 0; a < n_a || b < n_b;) {
+      if (b < n_b && (a == n_a || (b + 1) * n_a <= (a + 1) * n_b)) {
+        shape.mesh.faces.push_back({at(i, a), at(i + 1, b), at(i + 1, b + 1)});
+        ++b;
+      } else {
+        shape.mesh.faces.push_back({at(i, a), at(i + 1, b), at(i, a + 1)});
+        ++a;
+      }
+    }
+  }
+  return shape;
+}
+
 ShapeWithCurvature Torus(double major_radius, double minor_radius,
                          int major_segments, int minor_segments) {
   Require(minor_radius > 0 && major_radius > minor_radius,
@@ -147,25 +186,55 @@ ShapeWithCurvature OpenCylinder(double radius, double height, int around,
   return shape;
 }
 
-HeightFunction GaussianBump(double height, double width) {
+HeightFunction GaussianBump(double height, double width, const Eigen::Vector2d& center) {
   Require(width > 0, "GaussianBump: width must be positive");
   const double s2 = width * width;
-  HeightFunction f;
-  f.value = [=](double x, double y) {
-    return height * std::exp(-(x * x + y * y) / (2 * s2));
+  auto bump = [=](double x, double y) {
+    const Eigen::Vector2d d = Eigen::Vector2d(x, y) - center;
+    return std::make_pair(d, height * std::exp(-d.squaredNorm() / (2 * s2)));
   };
+  HeightFunction f;
+  f.value = [=](double x, double y) { return bump(x, y).second; };
   f.gradient = [=](double x, double y) {
-    const double g = height * std::exp(-(x * x + y * y) / (2 * s2));
-    return Eigen::Vector2d(-g * x / s2, -g * y / s2);
+    const auto [d, g] = bump(x, y);
+    return Eigen::Vector2d(-g * d / s2);
   };
   f.hessian = [=](double x, double y) {
-    const double g = height * std::exp(-(x * x + y * y) / (2 * s2));
-    Eigen::Matrix2d h;
-    h << x * x / (s2 * s2) - 1 / s2, x * y / (s2 * s2), x * y / (s2 * s2),
-        y * y / (s2 * s2) - 1 / s2;
-    return Eigen::Matrix2d(g * h);
+    const auto [d, g] = bump(x, y);
+    return Eigen::Matrix2d(g * (d * d.transpose() / (s2 * s2) - Eigen::Matrix2d::Identity() / s2));
   };
   return f;
+}
+
+HeightFunction SumOf(std::vector<HeightFunction> terms) {
+  auto shared = std::make_shared<const std::vector<HeightFunction>>(std::move(terms));
+  HeightFunction f;
+  f.value = [shared](double x, double y) {
+    double sum = 0;
+    for (const HeightFunction& t : *shared) sum += t.value(x, y);
+    return sum;
+  };
+  f.gradient = [shared](double x, double y) {
+    Eigen::Vector2d sum = Eigen::Vector2d::Zero();
+    for (const HeightFunction& t : *shared) sum += t.gradient(x, y);
+    return sum;
+  };
+  f.hessian = [shared](double x, double y) {
+    Eigen::Matrix2d sum = Eigen::Matrix2d::Zero();
+    for (const HeightFunction& t : *shared) sum += t.hessian(x, y);
+    return sum;
+  };
+  return f;
+}
+
+HeightFunction MountainRange() {
+  std::vector<HeightFunction> terms = {GaussianBump(0.6, 0.22, {0.1, -0.05}), GaussianBump(0.3, 0.15, {-0.5, 0.45}),
+                                       GaussianBump(0.25, 0.12, {0.55, 0.55}), GaussianBump(0.12, 0.3, {-0.45, -0.5})};
+  // Knolls on the flanks: small features for edits to work on.
+  const double knolls[][2] = {{-0.2, -0.35}, {0.35, -0.3}, {0.4, 0.15}, {-0.15, 0.3},
+                              {-0.6, -0.05}, {0.7, -0.6}, {0.05, 0.65}, {-0.75, 0.75}};
+  for (const auto& c : knolls) terms.push_back(GaussianBump(0.04, 0.06, {c[0], c[1]}));
+  return SumOf(std::move(terms));
 }
 
 ShapeWithCurvature HeightField(const HeightFunction& f, double half_extent,

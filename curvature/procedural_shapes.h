@@ -30,6 +30,14 @@ struct ShapeWithCurvature {
 /// 40,962 (6), 163,842 (7). κ1 = κ2 = 1/radius, umbilic everywhere.
 ShapeWithCurvature Icosphere(int subdivisions, double radius);
 
+/// Upper half (z ≥ 0) of the sphere of `radius` centred at the origin, an
+/// open surface with one boundary loop on z = 0: the pole and `rings`
+/// rings of constant polar angle, ring i (1…rings) at angle (π/2)·i/rings
+/// with 6i vertices, neighbouring rings joined by triangles of nearly equal
+/// shape. 1 + 3·rings·(rings + 1) vertices and 6·rings² faces: 1,801 and
+/// 3,456 for 24 rings. κ1 = κ2 = 1/radius, umbilic everywhere.
+ShapeWithCurvature Hemisphere(int rings, double radius);
+
 /// Torus around the z axis: the circle of `minor_radius` in the xz-plane
 /// centred at (major_radius, 0, 0), swept around z. The grid has
 /// `major_segments` × `minor_segments` vertices. At minor angle v,
@@ -52,8 +60,18 @@ struct HeightFunction {
   std::function<Eigen::Matrix2d(double, double)> hessian;
 };
 
-/// f(x, y) = height · exp(−(x² + y²) / (2 width²)).
-HeightFunction GaussianBump(double height, double width);
+/// f(x, y) = height · exp(−((x − c_x)² + (y − c_y)²) / (2 width²)), c the
+/// bump's `center`.
+HeightFunction GaussianBump(double height, double width,
+                            const Eigen::Vector2d& center = Eigen::Vector2d::Zero());
+
+/// The sum of several height functions (values and derivatives add).
+HeightFunction SumOf(std::vector<HeightFunction> terms);
+
+/// A mountain for terrain experiments over [−1, 1]²: a main peak of height
+/// about 0.6 at (0.1, −0.05) (the highest point), two lower summits, a
+/// broad shoulder and eight small knolls on the flanks, all Gaussian bumps.
+HeightFunction MountainRange();
 
 /// The graph of `f` over the square [−half_extent, half_extent]², sampled
 /// on a regular grid of (resolution + 1)² vertices, each grid square split

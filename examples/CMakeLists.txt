@@ -58,5 +58,4 @@ target_link_libraries(embed_in_problem PRIVATE cdsp::blas cdsp::io cdsp::solver 
 cdsp_add_program(cdsp_reproduce)
 target_link_libraries(cdsp_reproduce PRIVATE cdsp_edit_description cdsp_denoising_comparison cdsp_solver_flags)
 target_compile_definitions(cdsp_reproduce PRIVATE
-  CDSP_SHARED_MESH_DIR="${CDSP_SHARED_MESH_DIR}"
   CDSP_CGAL_MESH_DIR="${CDSP_CGAL_MESH_DIR}")

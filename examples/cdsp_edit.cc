@@ -33,6 +33,7 @@
 #include "examples/program_support.h"
 #include "examples/solver_flags.h"
 #include "io/curvature_plots.h"
+#include "io/edit_figure.h"
 #include "io/file_access.h"
 #include "io/image.h"
 #include "io/io_errors.h"
@@ -44,7 +45,11 @@
 DEFINE_string(input, "", "Mesh to edit (.obj, .off, .ply, .stl).");
 DEFINE_string(output, "", "Where to write the result (format by extension; not the input).");
 DEFINE_string(report, "", "JSON report to write (optional).");
-DEFINE_string(plots, "", "Folder for curvature plots of the original, target and result (optional).");
+DEFINE_string(plots, "", "Folder for pictures (optional): renders before and after, the mean curvature of the "
+              "original, target and result (PNG and colored PLY), and NAME_strip.png with all of them.");
+DEFINE_double(plot_azimuth, 0, "--plots view: turn about the vertical (y) axis, degrees.");
+DEFINE_double(plot_elevation, 0, "--plots view: then turn about the horizontal (x) axis, degrees.");
+DEFINE_int32(plot_size, 320, "--plots: side of each picture in NAME_strip.png, in pixels.");
 DEFINE_string(op, "", "The edit: scale, set, negate, clamp, enhance, cross_scale, bilateral, laplacian.");
 DEFINE_string(spec, "", "A JSON file of targets at several scales and edits in several regions (instead of --op; see docs/solver.md).");
 DEFINE_string(which, "both", "Curvature the edit changes: k1, k2 or both.");
@@ -233,34 +238,35 @@ std::vector<bool> FixedVertices(const Mesh& mesh, const MeshTopology& topology) 
   return fixed;
 }
 
-// The plots of the paper's Figure 5: original, target and achieved mean
-// curvature with one color range.
+// The paper's Figure 5: the input and the result, the mean curvature of
+// the original, the targets and the result on one color scale (PLY and
+// PNG each), and all of them in one labeled strip.
 void AddPlots(const Mesh& original, const Mesh& result, const CurvatureField& before,
-              const TargetField& targets, const CurvatureField& after, std::vector<FileContent>& files) {
-  auto mean = [](const std::vector<double>& k1, const std::vector<double>& k2) {
-    std::vector<double> h(k1.size());
-    for (std::size_t v = 0; v < k1.size(); ++v) h[v] = 0.5 * (k1[v] + k2[v]);
-    return h;
-  };
-  const std::vector<double> fields[3] = {mean(before.k1, before.k2), mean(targets.k1, targets.k2),
-                                         mean(after.k1, after.k2)};
-  std::vector<double> magnitudes;
-  for (double h : fields[0]) magnitudes.push_back(std::abs(h));
-  double range = Percentile(magnitudes, 95);
-  if (!(range > 0)) range = 1;
-  const char* names[3] = {"original", "target", "achieved"};
+              const TargetField& targets, const CurvatureField& after, const std::string& title,
+              std::vector<FileContent>& files) {
+  const std::vector<FigurePanel> panels =
+      EditPanels(original, result, MeanCurvatures(before.k1, before.k2), MeanCurvatures(targets.k1, targets.k2),
+                 MeanCurvatures(after.k1, after.k2));
+  FigureOptions options;
+  options.view.azimuth_degrees = FLAGS_plot_azimuth;
+  options.view.elevation_degrees = FLAGS_plot_elevation;
+  options.panel_size = FLAGS_plot_size;
+  options.field_half_range = FieldRange(panels[2].field);
+  options.title = title;
+  const Figure figure = RenderFigure(panels, options);
   WriteOptions binary;
   binary.binary = true;
   const std::string stem = FLAGS_plots + "/" + program::FileStem(FLAGS_input) + "_";
-  for (int k = 0; k < 3; ++k) {
-    const Mesh& shape = k == 2 ? result : original;
+  for (std::size_t k = 0; k < panels.size(); ++k) {
+    files.push_back({stem + panels[k].name + ".png", EncodePng(figure.pictures[k])});
+    if (panels[k].field.empty()) continue;
     VertexAttributes attributes;
-    attributes.colors = DivergingColors(fields[k], range);
-    attributes.scalars = {{"H", fields[k]}};
-    files.push_back({stem + names[k] + ".ply",
-                     MeshFileContent(stem + names[k] + ".ply", shape, binary, &attributes)});
-    files.push_back({stem + names[k] + ".png", EncodePng(RenderMesh(shape, attributes.colors))});
+    attributes.colors = DivergingColors(panels[k].field, options.field_half_range);
+    attributes.scalars = {{"H", panels[k].field}};
+    files.push_back({stem + panels[k].name + ".ply",
+                     MeshFileContent(stem + panels[k].name + ".ply", *panels[k].mesh, binary, &attributes)});
   }
+  files.push_back({stem + "strip.png", EncodePng(figure.strip)});
 }
 
 int Edit() {
@@ -361,8 +367,11 @@ int Edit() {
   if (!FLAGS_plots.empty()) {
     // The first scale's targets, measured at that scale.
     const RegionSet plot_regions = BuildRegions(mesh, topology, targets[0].radius);
+    char title[256];
+    std::snprintf(title, sizeof title, "%s: %s, σ %.3f", program::FileStem(FLAGS_input).c_str(), op.c_str(),
+                  r.sigma);
     AddPlots(mesh, result.mesh, ComputeCurvatureField(mesh, topology, plot_regions), targets[0],
-             ComputeCurvatureField(result.mesh, topology, plot_regions), files);
+             ComputeCurvatureField(result.mesh, topology, plot_regions), title, files);
   }
   if (!FLAGS_report.empty()) {
     JsonWriter json;

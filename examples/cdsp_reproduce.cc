@@ -34,6 +34,7 @@
 #include "examples/program_support.h"
 #include "examples/solver_flags.h"
 #include "io/curvature_plots.h"
+#include "io/edit_figure.h"
 #include "io/file_access.h"
 #include "io/image.h"
 #include "io/json_writer.h"
@@ -46,10 +47,9 @@ DEFINE_string(out, "", "Folder for the results (must exist).");
 DEFINE_string(only, "", "Run only these experiments (comma-separated names; see --list).");
 DEFINE_bool(reduced, false, "Small meshes and few iterations: checks that every experiment runs.");
 DEFINE_double(noise, 0.1, "Figure 8: the noise's standard deviation, in mean edge lengths.");
-DEFINE_int32(strip_size, 120, "Side of each picture in NAME_strip.png (every render and plot in a row), in pixels.");
+DEFINE_int32(strip_size, 320, "Side of each picture in NAME_strip.png (every render and plot in a row), in pixels.");
 DEFINE_bool(list, false, "List the experiments and exit.");
 DEFINE_string(cgal_meshes, CDSP_CGAL_MESH_DIR, "Folder of the libcgal-demo meshes.");
-DEFINE_string(shared_meshes, CDSP_SHARED_MESH_DIR, "Folder of the shared test meshes.");
 
 namespace cdsp {
 namespace {
@@ -78,6 +78,8 @@ struct Experiment {
   TargetBuilder targets;
   std::optional<MetricTerm> metric;  // the experiment's own, whatever --metric says
   bool k2_histogram = false;         // also NAME_k2_histogram.svg (Figure 7)
+  // Sets the renders' frame where the change is local (none: the whole mesh).
+  std::function<void(const Mesh&, RenderOptions&)> close_up;
   double azimuth = 0, elevation = 0;  // the renders' view (RenderOptions)
   // > 0: a denoising comparison (Figure 8). The mesh gets Gaussian noise
   // along its normals of this many mean edge lengths; the experiment's
@@ -108,7 +110,13 @@ TargetBuilder Simple(const std::string& op, Which which = Which::kBoth) {
 
 // The terrain's "center region": vertices within an eighth of the
 // horizontal extent of the highest vertex (y up), measured across x and z.
-std::vector<bool> PeakDisk(const Mesh& mesh) {
+struct PeakDisk {
+  Eigen::Vector3d peak;
+  double radius;
+  std::vector<bool> inside;
+};
+
+PeakDisk PeakDiskOf(const Mesh& mesh) {
   int peak = 0;
   Eigen::Vector2d low(1e300, 1e300), high(-1e300, -1e300);
   for (int v = 0; v < mesh.num_vertices(); ++v) {
@@ -117,12 +125,18 @@ std::vector<bool> PeakDisk(const Mesh& mesh) {
     low = low.cwiseMin(Eigen::Vector2d(p.x(), p.z()));
     high = high.cwiseMax(Eigen::Vector2d(p.x(), p.z()));
   }
-  const double radius = 0.125 * (high - low).norm();
-  const Eigen::Vector2d center(mesh.vertex(peak).x(), mesh.vertex(peak).z());
-  std::vector<bool> disk(mesh.num_vertices());
+  PeakDisk disk{mesh.vertex(peak), 0.125 * (high - low).norm(), std::vector<bool>(mesh.num_vertices())};
+  const Eigen::Vector2d center(disk.peak.x(), disk.peak.z());
   for (int v = 0; v < mesh.num_vertices(); ++v)
-    disk[v] = (Eigen::Vector2d(mesh.vertex(v).x(), mesh.vertex(v).z()) - center).norm() <= radius;
+    disk.inside[v] = (Eigen::Vector2d(mesh.vertex(v).x(), mesh.vertex(v).z()) - center).norm() <= disk.radius;
   return disk;
+}
+
+// A close-up of the peak's disk (and the flanks just around it).
+void FramePeak(const Mesh& mesh, RenderOptions& view) {
+  const PeakDisk disk = PeakDiskOf(mesh);
+  view.frame_center = {disk.peak.x(), disk.peak.y() - 0.3 * disk.radius, disk.peak.z()};
+  view.frame_radius = 1.5 * disk.radius;
 }
 
 // The area-weighted mean curvature (κ1 + κ2) / 2 of `field` over `where`.
@@ -142,7 +156,7 @@ double MeanCurvatureOver(const CurvatureField& field, const std::vector<bool>& w
 MultiScaleTargets TerrainMultiScale(const Setup& s, double coarse_scale) {
   const CurvatureField coarse =
       ComputeCurvatureField(s.mesh, s.topology, BuildRegions(s.mesh, s.topology, coarse_scale * s.one_ring));
-  const std::vector<bool> disk = PeakDisk(s.mesh);
+  const std::vector<bool> disk = PeakDiskOf(s.mesh).inside;
   TargetField wide = TargetsFromField(coarse, &disk);
   SetCurvature(wide, MeanCurvatureOver(coarse, disk));
   return {TargetsFromField(s.before), wide};
@@ -151,7 +165,7 @@ MultiScaleTargets TerrainMultiScale(const Setup& s, double coarse_scale) {
 // Figure 6 (d): both curvatures in the peak's disk set to their mean there,
 // at the smallest scale only.
 MultiScaleTargets TerrainSingleScale(const Setup& s) {
-  const std::vector<bool> disk = PeakDisk(s.mesh);
+  const std::vector<bool> disk = PeakDiskOf(s.mesh).inside;
   TargetField targets = TargetsFromField(s.before);
   SetCurvature(targets, MeanCurvatureOver(s.before, disk), {Which::kBoth, &disk});
   return {targets};
@@ -160,9 +174,9 @@ MultiScaleTargets TerrainSingleScale(const Setup& s) {
 // The paper gives constants for its models; ours are scaled by 1 / size,
 // size the half-diagonal of the mesh's bounding box (a unit sphere: √3).
 std::vector<Experiment> Experiments() {
-  const std::string blob = "cgal:blobby.off", bunny = "cgal:bunny00.off", small_bunny = "shared:bunny_3k.off";
-  const std::string hemisphere = "shared:hemisphere.off", fandisk = "shared:fandisk.obj";
-  const std::string terrain = "shared:mountain.obj", small_terrain = "generated:terrain";
+  const std::string blob = "cgal:blobby.off", bunny = "cgal:bunny00.off", small_bunny = "cgal:cow.off";
+  const std::string hemisphere = "generated:hemisphere", fandisk = "cgal:fandisk.off";
+  const std::string terrain = "generated:mountain", small_terrain = "generated:small_mountain";
   auto scale = [](double factor, Which which) {
     return AtSmallestScale([=](const Setup&) {
       program::EditDescription e = Op("scale", which);
@@ -245,42 +259,28 @@ std::vector<Experiment> Experiments() {
       x.elevation = 25;
     }
     if (x.mesh == terrain) x.elevation = 35;  // from above the flanks
+    if (x.name == "fig6_multi_scale" || x.name == "fig6_single_scale") x.close_up = FramePeak;
   }
   return list;
 }
 
-// "cgal:NAME" and "shared:NAME" are files in the two mesh folders;
-// "generated:terrain" a small height field with a peak, y up (the reduced
-// stand-in for the terrain).
+// "cgal:NAME" is a file of the libcgal-demo folder; "generated:hemisphere"
+// the unit hemisphere of 24 rings, "generated:mountain" and
+// "generated:small_mountain" the mountain range sampled on grids of 100²
+// and 40² squares, y up.
 Mesh MeshFromSpec(const std::string& spec, std::string* name) {
   const std::size_t colon = spec.find(':');
   const std::string kind = spec.substr(0, colon);
   *name = spec.substr(colon + 1);
-  if (kind == "generated") {
-    Mesh mesh = HeightField(GaussianBump(0.6, 0.25), 1, 40).mesh;
-    for (int v = 0; v < mesh.num_vertices(); ++v) {  // z up → y up, a rotation (orientation kept)
-      const Eigen::Vector3d p = mesh.vertex(v);
-      mesh.positions[3 * v + 1] = p.z();
-      mesh.positions[3 * v + 2] = -p.y();
-    }
-    return mesh;
+  if (kind == "cgal") return ReadMesh(FLAGS_cgal_meshes + "/" + *name);
+  if (*name == "hemisphere") return Hemisphere(24, 1).mesh;
+  Mesh mesh = HeightField(MountainRange(), 1, *name == "mountain" ? 100 : 40).mesh;
+  for (int v = 0; v < mesh.num_vertices(); ++v) {  // z up → y up, a rotation (orientation kept)
+    const Eigen::Vector3d p = mesh.vertex(v);
+    mesh.positions[3 * v + 1] = p.z();
+    mesh.positions[3 * v + 2] = -p.y();
   }
-  return ReadMesh((kind == "cgal" ? FLAGS_cgal_meshes : FLAGS_shared_meshes) + "/" + *name);
-}
-
-// The images in a row (all of one height).
-RgbImage SideBySide(const std::vector<RgbImage>& images) {
-  RgbImage row;
-  row.height = images.empty() ? 0 : images[0].height;
-  for (const RgbImage& image : images) row.width += image.width;
-  row.pixels.resize(3 * static_cast<std::size_t>(row.width) * row.height);
-  int left = 0;
-  for (const RgbImage& image : images) {
-    for (int y = 0; y < row.height; ++y)
-      std::copy_n(image.pixel(0, y), 3 * image.width, &row.pixels[3 * (static_cast<std::size_t>(y) * row.width + left)]);
-    left += image.width;
-  }
-  return row;
+  return mesh;
 }
 
 std::vector<bool> Fixed(const Mesh& mesh, const MeshTopology& topology, Fixing fixing) {
@@ -296,10 +296,10 @@ std::vector<bool> Fixed(const Mesh& mesh, const MeshTopology& topology, Fixing f
   return fixed;
 }
 
-std::vector<double> MeanCurvature(const std::vector<double>& k1, const std::vector<double>& k2) {
-  std::vector<double> h(k1.size());
-  for (std::size_t v = 0; v < h.size(); ++v) h[v] = 0.5 * (k1[v] + k2[v]);
-  return h;
+std::string Fixed3(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", value);
+  return text;
 }
 
 struct Outcome {
@@ -352,18 +352,14 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
     }
   }
   const std::string stem = FLAGS_out + "/" + x.name;
-  const std::vector<double> h[3] = {MeanCurvature(plot_before.k1, plot_before.k2), MeanCurvature(shown.k1, shown.k2),
-                                    MeanCurvature(after.k1, after.k2)};
-  std::vector<double> magnitudes;
-  for (double value : h[0]) magnitudes.push_back(std::abs(value));
-  const double range = std::max(Percentile(magnitudes, 95), 1e-12);
-
-  // Every render of an experiment in one view.
-  std::vector<std::pair<std::string, Mesh>> shapes = {{"before", mesh}, {"after", result.mesh}};
+  std::vector<FigurePanel> panels =
+      EditPanels(mesh, result.mesh, MeanCurvatures(plot_before.k1, plot_before.k2),
+                 MeanCurvatures(shown.k1, shown.k2), MeanCurvatures(after.k1, after.k2));
   Outcome o;
+  Mesh laplacian, taubin;
   if (x.noise > 0) {
-    const Mesh laplacian = program::OpenMeshLaplaceSmoothing(mesh, 10);
-    const Mesh taubin = program::TaubinSmoothing(mesh, topology, 10);
+    laplacian = program::OpenMeshLaplaceSmoothing(mesh, 10);
+    taubin = program::TaubinSmoothing(mesh, topology, 10);
     for (const auto& [method, shape] : {std::pair<const char*, const Mesh*>{"noisy", &mesh},
                                         {"bilateral", &result.mesh},
                                         {"laplacian", &laplacian},
@@ -372,35 +368,22 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
       error.rms_distance /= statistics.edge_length_mean;
       o.errors.emplace_back(method, error);
     }
-    shapes.insert(shapes.begin(), {"clean", original});
-    shapes.emplace_back("laplacian", laplacian);
-    shapes.emplace_back("taubin", taubin);
+    panels[0].label = "noisy";
+    panels[1].label = "bilateral";
+    panels.insert(panels.begin(), {"clean", "clean", &original, {}});
+    panels.insert(panels.begin() + 3, {{"laplacian", "Laplacian", &laplacian, {}}, {"taubin", "Taubin", &taubin, {}}});
   }
-  RenderOptions view;
-  view.width = view.height = 360;
-  view.azimuth_degrees = x.azimuth;
-  view.elevation_degrees = x.elevation;
-  std::vector<const Mesh*> framed;
-  for (const auto& shape : shapes) framed.push_back(&shape.second);
-  FrameMeshes(framed, view);
-  const std::vector<std::array<std::uint8_t, 3>> gray(mesh.num_vertices(), {200, 200, 200});
-  struct Picture {
-    std::string label;
-    const Mesh* shape;
-    std::vector<std::array<std::uint8_t, 3>> colors;
-  };
-  std::vector<Picture> pictures;
-  for (const auto& [label, shape] : shapes) pictures.push_back({label, &shape, gray});
-  const char* names[3] = {"original", "target", "achieved"};
-  for (int k = 0; k < 3; ++k) pictures.push_back({names[k], k == 2 ? &result.mesh : &mesh, DivergingColors(h[k], range)});
-  RenderOptions tile = view;
-  tile.width = tile.height = FLAGS_strip_size;
-  std::vector<RgbImage> tiles;
-  for (const Picture& picture : pictures) {
-    files.push_back({stem + "_" + picture.label + ".png", EncodePng(RenderMesh(*picture.shape, picture.colors, view))});
-    tiles.push_back(RenderMesh(*picture.shape, picture.colors, tile));
-  }
-  files.push_back({stem + "_strip.png", EncodePng(SideBySide(tiles))});
+  FigureOptions figure_options;
+  figure_options.view.width = figure_options.view.height = 360;
+  figure_options.view.azimuth_degrees = x.azimuth;
+  figure_options.view.elevation_degrees = x.elevation;
+  if (x.close_up) x.close_up(mesh, figure_options.view);
+  figure_options.panel_size = FLAGS_strip_size;
+  figure_options.title = x.name + " (" + x.figure + "): " + x.description + ", σ " + Fixed3(result.report.sigma);
+  const Figure figure = RenderFigure(panels, figure_options);
+  for (std::size_t k = 0; k < panels.size(); ++k)
+    files.push_back({stem + "_" + panels[k].name + ".png", EncodePng(figure.pictures[k])});
+  files.push_back({stem + "_strip.png", EncodePng(figure.strip)});
   if (x.k2_histogram) {
     HistogramOptions histogram;
     histogram.log_counts = true;

@@ -1,5 +1,7 @@
 #include "io/openmesh_conversion.h"
 
+#include <OpenMesh/Tools/Subdivider/Uniform/Sqrt3T.hh>
+
 #include <string>
 #include <vector>
 
@@ -66,6 +68,16 @@ Mesh FromOpenMesh(const OpenMeshTriangleMesh& mesh) {
     result.faces.push_back(face);
   }
   return result;
+}
+
+Mesh Sqrt3Subdivide(const Mesh& mesh, int steps) {
+  OpenMeshTriangleMesh refined = ToOpenMesh(mesh);
+  OpenMesh::Subdivider::Uniform::Sqrt3T<OpenMeshTriangleMesh> subdivider;
+  subdivider.attach(refined);
+  subdivider(static_cast<std::size_t>(steps));
+  subdivider.detach();
+  refined.garbage_collection();
+  return FromOpenMesh(refined);
 }
 
 }  // namespace cdsp

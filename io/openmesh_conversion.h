@@ -28,6 +28,12 @@ OpenMeshTriangleMesh ToOpenMesh(const Mesh& mesh);
 /// deleted but not yet garbage-collected are refused (InvalidInputError).
 Mesh FromOpenMesh(const OpenMeshTriangleMesh& mesh);
 
+/// `mesh` refined `steps` times by OpenMesh's √3 subdivision (Kobbelt
+/// 2000): each step triples the faces and smooths the old vertices, so the
+/// refined mesh of a real model is a larger input of the same shape (for
+/// scale tests). Throws as ToOpenMesh does.
+Mesh Sqrt3Subdivide(const Mesh& mesh, int steps);
+
 }  // namespace cdsp
 
 #endif  // CDSP_IO_OPENMESH_CONVERSION_H_

@@ -10,12 +10,13 @@ add_library(cdsp_test_support STATIC test_support.cc test_support.h)
 target_include_directories(cdsp_test_support PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cdsp_test_support PUBLIC GTest::gtest PRIVATE cdsp_warnings)
 target_compile_definitions(cdsp_test_support PRIVATE
-  CDSP_SHARED_MESH_DIR="${CDSP_SHARED_MESH_DIR}"
+  CDSP_FIXTURE_MESH_DIR="${CDSP_FIXTURE_MESH_DIR}"
   CDSP_CGAL_MESH_DIR="${CDSP_CGAL_MESH_DIR}")
 
 set(suites
   curvature_edits_test.cc
   curvature_plots_test.cc
+  edit_figure_test.cc
   curvature_real_meshes_test.cc
   curvature_tensor_test.cc
   discrete_geometry_test.cc
@@ -65,8 +66,8 @@ add_test(NAME package_consumer COMMAND ${CMAKE_COMMAND}
   -DCDSP_BUILD_DIR=${PROJECT_BINARY_DIR}
   -DCONSUMER_SOURCE_DIR=${CMAKE_CURRENT_SOURCE_DIR}/package_consumer
   -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/package_consumer
-  -DTEST_MESH=${CDSP_SHARED_MESH_DIR}/bunny_3k.off
-  -DEMBED_MESH=${CDSP_SHARED_MESH_DIR}/sphere.obj
+  -DTEST_MESH=${CDSP_CGAL_MESH_DIR}/cow.off
+  -DEMBED_MESH=${CDSP_CGAL_MESH_DIR}/sphere966.off
   -DEMBED_EXAMPLE=${PROJECT_SOURCE_DIR}/examples/embed_in_problem.cc
   "-DCONSUMER_CXX_FLAGS=${CMAKE_CXX_FLAGS}"
   "-DCONSUMER_CXX_COMPILER=${CMAKE_CXX_COMPILER}"

@@ -34,7 +34,7 @@ std::vector<double> DihedralAngles(const Mesh& mesh, const MeshTopology& topolog
 }
 
 TEST(CurvatureOnRealMeshes, FandiskPlanesAndSharpEdges) {
-  const Mesh mesh = ReadMesh(testing::SharedMesh("fandisk.obj"));
+  const Mesh mesh = ReadMesh(testing::CgalMesh("fandisk.off"));
   const MeshTopology topology = BuildTopology(mesh);
   const CurvatureField field = ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, 0));
   const std::vector<double> beta = DihedralAngles(mesh, topology);
@@ -104,17 +104,18 @@ TEST(CurvatureOnRealMeshes, Bunny00IntegralIdentityAndSign) {
   EXPECT_GT(edges, 0);
 }
 
-TEST(CurvatureOnRealMeshes, MultiScaleTargetsOnTheMountain) {
+TEST(CurvatureOnRealMeshes, MultiScaleTargetsOnATerrain) {
   // Keep the fine curvature everywhere; set the coarse curvature of a disk
-  // around the peak (the paper's Figure 6b).
-  const Mesh mesh = ReadMesh(testing::SharedMesh("mountain.obj"));
+  // around the highest peak (the paper's Figure 6b). three_peaks is a
+  // terrain with z up.
+  const Mesh mesh = ReadMesh(testing::CgalMesh("three_peaks.off"));
   const MeshTopology topology = BuildTopology(mesh);
   const double rho = AverageOneRingRadius(mesh, topology);
   const CurvatureField fine = ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, 0));
   const CurvatureField coarse = ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, 4 * rho));
   int peak = 0;
   for (int v = 1; v < mesh.num_vertices(); ++v)
-    if (mesh.vertex(v).y() > mesh.vertex(peak).y()) peak = v;
+    if (mesh.vertex(v).z() > mesh.vertex(peak).z()) peak = v;
   const std::vector<bool> disk = SelectBall(mesh, mesh.vertex(peak), 20 * rho);
   MultiScaleTargets targets = {TargetsFromField(fine), TargetsFromField(coarse, &disk)};
   SetCurvature(targets[1], 0);
@@ -136,7 +137,7 @@ TEST(CurvatureOnRealMeshes, MultiScaleTargetsOnTheMountain) {
 TEST(CurvatureOnRealMeshes, PlotPlyOpensInOpenMeshWithColors) {
   // A common viewer library reads the plot cdsp_curvature writes (binary
   // PLY, double coordinates, uchar colors, extra double properties).
-  const Mesh mesh = ReadMesh(testing::SharedMesh("bunny_3k.off"));
+  const Mesh mesh = ReadMesh(testing::CgalMesh("cow.off"));
   const MeshTopology topology = BuildTopology(mesh);
   const CurvatureField field = ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, 0));
   std::vector<double> mean(field.size());
@@ -153,7 +154,7 @@ TEST(CurvatureOnRealMeshes, PlotPlyOpensInOpenMeshWithColors) {
   OpenMesh::IO::Options options = OpenMesh::IO::Options::VertexColor;
   ASSERT_TRUE(OpenMesh::IO::read_mesh(viewer, folder.File("plot.ply"), options));
   ASSERT_TRUE(options.check(OpenMesh::IO::Options::VertexColor));
-  ASSERT_EQ(viewer.n_vertices(), 3485u);
+  ASSERT_EQ(viewer.n_vertices(), 2904u);
   for (int v = 0; v < mesh.num_vertices(); v += 97) {
     const auto color = viewer.color(OpenMesh::VertexHandle(v));
     EXPECT_EQ(color[0], attributes.colors[v][0]);

@@ -332,8 +332,8 @@ TEST(CurvatureTensorDerivative, ProceduralShapes) {
 }
 
 TEST(CurvatureTensorDerivative, RealMeshes) {
-  for (const char* name : {"bunny_3k.off", "fandisk.obj"}) {
-    Mesh mesh = ReadMesh(testing::SharedMesh(name));
+  for (const char* name : {"cow.off", "fandisk.off"}) {
+    Mesh mesh = ReadMesh(testing::CgalMesh(name));
     const double rho = Perturbed(mesh, 0.02, 7);
     for (double scale : {0.0, 2.0, 4.0}) ExpectDerivativeMatches(mesh, scale * rho, 30, name);
   }

@@ -236,16 +236,22 @@ TEST(MeshIo, BigEndianPlyWithExtraProperties) {
   EXPECT_EQ(attributes.scalars[0].values, (std::vector<double>{0, 10, 20}));
 }
 
-TEST(MeshIo, ReadsTheOriginalStanfordPly) {
+TEST(MeshIo, ReadsScannerPropertiesAsScalars) {
+  // A PLY laid out as range scanners write it (x y z confidence intensity,
+  // as the Stanford scans are), with holes and isolated vertices.
   VertexAttributes attributes;
   const Mesh mesh =
-      ReadMesh(testing::SharedMesh("bun_zipper.ply"), {}, &attributes);
-  EXPECT_EQ(mesh.num_vertices(), 35947);
-  EXPECT_EQ(mesh.num_faces(), 69451);
+      ReadMesh(testing::FixtureMesh("holes_and_isolated.ply"), {}, &attributes);
+  EXPECT_EQ(mesh.num_vertices(), 165);
+  EXPECT_EQ(mesh.num_faces(), 310);
   ASSERT_EQ(attributes.scalars.size(), 2u);
   EXPECT_EQ(attributes.scalars[0].name, "confidence");
   EXPECT_EQ(attributes.scalars[1].name, "intensity");
-  EXPECT_EQ(attributes.scalars[1].values.size(), 35947u);
+  ASSERT_EQ(attributes.scalars[1].values.size(), 165u);
+  // Row i holds confidence 1 − 0.001 i and intensity 0.5 + 0.002 i.
+  EXPECT_NEAR(attributes.scalars[0].values[164], 0.836, 1e-6);
+  EXPECT_NEAR(attributes.scalars[1].values[164], 0.828, 1e-6);
+  EXPECT_NEAR(mesh.positions[3 * 162], 1.5, 1e-12);
 }
 
 // ---------------------------------------------------------------------------

@@ -54,6 +54,33 @@ TEST(Icosphere, CountsRadiusAndCurvature) {
   EXPECT_GT(volume, 0.999 * 4 * kPi / 3);
 }
 
+TEST(Hemisphere, CountsBoundaryOrientationAndShape) {
+  for (int rings : {1, 2, 24}) {
+    SCOPED_TRACE(rings);
+    const ShapeWithCurvature shape = Hemisphere(rings, 2);
+    ASSERT_EQ(shape.mesh.num_vertices(), 1 + 3 * rings * (rings + 1));
+    EXPECT_EQ(shape.mesh.num_faces(), 6 * rings * rings);
+    EXPECT_TRUE(ValidateMesh(shape.mesh).ok());
+    const MeshStatistics stats = ComputeMeshStatistics(shape.mesh);
+    EXPECT_EQ(stats.boundary_loops, 1);
+    EXPECT_EQ(stats.boundary_edges, 6 * rings);
+    EXPECT_EQ(stats.genus, 0);
+    EXPECT_GT(stats.min_angle_degrees, 25);
+    for (int v = 0; v < shape.mesh.num_vertices(); ++v) {
+      EXPECT_NEAR(shape.mesh.vertex(v).norm(), 2, 1e-12);
+      EXPECT_GE(shape.mesh.vertex(v).z(), -1e-12);
+      EXPECT_EQ(shape.k1[v], 0.5);
+      EXPECT_EQ(shape.k2[v], 0.5);
+    }
+    for (const auto& f : shape.mesh.faces) {  // outward: along the centroid
+      const Eigen::Vector3d a = shape.mesh.vertex(f[0]), b = shape.mesh.vertex(f[1]), c = shape.mesh.vertex(f[2]);
+      EXPECT_GT((b - a).cross(c - a).dot(a + b + c), 0);
+    }
+  }
+  EXPECT_THROW(Hemisphere(0, 1), InvalidInputError);
+  EXPECT_THROW(Hemisphere(4, 0), InvalidInputError);
+}
+
 TEST(Torus, TopologyAndCurvature) {
   const double R = 3, r = 1;
   const ShapeWithCurvature shape = Torus(R, r, 48, 24);
@@ -105,6 +132,31 @@ TEST(OpenCylinder, TopologyCurvatureAndDirections) {
   const Eigen::Vector3d n =
       (shape.mesh.vertex(f[1]) - a).cross(shape.mesh.vertex(f[2]) - a);
   EXPECT_GT(n.dot(Eigen::Vector3d(a.x(), a.y(), 0)), 0);
+}
+
+TEST(HeightFunction, MountainRangeDerivativesAndPeak) {
+  // The sum's gradient and Hessian against central differences of its
+  // value and gradient, and the main peak as the highest grid point.
+  const HeightFunction f = MountainRange();
+  const double h = 1e-5;
+  for (const Eigen::Vector2d& p : {Eigen::Vector2d(0.1, -0.05), Eigen::Vector2d(-0.3, 0.2), Eigen::Vector2d(0.6, 0.5),
+                                   Eigen::Vector2d(-0.9, -0.7)}) {
+    const Eigen::Vector2d dx(h, 0), dy(0, h);
+    const Eigen::Vector2d gradient((f.value(p.x() + h, p.y()) - f.value(p.x() - h, p.y())) / (2 * h),
+                                   (f.value(p.x(), p.y() + h) - f.value(p.x(), p.y() - h)) / (2 * h));
+    EXPECT_LT((f.gradient(p.x(), p.y()) - gradient).norm(), 1e-8);
+    Eigen::Matrix2d hessian;
+    hessian.col(0) = (f.gradient(p.x() + h, p.y()) - f.gradient(p.x() - h, p.y())) / (2 * h);
+    hessian.col(1) = (f.gradient(p.x(), p.y() + h) - f.gradient(p.x(), p.y() - h)) / (2 * h);
+    EXPECT_LT((f.hessian(p.x(), p.y()) - hessian).norm(), 1e-6);
+  }
+  const Mesh terrain = HeightField(f, 1, 40).mesh;
+  int peak = 0;
+  for (int v = 0; v < terrain.num_vertices(); ++v)
+    if (terrain.vertex(v).z() > terrain.vertex(peak).z()) peak = v;
+  EXPECT_NEAR(terrain.vertex(peak).x(), 0.1, 0.05);
+  EXPECT_NEAR(terrain.vertex(peak).y(), -0.05, 0.05);
+  EXPECT_GT(terrain.vertex(peak).z(), 0.6);
 }
 
 TEST(HeightField, GaussianBumpCurvature) {

@@ -31,16 +31,16 @@ TEST(CdspCheck, VersionNamesOpenBlas) {
 }
 
 TEST(CdspCheck, ValidMeshWithHolesAndIsolatedVertices) {
-  const std::string path = testing::SharedMesh("bun_zipper.ply");
+  const std::string path = testing::FixtureMesh("holes_and_isolated.ply");
   const std::string before = FileBytes(path);
   const ProgramRun run = RunProgram(CDSP_CHECK, "--input=" + Quote(path));
   EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
-  EXPECT_TRUE(Contains(run.out, "vertices        35947 (1113 unreferenced)"))
+  EXPECT_TRUE(Contains(run.out, "vertices        165 (5 unreferenced)"))
       << run.out;
-  EXPECT_TRUE(Contains(run.out, "boundary        223 edges in 5 loops"))
+  EXPECT_TRUE(Contains(run.out, "boundary        10 edges in 2 loops"))
       << run.out;
   EXPECT_TRUE(Contains(run.out, "genus           0")) << run.out;
-  EXPECT_TRUE(Contains(run.out, "note: 1113 unreferenced vertices")) << run.out;
+  EXPECT_TRUE(Contains(run.out, "note: 5 unreferenced vertices")) << run.out;
   EXPECT_TRUE(Contains(run.out, "\nvalid\n")) << run.out;
   EXPECT_EQ(FileBytes(path), before);
 }
@@ -48,10 +48,10 @@ TEST(CdspCheck, ValidMeshWithHolesAndIsolatedVertices) {
 TEST(CdspCheck, NonManifoldMeshFails) {
   const ProgramRun run = RunProgram(
       CDSP_CHECK,
-      "--input=" + Quote(testing::SharedMesh("bun_zipper_res2.ply")));
+      "--input=" + Quote(testing::FixtureMesh("nonmanifold_book.off")));
   EXPECT_EQ(run.exit_code, 2);
   EXPECT_TRUE(
-      Contains(run.out, "error: 150 non-manifold edges (first: edge 2-443"))
+      Contains(run.out, "error: 3 non-manifold edges (first: edge 0-1 in faces 1 7 13)"))
       << run.out;
   EXPECT_TRUE(Contains(run.out, "invalid: 1 kind of error")) << run.out;
 }
@@ -110,45 +110,45 @@ namespace {
 
 TEST(CdspCurvature, WritesTableMeshPictureAndHistogram) {
   testing::ScratchFolder folder;
-  const std::string input = testing::SharedMesh("bunny_3k.off");
+  const std::string input = testing::CgalMesh("elephant.off");
   const ProgramRun run = RunProgram(
       CDSP_CURVATURE, "--input=" + Quote(input) + " --out=" + Quote(folder.path()) +
                           " --scale=2 --width=120 --height=90 --plot=k1");
   ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
-  EXPECT_TRUE(Contains(run.out, "3485 vertices")) << run.out;
+  EXPECT_TRUE(Contains(run.out, "2775 vertices")) << run.out;
   EXPECT_TRUE(Contains(run.out, "  k1  min")) << run.out;
-  EXPECT_EQ(folder.Entries(), (std::vector<std::string>{"bunny_3k_curvature.csv", "bunny_3k_curvature.ply",
-                                                        "bunny_3k_curvature.png", "bunny_3k_histogram.svg"}));
-  const std::string csv = FileBytes(folder.File("bunny_3k_curvature.csv"));
+  EXPECT_EQ(folder.Entries(), (std::vector<std::string>{"elephant_curvature.csv", "elephant_curvature.ply",
+                                                        "elephant_curvature.png", "elephant_histogram.svg"}));
+  const std::string csv = FileBytes(folder.File("elephant_curvature.csv"));
   EXPECT_EQ(csv.rfind("vertex,k1,k2,", 0), 0u);
-  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 3485 + 1);
+  EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2775 + 1);
   VertexAttributes attributes;
-  const Mesh plot = ReadMesh(folder.File("bunny_3k_curvature.ply"), {}, &attributes);
-  EXPECT_EQ(plot.num_vertices(), 3485);
-  EXPECT_EQ(attributes.colors.size(), 3485u);
+  const Mesh plot = ReadMesh(folder.File("elephant_curvature.ply"), {}, &attributes);
+  EXPECT_EQ(plot.num_vertices(), 2775);
+  EXPECT_EQ(attributes.colors.size(), 2775u);
   ASSERT_EQ(attributes.scalars.size(), 4u);
   EXPECT_EQ(attributes.scalars[0].name, "k1");
-  const RgbImage image = DecodePng(FileBytes(folder.File("bunny_3k_curvature.png")));
+  const RgbImage image = DecodePng(FileBytes(folder.File("elephant_curvature.png")));
   EXPECT_EQ(image.width, 120);
   EXPECT_EQ(image.height, 90);
-  EXPECT_EQ(FileBytes(folder.File("bunny_3k_histogram.svg")).rfind("<svg", 0), 0u);
+  EXPECT_EQ(FileBytes(folder.File("elephant_histogram.svg")).rfind("<svg", 0), 0u);
 }
 
 TEST(CdspCurvature, BadInputWritesNothing) {
   testing::ScratchFolder folder;
   const std::string out = " --out=" + Quote(folder.path());
-  const std::string bunny = Quote(testing::SharedMesh("bunny_3k.off"));
+  const std::string elephant = Quote(testing::CgalMesh("elephant.off"));
   struct Case {
     std::string arguments;
     int exit_code;
     std::string fragment;
   };
   const Case cases[] = {
-      {"--input=" + Quote(testing::SharedMesh("bun_zipper_res2.ply")) + out, 2, "150 non-manifold edges"},
-      {"--input=" + bunny + " --scale=2 --radius=1" + out, 1, "give --scale or --radius, not both"},
-      {"--input=" + bunny + " --plot=curl" + out, 2, "--plot must be k1, k2, mean or gaussian"},
-      {"--input=" + bunny + " --out=" + Quote(folder.File("missing")), 3, "cannot write"},
-      {"--input=" + bunny + " --width=0" + out, 2, "image size"},
+      {"--input=" + Quote(testing::FixtureMesh("nonmanifold_book.off")) + out, 2, "3 non-manifold edges"},
+      {"--input=" + elephant + " --scale=2 --radius=1" + out, 1, "give --scale or --radius, not both"},
+      {"--input=" + elephant + " --plot=curl" + out, 2, "--plot must be k1, k2, mean or gaussian"},
+      {"--input=" + elephant + " --out=" + Quote(folder.File("missing")), 3, "cannot write"},
+      {"--input=" + elephant + " --width=0" + out, 2, "image size"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.arguments);
@@ -173,14 +173,14 @@ double JsonNumber(const std::string& json, const std::string& key) {
   return at == std::string::npos ? 0 : std::stod(json.substr(at + key.size() + 3));
 }
 
-TEST(CdspEdit, ClampsABunnyEndToEnd) {
+TEST(CdspEdit, ClampsAnElephantEndToEnd) {
   testing::ScratchFolder folder;
-  const std::string input = testing::SharedMesh("bunny_3k.off");
+  const std::string input = testing::CgalMesh("elephant.off");
   const std::string before = FileBytes(input);
   const ProgramRun run = RunProgram(
       CDSP_EDIT, "--input=" + Quote(input) + " --output=" + Quote(folder.File("out.ply")) +
                      " --report=" + Quote(folder.File("report.json")) + " --plots=" + Quote(folder.path()) +
-                     " --op=clamp --min=-50 --max=100 --fix_below=y:0.04 --outer_iterations=2"
+                     " --op=clamp --min=-38 --max=100 --fix_below=y:-0.45 --outer_iterations=2"
                      " --lm_iterations=10 --threads=1");
   ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
   EXPECT_TRUE(Contains(run.out, "sigma ")) << run.out;
@@ -193,18 +193,28 @@ TEST(CdspEdit, ClampsABunnyEndToEnd) {
   const double sigma = JsonNumber(report, "sigma");
   EXPECT_GT(sigma, 0.3);
   EXPECT_LE(sigma, 1);
-  EXPECT_EQ(JsonNumber(report, "vertices"), 3485);
+  EXPECT_EQ(JsonNumber(report, "vertices"), 2775);
   EXPECT_EQ(JsonNumber(report, "flipped_faces"), 0);
   EXPECT_GE(JsonNumber(report, "lm_iterations"), JsonNumber(report, "outer_iterations"));
   EXPECT_GT(JsonNumber(report, "fixed_vertices"), 0);
-  // Fixed vertices (y < 0.04) did not move.
+  // Fixed vertices (y < −0.45) did not move.
   for (int v = 0; v < original.num_vertices(); ++v)
-    if (original.vertex(v).y() < 0.04) {
+    if (original.vertex(v).y() < -0.45) {
       EXPECT_EQ(result.vertex(v), original.vertex(v)) << v;
     }
-  for (const char* name : {"bunny_3k_original.png", "bunny_3k_target.png", "bunny_3k_achieved.png",
-                           "bunny_3k_achieved.ply"})
+  for (const char* name : {"elephant_before.png", "elephant_after.png", "elephant_original.png",
+                           "elephant_target.png", "elephant_achieved.png", "elephant_original.ply",
+                           "elephant_target.ply", "elephant_achieved.ply"})
     EXPECT_TRUE(testing::FileExists(folder.File(name))) << name;
+  // The strip: five labeled 320-pixel panels in a row, 8 pixels apart.
+  const RgbImage strip = DecodePng(FileBytes(folder.File("elephant_strip.png")));
+  EXPECT_EQ(strip.width, 5 * 320 + 6 * 8);
+  EXPECT_GT(strip.height, 320);
+  // before and after share one view: the renders differ, but not in size.
+  const RgbImage before_render = DecodePng(FileBytes(folder.File("elephant_before.png")));
+  const RgbImage after_render = DecodePng(FileBytes(folder.File("elephant_after.png")));
+  EXPECT_EQ(before_render.width, after_render.width);
+  EXPECT_NE(before_render.pixels, after_render.pixels);
 }
 
 TEST(CdspEdit, SoftMetricDoesNotFoldFaces) {
@@ -212,14 +222,14 @@ TEST(CdspEdit, SoftMetricDoesNotFoldFaces) {
   // orientation guard; now no accepted step folds one.
   testing::ScratchFolder folder;
   const ProgramRun run = RunProgram(
-      CDSP_EDIT, "--input=" + Quote(testing::SharedMesh("bunny_3k.off")) + " --output=" +
+      CDSP_EDIT, "--input=" + Quote(testing::CgalMesh("elephant.off")) + " --output=" +
                      Quote(folder.File("out.off")) + " --report=" + Quote(folder.File("r.json")) +
-                     " --op=clamp --min=-50 --max=100 --fix_below=y:0.04 --metric_weight=100 --threads=1 --quiet");
+                     " --op=clamp --min=-38 --max=100 --fix_below=y:-0.45 --metric_weight=100 --threads=1 --quiet");
   ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
   EXPECT_EQ(JsonNumber(FileBytes(folder.File("r.json")), "flipped_faces"), 0);
 }
 
-TEST(CdspEdit, EveryEditReachesItsScoreOnBunny3k) {
+TEST(CdspEdit, EveryEditReachesItsScoreOnTheElephant) {
   // σ after two outer iterations with the default weights, base fixed. The
   // bounds are 0.05 below the values measured when they were set
   // (docs/solver.md); a fall below one is a regression.
@@ -228,9 +238,9 @@ TEST(CdspEdit, EveryEditReachesItsScoreOnBunny3k) {
     double bound;
   };
   const Case cases[] = {
-      {"--op=scale --which=k1 --factor=2", 0.47},    {"--op=set --which=k1 --value=100", 0.41},
+      {"--op=scale --which=k1 --factor=2", 0.47},    {"--op=set --which=k1 --value=40", 0.41},
       {"--op=set --which=k2 --value=0", 0.62},        {"--op=negate --which=k2", 0.43},
-      {"--op=clamp --min=-50 --max=100", 0.60},       {"--op=enhance --lambda=0.5", 0.63},
+      {"--op=clamp --min=-38 --max=100", 0.60},       {"--op=enhance --lambda=0.5", 0.63},
       {"--op=cross_scale --coarse_scale=4", 0.64},    {"--op=bilateral", 0.58},
       {"--op=laplacian", 0.57},
   };
@@ -238,9 +248,9 @@ TEST(CdspEdit, EveryEditReachesItsScoreOnBunny3k) {
     SCOPED_TRACE(c.flags);
     testing::ScratchFolder folder;
     const ProgramRun run = RunProgram(
-        CDSP_EDIT, "--input=" + Quote(testing::SharedMesh("bunny_3k.off")) + " --output=" +
+        CDSP_EDIT, "--input=" + Quote(testing::CgalMesh("elephant.off")) + " --output=" +
                        Quote(folder.File("out.off")) + " --report=" + Quote(folder.File("r.json")) +
-                       " --fix_below=y:0.04 --outer_iterations=2 --quiet " + c.flags);
+                       " --fix_below=y:-0.45 --outer_iterations=2 --quiet " + c.flags);
     ASSERT_EQ(run.exit_code, 0) << run.err;
     EXPECT_GE(JsonNumber(FileBytes(folder.File("r.json")), "sigma"), c.bound);
   }
@@ -252,12 +262,12 @@ TEST(CdspEdit, SpecFileWithTwoScalesAndARegion) {
       "spec.json",
       R"({"scales": [
             {"scale": 0},
-            {"scale": 3, "region": {"center": [0, 0.1, 0], "radius": 0.04},
+            {"scale": 3, "region": {"center": [0, 0.3, 0], "radius": 0.2},
              "edits": [{"op": "scale", "which": "both", "factor": 0.5}]}]})");
   const ProgramRun run = RunProgram(
-      CDSP_EDIT, "--input=" + Quote(testing::SharedMesh("bunny_3k.off")) + " --output=" +
+      CDSP_EDIT, "--input=" + Quote(testing::CgalMesh("elephant.off")) + " --output=" +
                      Quote(folder.File("out.off")) + " --report=" + Quote(folder.File("r.json")) +
-                     " --spec=" + Quote(spec) + " --fix_below=y:0.04 --outer_iterations=2 --quiet");
+                     " --spec=" + Quote(spec) + " --fix_below=y:-0.45 --outer_iterations=2 --quiet");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const std::string report = FileBytes(folder.File("r.json"));
   // The kept fine scale has no σ (its targets are the original); the
@@ -280,7 +290,7 @@ TEST(CdspEdit, SpecFileWithTwoScalesAndARegion) {
     SCOPED_TRACE(c.text);
     testing::ScratchFolder empty;
     const ProgramRun failed = RunProgram(
-        CDSP_EDIT, "--input=" + Quote(testing::SharedMesh("bunny_3k.off")) + " --output=" +
+        CDSP_EDIT, "--input=" + Quote(testing::CgalMesh("elephant.off")) + " --output=" +
                        Quote(empty.File("out.off")) + " --spec=" + Quote(empty.Write("s.json", c.text)));
     EXPECT_EQ(failed.exit_code, 2) << failed.err;
     EXPECT_TRUE(Contains(failed.err, c.fragment)) << failed.err;
@@ -291,7 +301,7 @@ TEST(CdspEdit, SpecFileWithTwoScalesAndARegion) {
 
 TEST(CdspEdit, RefusesBadRequestsAndWritesNothing) {
   testing::ScratchFolder folder;
-  const std::string copy = folder.Write("in.off", FileBytes(testing::SharedMesh("bunny_3k.off")));
+  const std::string copy = folder.Write("in.off", FileBytes(testing::CgalMesh("elephant.off")));
   const std::string before = FileBytes(copy);
   const std::string in = " --input=" + Quote(copy);
   const std::string out = " --output=" + Quote(folder.File("out.off"));

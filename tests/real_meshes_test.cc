@@ -16,14 +16,14 @@ namespace {
 
 struct Expected {
   const char* name;
-  bool shared;  // ../shared/data/meshes, else libcgal-demo
+  bool fixture;  // tests/meshes, else libcgal-demo
   int vertices, faces, unreferenced, boundary_loops, genus;
 };
 
 class RealMesh : public ::testing::TestWithParam<Expected> {
  protected:
   std::string Path() const {
-    return GetParam().shared ? testing::SharedMesh(GetParam().name)
+    return GetParam().fixture ? testing::FixtureMesh(GetParam().name)
                              : testing::CgalMesh(GetParam().name);
   }
 };
@@ -64,15 +64,16 @@ INSTANTIATE_TEST_SUITE_P(
     Meshes, RealMesh,
     ::testing::Values(Expected{"bunny00.off", false, 37706, 75408, 0, 0, 0},
                       Expected{"fandisk.off", false, 6475, 12946, 0, 0, 0},
-                      Expected{"bunny_3k.off", true, 3485, 6966, 0, 0, 0},
-                      Expected{"bun_zipper.ply", true, 35947, 69451, 1113, 5,
+                      Expected{"cow.off", false, 2904, 5804, 0, 0, 0},
+                      Expected{"holes_and_isolated.ply", true, 165, 310, 5, 2,
                                0},
-                      Expected{"fandisk.obj", true, 6475, 12946, 0, 0, 0},
-                      Expected{"rocker-arm.obj", true, 10044, 20088, 0, 0, 1},
-                      Expected{"igea.ply", true, 134345, 268686, 0, 0, 0},
-                      Expected{"mountain.obj", true, 25600, 50562, 0, 1, 0},
-                      Expected{"spot.obj", true, 2930, 5856, 0, 0, 0},
-                      Expected{"torus.obj", true, 2304, 4608, 0, 0, 1}),
+                      Expected{"elephant.off", false, 2775, 5558, 0, 0, 3},
+                      Expected{"knot1.off", false, 3200, 6400, 0, 0, 1},
+                      Expected{"refined_elephant.off", false, 44460, 88928, 0,
+                               0, 3},
+                      Expected{"three_peaks.off", false, 1907, 3671, 0, 1, 0},
+                      Expected{"camel.off", false, 9770, 19536, 0, 0, 0},
+                      Expected{"mushroom.off", false, 2337, 4608, 0, 1, 0}),
     [](const auto& info) {
       std::string name = info.param.name;
       for (char& c : name)
@@ -80,25 +81,29 @@ INSTANTIATE_TEST_SUITE_P(
       return name;
     });
 
-TEST(RealMeshes, NonManifoldStanfordBunnyIsReported) {
-  const std::string path = testing::SharedMesh("bun_zipper_res2.ply");
+TEST(RealMeshes, NonManifoldMeshIsReported) {
+  // Three pages of a book on one spine: each of the spine's 3 edges lies in
+  // 3 faces (one per page).
+  const std::string path = testing::FixtureMesh("nonmanifold_book.off");
   try {
     ReadMesh(path);
-    ADD_FAILURE() << "bun_zipper_res2.ply was accepted";
+    ADD_FAILURE() << "nonmanifold_book.off was accepted";
   } catch (const InvalidMeshError& e) {
     ASSERT_FALSE(e.problems().empty());
     EXPECT_EQ(e.problems()[0].kind, MeshProblemKind::kNonManifoldEdge);
-    EXPECT_EQ(e.problems()[0].count, 150);
-    EXPECT_EQ(e.problems()[0].first, "edge 2-443 in faces 6382 6387 6997 7237");
+    EXPECT_EQ(e.problems()[0].count, 3);
+    EXPECT_EQ(e.problems()[0].first, "edge 0-1 in faces 1 7 13");
   }
-  // What OpenMesh makes of it: extra vertices from split fans, and none of
-  // the 150 edges left non-manifold, without a word to the caller.
+  // What OpenMesh makes of it: each of the third page's 6 faces gets its
+  // own copies of its 3 vertices, so no edge is left non-manifold, without
+  // a word to the caller.
   OpenMeshTriangleMesh split;
   ASSERT_TRUE(OpenMesh::IO::read_mesh(split, path));
-  EXPECT_EQ(split.n_vertices(), 8969u);
+  EXPECT_EQ(split.n_vertices(), 18u + 6u * 3u);
+  EXPECT_EQ(split.n_faces(), 18u);
   ReadOptions raw;
   raw.validate = false;
-  EXPECT_EQ(ReadMesh(path, raw).num_vertices(), 8171);
+  EXPECT_EQ(ReadMesh(path, raw).num_vertices(), 18);
 }
 
 }  // namespace

@@ -51,7 +51,7 @@ TEST(Reconstruct, HemisphereHalvedConformalKeepsAnglesIsometricKeepsArea) {
   // and pays in angles. (A conformal solution need not be a uniform
   // scaling: caps of different opening are conformally equivalent, and
   // the displacement term favours the nearer one.)
-  const Mesh hemisphere = ReadMesh(testing::SharedMesh("hemisphere.off"));
+  const Mesh hemisphere = Hemisphere(24, 1).mesh;
   TargetField targets = MeshCurvatureTargets(hemisphere);
   ScaleCurvature(targets, 0.5);
   // A softer metric than the default, so that both terms can meet the
@@ -66,10 +66,10 @@ TEST(Reconstruct, HemisphereHalvedConformalKeepsAnglesIsometricKeepsArea) {
   const double area = TotalArea(hemisphere);
   EXPECT_GT(a.report.sigma, 0.99);
   EXPECT_GT(b.report.sigma, 0.99);
-  EXPECT_GT(TotalArea(a.mesh), 1.2 * area);       // measured 1.28
-  EXPECT_LT(a.report.angle_change_rms_degrees, 1);  // measured 0.51
-  EXPECT_NEAR(TotalArea(b.mesh), area, 0.02 * area);  // measured 0.993
-  EXPECT_GT(b.report.angle_change_rms_degrees, 3);    // measured 6.0
+  EXPECT_GT(TotalArea(a.mesh), 1.15 * area);      // measured 1.18
+  EXPECT_LT(a.report.angle_change_rms_degrees, 1);  // measured 0.53
+  EXPECT_NEAR(TotalArea(b.mesh), area, 0.02 * area);  // measured 1.002
+  EXPECT_GT(b.report.angle_change_rms_degrees, 3);    // measured 7.4
 }
 
 TEST(Reconstruct, FlatteningABumpWithItsBoundaryFixed) {
@@ -127,27 +127,27 @@ TEST(Reconstruct, ZeroMinimalCurvatureMakesACapCylinderLike) {
 }
 
 TEST(Reconstruct, FixedVerticesStayBitIdentical) {
-  const Mesh bunny = ReadMesh(testing::SharedMesh("bunny_3k.off"));
-  TargetField targets = MeshCurvatureTargets(bunny);
+  const Mesh elephant = ReadMesh(testing::CgalMesh("elephant.off"));
+  TargetField targets = MeshCurvatureTargets(elephant);
   ScaleCurvature(targets, 0.7);
-  std::vector<bool> fixed(bunny.num_vertices(), false);
+  std::vector<bool> fixed(elephant.num_vertices(), false);
   double low = 1e300;
-  for (int v = 0; v < bunny.num_vertices(); ++v) low = std::min(low, bunny.vertex(v).y());
+  for (int v = 0; v < elephant.num_vertices(); ++v) low = std::min(low, elephant.vertex(v).y());
   int count = 0;
-  for (int v = 0; v < bunny.num_vertices(); ++v) {
-    fixed[v] = bunny.vertex(v).y() < low + 0.01;
+  for (int v = 0; v < elephant.num_vertices(); ++v) {
+    fixed[v] = elephant.vertex(v).y() < low + 0.03;
     count += fixed[v];
   }
   ReconstructionOptions options;
   options.max_outer_iterations = 2;
-  const ReconstructionResult result = Reconstruct(bunny, {targets}, fixed, options);
+  const ReconstructionResult result = Reconstruct(elephant, {targets}, fixed, options);
   ASSERT_GT(count, 10);
   EXPECT_EQ(result.report.fixed_vertices, count);
-  for (int v = 0; v < bunny.num_vertices(); ++v) {
+  for (int v = 0; v < elephant.num_vertices(); ++v) {
     if (!fixed[v]) continue;
-    for (int c = 0; c < 3; ++c) EXPECT_EQ(result.mesh.positions[3 * v + c], bunny.positions[3 * v + c]);
+    for (int c = 0; c < 3; ++c) EXPECT_EQ(result.mesh.positions[3 * v + c], elephant.positions[3 * v + c]);
   }
-  EXPECT_NE(result.mesh.positions, bunny.positions);
+  EXPECT_NE(result.mesh.positions, elephant.positions);
   // σ never falls from one outer iteration to the next.
   const auto& sigmas = result.report.sigma_per_outer_iteration;
   for (std::size_t k = 1; k < sigmas.size(); ++k) EXPECT_GE(sigmas[k], sigmas[k - 1]);
@@ -192,39 +192,39 @@ TEST(Reconstruct, TwoSolvesAtOnceMatchTwoInTurn) {
   // No hidden shared state: two different problems solved in two threads at
   // once give bit for bit what they give one after the other.
   const Mesh torus = Torus(3, 1, 20, 10).mesh;
-  const Mesh bunny = ReadMesh(testing::SharedMesh("bunny_3k.off"));
+  const Mesh elephant = ReadMesh(testing::CgalMesh("elephant.off"));
   TargetField torus_targets = MeshCurvatureTargets(torus);
   ClampCurvature(torus_targets, -0.2, 0.8);
-  TargetField bunny_targets = MeshCurvatureTargets(bunny);
-  ScaleCurvature(bunny_targets, 0.8);
+  TargetField elephant_targets = MeshCurvatureTargets(elephant);
+  ScaleCurvature(elephant_targets, 0.8);
   ReconstructionOptions options;
   options.threads = 1;
   options.max_outer_iterations = 2;
   options.max_lm_iterations = 8;
   auto solve_torus = [&] { return Reconstruct(torus, {torus_targets}, NoneFixed(torus), options); };
-  auto solve_bunny = [&] { return Reconstruct(bunny, {bunny_targets}, NoneFixed(bunny), options); };
+  auto solve_elephant = [&] { return Reconstruct(elephant, {elephant_targets}, NoneFixed(elephant), options); };
   const ReconstructionResult torus_alone = solve_torus();
-  const ReconstructionResult bunny_alone = solve_bunny();
-  ReconstructionResult torus_together, bunny_together;
-  std::thread other([&] { bunny_together = solve_bunny(); });
+  const ReconstructionResult elephant_alone = solve_elephant();
+  ReconstructionResult torus_together, elephant_together;
+  std::thread other([&] { elephant_together = solve_elephant(); });
   torus_together = solve_torus();
   other.join();
   EXPECT_EQ(torus_together.mesh.positions, torus_alone.mesh.positions);
-  EXPECT_EQ(bunny_together.mesh.positions, bunny_alone.mesh.positions);
-  EXPECT_EQ(bunny_together.report.sigma, bunny_alone.report.sigma);
-  EXPECT_GT(bunny_alone.report.sigma, 0.5);
+  EXPECT_EQ(elephant_together.mesh.positions, elephant_alone.mesh.positions);
+  EXPECT_EQ(elephant_together.report.sigma, elephant_alone.report.sigma);
+  EXPECT_GT(elephant_alone.report.sigma, 0.5);
 }
 
 TEST(Reconstruct, TheFillOrderingChangesSpeedNotResult) {
-  // The bunny with its base fixed: the ordering groups cover free vertices
+  // The elephant with its feet fixed: the ordering groups cover free vertices
   // only, and both orders solve the same linear systems.
-  const Mesh bunny = ReadMesh(testing::SharedMesh("bunny_3k.off"));
-  TargetField targets = MeshCurvatureTargets(bunny);
+  const Mesh elephant = ReadMesh(testing::CgalMesh("elephant.off"));
+  TargetField targets = MeshCurvatureTargets(elephant);
   ScaleCurvature(targets, 0.7);
-  std::vector<bool> fixed(bunny.num_vertices());
+  std::vector<bool> fixed(elephant.num_vertices());
   double low = 1e300;
-  for (int v = 0; v < bunny.num_vertices(); ++v) low = std::min(low, bunny.vertex(v).y());
-  for (int v = 0; v < bunny.num_vertices(); ++v) fixed[v] = bunny.vertex(v).y() < low + 0.01;
+  for (int v = 0; v < elephant.num_vertices(); ++v) low = std::min(low, elephant.vertex(v).y());
+  for (int v = 0; v < elephant.num_vertices(); ++v) fixed[v] = elephant.vertex(v).y() < low + 0.03;
   ReconstructionOptions options;
   options.max_outer_iterations = 1;
   options.max_lm_iterations = 5;
@@ -234,15 +234,15 @@ TEST(Reconstruct, TheFillOrderingChangesSpeedNotResult) {
     EXPECT_EQ(inspection.elimination_positions.size(), inspection.free_blocks.size());
     EXPECT_GT(inspection.trust_region_radius, 0);
   };
-  const ReconstructionResult nested = Reconstruct(bunny, {targets}, fixed, options);
+  const ReconstructionResult nested = Reconstruct(elephant, {targets}, fixed, options);
   EXPECT_EQ(inspected, 1);
   options.ordering = FillOrdering::kSolverDefault;
   options.inspect_solve = nullptr;
-  const ReconstructionResult other = Reconstruct(bunny, {targets}, fixed, options);
+  const ReconstructionResult other = Reconstruct(elephant, {targets}, fixed, options);
   EXPECT_EQ(nested.report.lm_iterations, other.report.lm_iterations);
   EXPECT_NEAR(nested.report.sigma, other.report.sigma, 1e-8);
   double worst = 0;
-  for (std::size_t i = 0; i < bunny.positions.size(); ++i)
+  for (std::size_t i = 0; i < elephant.positions.size(); ++i)
     worst = std::max(worst, std::abs(nested.mesh.positions[i] - other.mesh.positions[i]));
   EXPECT_LT(worst, 1e-9);
   EXPECT_GT(nested.report.sigma, 0.1);

@@ -33,7 +33,7 @@ double CheckGradient(const ceres::CostFunction& cost, const std::vector<double*>
   ceres::NumericDiffOptions options;
   // Ridders starts from 1% of a coordinate's value by default. On a mesh
   // whose edges are a few percent of its coordinates and whose curvature
-  // derivatives reach 1e4 (bunny_3k), steps that large, and even 1e-4,
+  // derivatives reach 1e4 (a 3.5k-vertex scanned bunny), steps that large, and even 1e-4,
   // give extrapolations off by up to 10% here, while plain central
   // differences at 1e-5 to 1e-9 agree with each other and with the
   // Jacobian to 1e-8. From 1e-6 Ridders converges.
@@ -145,7 +145,7 @@ double CentralDifferenceError(const ceres::CostFunction& cost, std::vector<doubl
 // checked vertices; at most a tenth of the candidates may be skipped.
 //
 // Ceres 2.1's Ridders extrapolation (GradientChecker's numeric reference)
-// is itself off by up to 1.5e-5 at a few bunny_3k vertices, where central
+// is itself off by up to 1.5e-5 at a few vertices of a 3.5k-vertex scanned bunny, where central
 // differences at 1e-7 ρ̄ agree with the Jacobian to 1e-9. There the
 // central differences are the reference, for at most a tenth of the
 // samples.
@@ -198,8 +198,8 @@ TEST(CurvatureCostFunction, GradientCheckOnProceduralMeshes) {
 }
 
 TEST(CurvatureCostFunction, GradientCheckOnRealMeshes) {
-  for (const char* name : {"bunny_3k.off", "fandisk.obj"}) {
-    Scene scene = MakeScene(ReadMesh(testing::SharedMesh(name)), 0.02, 6);
+  for (const char* name : {"cow.off", "fandisk.off"}) {
+    Scene scene = MakeScene(ReadMesh(testing::CgalMesh(name)), 0.02, 6);
     for (double scale : {0.0, 2.0, 4.0}) {
       SCOPED_TRACE(std::string(name) + " at " + std::to_string(scale));
       EXPECT_LE(WorstCurvatureError(scene, scale, 20, 7), 1e-6);
@@ -208,7 +208,7 @@ TEST(CurvatureCostFunction, GradientCheckOnRealMeshes) {
 }
 
 TEST(CurvatureCostFunction, ValueIsTheCurvatureModulesToTheBit) {
-  Scene scene = MakeScene(ReadMesh(testing::SharedMesh("bunny_3k.off")), 0, 0);
+  Scene scene = MakeScene(ReadMesh(testing::CgalMesh("cow.off")), 0, 0);
   for (double scale : {0.0, 2.0}) {
     auto regions = std::make_shared<const RegionSet>(
         BuildRegions(scene.mesh, *scene.topology, scale * scene.one_ring));

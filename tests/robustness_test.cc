@@ -97,14 +97,14 @@ const std::map<std::string, std::string>& Programs() {
   return programs;
 }
 
-// A folder holding the catalogue's inputs: tests/robustness/, bunny_3k.off,
+// A folder holding the catalogue's inputs: tests/robustness/, elephant.off (libcgal-demo),
 // a folder named folder.off, and an empty out/ for outputs.
 class CatalogueFolder {
  public:
   CatalogueFolder() {
     for (const std::string& name : testing::ScratchFolder::EntriesOf(CDSP_ROBUSTNESS_INPUTS))
       inputs_[name] = folder_.Write(name, FileBytes(std::string(CDSP_ROBUSTNESS_INPUTS) + "/" + name));
-    inputs_["bunny_3k.off"] = folder_.Write("bunny_3k.off", FileBytes(testing::SharedMesh("bunny_3k.off")));
+    inputs_["elephant.off"] = folder_.Write("elephant.off", FileBytes(testing::CgalMesh("elephant.off")));
     ::mkdir(folder_.File("folder.off").c_str(), 0755);
     ::mkdir(folder_.File("out").c_str(), 0755);
     for (const auto& [name, path] : inputs_) checksums_[name] = Checksum(FileBytes(path));
@@ -215,10 +215,10 @@ class RunningProgram {
   int status_ = 0;
 };
 
-// A solve of bunny_3k long enough to be interrupted in the middle: every
+// A solve of the elephant long enough to be interrupted in the middle: every
 // iteration printed, one thread.
 std::vector<std::string> LongSolve(const std::vector<std::string>& extra) {
-  std::vector<std::string> arguments = {"--input=bunny_3k.off", "--output=out/r.off", "--report=out/r.json",
+  std::vector<std::string> arguments = {"--input=elephant.off", "--output=out/r.off", "--report=out/r.json",
                                         "--op=clamp",           "--min=-5",           "--max=5",
                                         "--verbose",            "--threads=1",        "--outer_iterations=20",
                                         "--min_sigma_gain=0"};
@@ -252,7 +252,7 @@ TEST(Robustness, SigtermWithSaveInterruptedKeepsTheBestShapeApart) {
       << edit.err();
   EXPECT_EQ(testing::ScratchFolder::EntriesOf(folder.path() + "/out"), std::vector<std::string>{"best.ply"});
   const Mesh best = ReadMesh(folder.path() + "/out/best.ply");
-  const Mesh input = ReadMesh(folder.path() + "/bunny_3k.off");
+  const Mesh input = ReadMesh(folder.path() + "/elephant.off");
   EXPECT_EQ(best.faces, input.faces);
   EXPECT_NE(best.positions, input.positions);  // one outer iteration's work
 }

@@ -14,11 +14,10 @@
 namespace cdsp::testing {
 namespace {
 
-std::string RequireFile(const std::string& path) {
-  if (!FileExists(path)) {
-    ADD_FAILURE() << "test mesh " << path
-                  << " is missing (run scripts/setup.sh; see README)";
-  }
+// The path, after a test failure that says where the file comes from when
+// it is missing.
+std::string RequireFile(const std::string& path, const std::string& source) {
+  if (!FileExists(path)) ADD_FAILURE() << "test mesh " << path << " is missing: " << source;
   return path;
 }
 
@@ -43,12 +42,15 @@ void RemoveTree(const std::string& path) {
 
 }  // namespace
 
-std::string SharedMesh(const std::string& name) {
-  return RequireFile(std::string(CDSP_SHARED_MESH_DIR) + "/" + name);
+std::string FixtureMesh(const std::string& name) {
+  return RequireFile(std::string(CDSP_FIXTURE_MESH_DIR) + "/" + name,
+                     "it belongs to the source tree (tests/meshes/); restore it from the repository");
 }
 
 std::string CgalMesh(const std::string& name) {
-  return RequireFile(std::string(CDSP_CGAL_MESH_DIR) + "/" + name);
+  return RequireFile(std::string(CDSP_CGAL_MESH_DIR) + "/" + name,
+                     "it comes from Debian's libcgal-demo, unpacked when cdsp is configured; scripts/setup.sh "
+                     "installs the package and configures again");
 }
 
 ScratchFolder::ScratchFolder() {

@@ -10,9 +10,10 @@
 
 namespace cdsp::testing {
 
-/// A mesh of ../shared/data/meshes (see its README).
-std::string SharedMesh(const std::string& name);
-/// A mesh of Debian's libcgal-demo, unpacked into the build tree.
+/// A small mesh the project ships under tests/meshes/ (see its README).
+std::string FixtureMesh(const std::string& name);
+/// A mesh of Debian's libcgal-demo, unpacked into the build tree when cdsp
+/// is configured.
 std::string CgalMesh(const std::string& name);
 
 /// A fresh folder, removed with everything in it when the object dies.

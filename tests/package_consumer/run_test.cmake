@@ -19,7 +19,7 @@ run(${CMAKE_COMMAND} -S "${CONSUMER_SOURCE_DIR}" -B "${WORK_DIR}/build"
     "-DEMBED_EXAMPLE=${EMBED_EXAMPLE}" -DCMAKE_FIND_USE_PACKAGE_REGISTRY=OFF)
 run(${CMAKE_COMMAND} --build "${WORK_DIR}/build")
 run("${WORK_DIR}/build/consumer" "${TEST_MESH}")
-if(NOT output STREQUAL "3485 6966 1 162\n")
+if(NOT output STREQUAL "2904 5804 1 162\n")
   message(FATAL_ERROR "unexpected consumer output: '${output}'")
 endif()
 message(STATUS "consumer printed: ${output}")

@@ -1,0 +1,59 @@
+#ifndef CDSP_IO_EDIT_FIGURE_H_
+#define CDSP_IO_EDIT_FIGURE_H_
+
+#include <string>
+#include <vector>
+
+#include "curvature/mesh.h"
+#include "io/image.h"
+#include "io/mesh_render.h"
+
+namespace cdsp {
+
+/// One picture of a figure: a mesh shaded gray, or colored by a per-vertex
+/// field on the diverging scale (DivergingColor).
+struct FigurePanel {
+  std::string name;   ///< the picture's part of a file name (STEM_name.png)
+  std::string label;  ///< written above the picture in the strip
+  const Mesh* mesh = nullptr;
+  std::vector<double> field;  ///< one value per vertex; empty: gray
+};
+
+struct FigureOptions {
+  /// The camera and the size of each full picture. With frame_radius 0 the
+  /// frame holds every panel's mesh, so that all share one view.
+  RenderOptions view;
+  int panel_size = 320;  ///< side of each picture in the strip, in pixels
+  /// The color scale runs from −half_range to +half_range; 0: FieldRange of
+  /// the first colored panel's field.
+  double field_half_range = 0;
+  std::string field_label = "mean curvature H";
+  std::string title;  ///< written above the strip (none when empty)
+};
+
+struct Figure {
+  std::vector<RgbImage> pictures;  ///< one per panel, of the view's size
+  /// Every panel in a row under its label, with the color scale (its range
+  /// and field label) under the colored panels.
+  RgbImage strip;
+};
+
+/// Renders the panels (RenderMesh, OSMesa). Throws InvalidInputError for a
+/// panel without a mesh, a field of the wrong size or a size out of range,
+/// and cdsp::Error when no OpenGL context can be made.
+Figure RenderFigure(const std::vector<FigurePanel>& panels, const FigureOptions& options);
+
+/// The half range of a diverging plot of `values`: the 95th percentile of
+/// their magnitudes, or 1 for a field that is zero (nearly) everywhere.
+double FieldRange(const std::vector<double>& values);
+
+/// The panels of an edit, as the paper's Figure 5 shows one: the input and
+/// the result shaded ("before", "after"), then the mean curvature of the
+/// input ("original"), the targets ("target", on the input) and the result
+/// ("achieved"), on one color scale.
+std::vector<FigurePanel> EditPanels(const Mesh& before, const Mesh& after, std::vector<double> original,
+                                    std::vector<double> target, std::vector<double> achieved);
+
+}  // namespace cdsp
+
+#endif  // CDSP_IO_EDIT_FIGURE_H_
