@@ -56,6 +56,7 @@ target_link_libraries(embed_in_problem PRIVATE cdsp::blas cdsp::io cdsp::solver 
 
 # The paper's experiments (docs/reproduction.md).
 cdsp_add_program(cdsp_reproduce)
+cdsp_openmesh_sources(cdsp_reproduce.cc)
 target_link_libraries(cdsp_reproduce PRIVATE cdsp_edit_description cdsp_denoising_comparison cdsp_solver_flags)
 target_compile_definitions(cdsp_reproduce PRIVATE
   CDSP_CGAL_MESH_DIR="${CDSP_CGAL_MESH_DIR}")

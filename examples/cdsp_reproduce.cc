@@ -19,6 +19,7 @@
 #include <cstdio>
 #include <functional>
 #include <limits>
+#include <map>
 #include <optional>
 #include <sstream>
 #include <string>
@@ -39,6 +40,7 @@
 #include "io/image.h"
 #include "io/json_writer.h"
 #include "io/mesh_io.h"
+#include "io/openmesh_conversion.h"
 #include "io/mesh_render.h"
 #include "io/mesh_statistics.h"
 #include "solver/reconstruction.h"
@@ -174,7 +176,7 @@ MultiScaleTargets TerrainSingleScale(const Setup& s) {
 // The paper gives constants for its models; ours are scaled by 1 / size,
 // size the half-diagonal of the mesh's bounding box (a unit sphere: √3).
 std::vector<Experiment> Experiments() {
-  const std::string blob = "cgal:blobby.off", bunny = "cgal:bunny00.off", small_bunny = "cgal:cow.off";
+  const std::string blob = "cgal:blobby.off", bunny = "cgal:bunny00.off", small_bunny = "generated:small_bunny";
   const std::string hemisphere = "generated:hemisphere", fandisk = "cgal:fandisk.off";
   const std::string terrain = "generated:mountain", small_terrain = "generated:small_mountain";
   auto scale = [](double factor, Which which) {
@@ -267,20 +269,29 @@ std::vector<Experiment> Experiments() {
 // "cgal:NAME" is a file of the libcgal-demo folder; "generated:hemisphere"
 // the unit hemisphere of 24 rings, "generated:mountain" and
 // "generated:small_mountain" the mountain range sampled on grids of 100²
-// and 40² squares, y up.
-Mesh MeshFromSpec(const std::string& spec, std::string* name) {
-  const std::size_t colon = spec.find(':');
-  const std::string kind = spec.substr(0, colon);
-  *name = spec.substr(colon + 1);
-  if (kind == "cgal") return ReadMesh(FLAGS_cgal_meshes + "/" + *name);
-  if (*name == "hemisphere") return Hemisphere(24, 1).mesh;
-  Mesh mesh = HeightField(MountainRange(), 1, *name == "mountain" ? 100 : 40).mesh;
+// and 40² squares (y up), "generated:small_bunny" bunny00 decimated to
+// 3,500 vertices (the reduced stand-in for bunny00).
+Mesh MakeMesh(const std::string& kind, const std::string& name) {
+  if (kind == "cgal") return ReadMesh(FLAGS_cgal_meshes + "/" + name);
+  if (name == "hemisphere") return Hemisphere(24, 1).mesh;
+  if (name == "small_bunny") return Decimate(ReadMesh(FLAGS_cgal_meshes + "/bunny00.off"), 3500);
+  Mesh mesh = HeightField(MountainRange(), 1, name == "mountain" ? 100 : 40).mesh;
   for (int v = 0; v < mesh.num_vertices(); ++v) {  // z up → y up, a rotation (orientation kept)
     const Eigen::Vector3d p = mesh.vertex(v);
     mesh.positions[3 * v + 1] = p.z();
     mesh.positions[3 * v + 2] = -p.y();
   }
   return mesh;
+}
+
+// Each mesh is made once per run (several experiments share one).
+Mesh MeshFromSpec(const std::string& spec, std::string* name) {
+  static std::map<std::string, Mesh> made;
+  const std::size_t colon = spec.find(':');
+  *name = spec.substr(colon + 1);
+  auto found = made.find(spec);
+  if (found == made.end()) found = made.emplace(spec, MakeMesh(spec.substr(0, colon), *name)).first;
+  return found->second;
 }
 
 std::vector<bool> Fixed(const Mesh& mesh, const MeshTopology& topology, Fixing fixing) {

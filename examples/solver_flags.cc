@@ -23,6 +23,8 @@ DEFINE_int32(lm_iterations, kDefaults.max_lm_iterations,
              "Most Levenberg-Marquardt iterations per outer iteration, rejected steps included.");
 DEFINE_int32(lm_steps, kDefaults.max_lm_steps,
              "End each outer iteration after this many accepted Levenberg-Marquardt steps (0: at convergence).");
+DEFINE_double(initial_trust_radius, kDefaults.initial_trust_radius,
+              "Trust-region radius at the start of each solve (smaller: a more cautious first step).");
 DEFINE_double(min_sigma_gain, kDefaults.min_sigma_gain,
               "Stop the metric evolution when an outer iteration gains less σ than this.");
 DEFINE_int32(threads, kDefaults.threads, "Threads (0: all cores).");
@@ -67,6 +69,8 @@ ReconstructionOptions SolverOptionsFromFlags() {
   require(FLAGS_outer_iterations >= 1 && FLAGS_lm_iterations >= 1,
           "--outer_iterations and --lm_iterations must be at least 1");
   require(FLAGS_lm_steps >= 0, "--lm_steps must not be negative");
+  require(FLAGS_initial_trust_radius > 0 && std::isfinite(FLAGS_initial_trust_radius),
+          "--initial_trust_radius must be a positive finite number, not " + Shortest(FLAGS_initial_trust_radius));
   require(FLAGS_threads >= 0, "--threads must not be negative");
   options.memory_limit_mb = FLAGS_memory_limit_mb;
   options.curvature_weight = FLAGS_curvature_weight;
@@ -75,6 +79,7 @@ ReconstructionOptions SolverOptionsFromFlags() {
   options.max_outer_iterations = FLAGS_outer_iterations;
   options.max_lm_iterations = FLAGS_lm_iterations;
   options.max_lm_steps = FLAGS_lm_steps;
+  options.initial_trust_radius = FLAGS_initial_trust_radius;
   options.min_sigma_gain = FLAGS_min_sigma_gain;
   options.threads = FLAGS_threads;
   return options;

@@ -1,5 +1,9 @@
 #include "io/openmesh_conversion.h"
 
+#include <OpenMesh/Tools/Decimater/DecimaterT.hh>
+#include <OpenMesh/Tools/Decimater/ModAspectRatioT.hh>
+#include <OpenMesh/Tools/Decimater/ModNormalFlippingT.hh>
+#include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
 #include <OpenMesh/Tools/Subdivider/Uniform/Sqrt3T.hh>
 
 #include <string>
@@ -78,6 +82,31 @@ Mesh Sqrt3Subdivide(const Mesh& mesh, int steps) {
   subdivider.detach();
   refined.garbage_collection();
   return FromOpenMesh(refined);
+}
+
+Mesh Decimate(const Mesh& mesh, int vertices) {
+  if (vertices < 4) throw InvalidInputError("decimate: the target must be at least 4 vertices");
+  OpenMeshTriangleMesh simplified = ToOpenMesh(mesh);
+  simplified.request_vertex_status();
+  simplified.request_edge_status();
+  simplified.request_face_status();
+  simplified.request_face_normals();
+  simplified.update_face_normals();
+  using Decimater = OpenMesh::Decimater::DecimaterT<OpenMeshTriangleMesh>;
+  Decimater decimater(simplified);
+  OpenMesh::Decimater::ModQuadricT<OpenMeshTriangleMesh>::Handle quadric;
+  OpenMesh::Decimater::ModNormalFlippingT<OpenMeshTriangleMesh>::Handle flipping;
+  OpenMesh::Decimater::ModAspectRatioT<OpenMeshTriangleMesh>::Handle aspect;
+  decimater.add(quadric);
+  decimater.add(flipping);
+  decimater.add(aspect);
+  decimater.module(quadric).unset_max_err();
+  decimater.module(flipping).set_max_normal_deviation(60);
+  decimater.module(aspect).set_aspect_ratio(5);
+  decimater.initialize();
+  decimater.decimate_to(static_cast<std::size_t>(vertices));
+  simplified.garbage_collection();
+  return FromOpenMesh(simplified);
 }
 
 }  // namespace cdsp

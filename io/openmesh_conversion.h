@@ -34,6 +34,15 @@ Mesh FromOpenMesh(const OpenMeshTriangleMesh& mesh);
 /// scale tests). Throws as ToOpenMesh does.
 Mesh Sqrt3Subdivide(const Mesh& mesh, int steps);
 
+/// `mesh` simplified to `vertices` vertices by OpenMesh's decimater: edge
+/// collapses ordered by the quadric error (Garland and Heckbert 1997),
+/// none that flips a face normal by more than 60° or makes a triangle's
+/// aspect ratio exceed 5 (where such a collapse is the only one left, the
+/// decimation stops early). The smaller mesh of a real model, for tests
+/// and quick runs. Throws as ToOpenMesh does, and InvalidInputError for a
+/// target below 4 vertices.
+Mesh Decimate(const Mesh& mesh, int vertices);
+
 }  // namespace cdsp
 
 #endif  // CDSP_IO_OPENMESH_CONVERSION_H_

@@ -196,6 +196,8 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
   }
   if (options.max_outer_iterations < 1 || options.max_lm_iterations < 1 || options.max_lm_steps < 0)
     throw InvalidInputError("reconstruction: iteration limits must be at least 1 (the step limit at least 0)");
+  if (!(options.initial_trust_radius > 0 && std::isfinite(options.initial_trust_radius)))
+    throw InvalidInputError("reconstruction: the initial trust radius must be a positive finite number");
   const ShapeEnergy energy(mesh, targets, options);
   const std::vector<bool>& referenced = energy.referenced();
   std::vector<bool> is_free(n);
@@ -283,6 +285,7 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
     solver.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
     solver.trust_region_strategy_type = ceres::LEVENBERG_MARQUARDT;
     solver.max_num_iterations = options.max_lm_iterations;
+    solver.initial_trust_region_radius = options.initial_trust_radius;
     solver.num_threads = options.threads > 0 ? options.threads
                                              : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
     double initial_cost = 0;

@@ -87,6 +87,14 @@ struct ReconstructionOptions : ShapeEnergyOptions {
   /// so on some edits this reaches the same σ in far fewer iterations, and
   /// on others a lower one: docs/solver.md has the measurements.
   int max_lm_steps = 0;
+  /// The trust region's radius at the start of each solve (Ceres'
+  /// initial_trust_region_radius; the radius bounds the step in Ceres'
+  /// Jacobi-scaled coordinates, and LM grows it at most 3× per accepted
+  /// step). Ceres' own default, 1e4, makes the first step nearly a
+  /// Gauss–Newton step, which on noisy inputs can throw a shape out of form
+  /// while lowering the energy: docs/solver.md has the measurements behind
+  /// this default.
+  double initial_trust_radius = 1e4;
   double epsilon = 1e-6;
   int threads = 0;  ///< 0: all cores
   /// The memory the solve may use, in MB; 0: what the machine has available

@@ -106,5 +106,32 @@ TEST(RealMeshes, NonManifoldMeshIsReported) {
   EXPECT_EQ(ReadMesh(path, raw).num_vertices(), 18);
 }
 
+TEST(RealMeshes, DecimatedBunnyIsASmallerValidBunny) {
+  // The reduced runs' stand-in for bunny00: same frame and genus, valid,
+  // no triangle worse than the decimater's aspect-ratio bound allows.
+  const Mesh bunny = ReadMesh(testing::CgalMesh("bunny00.off"));
+  const Mesh small = Decimate(bunny, 3500);
+  EXPECT_EQ(small.num_vertices(), 3500);
+  EXPECT_TRUE(ValidateMesh(small).ok());
+  const MeshStatistics before = ComputeMeshStatistics(bunny), after = ComputeMeshStatistics(small);
+  EXPECT_EQ(after.genus, before.genus);
+  EXPECT_EQ(after.boundary_loops, 0);
+  EXPECT_EQ(after.connected_components, 1);
+  EXPECT_NEAR(after.bounding_box_diagonal, before.bounding_box_diagonal, 0.01 * before.bounding_box_diagonal);
+  EXPECT_NEAR(after.total_area, before.total_area, 0.02 * before.total_area);
+  EXPECT_GT(after.min_angle_degrees, 5);
+  EXPECT_THROW(Decimate(bunny, 3), InvalidInputError);
+}
+
+TEST(RealMeshes, Sqrt3SubdivisionTriplesTheFaces) {
+  // Each √3 step adds a vertex per face and splits each face into three.
+  const Mesh elephant = ReadMesh(testing::CgalMesh("elephant.off"));
+  const Mesh refined = Sqrt3Subdivide(elephant, 1);
+  EXPECT_EQ(refined.num_vertices(), elephant.num_vertices() + elephant.num_faces());
+  EXPECT_EQ(refined.num_faces(), 3 * elephant.num_faces());
+  EXPECT_TRUE(ValidateMesh(refined).ok());
+  EXPECT_EQ(ComputeMeshStatistics(refined).genus, ComputeMeshStatistics(elephant).genus);
+}
+
 }  // namespace
 }  // namespace cdsp

@@ -7,10 +7,12 @@
 #include <algorithm>
 #include <cmath>
 #include <functional>
+#include <limits>
 #include <thread>
 
 #include "curvature/curvature_field.h"
 #include "curvature/discrete_geometry.h"
+#include "curvature/errors.h"
 #include "curvature/procedural_shapes.h"
 #include "io/mesh_io.h"
 #include "io/mesh_statistics.h"
@@ -213,6 +215,40 @@ TEST(Reconstruct, TwoSolvesAtOnceMatchTwoInTurn) {
   EXPECT_EQ(elephant_together.mesh.positions, elephant_alone.mesh.positions);
   EXPECT_EQ(elephant_together.report.sigma, elephant_alone.report.sigma);
   EXPECT_GT(elephant_alone.report.sigma, 0.5);
+}
+
+TEST(Reconstruct, TheFirstTrustRadiusBoundsTheFirstStep) {
+  // Ceres' LM at most triples the radius per accepted step, so after one
+  // iteration it is at most 3 × the initial one; a smaller first radius
+  // takes a shorter first step.
+  const Mesh sphere = Icosphere(3, 1).mesh;
+  TargetField targets = MeshCurvatureTargets(sphere);
+  ScaleCurvature(targets, 0.5);
+  auto first_step = [&](double radius, double* radius_after) {
+    ReconstructionOptions options;
+    options.max_outer_iterations = 1;
+    options.max_lm_iterations = 1;
+    options.initial_trust_radius = radius;
+    options.inspect_solve = [&](const SolveInspection& inspection) { *radius_after = inspection.trust_region_radius; };
+    double step = 0;
+    options.progress = [&](const ProgressEvent& e) {
+      if (!e.outer && e.lm_iteration == 1) step = e.step_norm;
+    };
+    Reconstruct(sphere, {targets}, NoneFixed(sphere), options);
+    return step;
+  };
+  double small_after = 0, large_after = 0;
+  const double small = first_step(0.01, &small_after), large = first_step(1e4, &large_after);
+  EXPECT_GT(small_after, 0);
+  EXPECT_LE(small_after, 3 * 0.01 * (1 + 1e-12));
+  EXPECT_GT(large_after, 1e4);
+  EXPECT_GT(small, 0);
+  EXPECT_LT(small, 0.5 * large);
+  ReconstructionOptions bad;
+  for (double radius : {0.0, -1.0, std::numeric_limits<double>::infinity()}) {
+    bad.initial_trust_radius = radius;
+    EXPECT_THROW(Reconstruct(sphere, {targets}, NoneFixed(sphere), bad), InvalidInputError);
+  }
 }
 
 TEST(Reconstruct, TheFillOrderingChangesSpeedNotResult) {
