@@ -13,6 +13,7 @@
 // --reduced runs every experiment on a small mesh with few iterations (the
 // test of this program); docs/reproduction.md shows a full run.
 #include <gflags/gflags.h>
+#include <unistd.h>
 
 #include <algorithm>
 #include <cmath>
@@ -38,6 +39,7 @@
 #include "io/edit_figure.h"
 #include "io/file_access.h"
 #include "io/image.h"
+#include "io/io_errors.h"
 #include "io/json_writer.h"
 #include "io/mesh_io.h"
 #include "io/openmesh_conversion.h"
@@ -284,6 +286,19 @@ Mesh MakeMesh(const std::string& kind, const std::string& name) {
   return mesh;
 }
 
+// The libcgal-demo files an experiment reads, checked before any work.
+void RequireMeshFiles(const Experiment& x) {
+  const std::string spec = FLAGS_reduced ? x.reduced_mesh : x.mesh;
+  const std::string file = spec == "generated:small_bunny" ? "bunny00.off"
+                           : spec.rfind("cgal:", 0) == 0  ? spec.substr(5)
+                                                          : "";
+  if (file.empty()) return;
+  const std::string path = FLAGS_cgal_meshes + "/" + file;
+  if (::access(path.c_str(), R_OK) != 0)
+    throw IoError(path, "missing: the libcgal-demo meshes come with Debian's package libcgal-demo, unpacked "
+                  "when cdsp is configured (scripts/setup.sh installs it and configures again)");
+}
+
 // Each mesh is made once per run (several experiments share one).
 Mesh MeshFromSpec(const std::string& spec, std::string* name) {
   static std::map<std::string, Mesh> made;
@@ -446,6 +461,8 @@ int Reproduce() {
     for (const Experiment& x : experiments) known = known || x.name == name;
     if (!known) throw InvalidInputError("--only: no experiment '" + name + "' (see --list)");
   }
+  for (const Experiment& x : experiments)
+    if (only.empty() || std::find(only.begin(), only.end(), x.name) != only.end()) RequireMeshFiles(x);
 
   JsonWriter json;
   json.BeginObject();
