@@ -357,7 +357,7 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
   if (x.metric) options.metric = *x.metric;
   if (FLAGS_reduced) {
     options.max_outer_iterations = 1;
-    options.max_lm_iterations = 8;
+    options.max_lm_iterations = 16;
   }
   options.interrupted = [] { return program::interrupts::Interrupted(); };
   options.progress = program::PrintProgress;

@@ -94,7 +94,7 @@ struct ReconstructionOptions : ShapeEnergyOptions {
   /// Gauss–Newton step, which on noisy inputs can throw a shape out of form
   /// while lowering the energy: docs/solver.md has the measurements behind
   /// this default.
-  double initial_trust_radius = 1e4;
+  double initial_trust_radius = 10;
   double epsilon = 1e-6;
   int threads = 0;  ///< 0: all cores
   /// The memory the solve may use, in MB; 0: what the machine has available
