@@ -81,6 +81,9 @@ struct Experiment {
   Fixing fixing = Fixing::kNone;
   TargetBuilder targets;
   std::optional<MetricTerm> metric;  // the experiment's own, whatever --metric says
+  // The experiment's own first trust radius, whatever --initial_trust_radius
+  // says (Figure 8: a noisy input's first Gauss–Newton step is unreliable).
+  std::optional<double> initial_trust_radius;
   bool k2_histogram = false;         // also NAME_k2_histogram.svg (Figure 7)
   // Sets the renders' frame where the change is local (none: the whole mesh).
   std::function<void(const Mesh&, RenderOptions&)> close_up;
@@ -257,7 +260,10 @@ std::vector<Experiment> Experiments() {
     if (x.name == "fig4_conformal") x.metric = MetricTerm::kConformal;
     if (x.name == "fig4_isometric") x.metric = MetricTerm::kIsometric;
     if (x.name == "fig7_one_sided_clamp") x.k2_histogram = true;
-    if (x.name.rfind("fig8_", 0) == 0) x.noise = FLAGS_noise;
+    if (x.name.rfind("fig8_", 0) == 0) {
+      x.noise = FLAGS_noise;
+      x.initial_trust_radius = 10;
+    }
     if (x.mesh == fandisk) {  // the machine part's faces and fillets at an angle
       x.azimuth = 40;
       x.elevation = 25;
@@ -355,9 +361,10 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
 
   ReconstructionOptions options = program::SolverOptionsFromFlags();
   if (x.metric) options.metric = *x.metric;
+  if (x.initial_trust_radius) options.initial_trust_radius = *x.initial_trust_radius;
   if (FLAGS_reduced) {
     options.max_outer_iterations = 1;
-    options.max_lm_iterations = 16;
+    options.max_lm_iterations = 8;
   }
   options.interrupted = [] { return program::interrupts::Interrupted(); };
   options.progress = program::PrintProgress;

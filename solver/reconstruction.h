@@ -90,11 +90,12 @@ struct ReconstructionOptions : ShapeEnergyOptions {
   /// The trust region's radius at the start of each solve (Ceres'
   /// initial_trust_region_radius; the radius bounds the step in Ceres'
   /// Jacobi-scaled coordinates, and LM grows it at most 3× per accepted
-  /// step). Ceres' own default, 1e4, makes the first step nearly a
-  /// Gauss–Newton step, which on noisy inputs can throw a shape out of form
-  /// while lowering the energy: docs/solver.md has the measurements behind
-  /// this default.
-  double initial_trust_radius = 10;
+  /// step). The default, Ceres' own, makes the first step nearly a
+  /// Gauss–Newton step: fast where the targets ask for a large move (a
+  /// rescaling), but on noisy inputs that step can throw a shape out of
+  /// form while lowering the energy; 10 keeps it (docs/solver.md, "The
+  /// first step", has the measurements of both).
+  double initial_trust_radius = 1e4;
   double epsilon = 1e-6;
   int threads = 0;  ///< 0: all cores
   /// The memory the solve may use, in MB; 0: what the machine has available

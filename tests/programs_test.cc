@@ -238,11 +238,11 @@ TEST(CdspEdit, EveryEditReachesItsScoreOnTheElephant) {
     double bound;
   };
   const Case cases[] = {
-      {"--op=scale --which=k1 --factor=2", 0.82},    {"--op=set --which=k1 --value=40", 0.39},
-      {"--op=set --which=k2 --value=0", 0.67},        {"--op=negate --which=k2", 0.41},
-      {"--op=clamp --min=-38 --max=100", 0.89},       {"--op=enhance --lambda=0.5", 0.86},
-      {"--op=cross_scale --coarse_scale=4", 0.77},    {"--op=bilateral", 0.67},
-      {"--op=laplacian", 0.75},
+      {"--op=scale --which=k1 --factor=2", 0.82},    {"--op=set --which=k1 --value=40", 0.41},
+      {"--op=set --which=k2 --value=0", 0.75},        {"--op=negate --which=k2", 0.48},
+      {"--op=clamp --min=-38 --max=100", 0.90},       {"--op=enhance --lambda=0.5", 0.89},
+      {"--op=cross_scale --coarse_scale=4", 0.86},    {"--op=bilateral", 0.77},
+      {"--op=laplacian", 0.76},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.flags);

@@ -111,6 +111,7 @@ TEST(ShapeEnergy, TheSameTermsAsTheReconstruction) {
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   options.max_num_iterations = 1;
+  options.initial_trust_region_radius = reconstruction.initial_trust_radius;
   options.num_threads = 1;
   options.function_tolerance = options.parameter_tolerance = reconstruction.epsilon;
   options.gradient_tolerance = reconstruction.epsilon * reconstruction.epsilon * (1 + start_cost);
