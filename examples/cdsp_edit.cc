@@ -298,6 +298,9 @@ int Edit() {
   for (const std::string* path : {&FLAGS_output, &FLAGS_report, &FLAGS_save_interrupted})
     if (!path->empty()) RequireWritableLocation(*path);
   if (!FLAGS_plots.empty()) RequireWritableFolder(FLAGS_plots);
+  // The pictures come after the solve: a size they would refuse fails now.
+  if (FLAGS_plot_size < 16 || FLAGS_plot_size > 4096)
+    throw InvalidInputError("--plot_size must be between 16 and 4096 pixels");
   program::interrupts::SetWaitForProgram(!FLAGS_save_interrupted.empty());
   ReconstructionOptions options = program::SolverOptionsFromFlags();
   if (FLAGS_scale < 0) throw InvalidInputError("--scale must not be negative");
