@@ -336,7 +336,8 @@ std::string Fixed3(double value) {
 
 struct Outcome {
   double sigma = 0, seconds = 0, angle_rms = 0, smallest_angle = 0, area_ratio = 0;
-  int lm_iterations = 0, rejected_steps = 0, flipped = 0, degenerate = 0, vertices = 0;
+  int lm_iterations = 0, rejected_steps = 0, rejected_by_guard = 0, factorizations = 0, sliver_faces = 0,
+      flipped = 0, degenerate = 0, vertices = 0;
   std::string mesh;
   std::vector<double> sigma_per_scale;  // NaN where the targets equal the original
   // Denoising: each method's error against the clean mesh, distances in
@@ -437,6 +438,9 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
   o.area_ratio = ComputeMeshStatistics(result.mesh).total_area / ComputeMeshStatistics(mesh).total_area;
   o.lm_iterations = result.report.lm_iterations;
   o.rejected_steps = result.report.rejected_lm_steps;
+  o.rejected_by_guard = result.report.rejected_by_guard;
+  o.factorizations = result.report.factorizations;
+  o.sliver_faces = result.report.sliver_faces;
   o.flipped = result.report.flipped_faces;
   o.degenerate = result.report.degenerate_faces;
   o.vertices = mesh.num_vertices();
@@ -482,8 +486,8 @@ int Reproduce() {
     std::snprintf(row, sizeof row, format, values...);
     table += row;
   };
-  add_row("%-22s %-14s %8s %8s %8s %6s %8s %9s %8s\n", "experiment", "mesh", "vertices", "sigma", "paper", "LM",
-          "rejected", "min angle", "seconds");
+  add_row("%-22s %-14s %8s %8s %8s %6s %8s %6s %9s %8s\n", "experiment", "mesh", "vertices", "sigma", "paper", "LM",
+          "rejected", "guard", "min angle", "seconds");
   std::string denoising;
   for (const Experiment& x : experiments) {
     if (!only.empty() && std::find(only.begin(), only.end(), x.name) == only.end()) continue;
@@ -494,8 +498,8 @@ int Reproduce() {
     }
     char paper[16] = "-";
     if (std::isfinite(x.paper_sigma)) std::snprintf(paper, sizeof paper, "%.3f", x.paper_sigma);
-    add_row("%-22s %-14s %8d %8.3f %8s %6d %8d %9.2f %8.1f\n", x.name.c_str(), o.mesh.c_str(), o.vertices, o.sigma,
-            paper, o.lm_iterations, o.rejected_steps, o.smallest_angle, o.seconds);
+    add_row("%-22s %-14s %8d %8.3f %8s %6d %8d %6d %9.2f %8.1f\n", x.name.c_str(), o.mesh.c_str(), o.vertices, o.sigma,
+            paper, o.lm_iterations, o.rejected_steps, o.rejected_by_guard, o.smallest_angle, o.seconds);
     for (const auto& [method, error] : o.errors) {
       char row[160];
       std::snprintf(row, sizeof row, "%-22s %-10s %12.3f %14.2f %13.2f\n", x.name.c_str(), method.c_str(),
@@ -513,7 +517,10 @@ int Reproduce() {
     json.Key("sigma_per_scale").Value(o.sigma_per_scale);
     json.Key("lm_iterations").Value(o.lm_iterations);
     json.Key("rejected_lm_steps").Value(o.rejected_steps);
+    json.Key("rejected_by_guard").Value(o.rejected_by_guard);
+    json.Key("factorizations").Value(o.factorizations);
     json.Key("smallest_angle_degrees").Value(o.smallest_angle);
+    json.Key("sliver_faces").Value(o.sliver_faces);
     json.Key("area_ratio").Value(o.area_ratio);
     if (!o.errors.empty()) {
       json.Key("noise_mean_edge_lengths").Value(x.noise);

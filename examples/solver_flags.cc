@@ -18,6 +18,14 @@ DEFINE_double(curvature_weight, kDefaults.curvature_weight, "Weight of the curva
 DEFINE_double(metric_weight, kDefaults.metric_weight, "Weight of the metric term (relative to the mesh's area).");
 DEFINE_double(displacement_weight, kDefaults.displacement_weight,
               "Weight of the displacement term (relative to area and size).");
+DEFINE_double(angle_barrier_weight, kDefaults.angle_barrier_weight,
+              "Weight of the angle barrier that keeps triangles away from slivers (0: none).");
+DEFINE_double(floor_angle, kDefaults.floor_angle_degrees,
+              "Inner angle, in degrees, below which the angle barrier starts to cost (or the input's, if smaller).");
+DEFINE_bool(fold_guard, kDefaults.fold_guard,
+            "Refuse every trial step that folds two neighbouring faces more than --fold_angle apart.");
+DEFINE_double(fold_angle, kDefaults.fold_angle_degrees,
+              "Angle between neighbouring faces' normals, in degrees, that the fold guard refuses.");
 DEFINE_int32(outer_iterations, kDefaults.max_outer_iterations, "Most metric-evolution iterations.");
 DEFINE_int32(lm_iterations, kDefaults.max_lm_iterations,
              "Most Levenberg-Marquardt iterations per outer iteration, rejected steps included.");
@@ -25,6 +33,10 @@ DEFINE_int32(lm_steps, kDefaults.max_lm_steps,
              "End each outer iteration after this many accepted Levenberg-Marquardt steps (0: at convergence).");
 DEFINE_double(initial_trust_radius, kDefaults.initial_trust_radius,
               "Trust-region radius at the start of each solve (smaller: a more cautious first step).");
+DEFINE_bool(carry_trust_radius, kDefaults.carry_trust_radius,
+            "Start each solve after the first at the trust radius the previous one ended with.");
+DEFINE_string(strategy, "levenberg_marquardt",
+              "Trust-region strategy: levenberg_marquardt or dogleg (re-uses a factorization after a rejected step).");
 DEFINE_double(min_sigma_gain, kDefaults.min_sigma_gain,
               "Stop the metric evolution when an outer iteration gains less σ than this.");
 DEFINE_int32(threads, kDefaults.threads, "Threads (0: all cores).");
@@ -57,12 +69,16 @@ ReconstructionOptions SolverOptionsFromFlags() {
   else if (FLAGS_ordering == "solver_default") options.ordering = FillOrdering::kSolverDefault;
   else
     throw InvalidInputError("--ordering must be nested_dissection or solver_default, not '" + FLAGS_ordering + "'");
+  if (FLAGS_strategy == "levenberg_marquardt") options.strategy = StepStrategy::kLevenbergMarquardt;
+  else if (FLAGS_strategy == "dogleg") options.strategy = StepStrategy::kDogleg;
+  else throw InvalidInputError("--strategy must be levenberg_marquardt or dogleg, not '" + FLAGS_strategy + "'");
   auto require = [](bool ok, const std::string& message) {
     if (!ok) throw InvalidInputError(message);
   };
   for (const auto& [name, value] : {std::pair<const char*, double>{"--curvature_weight", FLAGS_curvature_weight},
                                     {"--metric_weight", FLAGS_metric_weight},
                                     {"--displacement_weight", FLAGS_displacement_weight},
+                                    {"--angle_barrier_weight", FLAGS_angle_barrier_weight},
                                     {"--memory_limit_mb", FLAGS_memory_limit_mb}})
     require(value >= 0 && std::isfinite(value),
             std::string(name) + " must be a finite number, not negative (not " + Shortest(value) + ")");
@@ -71,11 +87,20 @@ ReconstructionOptions SolverOptionsFromFlags() {
   require(FLAGS_lm_steps >= 0, "--lm_steps must not be negative");
   require(FLAGS_initial_trust_radius > 0 && std::isfinite(FLAGS_initial_trust_radius),
           "--initial_trust_radius must be a positive finite number, not " + Shortest(FLAGS_initial_trust_radius));
+  require(FLAGS_floor_angle > 0 && FLAGS_floor_angle < 60,
+          "--floor_angle must lie between 0 and 60 degrees, not " + Shortest(FLAGS_floor_angle));
+  require(FLAGS_fold_angle > 0 && FLAGS_fold_angle < 180,
+          "--fold_angle must lie between 0 and 180 degrees, not " + Shortest(FLAGS_fold_angle));
   require(FLAGS_threads >= 0, "--threads must not be negative");
   options.memory_limit_mb = FLAGS_memory_limit_mb;
   options.curvature_weight = FLAGS_curvature_weight;
   options.metric_weight = FLAGS_metric_weight;
   options.displacement_weight = FLAGS_displacement_weight;
+  options.angle_barrier_weight = FLAGS_angle_barrier_weight;
+  options.floor_angle_degrees = FLAGS_floor_angle;
+  options.carry_trust_radius = FLAGS_carry_trust_radius;
+  options.fold_guard = FLAGS_fold_guard;
+  options.fold_angle_degrees = FLAGS_fold_angle;
   options.max_outer_iterations = FLAGS_outer_iterations;
   options.max_lm_iterations = FLAGS_lm_iterations;
   options.max_lm_steps = FLAGS_lm_steps;

@@ -35,6 +35,16 @@ enum class FillOrdering {
   kSolverDefault,
 };
 
+/// How each solve chooses its steps: both are Ceres trust-region methods
+/// over the same sparse normal Cholesky factorization.
+enum class StepStrategy {
+  /// Levenberg–Marquardt (the paper's): every trial step, accepted or not,
+  /// factorizes JᵀJ + D once.
+  kLevenbergMarquardt,
+  /// Powell's dogleg: a rejected step re-uses the last factorization.
+  kDogleg,
+};
+
 /// What `ReconstructionOptions::inspect_solve` sees after each solve.
 struct SolveInspection {
   int outer_iteration = 0;
@@ -96,6 +106,12 @@ struct ReconstructionOptions : ShapeEnergyOptions {
   /// form while lowering the energy; 10 keeps it (docs/solver.md, "The
   /// first step", has the measurements of both).
   double initial_trust_radius = 1e4;
+  /// Each solve after the first starts at the trust radius the previous
+  /// one ended with (at most initial_trust_radius) instead of starting
+  /// over: the metric evolution's solves are alike, and a radius that had
+  /// to shrink need not be found again by rejected steps.
+  bool carry_trust_radius = true;
+  StepStrategy strategy = StepStrategy::kLevenbergMarquardt;
   double epsilon = 1e-6;
   int threads = 0;  ///< 0: all cores
   /// The memory the solve may use, in MB; 0: what the machine has available
@@ -129,9 +145,18 @@ struct ReconstructionReport {
   std::vector<double> sigma_per_outer_iteration;
   int outer_iterations = 0;
   int lm_iterations = 0;  ///< successful and unsuccessful steps, all solves
-  /// The unsuccessful ones: steps that raised the cost, or that the
-  /// orientation guard refused (a face would have folded over).
+  /// The unsuccessful ones, and why: the fold guard refused the step (two
+  /// neighbouring faces would have folded onto each other), a term's evaluation
+  /// failed (a collapsed face or region), or the cost did not decrease
+  /// enough (the trust-region test).
   int rejected_lm_steps = 0;
+  int rejected_by_guard = 0;
+  int rejected_non_finite = 0;
+  int rejected_cost_increase = 0;
+  /// Sparse Cholesky factorizations, the reconstruction's unit of cost: one
+  /// per Levenberg–Marquardt iteration (rejected ones included); with
+  /// StepStrategy::kDogleg, one per new Jacobian.
+  int factorizations = 0;
   std::vector<int> lm_iterations_per_outer_iteration;
   int jacobian_evaluations = 0;
   int residual_evaluations = 0;
@@ -145,11 +170,20 @@ struct ReconstructionReport {
   /// Inner angles, original against result, in degrees.
   double angle_change_rms_degrees = 0;
   double angle_change_max_degrees = 0;
-  /// The result's smallest inner angle, in degrees: near 0 when the solve
-  /// squeezed faces into slivers against the orientation guard.
+  /// The result's smallest inner angle, in degrees, and the faces with a
+  /// corner below half its floor (half of ShapeEnergyOptions'
+  /// floor_angle_degrees, or of the corner's input angle when that is
+  /// smaller): slivers the angle barrier could not prevent. Reported, not
+  /// refused.
   double smallest_angle_degrees = 0;
+  int sliver_faces = 0;
   /// Largest vertex displacement divided by the bounding-box diagonal.
   double max_displacement_relative = 0;
+  /// Faces folded over: whose normal points away (negative dot product)
+  /// from more than half of its edge neighbours' where it did not in the
+  /// input; and faces of (numerically) zero area. Either makes the result
+  /// unusable (SolverError). A face may turn far from its input
+  /// orientation without folding: a large smooth deformation does.
   int flipped_faces = 0;
   int degenerate_faces = 0;
   double jacobian_seconds = 0;

@@ -7,11 +7,12 @@
 #include <string>
 
 #include "curvature/discrete_geometry.h"
+#include "residuals/angle_barrier_cost_function.h"
 #include "residuals/conformal_cost_function.h"
 #include "residuals/curvature_cost_function.h"
 #include "residuals/displacement_cost_function.h"
+#include "residuals/fold_guard.h"
 #include "residuals/isometric_cost_function.h"
-#include "residuals/orientation_guard.h"
 
 namespace cdsp {
 namespace {
@@ -41,8 +42,13 @@ ceres::CostFunction* Choose(JacobianMode mode, Analytic analytic, Numeric numeri
 ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets, const ShapeEnergyOptions& options)
     : mesh_(mesh), targets_(std::move(targets)), options_(options) {
   CheckTargets(mesh_, targets_);
-  if (!(options.curvature_weight >= 0) || !(options.metric_weight >= 0) || !(options.displacement_weight >= 0))
+  if (!(options.curvature_weight >= 0) || !(options.metric_weight >= 0) || !(options.displacement_weight >= 0) ||
+      !(options.angle_barrier_weight >= 0) || !std::isfinite(options.angle_barrier_weight))
     throw InvalidInputError("shape energy: weights must not be negative");
+  if (!(options.fold_angle_degrees > 0 && options.fold_angle_degrees < 180))
+    throw InvalidInputError("shape energy: the fold angle must lie in (0°, 180°)");
+  if (!(options.floor_angle_degrees > 0 && options.floor_angle_degrees < 60))
+    throw InvalidInputError("shape energy: the floor angle must lie in (0°, 60°)");
   topology_ = std::make_shared<const MeshTopology>(BuildTopology(mesh_));
   // Regions and original curvatures per target scale: topology, kept fixed.
   for (const TargetField& t : targets_) {
@@ -64,6 +70,19 @@ ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets, const Shap
   k_curvature_ = options.curvature_weight;
   k_metric_ = options.metric_weight / total_area;
   k_displacement_ = options.displacement_weight / (referenced_count * total_area);
+  k_barrier_ = mesh_.faces.empty() ? 0 : options.angle_barrier_weight / mesh_.faces.size();
+  // Each corner's floor: the option's, or the corner's own angle (or its
+  // supplement: sin α is what the barrier sees) when the mesh has it smaller.
+  constexpr double kPi = 3.14159265358979323846;
+  const double floor = options.floor_angle_degrees * kPi / 180;
+  for (const auto& f : mesh_.faces) {
+    std::array<double, 3> angles;
+    for (int j = 0; j < 3; ++j) {
+      const double angle = CornerAngle(mesh_.vertex(f[j]), mesh_.vertex(f[(j + 1) % 3]), mesh_.vertex(f[(j + 2) % 3]));
+      angles[j] = std::max(std::min({floor, angle, kPi - angle}), 1e-9);
+    }
+    floor_angles_.push_back(angles);
+  }
 }
 
 EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* positions) const {
@@ -76,10 +95,6 @@ EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x, const Mesh& 
     throw InvalidInputError("shape energy: the reference shape has other vertices or faces than the mesh");
   const JacobianMode mode = options_.jacobian;
   EnergyBlocks blocks;
-  auto depends_on = [&blocks](const int* first, const int* last) {
-    blocks.vertices.insert(blocks.vertices.end(), first, last);
-    blocks.vertex_offsets.push_back(static_cast<int>(blocks.vertices.size()));
-  };
   const std::vector<double> reference_areas = ComputeCurvatureField(reference, *topology_, *cells_).area;
   for (std::size_t s = 0; s < targets_.size(); ++s) {
     const TargetField& t = targets_[s];
@@ -91,7 +106,6 @@ EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x, const Mesh& 
           mode, [&] { return new CurvatureCostFunction(topology_, regions_[s], v, t.k1[v], t.k2[v], t.mask[v], w); },
           [&] { return NumericCurvatureCostFunction(topology_, regions_[s], v, t.k1[v], t.k2[v], t.mask[v], w); });
       blocks.curvature.push_back(problem.AddResidualBlock(cost, nullptr, CurvatureParameterBlocks(regions, v, x)));
-      depends_on(regions.dependencies_of(v), regions.dependencies_of(v) + regions.num_dependencies(v));
     }
   }
   if (options_.metric == MetricTerm::kConformal) {
@@ -106,7 +120,6 @@ EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x, const Mesh& 
           mode, [&] { return new ConformalCostFunction(angles, w); },
           [&] { return NumericConformalCostFunction(angles, w); });
       blocks.metric.push_back(problem.AddResidualBlock(cost, nullptr, &x[3 * f[0]], &x[3 * f[1]], &x[3 * f[2]]));
-      depends_on(f.data(), f.data() + 3);
     }
   } else {
     for (const TopologyEdge& e : topology_->edges) {
@@ -120,18 +133,34 @@ EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x, const Mesh& 
           mode, [&] { return new IsometricCostFunction(length, w); },
           [&] { return NumericIsometricCostFunction(length, w); });
       blocks.metric.push_back(problem.AddResidualBlock(cost, nullptr, &x[3 * e.from], &x[3 * e.to]));
-      const int ends[] = {e.from, e.to};
-      depends_on(ends, ends + 2);
     }
   }
-  if (options_.orientation_guard) {
-    // Against the mesh's own orientation, whatever the reference.
-    for (const auto& f : mesh_.faces) {
-      const Eigen::Vector3d normal =
-          (mesh_.vertex(f[1]) - mesh_.vertex(f[0])).cross(mesh_.vertex(f[2]) - mesh_.vertex(f[0]));
-      blocks.guard.push_back(problem.AddResidualBlock(new OrientationGuard({normal.x(), normal.y(), normal.z()}),
-                                                      nullptr, &x[3 * f[0]], &x[3 * f[1]], &x[3 * f[2]]));
-      depends_on(f.data(), f.data() + 3);
+  if (k_barrier_ > 0) {
+    const double w = std::sqrt(k_barrier_);
+    for (std::size_t f = 0; f < mesh_.faces.size(); ++f) {
+      const auto& face = mesh_.faces[f];
+      ceres::CostFunction* cost = Choose(
+          mode, [&] { return new AngleBarrierCostFunction(floor_angles_[f], w); },
+          [&] { return NumericAngleBarrierCostFunction(floor_angles_[f], w); });
+      blocks.barrier.push_back(
+          problem.AddResidualBlock(cost, nullptr, &x[3 * face[0]], &x[3 * face[1]], &x[3 * face[2]]));
+    }
+  }
+  if (options_.fold_guard) {
+    constexpr double kPi = 3.14159265358979323846;
+    const double limit = options_.fold_angle_degrees * kPi / 180;
+    for (const TopologyEdge& e : topology_->edges) {
+      if (e.is_boundary()) continue;
+      const int corners[] = {e.from, e.to, e.opposite0, e.opposite1};
+      const Eigen::Vector3d n0 = (reference.vertex(e.to) - reference.vertex(e.from))
+                                     .cross(reference.vertex(e.opposite0) - reference.vertex(e.from));
+      const Eigen::Vector3d n1 = (reference.vertex(e.from) - reference.vertex(e.to))
+                                     .cross(reference.vertex(e.opposite1) - reference.vertex(e.to));
+      const double reference_angle = std::atan2(n0.cross(n1).norm(), n0.dot(n1));
+      const double edge_limit = std::min(std::max(limit, reference_angle + 10 * kPi / 180), 179 * kPi / 180);
+      blocks.guard.push_back(problem.AddResidualBlock(new FoldGuard(edge_limit, blocks.guard_refusals), nullptr,
+                                                      &x[3 * corners[0]], &x[3 * corners[1]], &x[3 * corners[2]],
+                                                      &x[3 * corners[3]]));
     }
   }
   for (int v = 0; v < n; ++v) {
@@ -143,7 +172,6 @@ EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x, const Mesh& 
         mode, [&] { return new DisplacementCostFunction(at, w); },
         [&] { return NumericDisplacementCostFunction(at, w); });
     blocks.displacement.push_back(problem.AddResidualBlock(cost, nullptr, &x[3 * v]));
-    depends_on(&v, &v + 1);
   }
   return blocks;
 }

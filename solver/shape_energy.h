@@ -7,6 +7,8 @@
 
 #include <ceres/problem.h>
 
+#include <array>
+#include <atomic>
 #include <memory>
 #include <vector>
 
@@ -39,25 +41,36 @@ enum class JacobianMode { kAnalytic, kNumeric };
 ///   k_d = displacement_weight / (n S),
 /// with S the mesh's total area and n its number of referenced vertices
 /// (E_c and E_metric are area integrals, E_d a plain sum over vertices).
-/// Scaling a mesh by s scales the solution by s.
+/// A fourth term, not the paper's, keeps the triangles in shape: the angle
+/// barrier (AngleBarrierCostFunction) with k_b = angle_barrier_weight / F,
+/// F the number of faces (its energy is a mean over faces; a sliver's small
+/// area must not make it cheap). Scaling a mesh by s scales the solution
+/// by s.
 struct ShapeEnergyOptions {
   double curvature_weight = 1;
   double metric_weight = 1000;
   double displacement_weight = 1;
   MetricTerm metric = MetricTerm::kConformal;
   JacobianMode jacobian = JacobianMode::kAnalytic;
-  /// Adds an OrientationGuard per face: Ceres then rejects every step that
-  /// turns a face by 90° or more from the mesh's orientation.
-  bool orientation_guard = true;
+  /// The angle barrier's weight (0: no barrier) and floor: a corner costs
+  /// nothing while its angle stays within [θ, 180° − θ], θ the smaller of
+  /// `floor_angle_degrees` and the corner's angle in the mesh (a sliver of
+  /// the input may stay one, but not become thinner).
+  double angle_barrier_weight = 1;
+  double floor_angle_degrees = 10;
+  /// Adds a FoldGuard per interior edge: Ceres then rejects every step that
+  /// turns two neighbouring faces' normals more than `fold_angle_degrees`
+  /// apart (or, where the reference already has them further apart, more
+  /// than 10° further).
+  bool fold_guard = true;
+  double fold_angle_degrees = 120;
 };
 
 /// The residual blocks one ShapeEnergy::AddTo call added, per term.
 struct EnergyBlocks {
-  std::vector<ceres::ResidualBlockId> curvature, metric, guard, displacement;
-  /// The vertices each block depends on, as compressed rows, for the blocks
-  /// in the order curvature, metric, guard, displacement: block i's are
-  /// vertices[vertex_offsets[i] .. vertex_offsets[i + 1]).
-  std::vector<int> vertex_offsets{0}, vertices;
+  std::vector<ceres::ResidualBlockId> curvature, metric, barrier, guard, displacement;
+  /// How many evaluations the fold guards have refused so far.
+  std::shared_ptr<std::atomic<int>> guard_refusals = std::make_shared<std::atomic<int>>(0);
 };
 
 /// cdsp's energy on one mesh: its topology, the regions and original
@@ -97,6 +110,9 @@ class ShapeEnergy {
   const ShapeEnergyOptions& options() const { return options_; }
   /// The mesh's smallest-scale areas (σ's weights).
   const std::vector<double>& areas() const { return areas_; }
+  /// Each face's floor angles (radians), corner by corner, as the angle
+  /// barrier uses them.
+  const std::vector<std::array<double, 3>>& floor_angles() const { return floor_angles_; }
   /// The vertices that belong to a face.
   const std::vector<bool>& referenced() const { return referenced_; }
 
@@ -110,7 +126,8 @@ class ShapeEnergy {
   std::shared_ptr<const RegionSet> cells_;                  ///< radius 0
   std::vector<double> areas_;
   std::vector<bool> referenced_;
-  double k_curvature_ = 0, k_metric_ = 0, k_displacement_ = 0;
+  std::vector<std::array<double, 3>> floor_angles_;  ///< per face, radians
+  double k_curvature_ = 0, k_metric_ = 0, k_displacement_ = 0, k_barrier_ = 0;
 };
 
 /// Ceres' cost (½ Σ of squared residuals) of `blocks` at the problem's

@@ -15,11 +15,12 @@
 #include "curvature/discrete_geometry.h"
 #include "curvature/procedural_shapes.h"
 #include "io/mesh_io.h"
+#include "residuals/angle_barrier_cost_function.h"
 #include "residuals/conformal_cost_function.h"
 #include "residuals/curvature_cost_function.h"
 #include "residuals/displacement_cost_function.h"
 #include "residuals/isometric_cost_function.h"
-#include "residuals/orientation_guard.h"
+#include "residuals/fold_guard.h"
 #include "tests/test_support.h"
 
 namespace cdsp {
@@ -395,22 +396,86 @@ TEST(MetricCostFunctions, ValuesAndDegenerateInput) {
   EXPECT_FALSE(IsometricCostFunction(1, 1).Evaluate(zero, r, nullptr));
 }
 
-TEST(OrientationGuard, FailsOnlyWhenTheFaceTurnsOver) {
+TEST(FoldGuard, FailsOnlyWhenTheFacesFoldPastTheLimit) {
+  // Edge (0,0,0)–(1,0,0); face 0's apex on +y, face 1's on −y: flat.
+  double from[3] = {0, 0, 0}, to[3] = {1, 0, 0}, apex0[3] = {0.5, 1, 0}, apex1[3] = {0.5, -1, 0};
+  const double* hinge[] = {from, to, apex0, apex1};
+  const double degrees = 3.14159265358979323846 / 180;
+  auto refusals = std::make_shared<std::atomic<int>>(0);
+  const FoldGuard guard(120 * degrees, refusals);
+  double r = 7, j[4][3];
+  double* jacobians[] = {j[0], j[1], j[2], j[3]};
+  EXPECT_TRUE(guard.Evaluate(hinge, &r, jacobians));
+  EXPECT_EQ(r, 0);
+  EXPECT_EQ(j[3][2], 0);
+  // Face 1 folded up by 110° (normals 110° apart): allowed; by 130°: not.
+  for (const auto& [angle, allowed] : {std::pair<double, bool>{110, true}, {130, false}}) {
+    apex1[1] = -std::cos(angle * degrees);
+    apex1[2] = std::sin(angle * degrees);
+    EXPECT_EQ(guard.Evaluate(hinge, &r, nullptr), allowed) << angle;
+  }
+  // The whole hinge turned over together is no fold.
+  double turned0[3] = {0.5, -1, 0}, turned1[3] = {0.5, 1, 0};
+  const double* upside_down[] = {to, from, turned0, turned1};
+  EXPECT_TRUE(guard.Evaluate(upside_down, &r, nullptr));
+  // Collapsed face 0.
+  double flat[3] = {2, 0, 0};
+  const double* collapsed[] = {from, to, flat, apex1};
+  EXPECT_FALSE(guard.Evaluate(collapsed, &r, nullptr));
+  EXPECT_EQ(refusals->load(), 2);
+}
+
+TEST(AngleBarrier, GradientCheckBelowAndAboveTheFloor) {
+  std::mt19937 random(4);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  const double floor = 30 * 3.14159265358979323846 / 180;  // random triangles often cross it
+  const AngleBarrierCostFunction barrier({floor, floor, floor}, 0.7);
+  int active = 0;
+  for (int trial = 0; trial < 50; ++trial) {
+    double a[3], b[3], c[3];
+    for (double* p : {a, b, c})
+      for (int k = 0; k < 3; ++k) p[k] = uniform(random);
+    const double* face[] = {a, b, c};
+    double r[3];
+    ASSERT_TRUE(barrier.Evaluate(face, r, nullptr));
+    active += r[0] > 0 || r[1] > 0 || r[2] > 0;
+    EXPECT_LE(CheckGradient(barrier, {a, b, c}), 1e-6) << trial;
+  }
+  EXPECT_GT(active, 10);  // the check covered the barrier's rising part
+}
+
+TEST(AngleBarrier, ZeroAboveTheFloorRisingWithoutBoundBelow) {
+  const double degrees = 3.14159265358979323846 / 180;
+  const AngleBarrierCostFunction barrier({10 * degrees, 10 * degrees, 10 * degrees}, 2);
+  // A right isosceles triangle: 90°, 45°, 45°.
   double a[3] = {0, 0, 0}, b[3] = {1, 0, 0}, c[3] = {0, 1, 0};
   const double* face[] = {a, b, c};
-  const OrientationGuard guard({0, 0, 1});
-  double r = 7, j[3][3];
-  double* jacobians[] = {j[0], j[1], j[2]};
-  EXPECT_TRUE(guard.Evaluate(face, &r, jacobians));
-  EXPECT_EQ(r, 0);
-  EXPECT_EQ(j[1][2], 0);
-  c[2] = 5;  // tilted by 79°: still the same side
-  EXPECT_TRUE(guard.Evaluate(face, &r, nullptr));
-  c[1] = -1;  // folded over
-  c[2] = 0;
-  EXPECT_FALSE(guard.Evaluate(face, &r, nullptr));
-  c[1] = 0;  // collapsed onto a line
-  EXPECT_FALSE(guard.Evaluate(face, &r, nullptr));
+  double r[3];
+  ASSERT_TRUE(barrier.Evaluate(face, r, nullptr));
+  EXPECT_EQ(r[0] + r[1] + r[2], 0);
+  // Corner b at 5°: t = sin 5° / sin 10°, r = w (1 − t)² / t.
+  c[1] = std::tan(5 * degrees);
+  ASSERT_TRUE(barrier.Evaluate(face, r, nullptr));
+  const double t = std::sin(5 * degrees) / std::sin(10 * degrees);
+  EXPECT_NEAR(r[1], 2 * (1 - t) * (1 - t) / t, 1e-12);
+  EXPECT_EQ(r[0], 0);  // 90°
+  // Thinner and thinner: the cost grows past any bound; a cap (an angle
+  // near 180°) costs as a sliver does.
+  double previous = r[1];
+  for (double angle : {1.0, 0.1, 0.01}) {
+    c[1] = std::tan(angle * degrees);
+    ASSERT_TRUE(barrier.Evaluate(face, r, nullptr));
+    EXPECT_GT(r[1], 10 * previous);
+    previous = r[1];
+  }
+  double cap_c[3] = {0.5, 0.01, 0};
+  const double* cap[] = {a, b, cap_c};
+  ASSERT_TRUE(barrier.Evaluate(cap, r, nullptr));
+  EXPECT_GT(r[2], 1);     // 177.7°
+  EXPECT_GT(r[0], r[2]);  // 1.15°
+  // Collapsed: false.
+  c[1] = 0;
+  EXPECT_FALSE(barrier.Evaluate(face, r, nullptr));
 }
 
 TEST(NumericTwins, SameResidualsAsTheAnalyticTerms) {
@@ -420,6 +485,10 @@ TEST(NumericTwins, SameResidualsAsTheAnalyticTerms) {
   ConformalCostFunction({1, 1, 1}, 0.5).Evaluate(face, analytic, nullptr);
   NumericConformalCostFunction({1, 1, 1}, 0.5)->Evaluate(face, numeric, nullptr);
   for (int k = 0; k < 3; ++k) EXPECT_EQ(analytic[k], numeric[k]);
+  AngleBarrierCostFunction({1, 1, 1}, 0.5).Evaluate(face, analytic, nullptr);
+  NumericAngleBarrierCostFunction({1, 1, 1}, 0.5)->Evaluate(face, numeric, nullptr);
+  for (int k = 0; k < 3; ++k) EXPECT_EQ(analytic[k], numeric[k]);
+  EXPECT_GT(analytic[0] + analytic[1] + analytic[2], 0);  // 1 rad floors: active here
   Scene scene = MakeScene(Torus(3, 1, 20, 10).mesh, 0.05, 10);
   auto regions = std::make_shared<const RegionSet>(BuildRegions(scene.mesh, *scene.topology, 0));
   const std::vector<double*> blocks = CurvatureParameterBlocks(*regions, 7, scene.mesh.positions.data());

@@ -4,8 +4,10 @@
 #include <ceres/ceres.h>
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
 
+#include "curvature/discrete_geometry.h"
 #include "curvature/procedural_shapes.h"
 #include "solver/reconstruction.h"
 
@@ -22,7 +24,7 @@ struct Pull {
   double goal[3];
 };
 
-TEST(ShapeEnergy, BlocksCoverTheTermsAndNameTheirVertices) {
+TEST(ShapeEnergy, BlocksCoverTheTermsOverTheirVertices) {
   const Mesh sphere = Icosphere(2, 1).mesh;
   const ShapeEnergy energy(sphere, {MeshCurvatureTargets(sphere)});
   std::vector<double> x = sphere.positions;
@@ -31,25 +33,21 @@ TEST(ShapeEnergy, BlocksCoverTheTermsAndNameTheirVertices) {
   const int n = sphere.num_vertices(), f = sphere.num_faces();
   EXPECT_EQ(blocks.curvature.size(), static_cast<std::size_t>(n));
   EXPECT_EQ(blocks.metric.size(), static_cast<std::size_t>(f));  // conformal: one per face
-  EXPECT_EQ(blocks.guard.size(), static_cast<std::size_t>(f));
+  EXPECT_EQ(blocks.barrier.size(), static_cast<std::size_t>(f));
+  EXPECT_EQ(blocks.guard.size(), static_cast<std::size_t>(3 * f / 2));  // one per edge: closed
   EXPECT_EQ(blocks.displacement.size(), static_cast<std::size_t>(n));
-  ASSERT_EQ(blocks.vertex_offsets.size(), static_cast<std::size_t>(2 * n + 2 * f + 1));
-  EXPECT_EQ(problem.NumResidualBlocks(), 2 * n + 2 * f);
-  // Each block's vertex list is exactly its parameter blocks.
-  const std::vector<ceres::ResidualBlockId>* terms[] = {&blocks.curvature, &blocks.metric, &blocks.guard,
-                                                         &blocks.displacement};
-  int block = 0;
-  for (const auto* term : terms) {
-    for (ceres::ResidualBlockId id : *term) {
+  EXPECT_EQ(problem.NumResidualBlocks(), 2 * n + 2 * f + 3 * f / 2);
+  // Face terms depend on their face's three corners, in order.
+  for (const auto* term : {&blocks.metric, &blocks.barrier}) {
+    for (int i = 0; i < f; ++i) {
       std::vector<double*> parameters;
-      problem.GetParameterBlocksForResidualBlock(id, &parameters);
-      ASSERT_EQ(parameters.size(),
-                static_cast<std::size_t>(blocks.vertex_offsets[block + 1] - blocks.vertex_offsets[block]));
-      for (std::size_t k = 0; k < parameters.size(); ++k)
-        EXPECT_EQ(parameters[k], &x[3 * blocks.vertices[blocks.vertex_offsets[block] + k]]);
-      ++block;
+      problem.GetParameterBlocksForResidualBlock((*term)[i], &parameters);
+      ASSERT_EQ(parameters.size(), 3u);
+      for (int k = 0; k < 3; ++k) EXPECT_EQ(parameters[k], &x[3 * sphere.faces[i][k]]);
     }
   }
+  // An icosphere's angles are all above the 10° floor: the barrier is zero.
+  EXPECT_EQ(BlocksCost(problem, blocks.barrier), 0);
   // At the mesh itself with its own curvatures every term is zero, and σ
   // has nothing to achieve.
   EXPECT_NEAR(BlocksCost(problem, blocks.curvature), 0, 1e-20);
@@ -121,6 +119,61 @@ TEST(ShapeEnergy, TheSameTermsAsTheReconstruction) {
   EXPECT_NEAR(summary.final_cost, reconstruction_cost, 1e-12 * start_cost);
 }
 
+TEST(ShapeEnergy, TheBarrierKeepsTheInputsOwnSlivers) {
+  // A bump's grid with its centre vertex pushed close to the row below:
+  // corners under the 10° floor, whose floors are then their own angles, so
+  // the input costs nothing and a thinner corner does.
+  const Mesh grid = HeightField(GaussianBump(0.1, 0.5), 1, 4).mesh;
+  const int centre = 12;  // (0, 0) on the 5 × 5 grid
+  auto squeezed = [&](double amount) {
+    Mesh mesh = grid;
+    mesh.positions[3 * centre + 1] -= amount;
+    return mesh;
+  };
+  const Mesh input = squeezed(0.45);
+  double smallest = 180;
+  for (const auto& face : input.faces)
+    for (int j = 0; j < 3; ++j)
+      smallest = std::min(smallest, CornerAngle(input.vertex(face[j]), input.vertex(face[(j + 1) % 3]),
+                                                input.vertex(face[(j + 2) % 3])) * 180 / 3.14159265358979323846);
+  ASSERT_LT(smallest, 10);
+  const ShapeEnergy energy(input, {MeshCurvatureTargets(input)});
+  std::vector<double> x = input.positions;
+  ceres::Problem problem;
+  const EnergyBlocks blocks = energy.AddTo(problem, x.data());
+  EXPECT_EQ(BlocksCost(problem, blocks.barrier), 0);
+  const Mesh thinner = squeezed(0.48);
+  std::copy(thinner.positions.begin(), thinner.positions.end(), x.begin());  // the problem's buffer
+  EXPECT_GT(BlocksCost(problem, blocks.barrier), 0);
+  // Without the floors of its own, the same input would pay for them.
+  const ShapeEnergy fresh(grid, {MeshCurvatureTargets(grid)});
+  ceres::Problem other;
+  std::vector<double> y = input.positions;
+  EXPECT_GT(BlocksCost(other, fresh.AddTo(other, y.data()).barrier), 0);
+}
+
+TEST(ShapeEnergy, TheGuardRefusesAFoldNotATurn) {
+  // The whole sphere turned upside down (a half turn about x) folds no
+  // face over its neighbours: the guard lets it pass.
+  const Mesh sphere = Icosphere(2, 1).mesh;
+  const ShapeEnergy energy(sphere, {MeshCurvatureTargets(sphere)});
+  std::vector<double> x = sphere.positions;
+  for (int v = 0; v < sphere.num_vertices(); ++v) {
+    x[3 * v + 1] *= -1;
+    x[3 * v + 2] *= -1;
+  }
+  ceres::Problem problem;
+  const EnergyBlocks blocks = energy.AddTo(problem, x.data());
+  double cost = 0;
+  EXPECT_TRUE(problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr));
+  EXPECT_EQ(blocks.guard_refusals->load(), 0);
+  // One vertex pushed inwards past the plane of its neighbours: its faces
+  // fold over theirs.
+  for (int k = 0; k < 3; ++k) x[k] *= 0.8;
+  EXPECT_FALSE(problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr));
+  EXPECT_GT(blocks.guard_refusals->load(), 0);
+}
+
 TEST(ShapeEnergy, RefusesWhatDoesNotFit) {
   const Mesh sphere = Icosphere(1, 1).mesh;
   const Mesh other = Icosphere(2, 1).mesh;
@@ -129,6 +182,15 @@ TEST(ShapeEnergy, RefusesWhatDoesNotFit) {
   ShapeEnergyOptions negative;
   negative.metric_weight = -1;
   EXPECT_THROW(ShapeEnergy(sphere, {MeshCurvatureTargets(sphere)}, negative), InvalidInputError);
+  ShapeEnergyOptions barrier;
+  barrier.angle_barrier_weight = -1;
+  EXPECT_THROW(ShapeEnergy(sphere, {MeshCurvatureTargets(sphere)}, barrier), InvalidInputError);
+  ShapeEnergyOptions fold;
+  fold.fold_angle_degrees = 180;
+  EXPECT_THROW(ShapeEnergy(sphere, {MeshCurvatureTargets(sphere)}, fold), InvalidInputError);
+  ShapeEnergyOptions floor;
+  floor.floor_angle_degrees = 60;
+  EXPECT_THROW(ShapeEnergy(sphere, {MeshCurvatureTargets(sphere)}, floor), InvalidInputError);
   TargetField nan = MeshCurvatureTargets(sphere);
   nan.k1[3] = std::nan("");
   EXPECT_THROW(ShapeEnergy(sphere, {nan}), InvalidInputError);
