@@ -278,6 +278,11 @@ json RunCase(const Case& c) {
   row["outer_iterations"] = r.outer_iterations;
   row["lm_iterations"] = r.lm_iterations;
   row["lm_iterations_per_outer"] = r.lm_iterations_per_outer_iteration;
+  row["rejected_lm_steps"] = r.rejected_lm_steps;
+  row["rejected_by_guard"] = r.rejected_by_guard;
+  row["rejected_non_finite"] = r.rejected_non_finite;
+  row["rejected_cost_increase"] = r.rejected_cost_increase;
+  row["factorizations"] = r.factorizations;
   row["jacobian_evaluations"] = r.jacobian_evaluations;
   row["residual_evaluations"] = r.residual_evaluations;
   row["jacobian_seconds"] = r.jacobian_seconds;
@@ -289,6 +294,8 @@ json RunCase(const Case& c) {
   row["lm_iteration_seconds"] = r.minimizer_seconds / std::max(1, r.lm_iterations);
   row["sigma"] = r.sigma;
   row["angle_change_rms_degrees"] = r.angle_change_rms_degrees;
+  row["smallest_angle_degrees"] = r.smallest_angle_degrees;
+  row["sliver_faces"] = r.sliver_faces;
   rusage usage;
   getrusage(RUSAGE_SELF, &usage);
   row["peak_rss_mb"] = usage.ru_maxrss / 1024.0;  // before the floor's own matrices
@@ -299,6 +306,10 @@ json RunCase(const Case& c) {
     const FactorTiming solver =
         system.positions.empty() ? cholmod.Method(CHOLMOD_AMD) : cholmod.Given(system.positions);
     row["factorization_seconds"] = solver.seconds;
+    // The demo's speed target is counted in these: the whole
+    // reconstruction's time over one bare factorization.
+    row["floor_seconds"] = solver.seconds;
+    row["total_in_factorizations"] = r.total_seconds / solver.seconds;
     row["factor_nonzeros"] = solver.nonzeros;
     row["factor_flops"] = solver.flops;
     if (p.mesh.num_vertices() <= FLAGS_floor_alternatives_max_vertices) {
@@ -383,22 +394,24 @@ std::string Fixed(const json& row, const char* key, int digits) {
 }
 
 void PrintTable(const std::vector<json>& rows) {
-  std::printf("%-18s %8s %8s %10s %5s %8s %8s %8s %8s %8s %8s %6s %7s %7s %8s\n", "case", "vertices", "unknowns",
-              "J nnz", "LM", "jac s", "res s", "linear s", "total s", "LM it s", "factor s", "floor×", "J spd",
-              "sigma", "RSS MB");
+  std::printf("%-18s %8s %8s %10s %5s %8s %8s %8s %8s %8s %8s %6s %7s %7s %7s %6s %8s\n", "case", "vertices",
+              "unknowns", "J nnz", "LM", "jac s", "res s", "linear s", "total s", "LM it s", "factor s", "floor×",
+              "total×", "J spd", "sigma", "min°", "RSS MB");
   for (const json& row : rows) {
     if (row.contains("error")) {
       std::printf("%-18s %s\n", row["case"].get<std::string>().c_str(), row["error"].get<std::string>().c_str());
       continue;
     }
-    std::printf("%-18s %8d %8d %10ld %5d %8s %8s %8s %8s %8s %8s %6s %7s %7s %8s\n",
+    std::printf("%-18s %8d %8d %10ld %5d %8s %8s %8s %8s %8s %8s %6s %7s %7s %7s %6s %8s\n",
                 row["case"].get<std::string>().c_str(), row["vertices"].get<int>(), row["unknowns"].get<int>(),
                 row["jacobian_nonzeros"].get<long>(), row["lm_iterations"].get<int>(),
                 Fixed(row, "jacobian_seconds", 2).c_str(), Fixed(row, "residual_seconds", 2).c_str(),
                 Fixed(row, "linear_solver_seconds", 2).c_str(), Fixed(row, "total_seconds", 1).c_str(),
                 Fixed(row, "lm_iteration_seconds", 3).c_str(), Fixed(row, "factorization_seconds", 3).c_str(),
-                Fixed(row, "floor_ratio", 2).c_str(), Fixed(row, "jacobian_speedup", 1).c_str(),
-                Fixed(row, "sigma", 4).c_str(), Fixed(row, "peak_rss_mb", 0).c_str());
+                Fixed(row, "floor_ratio", 2).c_str(), Fixed(row, "total_in_factorizations", 1).c_str(),
+                Fixed(row, "jacobian_speedup", 1).c_str(),
+                Fixed(row, "sigma", 4).c_str(), Fixed(row, "smallest_angle_degrees", 1).c_str(),
+                Fixed(row, "peak_rss_mb", 0).c_str());
   }
 }
 

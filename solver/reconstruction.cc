@@ -251,23 +251,19 @@ void AddSolveStatistics(const ceres::Solver::Summary& summary, const Reconstruct
   report.minimizer_seconds += summary.minimizer_time_in_seconds;
 }
 
-// Faces whose normal points away from more than half of their edge
-// neighbours' (where in `before` it did not), and faces of (numerically)
-// zero area in `after`.
-void CountBadFaces(const MeshTopology& topology, const Mesh& before, const Mesh& after, int* folded,
-                   int* degenerate) {
-  auto normal = [](const Mesh& mesh, const std::array<int, 3>& f) -> Eigen::Vector3d {
-    return (mesh.vertex(f[1]) - mesh.vertex(f[0])).cross(mesh.vertex(f[2]) - mesh.vertex(f[0]));
-  };
+// Faces folded over more than half of their edge neighbours (their
+// normals further apart than the fold guard allows), and faces of
+// (numerically) zero area.
+void CountBadFaces(const ShapeEnergy& energy, const Mesh& after, int* folded, int* degenerate) {
+  const MeshTopology& topology = energy.topology();
   const int faces = static_cast<int>(after.faces.size());
   std::vector<int> neighbours(faces, 0), against(faces, 0);
-  for (const TopologyEdge& e : topology.edges) {
+  for (std::size_t i = 0; i < topology.edges.size(); ++i) {
+    const TopologyEdge& e = topology.edges[i];
     if (e.is_boundary()) continue;
-    const auto& f0 = after.faces[e.face0];
-    const auto& f1 = after.faces[e.face1];
     ++neighbours[e.face0];
     ++neighbours[e.face1];
-    if (normal(after, f0).dot(normal(after, f1)) < 0 && !(normal(before, f0).dot(normal(before, f1)) < 0)) {
+    if (!(HingeAngle(after, e) <= energy.fold_limits()[i])) {
       ++against[e.face0];
       ++against[e.face1];
     }
@@ -277,7 +273,7 @@ void CountBadFaces(const MeshTopology& topology, const Mesh& before, const Mesh&
     const auto& face = after.faces[f];
     const Eigen::Vector3d a = after.vertex(face[0]), b = after.vertex(face[1]), c = after.vertex(face[2]);
     const double longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
-    if (!(normal(after, face).norm() > 1e-12 * longest)) ++*degenerate;
+    if (!((b - a).cross(c - a).norm() > 1e-12 * longest)) ++*degenerate;
     else if (2 * against[f] > neighbours[f]) ++*folded;
   }
 }
@@ -424,7 +420,7 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
     if (!OuterIteration(outer, energy, fixed, free, options, start, evolution, report)) break;
   report.interrupted = interrupted();
 
-  CountBadFaces(energy.topology(), mesh, evolution.current, &report.flipped_faces, &report.degenerate_faces);
+  CountBadFaces(energy, evolution.current, &report.flipped_faces, &report.degenerate_faces);
   if (report.flipped_faces > 0 || report.degenerate_faces > 0) {
     throw SolverError("the result has " + std::to_string(report.flipped_faces) + " folded and " +
                       std::to_string(report.degenerate_faces) + " degenerate faces");

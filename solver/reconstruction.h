@@ -179,9 +179,9 @@ struct ReconstructionReport {
   int sliver_faces = 0;
   /// Largest vertex displacement divided by the bounding-box diagonal.
   double max_displacement_relative = 0;
-  /// Faces folded over: whose normal points away (negative dot product)
-  /// from more than half of its edge neighbours' where it did not in the
-  /// input; and faces of (numerically) zero area. Either makes the result
+  /// Faces folded over: whose normal is further from more than half of its
+  /// edge neighbours' than the fold guard allows (ShapeEnergyOptions::
+  /// fold_angle_degrees, FoldLimit); and faces of (numerically) zero area. Either makes the result
   /// unusable (SolverError). A face may turn far from its input
   /// orientation without folding: a large smooth deformation does.
   int flipped_faces = 0;

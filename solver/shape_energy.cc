@@ -39,6 +39,17 @@ ceres::CostFunction* Choose(JacobianMode mode, Analytic analytic, Numeric numeri
 
 }  // namespace
 
+double HingeAngle(const Mesh& mesh, const TopologyEdge& e) {
+  const Eigen::Vector3d n0 = (mesh.vertex(e.to) - mesh.vertex(e.from)).cross(mesh.vertex(e.opposite0) - mesh.vertex(e.from));
+  const Eigen::Vector3d n1 = (mesh.vertex(e.from) - mesh.vertex(e.to)).cross(mesh.vertex(e.opposite1) - mesh.vertex(e.to));
+  return std::atan2(n0.cross(n1).norm(), n0.dot(n1));
+}
+
+double FoldLimit(double input_angle, double fold_angle) {
+  constexpr double kPi = 3.14159265358979323846;
+  return std::min(std::max(fold_angle, input_angle + kPi / 18), kPi * 179 / 180);
+}
+
 ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets, const ShapeEnergyOptions& options)
     : mesh_(mesh), targets_(std::move(targets)), options_(options) {
   CheckTargets(mesh_, targets_);
@@ -83,6 +94,9 @@ ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets, const Shap
     }
     floor_angles_.push_back(angles);
   }
+  const double fold = options.fold_angle_degrees * kPi / 180;
+  for (const TopologyEdge& e : topology_->edges)
+    fold_limits_.push_back(e.is_boundary() ? kPi : FoldLimit(HingeAngle(mesh_, e), fold));
 }
 
 EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* positions) const {
@@ -147,20 +161,12 @@ EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x, const Mesh& 
     }
   }
   if (options_.fold_guard) {
-    constexpr double kPi = 3.14159265358979323846;
-    const double limit = options_.fold_angle_degrees * kPi / 180;
-    for (const TopologyEdge& e : topology_->edges) {
+    for (std::size_t i = 0; i < topology_->edges.size(); ++i) {
+      const TopologyEdge& e = topology_->edges[i];
       if (e.is_boundary()) continue;
-      const int corners[] = {e.from, e.to, e.opposite0, e.opposite1};
-      const Eigen::Vector3d n0 = (reference.vertex(e.to) - reference.vertex(e.from))
-                                     .cross(reference.vertex(e.opposite0) - reference.vertex(e.from));
-      const Eigen::Vector3d n1 = (reference.vertex(e.from) - reference.vertex(e.to))
-                                     .cross(reference.vertex(e.opposite1) - reference.vertex(e.to));
-      const double reference_angle = std::atan2(n0.cross(n1).norm(), n0.dot(n1));
-      const double edge_limit = std::min(std::max(limit, reference_angle + 10 * kPi / 180), 179 * kPi / 180);
-      blocks.guard.push_back(problem.AddResidualBlock(new FoldGuard(edge_limit, blocks.guard_refusals), nullptr,
-                                                      &x[3 * corners[0]], &x[3 * corners[1]], &x[3 * corners[2]],
-                                                      &x[3 * corners[3]]));
+      blocks.guard.push_back(problem.AddResidualBlock(new FoldGuard(fold_limits_[i], blocks.guard_refusals), nullptr,
+                                                      &x[3 * e.from], &x[3 * e.to], &x[3 * e.opposite0],
+                                                      &x[3 * e.opposite1]));
     }
   }
   for (int v = 0; v < n; ++v) {

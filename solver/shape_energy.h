@@ -56,14 +56,14 @@ struct ShapeEnergyOptions {
   /// nothing while its angle stays within [θ, 180° − θ], θ the smaller of
   /// `floor_angle_degrees` and the corner's angle in the mesh (a sliver of
   /// the input may stay one, but not become thinner).
-  double angle_barrier_weight = 1;
+  double angle_barrier_weight = 1000;
   double floor_angle_degrees = 10;
   /// Adds a FoldGuard per interior edge: Ceres then rejects every step that
   /// turns two neighbouring faces' normals more than `fold_angle_degrees`
-  /// apart (or, where the reference already has them further apart, more
-  /// than 10° further).
+  /// apart (or, where the mesh already has them further apart, more than
+  /// 10° further: FoldLimit).
   bool fold_guard = true;
-  double fold_angle_degrees = 120;
+  double fold_angle_degrees = 150;
 };
 
 /// The residual blocks one ShapeEnergy::AddTo call added, per term.
@@ -113,6 +113,9 @@ class ShapeEnergy {
   /// Each face's floor angles (radians), corner by corner, as the angle
   /// barrier uses them.
   const std::vector<std::array<double, 3>>& floor_angles() const { return floor_angles_; }
+  /// Each edge's fold limit (radians), as the fold guard uses it; π on the
+  /// boundary.
+  const std::vector<double>& fold_limits() const { return fold_limits_; }
   /// The vertices that belong to a face.
   const std::vector<bool>& referenced() const { return referenced_; }
 
@@ -127,8 +130,18 @@ class ShapeEnergy {
   std::vector<double> areas_;
   std::vector<bool> referenced_;
   std::vector<std::array<double, 3>> floor_angles_;  ///< per face, radians
+  std::vector<double> fold_limits_;                   ///< per edge, radians
   double k_curvature_ = 0, k_metric_ = 0, k_displacement_ = 0, k_barrier_ = 0;
 };
+
+/// The angle between the normals of an interior edge's two faces, radians
+/// (0: flat; π: folded flat onto each other).
+double HingeAngle(const Mesh& mesh, const TopologyEdge& edge);
+
+/// The fold guard's limit for an edge whose faces' normals are
+/// `input_angle` apart in the mesh: `fold_angle`, or 10° beyond the input's
+/// own angle where that is larger, at most 179°.
+double FoldLimit(double input_angle, double fold_angle);
 
 /// Ceres' cost (½ Σ of squared residuals) of `blocks` at the problem's
 /// current parameter values; 0 for no blocks.

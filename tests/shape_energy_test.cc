@@ -167,9 +167,12 @@ TEST(ShapeEnergy, TheGuardRefusesAFoldNotATurn) {
   double cost = 0;
   EXPECT_TRUE(problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr));
   EXPECT_EQ(blocks.guard_refusals->load(), 0);
-  // One vertex pushed inwards past the plane of its neighbours: its faces
-  // fold over theirs.
-  for (int k = 0; k < 3; ++k) x[k] *= 0.8;
+  // One vertex moved across one of its edges (a, b) to the far side: its
+  // face folds onto the face beyond the edge. (Pushed straight in past its
+  // neighbours' plane it would only make a crease.)
+  const auto& face = sphere.faces[0];
+  const int v = face[0], a = face[1], b = face[2];
+  for (int k = 0; k < 3; ++k) x[3 * v + k] = x[3 * a + k] + x[3 * b + k] - x[3 * v + k];
   EXPECT_FALSE(problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr));
   EXPECT_GT(blocks.guard_refusals->load(), 0);
 }
