@@ -5,23 +5,38 @@
 
 namespace cdsp {
 
-FoldGuard::FoldGuard(double limit, std::shared_ptr<std::atomic<int>> refusals)
-    : cos_limit_(std::cos(limit)), refusals_(std::move(refusals)) {}
+FoldGuard::FoldGuard(const std::array<bool, 3>& neighbours, const std::array<double, 3>& limits,
+                     std::shared_ptr<std::atomic<int>> refusals)
+    : neighbours_(neighbours), refusals_(std::move(refusals)) {
+  set_num_residuals(1);
+  mutable_parameter_block_sizes()->assign(3, 3);
+  for (int j = 0; j < 3; ++j) {
+    cos_limits_[j] = std::cos(limits[j]);
+    if (neighbours_[j]) mutable_parameter_block_sizes()->push_back(3);
+  }
+}
 
 bool FoldGuard::Evaluate(double const* const* parameters, double* residuals, double** jacobians) const {
-  const Eigen::Map<const Eigen::Vector3d> from(parameters[0]), to(parameters[1]), opposite0(parameters[2]),
-      opposite1(parameters[3]);
-  const Eigen::Vector3d n0 = (to - from).cross(opposite0 - from);
-  const Eigen::Vector3d n1 = (from - to).cross(opposite1 - to);
-  const double scale = n0.norm() * n1.norm();
-  // Written so that a NaN position or a collapsed face also refuses.
-  if (!(scale > 0 && n0.dot(n1) >= cos_limit_ * scale)) {
+  using Point = Eigen::Map<const Eigen::Vector3d>;
+  const Point corner[3] = {Point(parameters[0]), Point(parameters[1]), Point(parameters[2])};
+  const Eigen::Vector3d normal = (corner[1] - corner[0]).cross(corner[2] - corner[0]);
+  int neighbours = 0, against = 0, block = 3;
+  for (int j = 0; j < 3; ++j) {
+    if (!neighbours_[j]) continue;
+    // The face across edge (j, j + 1) runs it the other way: (j + 1, j, apex).
+    const Eigen::Vector3d& from = corner[(j + 1) % 3];
+    const Eigen::Vector3d other = (corner[j] - from).cross(Point(parameters[block++]) - from);
+    ++neighbours;
+    // Written so that a NaN position also counts against.
+    against += !(normal.dot(other) >= cos_limits_[j] * normal.norm() * other.norm());
+  }
+  if (!(normal.norm() > 0) || 2 * against > neighbours) {
     if (refusals_) ++*refusals_;
     return false;
   }
   residuals[0] = 0;
   if (jacobians != nullptr) {
-    for (int k = 0; k < 4; ++k)
+    for (int k = 0; k < block; ++k)
       if (jacobians[k] != nullptr) jacobians[k][0] = jacobians[k][1] = jacobians[k][2] = 0;
   }
   return true;

@@ -3,38 +3,46 @@
 
 #include <ceres/ceres.h>
 
+#include <array>
 #include <atomic>
 #include <memory>
+#include <vector>
 
 namespace cdsp {
 
-/// Keeps the two faces of an interior edge from folding onto each other: a
-/// residual that is always zero but whose evaluation fails when the angle
-/// between the faces' normals exceeds a limit, or a face collapses. Ceres
-/// treats a failed evaluation at a trial point as an infeasible step: it
-/// rejects the step and shrinks the trust region, so no accepted step folds
-/// a face over its neighbour. Each failure adds one to `refusals` when
-/// given (shared by many guards: the solver's report counts the steps they
-/// refused).
+/// Keeps a face from folding over its neighbours: a residual that is always
+/// zero but whose evaluation fails when the face (a, b, c) has collapsed, or
+/// when its normal is further than its edge's limit from the normals of more
+/// than half of its edge neighbours. Ceres treats a failed evaluation at a
+/// trial point as an infeasible step: it rejects the step and shrinks the
+/// trust region, so no accepted step folds a face over. Each failure adds
+/// one to `refusals` when given (shared by many guards: the solver's report
+/// counts the steps they refused).
 ///
 /// Why it is needed: the conformal term measures unsigned inner angles,
 /// which a folded triangle keeps, so E_α alone does not see a fold. Why
-/// against the neighbour and not the face's own former orientation: a large
+/// against the neighbours and not the face's former orientation: a large
 /// smooth deformation may turn every face far from where it was without
-/// folding any.
+/// folding any. Why a majority: a single sharp edge is a crease the targets
+/// may ask for; a face turned over has all its neighbours against it (two
+/// of three when two faces fold together).
 ///
-/// The edge runs from → to in face 0 = (from, to, opposite0) and to → from
-/// in face 1 = (to, from, opposite1). Parameter blocks: from, to,
-/// opposite0, opposite1 (3 doubles each). Jacobians: 1 × 3 zeros.
-class FoldGuard : public ceres::SizedCostFunction<1, 3, 3, 3, 3> {
+/// Parameter blocks: a, b, c, then the apex of each neighbour, the vertex
+/// opposite edge (a, b), (b, c), (c, a) in the face across it, for the
+/// edges that have one (3 doubles each). Jacobians: zeros.
+class FoldGuard : public ceres::CostFunction {
  public:
-  /// Refuses when the normals' angle exceeds `limit` (radians, in (0, π)).
-  FoldGuard(double limit, std::shared_ptr<std::atomic<int>> refusals = nullptr);
+  /// `neighbours[j]`: whether edge j (from corner j to corner j + 1) has a
+  /// face across it, and `limits[j]` the largest angle (radians) allowed
+  /// between the normals of this face and that one.
+  FoldGuard(const std::array<bool, 3>& neighbours, const std::array<double, 3>& limits,
+            std::shared_ptr<std::atomic<int>> refusals = nullptr);
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
 
  private:
-  double cos_limit_;
+  std::array<bool, 3> neighbours_;
+  std::array<double, 3> cos_limits_;
   std::shared_ptr<std::atomic<int>> refusals_;
 };
 

@@ -2,7 +2,9 @@
 
 #include <ceres/ceres.h>
 
+#include <algorithm>
 #include <array>
+#include <tuple>
 #include <cmath>
 #include <string>
 
@@ -95,8 +97,19 @@ ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets, const Shap
     floor_angles_.push_back(angles);
   }
   const double fold = options.fold_angle_degrees * kPi / 180;
-  for (const TopologyEdge& e : topology_->edges)
+  face_hinges_.assign(mesh_.faces.size(), FaceHinges{});
+  for (const TopologyEdge& e : topology_->edges) {
     fold_limits_.push_back(e.is_boundary() ? kPi : FoldLimit(HingeAngle(mesh_, e), fold));
+    if (e.is_boundary()) continue;
+    // Each face's corner j runs edge (j, j + 1): face0 runs from → to.
+    for (const auto& [face, apex, start] : {std::tuple<int, int, int>{e.face0, e.opposite1, e.from},
+                                            std::tuple<int, int, int>{e.face1, e.opposite0, e.to}}) {
+      const auto& corners = mesh_.faces[face];
+      const int j = static_cast<int>(std::find(corners.begin(), corners.end(), start) - corners.begin());
+      face_hinges_[face].apex[j] = apex;
+      face_hinges_[face].limit[j] = fold_limits_.back();
+    }
+  }
 }
 
 EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* positions) const {
@@ -161,12 +174,17 @@ EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x, const Mesh& 
     }
   }
   if (options_.fold_guard) {
-    for (std::size_t i = 0; i < topology_->edges.size(); ++i) {
-      const TopologyEdge& e = topology_->edges[i];
-      if (e.is_boundary()) continue;
-      blocks.guard.push_back(problem.AddResidualBlock(new FoldGuard(fold_limits_[i], blocks.guard_refusals), nullptr,
-                                                      &x[3 * e.from], &x[3 * e.to], &x[3 * e.opposite0],
-                                                      &x[3 * e.opposite1]));
+    for (std::size_t f = 0; f < mesh_.faces.size(); ++f) {
+      const FaceHinges& hinges = face_hinges_[f];
+      std::vector<double*> corners;
+      for (int v : mesh_.faces[f]) corners.push_back(&x[3 * v]);
+      std::array<bool, 3> across;
+      for (int j = 0; j < 3; ++j) {
+        across[j] = hinges.apex[j] >= 0;
+        if (across[j]) corners.push_back(&x[3 * hinges.apex[j]]);
+      }
+      blocks.guard.push_back(
+          problem.AddResidualBlock(new FoldGuard(across, hinges.limit, blocks.guard_refusals), nullptr, corners));
     }
   }
   for (int v = 0; v < n; ++v) {

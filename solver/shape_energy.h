@@ -58,10 +58,10 @@ struct ShapeEnergyOptions {
   /// the input may stay one, but not become thinner).
   double angle_barrier_weight = 1000;
   double floor_angle_degrees = 10;
-  /// Adds a FoldGuard per interior edge: Ceres then rejects every step that
-  /// turns two neighbouring faces' normals more than `fold_angle_degrees`
-  /// apart (or, where the mesh already has them further apart, more than
-  /// 10° further: FoldLimit).
+  /// Adds a FoldGuard per face: Ceres then rejects every step that turns a
+  /// face's normal more than `fold_angle_degrees` from those of most of its
+  /// neighbours (or, where the mesh already has them further apart, more
+  /// than 10° further: FoldLimit). A single sharp edge is allowed.
   bool fold_guard = true;
   double fold_angle_degrees = 150;
 };
@@ -131,6 +131,13 @@ class ShapeEnergy {
   std::vector<bool> referenced_;
   std::vector<std::array<double, 3>> floor_angles_;  ///< per face, radians
   std::vector<double> fold_limits_;                   ///< per edge, radians
+  /// Per face, per corner j: the apex of the face across edge (j, j + 1)
+  /// (−1 on the boundary) and that edge's fold limit.
+  struct FaceHinges {
+    std::array<int, 3> apex{-1, -1, -1};
+    std::array<double, 3> limit{};
+  };
+  std::vector<FaceHinges> face_hinges_;
   double k_curvature_ = 0, k_metric_ = 0, k_displacement_ = 0, k_barrier_ = 0;
 };
 

@@ -396,32 +396,43 @@ TEST(MetricCostFunctions, ValuesAndDegenerateInput) {
   EXPECT_FALSE(IsometricCostFunction(1, 1).Evaluate(zero, r, nullptr));
 }
 
-TEST(FoldGuard, FailsOnlyWhenTheFacesFoldPastTheLimit) {
-  // Edge (0,0,0)–(1,0,0); face 0's apex on +y, face 1's on −y: flat.
-  double from[3] = {0, 0, 0}, to[3] = {1, 0, 0}, apex0[3] = {0.5, 1, 0}, apex1[3] = {0.5, -1, 0};
-  const double* hinge[] = {from, to, apex0, apex1};
+TEST(FoldGuard, FailsWhenTheFaceTurnsOverNotAtACrease) {
+  // A flat face (a, b, c) in z = 0 and the apexes of its three neighbours,
+  // across (a, b), (b, c) and (c, a), also flat.
+  double a[3] = {0, 0, 0}, b[3] = {1, 0, 0}, c[3] = {0, 1, 0};
+  double ab[3] = {0.5, -1, 0}, bc[3] = {1, 1, 0}, ca[3] = {-1, 0.5, 0};
+  const double* star[] = {a, b, c, ab, bc, ca};
   const double degrees = 3.14159265358979323846 / 180;
   auto refusals = std::make_shared<std::atomic<int>>(0);
-  const FoldGuard guard(120 * degrees, refusals);
-  double r = 7, j[4][3];
-  double* jacobians[] = {j[0], j[1], j[2], j[3]};
-  EXPECT_TRUE(guard.Evaluate(hinge, &r, jacobians));
+  const FoldGuard guard({true, true, true}, {150 * degrees, 150 * degrees, 150 * degrees}, refusals);
+  ASSERT_EQ(guard.parameter_block_sizes().size(), 6u);
+  double r = 7, j[6][3];
+  double* jacobians[] = {j[0], j[1], j[2], j[3], j[4], j[5]};
+  EXPECT_TRUE(guard.Evaluate(star, &r, jacobians));
   EXPECT_EQ(r, 0);
-  EXPECT_EQ(j[3][2], 0);
-  // Face 1 folded up by 110° (normals 110° apart): allowed; by 130°: not.
-  for (const auto& [angle, allowed] : {std::pair<double, bool>{110, true}, {130, false}}) {
-    apex1[1] = -std::cos(angle * degrees);
-    apex1[2] = std::sin(angle * degrees);
-    EXPECT_EQ(guard.Evaluate(hinge, &r, nullptr), allowed) << angle;
+  EXPECT_EQ(j[5][2], 0);
+  // One neighbour folded up by 170°: a sharp crease, allowed.
+  ab[1] = -std::cos(170 * degrees);
+  ab[2] = std::sin(170 * degrees);
+  EXPECT_TRUE(guard.Evaluate(star, &r, nullptr));
+  // The face itself turned over (c moved across (a, b)): all three against.
+  ab[1] = -1;
+  ab[2] = 0;
+  c[1] = -0.5;
+  EXPECT_FALSE(guard.Evaluate(star, &r, nullptr));
+  // Everything turned over together is no fold.
+  c[1] = 1;
+  for (double* p : {a, b, c, ab, bc, ca}) {  // a half turn about x
+    p[1] = -p[1];
+    p[2] = -p[2];
   }
-  // The whole hinge turned over together is no fold.
-  double turned0[3] = {0.5, -1, 0}, turned1[3] = {0.5, 1, 0};
-  const double* upside_down[] = {to, from, turned0, turned1};
-  EXPECT_TRUE(guard.Evaluate(upside_down, &r, nullptr));
-  // Collapsed face 0.
+  EXPECT_TRUE(guard.Evaluate(star, &r, nullptr));
+  // A boundary face has fewer blocks; collapsed, it refuses.
+  const FoldGuard boundary({true, false, false}, {150 * degrees, 0, 0}, refusals);
+  ASSERT_EQ(boundary.parameter_block_sizes().size(), 4u);
   double flat[3] = {2, 0, 0};
-  const double* collapsed[] = {from, to, flat, apex1};
-  EXPECT_FALSE(guard.Evaluate(collapsed, &r, nullptr));
+  const double* collapsed[] = {a, b, flat, ab};
+  EXPECT_FALSE(boundary.Evaluate(collapsed, &r, nullptr));
   EXPECT_EQ(refusals->load(), 2);
 }
 

@@ -34,15 +34,15 @@ TEST(ShapeEnergy, BlocksCoverTheTermsOverTheirVertices) {
   EXPECT_EQ(blocks.curvature.size(), static_cast<std::size_t>(n));
   EXPECT_EQ(blocks.metric.size(), static_cast<std::size_t>(f));  // conformal: one per face
   EXPECT_EQ(blocks.barrier.size(), static_cast<std::size_t>(f));
-  EXPECT_EQ(blocks.guard.size(), static_cast<std::size_t>(3 * f / 2));  // one per edge: closed
+  EXPECT_EQ(blocks.guard.size(), static_cast<std::size_t>(f));
   EXPECT_EQ(blocks.displacement.size(), static_cast<std::size_t>(n));
-  EXPECT_EQ(problem.NumResidualBlocks(), 2 * n + 2 * f + 3 * f / 2);
+  EXPECT_EQ(problem.NumResidualBlocks(), 2 * n + 3 * f);
   // Face terms depend on their face's three corners, in order.
-  for (const auto* term : {&blocks.metric, &blocks.barrier}) {
+  for (const auto* term : {&blocks.metric, &blocks.barrier, &blocks.guard}) {
     for (int i = 0; i < f; ++i) {
       std::vector<double*> parameters;
       problem.GetParameterBlocksForResidualBlock((*term)[i], &parameters);
-      ASSERT_EQ(parameters.size(), 3u);
+      ASSERT_EQ(parameters.size(), term == &blocks.guard ? 6u : 3u);  // the guard: and the neighbours' apexes
       for (int k = 0; k < 3; ++k) EXPECT_EQ(parameters[k], &x[3 * sphere.faces[i][k]]);
     }
   }
