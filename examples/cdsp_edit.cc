@@ -395,6 +395,12 @@ int Edit() {
     json.Key("outer_iterations").Value(r.outer_iterations);
     json.Key("lm_iterations").Value(r.lm_iterations);
     json.Key("rejected_lm_steps").Value(r.rejected_lm_steps);
+    json.Key("rejected_by").BeginObject();
+    json.Key("fold_guard").Value(r.rejected_by_guard);
+    json.Key("non_finite").Value(r.rejected_non_finite);
+    json.Key("cost_increase").Value(r.rejected_cost_increase);
+    json.EndObject();
+    json.Key("factorizations").Value(r.factorizations);
     json.Key("energies").BeginObject();
     json.Key("curvature_before").Value(r.curvature_energy_before);
     json.Key("curvature_after").Value(r.curvature_energy_after);
@@ -406,6 +412,7 @@ int Edit() {
     json.Key("angle_change_rms_degrees").Value(r.angle_change_rms_degrees);
     json.Key("angle_change_max_degrees").Value(r.angle_change_max_degrees);
     json.Key("smallest_angle_degrees").Value(r.smallest_angle_degrees);
+    json.Key("sliver_faces").Value(r.sliver_faces);
     json.Key("max_displacement_relative").Value(r.max_displacement_relative);
     json.Key("flipped_faces").Value(r.flipped_faces);
     json.Key("degenerate_faces").Value(r.degenerate_faces);
@@ -423,6 +430,13 @@ int Edit() {
     json.Key("curvature_weight").Value(options.curvature_weight);
     json.Key("metric_weight").Value(options.metric_weight);
     json.Key("displacement_weight").Value(options.displacement_weight);
+    json.Key("angle_barrier_weight").Value(options.angle_barrier_weight);
+    json.Key("floor_angle_degrees").Value(options.floor_angle_degrees);
+    json.Key("fold_guard").Value(options.fold_guard);
+    json.Key("fold_angle_degrees").Value(options.fold_angle_degrees);
+    json.Key("initial_trust_radius").Value(options.initial_trust_radius);
+    json.Key("carry_trust_radius").Value(options.carry_trust_radius);
+    json.Key("strategy").Value(FLAGS_strategy);
     json.Key("max_outer_iterations").Value(options.max_outer_iterations);
     json.Key("max_lm_iterations").Value(options.max_lm_iterations);
     json.Key("max_lm_steps").Value(options.max_lm_steps);
@@ -459,8 +473,12 @@ int Edit() {
     files.push_back({FLAGS_report, json.str()});
   }
   program::WriteOutputs(files);
-  std::printf("sigma %.4f, %d outer and %d LM iterations, %.1f s; wrote %s\n", r.sigma, r.outer_iterations,
-              r.lm_iterations, r.total_seconds, FLAGS_output.c_str());
+  std::printf("sigma %.4f, %d outer and %d LM iterations (%d rejected), %.1f s; wrote %s\n", r.sigma,
+              r.outer_iterations, r.lm_iterations, r.rejected_lm_steps, r.total_seconds, FLAGS_output.c_str());
+  if (r.sliver_faces > 0)
+    std::printf("note: %d faces have a corner below half its floor angle (smallest %.2f degrees): slivers the "
+                "angle barrier did not prevent; see --angle_barrier_weight\n",
+                r.sliver_faces, r.smallest_angle_degrees);
   return program::kExitOk;
 }
 

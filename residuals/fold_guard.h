@@ -27,21 +27,23 @@ namespace cdsp {
 /// may ask for; a face turned over has all its neighbours against it (two
 /// of three when two faces fold together).
 ///
-/// Parameter blocks: a, b, c, then the apex of each neighbour, the vertex
-/// opposite edge (a, b), (b, c), (c, a) in the face across it, for the
-/// edges that have one (3 doubles each). Jacobians: zeros.
+/// Parameter blocks: a, b, c, then the apexes of the neighbours (the vertex
+/// opposite edge (a, b), (b, c), (c, a) in the face across it), each vertex
+/// once: on a vertex of valence 3 two neighbours share their apex (3 doubles
+/// each). Jacobians: zeros.
 class FoldGuard : public ceres::CostFunction {
  public:
-  /// `neighbours[j]`: whether edge j (from corner j to corner j + 1) has a
-  /// face across it, and `limits[j]` the largest angle (radians) allowed
-  /// between the normals of this face and that one.
-  FoldGuard(const std::array<bool, 3>& neighbours, const std::array<double, 3>& limits,
+  /// `apex_blocks[j]`: the parameter block of the apex across edge j (from
+  /// corner j to corner j + 1), −1 on the boundary; `limits[j]` the largest
+  /// angle (radians) allowed between the normals of this face and that one;
+  /// `num_blocks` the parameter blocks in all.
+  FoldGuard(const std::array<int, 3>& apex_blocks, const std::array<double, 3>& limits, int num_blocks,
             std::shared_ptr<std::atomic<int>> refusals = nullptr);
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
 
  private:
-  std::array<bool, 3> neighbours_;
+  std::array<int, 3> apex_blocks_;
   std::array<double, 3> cos_limits_;
   std::shared_ptr<std::atomic<int>> refusals_;
 };

@@ -25,7 +25,11 @@ double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
 
-constexpr double kDegrees = 180 / 3.14159265358979323846;
+constexpr double kPi = 3.14159265358979323846;
+constexpr double kDegrees = 180 / kPi;
+// A result's corner below this (or below half its input angle, where the
+// input is already thinner) is a sliver.
+constexpr double kSliverAngleDegrees = 5;
 
 // Measured constants of the memory estimate (docs/solver.md): the factor's
 // supernodal padding and workspace, and the per-vertex objects (residual
@@ -290,9 +294,11 @@ void MeasureShape(const ShapeEnergy& energy, const Mesh& result, const FreeVerti
     for (int j = 0; j < 3; ++j) {
       const int a = f[j], b = f[(j + 1) % 3], c = f[(j + 2) % 3];
       const double after = CornerAngle(result.vertex(a), result.vertex(b), result.vertex(c));
-      const double change = std::abs(after - CornerAngle(mesh.vertex(a), mesh.vertex(b), mesh.vertex(c))) * kDegrees;
+      const double before = CornerAngle(mesh.vertex(a), mesh.vertex(b), mesh.vertex(c));
+      const double change = std::abs(after - before) * kDegrees;
       report.smallest_angle_degrees = std::min(report.smallest_angle_degrees, after * kDegrees);
-      sliver |= std::sin(after) < std::sin(energy.floor_angles()[i][j] / 2);
+      const double sliver_angle = std::min(kSliverAngleDegrees / kDegrees, std::min(before, kPi - before) / 2);
+      sliver |= std::sin(after) < std::sin(sliver_angle);
       angle_sum += change * change;
       report.angle_change_max_degrees = std::max(report.angle_change_max_degrees, change);
     }

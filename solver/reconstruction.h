@@ -171,10 +171,9 @@ struct ReconstructionReport {
   double angle_change_rms_degrees = 0;
   double angle_change_max_degrees = 0;
   /// The result's smallest inner angle, in degrees, and the faces with a
-  /// corner below half its floor (half of ShapeEnergyOptions'
-  /// floor_angle_degrees, or of the corner's input angle when that is
-  /// smaller): slivers the angle barrier could not prevent. Reported, not
-  /// refused.
+  /// corner below 5° (or below half the corner's input angle, when the input
+  /// is already thinner there): slivers the angle barrier did not prevent.
+  /// Reported, not refused.
   double smallest_angle_degrees = 0;
   int sliver_faces = 0;
   /// Largest vertex displacement divided by the bounding-box diagonal.

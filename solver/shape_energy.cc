@@ -178,13 +178,16 @@ EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x, const Mesh& 
       const FaceHinges& hinges = face_hinges_[f];
       std::vector<double*> corners;
       for (int v : mesh_.faces[f]) corners.push_back(&x[3 * v]);
-      std::array<bool, 3> across;
+      std::array<int, 3> apex_blocks{-1, -1, -1};
       for (int j = 0; j < 3; ++j) {
-        across[j] = hinges.apex[j] >= 0;
-        if (across[j]) corners.push_back(&x[3 * hinges.apex[j]]);
+        if (hinges.apex[j] < 0) continue;
+        double* apex = &x[3 * hinges.apex[j]];
+        apex_blocks[j] = static_cast<int>(std::find(corners.begin(), corners.end(), apex) - corners.begin());
+        if (apex_blocks[j] == static_cast<int>(corners.size())) corners.push_back(apex);
       }
-      blocks.guard.push_back(
-          problem.AddResidualBlock(new FoldGuard(across, hinges.limit, blocks.guard_refusals), nullptr, corners));
+      blocks.guard.push_back(problem.AddResidualBlock(
+          new FoldGuard(apex_blocks, hinges.limit, static_cast<int>(corners.size()), blocks.guard_refusals), nullptr,
+          corners));
     }
   }
   for (int v = 0; v < n; ++v) {

@@ -57,7 +57,7 @@ struct ShapeEnergyOptions {
   /// `floor_angle_degrees` and the corner's angle in the mesh (a sliver of
   /// the input may stay one, but not become thinner).
   double angle_barrier_weight = 1000;
-  double floor_angle_degrees = 10;
+  double floor_angle_degrees = 15;
   /// Adds a FoldGuard per face: Ceres then rejects every step that turns a
   /// face's normal more than `fold_angle_degrees` from those of most of its
   /// neighbours (or, where the mesh already has them further apart, more

@@ -23,6 +23,13 @@ namespace {
 
 std::vector<bool> NoneFixed(const Mesh& mesh) { return std::vector<bool>(mesh.num_vertices(), false); }
 
+// The vertices with y below `y` (the elephant's feet below −0.45).
+std::vector<bool> FixedBelowY(const Mesh& mesh, double y) {
+  std::vector<bool> fixed(mesh.num_vertices());
+  for (int v = 0; v < mesh.num_vertices(); ++v) fixed[v] = mesh.vertex(v).y() < y;
+  return fixed;
+}
+
 double TotalArea(const Mesh& mesh) { return ComputeMeshStatistics(mesh).total_area; }
 
 TEST(Reconstruct, SphereWithConstantCurvatureTakesItsRadius) {
@@ -309,6 +316,54 @@ TEST(Reconstruct, AStepLimitEndsEachSolveEarly) {
   EXPECT_LT(limited.report.sigma, converged.report.sigma);
   options.max_lm_steps = -1;
   EXPECT_THROW(Reconstruct(sphere, {targets}, NoneFixed(sphere), options), InvalidInputError);
+}
+
+TEST(Reconstruct, ALargeFoldFreeDeformationPassesTheFoldTest) {
+  // κ1,2 → 1.5 / size on libcgal-demo's blob (Table 1's fourth row): the
+  // blob rounds out, turning faces far from their input orientation without
+  // folding any. A guard against the input's orientation stopped it; the
+  // fold test against the neighbours lets it through.
+  const Mesh blob = ReadMesh(testing::CgalMesh("blobby.off"));
+  const MeshStatistics stats = ComputeMeshStatistics(blob);
+  const double size = 0.5 * (stats.bounding_box_max - stats.bounding_box_min).norm();
+  TargetField targets = MeshCurvatureTargets(blob);
+  SetCurvature(targets, 1.5 / size);
+  std::vector<bool> fixed(blob.num_vertices(), false);
+  fixed[0] = true;
+  ReconstructionOptions options;
+  options.max_outer_iterations = 2;
+  const ReconstructionResult result = Reconstruct(blob, {targets}, fixed, options);
+  EXPECT_EQ(result.report.flipped_faces, 0);
+  EXPECT_GT(result.report.sigma, 0.85);
+  int turned = 0;  // faces whose normal turned past 90° from the input's
+  for (const auto& f : blob.faces) {
+    auto normal = [&f](const Mesh& m) {
+      return Eigen::Vector3d((m.vertex(f[1]) - m.vertex(f[0])).cross(m.vertex(f[2]) - m.vertex(f[0])));
+    };
+    turned += normal(blob).dot(normal(result.mesh)) < 0;
+  }
+  EXPECT_GT(turned, 0);
+  EXPECT_EQ(result.report.sliver_faces, 0);
+}
+
+TEST(Reconstruct, TheReportCountsFactorizationsAndWhyStepsWereRejected) {
+  const Mesh elephant = ReadMesh(testing::CgalMesh("elephant.off"));
+  TargetField targets = MeshCurvatureTargets(elephant);
+  NegateCurvature(targets, {Which::kK2});
+  ReconstructionOptions options;
+  options.max_outer_iterations = 2;
+  options.threads = 1;
+  const ReconstructionReport r = Reconstruct(elephant, {targets}, FixedBelowY(elephant, -0.45), options).report;
+  EXPECT_GT(r.rejected_lm_steps, 0);  // this edit has some of each kind but non-finite
+  EXPECT_EQ(r.rejected_by_guard + r.rejected_non_finite + r.rejected_cost_increase, r.rejected_lm_steps);
+  EXPECT_EQ(r.factorizations, r.lm_iterations);
+  // The input's smallest angle is 30°: the barrier keeps the result's
+  // corners above 5°.
+  EXPECT_EQ(r.sliver_faces, 0);
+  EXPECT_GE(r.smallest_angle_degrees, 5);
+  options.strategy = StepStrategy::kDogleg;
+  const ReconstructionReport dogleg = Reconstruct(elephant, {targets}, FixedBelowY(elephant, -0.45), options).report;
+  EXPECT_LT(dogleg.factorizations, dogleg.lm_iterations);  // a rejected step re-uses its factorization
 }
 
 TEST(Reconstruct, TwoScalesAtOnce) {

@@ -404,7 +404,7 @@ TEST(FoldGuard, FailsWhenTheFaceTurnsOverNotAtACrease) {
   const double* star[] = {a, b, c, ab, bc, ca};
   const double degrees = 3.14159265358979323846 / 180;
   auto refusals = std::make_shared<std::atomic<int>>(0);
-  const FoldGuard guard({true, true, true}, {150 * degrees, 150 * degrees, 150 * degrees}, refusals);
+  const FoldGuard guard({3, 4, 5}, {150 * degrees, 150 * degrees, 150 * degrees}, 6, refusals);
   ASSERT_EQ(guard.parameter_block_sizes().size(), 6u);
   double r = 7, j[6][3];
   double* jacobians[] = {j[0], j[1], j[2], j[3], j[4], j[5]};
@@ -428,7 +428,7 @@ TEST(FoldGuard, FailsWhenTheFaceTurnsOverNotAtACrease) {
   }
   EXPECT_TRUE(guard.Evaluate(star, &r, nullptr));
   // A boundary face has fewer blocks; collapsed, it refuses.
-  const FoldGuard boundary({true, false, false}, {150 * degrees, 0, 0}, refusals);
+  const FoldGuard boundary({3, -1, -1}, {150 * degrees, 0, 0}, 4, refusals);
   ASSERT_EQ(boundary.parameter_block_sizes().size(), 4u);
   double flat[3] = {2, 0, 0};
   const double* collapsed[] = {a, b, flat, ab};

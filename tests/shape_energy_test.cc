@@ -46,7 +46,7 @@ TEST(ShapeEnergy, BlocksCoverTheTermsOverTheirVertices) {
       for (int k = 0; k < 3; ++k) EXPECT_EQ(parameters[k], &x[3 * sphere.faces[i][k]]);
     }
   }
-  // An icosphere's angles are all above the 10° floor: the barrier is zero.
+  // An icosphere's angles are all above the 15° floor: the barrier is zero.
   EXPECT_EQ(BlocksCost(problem, blocks.barrier), 0);
   // At the mesh itself with its own curvatures every term is zero, and σ
   // has nothing to achieve.
@@ -121,7 +121,7 @@ TEST(ShapeEnergy, TheSameTermsAsTheReconstruction) {
 
 TEST(ShapeEnergy, TheBarrierKeepsTheInputsOwnSlivers) {
   // A bump's grid with its centre vertex pushed close to the row below:
-  // corners under the 10° floor, whose floors are then their own angles, so
+  // corners under the 15° floor, whose floors are then their own angles, so
   // the input costs nothing and a thinner corner does.
   const Mesh grid = HeightField(GaussianBump(0.1, 0.5), 1, 4).mesh;
   const int centre = 12;  // (0, 0) on the 5 × 5 grid
@@ -136,7 +136,7 @@ TEST(ShapeEnergy, TheBarrierKeepsTheInputsOwnSlivers) {
     for (int j = 0; j < 3; ++j)
       smallest = std::min(smallest, CornerAngle(input.vertex(face[j]), input.vertex(face[(j + 1) % 3]),
                                                 input.vertex(face[(j + 2) % 3])) * 180 / 3.14159265358979323846);
-  ASSERT_LT(smallest, 10);
+  ASSERT_LT(smallest, 15);
   const ShapeEnergy energy(input, {MeshCurvatureTargets(input)});
   std::vector<double> x = input.positions;
   ceres::Problem problem;
