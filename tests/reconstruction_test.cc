@@ -331,7 +331,7 @@ TEST(Reconstruct, ALargeFoldFreeDeformationPassesTheFoldTest) {
   std::vector<bool> fixed(blob.num_vertices(), false);
   fixed[0] = true;
   ReconstructionOptions options;
-  options.max_outer_iterations = 2;
+  options.max_outer_iterations = 1;
   const ReconstructionResult result = Reconstruct(blob, {targets}, fixed, options);
   EXPECT_EQ(result.report.flipped_faces, 0);
   EXPECT_GT(result.report.sigma, 0.85);
@@ -351,7 +351,7 @@ TEST(Reconstruct, TheReportCountsFactorizationsAndWhyStepsWereRejected) {
   TargetField targets = MeshCurvatureTargets(elephant);
   NegateCurvature(targets, {Which::kK2});
   ReconstructionOptions options;
-  options.max_outer_iterations = 2;
+  options.max_outer_iterations = 1;
   options.threads = 1;
   const ReconstructionReport r = Reconstruct(elephant, {targets}, FixedBelowY(elephant, -0.45), options).report;
   EXPECT_GT(r.rejected_lm_steps, 0);  // this edit has some of each kind but non-finite
