@@ -363,8 +363,8 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
   ReconstructionOptions options = program::SolverOptionsFromFlags();
   if (x.metric) options.metric = *x.metric;
   if (x.initial_trust_radius) options.initial_trust_radius = *x.initial_trust_radius;
-  if (FLAGS_reduced) {
-    options.max_outer_iterations = 1;
+  if (FLAGS_reduced) {  // about 8 accepted steps in all, as 4 short solves
+    options.max_outer_iterations = 4;
     options.max_lm_iterations = 8;
   }
   options.interrupted = [] { return program::interrupts::Interrupted(); };

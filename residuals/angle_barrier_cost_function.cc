@@ -8,9 +8,13 @@
 
 namespace cdsp {
 
-AngleBarrierCostFunction::AngleBarrierCostFunction(const std::array<double, 3>& floor_angles, double weight)
+AngleBarrierCostFunction::AngleBarrierCostFunction(const std::array<double, 3>& floor_angles, double weight,
+                                                   const std::array<double, 3>& wall_angles)
     : weight_(weight) {
-  for (int j = 0; j < 3; ++j) floor_sines_[j] = std::sin(floor_angles[j]);
+  for (int j = 0; j < 3; ++j) {
+    floor_sines_[j] = std::sin(floor_angles[j]);
+    wall_sines_[j] = std::sin(wall_angles[j]);
+  }
 }
 
 bool AngleBarrierCostFunction::Evaluate(double const* const* parameters, double* residuals,
@@ -23,6 +27,7 @@ bool AngleBarrierCostFunction::Evaluate(double const* const* parameters, double*
     double angle;
     Eigen::Vector3d gradient[3];
     if (!CornerAngleGradient(corner[j], corner[b], corner[c], &angle, gradient)) return false;
+    if (!(std::sin(angle) > wall_sines_[j])) return false;
     const double t = std::sin(angle) / floor_sines_[j];
     residuals[j] = t < 1 ? weight_ * (1 - t) * (1 - t) / t : 0;
     if (jacobians == nullptr) continue;
@@ -38,8 +43,10 @@ bool AngleBarrierCostFunction::Evaluate(double const* const* parameters, double*
 }
 
 std::unique_ptr<ceres::CostFunction> NumericAngleBarrierCostFunction(const std::array<double, 3>& floor_angles,
-                                                                      double weight) {
-  return internal::NumericTwin<3, 3, 3, 3>(std::make_shared<AngleBarrierCostFunction>(floor_angles, weight));
+                                                                      double weight,
+                                                                      const std::array<double, 3>& wall_angles) {
+  return internal::NumericTwin<3, 3, 3, 3>(
+      std::make_shared<AngleBarrierCostFunction>(floor_angles, weight, wall_angles));
 }
 
 }  // namespace cdsp

@@ -24,24 +24,32 @@ namespace cdsp {
 /// so over several solves a face's angles can drift to 0°; the floors stay
 /// those of the input.
 ///
+/// Below a second, smaller angle per corner, the wall, the evaluation
+/// fails: Ceres rejects a trial step that jumps past the barrier into a
+/// sliver (a long step can: the barrier's cost is finite above 0°).
+///
 /// Parameter blocks: a, b, c (3 doubles each). Jacobians: 3 × 3 row-major
 /// per block, ∂r_j/∂x = w ψ'(t) cos α'_j / sin θ_j ∂α'_j/∂x with ∂α from
-/// Eq. 28–30 (`CornerAngleGradient`). Returns false for a face of zero area.
+/// Eq. 28–30 (`CornerAngleGradient`). Returns false for a face of zero area
+/// and for a corner within its wall of 0° or 180°.
 class AngleBarrierCostFunction : public ceres::SizedCostFunction<3, 3, 3, 3> {
  public:
-  /// `floor_angles` in radians, each in (0, π/2).
-  AngleBarrierCostFunction(const std::array<double, 3>& floor_angles, double weight);
+  /// `floor_angles` and `wall_angles` in radians, each floor in (0, π/2)
+  /// and each wall in [0, floor).
+  AngleBarrierCostFunction(const std::array<double, 3>& floor_angles, double weight,
+                           const std::array<double, 3>& wall_angles = {0, 0, 0});
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
 
  private:
-  std::array<double, 3> floor_sines_;
+  std::array<double, 3> floor_sines_, wall_sines_;
   double weight_;
 };
 
 /// The same residual with Ceres' central-difference Jacobian.
 std::unique_ptr<ceres::CostFunction> NumericAngleBarrierCostFunction(
-    const std::array<double, 3>& floor_angles, double weight);
+    const std::array<double, 3>& floor_angles, double weight,
+    const std::array<double, 3>& wall_angles = {0, 0, 0});
 
 }  // namespace cdsp
 

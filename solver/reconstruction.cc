@@ -25,11 +25,7 @@ double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
 
-constexpr double kPi = 3.14159265358979323846;
-constexpr double kDegrees = 180 / kPi;
-// A result's corner below this (or below half its input angle, where the
-// input is already thinner) is a sliver.
-constexpr double kSliverAngleDegrees = 5;
+constexpr double kDegrees = 180 / 3.14159265358979323846;
 
 // Measured constants of the memory estimate (docs/solver.md): the factor's
 // supernodal padding and workspace, and the per-vertex objects (residual
@@ -297,8 +293,7 @@ void MeasureShape(const ShapeEnergy& energy, const Mesh& result, const FreeVerti
       const double before = CornerAngle(mesh.vertex(a), mesh.vertex(b), mesh.vertex(c));
       const double change = std::abs(after - before) * kDegrees;
       report.smallest_angle_degrees = std::min(report.smallest_angle_degrees, after * kDegrees);
-      const double sliver_angle = std::min(kSliverAngleDegrees / kDegrees, std::min(before, kPi - before) / 2);
-      sliver |= std::sin(after) < std::sin(sliver_angle);
+      sliver |= std::sin(after) < std::sin(energy.sliver_angles()[i][j]);
       angle_sum += change * change;
       report.angle_change_max_degrees = std::max(report.angle_change_max_degrees, change);
     }

@@ -73,11 +73,11 @@ struct ProgressEvent {
 /// How the reconstruction runs: the energy's terms and weights
 /// (ShapeEnergyOptions, shape_energy.h), and how it is minimized.
 struct ReconstructionOptions : ShapeEnergyOptions {
-  /// Metric evolution (§4): after each converged solve the reference angles,
+  /// Metric evolution (§4): after each solve the reference angles,
   /// lengths, positions and areas are reset to the new shape and the solve
   /// repeats, up to this many solves, stopping early when σ gains less than
   /// `min_sigma_gain`. A solve that lowers σ is undone and ends the loop.
-  int max_outer_iterations = 4;
+  int max_outer_iterations = 15;
   double min_sigma_gain = 1e-3;
 
   /// Levenberg–Marquardt per outer iteration, at most `max_lm_iterations`
@@ -92,11 +92,14 @@ struct ReconstructionOptions : ShapeEnergyOptions {
   /// 1.995, σ 0.9998, in 10).
   int max_lm_iterations = 50;
   /// When positive, each solve also ends after this many accepted steps and
-  /// the metric evolution carries on from there (with max_outer_iterations
-  /// raised to match). A solve's first accepted steps bring most of its σ,
-  /// so on some edits this reaches the same σ in far fewer iterations, and
-  /// on others a lower one: docs/solver.md has the measurements.
-  int max_lm_steps = 0;
+  /// the metric evolution carries on from there; 0: each solve runs to
+  /// convergence. A solve's first accepted steps bring most of its σ, and
+  /// the reference then moves on with the shape: with the angle barrier
+  /// holding the triangles, 2 steps per solve reach a σ as high as or higher
+  /// than converged solves on the README's bunny and on five of Table 1's
+  /// six blob rows, with a fifth to a half of the factorizations
+  /// (docs/solver.md, "Levers").
+  int max_lm_steps = 2;
   /// The trust region's radius at the start of each solve (Ceres'
   /// initial_trust_region_radius; the radius bounds the step in Ceres'
   /// Jacobi-scaled coordinates, and LM grows it at most 3× per accepted
@@ -145,10 +148,10 @@ struct ReconstructionReport {
   std::vector<double> sigma_per_outer_iteration;
   int outer_iterations = 0;
   int lm_iterations = 0;  ///< successful and unsuccessful steps, all solves
-  /// The unsuccessful ones, and why: the fold guard refused the step (two
-  /// neighbouring faces would have folded onto each other), a term's evaluation
-  /// failed (a collapsed face or region), or the cost did not decrease
-  /// enough (the trust-region test).
+  /// The unsuccessful ones, and why: the fold guard refused the step (a
+  /// face would have folded over its neighbours), a term's evaluation
+  /// failed (a corner past the angle barrier's wall, a collapsed face or
+  /// region), or the cost did not decrease enough (the trust-region test).
   int rejected_lm_steps = 0;
   int rejected_by_guard = 0;
   int rejected_non_finite = 0;

@@ -6,6 +6,7 @@
 #include <array>
 #include <tuple>
 #include <cmath>
+#include <limits>
 #include <string>
 
 #include "curvature/discrete_geometry.h"
@@ -90,11 +91,15 @@ ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets, const Shap
   const double floor = options.floor_angle_degrees * kPi / 180;
   for (const auto& f : mesh_.faces) {
     std::array<double, 3> angles;
+    std::array<double, 3> walls;
     for (int j = 0; j < 3; ++j) {
       const double angle = CornerAngle(mesh_.vertex(f[j]), mesh_.vertex(f[(j + 1) % 3]), mesh_.vertex(f[(j + 2) % 3]));
-      angles[j] = std::max(std::min({floor, angle, kPi - angle}), 1e-9);
+      const double thinnest = std::min(angle, kPi - angle);
+      angles[j] = std::max(std::min(floor, thinnest), 1e-9);
+      walls[j] = std::min(kSliverAngleDegrees * kPi / 180, thinnest / 2);
     }
     floor_angles_.push_back(angles);
+    sliver_angles_.push_back(walls);
   }
   const double fold = options.fold_angle_degrees * kPi / 180;
   face_hinges_.assign(mesh_.faces.size(), FaceHinges{});
@@ -167,8 +172,8 @@ EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x, const Mesh& 
     for (std::size_t f = 0; f < mesh_.faces.size(); ++f) {
       const auto& face = mesh_.faces[f];
       ceres::CostFunction* cost = Choose(
-          mode, [&] { return new AngleBarrierCostFunction(floor_angles_[f], w); },
-          [&] { return NumericAngleBarrierCostFunction(floor_angles_[f], w); });
+          mode, [&] { return new AngleBarrierCostFunction(floor_angles_[f], w, sliver_angles_[f]); },
+          [&] { return NumericAngleBarrierCostFunction(floor_angles_[f], w, sliver_angles_[f]); });
       blocks.barrier.push_back(
           problem.AddResidualBlock(cost, nullptr, &x[3 * face[0]], &x[3 * face[1]], &x[3 * face[2]]));
     }
@@ -217,7 +222,7 @@ double BlocksCost(ceres::Problem& problem, const std::vector<ceres::ResidualBloc
   ceres::Problem::EvaluateOptions options;
   options.residual_blocks = blocks;
   double cost = 0;
-  problem.Evaluate(options, &cost, nullptr, nullptr, nullptr);
+  if (!problem.Evaluate(options, &cost, nullptr, nullptr, nullptr)) return std::numeric_limits<double>::infinity();
   return cost;
 }
 

@@ -55,7 +55,10 @@ struct ShapeEnergyOptions {
   /// The angle barrier's weight (0: no barrier) and floor: a corner costs
   /// nothing while its angle stays within [θ, 180° − θ], θ the smaller of
   /// `floor_angle_degrees` and the corner's angle in the mesh (a sliver of
-  /// the input may stay one, but not become thinner).
+  /// the input may stay one, but not become thinner). Below its sliver
+  /// angle (kSliverAngleDegrees, or half its input angle where the input is
+  /// thinner) a corner is refused outright, as the fold guard refuses a
+  /// fold.
   double angle_barrier_weight = 1000;
   double floor_angle_degrees = 15;
   /// Adds a FoldGuard per face: Ceres then rejects every step that turns a
@@ -65,6 +68,11 @@ struct ShapeEnergyOptions {
   bool fold_guard = true;
   double fold_angle_degrees = 150;
 };
+
+/// A corner thinner than this (or than half its input angle, where the
+/// input is already thinner) is a sliver: the angle barrier refuses it, and
+/// the reconstruction's report counts the faces that have one.
+constexpr double kSliverAngleDegrees = 5;
 
 /// The residual blocks one ShapeEnergy::AddTo call added, per term.
 struct EnergyBlocks {
@@ -113,6 +121,8 @@ class ShapeEnergy {
   /// Each face's floor angles (radians), corner by corner, as the angle
   /// barrier uses them.
   const std::vector<std::array<double, 3>>& floor_angles() const { return floor_angles_; }
+  /// Each face's sliver angles (radians), corner by corner.
+  const std::vector<std::array<double, 3>>& sliver_angles() const { return sliver_angles_; }
   /// Each edge's fold limit (radians), as the fold guard uses it; π on the
   /// boundary.
   const std::vector<double>& fold_limits() const { return fold_limits_; }
@@ -130,6 +140,7 @@ class ShapeEnergy {
   std::vector<double> areas_;
   std::vector<bool> referenced_;
   std::vector<std::array<double, 3>> floor_angles_;  ///< per face, radians
+  std::vector<std::array<double, 3>> sliver_angles_;  ///< per face, radians
   std::vector<double> fold_limits_;                   ///< per edge, radians
   /// Per face, per corner j: the apex of the face across edge (j, j + 1)
   /// (−1 on the boundary) and that edge's fold limit.
@@ -151,7 +162,8 @@ double HingeAngle(const Mesh& mesh, const TopologyEdge& edge);
 double FoldLimit(double input_angle, double fold_angle);
 
 /// Ceres' cost (½ Σ of squared residuals) of `blocks` at the problem's
-/// current parameter values; 0 for no blocks.
+/// current parameter values; 0 for no blocks, infinity where a block's
+/// evaluation fails (a guard's refusal, as Ceres counts it).
 double BlocksCost(ceres::Problem& problem, const std::vector<ceres::ResidualBlockId>& blocks);
 
 }  // namespace cdsp

@@ -1,20 +1,21 @@
-# Runs cdsp_reproduce --reduced (every experiment on a small mesh, one outer
-# iteration of 8 LM iterations) and checks that each experiment ran, left no
-# flipped or degenerate face, and reached at least its bound below; that the
-# denoising experiments bring the normals closer to the clean mesh's than
-# the noise left them; and that every render exists. The
-# bounds sit about 0.1 under what the reduced run reaches, so a change that
-# costs an experiment that much σ fails here; docs/reproduction.md has the
-# full run's values. fig6_multi_scale reaches only 0.078 in so few
-# iterations on the small terrain (0.43 in the full run), so its bound
-# guards little more than that it runs and moves.
+# Runs cdsp_reproduce --reduced (every experiment on a small mesh, four
+# outer iterations of at most two accepted steps, 8 LM iterations each) and
+# checks that each experiment ran, left no flipped, degenerate or sliver
+# face, reported a factorization per LM iteration, and reached at least its
+# bound below; that the denoising experiments bring the normals closer to
+# the clean mesh's than the noise left them; and that every render exists.
+# The bounds sit about 0.1 under what the reduced run reaches, so a change
+# that costs an experiment that much σ fails here; docs/reproduction.md has
+# the full run's values. fig6_multi_scale reaches only 0.072 in so few
+# iterations on the small terrain, so its bound guards little more than
+# that it runs and moves.
 set(bounds
-  fig2_k1_double 0.70  fig2_k1_constant 0.75  fig2_k2_zero 0.50
-  fig2_both_constant 0.75  fig2_k2_negate 0.50  fig2_cross_scale 0.80
-  fig4_conformal 0.90  fig4_isometric 0.26
-  fig5_clamp 0.85  fig5_cross_scale 0.80  fig5_enhance 0.56
-  fig6_enhance 0.44  fig6_multi_scale 0.05  fig6_single_scale 0.85
-  fig7_one_sided_clamp 0.85
+  fig2_k1_double 0.73  fig2_k1_constant 0.77  fig2_k2_zero 0.60
+  fig2_both_constant 0.81  fig2_k2_negate 0.60  fig2_cross_scale 0.80
+  fig4_conformal 0.74  fig4_isometric 0.49
+  fig5_clamp 0.87  fig5_cross_scale 0.70  fig5_enhance 0.82
+  fig6_enhance 0.60  fig6_multi_scale 0.05  fig6_single_scale 0.83
+  fig7_one_sided_clamp 0.86
   fig8_bilateral_fandisk 0.78  fig8_bilateral_bunny 0.75)
 
 file(REMOVE_RECURSE "${WORK_DIR}")

@@ -230,18 +230,18 @@ TEST(CdspEdit, SoftMetricDoesNotFoldFaces) {
 }
 
 TEST(CdspEdit, EveryEditReachesItsScoreOnTheElephant) {
-  // σ after two outer iterations with the default weights, base fixed. The
-  // bounds are 0.05 below the values measured when they were set
-  // (docs/solver.md); a fall below one is a regression.
+  // σ with the default settings, base fixed. The bounds are 0.05 below the
+  // values measured when they were set (docs/solver.md); a fall below one
+  // is a regression.
   struct Case {
     const char* flags;
     double bound;
   };
   const Case cases[] = {
-      {"--op=scale --which=k1 --factor=2", 0.82},    {"--op=set --which=k1 --value=40", 0.41},
-      {"--op=set --which=k2 --value=0", 0.75},        {"--op=negate --which=k2", 0.48},
-      {"--op=clamp --min=-38 --max=100", 0.90},       {"--op=enhance --lambda=0.5", 0.89},
-      {"--op=cross_scale --coarse_scale=4", 0.86},    {"--op=bilateral", 0.77},
+      {"--op=scale --which=k1 --factor=2", 0.84},    {"--op=set --which=k1 --value=40", 0.50},
+      {"--op=set --which=k2 --value=0", 0.79},        {"--op=negate --which=k2", 0.51},
+      {"--op=clamp --min=-38 --max=100", 0.92},       {"--op=enhance --lambda=0.5", 0.90},
+      {"--op=cross_scale --coarse_scale=4", 0.88},    {"--op=bilateral", 0.78},
       {"--op=laplacian", 0.76},
   };
   for (const Case& c : cases) {
@@ -250,7 +250,7 @@ TEST(CdspEdit, EveryEditReachesItsScoreOnTheElephant) {
     const ProgramRun run = RunProgram(
         CDSP_EDIT, "--input=" + Quote(testing::CgalMesh("elephant.off")) + " --output=" +
                        Quote(folder.File("out.off")) + " --report=" + Quote(folder.File("r.json")) +
-                       " --fix_below=y:-0.45 --outer_iterations=2 --quiet " + c.flags);
+                       " --fix_below=y:-0.45 --quiet " + c.flags);
     ASSERT_EQ(run.exit_code, 0) << run.err;
     EXPECT_GE(JsonNumber(FileBytes(folder.File("r.json")), "sigma"), c.bound);
   }

@@ -77,7 +77,10 @@ TEST(Reconstruct, HemisphereHalvedConformalKeepsAnglesIsometricKeepsArea) {
   EXPECT_GT(b.report.sigma, 0.99);
   EXPECT_GT(TotalArea(a.mesh), 1.15 * area);      // measured 1.18
   EXPECT_LT(a.report.angle_change_rms_degrees, 1);  // measured 0.53
-  EXPECT_NEAR(TotalArea(b.mesh), area, 0.02 * area);  // measured 1.002
+  // Measured 1.025: each solve keeps its reference's lengths, and the metric
+  // evolution's fifteen short solves let them drift a little (1.002 with
+  // four converged solves).
+  EXPECT_NEAR(TotalArea(b.mesh), area, 0.04 * area);
   EXPECT_GT(b.report.angle_change_rms_degrees, 3);    // measured 7.4
 }
 
@@ -332,6 +335,7 @@ TEST(Reconstruct, ALargeFoldFreeDeformationPassesTheFoldTest) {
   fixed[0] = true;
   ReconstructionOptions options;
   options.max_outer_iterations = 1;
+  options.max_lm_steps = 0;  // one solve to convergence
   const ReconstructionResult result = Reconstruct(blob, {targets}, fixed, options);
   EXPECT_EQ(result.report.flipped_faces, 0);
   EXPECT_GT(result.report.sigma, 0.85);
@@ -352,6 +356,7 @@ TEST(Reconstruct, TheReportCountsFactorizationsAndWhyStepsWereRejected) {
   NegateCurvature(targets, {Which::kK2});
   ReconstructionOptions options;
   options.max_outer_iterations = 1;
+  options.max_lm_steps = 0;  // one solve to convergence
   options.threads = 1;
   const ReconstructionReport r = Reconstruct(elephant, {targets}, FixedBelowY(elephant, -0.45), options).report;
   EXPECT_GT(r.rejected_lm_steps, 0);  // this edit has some of each kind but non-finite

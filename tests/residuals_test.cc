@@ -487,6 +487,14 @@ TEST(AngleBarrier, ZeroAboveTheFloorRisingWithoutBoundBelow) {
   // Collapsed: false.
   c[1] = 0;
   EXPECT_FALSE(barrier.Evaluate(face, r, nullptr));
+  // With a wall at 5°: 6° costs, 4° is refused.
+  const AngleBarrierCostFunction walled({10 * degrees, 10 * degrees, 10 * degrees}, 2,
+                                        {5 * degrees, 5 * degrees, 5 * degrees});
+  c[1] = std::tan(6 * degrees);
+  ASSERT_TRUE(walled.Evaluate(face, r, nullptr));
+  EXPECT_GT(r[1], 0);
+  c[1] = std::tan(4 * degrees);
+  EXPECT_FALSE(walled.Evaluate(face, r, nullptr));
 }
 
 TEST(NumericTwins, SameResidualsAsTheAnalyticTerms) {

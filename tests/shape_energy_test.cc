@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 
 #include "curvature/discrete_geometry.h"
 #include "curvature/procedural_shapes.h"
@@ -120,31 +121,42 @@ TEST(ShapeEnergy, TheSameTermsAsTheReconstruction) {
 }
 
 TEST(ShapeEnergy, TheBarrierKeepsTheInputsOwnSlivers) {
-  // A bump's grid with its centre vertex pushed close to the row below:
+  // A bump's grid with its centre vertex pushed towards the one below it:
   // corners under the 15° floor, whose floors are then their own angles, so
   // the input costs nothing and a thinner corner does.
   const Mesh grid = HeightField(GaussianBump(0.1, 0.5), 1, 4).mesh;
-  const int centre = 12;  // (0, 0) on the 5 × 5 grid
-  auto squeezed = [&](double amount) {
+  const int centre = 12, below = 7;  // (0, 0) and (0, −0.5) on the 5 × 5 grid
+  auto squeezed = [&](double amount) {  // the fraction of the way there
     Mesh mesh = grid;
-    mesh.positions[3 * centre + 1] -= amount;
+    for (int k = 0; k < 3; ++k)
+      mesh.positions[3 * centre + k] += amount * (grid.positions[3 * below + k] - grid.positions[3 * centre + k]);
     return mesh;
   };
-  const Mesh input = squeezed(0.45);
-  double smallest = 180;
-  for (const auto& face : input.faces)
-    for (int j = 0; j < 3; ++j)
-      smallest = std::min(smallest, CornerAngle(input.vertex(face[j]), input.vertex(face[(j + 1) % 3]),
-                                                input.vertex(face[(j + 2) % 3])) * 180 / 3.14159265358979323846);
+  auto smallest_angle = [](const Mesh& mesh) {
+    double smallest = 180;
+    for (const auto& face : mesh.faces)
+      for (int j = 0; j < 3; ++j)
+        smallest = std::min(smallest, CornerAngle(mesh.vertex(face[j]), mesh.vertex(face[(j + 1) % 3]),
+                                                  mesh.vertex(face[(j + 2) % 3])) * 180 / 3.14159265358979323846);
+    return smallest;
+  };
+  const Mesh input = squeezed(0.9);
+  const double smallest = smallest_angle(input);
   ASSERT_LT(smallest, 15);
   const ShapeEnergy energy(input, {MeshCurvatureTargets(input)});
   std::vector<double> x = input.positions;
   ceres::Problem problem;
   const EnergyBlocks blocks = energy.AddTo(problem, x.data());
   EXPECT_EQ(BlocksCost(problem, blocks.barrier), 0);
-  const Mesh thinner = squeezed(0.48);
+  const Mesh thinner = squeezed(0.91);
   std::copy(thinner.positions.begin(), thinner.positions.end(), x.begin());  // the problem's buffer
   EXPECT_GT(BlocksCost(problem, blocks.barrier), 0);
+  EXPECT_TRUE(std::isfinite(BlocksCost(problem, blocks.barrier)));
+  // Below half its input angle a corner is refused: the cost is infinite.
+  const Mesh sliver = squeezed(0.99);
+  ASSERT_LT(smallest_angle(sliver), smallest / 2);
+  std::copy(sliver.positions.begin(), sliver.positions.end(), x.begin());
+  EXPECT_EQ(BlocksCost(problem, blocks.barrier), std::numeric_limits<double>::infinity());
   // Without the floors of its own, the same input would pay for them.
   const ShapeEnergy fresh(grid, {MeshCurvatureTargets(grid)});
   ceres::Problem other;
