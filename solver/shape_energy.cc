@@ -50,7 +50,9 @@ double HingeAngle(const Mesh& mesh, const TopologyEdge& e) {
 
 double FoldLimit(double input_angle, double fold_angle) {
   constexpr double kPi = 3.14159265358979323846;
-  return std::min(std::max(fold_angle, input_angle + kPi / 18), kPi * 179 / 180);
+  // Never below what the input already has: a mesh folded there (a scan's
+  // spike) must still be a valid start.
+  return std::min(std::max(fold_angle, input_angle + kPi / 18), kPi);
 }
 
 ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets, const ShapeEnergyOptions& options)

@@ -158,7 +158,8 @@ double HingeAngle(const Mesh& mesh, const TopologyEdge& edge);
 
 /// The fold guard's limit for an edge whose faces' normals are
 /// `input_angle` apart in the mesh: `fold_angle`, or 10° beyond the input's
-/// own angle where that is larger, at most 179°.
+/// own angle where that is larger, at most 180° (no limit: an edge the
+/// input already folds).
 double FoldLimit(double input_angle, double fold_angle);
 
 /// Ceres' cost (½ Σ of squared residuals) of `blocks` at the problem's

@@ -189,6 +189,39 @@ TEST(ShapeEnergy, TheGuardRefusesAFoldNotATurn) {
   EXPECT_GT(blocks.guard_refusals->load(), 0);
 }
 
+TEST(ShapeEnergy, AnInputWithAFoldIsAValidStart) {
+  // Scans come with folds (one face turned over its neighbours): the guard
+  // measures against the input, so the input itself passes.
+  // Face 0's corner v moved into the plane of the face across edge (a, b),
+  // halfway to that face's apex d: the two faces lie folded flat, 180°.
+  Mesh folded = Icosphere(2, 1).mesh;
+  const auto& face = folded.faces[0];
+  const int v = face[0], a = face[1], b = face[2];
+  int d = -1;
+  for (const auto& other : folded.faces)
+    for (int j = 0; j < 3; ++j)
+      if (other[j] == b && other[(j + 1) % 3] == a) d = other[(j + 2) % 3];
+  ASSERT_GE(d, 0);
+  for (int k = 0; k < 3; ++k) {
+    const double middle = 0.5 * (folded.positions[3 * a + k] + folded.positions[3 * b + k]);
+    folded.positions[3 * v + k] = middle + 0.5 * (folded.positions[3 * d + k] - middle);
+  }
+  const ShapeEnergy energy(folded, {MeshCurvatureTargets(folded)});
+  std::vector<double> x = folded.positions;
+  ceres::Problem problem;
+  const EnergyBlocks blocks = energy.AddTo(problem, x.data());
+  double cost = 0;
+  EXPECT_TRUE(problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr));
+  EXPECT_EQ(blocks.guard_refusals->load(), 0);
+}
+
+TEST(ShapeEnergy, TheFoldLimitNeverRefusesTheInputsOwnAngle) {
+  const double pi = 3.14159265358979323846, fold = 150 * pi / 180;
+  EXPECT_DOUBLE_EQ(FoldLimit(0.1, fold), fold);
+  EXPECT_DOUBLE_EQ(FoldLimit(150 * pi / 180, fold), 160 * pi / 180);  // 10° beyond a sharp crease
+  for (double angle : {170.0, 179.5, 180.0}) EXPECT_GE(FoldLimit(angle * pi / 180, fold), angle * pi / 180) << angle;
+}
+
 TEST(ShapeEnergy, RefusesWhatDoesNotFit) {
   const Mesh sphere = Icosphere(1, 1).mesh;
   const Mesh other = Icosphere(2, 1).mesh;
