@@ -123,6 +123,40 @@ EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* positions) cons
   return AddTo(problem, positions, mesh_);
 }
 
+// The angle barrier and the fold guard: both measured against the mesh
+// itself, whatever the reference.
+void ShapeEnergy::AddTriangleGuards(ceres::Problem& problem, double* x, EnergyBlocks& blocks) const {
+  const JacobianMode mode = options_.jacobian;
+  if (k_barrier_ > 0) {
+    const double w = std::sqrt(k_barrier_);
+    for (std::size_t f = 0; f < mesh_.faces.size(); ++f) {
+      const auto& face = mesh_.faces[f];
+      ceres::CostFunction* cost = Choose(
+          mode, [&] { return new AngleBarrierCostFunction(floor_angles_[f], w, sliver_angles_[f]); },
+          [&] { return NumericAngleBarrierCostFunction(floor_angles_[f], w, sliver_angles_[f]); });
+      blocks.barrier.push_back(
+          problem.AddResidualBlock(cost, nullptr, &x[3 * face[0]], &x[3 * face[1]], &x[3 * face[2]]));
+    }
+  }
+  if (options_.fold_guard) {
+    for (std::size_t f = 0; f < mesh_.faces.size(); ++f) {
+      const FaceHinges& hinges = face_hinges_[f];
+      std::vector<double*> corners;
+      for (int v : mesh_.faces[f]) corners.push_back(&x[3 * v]);
+      std::array<int, 3> apex_blocks{-1, -1, -1};
+      for (int j = 0; j < 3; ++j) {
+        if (hinges.apex[j] < 0) continue;
+        double* apex = &x[3 * hinges.apex[j]];
+        apex_blocks[j] = static_cast<int>(std::find(corners.begin(), corners.end(), apex) - corners.begin());
+        if (apex_blocks[j] == static_cast<int>(corners.size())) corners.push_back(apex);
+      }
+      blocks.guard.push_back(problem.AddResidualBlock(
+          new FoldGuard(apex_blocks, hinges.limit, static_cast<int>(corners.size()), blocks.guard_refusals), nullptr,
+          corners));
+    }
+  }
+}
+
 EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x, const Mesh& reference) const {
   const int n = mesh_.num_vertices();
   if (reference.num_vertices() != n || reference.faces != mesh_.faces)
@@ -169,34 +203,7 @@ EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x, const Mesh& 
       blocks.metric.push_back(problem.AddResidualBlock(cost, nullptr, &x[3 * e.from], &x[3 * e.to]));
     }
   }
-  if (k_barrier_ > 0) {
-    const double w = std::sqrt(k_barrier_);
-    for (std::size_t f = 0; f < mesh_.faces.size(); ++f) {
-      const auto& face = mesh_.faces[f];
-      ceres::CostFunction* cost = Choose(
-          mode, [&] { return new AngleBarrierCostFunction(floor_angles_[f], w, sliver_angles_[f]); },
-          [&] { return NumericAngleBarrierCostFunction(floor_angles_[f], w, sliver_angles_[f]); });
-      blocks.barrier.push_back(
-          problem.AddResidualBlock(cost, nullptr, &x[3 * face[0]], &x[3 * face[1]], &x[3 * face[2]]));
-    }
-  }
-  if (options_.fold_guard) {
-    for (std::size_t f = 0; f < mesh_.faces.size(); ++f) {
-      const FaceHinges& hinges = face_hinges_[f];
-      std::vector<double*> corners;
-      for (int v : mesh_.faces[f]) corners.push_back(&x[3 * v]);
-      std::array<int, 3> apex_blocks{-1, -1, -1};
-      for (int j = 0; j < 3; ++j) {
-        if (hinges.apex[j] < 0) continue;
-        double* apex = &x[3 * hinges.apex[j]];
-        apex_blocks[j] = static_cast<int>(std::find(corners.begin(), corners.end(), apex) - corners.begin());
-        if (apex_blocks[j] == static_cast<int>(corners.size())) corners.push_back(apex);
-      }
-      blocks.guard.push_back(problem.AddResidualBlock(
-          new FoldGuard(apex_blocks, hinges.limit, static_cast<int>(corners.size()), blocks.guard_refusals), nullptr,
-          corners));
-    }
-  }
+  AddTriangleGuards(problem, x, blocks);
   for (int v = 0; v < n; ++v) {
     if (!referenced_[v]) continue;
     const std::array<double, 3> at = {reference.positions[3 * v], reference.positions[3 * v + 1],

@@ -130,6 +130,8 @@ class ShapeEnergy {
   const std::vector<bool>& referenced() const { return referenced_; }
 
  private:
+  void AddTriangleGuards(ceres::Problem& problem, double* x, EnergyBlocks& blocks) const;
+
   Mesh mesh_;
   MultiScaleTargets targets_;
   ShapeEnergyOptions options_;
