@@ -20,6 +20,8 @@
 namespace cdsp {
 namespace {
 
+constexpr double kPi = 3.14159265358979323846;
+
 void CheckTargets(const Mesh& mesh, const MultiScaleTargets& targets) {
   const int n = mesh.num_vertices();
   if (targets.empty()) throw InvalidInputError("shape energy: no curvature targets");
@@ -49,7 +51,6 @@ double HingeAngle(const Mesh& mesh, const TopologyEdge& e) {
 }
 
 double FoldLimit(double input_angle, double fold_angle) {
-  constexpr double kPi = 3.14159265358979323846;
   // Never below what the input already has: a mesh folded there (a scan's
   // spike) must still be a valid start.
   return std::min(std::max(fold_angle, input_angle + kPi / 18), kPi);
@@ -89,7 +90,6 @@ ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets, const Shap
   k_barrier_ = mesh_.faces.empty() ? 0 : options.angle_barrier_weight / mesh_.faces.size();
   // Each corner's floor: the option's, or the corner's own angle (or its
   // supplement: sin α is what the barrier sees) when the mesh has it smaller.
-  constexpr double kPi = 3.14159265358979323846;
   const double floor = options.floor_angle_degrees * kPi / 180;
   for (const auto& f : mesh_.faces) {
     std::array<double, 3> angles;
