@@ -22,10 +22,11 @@ struct Errors {
 // Errors over the vertices `keep` accepts (regions clipped by a boundary
 // measure something else).
 template <typename Keep>
-Errors Measure(const ShapeWithCurvature& shape, double radius, Keep keep) {
+Errors Measure(const ShapeWithCurvature& shape, double radius, Keep keep,
+               PrincipalRule rule = PrincipalRule::kTangentPlane) {
   const MeshTopology topology = BuildTopology(shape.mesh);
-  const CurvatureField field =
-      ComputeCurvatureField(shape.mesh, topology, BuildRegions(shape.mesh, topology, radius));
+  const CurvatureField field = ComputeCurvatureField(
+      shape.mesh, topology, BuildRegions(shape.mesh, topology, radius), rule);
   Errors e;
   for (int v = 0; v < field.size(); ++v) {
     if (!keep(shape.mesh.vertex(v), radius)) continue;
@@ -61,7 +62,51 @@ void Table(const char* title, const std::vector<std::string>& resolutions, Make 
   }
 }
 
+// The three rules of DecomposeCurvatureTensor side by side on coarse
+// meshes, where the tensor's normal eigenvalue is far from zero and the
+// rules disagree.
+void RulesTable() {
+  struct Case {
+    const char* name;
+    ShapeWithCurvature shape;
+    double keep_within;  // height fields: leave out the border's regions
+  };
+  const HeightFunction saddle =
+      SumOf({GaussianBump(0.6, 0.35, {-0.45, 0}), GaussianBump(0.6, 0.35, {0.45, 0}),
+             GaussianBump(-0.5, 0.35, {0, -0.45}), GaussianBump(-0.5, 0.35, {0, 0.45})});
+  const std::vector<Case> cases = {
+      {"icosphere 1", Icosphere(1, 1), 1e9},
+      {"icosphere 2", Icosphere(2, 1), 1e9},
+      {"torus 24 × 8", Torus(3, 1, 24, 8), 1e9},
+      {"torus 36 × 12", Torus(3, 1, 36, 12), 1e9},
+      {"bump, grid 12", HeightField(GaussianBump(0.5, 0.4), 1, 12), 0.75},
+      {"bump, grid 24", HeightField(GaussianBump(0.5, 0.4), 1, 24), 0.8},
+      {"saddle, grid 16", HeightField(saddle, 1, 16), 0.75},
+      {"saddle, grid 32", HeightField(saddle, 1, 32), 0.8},
+      {"mountains, grid 32", HeightField(MountainRange(), 1, 32), 0.8},
+  };
+  const PrincipalRule rules[3] = {PrincipalRule::kTangentPlane, PrincipalRule::kNormalEigenvector,
+                                  PrincipalRule::kSmallestEigenvalue};
+  std::printf("\n### The three eigenvalue rules at the smallest scale (RMS | max of |Δκ1|, |Δκ2|)\n\n");
+  std::printf("| mesh | vertices | tangent_plane RMS | max | normal_eigenvector RMS | max |"
+              " smallest_eigenvalue RMS | max |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
+  for (const Case& c : cases) {
+    auto keep = [&](const Eigen::Vector3d& p, double) {
+      return std::abs(p.x()) < c.keep_within && std::abs(p.y()) < c.keep_within;
+    };
+    std::printf("| %s | %d", c.name, c.shape.mesh.num_vertices());
+    for (PrincipalRule rule : rules) {
+      const Errors e = Measure(c.shape, 0, keep, rule);
+      std::printf(" | %.3f | %.3f", std::hypot(e.rms1, e.rms2) / std::sqrt(2.0),
+                  std::max(e.max1, e.max2));
+    }
+    std::printf(" |\n");
+  }
+}
+
 void Run() {
+  RulesTable();
   auto everywhere = [](const Eigen::Vector3d&, double) { return true; };
   Table("Sphere, radius 1 (κ1 = κ2 = 1)", {"icosphere 3", "icosphere 4", "icosphere 5"},
         [](int r) { return Icosphere(3 + r, 1); }, everywhere);

@@ -11,7 +11,7 @@ namespace cdsp {
 
 CurvatureField ComputeCurvatureField(const Mesh& mesh,
                                      const MeshTopology& topology,
-                                     const RegionSet& regions) {
+                                     const RegionSet& regions, PrincipalRule rule) {
   const int n = mesh.num_vertices();
   CurvatureField field;
   field.radius = regions.radius;
@@ -61,7 +61,7 @@ CurvatureField ComputeCurvatureField(const Mesh& mesh,
       if (!edge_ok[element.index()]) throw degenerate();
       weighted += element.hits() / 2.0 * edge_terms[element.index()];
     }
-    const PrincipalCurvatures principal = DecomposeCurvatureTensor(weighted / area, face_normal);
+    const PrincipalCurvatures principal = DecomposeCurvatureTensor(weighted / area, face_normal, rule);
     // Orient the normal like the region's faces.
     const Eigen::Vector3d normal = principal.normal.dot(face_normal) < 0
                                        ? Eigen::Vector3d(-principal.normal)

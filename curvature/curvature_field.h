@@ -4,6 +4,7 @@
 #include <Eigen/Core>
 #include <vector>
 
+#include "curvature/curvature_tensor.h"
 #include "curvature/mesh.h"
 #include "curvature/mesh_topology.h"
 #include "curvature/regions.h"
@@ -34,10 +35,12 @@ struct CurvatureField {
 
 /// Curvatures of `mesh` (its current positions) over `regions`. Throws
 /// DegenerateGeometryError naming the first vertex whose region holds a
-/// zero-area face or zero-length edge.
+/// zero-area face or zero-length edge. `rule` reads κ1, κ2 from each
+/// region's tensor (DecomposeCurvatureTensor, with the region's face normal).
 CurvatureField ComputeCurvatureField(const Mesh& mesh,
                                      const MeshTopology& topology,
-                                     const RegionSet& regions);
+                                     const RegionSet& regions,
+                                     PrincipalRule rule = PrincipalRule::kTangentPlane);
 
 /// H = (κ1 + κ2) / 2 at every vertex, of a field's or targets' curvatures.
 std::vector<double> MeanCurvatures(const std::vector<double>& k1, const std::vector<double>& k2);

@@ -119,32 +119,66 @@ TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology,
   return TensorStatus::kOk;
 }
 
-PrincipalCurvatures DecomposeCurvatureTensor(const Eigen::Matrix3d& tensor,
-                                             const Eigen::Vector3d& surface_normal) {
-  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(tensor);
-  PrincipalCurvatures result;
-  result.eigenvalues = solver.eigenvalues();
-  result.eigenvectors = solver.eigenvectors();
-  const Eigen::Vector3d& lambda = result.eigenvalues;
-  int normal = 0;
-  if (surface_normal.squaredNorm() > 0) {
-    const Eigen::Vector3d alignment = (result.eigenvectors.transpose() * surface_normal).cwiseAbs();
-    alignment.maxCoeff(&normal);
-  } else {
-    lambda.cwiseAbs().minCoeff(&normal);
+const char* PrincipalRuleName(PrincipalRule rule) {
+  switch (rule) {
+    case PrincipalRule::kTangentPlane: return "tangent_plane";
+    case PrincipalRule::kNormalEigenvector: return "normal_eigenvector";
+    case PrincipalRule::kSmallestEigenvalue: return "smallest_eigenvalue";
   }
-  const int a = (normal + 1) % 3, b = (normal + 2) % 3;
-  result.normal_index = normal;
-  result.k1_index = lambda[a] >= lambda[b] ? a : b;
-  result.k2_index = lambda[a] >= lambda[b] ? b : a;
-  result.k1 = lambda[result.k1_index];
-  result.k2 = lambda[result.k2_index];
-  if (surface_normal.squaredNorm() == 0) {
-    // The swap: the eigenvector of κ1's eigenvalue spans the minimal direction.
-    result.d1 = result.eigenvectors.col(result.k2_index);
-    result.d2 = result.eigenvectors.col(result.k1_index);
-    result.normal = result.eigenvectors.col(normal);
-    return result;
+  return "unknown";
+}
+
+bool ParsePrincipalRule(const std::string& name, PrincipalRule* rule) {
+  for (PrincipalRule r : {PrincipalRule::kTangentPlane, PrincipalRule::kNormalEigenvector,
+                          PrincipalRule::kSmallestEigenvalue}) {
+    if (name == PrincipalRuleName(r)) {
+      *rule = r;
+      return true;
+    }
+  }
+  return false;
+}
+
+namespace {
+
+// κ1, κ2 as two of K's eigenvalues: the one at `dropped` belongs to the normal.
+void KeepTwoEigenvalues(const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>& solver, int dropped,
+                        PrincipalCurvatures* result) {
+  const Eigen::Vector3d& lambda = solver.eigenvalues();
+  const int a = (dropped + 1) % 3, b = (dropped + 2) % 3;
+  result->eigenvalues = lambda;
+  result->normal_index = dropped;
+  result->k1_index = lambda[a] >= lambda[b] ? a : b;
+  result->k2_index = lambda[a] >= lambda[b] ? b : a;
+  result->k1 = lambda[result->k1_index];
+  result->k2 = lambda[result->k2_index];
+  result->u1 = solver.eigenvectors().col(result->k1_index);
+  result->u2 = solver.eigenvectors().col(result->k2_index);
+}
+
+}  // namespace
+
+PrincipalCurvatures DecomposeCurvatureTensor(const Eigen::Matrix3d& tensor,
+                                             const Eigen::Vector3d& surface_normal,
+                                             PrincipalRule rule) {
+  PrincipalCurvatures result;
+  const bool has_normal = surface_normal.squaredNorm() > 0;
+  if (!has_normal || rule != PrincipalRule::kTangentPlane) {
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(tensor);
+    int dropped = 0;
+    if (has_normal && rule == PrincipalRule::kNormalEigenvector) {
+      (solver.eigenvectors().transpose() * surface_normal).cwiseAbs().maxCoeff(&dropped);
+    } else {
+      solver.eigenvalues().cwiseAbs().minCoeff(&dropped);
+    }
+    KeepTwoEigenvalues(solver, dropped, &result);
+    if (!has_normal) {
+      // The swap: the eigenvector of κ1's eigenvalue spans the minimal direction.
+      result.d1 = result.u2;
+      result.d2 = result.u1;
+      result.normal = solver.eigenvectors().col(dropped);
+      return result;
+    }
   }
   result.normal = surface_normal.normalized();
   Eigen::Matrix<double, 3, 2> tangent;
@@ -155,6 +189,12 @@ PrincipalCurvatures DecomposeCurvatureTensor(const Eigen::Matrix3d& tensor,
   // Ascending: the smaller restricted eigenvalue's vector is κ1's direction.
   result.d1 = (tangent * plane.eigenvectors().col(0)).normalized();
   result.d2 = (tangent * plane.eigenvectors().col(1)).normalized();
+  if (rule == PrincipalRule::kTangentPlane) {
+    result.k1 = plane.eigenvalues()[1];
+    result.k2 = plane.eigenvalues()[0];
+    result.u1 = result.d2;
+    result.u2 = result.d1;
+  }
   return result;
 }
 
@@ -171,6 +211,23 @@ Eigen::Vector3d RegionFaceNormal(const MeshTopology& topology,
     normal += (point(f[1]) - a).cross(point(f[2]) - a);
   }
   return normal;
+}
+
+void RegionFaceNormalGradient(const MeshTopology& topology, const RegionSet& regions, int v,
+                              const double* const* positions, const Eigen::Vector3d& u,
+                              std::vector<Eigen::Vector3d>* gradient) {
+  gradient->assign(regions.num_dependencies(v), Eigen::Vector3d::Zero());
+  for (int k = regions.face_offsets[v]; k < regions.face_offsets[v + 1]; ++k) {
+    const auto& f = topology.faces[regions.faces[k].index()];
+    const int s[3] = {regions.dependency_slot(v, f[0]), regions.dependency_slot(v, f[1]),
+                      regions.dependency_slot(v, f[2])};
+    const Eigen::Map<const Eigen::Vector3d> a(positions[s[0]]), b(positions[s[1]]),
+        c(positions[s[2]]);
+    // N_f = (b − a) × (c − a); u · (δ × w) = δ · (w × u).
+    (*gradient)[s[0]] += (b - c).cross(u);
+    (*gradient)[s[1]] += (c - a).cross(u);
+    (*gradient)[s[2]] += u.cross(b - a);
+  }
 }
 
 }  // namespace cdsp

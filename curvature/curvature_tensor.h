@@ -2,6 +2,7 @@
 #define CDSP_CURVATURE_CURVATURE_TENSOR_H_
 
 #include <Eigen/Core>
+#include <string>
 #include <vector>
 
 #include "curvature/discrete_geometry.h"
@@ -48,10 +49,33 @@ TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology,
                                      CurvatureTensor* tensor,
                                      std::vector<Eigen::Matrix3d>* derivative = nullptr);
 
+/// How the principal curvatures are read from a curvature tensor K.
+///
+/// K has three eigenvalues; one belongs to the normal and two to the
+/// tangent plane. The rules differ in how the normal's part is set apart.
+enum class PrincipalRule {
+  /// κ1, κ2 are the eigenvalues of K restricted to the plane orthogonal to
+  /// the region's face normal, (P K P with P = I − n nᵀ). A continuous
+  /// function of the positions everywhere, and the default.
+  kTangentPlane,
+  /// Drop the eigenvalue of K whose eigenvector is most parallel to the
+  /// face normal; κ1, κ2 are the other two. Jumps where two eigenvectors
+  /// swap which one is closer to the normal.
+  kNormalEigenvector,
+  /// The paper's rule: drop the eigenvalue of K closest to zero. A coin
+  /// toss where the surface is flat in one direction (cylinder, plane).
+  kSmallestEigenvalue,
+};
+
+/// The name of a rule as the programs spell it: "tangent_plane",
+/// "normal_eigenvector", "smallest_eigenvalue".
+const char* PrincipalRuleName(PrincipalRule rule);
+/// Parses a name of PrincipalRuleName; false when it is none of them.
+bool ParsePrincipalRule(const std::string& name, PrincipalRule* rule);
+
 /// The principal curvatures in a tensor.
 ///
-/// One eigenvalue belongs to the normal and is dropped; κ1 ≥ κ2 are the
-/// other two, signed (convex positive with outward normals). In this tensor
+/// κ1 ≥ κ2, signed (convex positive with outward normals). In this tensor
 /// the eigenvector of κ1's eigenvalue is the direction of *minimal*
 /// curvature and the other way round, so `d1` (the direction of κ1) is the
 /// eigenvector of κ2's eigenvalue.
@@ -61,39 +85,46 @@ struct PrincipalCurvatures {
   Eigen::Vector3d d1 = Eigen::Vector3d::Zero();      ///< unit, direction of κ1
   Eigen::Vector3d d2 = Eigen::Vector3d::Zero();      ///< unit, direction of κ2
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();  ///< unit, unoriented
-  Eigen::Vector3d eigenvalues = Eigen::Vector3d::Zero();   ///< ascending
-  Eigen::Matrix3d eigenvectors = Eigen::Matrix3d::Zero();  ///< columns, unit
+  /// Unit eigenvectors of κ1's and κ2's eigenvalues (u1 = d2, u2 = d1 under
+  /// the swap): of the restricted tensor for kTangentPlane, of K otherwise.
+  Eigen::Vector3d u1 = Eigen::Vector3d::Zero();
+  Eigen::Vector3d u2 = Eigen::Vector3d::Zero();
+  /// For the rules that drop an eigenvalue of K: K's eigenvalues
+  /// (ascending) and the indices of κ1, κ2 and the dropped one, as the
+  /// derivative's cases (Eq. 18–20) need. Unset for kTangentPlane.
+  Eigen::Vector3d eigenvalues = Eigen::Vector3d::Zero();
   int k1_index = 0;      ///< eigenvalues[k1_index] == k1
   int k2_index = 0;      ///< eigenvalues[k2_index] == k2
   int normal_index = 0;  ///< the dropped eigenvalue
 };
 
-/// Decomposes a (symmetric) curvature tensor.
-///
-/// The paper drops the eigenvalue closest to zero. Where the surface is
-/// flat in one direction (a cylinder, a plane) two eigenvalues are near
-/// zero: that choice is then a coin toss between the normal and a tangent,
-/// and the eigenvectors of the pair are any two orthogonal vectors of their
-/// plane. Given `surface_normal` (any vector along the surface normal, such
-/// as RegionFaceNormal), cdsp therefore
-/// - drops the eigenvalue whose eigenvector is most parallel to it (the
-///   paper's choice wherever the paper's is well defined), and
-/// - takes d1 and d2 from the tensor restricted to the plane orthogonal to
-///   it (d1: the eigenvector of the smaller restricted eigenvalue, by the
-///   swap), and `normal` along it.
-/// `eigenvalues`, `eigenvectors` and the indices are always the 3 × 3
-/// tensor's, as the curvature derivative (Eq. 18) needs. With a zero
-/// `surface_normal` the eigenvalue closest to zero is dropped and the
-/// directions are the 3 × 3 eigenvectors.
+/// Decomposes a (symmetric) curvature tensor by `rule`. `surface_normal`
+/// is any nonzero vector along the surface normal (RegionFaceNormal): the
+/// tangent-plane rule projects on its plane and the normal-eigenvector rule
+/// compares with it; `normal` is along it for both. The directions d1, d2
+/// always come from the tensor restricted to that plane (d1: the
+/// eigenvector of the smaller restricted eigenvalue, by the swap), so they
+/// are well defined where eigenvalues of K coincide. With a zero
+/// `surface_normal`, or by kSmallestEigenvalue with a zero one, the
+/// eigenvalue closest to zero is dropped and the directions and the normal
+/// are K's eigenvectors.
 PrincipalCurvatures DecomposeCurvatureTensor(
     const Eigen::Matrix3d& tensor,
-    const Eigen::Vector3d& surface_normal = Eigen::Vector3d::Zero());
+    const Eigen::Vector3d& surface_normal = Eigen::Vector3d::Zero(),
+    PrincipalRule rule = PrincipalRule::kTangentPlane);
 
 /// Twice the area-weighted normal of the faces of region `v` (the sum of
 /// their cross products), from the same positions as EvaluateCurvatureTensor.
 Eigen::Vector3d RegionFaceNormal(const MeshTopology& topology,
                                  const RegionSet& regions, int v,
                                  const double* const* positions);
+
+/// The gradient of u · N for a fixed vector u, N = RegionFaceNormal:
+/// gradient[k] = ∂(u · N)/∂x_k for the region's k-th dependency (resized to
+/// num_dependencies). What the tangent-plane rule's derivative needs.
+void RegionFaceNormalGradient(const MeshTopology& topology, const RegionSet& regions, int v,
+                              const double* const* positions, const Eigen::Vector3d& u,
+                              std::vector<Eigen::Vector3d>* gradient);
 
 }  // namespace cdsp
 

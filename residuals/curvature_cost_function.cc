@@ -27,7 +27,7 @@ struct CurvatureResidual {
 CurvatureCostFunction::CurvatureCostFunction(std::shared_ptr<const MeshTopology> topology,
                                              std::shared_ptr<const RegionSet> regions, int vertex,
                                              double target_k1, double target_k2, std::uint8_t mask,
-                                             double weight)
+                                             double weight, PrincipalRule rule)
     : topology_(std::move(topology)),
       regions_(std::move(regions)),
       vertex_(vertex),
@@ -35,6 +35,7 @@ CurvatureCostFunction::CurvatureCostFunction(std::shared_ptr<const MeshTopology>
       target_k2_(target_k2),
       mask_(mask & (kTargetK1 | kTargetK2)),
       weight_(weight),
+      rule_(rule),
       vertices_(regions_->dependencies_of(vertex),
                 regions_->dependencies_of(vertex) + regions_->num_dependencies(vertex)) {
   set_num_residuals(CountTargets(mask_));
@@ -48,15 +49,60 @@ bool CurvatureCostFunction::Evaluate(double const* const* parameters, double* re
   if (EvaluateCurvatureTensor(*topology_, *regions_, vertex_, parameters, &tensor,
                               jacobians != nullptr ? &derivative : nullptr) != TensorStatus::kOk)
     return false;
-  const PrincipalCurvatures principal = DecomposeCurvatureTensor(
-      tensor.matrix, RegionFaceNormal(*topology_, *regions_, vertex_, parameters));
+  const Eigen::Vector3d face_normal = RegionFaceNormal(*topology_, *regions_, vertex_, parameters);
+  const PrincipalCurvatures principal =
+      DecomposeCurvatureTensor(tensor.matrix, face_normal, rule_);
   if (!std::isfinite(principal.k1) || !std::isfinite(principal.k2)) return false;
   int row = 0;
   if (mask_ & kTargetK1) residuals[row++] = weight_ * (target_k1_ - principal.k1);
   if (mask_ & kTargetK2) residuals[row++] = weight_ * (target_k2_ - principal.k2);
   if (jacobians == nullptr) return true;
 
-  // Which of Eq. 18–20 applies.
+  const std::vector<Eigen::Vector2d> dk =
+      rule_ == PrincipalRule::kTangentPlane
+          ? TangentPlaneDerivative(parameters, tensor.matrix, derivative, face_normal, principal)
+          : EigenvalueDerivative(derivative, principal);
+  for (std::size_t k = 0; k < vertices_.size(); ++k) {
+    if (jacobians[k] == nullptr) continue;
+    for (int c = 0; c < 3; ++c) {
+      int r = 0;
+      if (mask_ & kTargetK1) jacobians[k][3 * r++ + c] = -weight_ * dk[3 * k + c][0];
+      if (mask_ & kTargetK2) jacobians[k][3 * r++ + c] = -weight_ * dk[3 * k + c][1];
+    }
+  }
+  return true;
+}
+
+// κ = uᵀ K u over unit u in the plane orthogonal to n = N/|N|, so
+//   ∂κ = uᵀ (∂K) u − 2 (nᵀ K u)(u · ∂N)/|N|:
+// the second part is the tangent plane turning with the face normal.
+std::vector<Eigen::Vector2d> CurvatureCostFunction::TangentPlaneDerivative(
+    double const* const* parameters, const Eigen::Matrix3d& tensor,
+    const std::vector<Eigen::Matrix3d>& derivative, const Eigen::Vector3d& face_normal,
+    const PrincipalCurvatures& principal) const {
+  const Eigen::Vector3d n = face_normal.normalized();
+  const Eigen::Vector3d u[2] = {principal.u1, principal.u2};
+  std::vector<Eigen::Vector3d> turn[2];
+  double coefficient[2];
+  for (int i = 0; i < 2; ++i) {
+    RegionFaceNormalGradient(*topology_, *regions_, vertex_, parameters, u[i], &turn[i]);
+    coefficient[i] = -2 * n.dot(tensor * u[i]) / face_normal.norm();
+  }
+  const double scale = std::max(std::abs(principal.k1), std::abs(principal.k2));
+  const bool umbilic = principal.k1 - principal.k2 <= kEigenvalueMeetTolerance * scale;
+  std::vector<Eigen::Vector2d> dk(derivative.size());
+  for (std::size_t j = 0; j < derivative.size(); ++j) {
+    const int k = static_cast<int>(j / 3), c = static_cast<int>(j % 3);
+    for (int i = 0; i < 2; ++i)
+      dk[j][i] = u[i].dot(derivative[j] * u[i]) + coefficient[i] * turn[i][k][c];
+    if (umbilic) dk[j].setConstant(dk[j].mean());  // Eq. 20
+  }
+  return dk;
+}
+
+// Eq. 18–20 on K's own eigenvalues.
+std::vector<Eigen::Vector2d> CurvatureCostFunction::EigenvalueDerivative(
+    const std::vector<Eigen::Matrix3d>& derivative, const PrincipalCurvatures& principal) const {
   const Eigen::Vector3d& lambda = principal.eigenvalues;
   const double scale = lambda.cwiseAbs().maxCoeff();
   auto meet = [&](int a, int b) {
@@ -65,40 +111,30 @@ bool CurvatureCostFunction::Evaluate(double const* const* parameters, double* re
   const bool umbilic = meet(principal.k1_index, principal.k2_index);
   const bool k1_meets_normal = !umbilic && meet(principal.k1_index, principal.normal_index);
   const bool k2_meets_normal = !umbilic && meet(principal.k2_index, principal.normal_index);
-  const Eigen::Vector3d u1 = principal.eigenvectors.col(principal.k1_index);
-  const Eigen::Vector3d u2 = principal.eigenvectors.col(principal.k2_index);
-
-  for (std::size_t k = 0; k < vertices_.size(); ++k) {
-    if (jacobians[k] == nullptr) continue;
-    for (int c = 0; c < 3; ++c) {
-      const Eigen::Matrix3d& dK = derivative[3 * k + c];
-      const double dH = 0.5 * dK.trace();  // Eq. 19
-      double dk1, dk2;
-      if (umbilic) {  // Eq. 20
-        dk1 = dk2 = dH;
-      } else if (k2_meets_normal) {  // cylindric: κ2 from H
-        dk1 = u1.dot(dK * u1);
-        dk2 = 2 * dH - dk1;
-      } else if (k1_meets_normal) {  // cylindric: κ1 from H
-        dk2 = u2.dot(dK * u2);
-        dk1 = 2 * dH - dk2;
-      } else {  // Eq. 18
-        dk1 = u1.dot(dK * u1);
-        dk2 = u2.dot(dK * u2);
-      }
-      int r = 0;
-      if (mask_ & kTargetK1) jacobians[k][3 * r++ + c] = -weight_ * dk1;
-      if (mask_ & kTargetK2) jacobians[k][3 * r++ + c] = -weight_ * dk2;
+  std::vector<Eigen::Vector2d> dk(derivative.size());
+  for (std::size_t j = 0; j < derivative.size(); ++j) {
+    const Eigen::Matrix3d& dK = derivative[j];
+    const double dH = 0.5 * dK.trace();  // Eq. 19
+    double dk1 = principal.u1.dot(dK * principal.u1);
+    double dk2 = principal.u2.dot(dK * principal.u2);
+    if (umbilic) {  // Eq. 20
+      dk1 = dk2 = dH;
+    } else if (k2_meets_normal) {  // cylindric: κ2 from H
+      dk2 = 2 * dH - dk1;
+    } else if (k1_meets_normal) {  // cylindric: κ1 from H
+      dk1 = 2 * dH - dk2;
     }
+    dk[j] = Eigen::Vector2d(dk1, dk2);
   }
-  return true;
+  return dk;
 }
 
 std::unique_ptr<ceres::CostFunction> NumericCurvatureCostFunction(
     std::shared_ptr<const MeshTopology> topology, std::shared_ptr<const RegionSet> regions,
-    int vertex, double target_k1, double target_k2, std::uint8_t mask, double weight) {
+    int vertex, double target_k1, double target_k2, std::uint8_t mask, double weight,
+    PrincipalRule rule) {
   auto analytic = std::make_shared<const CurvatureCostFunction>(
-      std::move(topology), std::move(regions), vertex, target_k1, target_k2, mask, weight);
+      std::move(topology), std::move(regions), vertex, target_k1, target_k2, mask, weight, rule);
   auto numeric = std::make_unique<ceres::DynamicNumericDiffCostFunction<CurvatureResidual, ceres::CENTRAL>>(
       new CurvatureResidual(analytic));
   for (std::size_t k = 0; k < analytic->vertices().size(); ++k) numeric->AddParameterBlock(3);

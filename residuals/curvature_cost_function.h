@@ -7,6 +7,7 @@
 #include <memory>
 #include <vector>
 
+#include "curvature/curvature_tensor.h"
 #include "curvature/mesh_topology.h"
 #include "curvature/regions.h"
 
@@ -17,15 +18,22 @@ namespace cdsp {
 ///   r1 = w (κ̂1 − κ'1),   r2 = w (κ̂2 − κ'2),   w = sqrt(k_c A_i),
 ///
 /// κ' the principal curvatures of the current positions (the curvature
-/// module's tensor over the vertex's region, `DecomposeCurvatureTensor`).
+/// module's tensor over the vertex's region, read by `DecomposeCurvatureTensor`
+/// with `rule`).
 /// Only the targets in `mask` (kTargetK1, kTargetK2) are residuals, in that
 /// order: one or two.
 ///
 /// Parameter blocks: the positions (x, y, z) of every vertex that moves
 /// K(v), in the order of `vertices()` (the region's dependencies; at the
 /// smallest scale the closed one-ring). Jacobian of block k: row-major
-/// num_residuals × 3, ∂r/∂x_k = −w ∂κ'/∂x_k, where ∂κ' follows the paper's
-/// Eq. 18–20:
+/// num_residuals × 3, ∂r/∂x_k = −w ∂κ'/∂x_k. By the tangent-plane rule
+/// (the default) κ' = uᵀ K u for the unit eigenvector u of K restricted to
+/// the plane orthogonal to n = N/|N| (N the region's face normal), so
+///
+///   ∂κ' = uᵀ (∂K) u − 2 (nᵀ K u)(u · ∂N) / |N|,
+///
+/// the second part being the plane turning with the faces. By the rules
+/// that drop an eigenvalue of K, ∂κ' follows the paper's Eq. 18–20:
 ///
 /// - distinct eigenvalues: ∂λ = uᵀ (∂K) u for the eigenvalue's unit
 ///   eigenvector u (Eq. 18);
@@ -33,7 +41,8 @@ namespace cdsp {
 ///   normal's): the other curvature by Eq. 18, this one from the mean
 ///   curvature, ∂κ = 2 ∂H − ∂κ_other with H = ½ trace K (Eq. 19);
 /// - an umbilic (κ1 meets κ2): ∂κ1 = ∂κ2 = ∂H (Eq. 20), the average of the
-///   derivatives that meet there (Kim, Choi and Ha 2002).
+///   derivatives that meet there (Kim, Choi and Ha 2002); the tangent-plane
+///   rule averages the same way.
 ///
 /// Two eigenvalues meet when they differ by at most
 /// kEigenvalueMeetTolerance times the largest eigenvalue magnitude.
@@ -46,7 +55,8 @@ class CurvatureCostFunction : public ceres::CostFunction {
  public:
   CurvatureCostFunction(std::shared_ptr<const MeshTopology> topology,
                         std::shared_ptr<const RegionSet> regions, int vertex, double target_k1,
-                        double target_k2, std::uint8_t mask, double weight);
+                        double target_k2, std::uint8_t mask, double weight,
+                        PrincipalRule rule = PrincipalRule::kTangentPlane);
 
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
@@ -65,6 +75,14 @@ class CurvatureCostFunction : public ceres::CostFunction {
   static constexpr double kEigenvalueMeetTolerance = 1e-6;
 
  private:
+  // ∂(κ1, κ2) per dependency and coordinate (index 3k + c), by each rule.
+  std::vector<Eigen::Vector2d> TangentPlaneDerivative(
+      double const* const* parameters, const Eigen::Matrix3d& tensor,
+      const std::vector<Eigen::Matrix3d>& derivative, const Eigen::Vector3d& face_normal,
+      const PrincipalCurvatures& principal) const;
+  std::vector<Eigen::Vector2d> EigenvalueDerivative(const std::vector<Eigen::Matrix3d>& derivative,
+                                                    const PrincipalCurvatures& principal) const;
+
   std::shared_ptr<const MeshTopology> topology_;
   std::shared_ptr<const RegionSet> regions_;
   int vertex_;
@@ -72,6 +90,7 @@ class CurvatureCostFunction : public ceres::CostFunction {
   double target_k2_;
   std::uint8_t mask_;
   double weight_;
+  PrincipalRule rule_;
   std::vector<int> vertices_;
 };
 
@@ -80,7 +99,8 @@ class CurvatureCostFunction : public ceres::CostFunction {
 /// tests and for the analytic-versus-numeric comparison.
 std::unique_ptr<ceres::CostFunction> NumericCurvatureCostFunction(
     std::shared_ptr<const MeshTopology> topology, std::shared_ptr<const RegionSet> regions,
-    int vertex, double target_k1, double target_k2, std::uint8_t mask, double weight);
+    int vertex, double target_k1, double target_k2, std::uint8_t mask, double weight,
+    PrincipalRule rule = PrincipalRule::kTangentPlane);
 
 /// The parameter blocks of a curvature term in a flat position buffer
 /// (3 doubles per vertex): pass them to ceres::Problem::AddResidualBlock.

@@ -70,7 +70,8 @@ ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets, const Shap
   // Regions and original curvatures per target scale: topology, kept fixed.
   for (const TargetField& t : targets_) {
     regions_.push_back(std::make_shared<const RegionSet>(BuildRegions(mesh_, *topology_, t.radius)));
-    original_.push_back(ComputeCurvatureField(mesh_, *topology_, *regions_.back()));
+    original_.push_back(
+        ComputeCurvatureField(mesh_, *topology_, *regions_.back(), options_.principal_rule));
   }
   cells_ = std::make_shared<const RegionSet>(BuildRegions(mesh_, *topology_, 0));
   areas_ = ComputeCurvatureField(mesh_, *topology_, *cells_).area;
@@ -171,8 +172,10 @@ EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x, const Mesh& 
       if (t.mask[v] == 0 || regions.num_dependencies(v) == 0) continue;
       const double w = std::sqrt(k_curvature_ * reference_areas[v]);
       ceres::CostFunction* cost = Choose(
-          mode, [&] { return new CurvatureCostFunction(topology_, regions_[s], v, t.k1[v], t.k2[v], t.mask[v], w); },
-          [&] { return NumericCurvatureCostFunction(topology_, regions_[s], v, t.k1[v], t.k2[v], t.mask[v], w); });
+          mode, [&] { return new CurvatureCostFunction(topology_, regions_[s], v, t.k1[v], t.k2[v], t.mask[v], w,
+                                                 options_.principal_rule); },
+          [&] { return NumericCurvatureCostFunction(topology_, regions_[s], v, t.k1[v], t.k2[v], t.mask[v], w,
+                                                    options_.principal_rule); });
       blocks.curvature.push_back(problem.AddResidualBlock(cost, nullptr, CurvatureParameterBlocks(regions, v, x)));
     }
   }
@@ -222,7 +225,7 @@ Score ShapeEnergy::Evaluate(const double* positions) const {
   shape.positions.assign(positions, positions + 3 * mesh_.num_vertices());
   shape.faces = mesh_.faces;
   std::vector<CurvatureField> achieved;
-  for (const auto& regions : regions_) achieved.push_back(ComputeCurvatureField(shape, *topology_, *regions));
+  for (const auto& regions : regions_) achieved.push_back(ComputeCurvatureField(shape, *topology_, *regions, options_.principal_rule));
   return ComputeScore(targets_, original_, achieved, areas_);
 }
 

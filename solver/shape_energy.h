@@ -52,6 +52,9 @@ struct ShapeEnergyOptions {
   double displacement_weight = 1;
   MetricTerm metric = MetricTerm::kConformal;
   JacobianMode jacobian = JacobianMode::kAnalytic;
+  /// How κ' (and the original curvatures of σ) are read from the tensor;
+  /// compute the targets by the same rule.
+  PrincipalRule principal_rule = PrincipalRule::kTangentPlane;
   /// The angle barrier's weight (0: no barrier) and floor: a corner costs
   /// nothing while its angle stays within [θ, 180° − θ], θ the smaller of
   /// `floor_angle_degrees` and the corner's angle in the mesh (a sliver of

@@ -123,11 +123,14 @@ Error CurvatureError(const ShapeWithCurvature& shape, double scale) {
 TEST(CurvatureTensor, TorusConvergesAtSecondOrder) {
   // Doubling the resolution divides the error by about 4 at every scale
   // measured in one-ring radii (ρ̄ halves with the edges). Measured ratios:
-  // 0.25 at the smallest scale; 0.26–0.35 at 2 and 4 ρ̄, where the coarsest
-  // mesh (regions spanning a third of the tube) is not yet asymptotic.
+  // 0.25 at the smallest scale; 0.28–0.39 at 2 and 4 ρ̄, where the coarsest
+  // mesh (regions spanning a third of the tube) is not yet asymptotic (the
+  // largest, 0.39, is coarse to middle at 4 ρ̄, whose coarse error the
+  // tangent-plane rule makes smaller than the other rules do: 0.267
+  // against 0.300; docs/curvature-accuracy.md).
   for (double scale : {0.0, 2.0, 4.0}) {
     SCOPED_TRACE(scale);
-    const double bound = scale == 0 ? 0.27 : 0.37;
+    const double bound = scale == 0 ? 0.27 : 0.41;
     const Error coarse = CurvatureError(Torus(3, 1, 60, 20), scale);
     const Error middle = CurvatureError(Torus(3, 1, 120, 40), scale);
     const Error fine = CurvatureError(Torus(3, 1, 240, 80), scale);
@@ -186,27 +189,61 @@ TEST(DecomposeCurvatureTensor, TheSwapAndTheNormalChoice) {
   // Eigenvalues 0 (x), 1 (y), 2 (z): the normal is x, κ1 = 2, κ2 = 1, and
   // by the swap κ1's direction is the eigenvector of κ2's eigenvalue.
   const Eigen::Matrix3d tensor = Eigen::Vector3d(0, 1, 2).asDiagonal();
-  for (const Eigen::Vector3d& hint : {Eigen::Vector3d(0, 0, 0), Eigen::Vector3d(3, 0.1, 0)}) {
-    const PrincipalCurvatures p = DecomposeCurvatureTensor(tensor, hint);
-    // With a hint, directions lie in the plane orthogonal to it, here tilted
-    // by atan(0.1 / 3) from the eigenvectors: cos = 0.99944.
-    const double tolerance = hint.isZero() ? 1e-12 : 1e-3;
-    EXPECT_EQ(p.k1, 2);
-    EXPECT_EQ(p.k2, 1);
-    EXPECT_NEAR(std::abs(p.d1.y()), 1, tolerance);
-    EXPECT_NEAR(std::abs(p.d2.z()), 1, tolerance);
-    EXPECT_NEAR(std::abs(p.normal.x()), 1, tolerance);
-    EXPECT_EQ(p.eigenvalues[p.normal_index], 0);
+  const Eigen::Vector3d tilted(3, 0.1, 0);
+  for (PrincipalRule rule : {PrincipalRule::kNormalEigenvector, PrincipalRule::kSmallestEigenvalue}) {
+    for (const Eigen::Vector3d& hint : {Eigen::Vector3d(0, 0, 0), tilted}) {
+      const PrincipalCurvatures p = DecomposeCurvatureTensor(tensor, hint, rule);
+      // With a hint, directions lie in the plane orthogonal to it, here
+      // tilted by atan(0.1 / 3) from the eigenvectors: cos = 0.99944.
+      const double tolerance = hint.isZero() ? 1e-12 : 1e-3;
+      EXPECT_EQ(p.k1, 2);
+      EXPECT_EQ(p.k2, 1);
+      EXPECT_NEAR(std::abs(p.d1.y()), 1, tolerance);
+      EXPECT_NEAR(std::abs(p.d2.z()), 1, tolerance);
+      EXPECT_NEAR(std::abs(p.normal.x()), 1, tolerance);
+      EXPECT_EQ(p.eigenvalues[p.normal_index], 0);
+    }
   }
+  // The tangent-plane rule reads κ from the plane orthogonal to the hint:
+  // there the y axis tilts by t = atan(0.1 / 3) towards x, so κ2 is
+  // cos² t · 1 + sin² t · 0, and κ1 stays 2.
+  const PrincipalCurvatures p = DecomposeCurvatureTensor(tensor, tilted);
+  const double t = std::atan(0.1 / 3);
+  EXPECT_NEAR(p.k1, 2, 1e-12);
+  EXPECT_NEAR(p.k2, std::cos(t) * std::cos(t), 1e-12);
+  EXPECT_NEAR(std::abs(p.u1.z()), 1, 1e-12);
+  EXPECT_NEAR(p.u2.dot(tilted), 0, 1e-12);
+  EXPECT_EQ(p.u1, p.d2);  // the swap
   // A cylinder-like tensor, eigenvalues {0, 0, 1}: only the surface normal
-  // tells the normal (y) from the zero-curvature tangent (x).
+  // tells the normal (y) from the zero-curvature tangent (x). Every rule
+  // that is given it agrees.
   const Eigen::Matrix3d cylinder = Eigen::Vector3d(0, 0, 1).asDiagonal();
-  const PrincipalCurvatures p = DecomposeCurvatureTensor(cylinder, Eigen::Vector3d(0, 2, 0));
-  EXPECT_EQ(p.k1, 1);
-  EXPECT_EQ(p.k2, 0);
-  EXPECT_NEAR(std::abs(p.d1.x()), 1, 1e-12);  // around the axis z
-  EXPECT_NEAR(std::abs(p.d2.z()), 1, 1e-12);
-  EXPECT_NEAR(std::abs(p.normal.y()), 1, 1e-12);
+  for (PrincipalRule rule : {PrincipalRule::kTangentPlane, PrincipalRule::kNormalEigenvector}) {
+    const PrincipalCurvatures c = DecomposeCurvatureTensor(cylinder, Eigen::Vector3d(0, 2, 0), rule);
+    EXPECT_EQ(c.k1, 1);
+    EXPECT_EQ(c.k2, 0);
+    EXPECT_NEAR(std::abs(c.d1.x()), 1, 1e-12);  // around the axis z
+    EXPECT_NEAR(std::abs(c.d2.z()), 1, 1e-12);
+    EXPECT_NEAR(std::abs(c.normal.y()), 1, 1e-12);
+  }
+}
+
+TEST(DecomposeCurvatureTensor, TheTangentPlaneRuleIsContinuousWhereTheOthersJump) {
+  // Two eigenvectors of K turn past each other in their angle to the
+  // normal: the normal-eigenvector rule switches which eigenvalue it drops
+  // and κ jumps; the tangent-plane rule moves by the small turn only.
+  const Eigen::Matrix3d tensor = Eigen::Vector3d(1, 3, 5).asDiagonal();
+  auto normal_at = [](double angle) { return Eigen::Vector3d(std::cos(angle), std::sin(angle), 0); };
+  const double a = 0.25 * kPi - 1e-6, b = 0.25 * kPi + 1e-6;  // x and y equally near at 45°
+  const PrincipalCurvatures jump_before = DecomposeCurvatureTensor(tensor, normal_at(a), PrincipalRule::kNormalEigenvector);
+  const PrincipalCurvatures jump_after = DecomposeCurvatureTensor(tensor, normal_at(b), PrincipalRule::kNormalEigenvector);
+  EXPECT_EQ(jump_before.k2, 3);  // dropped x
+  EXPECT_EQ(jump_after.k2, 1);   // dropped y
+  const PrincipalCurvatures before = DecomposeCurvatureTensor(tensor, normal_at(a));
+  const PrincipalCurvatures after = DecomposeCurvatureTensor(tensor, normal_at(b));
+  EXPECT_NEAR(before.k2, 2, 1e-5);  // the tangent (−sin, cos, 0) at 45°: ½ (1 + 3)
+  EXPECT_NEAR(after.k2 - before.k2, 0, 1e-5);
+  EXPECT_EQ(before.k1, 5);
 }
 
 TEST(RegionFaceNormal, PointsAlongTheSurfaceNormal) {

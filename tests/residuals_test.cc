@@ -150,7 +150,8 @@ double CentralDifferenceError(const ceres::CostFunction& cost, std::vector<doubl
 // differences at 1e-7 ρ̄ agree with the Jacobian to 1e-9. There the
 // central differences are the reference, for at most a tenth of the
 // samples.
-double WorstCurvatureError(Scene& scene, double scale, int samples, unsigned seed) {
+double WorstCurvatureError(Scene& scene, double scale, int samples, unsigned seed,
+                           PrincipalRule rule = PrincipalRule::kTangentPlane) {
   auto regions = std::make_shared<const RegionSet>(
       BuildRegions(scene.mesh, *scene.topology, scale * scene.one_ring));
   std::mt19937 random(seed);
@@ -165,7 +166,7 @@ double WorstCurvatureError(Scene& scene, double scale, int samples, unsigned see
     const std::vector<double*> blocks = CurvatureParameterBlocks(*regions, v, scene.mesh.positions.data());
     if (RelativeEigenvalueGap(*scene.topology, *regions, v, blocks) < 0.05) continue;
     const CurvatureCostFunction cost(scene.topology, regions, v, target(random), target(random),
-                                     masks[checked % 3], 0.7);
+                                     masks[checked % 3], 0.7, rule);
     if (!FiniteDifferencesConverge(cost, blocks, 1e-5 * scene.one_ring)) {
       ++rough;
       continue;
@@ -194,6 +195,9 @@ TEST(CurvatureCostFunction, GradientCheckOnProceduralMeshes) {
     for (double scale : {0.0, 2.0, 4.0}) {
       SCOPED_TRACE(std::string(name) + " at " + std::to_string(scale));
       EXPECT_LE(WorstCurvatureError(scene, scale, 30, 5), 1e-6);
+      // The rules that drop an eigenvalue of K (Eq. 18) too.
+      EXPECT_LE(WorstCurvatureError(scene, scale, 10, 5, PrincipalRule::kNormalEigenvector), 1e-6);
+      EXPECT_LE(WorstCurvatureError(scene, scale, 10, 5, PrincipalRule::kSmallestEigenvalue), 1e-6);
     }
   }
 }
@@ -290,8 +294,8 @@ Eigen::VectorXd NumericGradientOfTensor(const MeshTopology& topology, const Regi
   return gradient;
 }
 
-TEST(CurvatureCostFunction, CylindricPointsTakeTheOtherCurvatureFromTheMeanCurvature) {
-  // On an exact cylinder κ2's eigenvalue and the normal's are both zero:
+TEST(CurvatureCostFunction, EigenvalueRulesTakeTheOtherCurvatureFromHAtCylindricPoints) {
+  // By the rules that drop an eigenvalue of K, on an exact cylinder κ2's eigenvalue and the normal's are both zero:
   // κ2 is not differentiable there. The derivative used is Eq. 19's:
   // ∂κ2 = 2 ∂H − ∂κ1 = ∂(trace K − κ1), the derivative of the sum of the two
   // eigenvalues that meet, which is smooth. It must match central
@@ -300,7 +304,8 @@ TEST(CurvatureCostFunction, CylindricPointsTakeTheOtherCurvatureFromTheMeanCurva
   const auto topology = std::make_shared<const MeshTopology>(BuildTopology(cylinder));
   const auto regions = std::make_shared<const RegionSet>(BuildRegions(cylinder, *topology, 0));
   const int v = 4 * 24 + 5;  // a middle ring vertex
-  const CurvatureCostFunction cost(topology, regions, v, 0, 0, kTargetK1 | kTargetK2, 1);
+  const CurvatureCostFunction cost(topology, regions, v, 0, 0, kTargetK1 | kTargetK2, 1,
+                                   PrincipalRule::kNormalEigenvector);
   const std::vector<double*> blocks = CurvatureParameterBlocks(*regions, v, cylinder.positions.data());
   const Eigen::VectorXd dk1 = AnalyticRow(cost, blocks, 0);
   const Eigen::VectorXd dk2 = AnalyticRow(cost, blocks, 1);
@@ -317,8 +322,8 @@ TEST(CurvatureCostFunction, CylindricPointsTakeTheOtherCurvatureFromTheMeanCurva
   EXPECT_GT(dk2.norm(), 0);
 }
 
-TEST(CurvatureCostFunction, UmbilicsTakeBothCurvaturesFromTheMeanCurvature) {
-  // At an umbilic κ1 = κ2 and neither is differentiable. Both rows are ∂H
+TEST(CurvatureCostFunction, EigenvalueRulesTakeBothCurvaturesFromHAtUmbilics) {
+  // By the rules that drop an eigenvalue of K, at an umbilic κ1 = κ2 and neither is differentiable. Both rows are ∂H
   // with H = ½ trace K (Eq. 20): the average of the derivatives of the two
   // eigenvalues that meet, plus half the normal eigenvalue's derivative.
   // A vertex of an icosphere's valence-5 vertex is an exact umbilic by
@@ -327,7 +332,8 @@ TEST(CurvatureCostFunction, UmbilicsTakeBothCurvaturesFromTheMeanCurvature) {
   const auto topology = std::make_shared<const MeshTopology>(BuildTopology(sphere));
   const auto regions = std::make_shared<const RegionSet>(BuildRegions(sphere, *topology, 0));
   const int v = 0;  // an original icosahedron vertex: five-fold symmetric
-  const CurvatureCostFunction cost(topology, regions, v, 0, 0, kTargetK1 | kTargetK2, 1);
+  const CurvatureCostFunction cost(topology, regions, v, 0, 0, kTargetK1 | kTargetK2, 1,
+                                   PrincipalRule::kNormalEigenvector);
   const std::vector<double*> blocks = CurvatureParameterBlocks(*regions, v, sphere.positions.data());
   const Eigen::VectorXd dk1 = AnalyticRow(cost, blocks, 0);
   const Eigen::VectorXd dk2 = AnalyticRow(cost, blocks, 1);
@@ -345,6 +351,44 @@ TEST(CurvatureCostFunction, UmbilicsTakeBothCurvaturesFromTheMeanCurvature) {
   const Eigen::VectorXd average =
       NumericGradientOfTensor(*topology, *regions, v, sphere.positions, 1e-6, curvature_sum);
   EXPECT_LE((dk1 - average).norm(), 0.15 * average.norm());
+}
+
+TEST(CurvatureCostFunction, TangentPlaneRuleIsSmoothAtCylindricPointsAndAveragesAtUmbilics) {
+  // The tangent-plane rule has no normal eigenvalue to meet: on an exact
+  // cylinder κ2 = 0 is a simple eigenvalue of the restricted tensor and
+  // Jacobian and central differences agree.
+  Mesh cylinder = OpenCylinder(1, 2, 24, 8).mesh;
+  auto topology = std::make_shared<const MeshTopology>(BuildTopology(cylinder));
+  auto regions = std::make_shared<const RegionSet>(BuildRegions(cylinder, *topology, 0));
+  const int middle = 4 * 24 + 5;
+  const CurvatureCostFunction on_cylinder(topology, regions, middle, 0, 0, kTargetK1 | kTargetK2, 1);
+  EXPECT_LE(CentralDifferenceError(on_cylinder,
+                                   CurvatureParameterBlocks(*regions, middle, cylinder.positions.data()), 1e-6),
+            1e-6);
+  // At an umbilic both rows are the derivative of (κ1 + κ2)/2 = ½ trace P K P,
+  // which is smooth (the normal n turns with the faces).
+  Mesh sphere = Icosphere(2, 1).mesh;
+  topology = std::make_shared<const MeshTopology>(BuildTopology(sphere));
+  regions = std::make_shared<const RegionSet>(BuildRegions(sphere, *topology, 0));
+  const CurvatureCostFunction at_umbilic(topology, regions, 0, 0, 0, kTargetK1 | kTargetK2, 1);
+  std::vector<double*> blocks = CurvatureParameterBlocks(*regions, 0, sphere.positions.data());
+  const Eigen::VectorXd dk1 = AnalyticRow(at_umbilic, blocks, 0);
+  EXPECT_EQ(dk1, AnalyticRow(at_umbilic, blocks, 1));
+  Eigen::VectorXd numeric_mean(dk1.size());
+  const double h = 1e-6;
+  for (int j = 0; j < dk1.size(); ++j) {
+    double& x = blocks[j / 3][j % 3];
+    const double saved = x;
+    double plus[2], minus[2];
+    x = saved + h;
+    ASSERT_TRUE(at_umbilic.Evaluate(blocks.data(), plus, nullptr));
+    x = saved - h;
+    ASSERT_TRUE(at_umbilic.Evaluate(blocks.data(), minus, nullptr));
+    x = saved;
+    numeric_mean[j] = -0.5 * ((plus[0] + plus[1]) - (minus[0] + minus[1])) / (2 * h);
+  }
+  EXPECT_LE((dk1 - numeric_mean).cwiseAbs().maxCoeff(), 1e-6 * numeric_mean.cwiseAbs().maxCoeff());
+  EXPECT_GT(dk1.norm(), 0);
 }
 
 TEST(MetricCostFunctions, GradientCheck) {
