@@ -157,7 +157,7 @@ struct FactorTiming {
   double flops = 0;
 };
 
-struct FinalSystem {
+struct SolvedSystem {
   ceres::CRSMatrix jacobian;
   std::vector<int> positions;  // elimination position per free vertex (empty: none given)
   double radius = 0;
@@ -165,7 +165,7 @@ struct FinalSystem {
 
 class CholmodFloor {
  public:
-  explicit CholmodFloor(const FinalSystem& system) {
+  explicit CholmodFloor(const SolvedSystem& system) {
     cholmod_start(&common_);
     common_.supernodal = CHOLMOD_SUPERNODAL;
     const ceres::CRSMatrix& j = system.jacobian;
@@ -252,10 +252,14 @@ json RunCase(const Case& c) {
   options.progress = [](const ProgressEvent& e) {
     if (e.outer) std::fprintf(stderr, "  outer %d: σ %.4f (%.1f s)\n", e.outer_iteration + 1, e.sigma, e.seconds);
   };
-  FinalSystem system;
+  SolvedSystem system;
   const bool floor = FLAGS_floor && options.jacobian == JacobianMode::kAnalytic;
   if (floor) {
+    // The first solve's system: every solve has the same sparsity, so the
+    // same factorization cost, and capturing J once keeps the capture (0.7 s
+    // on the demo) out of all but one solve's time.
     options.inspect_solve = [&system](const SolveInspection& inspection) {
+      if (inspection.outer_iteration > 0) return;
       ceres::Problem::EvaluateOptions evaluate;
       evaluate.parameter_blocks = inspection.free_blocks;
       inspection.problem->Evaluate(evaluate, nullptr, nullptr, nullptr, &system.jacobian);
@@ -296,6 +300,8 @@ json RunCase(const Case& c) {
   row["angle_change_rms_degrees"] = r.angle_change_rms_degrees;
   row["smallest_angle_degrees"] = r.smallest_angle_degrees;
   row["sliver_faces"] = r.sliver_faces;
+  row["sigma_bound"] = r.sigma_bound;
+  row["unreachable_targets"] = r.unreachable_targets;
   rusage usage;
   getrusage(RUSAGE_SELF, &usage);
   row["peak_rss_mb"] = usage.ru_maxrss / 1024.0;  // before the floor's own matrices

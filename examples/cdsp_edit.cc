@@ -413,6 +413,8 @@ int Edit() {
     json.Key("angle_change_max_degrees").Value(r.angle_change_max_degrees);
     json.Key("smallest_angle_degrees").Value(r.smallest_angle_degrees);
     json.Key("sliver_faces").Value(r.sliver_faces);
+    json.Key("sigma_bound").Value(r.sigma_bound);
+    json.Key("unreachable_targets").Value(r.unreachable_targets);
     json.Key("max_displacement_relative").Value(r.max_displacement_relative);
     json.Key("flipped_faces").Value(r.flipped_faces);
     json.Key("degenerate_faces").Value(r.degenerate_faces);
@@ -475,6 +477,10 @@ int Edit() {
   program::WriteOutputs(files);
   std::printf("sigma %.4f, %d outer and %d LM iterations (%d rejected), %.1f s; wrote %s\n", r.sigma,
               r.outer_iterations, r.lm_iterations, r.rejected_lm_steps, r.total_seconds, FLAGS_output.c_str());
+  if (r.unreachable_targets > 0)
+    std::printf("note: %d targets lie where every vertex that moves the curvature is fixed; no solve can "
+                "reach sigma above %.4f\n",
+                r.unreachable_targets, r.sigma_bound);
   if (r.sliver_faces > 0)
     std::printf("note: %d faces have a corner below half its floor angle (smallest %.2f degrees): slivers the "
                 "angle barrier did not prevent; see --angle_barrier_weight\n",

@@ -335,7 +335,7 @@ std::string Fixed3(double value) {
 }
 
 struct Outcome {
-  double sigma = 0, seconds = 0, angle_rms = 0, smallest_angle = 0, area_ratio = 0;
+  double sigma = 0, sigma_bound = 1, seconds = 0, angle_rms = 0, smallest_angle = 0, area_ratio = 0;
   int lm_iterations = 0, rejected_steps = 0, rejected_by_guard = 0, factorizations = 0, sliver_faces = 0,
       flipped = 0, degenerate = 0, vertices = 0;
   std::string mesh;
@@ -441,6 +441,7 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
   o.rejected_by_guard = result.report.rejected_by_guard;
   o.factorizations = result.report.factorizations;
   o.sliver_faces = result.report.sliver_faces;
+  o.sigma_bound = result.report.sigma_bound;
   o.flipped = result.report.flipped_faces;
   o.degenerate = result.report.degenerate_faces;
   o.vertices = mesh.num_vertices();
@@ -486,8 +487,8 @@ int Reproduce() {
     std::snprintf(row, sizeof row, format, values...);
     table += row;
   };
-  add_row("%-22s %-14s %8s %8s %8s %6s %8s %6s %9s %8s\n", "experiment", "mesh", "vertices", "sigma", "paper", "LM",
-          "rejected", "guard", "min angle", "seconds");
+  add_row("%-22s %-14s %8s %8s %8s %8s %6s %8s %6s %9s %8s\n", "experiment", "mesh", "vertices", "sigma", "bound",
+          "paper", "LM", "rejected", "guard", "min angle", "seconds");
   std::string denoising;
   for (const Experiment& x : experiments) {
     if (!only.empty() && std::find(only.begin(), only.end(), x.name) == only.end()) continue;
@@ -498,8 +499,8 @@ int Reproduce() {
     }
     char paper[16] = "-";
     if (std::isfinite(x.paper_sigma)) std::snprintf(paper, sizeof paper, "%.3f", x.paper_sigma);
-    add_row("%-22s %-14s %8d %8.3f %8s %6d %8d %6d %9.2f %8.1f\n", x.name.c_str(), o.mesh.c_str(), o.vertices, o.sigma,
-            paper, o.lm_iterations, o.rejected_steps, o.rejected_by_guard, o.smallest_angle, o.seconds);
+    add_row("%-22s %-14s %8d %8.3f %8.3f %8s %6d %8d %6d %9.2f %8.1f\n", x.name.c_str(), o.mesh.c_str(), o.vertices,
+            o.sigma, o.sigma_bound, paper, o.lm_iterations, o.rejected_steps, o.rejected_by_guard, o.smallest_angle, o.seconds);
     for (const auto& [method, error] : o.errors) {
       char row[160];
       std::snprintf(row, sizeof row, "%-22s %-10s %12.3f %14.2f %13.2f\n", x.name.c_str(), method.c_str(),
@@ -514,6 +515,7 @@ int Reproduce() {
     json.Key("vertices").Value(o.vertices);
     json.Key("sigma").Value(o.sigma);
     json.Key("paper_sigma").Value(x.paper_sigma);
+    json.Key("sigma_bound").Value(o.sigma_bound);
     json.Key("sigma_per_scale").Value(o.sigma_per_scale);
     json.Key("lm_iterations").Value(o.lm_iterations);
     json.Key("rejected_lm_steps").Value(o.rejected_steps);

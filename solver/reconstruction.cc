@@ -412,6 +412,7 @@ ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targ
   if (free.count == 0) throw InvalidInputError("reconstruction: every vertex is fixed; there is nothing to solve");
 
   ReconstructionReport report;
+  report.sigma_bound = energy.BestScore(fixed, &report.unreachable_targets).overall.sigma();
   Evolution evolution;
   evolution.current = mesh;
   evolution.sigma_per_scale.assign(targets.size(), 0);

@@ -179,6 +179,11 @@ struct ReconstructionReport {
   /// Reported, not refused.
   double smallest_angle_degrees = 0;
   int sliver_faces = 0;
+  /// The highest σ any solve can reach with these fixed vertices
+  /// (ShapeEnergy::BestScore): below 1 when targets lie where every vertex
+  /// that moves the curvature is fixed; `unreachable_targets` counts them.
+  double sigma_bound = 1;
+  int unreachable_targets = 0;
   /// Largest vertex displacement divided by the bounding-box diagonal.
   double max_displacement_relative = 0;
   /// Faces folded over: whose normal is further from more than half of its

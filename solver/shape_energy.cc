@@ -229,6 +229,29 @@ Score ShapeEnergy::Evaluate(const double* positions) const {
   return ComputeScore(targets_, original_, achieved, areas_);
 }
 
+Score ShapeEnergy::BestScore(const std::vector<bool>& fixed, int* unreachable) const {
+  if (unreachable != nullptr) *unreachable = 0;
+  std::vector<CurvatureField> best = original_;
+  for (std::size_t s = 0; s < regions_.size(); ++s) {
+    const RegionSet& regions = *regions_[s];
+    const TargetField& t = targets_[s];
+    for (int v = 0; v < mesh_.num_vertices(); ++v) {
+      if (t.mask[v] == 0) continue;
+      const int* deps = regions.dependencies_of(v);
+      const bool moves = std::any_of(deps, deps + regions.num_dependencies(v),
+                                     [&](int u) { return !fixed[u]; });
+      if (moves) {
+        if (t.mask[v] & kTargetK1) best[s].k1[v] = t.k1[v];
+        if (t.mask[v] & kTargetK2) best[s].k2[v] = t.k2[v];
+      } else if (unreachable != nullptr) {
+        *unreachable += ((t.mask[v] & kTargetK1) && t.k1[v] != original_[s].k1[v]) +
+                        ((t.mask[v] & kTargetK2) && t.k2[v] != original_[s].k2[v]);
+      }
+    }
+  }
+  return ComputeScore(targets_, original_, best, areas_);
+}
+
 double BlocksCost(ceres::Problem& problem, const std::vector<ceres::ResidualBlockId>& blocks) {
   if (blocks.empty()) return 0;
   ceres::Problem::EvaluateOptions options;

@@ -115,6 +115,14 @@ class ShapeEnergy {
   /// shape's curvatures are undefined (a collapsed face).
   Score Evaluate(const double* positions) const;
 
+  /// The highest σ any shape can reach while the `fixed` vertices (one
+  /// flag per vertex) stay where they are: σ of a shape that meets every
+  /// target except at vertices whose curvature region holds no free vertex;
+  /// their curvature cannot change, so their targets count as not met.
+  /// `unreachable` (optional) counts those targets that differ from the
+  /// original curvature, over all scales.
+  Score BestScore(const std::vector<bool>& fixed, int* unreachable = nullptr) const;
+
   const Mesh& mesh() const { return mesh_; }
   const MeshTopology& topology() const { return *topology_; }
   const MultiScaleTargets& targets() const { return targets_; }

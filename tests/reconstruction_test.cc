@@ -165,6 +165,44 @@ TEST(Reconstruct, FixedVerticesStayBitIdentical) {
   for (std::size_t k = 1; k < sigmas.size(); ++k) EXPECT_GE(sigmas[k], sigmas[k - 1]);
 }
 
+TEST(Reconstruct, TargetsWhereEverythingIsFixedBoundSigma) {
+  // A vertex whose faces' vertices are all fixed keeps its curvature, so
+  // its target counts against σ whatever the solve does.
+  const Mesh elephant = ReadMesh(testing::CgalMesh("elephant.off"));
+  TargetField targets = MeshCurvatureTargets(elephant);
+  ScaleCurvature(targets, 0.7);
+  double low = 1e300;
+  for (int v = 0; v < elephant.num_vertices(); ++v) low = std::min(low, elephant.vertex(v).y());
+  const std::vector<bool> fixed = FixedBelowY(elephant, low + 0.12);
+  std::vector<bool> stuck(elephant.num_vertices(), true);
+  for (const auto& face : elephant.faces)
+    for (int v : face)
+      for (int u : face) stuck[v] = stuck[v] && fixed[u];
+  const MeshTopology topology = BuildTopology(elephant);
+  const CurvatureField original = ComputeCurvatureField(elephant, topology, BuildRegions(elephant, topology, 0));
+  double unmet = 0, total = 0;
+  int unreachable = 0;
+  for (int v = 0; v < elephant.num_vertices(); ++v) {
+    const double e = std::pow(0.3 * original.k1[v], 2) + std::pow(0.3 * original.k2[v], 2);
+    total += original.area[v] * e;
+    if (!stuck[v]) continue;
+    unmet += original.area[v] * e;
+    unreachable += (original.k1[v] != 0) + (original.k2[v] != 0);
+  }
+  ASSERT_GT(unreachable, 20);
+  ReconstructionOptions options;
+  options.max_outer_iterations = 3;
+  const ReconstructionResult result = Reconstruct(elephant, {targets}, fixed, options);
+  EXPECT_NEAR(result.report.sigma_bound, 1 - unmet / total, 1e-9);
+  EXPECT_LT(result.report.sigma_bound, 0.99);
+  EXPECT_EQ(result.report.unreachable_targets, unreachable);
+  EXPECT_LE(result.report.sigma, result.report.sigma_bound);
+  // Nothing fixed: every target can be met.
+  int none = -1;
+  EXPECT_EQ(ShapeEnergy(elephant, {targets}).BestScore(NoneFixed(elephant), &none).overall.sigma(), 1);
+  EXPECT_EQ(none, 0);
+}
+
 TEST(Reconstruct, ScalingTheMeshScalesTheResult) {
   // The default weights are free of the mesh's size: ×1000 in, ×1000 out.
   const Mesh sphere = Icosphere(2, 1).mesh;
