@@ -89,7 +89,7 @@ struct Case {
 TargetField SmallestScaleTargets(const Mesh& mesh) {
   const MeshTopology topology = BuildTopology(mesh);
   const RegionSet regions = BuildRegions(mesh, topology, 0);
-  return TargetsFromField(ComputeCurvatureField(mesh, topology, regions));
+  return TargetsFromField(ComputeCurvatureField(mesh, topology, regions, program::SolverOptionsFromFlags().principal_rule));
 }
 
 // Both curvatures clamped to [5th percentile of κ2, 95th percentile of κ1]:

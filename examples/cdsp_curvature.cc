@@ -37,6 +37,9 @@ DEFINE_double(scale, 0,
               "scale is 4).");
 DEFINE_double(radius, 0, "Region radius in mesh units (instead of --scale).");
 DEFINE_string(out, ".", "Folder for the output files (must exist).");
+DEFINE_string(principal_rule, "tangent_plane",
+              "How the principal curvatures are read from the tensor: tangent_plane, normal_eigenvector or "
+              "smallest_eigenvalue (the paper's).");
 DEFINE_string(plot, "mean", "What the colors show: k1, k2, mean or gaussian.");
 DEFINE_double(range, 0,
               "Half-width of the symmetric color range; 0: the --percentile-th "
@@ -73,6 +76,7 @@ int Analyse() {
   if (FLAGS_plot != "k1" && FLAGS_plot != "k2" && FLAGS_plot != "mean" && FLAGS_plot != "gaussian")
     throw InvalidInputError("--plot must be k1, k2, mean or gaussian, not '" + FLAGS_plot + "'");
   if (FLAGS_range < 0) throw InvalidInputError("--range must not be negative");
+  const PrincipalRule rule = program::PrincipalRuleFlag(FLAGS_principal_rule);
   RequireWritableFolder(FLAGS_out);  // before the work, not after
   if (!(FLAGS_percentile > 0 && FLAGS_percentile <= 100))
     throw InvalidInputError("--percentile must be in (0, 100]");
@@ -82,7 +86,7 @@ int Analyse() {
   const double one_ring = AverageOneRingRadius(mesh, topology);
   const double radius = FLAGS_radius > 0 ? FLAGS_radius : FLAGS_scale * one_ring;
   const RegionSet regions = BuildRegions(mesh, topology, radius);
-  const CurvatureField field = ComputeCurvatureField(mesh, topology, regions);
+  const CurvatureField field = ComputeCurvatureField(mesh, topology, regions, rule);
 
   // Statistics over vertices that have a region (not unreferenced ones).
   std::vector<double> k1, k2, mean, gaussian;

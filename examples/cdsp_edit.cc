@@ -179,7 +179,7 @@ MultiScaleTargets TargetsFromSpec(const std::string& path, const Analysis& a) {
       const double scale = entry.value("scale", 0.0);
       if (!(scale >= 0)) throw InvalidInputError(where + ": scale must not be negative");
       const CurvatureField field =
-          ComputeCurvatureField(a.mesh, a.topology, BuildRegions(a.mesh, a.topology, scale * a.one_ring));
+          ComputeCurvatureField(a.mesh, a.topology, BuildRegions(a.mesh, a.topology, scale * a.one_ring), a.rule);
       std::vector<bool> region;
       if (entry.contains("region")) region = SpecRegion(entry.at("region"), a.mesh, where + ".region");
       TargetField t = TargetsFromField(field, region.empty() ? nullptr : &region);
@@ -308,7 +308,7 @@ int Edit() {
   const Mesh mesh = ReadMesh(FLAGS_input);
   const MeshTopology topology = BuildTopology(mesh);
   const double one_ring = AverageOneRingRadius(mesh, topology);
-  const Analysis analysis{mesh, topology, one_ring};
+  const Analysis analysis{mesh, topology, one_ring, options.principal_rule};
 
   std::vector<bool> selection;
   if (!FLAGS_spec.empty() && (!FLAGS_region_center.empty() || !FLAGS_region_vertices.empty()))
@@ -337,7 +337,7 @@ int Edit() {
     edit.selection = selection;
     // The spec path builds its own fields, one per scale.
     TargetField fine = TargetsFromField(ComputeCurvatureField(
-        mesh, topology, BuildRegions(mesh, topology, FLAGS_scale * one_ring)));
+        mesh, topology, BuildRegions(mesh, topology, FLAGS_scale * one_ring), options.principal_rule));
     ApplyEdit(edit, analysis, fine);
     targets.push_back(std::move(fine));
     op = edit.op;
@@ -373,8 +373,9 @@ int Edit() {
     char title[256];
     std::snprintf(title, sizeof title, "%s: %s, σ %.3f", program::FileStem(FLAGS_input).c_str(), op.c_str(),
                   r.sigma);
-    AddPlots(mesh, result.mesh, ComputeCurvatureField(mesh, topology, plot_regions), targets[0],
-             ComputeCurvatureField(result.mesh, topology, plot_regions), title, files);
+    AddPlots(mesh, result.mesh, ComputeCurvatureField(mesh, topology, plot_regions, options.principal_rule),
+             targets[0], ComputeCurvatureField(result.mesh, topology, plot_regions, options.principal_rule), title,
+             files);
   }
   if (!FLAGS_report.empty()) {
     JsonWriter json;

@@ -54,6 +54,9 @@ DEFINE_double(noise, 0.1, "Figure 8: the noise's standard deviation, in mean edg
 DEFINE_int32(strip_size, 320, "Side of each picture in NAME_strip.png (every render and plot in a row), in pixels.");
 DEFINE_bool(list, false, "List the experiments and exit.");
 DEFINE_string(cgal_meshes, CDSP_CGAL_MESH_DIR, "Folder of the libcgal-demo meshes.");
+DEFINE_bool(edit_fixed, false,
+            "Edit the fixed vertices' targets too (by default they keep their curvatures: no solve can change "
+            "them, and sigma then has a bound below 1).");
 
 namespace cdsp {
 namespace {
@@ -69,6 +72,7 @@ struct Setup {
   double one_ring;          // AverageOneRingRadius: the unit of scales
   double size;              // half the bounding-box diagonal
   const CurvatureField& before;  // at the smallest scale
+  PrincipalRule rule;            // for every field the targets need
 };
 using TargetBuilder = std::function<MultiScaleTargets(const Setup&)>;
 
@@ -81,6 +85,7 @@ struct Experiment {
   Fixing fixing = Fixing::kNone;
   TargetBuilder targets;
   std::optional<MetricTerm> metric;  // the experiment's own, whatever --metric says
+  std::optional<PrincipalRule> rule;  // the same for --principal_rule
   // The experiment's own first trust radius, whatever --initial_trust_radius
   // says (Figure 8: a noisy input's first Gauss–Newton step is unreliable).
   std::optional<double> initial_trust_radius;
@@ -99,7 +104,7 @@ struct Experiment {
 TargetBuilder AtSmallestScale(std::function<program::EditDescription(const Setup&)> edit) {
   return [edit](const Setup& s) {
     TargetField targets = TargetsFromField(s.before);
-    program::ApplyEdit(edit(s), {s.mesh, s.topology, s.one_ring}, targets);
+    program::ApplyEdit(edit(s), {s.mesh, s.topology, s.one_ring, s.rule}, targets);
     return MultiScaleTargets{targets};
   };
 }
@@ -162,7 +167,7 @@ double MeanCurvatureOver(const CurvatureField& field, const std::vector<bool>& w
 // to their mean there (the flanks' curvature spread evenly).
 MultiScaleTargets TerrainMultiScale(const Setup& s, double coarse_scale) {
   const CurvatureField coarse =
-      ComputeCurvatureField(s.mesh, s.topology, BuildRegions(s.mesh, s.topology, coarse_scale * s.one_ring));
+      ComputeCurvatureField(s.mesh, s.topology, BuildRegions(s.mesh, s.topology, coarse_scale * s.one_ring), s.rule);
   const std::vector<bool> disk = PeakDiskOf(s.mesh).inside;
   TargetField wide = TargetsFromField(coarse, &disk);
   SetCurvature(wide, MeanCurvatureOver(coarse, disk));
@@ -263,6 +268,10 @@ std::vector<Experiment> Experiments() {
     if (x.name.rfind("fig8_", 0) == 0) {
       x.noise = FLAGS_noise;
       x.initial_trust_radius = 10;
+      // Denoising reads the curvatures by the normal-eigenvector rule: on
+      // noisy scans it removes more of the noise than the tangent-plane
+      // rule (docs/reproduction.md, Figure 8).
+      x.rule = PrincipalRule::kNormalEigenvector;
     }
     if (x.mesh == fandisk) {  // the machine part's faces and fillets at an angle
       x.azimuth = 40;
@@ -328,6 +337,22 @@ std::vector<bool> Fixed(const Mesh& mesh, const MeshTopology& topology, Fixing f
   return fixed;
 }
 
+// The fixed vertices keep their curvatures as targets: the edit asks
+// nothing of vertices that cannot move (docs/reproduction.md, "Fixed
+// vertices").
+void KeepFixedCurvatures(const Mesh& mesh, const MeshTopology& topology, const std::vector<bool>& fixed,
+                         PrincipalRule rule, MultiScaleTargets& targets) {
+  for (TargetField& t : targets) {
+    const CurvatureField original =
+        ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, t.radius), rule);
+    for (int v = 0; v < mesh.num_vertices(); ++v) {
+      if (!fixed[v]) continue;
+      t.k1[v] = original.k1[v];
+      t.k2[v] = original.k2[v];
+    }
+  }
+}
+
 std::string Fixed3(double value) {
   char text[32];
   std::snprintf(text, sizeof text, "%.3f", value);
@@ -355,29 +380,34 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
     const CurvatureField clean = ComputeCurvatureField(original, topology, BuildRegions(original, topology, 0));
     mesh = program::AddNormalNoise(original, clean.normal, x.noise * statistics.edge_length_mean, 1);
   }
-  const double one_ring = AverageOneRingRadius(mesh, topology);
-  const CurvatureField before = ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, 0));
-  const MultiScaleTargets targets =
-      x.targets({mesh, topology, one_ring, 0.5 * statistics.bounding_box_diagonal, before});
-
   ReconstructionOptions options = program::SolverOptionsFromFlags();
   if (x.metric) options.metric = *x.metric;
+  if (x.rule) options.principal_rule = *x.rule;
   if (x.initial_trust_radius) options.initial_trust_radius = *x.initial_trust_radius;
   if (FLAGS_reduced) {  // about 8 accepted steps in all, as 4 short solves
     options.max_outer_iterations = 4;
     options.max_lm_iterations = 8;
   }
+  const PrincipalRule rule = options.principal_rule;
+  const double one_ring = AverageOneRingRadius(mesh, topology);
+  const CurvatureField before = ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, 0), rule);
+  MultiScaleTargets targets =
+      x.targets({mesh, topology, one_ring, 0.5 * statistics.bounding_box_diagonal, before, rule});
+  const std::vector<bool> fixed = Fixed(mesh, topology, x.fixing);
+  if (!FLAGS_edit_fixed) KeepFixedCurvatures(mesh, topology, fixed, rule, targets);
+
   options.interrupted = [] { return program::interrupts::Interrupted(); };
   options.progress = program::PrintProgress;
   std::printf("%s: %s, %d vertices\n", x.name.c_str(), mesh_name.c_str(), mesh.num_vertices());
-  const ReconstructionResult result = Reconstruct(mesh, targets, Fixed(mesh, topology, x.fixing), options);
+  const ReconstructionResult result = Reconstruct(mesh, targets, fixed, options);
   if (result.report.interrupted) return {};  // the caller stops
 
   // Plots at the coarsest target scale (the edited one), one color range.
   const double radius = targets.back().radius;
   const CurvatureField plot_before =
-      radius > 0 ? ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, radius)) : before;
-  const CurvatureField after = ComputeCurvatureField(result.mesh, topology, BuildRegions(mesh, topology, radius));
+      radius > 0 ? ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, radius), rule) : before;
+  const CurvatureField after =
+      ComputeCurvatureField(result.mesh, topology, BuildRegions(mesh, topology, radius), rule);
   TargetField shown = targets.back();
   for (int v = 0; v < shown.size(); ++v) {
     if (shown.mask[v] == 0) {  // no target here: the original shows
@@ -424,7 +454,8 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
     histogram.title = x.name + ": κ2 before and after";
     histogram.value_label = "κ2";
     const std::vector<double> k2_after =
-        radius > 0 ? ComputeCurvatureField(result.mesh, topology, BuildRegions(mesh, topology, 0)).k2 : after.k2;
+        radius > 0 ? ComputeCurvatureField(result.mesh, topology, BuildRegions(mesh, topology, 0), rule).k2
+                   : after.k2;
     files.push_back({stem + "_k2_histogram.svg",
                      HistogramSvg({{"before", before.k2, "#1f77b4"}, {"after", k2_after, "#d62728"}}, histogram)});
   }
@@ -560,6 +591,10 @@ int Reproduce() {
 
 int main(int argc, char** argv) {
   cdsp::program::UsePassiveOpenMpWaiting(argv);
+  // The paper runs the metric evolution to convergence: longer than the
+  // library's default stop (docs/reproduction.md, "Solver settings").
+  gflags::SetCommandLineOptionWithMode("outer_iterations", "30", gflags::SET_FLAGS_DEFAULT);
+  gflags::SetCommandLineOptionWithMode("min_sigma_gain", "1e-4", gflags::SET_FLAGS_DEFAULT);
   cdsp::program::ParseCommandLine(
       "Runs the paper's experiments and compares σ with its values.\n"
       "Usage: cdsp_reproduce --out=DIR [--only=NAME,...] [--reduced] [--list]",

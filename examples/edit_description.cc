@@ -32,7 +32,8 @@ void ApplyEdit(const EditDescription& edit, const Analysis& a, TargetField& targ
   } else if (op == "cross_scale") {
     const double radius = edit.coarse_scale * a.one_ring;
     if (!(radius > targets.radius)) throw InvalidInputError("cross_scale: the coarse scale must exceed the targets' scale");
-    SetFromField(targets, ComputeCurvatureField(a.mesh, a.topology, BuildRegions(a.mesh, a.topology, radius)), scope);
+    SetFromField(targets, ComputeCurvatureField(a.mesh, a.topology, BuildRegions(a.mesh, a.topology, radius), a.rule),
+                 scope);
   } else if (op == "laplacian") {
     LaplacianSmoothing(targets, a.topology, edit.iterations, scope);
   } else if (op == "bilateral") {

@@ -23,6 +23,7 @@ struct Analysis {
   const Mesh& mesh;
   const MeshTopology& topology;
   double one_ring;  ///< AverageOneRingRadius: the unit of the edits' scales
+  PrincipalRule rule = PrincipalRule::kTangentPlane;  ///< for fields the edits compute
 };
 
 /// One edit. `op` is scale (factor), set (value), negate, clamp (min, max),

@@ -5,6 +5,7 @@
 #include <string>
 #include <vector>
 
+#include "curvature/curvature_tensor.h"
 #include "examples/symbol_probe.h"
 #include "io/file_access.h"
 
@@ -40,6 +41,10 @@ void ParseCommandLine(const std::string& usage, int* argc, char*** argv);
 /// The file name of `path` without its folder and extension
 /// ("out/bunny00.off" → "bunny00"), for naming derived outputs.
 std::string FileStem(const std::string& path);
+
+/// The rule named by a --principal_rule value; InvalidInputError for a name
+/// that is none.
+PrincipalRule PrincipalRuleFlag(const std::string& name);
 
 /// Ctrl-C (SIGINT) and SIGTERM for programs that run long. Install() in
 /// main() catches both (a signal the caller ignores stays ignored) and

@@ -8,12 +8,16 @@
 #include <utility>
 
 #include "curvature/errors.h"
+#include "examples/program_support.h"
 
 namespace {
 const cdsp::ReconstructionOptions kDefaults;
 }  // namespace
 
 DEFINE_string(metric, "conformal", "Metric term: conformal (angles) or isometric (lengths).");
+DEFINE_string(principal_rule, "tangent_plane",
+              "How the principal curvatures are read from the tensor, for the targets and the fit: tangent_plane "
+              "(continuous), normal_eigenvector or smallest_eigenvalue (the paper's).");
 DEFINE_double(curvature_weight, kDefaults.curvature_weight, "Weight of the curvature term.");
 DEFINE_double(metric_weight, kDefaults.metric_weight, "Weight of the metric term (relative to the mesh's area).");
 DEFINE_double(displacement_weight, kDefaults.displacement_weight,
@@ -62,6 +66,7 @@ ReconstructionOptions SolverOptionsFromFlags() {
   if (FLAGS_metric == "conformal") options.metric = MetricTerm::kConformal;
   else if (FLAGS_metric == "isometric") options.metric = MetricTerm::kIsometric;
   else throw InvalidInputError("--metric must be conformal or isometric, not '" + FLAGS_metric + "'");
+  options.principal_rule = PrincipalRuleFlag(FLAGS_principal_rule);
   if (FLAGS_jacobian == "analytic") options.jacobian = JacobianMode::kAnalytic;
   else if (FLAGS_jacobian == "numeric") options.jacobian = JacobianMode::kNumeric;
   else throw InvalidInputError("--jacobian must be analytic or numeric, not '" + FLAGS_jacobian + "'");

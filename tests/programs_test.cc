@@ -318,6 +318,8 @@ TEST(CdspEdit, RefusesBadRequestsAndWritesNothing) {
       {in + out + " --op=clamp --min=2 --max=1", 2, "clamp: the lower bound"},
       {in + out + " --op=clamp --fix_below=w:1", 2, "--fix_below must be AXIS:VALUE"},
       {in + out + " --op=scale --factor=0.5 --metric=rigid", 2, "--metric must be"},
+      {in + out + " --op=negate --principal_rule=closest", 2,
+       "--principal_rule must be tangent_plane, normal_eigenvector or smallest_eigenvalue, not 'closest'"},
       {in + " --output=" + Quote(folder.File("out.xyz")) + " --op=negate", 3, "unknown extension"},
       {in + out + " --op=set --region_vertices=" + Quote(folder.File("missing.txt")), 3, "cannot open"},
   };
