@@ -483,7 +483,7 @@ int Edit() {
                 "reach sigma above %.4f\n",
                 r.unreachable_targets, r.sigma_bound);
   if (r.sliver_faces > 0)
-    std::printf("note: %d faces have a corner below half its floor angle (smallest %.2f degrees): slivers the "
+    std::printf("note: %d faces have a corner below the sliver angle (smallest %.2f degrees): slivers the "
                 "angle barrier did not prevent; see --angle_barrier_weight\n",
                 r.sliver_faces, r.smallest_angle_degrees);
   return program::kExitOk;

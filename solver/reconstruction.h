@@ -174,7 +174,7 @@ struct ReconstructionReport {
   double angle_change_rms_degrees = 0;
   double angle_change_max_degrees = 0;
   /// The result's smallest inner angle, in degrees, and the faces with a
-  /// corner below 5° (or below half the corner's input angle, when the input
+  /// corner below 5° (or below half the input's smallest angle, when the input
   /// is already thinner there): slivers the angle barrier did not prevent.
   /// Reported, not refused.
   double smallest_angle_degrees = 0;

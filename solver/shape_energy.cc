@@ -92,17 +92,22 @@ ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets, const Shap
   // Each corner's floor: the option's, or the corner's own angle (or its
   // supplement: sin α is what the barrier sees) when the mesh has it smaller.
   const double floor = options.floor_angle_degrees * kPi / 180;
-  for (const auto& f : mesh_.faces) {
-    std::array<double, 3> angles;
-    std::array<double, 3> walls;
+  std::vector<std::array<double, 3>> thinnest(mesh_.faces.size());
+  double mesh_thinnest = kPi;
+  for (std::size_t i = 0; i < mesh_.faces.size(); ++i) {
+    const auto& f = mesh_.faces[i];
     for (int j = 0; j < 3; ++j) {
       const double angle = CornerAngle(mesh_.vertex(f[j]), mesh_.vertex(f[(j + 1) % 3]), mesh_.vertex(f[(j + 2) % 3]));
-      const double thinnest = std::min(angle, kPi - angle);
-      angles[j] = std::max(std::min(floor, thinnest), 1e-9);
-      walls[j] = std::min(kSliverAngleDegrees * kPi / 180, thinnest / 2);
+      thinnest[i][j] = std::min(angle, kPi - angle);
+      mesh_thinnest = std::min(mesh_thinnest, thinnest[i][j]);
     }
+  }
+  const double wall = std::min(kSliverAngleDegrees * kPi / 180, mesh_thinnest / 2);
+  for (const auto& corners : thinnest) {
+    std::array<double, 3> angles;
+    for (int j = 0; j < 3; ++j) angles[j] = std::max(std::min(floor, corners[j]), 1e-9);
     floor_angles_.push_back(angles);
-    sliver_angles_.push_back(walls);
+    sliver_angles_.push_back({wall, wall, wall});
   }
   const double fold = options.fold_angle_degrees * kPi / 180;
   face_hinges_.assign(mesh_.faces.size(), FaceHinges{});

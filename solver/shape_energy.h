@@ -58,10 +58,10 @@ struct ShapeEnergyOptions {
   /// The angle barrier's weight (0: no barrier) and floor: a corner costs
   /// nothing while its angle stays within [θ, 180° − θ], θ the smaller of
   /// `floor_angle_degrees` and the corner's angle in the mesh (a sliver of
-  /// the input may stay one, but not become thinner). Below its sliver
-  /// angle (kSliverAngleDegrees, or half its input angle where the input is
-  /// thinner) a corner is refused outright, as the fold guard refuses a
-  /// fold.
+  /// the input may stay one, but is pushed back smoothly when it gets
+  /// thinner). Below the sliver angle (kSliverAngleDegrees, or half the
+  /// mesh's smallest inner angle where that is thinner) a corner is refused
+  /// outright, as the fold guard refuses a fold.
   double angle_barrier_weight = 1000;
   double floor_angle_degrees = 15;
   /// Adds a FoldGuard per face: Ceres then rejects every step that turns a
@@ -72,9 +72,12 @@ struct ShapeEnergyOptions {
   double fold_angle_degrees = 150;
 };
 
-/// A corner thinner than this (or than half its input angle, where the
-/// input is already thinner) is a sliver: the angle barrier refuses it, and
-/// the reconstruction's report counts the faces that have one.
+/// A corner thinner than this (or than half the mesh's smallest inner
+/// angle, where the input is already thinner) is a sliver: the angle
+/// barrier refuses it, and the reconstruction's report counts the faces
+/// that have one. One wall for the whole mesh: a wall at half of each
+/// corner's own input angle refused most steps on scans with slivers
+/// (docs/solver.md).
 constexpr double kSliverAngleDegrees = 5;
 
 /// The residual blocks one ShapeEnergy::AddTo call added, per term.

@@ -238,11 +238,11 @@ TEST(CdspEdit, EveryEditReachesItsScoreOnTheElephant) {
     double bound;
   };
   const Case cases[] = {
-      {"--op=scale --which=k1 --factor=2", 0.84},    {"--op=set --which=k1 --value=40", 0.50},
-      {"--op=set --which=k2 --value=0", 0.79},        {"--op=negate --which=k2", 0.51},
-      {"--op=clamp --min=-38 --max=100", 0.92},       {"--op=enhance --lambda=0.5", 0.90},
-      {"--op=cross_scale --coarse_scale=4", 0.88},    {"--op=bilateral", 0.78},
-      {"--op=laplacian", 0.76},
+      {"--op=scale --which=k1 --factor=2", 0.90},    {"--op=set --which=k1 --value=40", 0.60},
+      {"--op=set --which=k2 --value=0", 0.84},        {"--op=negate --which=k2", 0.64},
+      {"--op=clamp --min=-38 --max=100", 0.93},       {"--op=enhance --lambda=0.5", 0.91},
+      {"--op=cross_scale --coarse_scale=4", 0.89},    {"--op=bilateral", 0.83},
+      {"--op=laplacian", 0.86},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.flags);

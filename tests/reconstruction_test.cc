@@ -203,6 +203,31 @@ TEST(Reconstruct, TargetsWhereEverythingIsFixedBoundSigma) {
   EXPECT_EQ(none, 0);
 }
 
+TEST(Reconstruct, ScansWithSliversKeepTheirSmallestAngleAboveTheWall) {
+  // Two libcgal-demo scans whose inputs have corners far below 1°: a short
+  // κ × 0.5 solve must improve σ, fold nothing, and leave no corner below
+  // min(5°, half the input's smallest angle).
+  for (const char* name : {"ChineseDragon-10kv.off", "mannequin-devil.off"}) {
+    SCOPED_TRACE(name);
+    const Mesh scan = ReadMesh(testing::CgalMesh(name));
+    double smallest = 180;
+    for (const auto& f : scan.faces)
+      for (int j = 0; j < 3; ++j)
+        smallest = std::min(smallest, CornerAngle(scan.vertex(f[j]), scan.vertex(f[(j + 1) % 3]),
+                                                  scan.vertex(f[(j + 2) % 3])) * 180 / 3.14159265358979323846);
+    ASSERT_LT(smallest, 1);
+    TargetField targets = MeshCurvatureTargets(scan);
+    ScaleCurvature(targets, 0.5);
+    ReconstructionOptions options;
+    options.max_outer_iterations = 2;
+    const ReconstructionResult result = Reconstruct(scan, {targets}, NoneFixed(scan), options);
+    EXPECT_GT(result.report.sigma, 0.1);
+    EXPECT_EQ(result.report.flipped_faces, 0);
+    EXPECT_EQ(result.report.sliver_faces, 0);
+    EXPECT_GE(result.report.smallest_angle_degrees, std::min(5.0, smallest / 2));
+  }
+}
+
 TEST(Reconstruct, ScalingTheMeshScalesTheResult) {
   // The default weights are free of the mesh's size: ×1000 in, ×1000 out.
   const Mesh sphere = Icosphere(2, 1).mesh;

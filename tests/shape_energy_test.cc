@@ -152,7 +152,10 @@ TEST(ShapeEnergy, TheBarrierKeepsTheInputsOwnSlivers) {
   std::copy(thinner.positions.begin(), thinner.positions.end(), x.begin());  // the problem's buffer
   EXPECT_GT(BlocksCost(problem, blocks.barrier), 0);
   EXPECT_TRUE(std::isfinite(BlocksCost(problem, blocks.barrier)));
-  // Below half its input angle a corner is refused: the cost is infinite.
+  // Below half the mesh's smallest angle a corner is refused: the cost is
+  // infinite. The wall is the same for every corner.
+  for (const auto& corners : energy.sliver_angles())
+    for (double wall : corners) EXPECT_NEAR(wall * 180 / 3.14159265358979323846, std::min(5.0, smallest / 2), 1e-9);
   const Mesh sliver = squeezed(0.99);
   ASSERT_LT(smallest_angle(sliver), smallest / 2);
   std::copy(sliver.positions.begin(), sliver.positions.end(), x.begin());
