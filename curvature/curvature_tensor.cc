@@ -213,20 +213,19 @@ Eigen::Vector3d RegionFaceNormal(const MeshTopology& topology,
   return normal;
 }
 
-void RegionFaceNormalGradient(const MeshTopology& topology, const RegionSet& regions, int v,
-                              const double* const* positions, const Eigen::Vector3d& u,
-                              std::vector<Eigen::Vector3d>* gradient) {
-  gradient->assign(regions.num_dependencies(v), Eigen::Vector3d::Zero());
+void RegionFaceNormalDerivative(const MeshTopology& topology, const RegionSet& regions, int v,
+                                const double* const* positions, std::vector<Eigen::Vector3d>* edges) {
+  edges->assign(regions.num_dependencies(v), Eigen::Vector3d::Zero());
   for (int k = regions.face_offsets[v]; k < regions.face_offsets[v + 1]; ++k) {
     const auto& f = topology.faces[regions.faces[k].index()];
     const int s[3] = {regions.dependency_slot(v, f[0]), regions.dependency_slot(v, f[1]),
                       regions.dependency_slot(v, f[2])};
     const Eigen::Map<const Eigen::Vector3d> a(positions[s[0]]), b(positions[s[1]]),
         c(positions[s[2]]);
-    // N_f = (b − a) × (c − a); u · (δ × w) = δ · (w × u).
-    (*gradient)[s[0]] += (b - c).cross(u);
-    (*gradient)[s[1]] += (c - a).cross(u);
-    (*gradient)[s[2]] += u.cross(b - a);
+    // N_f = (b − a) × (c − a): dN_f = δa × (b − c) + δb × (c − a) + δc × (a − b).
+    (*edges)[s[0]] += b - c;
+    (*edges)[s[1]] += c - a;
+    (*edges)[s[2]] += a - b;
   }
 }
 

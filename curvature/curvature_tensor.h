@@ -119,12 +119,12 @@ Eigen::Vector3d RegionFaceNormal(const MeshTopology& topology,
                                  const RegionSet& regions, int v,
                                  const double* const* positions);
 
-/// The gradient of u · N for a fixed vector u, N = RegionFaceNormal:
-/// gradient[k] = ∂(u · N)/∂x_k for the region's k-th dependency (resized to
-/// num_dependencies). What the tangent-plane rule's derivative needs.
-void RegionFaceNormalGradient(const MeshTopology& topology, const RegionSet& regions, int v,
-                              const double* const* positions, const Eigen::Vector3d& u,
-                              std::vector<Eigen::Vector3d>* gradient);
+/// The derivative of N = RegionFaceNormal as one vector per dependency:
+/// moving the region's k-th dependency by δ changes N by δ × edges[k] (so
+/// ∂(u · N)/∂x_k = edges[k] × u for any fixed u). `edges` is resized to
+/// num_dependencies. What the tangent-plane rule's derivative needs.
+void RegionFaceNormalDerivative(const MeshTopology& topology, const RegionSet& regions, int v,
+                                const double* const* positions, std::vector<Eigen::Vector3d>* edges);
 
 }  // namespace cdsp
 

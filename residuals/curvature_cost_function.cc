@@ -82,20 +82,20 @@ std::vector<Eigen::Vector2d> CurvatureCostFunction::TangentPlaneDerivative(
     const PrincipalCurvatures& principal) const {
   const Eigen::Vector3d n = face_normal.normalized();
   const Eigen::Vector3d u[2] = {principal.u1, principal.u2};
-  std::vector<Eigen::Vector3d> turn[2];
+  std::vector<Eigen::Vector3d> edges;
+  RegionFaceNormalDerivative(*topology_, *regions_, vertex_, parameters, &edges);
   double coefficient[2];
-  for (int i = 0; i < 2; ++i) {
-    RegionFaceNormalGradient(*topology_, *regions_, vertex_, parameters, u[i], &turn[i]);
-    coefficient[i] = -2 * n.dot(tensor * u[i]) / face_normal.norm();
-  }
+  for (int i = 0; i < 2; ++i) coefficient[i] = -2 * n.dot(tensor * u[i]) / face_normal.norm();
   const double scale = std::max(std::abs(principal.k1), std::abs(principal.k2));
   const bool umbilic = principal.k1 - principal.k2 <= kEigenvalueMeetTolerance * scale;
   std::vector<Eigen::Vector2d> dk(derivative.size());
-  for (std::size_t j = 0; j < derivative.size(); ++j) {
-    const int k = static_cast<int>(j / 3), c = static_cast<int>(j % 3);
-    for (int i = 0; i < 2; ++i)
-      dk[j][i] = u[i].dot(derivative[j] * u[i]) + coefficient[i] * turn[i][k][c];
-    if (umbilic) dk[j].setConstant(dk[j].mean());  // Eq. 20
+  for (std::size_t k = 0; k < edges.size(); ++k) {
+    const Eigen::Vector3d turn[2] = {coefficient[0] * edges[k].cross(u[0]), coefficient[1] * edges[k].cross(u[1])};
+    for (int c = 0; c < 3; ++c) {
+      Eigen::Vector2d& d = dk[3 * k + c];
+      for (int i = 0; i < 2; ++i) d[i] = u[i].dot(derivative[3 * k + c] * u[i]) + turn[i][c];
+      if (umbilic) d.setConstant(d.mean());  // Eq. 20
+    }
   }
   return dk;
 }
