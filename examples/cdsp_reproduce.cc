@@ -339,13 +339,14 @@ std::vector<bool> Fixed(const Mesh& mesh, const MeshTopology& topology, Fixing f
 
 // The fixed vertices keep their curvatures as targets: the edit asks
 // nothing of vertices that cannot move (docs/reproduction.md, "Fixed
-// vertices").
-void KeepFixedCurvatures(const Mesh& mesh, const MeshTopology& topology, const std::vector<bool>& fixed,
-                         PrincipalRule rule, MultiScaleTargets& targets) {
+// vertices"). At the smallest scale that is the setup's own field.
+void KeepFixedCurvatures(const Setup& s, const std::vector<bool>& fixed, MultiScaleTargets& targets) {
   for (TargetField& t : targets) {
     const CurvatureField original =
-        ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, t.radius), rule);
-    for (int v = 0; v < mesh.num_vertices(); ++v) {
+        t.radius == s.before.radius
+            ? s.before
+            : ComputeCurvatureField(s.mesh, s.topology, BuildRegions(s.mesh, s.topology, t.radius), s.rule);
+    for (int v = 0; v < s.mesh.num_vertices(); ++v) {
       if (!fixed[v]) continue;
       t.k1[v] = original.k1[v];
       t.k2[v] = original.k2[v];
@@ -370,6 +371,19 @@ struct Outcome {
   std::vector<std::pair<std::string, program::ShapeError>> errors;
 };
 
+// The flags' solver options with the experiment's own settings.
+ReconstructionOptions ExperimentOptions(const Experiment& x) {
+  ReconstructionOptions options = program::SolverOptionsFromFlags();
+  if (x.metric) options.metric = *x.metric;
+  if (x.rule) options.principal_rule = *x.rule;
+  if (x.initial_trust_radius) options.initial_trust_radius = *x.initial_trust_radius;
+  if (FLAGS_reduced) {  // about 8 accepted steps in all, as 4 short solves
+    options.max_outer_iterations = 4;
+    options.max_lm_iterations = 8;
+  }
+  return options;
+}
+
 Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
   std::string mesh_name;
   const Mesh original = MeshFromSpec(FLAGS_reduced ? x.reduced_mesh : x.mesh, &mesh_name);
@@ -380,21 +394,14 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
     const CurvatureField clean = ComputeCurvatureField(original, topology, BuildRegions(original, topology, 0));
     mesh = program::AddNormalNoise(original, clean.normal, x.noise * statistics.edge_length_mean, 1);
   }
-  ReconstructionOptions options = program::SolverOptionsFromFlags();
-  if (x.metric) options.metric = *x.metric;
-  if (x.rule) options.principal_rule = *x.rule;
-  if (x.initial_trust_radius) options.initial_trust_radius = *x.initial_trust_radius;
-  if (FLAGS_reduced) {  // about 8 accepted steps in all, as 4 short solves
-    options.max_outer_iterations = 4;
-    options.max_lm_iterations = 8;
-  }
+  ReconstructionOptions options = ExperimentOptions(x);
   const PrincipalRule rule = options.principal_rule;
   const double one_ring = AverageOneRingRadius(mesh, topology);
   const CurvatureField before = ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, 0), rule);
-  MultiScaleTargets targets =
-      x.targets({mesh, topology, one_ring, 0.5 * statistics.bounding_box_diagonal, before, rule});
+  const Setup setup{mesh, topology, one_ring, 0.5 * statistics.bounding_box_diagonal, before, rule};
+  MultiScaleTargets targets = x.targets(setup);
   const std::vector<bool> fixed = Fixed(mesh, topology, x.fixing);
-  if (!FLAGS_edit_fixed) KeepFixedCurvatures(mesh, topology, fixed, rule, targets);
+  if (!FLAGS_edit_fixed) KeepFixedCurvatures(setup, fixed, targets);
 
   options.interrupted = [] { return program::interrupts::Interrupted(); };
   options.progress = program::PrintProgress;
