@@ -17,6 +17,46 @@ Eigen::Matrix3d EdgeTerm(double beta, const Eigen::Vector3d& e, double length) {
   return (beta / length) * (e * e.transpose());
 }
 
+// |B| = Σ_f B_f A_f (Eq. 25, 26); false on a zero-area face.
+bool RegionArea(const MeshTopology& topology, const RegionSet& regions, int v,
+                const double* const* positions, double* area) {
+  *area = 0;
+  for (int k = regions.face_offsets[v]; k < regions.face_offsets[v + 1]; ++k) {
+    const RegionElement& element = regions.faces[k];
+    const auto& face = topology.faces[element.index()];
+    auto point = [&](int c) {
+      return Eigen::Map<const Eigen::Vector3d>(positions[regions.dependency_slot(v, face[c])]);
+    };
+    const double face_area = TriangleArea(point(0), point(1), point(2));
+    if (!(face_area > 0)) return false;
+    *area += element.hits() / 3.0 * face_area;
+  }
+  return true;
+}
+
+// |B| and ∂|B|/∂x per dependency (Eq. 26).
+bool RegionAreaGradient(const MeshTopology& topology, const RegionSet& regions, int v,
+                        const double* const* positions, double* area,
+                        std::vector<Eigen::Vector3d>* gradient) {
+  gradient->assign(regions.num_dependencies(v), Eigen::Vector3d::Zero());
+  *area = 0;
+  for (int k = regions.face_offsets[v]; k < regions.face_offsets[v + 1]; ++k) {
+    const RegionElement& element = regions.faces[k];
+    const double fraction = element.hits() / 3.0;
+    const auto& face = topology.faces[element.index()];
+    const int s[3] = {regions.dependency_slot(v, face[0]), regions.dependency_slot(v, face[1]),
+                      regions.dependency_slot(v, face[2])};
+    auto point = [&](int c) { return Eigen::Map<const Eigen::Vector3d>(positions[s[c]]); };
+    double face_area;
+    Eigen::Vector3d face_gradient[3];
+    if (!TriangleAreaGradient(point(0), point(1), point(2), &face_area, face_gradient))
+      return false;
+    for (int c = 0; c < 3; ++c) (*gradient)[s[c]] += fraction * face_gradient[c];
+    *area += fraction * face_area;
+  }
+  return true;
+}
+
 }  // namespace
 
 bool EdgeTensorTerm(const Hinge& hinge, Eigen::Matrix3d* term) {
@@ -27,46 +67,22 @@ bool EdgeTensorTerm(const Hinge& hinge, Eigen::Matrix3d* term) {
   return true;
 }
 
-TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology,
-                                     const RegionSet& regions, int v,
-                                     const double* const* positions,
-                                     CurvatureTensor* tensor,
-                                     std::vector<Eigen::Matrix3d>* derivative) {
-  const int num_deps = regions.num_dependencies(v);
-  if (regions.face_offsets[v] == regions.face_offsets[v + 1])
-    return TensorStatus::kEmptyRegion;
+TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology, const RegionSet& regions, int v,
+                                     const double* const* positions, CurvatureTensor* tensor,
+                                     TensorDerivativeParts* parts) {
+  if (regions.face_offsets[v] == regions.face_offsets[v + 1]) return TensorStatus::kEmptyRegion;
   auto slot = [&](int vertex) { return regions.dependency_slot(v, vertex); };
   auto point = [&](int s) { return Eigen::Map<const Eigen::Vector3d>(positions[s]); };
-
-  const bool with_derivative = derivative != nullptr;
-  // ∂|B|/∂x per dependency, and ∂K̂/∂x (K̂ = |B| K) accumulated in `derivative`.
-  std::vector<Eigen::Vector3d> area_gradient;
-  if (with_derivative) {
-    area_gradient.assign(num_deps, Eigen::Vector3d::Zero());
-    derivative->assign(3 * num_deps, Eigen::Matrix3d::Zero());
+  double area;
+  if (parts != nullptr) {
+    parts->edges.clear();
+    parts->edges.reserve(regions.edge_offsets[v + 1] - regions.edge_offsets[v]);
+    if (!RegionAreaGradient(topology, regions, v, positions, &area, &parts->area_gradient))
+      return TensorStatus::kDegenerateFace;
+  } else if (!RegionArea(topology, regions, v, positions, &area)) {
+    return TensorStatus::kDegenerateFace;
   }
-
-  // |B| = Σ_f B_f A_f (Eq. 25, 26).
-  double area = 0;
-  for (int k = regions.face_offsets[v]; k < regions.face_offsets[v + 1]; ++k) {
-    const RegionElement& element = regions.faces[k];
-    const double fraction = element.hits() / 3.0;
-    const auto& face = topology.faces[element.index()];
-    const int s[3] = {slot(face[0]), slot(face[1]), slot(face[2])};
-    double face_area;
-    if (with_derivative) {
-      Eigen::Vector3d gradient[3];
-      if (!TriangleAreaGradient(point(s[0]), point(s[1]), point(s[2]), &face_area, gradient))
-        return TensorStatus::kDegenerateFace;
-      for (int c = 0; c < 3; ++c) area_gradient[s[c]] += fraction * gradient[c];
-    } else {
-      face_area = TriangleArea(point(s[0]), point(s[1]), point(s[2]));
-      if (!(face_area > 0)) return TensorStatus::kDegenerateFace;
-    }
-    area += fraction * face_area;
-  }
-
-  // K̂ = Σ_e β |e ∩ B| ē ēᵀ and its derivative (Eq. 22–24, 27).
+  // K̂ = Σ_e β |e ∩ B| ē ēᵀ (Eq. 4), with β's gradient where asked (Eq. 22–24).
   Eigen::Matrix3d weighted = Eigen::Matrix3d::Zero();
   for (int k = regions.edge_offsets[v]; k < regions.edge_offsets[v + 1]; ++k) {
     const RegionElement& element = regions.edges[k];
@@ -74,26 +90,45 @@ TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology,
     const TopologyEdge& edge = topology.edges[element.index()];
     const int s[4] = {slot(edge.from), slot(edge.to), slot(edge.opposite0), slot(edge.opposite1)};
     const Hinge hinge{point(s[0]), point(s[1]), point(s[2]), point(s[3])};
-    if (!with_derivative) {
+    if (parts == nullptr) {
       Eigen::Matrix3d term;
       if (!EdgeTensorTerm(hinge, &term)) return TensorStatus::kDegenerateFace;
       weighted += fraction * term;
       continue;
     }
-    // The same term as EdgeTensorTerm, with the pieces its derivative needs.
-    const Eigen::Vector3d e = hinge.q - hinge.p;
+    TensorDerivativeParts::Edge part{{s[0], s[1], s[2], s[3]}, fraction, 0, hinge.q - hinge.p, {}};
+    if (!DihedralAngleGradient(hinge, &part.beta, part.beta_gradient.data()))
+      return TensorStatus::kDegenerateFace;
+    weighted += fraction * EdgeTerm(part.beta, part.e, part.e.norm());
+    parts->edges.push_back(part);
+  }
+  tensor->area = area;
+  tensor->matrix = weighted / area;
+  return TensorStatus::kOk;
+}
+
+TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology, const RegionSet& regions, int v,
+                                     const double* const* positions, CurvatureTensor* tensor,
+                                     std::vector<Eigen::Matrix3d>* derivative) {
+  if (derivative == nullptr) {
+    return EvaluateCurvatureTensor(topology, regions, v, positions, tensor,
+                                   static_cast<TensorDerivativeParts*>(nullptr));
+  }
+  TensorDerivativeParts parts;
+  const TensorStatus status = EvaluateCurvatureTensor(topology, regions, v, positions, tensor, &parts);
+  if (status != TensorStatus::kOk) return status;
+  const int num_deps = regions.num_dependencies(v);
+  derivative->assign(3 * num_deps, Eigen::Matrix3d::Zero());
+  // ∂K̂ (K̂ = |B| K) edge by edge (Eq. 27).
+  for (const TensorDerivativeParts::Edge& edge : parts.edges) {
+    const Eigen::Vector3d& e = edge.e;
     const double length2 = e.squaredNorm();
     const double length = std::sqrt(length2);
-    double beta;
-    Eigen::Vector3d beta_gradient[4];
-    if (!DihedralAngleGradient(hinge, &beta, beta_gradient)) return TensorStatus::kDegenerateFace;
     const Eigen::Matrix3d outer = e * e.transpose() / length2;  // ē ēᵀ
-    const double inside = fraction * length;                    // |e ∩ B|
-    weighted += fraction * EdgeTerm(beta, e, length);
-
+    const double inside = edge.fraction * length;               // |e ∩ B|
     for (int j = 0; j < 4; ++j)
       for (int c = 0; c < 3; ++c)
-        (*derivative)[3 * s[j] + c] += beta_gradient[j][c] * inside * outer;
+        (*derivative)[3 * edge.slots[j] + c] += edge.beta_gradient[j][c] * inside * outer;
     // The endpoints also move |e ∩ B| and ē ēᵀ: ∂/∂q = −∂/∂p.
     const Eigen::Vector3d unit = e / length;
     for (int c = 0; c < 3; ++c) {
@@ -101,22 +136,49 @@ TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology,
       Eigen::Matrix3d d_outer = -outer * (2 * e[c] / length2);
       d_outer.row(c) += e.transpose() / length2;
       d_outer.col(c) += e / length2;
-      const Eigen::Matrix3d d_q = beta * (fraction * unit[c] * outer + inside * d_outer);
-      (*derivative)[3 * s[1] + c] += d_q;
-      (*derivative)[3 * s[0] + c] -= d_q;
+      const Eigen::Matrix3d d_q = edge.beta * (edge.fraction * unit[c] * outer + inside * d_outer);
+      (*derivative)[3 * edge.slots[1] + c] += d_q;
+      (*derivative)[3 * edge.slots[0] + c] -= d_q;
     }
   }
-
-  tensor->area = area;
-  tensor->matrix = weighted / area;
-  if (with_derivative) {
-    // ∂K = (∂K̂ − K ∂|B|) / |B| (Eq. 21).
-    for (int j = 0; j < num_deps; ++j)
-      for (int c = 0; c < 3; ++c)
-        (*derivative)[3 * j + c] =
-            ((*derivative)[3 * j + c] - tensor->matrix * area_gradient[j][c]) / area;
-  }
+  // ∂K = (∂K̂ − K ∂|B|) / |B| (Eq. 21).
+  for (int j = 0; j < num_deps; ++j)
+    for (int c = 0; c < 3; ++c)
+      (*derivative)[3 * j + c] =
+          ((*derivative)[3 * j + c] - tensor->matrix * parts.area_gradient[j][c]) / tensor->area;
   return TensorStatus::kOk;
+}
+
+void DirectionalTensorDerivative(const TensorDerivativeParts& parts, const CurvatureTensor& tensor,
+                                 const Eigen::Vector3d* directions, int count,
+                                 std::vector<Eigen::Vector3d>* gradient) {
+  const int num_deps = static_cast<int>(parts.area_gradient.size());
+  gradient->assign(count * num_deps, Eigen::Vector3d::Zero());
+  // uᵀ K̂ u = Σ_e (hits/2) β (e · u)² / |e|, differentiated through β and e.
+  for (const TensorDerivativeParts::Edge& edge : parts.edges) {
+    const Eigen::Vector3d& e = edge.e;
+    const double length = e.norm();
+    for (int i = 0; i < count; ++i) {
+      const double along = e.dot(directions[i]);
+      const double weight = along * along / length;  // (e · u)² / |e|
+      for (int j = 0; j < 4; ++j)
+        (*gradient)[count * edge.slots[j] + i] += edge.fraction * weight * edge.beta_gradient[j];
+      // ∂/∂q of (e · u)² / |e|; ∂/∂p is its negative.
+      const Eigen::Vector3d d_q =
+          edge.fraction * edge.beta *
+          ((2 * along / length) * directions[i] - (weight / (length * length)) * e);
+      (*gradient)[count * edge.slots[1] + i] += d_q;
+      (*gradient)[count * edge.slots[0] + i] -= d_q;
+    }
+  }
+  // ∂(uᵀ K u) = (∂(uᵀ K̂ u) − uᵀ K u ∂|B|) / |B| (Eq. 21).
+  for (int i = 0; i < count; ++i) {
+    const double value = directions[i].dot(tensor.matrix * directions[i]);
+    for (int j = 0; j < num_deps; ++j) {
+      Eigen::Vector3d& g = (*gradient)[count * j + i];
+      g = (g - value * parts.area_gradient[j]) / tensor.area;
+    }
+  }
 }
 
 const char* PrincipalRuleName(PrincipalRule rule) {

@@ -2,6 +2,7 @@
 #define CDSP_CURVATURE_CURVATURE_TENSOR_H_
 
 #include <Eigen/Core>
+#include <array>
 #include <string>
 #include <vector>
 
@@ -48,6 +49,40 @@ TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology,
                                      const double* const* positions,
                                      CurvatureTensor* tensor,
                                      std::vector<Eigen::Matrix3d>* derivative = nullptr);
+
+/// What ∂K is made of, gathered by one pass over the region: per edge its
+/// hinge's dependency slots (p, q, r, s as in Hinge), its fraction inside
+/// B, β and ∇β, and e = q − p; per dependency ∂|B|.
+struct TensorDerivativeParts {
+  struct Edge {
+    std::array<int, 4> slots;
+    double fraction;
+    double beta;
+    Eigen::Vector3d e;
+    std::array<Eigen::Vector3d, 4> beta_gradient;
+  };
+  std::vector<Edge> edges;
+  std::vector<Eigen::Vector3d> area_gradient;
+};
+
+/// K(v) as above (the same K to the bit) and, in `parts`, what its
+/// derivative needs: pass them to DirectionalTensorDerivative once the
+/// directions are known, so that β is computed once per edge.
+TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology, const RegionSet& regions, int v,
+                                     const double* const* positions, CurvatureTensor* tensor,
+                                     TensorDerivativeParts* parts);
+
+/// The gradients of uᵀ K u for `count` fixed directions u, without forming
+/// ∂K: all that the principal curvatures' derivatives need (Eq. 18:
+/// ∂λ = uᵀ (∂K) u for λ's unit eigenvector u), for a fraction of the work
+/// of the full `derivative`. `parts` and `tensor` come from one
+/// EvaluateCurvatureTensor call. gradient[count·k + i] = ∂(u_iᵀ K u_i)/∂x_k
+/// for the region's k-th dependency; the vector is resized to
+/// count × num_dependencies. With orthonormal u_0, u_1, u_2 the three
+/// gradients sum to ∂ trace K.
+void DirectionalTensorDerivative(const TensorDerivativeParts& parts, const CurvatureTensor& tensor,
+                                 const Eigen::Vector3d* directions, int count,
+                                 std::vector<Eigen::Vector3d>* gradient);
 
 /// How the principal curvatures are read from a curvature tensor K.
 ///

@@ -45,9 +45,9 @@ CurvatureCostFunction::CurvatureCostFunction(std::shared_ptr<const MeshTopology>
 bool CurvatureCostFunction::Evaluate(double const* const* parameters, double* residuals,
                                      double** jacobians) const {
   CurvatureTensor tensor;
-  std::vector<Eigen::Matrix3d> derivative;
+  TensorDerivativeParts parts;
   if (EvaluateCurvatureTensor(*topology_, *regions_, vertex_, parameters, &tensor,
-                              jacobians != nullptr ? &derivative : nullptr) != TensorStatus::kOk)
+                              jacobians != nullptr ? &parts : nullptr) != TensorStatus::kOk)
     return false;
   const Eigen::Vector3d face_normal = RegionFaceNormal(*topology_, *regions_, vertex_, parameters);
   const PrincipalCurvatures principal =
@@ -58,10 +58,18 @@ bool CurvatureCostFunction::Evaluate(double const* const* parameters, double* re
   if (mask_ & kTargetK2) residuals[row++] = weight_ * (target_k2_ - principal.k2);
   if (jacobians == nullptr) return true;
 
+  // ∂(uᵀ K u) along κ1's and κ2's eigenvectors, and for the rules on K's
+  // eigenvalues along the third one too (the three sum to ∂ trace K).
+  const bool tangent_plane = rule_ == PrincipalRule::kTangentPlane;
+  const Eigen::Vector3d directions[3] = {principal.u1, principal.u2,
+                                         principal.u1.cross(principal.u2)};
+  const int count = tangent_plane ? 2 : 3;
+  std::vector<Eigen::Vector3d> gradient;
+  DirectionalTensorDerivative(parts, tensor, directions, count, &gradient);
   const std::vector<Eigen::Vector2d> dk =
-      rule_ == PrincipalRule::kTangentPlane
-          ? TangentPlaneDerivative(parameters, tensor.matrix, derivative, face_normal, principal)
-          : EigenvalueDerivative(derivative, principal);
+      tangent_plane
+          ? TangentPlaneDerivative(parameters, tensor.matrix, gradient, face_normal, principal)
+          : EigenvalueDerivative(gradient, principal);
   for (std::size_t k = 0; k < vertices_.size(); ++k) {
     if (jacobians[k] == nullptr) continue;
     for (int c = 0; c < 3; ++c) {
@@ -78,7 +86,7 @@ bool CurvatureCostFunction::Evaluate(double const* const* parameters, double* re
 // the second part is the tangent plane turning with the face normal.
 std::vector<Eigen::Vector2d> CurvatureCostFunction::TangentPlaneDerivative(
     double const* const* parameters, const Eigen::Matrix3d& tensor,
-    const std::vector<Eigen::Matrix3d>& derivative, const Eigen::Vector3d& face_normal,
+    const std::vector<Eigen::Vector3d>& gradient, const Eigen::Vector3d& face_normal,
     const PrincipalCurvatures& principal) const {
   const Eigen::Vector3d n = face_normal.normalized();
   const Eigen::Vector3d u[2] = {principal.u1, principal.u2};
@@ -88,12 +96,12 @@ std::vector<Eigen::Vector2d> CurvatureCostFunction::TangentPlaneDerivative(
   for (int i = 0; i < 2; ++i) coefficient[i] = -2 * n.dot(tensor * u[i]) / face_normal.norm();
   const double scale = std::max(std::abs(principal.k1), std::abs(principal.k2));
   const bool umbilic = principal.k1 - principal.k2 <= kEigenvalueMeetTolerance * scale;
-  std::vector<Eigen::Vector2d> dk(derivative.size());
+  std::vector<Eigen::Vector2d> dk(3 * edges.size());
   for (std::size_t k = 0; k < edges.size(); ++k) {
     const Eigen::Vector3d turn[2] = {coefficient[0] * edges[k].cross(u[0]), coefficient[1] * edges[k].cross(u[1])};
     for (int c = 0; c < 3; ++c) {
       Eigen::Vector2d& d = dk[3 * k + c];
-      for (int i = 0; i < 2; ++i) d[i] = u[i].dot(derivative[3 * k + c] * u[i]) + turn[i][c];
+      for (int i = 0; i < 2; ++i) d[i] = gradient[2 * k + i][c] + turn[i][c];
       if (umbilic) d.setConstant(d.mean());  // Eq. 20
     }
   }
@@ -102,7 +110,7 @@ std::vector<Eigen::Vector2d> CurvatureCostFunction::TangentPlaneDerivative(
 
 // Eq. 18–20 on K's own eigenvalues.
 std::vector<Eigen::Vector2d> CurvatureCostFunction::EigenvalueDerivative(
-    const std::vector<Eigen::Matrix3d>& derivative, const PrincipalCurvatures& principal) const {
+    const std::vector<Eigen::Vector3d>& gradient, const PrincipalCurvatures& principal) const {
   const Eigen::Vector3d& lambda = principal.eigenvalues;
   const double scale = lambda.cwiseAbs().maxCoeff();
   auto meet = [&](int a, int b) {
@@ -111,20 +119,21 @@ std::vector<Eigen::Vector2d> CurvatureCostFunction::EigenvalueDerivative(
   const bool umbilic = meet(principal.k1_index, principal.k2_index);
   const bool k1_meets_normal = !umbilic && meet(principal.k1_index, principal.normal_index);
   const bool k2_meets_normal = !umbilic && meet(principal.k2_index, principal.normal_index);
-  std::vector<Eigen::Vector2d> dk(derivative.size());
-  for (std::size_t j = 0; j < derivative.size(); ++j) {
-    const Eigen::Matrix3d& dK = derivative[j];
-    const double dH = 0.5 * dK.trace();  // Eq. 19
-    double dk1 = principal.u1.dot(dK * principal.u1);
-    double dk2 = principal.u2.dot(dK * principal.u2);
-    if (umbilic) {  // Eq. 20
-      dk1 = dk2 = dH;
-    } else if (k2_meets_normal) {  // cylindric: κ2 from H
-      dk2 = 2 * dH - dk1;
-    } else if (k1_meets_normal) {  // cylindric: κ1 from H
-      dk1 = 2 * dH - dk2;
+  std::vector<Eigen::Vector2d> dk(gradient.size());
+  for (std::size_t k = 0; 3 * k < gradient.size(); ++k) {
+    for (int c = 0; c < 3; ++c) {
+      double dk1 = gradient[3 * k][c];
+      double dk2 = gradient[3 * k + 1][c];
+      const double dH = 0.5 * (dk1 + dk2 + gradient[3 * k + 2][c]);  // Eq. 19: ½ ∂ trace K
+      if (umbilic) {  // Eq. 20
+        dk1 = dk2 = dH;
+      } else if (k2_meets_normal) {  // cylindric: κ2 from H
+        dk2 = 2 * dH - dk1;
+      } else if (k1_meets_normal) {  // cylindric: κ1 from H
+        dk1 = 2 * dH - dk2;
+      }
+      dk[3 * k + c] = Eigen::Vector2d(dk1, dk2);
     }
-    dk[j] = Eigen::Vector2d(dk1, dk2);
   }
   return dk;
 }

@@ -75,12 +75,13 @@ class CurvatureCostFunction : public ceres::CostFunction {
   static constexpr double kEigenvalueMeetTolerance = 1e-6;
 
  private:
-  // ∂(κ1, κ2) per dependency and coordinate (index 3k + c), by each rule.
+  // ∂(κ1, κ2) per dependency and coordinate (index 3k + c), by each rule,
+  // from DirectionalTensorDerivative along (u1, u2) and (u1, u2, u1 × u2).
   std::vector<Eigen::Vector2d> TangentPlaneDerivative(
       double const* const* parameters, const Eigen::Matrix3d& tensor,
-      const std::vector<Eigen::Matrix3d>& derivative, const Eigen::Vector3d& face_normal,
+      const std::vector<Eigen::Vector3d>& gradient, const Eigen::Vector3d& face_normal,
       const PrincipalCurvatures& principal) const;
-  std::vector<Eigen::Vector2d> EigenvalueDerivative(const std::vector<Eigen::Matrix3d>& derivative,
+  std::vector<Eigen::Vector2d> EigenvalueDerivative(const std::vector<Eigen::Vector3d>& gradient,
                                                     const PrincipalCurvatures& principal) const;
 
   std::shared_ptr<const MeshTopology> topology_;

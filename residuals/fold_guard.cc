@@ -13,21 +13,34 @@ FoldGuard::FoldGuard(const std::array<int, 3>& apex_blocks, const std::array<dou
   for (int j = 0; j < 3; ++j) cos_limits_[j] = std::cos(limits[j]);
 }
 
-bool FoldGuard::Evaluate(double const* const* parameters, double* residuals, double** jacobians) const {
-  using Point = Eigen::Map<const Eigen::Vector3d>;
-  const Point corner[3] = {Point(parameters[0]), Point(parameters[1]), Point(parameters[2])};
+bool FaceFolds(const Eigen::Vector3d corner[3], const Eigen::Vector3d* const apex[3],
+               const std::array<double, 3>& cos_limits) {
   const Eigen::Vector3d normal = (corner[1] - corner[0]).cross(corner[2] - corner[0]);
   int neighbours = 0, against = 0;
   for (int j = 0; j < 3; ++j) {
-    if (apex_blocks_[j] < 0) continue;
+    if (apex[j] == nullptr) continue;
     // The face across edge (j, j + 1) runs it the other way: (j + 1, j, apex).
     const Eigen::Vector3d& from = corner[(j + 1) % 3];
-    const Eigen::Vector3d other = (corner[j] - from).cross(Point(parameters[apex_blocks_[j]]) - from);
+    const Eigen::Vector3d other = (corner[j] - from).cross(*apex[j] - from);
     ++neighbours;
     // Written so that a NaN position also counts against.
-    against += !(normal.dot(other) >= cos_limits_[j] * normal.norm() * other.norm());
+    against += !(normal.dot(other) >= cos_limits[j] * normal.norm() * other.norm());
   }
-  if (!(normal.norm() > 0) || 2 * against > neighbours) {
+  return !(normal.norm() > 0) || 2 * against > neighbours;
+}
+
+bool FoldGuard::Evaluate(double const* const* parameters, double* residuals, double** jacobians) const {
+  const Eigen::Vector3d corner[3] = {Eigen::Map<const Eigen::Vector3d>(parameters[0]),
+                                     Eigen::Map<const Eigen::Vector3d>(parameters[1]),
+                                     Eigen::Map<const Eigen::Vector3d>(parameters[2])};
+  Eigen::Vector3d apexes[3];
+  const Eigen::Vector3d* apex[3] = {nullptr, nullptr, nullptr};
+  for (int j = 0; j < 3; ++j) {
+    if (apex_blocks_[j] < 0) continue;
+    apexes[j] = Eigen::Map<const Eigen::Vector3d>(parameters[apex_blocks_[j]]);
+    apex[j] = &apexes[j];
+  }
+  if (FaceFolds(corner, apex, cos_limits_)) {
     if (refusals_) ++*refusals_;
     return false;
   }
@@ -36,6 +49,52 @@ bool FoldGuard::Evaluate(double const* const* parameters, double* residuals, dou
     for (std::size_t k = 0; k < parameter_block_sizes().size(); ++k)
       if (jacobians[k] != nullptr) jacobians[k][0] = jacobians[k][1] = jacobians[k][2] = 0;
   }
+  return true;
+}
+
+MeshFoldGuard::MeshFoldGuard(const std::vector<Face>& faces, const double* positions)
+    : positions_(positions) {
+  faces_.reserve(faces.size());
+  for (const Face& face : faces) {
+    PreparedFace prepared{face.corners, face.apex, {}};
+    for (int j = 0; j < 3; ++j) prepared.cos_limits[j] = std::cos(face.limit[j]);
+    faces_.push_back(prepared);
+  }
+}
+
+void MeshFoldGuard::PrepareForEvaluation(bool /*evaluate_jacobians*/, bool new_evaluation_point) {
+  if (!new_evaluation_point) return;
+  auto point = [&](int v) { return Eigen::Map<const Eigen::Vector3d>(positions_ + 3 * v); };
+  folded_ = false;
+  for (const PreparedFace& face : faces_) {
+    const Eigen::Vector3d corner[3] = {point(face.corners[0]), point(face.corners[1]),
+                                       point(face.corners[2])};
+    Eigen::Vector3d apexes[3];
+    const Eigen::Vector3d* apex[3] = {nullptr, nullptr, nullptr};
+    for (int j = 0; j < 3; ++j) {
+      if (face.apex[j] < 0) continue;
+      apexes[j] = point(face.apex[j]);
+      apex[j] = &apexes[j];
+    }
+    if (FaceFolds(corner, apex, face.cos_limits)) {
+      folded_ = true;
+      return;
+    }
+  }
+}
+
+FoldVerdict::FoldVerdict(const MeshFoldGuard* guard, std::shared_ptr<std::atomic<int>> refusals)
+    : guard_(guard), refusals_(std::move(refusals)) {}
+
+bool FoldVerdict::Evaluate(double const* const* /*parameters*/, double* residuals,
+                           double** jacobians) const {
+  if (guard_->folded()) {
+    if (refusals_) ++*refusals_;
+    return false;
+  }
+  residuals[0] = 0;
+  if (jacobians != nullptr && jacobians[0] != nullptr)
+    jacobians[0][0] = jacobians[0][1] = jacobians[0][2] = 0;
   return true;
 }
 

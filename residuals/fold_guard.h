@@ -3,6 +3,7 @@
 
 #include <ceres/ceres.h>
 
+#include <Eigen/Core>
 #include <array>
 #include <atomic>
 #include <memory>
@@ -45,6 +46,59 @@ class FoldGuard : public ceres::CostFunction {
  private:
   std::array<int, 3> apex_blocks_;
   std::array<double, 3> cos_limits_;
+  std::shared_ptr<std::atomic<int>> refusals_;
+};
+
+/// FoldGuard's test: true when the face `corner` has collapsed, or its
+/// normal is further than `cos_limits[j]` (cosines) from the normal of the
+/// face across edge j (corner j to j + 1, apex `apex[j]`, null on the
+/// boundary) for more than half of its neighbours. A NaN counts as a fold.
+bool FaceFolds(const Eigen::Vector3d corner[3], const Eigen::Vector3d* const apex[3],
+               const std::array<double, 3>& cos_limits);
+
+/// The FoldGuard of every face of a mesh at once, as a problem's evaluation
+/// callback (ceres::Problem::Options::evaluation_callback): before each
+/// evaluation at a new point it tests every face on the positions Ceres is
+/// about to evaluate, and a FoldVerdict residual turns a fold into a failed
+/// evaluation. Same steps refused as one FoldGuard per face, for one row of
+/// the Jacobian instead of one per face (and no zero blocks in JᵀJ).
+class MeshFoldGuard : public ceres::EvaluationCallback {
+ public:
+  struct Face {
+    std::array<int, 3> corners;         ///< vertex indices
+    std::array<int, 3> apex{-1, -1, -1};  ///< across edge j, −1 on the boundary
+    std::array<double, 3> limit{};       ///< radians, as FoldGuard's limits
+  };
+  /// `positions`: the problem's parameter buffer (3 doubles per vertex),
+  /// which must outlive the guard.
+  MeshFoldGuard(const std::vector<Face>& faces, const double* positions);
+  void PrepareForEvaluation(bool evaluate_jacobians, bool new_evaluation_point) override;
+  /// Whether a face folded at the point last prepared.
+  bool folded() const { return folded_; }
+
+ private:
+  struct PreparedFace {
+    std::array<int, 3> corners, apex;
+    std::array<double, 3> cos_limits;
+  };
+  std::vector<PreparedFace> faces_;
+  const double* positions_;
+  bool folded_ = false;
+};
+
+/// The verdict of a MeshFoldGuard as a residual: always zero, over one
+/// parameter block (3 doubles, any vertex's; it must not be constant, or
+/// Ceres would never evaluate it), and failing where the guard found a
+/// fold. Each failure adds one to `refusals` when given.
+class FoldVerdict : public ceres::SizedCostFunction<1, 3> {
+ public:
+  explicit FoldVerdict(const MeshFoldGuard* guard,
+                       std::shared_ptr<std::atomic<int>> refusals = nullptr);
+  bool Evaluate(double const* const* parameters, double* residuals,
+                double** jacobians) const override;
+
+ private:
+  const MeshFoldGuard* guard_;
   std::shared_ptr<std::atomic<int>> refusals_;
 };
 

@@ -67,17 +67,37 @@ void CheckArguments(const Mesh& mesh, const std::vector<bool>& fixed, const Reco
 // One outer iteration's problem over its own copy of the positions.
 struct OuterProblem {
   std::vector<double> x;
-  std::unique_ptr<ceres::Problem> problem;  // destroyed before x
+  std::unique_ptr<MeshFoldGuard> guard;     // the problem's evaluation callback
+  std::unique_ptr<ceres::Problem> problem;  // destroyed before guard and x
   EnergyBlocks terms;
 };
 
+// The fold guard as one evaluation callback and one verdict row, not a
+// residual per face: a sixth of the Jacobian's non-zeros fewer.
 OuterProblem BuildProblem(const ShapeEnergy& energy, const Mesh& reference, const std::vector<bool>& fixed) {
   OuterProblem outer;
   outer.x = reference.positions;
-  outer.problem = std::make_unique<ceres::Problem>();
-  outer.terms = energy.AddTo(*outer.problem, outer.x.data(), reference);
-  for (int v = 0; v < reference.num_vertices(); ++v)
-    if (energy.referenced()[v] && fixed[v]) outer.problem->SetParameterBlockConstant(&outer.x[3 * v]);
+  ceres::Problem::Options problem_options;
+  if (energy.options().fold_guard) {
+    outer.guard = energy.MakeFoldGuard(outer.x.data());
+    problem_options.evaluation_callback = outer.guard.get();
+  }
+  outer.problem = std::make_unique<ceres::Problem>(problem_options);
+  outer.terms = energy.AddTo(*outer.problem, outer.x.data(), reference, /*per_face_guards=*/false);
+  int verdict_vertex = -1;
+  for (int v = 0; v < reference.num_vertices(); ++v) {
+    if (!energy.referenced()[v]) continue;
+    if (fixed[v]) {
+      outer.problem->SetParameterBlockConstant(&outer.x[3 * v]);
+    } else if (verdict_vertex < 0) {
+      verdict_vertex = v;
+    }
+  }
+  if (outer.guard && verdict_vertex >= 0) {
+    outer.terms.guard.push_back(outer.problem->AddResidualBlock(
+        new FoldVerdict(outer.guard.get(), outer.terms.guard_refusals), nullptr,
+        &outer.x[3 * verdict_vertex]));
+  }
   return outer;
 }
 

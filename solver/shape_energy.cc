@@ -125,13 +125,21 @@ ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets, const Shap
   }
 }
 
+std::unique_ptr<MeshFoldGuard> ShapeEnergy::MakeFoldGuard(const double* positions) const {
+  std::vector<MeshFoldGuard::Face> faces(mesh_.faces.size());
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    faces[f] = {mesh_.faces[f], face_hinges_[f].apex, face_hinges_[f].limit};
+  return std::make_unique<MeshFoldGuard>(faces, positions);
+}
+
 EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* positions) const {
   return AddTo(problem, positions, mesh_);
 }
 
 // The angle barrier and the fold guard: both measured against the mesh
 // itself, whatever the reference.
-void ShapeEnergy::AddTriangleGuards(ceres::Problem& problem, double* x, EnergyBlocks& blocks) const {
+void ShapeEnergy::AddTriangleGuards(ceres::Problem& problem, double* x, bool per_face_guards,
+                                    EnergyBlocks& blocks) const {
   const JacobianMode mode = options_.jacobian;
   if (k_barrier_ > 0) {
     const double w = std::sqrt(k_barrier_);
@@ -144,7 +152,7 @@ void ShapeEnergy::AddTriangleGuards(ceres::Problem& problem, double* x, EnergyBl
           problem.AddResidualBlock(cost, nullptr, &x[3 * face[0]], &x[3 * face[1]], &x[3 * face[2]]));
     }
   }
-  if (options_.fold_guard) {
+  if (options_.fold_guard && per_face_guards) {
     for (std::size_t f = 0; f < mesh_.faces.size(); ++f) {
       const FaceHinges& hinges = face_hinges_[f];
       std::vector<double*> corners;
@@ -163,7 +171,8 @@ void ShapeEnergy::AddTriangleGuards(ceres::Problem& problem, double* x, EnergyBl
   }
 }
 
-EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x, const Mesh& reference) const {
+EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x, const Mesh& reference,
+                                bool per_face_guards) const {
   const int n = mesh_.num_vertices();
   if (reference.num_vertices() != n || reference.faces != mesh_.faces)
     throw InvalidInputError("shape energy: the reference shape has other vertices or faces than the mesh");
@@ -211,7 +220,7 @@ EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x, const Mesh& 
       blocks.metric.push_back(problem.AddResidualBlock(cost, nullptr, &x[3 * e.from], &x[3 * e.to]));
     }
   }
-  AddTriangleGuards(problem, x, blocks);
+  AddTriangleGuards(problem, x, per_face_guards, blocks);
   for (int v = 0; v < n; ++v) {
     if (!referenced_[v]) continue;
     const std::array<double, 3> at = {reference.positions[3 * v], reference.positions[3 * v + 1],

@@ -17,6 +17,7 @@
 #include "curvature/errors.h"
 #include "curvature/mesh.h"
 #include "curvature/mesh_topology.h"
+#include "residuals/fold_guard.h"
 #include "curvature/regions.h"
 #include "curvature/score.h"
 
@@ -110,8 +111,20 @@ class ShapeEnergy {
   /// default Problem::Options). Vertices the caller wants fixed are made
   /// constant with problem.SetParameterBlockConstant; unreferenced vertices
   /// get no block.
+  ///
+  /// With `per_face_guards` false, AddTo adds no FoldGuard even where
+  /// options().fold_guard asks for them: the caller guards the problem with
+  /// MakeFoldGuard instead.
   EnergyBlocks AddTo(ceres::Problem& problem, double* positions) const;
-  EnergyBlocks AddTo(ceres::Problem& problem, double* positions, const Mesh& reference) const;
+  EnergyBlocks AddTo(ceres::Problem& problem, double* positions, const Mesh& reference,
+                     bool per_face_guards = true) const;
+
+  /// The fold guard of every face at once over `positions` (the buffer
+  /// AddTo was given), with the same limits as the per-face guards: set it
+  /// as the problem's Problem::Options::evaluation_callback, call AddTo
+  /// without per-face guards, and add a FoldVerdict on one free vertex. The
+  /// Jacobian then has one guard row instead of one per face.
+  std::unique_ptr<MeshFoldGuard> MakeFoldGuard(const double* positions) const;
 
   /// σ (Eq. 16) of the shape at `positions` (3 doubles per vertex), per
   /// target scale and overall. Throws DegenerateGeometryError when that
@@ -144,7 +157,8 @@ class ShapeEnergy {
   const std::vector<bool>& referenced() const { return referenced_; }
 
  private:
-  void AddTriangleGuards(ceres::Problem& problem, double* x, EnergyBlocks& blocks) const;
+  void AddTriangleGuards(ceres::Problem& problem, double* x, bool per_face_guards,
+                         EnergyBlocks& blocks) const;
 
   Mesh mesh_;
   MultiScaleTargets targets_;

@@ -301,6 +301,34 @@ double Perturbed(Mesh& mesh, double amount, unsigned seed) {
   return rho;
 }
 
+// The contracted derivative equals uᵀ (∂K) u for random unit directions u.
+void ExpectDirectionalDerivativeMatches(const MeshTopology& topology, const RegionSet& regions,
+                                        int v, const double* const* positions,
+                                        const CurvatureTensor& tensor,
+                                        const std::vector<Eigen::Matrix3d>& derivative) {
+  std::mt19937 random(v);
+  std::normal_distribution<double> normal(0, 1);
+  Eigen::Vector3d directions[3];
+  for (auto& u : directions) u = Eigen::Vector3d(normal(random), normal(random), normal(random)).normalized();
+  CurvatureTensor same;
+  TensorDerivativeParts parts;
+  ASSERT_EQ(EvaluateCurvatureTensor(topology, regions, v, positions, &same, &parts),
+            TensorStatus::kOk);
+  EXPECT_TRUE(same.matrix == tensor.matrix);
+  std::vector<Eigen::Vector3d> gradient;
+  DirectionalTensorDerivative(parts, same, directions, 3, &gradient);
+  ASSERT_EQ(gradient.size(), 3u * regions.num_dependencies(v));
+  double largest = 0, error = 0;
+  for (int k = 0; k < regions.num_dependencies(v); ++k)
+    for (int i = 0; i < 3; ++i)
+      for (int c = 0; c < 3; ++c) {
+        const double full = directions[i].dot(derivative[3 * k + c] * directions[i]);
+        largest = std::max(largest, std::abs(full));
+        error = std::max(error, std::abs(full - gradient[3 * k + i][c]));
+      }
+  EXPECT_LE(error, 1e-10 * std::max(largest, 1.0));
+}
+
 // Largest entry-wise difference between the analytic and numeric
 // derivatives of K over `vertices`, relative to the largest entry.
 void ExpectDerivativeMatches(const Mesh& mesh, double radius, int samples,
@@ -326,6 +354,7 @@ void ExpectDerivativeMatches(const Mesh& mesh, double radius, int samples,
     // The same K to the bit, with or without the derivative.
     EXPECT_TRUE(plain.matrix == tensor.matrix);
     EXPECT_EQ(plain.area, tensor.area);
+    ExpectDirectionalDerivativeMatches(topology, regions, v, pointers.data(), tensor, analytic);
     double largest = 0, error = 0;
     for (int k = 0; k < regions.num_dependencies(v); ++k) {
       for (int c = 0; c < 3; ++c) {

@@ -1,6 +1,7 @@
 // The embedding API: cdsp's energy added to a problem of the caller's own.
 #include "solver/shape_energy.h"
 
+#include <random>
 #include <ceres/ceres.h>
 #include <gtest/gtest.h>
 
@@ -190,6 +191,41 @@ TEST(ShapeEnergy, TheGuardRefusesAFoldNotATurn) {
   for (int k = 0; k < 3; ++k) x[3 * v + k] = x[3 * a + k] + x[3 * b + k] - x[3 * v + k];
   EXPECT_FALSE(problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr));
   EXPECT_GT(blocks.guard_refusals->load(), 0);
+}
+
+TEST(ShapeEnergy, TheMeshWideGuardRefusesWhatThePerFaceGuardsRefuse) {
+  // Random shakes of growing size, some folding faces and some not: the
+  // evaluation callback with its verdict row refuses exactly the points the
+  // per-face guards refuse.
+  const Mesh sphere = Icosphere(2, 1).mesh;
+  const ShapeEnergy energy(sphere, {MeshCurvatureTargets(sphere)});
+  std::vector<double> x = sphere.positions, y = sphere.positions;
+  ceres::Problem per_face;
+  const EnergyBlocks face_blocks = energy.AddTo(per_face, x.data());
+  const std::unique_ptr<MeshFoldGuard> guard = energy.MakeFoldGuard(y.data());
+  ceres::Problem::Options with_callback;
+  with_callback.evaluation_callback = guard.get();
+  ceres::Problem mesh_wide(with_callback);
+  const EnergyBlocks mesh_blocks = energy.AddTo(mesh_wide, y.data(), sphere, false);
+  EXPECT_TRUE(mesh_blocks.guard.empty());
+  auto refusals = std::make_shared<std::atomic<int>>(0);
+  const ceres::ResidualBlockId verdict =
+      mesh_wide.AddResidualBlock(new FoldVerdict(guard.get(), refusals), nullptr, y.data());
+  std::mt19937 random(5);
+  int refused = 0, passed = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    std::normal_distribution<double> shake(0, 0.01 * (trial + 1));
+    for (std::size_t i = 0; i < x.size(); ++i) x[i] = y[i] = sphere.positions[i] + shake(random);
+    // The guards alone: a shake this size also makes slivers the barrier refuses.
+    const bool face_ok = std::isfinite(BlocksCost(per_face, face_blocks.guard));
+    const bool mesh_ok = std::isfinite(BlocksCost(mesh_wide, {verdict}));
+    EXPECT_EQ(face_ok, mesh_ok) << "trial " << trial;
+    (face_ok ? passed : refused) += 1;
+  }
+  EXPECT_GT(refused, 0);
+  EXPECT_GT(passed, 0);
+  EXPECT_EQ(refusals->load(), refused);
+  EXPECT_GT(face_blocks.guard_refusals->load(), 0);
 }
 
 TEST(ShapeEnergy, AnInputWithAFoldIsAValidStart) {
