@@ -189,7 +189,7 @@ std::shared_ptr<ceres::ParameterBlockOrdering> EliminationOrdering(OuterProblem&
 
 // Ceres' options for one solve: the strategy, the linear solver, and the
 // convergence test of Eq. 14 (see ReconstructionOptions::max_lm_iterations).
-ceres::Solver::Options SolverOptions(const ReconstructionOptions& options, double initial_cost, double radius) {
+ceres::Solver::Options SolverOptions(const ReconstructionOptions& options, double radius) {
   ceres::Solver::Options solver;
   solver.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   solver.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
@@ -200,7 +200,7 @@ ceres::Solver::Options SolverOptions(const ReconstructionOptions& options, doubl
   solver.num_threads = options.threads > 0 ? options.threads
                                            : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   solver.function_tolerance = options.epsilon;
-  solver.gradient_tolerance = options.epsilon * options.epsilon * (1 + initial_cost);
+  solver.gradient_tolerance = 0;  // SolveMonitor tests it, relative to the initial cost
   solver.parameter_tolerance = options.epsilon;
   solver.logging_type = ceres::SILENT;
   return solver;
@@ -232,6 +232,13 @@ class SolveMonitor : public ceres::IterationCallback {
       event.seconds = Seconds(start_);
       options_.progress(event);
     }
+    // Eq. 14's gradient test, relative to the solve's initial cost, which
+    // only iteration 0 knows (evaluating it beforehand cost a full pass).
+    if (summary.iteration == 0)
+      gradient_tolerance_ = options_.epsilon * options_.epsilon * (1 + summary.cost);
+    if (summary.iteration == 0 || summary.step_is_successful) {
+      if (summary.gradient_max_norm <= gradient_tolerance_) return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    }
     if (summary.iteration > 0 && summary.step_is_successful) {
       last_accepted_radius_ = summary.trust_region_radius;
       if (options_.max_lm_steps > 0 && ++accepted_ >= options_.max_lm_steps) return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
@@ -252,6 +259,7 @@ class SolveMonitor : public ceres::IterationCallback {
   int refusals_seen_;
   int accepted_ = 0;
   double last_accepted_radius_ = 0;
+  double gradient_tolerance_ = 0;
 };
 
 void AddSolveStatistics(const ceres::Solver::Summary& summary, const ReconstructionOptions& options,
@@ -355,18 +363,18 @@ bool OuterIteration(int outer, const ShapeEnergy& energy, const std::vector<bool
     report.displacement_energy_before = BlocksCost(*problem.problem, terms.displacement);
     evolution.elimination_positions = PlanFactorization(problem, free, options, report);
   }
-  double initial_cost = 0;
-  problem.problem->Evaluate(ceres::Problem::EvaluateOptions(), &initial_cost, nullptr, nullptr, nullptr);
-  if (!std::isfinite(initial_cost))
-    throw SolverError("the energy is not finite at the start of outer iteration " + std::to_string(outer + 1) +
-                      " (targets far beyond the mesh's curvatures?)");
-  ceres::Solver::Options solver = SolverOptions(options, initial_cost, evolution.radius);
+  ceres::Solver::Options solver = SolverOptions(options, evolution.radius);
   if (options.ordering == FillOrdering::kNestedDissection)
     solver.linear_solver_ordering = EliminationOrdering(problem, free, evolution.elimination_positions);
   SolveMonitor monitor(options, outer, start, *terms.guard_refusals, report);
   solver.callbacks.push_back(&monitor);
   ceres::Solver::Summary summary;
   ceres::Solve(solver, problem.problem.get(), &summary);
+  // The start is the last shape, valid by construction: only an energy
+  // that overflows fails there.
+  if (summary.iterations.empty() || !std::isfinite(summary.initial_cost))
+    throw SolverError("the energy is not finite at the start of outer iteration " + std::to_string(outer + 1) +
+                      " (targets far beyond the mesh's curvatures?)");
   if (!summary.IsSolutionUsable())
     throw SolverError("the solver failed in outer iteration " + std::to_string(outer + 1) + ": " + summary.message);
   AddSolveStatistics(summary, options, report);
