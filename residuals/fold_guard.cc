@@ -52,8 +52,9 @@ bool FoldGuard::Evaluate(double const* const* parameters, double* residuals, dou
   return true;
 }
 
-MeshFoldGuard::MeshFoldGuard(const std::vector<Face>& faces, const double* positions)
-    : positions_(positions) {
+MeshFoldGuard::MeshFoldGuard(const std::vector<Face>& faces, const double* positions,
+                             std::shared_ptr<std::atomic<int>> refusals)
+    : positions_(positions), refusals_(std::move(refusals)) {
   faces_.reserve(faces.size());
   for (const Face& face : faces) {
     PreparedFace prepared{face.corners, face.apex, {}};
@@ -78,20 +79,17 @@ void MeshFoldGuard::PrepareForEvaluation(bool /*evaluate_jacobians*/, bool new_e
     }
     if (FaceFolds(corner, apex, face.cos_limits)) {
       folded_ = true;
+      if (refusals_) ++*refusals_;
       return;
     }
   }
 }
 
-FoldVerdict::FoldVerdict(const MeshFoldGuard* guard, std::shared_ptr<std::atomic<int>> refusals)
-    : guard_(guard), refusals_(std::move(refusals)) {}
+FoldVerdict::FoldVerdict(const MeshFoldGuard* guard) : guard_(guard) {}
 
 bool FoldVerdict::Evaluate(double const* const* /*parameters*/, double* residuals,
                            double** jacobians) const {
-  if (guard_->folded()) {
-    if (refusals_) ++*refusals_;
-    return false;
-  }
+  if (guard_->folded()) return false;
   residuals[0] = 0;
   if (jacobians != nullptr && jacobians[0] != nullptr)
     jacobians[0][0] = jacobians[0][1] = jacobians[0][2] = 0;

@@ -70,8 +70,10 @@ class MeshFoldGuard : public ceres::EvaluationCallback {
     std::array<double, 3> limit{};       ///< radians, as FoldGuard's limits
   };
   /// `positions`: the problem's parameter buffer (3 doubles per vertex),
-  /// which must outlive the guard.
-  MeshFoldGuard(const std::vector<Face>& faces, const double* positions);
+  /// which must outlive the guard. Each new point with a fold adds one to
+  /// `refusals` when given, whichever residual fails first.
+  MeshFoldGuard(const std::vector<Face>& faces, const double* positions,
+                std::shared_ptr<std::atomic<int>> refusals = nullptr);
   void PrepareForEvaluation(bool evaluate_jacobians, bool new_evaluation_point) override;
   /// Whether a face folded at the point last prepared.
   bool folded() const { return folded_; }
@@ -83,23 +85,23 @@ class MeshFoldGuard : public ceres::EvaluationCallback {
   };
   std::vector<PreparedFace> faces_;
   const double* positions_;
+  std::shared_ptr<std::atomic<int>> refusals_;
   bool folded_ = false;
 };
 
 /// The verdict of a MeshFoldGuard as a residual: always zero, over one
 /// parameter block (3 doubles, any vertex's; it must not be constant, or
 /// Ceres would never evaluate it), and failing where the guard found a
-/// fold. Each failure adds one to `refusals` when given.
+/// fold. Added as the problem's first residual block, it ends the
+/// evaluation of a folded trial point before the other terms are computed.
 class FoldVerdict : public ceres::SizedCostFunction<1, 3> {
  public:
-  explicit FoldVerdict(const MeshFoldGuard* guard,
-                       std::shared_ptr<std::atomic<int>> refusals = nullptr);
+  explicit FoldVerdict(const MeshFoldGuard* guard);
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
 
  private:
   const MeshFoldGuard* guard_;
-  std::shared_ptr<std::atomic<int>> refusals_;
 };
 
 }  // namespace cdsp

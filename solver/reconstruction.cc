@@ -73,31 +73,29 @@ struct OuterProblem {
 };
 
 // The fold guard as one evaluation callback and one verdict row, not a
-// residual per face: a sixth of the Jacobian's non-zeros fewer.
+// residual per face: a sixth of the Jacobian's non-zeros fewer. The verdict
+// comes first, so a folded trial point costs no other evaluation.
 OuterProblem BuildProblem(const ShapeEnergy& energy, const Mesh& reference, const std::vector<bool>& fixed) {
   OuterProblem outer;
   outer.x = reference.positions;
+  const int n = reference.num_vertices();
+  int verdict_vertex = 0;
+  while (verdict_vertex < n && !(energy.referenced()[verdict_vertex] && !fixed[verdict_vertex])) ++verdict_vertex;
+  auto refusals = std::make_shared<std::atomic<int>>(0);
   ceres::Problem::Options problem_options;
-  if (energy.options().fold_guard) {
-    outer.guard = energy.MakeFoldGuard(outer.x.data());
+  if (energy.options().fold_guard && verdict_vertex < n) {
+    outer.guard = energy.MakeFoldGuard(outer.x.data(), refusals);
     problem_options.evaluation_callback = outer.guard.get();
   }
   outer.problem = std::make_unique<ceres::Problem>(problem_options);
+  ceres::ResidualBlockId verdict = nullptr;
+  if (outer.guard)
+    verdict = outer.problem->AddResidualBlock(new FoldVerdict(outer.guard.get()), nullptr, &outer.x[3 * verdict_vertex]);
   outer.terms = energy.AddTo(*outer.problem, outer.x.data(), reference, /*per_face_guards=*/false);
-  int verdict_vertex = -1;
-  for (int v = 0; v < reference.num_vertices(); ++v) {
-    if (!energy.referenced()[v]) continue;
-    if (fixed[v]) {
-      outer.problem->SetParameterBlockConstant(&outer.x[3 * v]);
-    } else if (verdict_vertex < 0) {
-      verdict_vertex = v;
-    }
-  }
-  if (outer.guard && verdict_vertex >= 0) {
-    outer.terms.guard.push_back(outer.problem->AddResidualBlock(
-        new FoldVerdict(outer.guard.get(), outer.terms.guard_refusals), nullptr,
-        &outer.x[3 * verdict_vertex]));
-  }
+  outer.terms.guard_refusals = refusals;
+  if (verdict != nullptr) outer.terms.guard.push_back(verdict);
+  for (int v = 0; v < n; ++v)
+    if (energy.referenced()[v] && fixed[v]) outer.problem->SetParameterBlockConstant(&outer.x[3 * v]);
   return outer;
 }
 

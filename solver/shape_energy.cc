@@ -125,11 +125,12 @@ ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets, const Shap
   }
 }
 
-std::unique_ptr<MeshFoldGuard> ShapeEnergy::MakeFoldGuard(const double* positions) const {
+std::unique_ptr<MeshFoldGuard> ShapeEnergy::MakeFoldGuard(
+    const double* positions, std::shared_ptr<std::atomic<int>> refusals) const {
   std::vector<MeshFoldGuard::Face> faces(mesh_.faces.size());
   for (std::size_t f = 0; f < faces.size(); ++f)
     faces[f] = {mesh_.faces[f], face_hinges_[f].apex, face_hinges_[f].limit};
-  return std::make_unique<MeshFoldGuard>(faces, positions);
+  return std::make_unique<MeshFoldGuard>(faces, positions, std::move(refusals));
 }
 
 EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* positions) const {

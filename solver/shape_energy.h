@@ -124,7 +124,9 @@ class ShapeEnergy {
   /// as the problem's Problem::Options::evaluation_callback, call AddTo
   /// without per-face guards, and add a FoldVerdict on one free vertex. The
   /// Jacobian then has one guard row instead of one per face.
-  std::unique_ptr<MeshFoldGuard> MakeFoldGuard(const double* positions) const;
+  /// Its refusals go to `refusals` (pass the EnergyBlocks' counter).
+  std::unique_ptr<MeshFoldGuard> MakeFoldGuard(
+      const double* positions, std::shared_ptr<std::atomic<int>> refusals = nullptr) const;
 
   /// σ (Eq. 16) of the shape at `positions` (3 doubles per vertex), per
   /// target scale and overall. Throws DegenerateGeometryError when that

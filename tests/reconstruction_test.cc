@@ -423,6 +423,10 @@ TEST(Reconstruct, TheReportCountsFactorizationsAndWhyStepsWereRejected) {
   options.threads = 1;
   const ReconstructionReport r = Reconstruct(elephant, {targets}, FixedBelowY(elephant, -0.45), options).report;
   EXPECT_GT(r.rejected_lm_steps, 0);  // this edit has some of each kind but non-finite
+  // The mesh-wide guard sees the trial points (Ceres copies them to the
+  // positions before its evaluation callback) and refuses some.
+  EXPECT_GT(r.rejected_by_guard, 0);
+  EXPECT_GT(r.rejected_cost_increase, 0);
   EXPECT_EQ(r.rejected_by_guard + r.rejected_non_finite + r.rejected_cost_increase, r.rejected_lm_steps);
   EXPECT_EQ(r.factorizations, r.lm_iterations);
   // The input's smallest angle is 30°: the barrier keeps the result's

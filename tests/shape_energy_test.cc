@@ -202,15 +202,15 @@ TEST(ShapeEnergy, TheMeshWideGuardRefusesWhatThePerFaceGuardsRefuse) {
   std::vector<double> x = sphere.positions, y = sphere.positions;
   ceres::Problem per_face;
   const EnergyBlocks face_blocks = energy.AddTo(per_face, x.data());
-  const std::unique_ptr<MeshFoldGuard> guard = energy.MakeFoldGuard(y.data());
+  auto refusals = std::make_shared<std::atomic<int>>(0);
+  const std::unique_ptr<MeshFoldGuard> guard = energy.MakeFoldGuard(y.data(), refusals);
   ceres::Problem::Options with_callback;
   with_callback.evaluation_callback = guard.get();
   ceres::Problem mesh_wide(with_callback);
   const EnergyBlocks mesh_blocks = energy.AddTo(mesh_wide, y.data(), sphere, false);
   EXPECT_TRUE(mesh_blocks.guard.empty());
-  auto refusals = std::make_shared<std::atomic<int>>(0);
   const ceres::ResidualBlockId verdict =
-      mesh_wide.AddResidualBlock(new FoldVerdict(guard.get(), refusals), nullptr, y.data());
+      mesh_wide.AddResidualBlock(new FoldVerdict(guard.get()), nullptr, y.data());
   std::mt19937 random(5);
   int refused = 0, passed = 0;
   for (int trial = 0; trial < 40; ++trial) {
