@@ -1,6 +1,7 @@
 #include "curvature/regions.h"
 
 #include <algorithm>
+#include <cmath>
 #include <exception>
 #include <mutex>
 #include <thread>
@@ -122,6 +123,10 @@ RegionSet BuildRegions(const Mesh& reference, const MeshTopology& topology, doub
   const int n = topology.num_vertices;
   if (topology.faces.size() >= (1u << 30) || topology.edges.size() >= (1u << 30))
     throw InvalidInputError("BuildRegions: more than 2^30 faces or edges");
+  // A NaN radius would make every region its whole component (quadratic
+  // memory), and a negative one would act as positive.
+  if (!(radius >= 0) || !std::isfinite(radius))
+    throw InvalidInputError("BuildRegions: the radius must be a finite number, not negative");
   const int threads = static_cast<int>(std::clamp<unsigned>(
       std::min<unsigned>(std::thread::hardware_concurrency(), n / 2048 + 1), 1, 16));
   std::vector<RegionSet> parts(threads);

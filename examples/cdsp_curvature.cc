@@ -71,11 +71,13 @@ int Analyse() {
     std::fprintf(stderr, "cdsp_curvature: error: give --scale or --radius, not both\n");
     return program::kExitUsage;
   }
-  if (FLAGS_scale < 0 || FLAGS_radius < 0)
-    throw InvalidInputError("--scale and --radius must not be negative");
+  for (double value : {FLAGS_scale, FLAGS_radius})
+    if (!(value >= 0) || !std::isfinite(value))
+      throw InvalidInputError("--scale and --radius must be finite numbers, not negative");
   if (FLAGS_plot != "k1" && FLAGS_plot != "k2" && FLAGS_plot != "mean" && FLAGS_plot != "gaussian")
     throw InvalidInputError("--plot must be k1, k2, mean or gaussian, not '" + FLAGS_plot + "'");
-  if (FLAGS_range < 0) throw InvalidInputError("--range must not be negative");
+  if (!(FLAGS_range >= 0) || !std::isfinite(FLAGS_range))
+    throw InvalidInputError("--range must be a finite number, not negative");
   const PrincipalRule rule = program::PrincipalRuleFlag(FLAGS_principal_rule);
   RequireWritableFolder(FLAGS_out);  // before the work, not after
   if (!(FLAGS_percentile > 0 && FLAGS_percentile <= 100))

@@ -303,7 +303,8 @@ int Edit() {
     throw InvalidInputError("--plot_size must be between 16 and 4096 pixels");
   program::interrupts::SetWaitForProgram(!FLAGS_save_interrupted.empty());
   ReconstructionOptions options = program::SolverOptionsFromFlags();
-  if (FLAGS_scale < 0) throw InvalidInputError("--scale must not be negative");
+  if (!(FLAGS_scale >= 0) || !std::isfinite(FLAGS_scale))
+    throw InvalidInputError("--scale must be a finite number, not negative");
 
   const Mesh mesh = ReadMesh(FLAGS_input);
   const MeshTopology topology = BuildTopology(mesh);

@@ -4,8 +4,9 @@
 
 #include <algorithm>
 #include <numeric>
-#include <stdexcept>
 #include <string>
+
+#include "curvature/errors.h"
 
 namespace cdsp {
 
@@ -76,7 +77,10 @@ std::vector<int> NestedDissectionPositions(const CouplingGraph& graph, double* f
   if (symbolic == nullptr) {
     const int status = common.status;
     cholmod_finish(&common);
-    throw std::runtime_error("CHOLMOD could not order the coupling graph (status " + std::to_string(status) + ")");
+    const std::string message =
+        "CHOLMOD could not order the coupling graph (status " + std::to_string(status) + ")";
+    if (status == CHOLMOD_OUT_OF_MEMORY) throw InsufficientMemoryError(message);
+    throw Error(message);
   }
   const int* order = static_cast<const int*>(symbolic->Perm);
   for (int k = 0; k < n; ++k) position[order[k]] = k;

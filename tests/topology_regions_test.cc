@@ -1,6 +1,8 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <set>
 
 #include "curvature/errors.h"
@@ -120,6 +122,19 @@ TEST(Regions, LargerScalesAreUnionsOfCellsWithinTheRadius) {
                     int(std::binary_search(members.begin(), members.end(), e.to)));
     }
   }
+}
+
+TEST(Regions, RefuseARadiusThatIsNotAFiniteNumberAtLeastZero) {
+  // NaN compared false everywhere and made every region its whole
+  // component; a negative radius acted as a positive one.
+  const Mesh sphere = Icosphere(2, 1).mesh;
+  const MeshTopology topology = BuildTopology(sphere);
+  for (double radius : {std::nan(""), -0.1, std::numeric_limits<double>::infinity()}) {
+    SCOPED_TRACE(radius);
+    EXPECT_THROW(BuildRegions(sphere, topology, radius), InvalidInputError);
+  }
+  EXPECT_NO_THROW(BuildRegions(sphere, topology, 0));
+  EXPECT_NO_THROW(BuildRegions(sphere, topology, 0.5));
 }
 
 TEST(Regions, AverageOneRingRadiusOfARegularGrid) {
