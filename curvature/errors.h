@@ -39,6 +39,14 @@ class InsufficientMemoryError : public Error {
   explicit InsufficientMemoryError(const std::string& message) : Error(message) {}
 };
 
+/// A reconstruction that did not produce a usable shape: Ceres failed, the
+/// positions became NaN, or faces collapsed or flipped. Never returned as a
+/// result.
+class SolverError : public Error {
+ public:
+  explicit SolverError(const std::string& message) : Error(message) {}
+};
+
 }  // namespace cdsp
 
 #endif  // CDSP_CURVATURE_ERRORS_H_

@@ -169,8 +169,10 @@ int RunProgram(const char* program, const std::function<int()>& body) {
     return fail(kExitInvalidInput, e.what());
   } catch (const InsufficientMemoryError& e) {
     return fail(kExitInternal, e.what());
-  } catch (const Error& e) {  // a failed solve
+  } catch (const SolverError& e) {
     return fail(kExitSolverFailed, e.what());
+  } catch (const Error& e) {  // rendering, PNG encoding, ordering: not the solve's fault
+    return fail(kExitInternal, e.what());
   } catch (const std::bad_alloc&) {
     return fail(kExitInternal, "out of memory");
   } catch (const std::exception& e) {

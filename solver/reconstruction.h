@@ -16,14 +16,6 @@ class Problem;
 
 namespace cdsp {
 
-/// A reconstruction that did not produce a usable shape: Ceres failed, the
-/// positions became NaN, or faces collapsed or flipped. Never returned as a
-/// result.
-class SolverError : public Error {
- public:
-  explicit SolverError(const std::string& message) : Error(message) {}
-};
-
 /// The elimination order of the sparse Cholesky factorization, the
 /// reconstruction's largest cost.
 enum class FillOrdering {

@@ -39,7 +39,7 @@ cdsp_openmesh_sources(real_meshes_test.cc mesh_statistics_test.cc curvature_real
 target_link_libraries(cdsp_tests PRIVATE
   cdsp::cdsp cdsp_test_support GTest::gtest_main cdsp_warnings)
 if(CDSP_BUILD_EXAMPLES)
-  target_link_libraries(cdsp_tests PRIVATE cdsp_denoising_comparison)
+  target_link_libraries(cdsp_tests PRIVATE cdsp_denoising_comparison cdsp_program_support)
   target_compile_definitions(cdsp_tests PRIVATE
     CDSP_CHECK="$<TARGET_FILE:cdsp_check>"
     CDSP_CURVATURE="$<TARGET_FILE:cdsp_curvature>"

@@ -5,7 +5,10 @@
 #include <cstdlib>
 #include <string>
 
+#include "curvature/errors.h"
+#include "examples/program_support.h"
 #include "io/image.h"
+#include "io/io_errors.h"
 #include "io/mesh_io.h"
 #include "tests/test_support.h"
 
@@ -20,6 +23,19 @@ using testing::ScratchFolder;
 
 bool Contains(const std::string& text, const std::string& fragment) {
   return text.find(fragment) != std::string::npos;
+}
+
+TEST(Programs, EachKindOfErrorHasItsExitCode) {
+  // Only a failed solve says the reconstruction produced nothing usable; a
+  // rendering or PNG failure in a program that does not solve is a failure
+  // outside the solve.
+  using program::RunProgram;
+  EXPECT_EQ(RunProgram("test", [] { return 0; }), program::kExitOk);
+  EXPECT_EQ(RunProgram("test", []() -> int { throw InvalidInputError("bad"); }), program::kExitInvalidInput);
+  EXPECT_EQ(RunProgram("test", []() -> int { throw IoError("x.off", "missing"); }), program::kExitFileSystem);
+  EXPECT_EQ(RunProgram("test", []() -> int { throw InsufficientMemoryError("big"); }), program::kExitInternal);
+  EXPECT_EQ(RunProgram("test", []() -> int { throw SolverError("folded"); }), program::kExitSolverFailed);
+  EXPECT_EQ(RunProgram("test", []() -> int { throw Error("PNG encoder failed"); }), program::kExitInternal);
 }
 
 TEST(CdspCheck, VersionNamesOpenBlas) {
