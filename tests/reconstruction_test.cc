@@ -545,8 +545,12 @@ TEST(Reconstruct, ReportsProgress) {
   options.progress = [&](const ProgressEvent& e) { (e.outer ? outer : lm)++; };
   const ReconstructionResult result = Reconstruct(sphere, {targets}, NoneFixed(sphere), options);
   EXPECT_EQ(outer, result.report.outer_iterations);
-  EXPECT_GE(lm, result.report.lm_iterations);
-  EXPECT_GE(result.report.rejected_lm_steps, 0);
+  // One event per LM iteration and one for each solve's start (a last
+  // solve whose σ fell is not an outer iteration of the result).
+  const int solves = static_cast<int>(result.report.lm_iterations_per_outer_iteration.size());
+  EXPECT_EQ(lm, result.report.lm_iterations + solves);
+  EXPECT_TRUE(solves == outer || solves == outer + 1) << solves << " solves, " << outer << " outer";
+  EXPECT_LE(result.report.rejected_lm_steps, result.report.lm_iterations);
   EXPECT_GT(result.report.linear_solver_seconds, 0);
   EXPECT_GT(result.report.peak_memory_mb, 0);
 }

@@ -541,25 +541,40 @@ TEST(AngleBarrier, ZeroAboveTheFloorRisingWithoutBoundBelow) {
   EXPECT_FALSE(walled.Evaluate(face, r, nullptr));
 }
 
-TEST(NumericTwins, SameResidualsAsTheAnalyticTerms) {
+TEST(NumericTwins, ResidualsAreTheFormulasComputedIndependently) {
+  // The twins differentiate the analytic terms' own Evaluate, so equal
+  // values there prove nothing; the values are checked against the
+  // formulas evaluated another way: corner angles one by one, and κ from
+  // the curvature field of the whole mesh.
   double a[3] = {0.1, 0.2, 0}, b[3] = {1, 0.1, 0.2}, c[3] = {0.2, 1.1, -0.1};
   const double* face[] = {a, b, c};
+  const Eigen::Vector3d p[3] = {Eigen::Vector3d(a), Eigen::Vector3d(b), Eigen::Vector3d(c)};
   double analytic[3], numeric[3];
   ConformalCostFunction({1, 1, 1}, 0.5).Evaluate(face, analytic, nullptr);
   NumericConformalCostFunction({1, 1, 1}, 0.5)->Evaluate(face, numeric, nullptr);
-  for (int k = 0; k < 3; ++k) EXPECT_EQ(analytic[k], numeric[k]);
+  for (int k = 0; k < 3; ++k) {
+    const double angle = CornerAngle(p[k], p[(k + 1) % 3], p[(k + 2) % 3]);
+    EXPECT_NEAR(analytic[k], 0.5 * (1 - angle), 1e-14) << k;  // w (α_ref − α')
+    EXPECT_EQ(numeric[k], analytic[k]);
+  }
   AngleBarrierCostFunction({1, 1, 1}, 0.5).Evaluate(face, analytic, nullptr);
-  NumericAngleBarrierCostFunction({1, 1, 1}, 0.5)->Evaluate(face, numeric, nullptr);
-  for (int k = 0; k < 3; ++k) EXPECT_EQ(analytic[k], numeric[k]);
+  for (int k = 0; k < 3; ++k) {
+    const double t = std::sin(CornerAngle(p[k], p[(k + 1) % 3], p[(k + 2) % 3])) / std::sin(1.0);
+    EXPECT_NEAR(analytic[k], t < 1 ? 0.5 * (1 - t) * (1 - t) / t : 0, 1e-14) << k;  // w ψ(t)
+  }
   EXPECT_GT(analytic[0] + analytic[1] + analytic[2], 0);  // 1 rad floors: active here
   Scene scene = MakeScene(Torus(3, 1, 20, 10).mesh, 0.05, 10);
   auto regions = std::make_shared<const RegionSet>(BuildRegions(scene.mesh, *scene.topology, 0));
+  const CurvatureField field = ComputeCurvatureField(scene.mesh, *scene.topology, *regions);
   const std::vector<double*> blocks = CurvatureParameterBlocks(*regions, 7, scene.mesh.positions.data());
-  CurvatureCostFunction(scene.topology, regions, 7, 1, 0, kTargetK1 | kTargetK2, 1).Evaluate(blocks.data(), analytic, nullptr);
-  NumericCurvatureCostFunction(scene.topology, regions, 7, 1, 0, kTargetK1 | kTargetK2, 1)
+  CurvatureCostFunction(scene.topology, regions, 7, 1, 0, kTargetK1 | kTargetK2, 2).Evaluate(blocks.data(), analytic, nullptr);
+  NumericCurvatureCostFunction(scene.topology, regions, 7, 1, 0, kTargetK1 | kTargetK2, 2)
       ->Evaluate(blocks.data(), numeric, nullptr);
-  EXPECT_EQ(analytic[0], numeric[0]);
-  EXPECT_EQ(analytic[1], numeric[1]);
+  const double scale = std::abs(field.k1[7]) + std::abs(field.k2[7]);
+  EXPECT_NEAR(analytic[0], 2 * (1 - field.k1[7]), 1e-12 * scale);  // w (κ̂1 − κ'1)
+  EXPECT_NEAR(analytic[1], 2 * (0 - field.k2[7]), 1e-12 * scale);
+  EXPECT_EQ(numeric[0], analytic[0]);
+  EXPECT_EQ(numeric[1], analytic[1]);
 }
 
 // A small reconstruction: pull a torus patch toward κ × 0.8 with conformal
