@@ -60,7 +60,8 @@ DEFINE_double(max, std::numeric_limits<double>::infinity(), "clamp: upper bound 
 DEFINE_double(lambda, 0.5, "enhance: gain λ of the dominant curvature.");
 DEFINE_double(coarse_scale, 4, "cross_scale: the coarse scale, in average one-ring radii.");
 DEFINE_double(spatial_sigma, 2, "bilateral: spatial Gaussian width, in average one-ring radii.");
-DEFINE_double(range_sigma, 0, "bilateral: curvature Gaussian width (0: the median |κ|).");
+DEFINE_double(range_sigma, 0,
+              "bilateral: curvature Gaussian width (0: the median |H| of the targets, H the mean curvature).");
 DEFINE_int32(filter_iterations, 10, "bilateral, laplacian: smoothing steps.");
 DEFINE_double(scale, 0, "Scale of the targets, in average one-ring radii (0: smallest).");
 DEFINE_string(region_center, "", "Edit only within --region_radius of this point x,y,z.");

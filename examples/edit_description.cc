@@ -42,6 +42,10 @@ void ApplyEdit(const EditDescription& edit, const Analysis& a, TargetField& targ
       if (targets.mask[v] != 0) magnitudes.push_back(std::abs(0.5 * (targets.k1[v] + targets.k2[v])));
     BilateralOptions bilateral;
     bilateral.spatial_sigma = edit.spatial_sigma * a.one_ring;
+    if (!(edit.range_sigma >= 0) || !std::isfinite(edit.range_sigma))
+      throw InvalidInputError(
+          "bilateral filter: the range width must be a finite number, not negative "
+          "(0: the median of the mean curvature's magnitude)");
     bilateral.range_sigma = edit.range_sigma > 0 ? edit.range_sigma : Percentile(magnitudes, 50);
     bilateral.iterations = edit.iterations;
     BilateralFilter(targets, a.mesh, BuildRegions(a.mesh, a.topology, 2 * bilateral.spatial_sigma), bilateral, scope);
