@@ -13,15 +13,18 @@ FoldGuard::FoldGuard(const std::array<int, 3>& apex_blocks, const std::array<dou
   for (int j = 0; j < 3; ++j) cos_limits_[j] = std::cos(limits[j]);
 }
 
-bool FaceFolds(const Eigen::Vector3d corner[3], const Eigen::Vector3d* const apex[3],
+bool FaceFolds(const double* const corner_positions[3], const double* const apex_positions[3],
                const std::array<double, 3>& cos_limits) {
+  using Point = Eigen::Map<const Eigen::Vector3d>;
+  const Point corner[3] = {Point(corner_positions[0]), Point(corner_positions[1]),
+                           Point(corner_positions[2])};
   const Eigen::Vector3d normal = (corner[1] - corner[0]).cross(corner[2] - corner[0]);
   int neighbours = 0, against = 0;
   for (int j = 0; j < 3; ++j) {
-    if (apex[j] == nullptr) continue;
+    if (apex_positions[j] == nullptr) continue;
     // The face across edge (j, j + 1) runs it the other way: (j + 1, j, apex).
-    const Eigen::Vector3d& from = corner[(j + 1) % 3];
-    const Eigen::Vector3d other = (corner[j] - from).cross(*apex[j] - from);
+    const Eigen::Vector3d from = corner[(j + 1) % 3];
+    const Eigen::Vector3d other = (corner[j] - from).cross(Point(apex_positions[j]) - from);
     ++neighbours;
     // Written so that a NaN position also counts against.
     against += !(normal.dot(other) >= cos_limits[j] * normal.norm() * other.norm());
@@ -30,17 +33,9 @@ bool FaceFolds(const Eigen::Vector3d corner[3], const Eigen::Vector3d* const ape
 }
 
 bool FoldGuard::Evaluate(double const* const* parameters, double* residuals, double** jacobians) const {
-  const Eigen::Vector3d corner[3] = {Eigen::Map<const Eigen::Vector3d>(parameters[0]),
-                                     Eigen::Map<const Eigen::Vector3d>(parameters[1]),
-                                     Eigen::Map<const Eigen::Vector3d>(parameters[2])};
-  Eigen::Vector3d apexes[3];
-  const Eigen::Vector3d* apex[3] = {nullptr, nullptr, nullptr};
-  for (int j = 0; j < 3; ++j) {
-    if (apex_blocks_[j] < 0) continue;
-    apexes[j] = Eigen::Map<const Eigen::Vector3d>(parameters[apex_blocks_[j]]);
-    apex[j] = &apexes[j];
-  }
-  if (FaceFolds(corner, apex, cos_limits_)) {
+  const double* apex[3];
+  for (int j = 0; j < 3; ++j) apex[j] = apex_blocks_[j] < 0 ? nullptr : parameters[apex_blocks_[j]];
+  if (FaceFolds(parameters, apex, cos_limits_)) {
     if (refusals_) ++*refusals_;
     return false;
   }
@@ -65,17 +60,13 @@ MeshFoldGuard::MeshFoldGuard(const std::vector<Face>& faces, const double* posit
 
 void MeshFoldGuard::PrepareForEvaluation(bool /*evaluate_jacobians*/, bool new_evaluation_point) {
   if (!new_evaluation_point) return;
-  auto point = [&](int v) { return Eigen::Map<const Eigen::Vector3d>(positions_ + 3 * v); };
   folded_ = false;
   for (const PreparedFace& face : faces_) {
-    const Eigen::Vector3d corner[3] = {point(face.corners[0]), point(face.corners[1]),
-                                       point(face.corners[2])};
-    Eigen::Vector3d apexes[3];
-    const Eigen::Vector3d* apex[3] = {nullptr, nullptr, nullptr};
+    const double* corner[3];
+    const double* apex[3];
     for (int j = 0; j < 3; ++j) {
-      if (face.apex[j] < 0) continue;
-      apexes[j] = point(face.apex[j]);
-      apex[j] = &apexes[j];
+      corner[j] = positions_ + 3 * face.corners[j];
+      apex[j] = face.apex[j] < 0 ? nullptr : positions_ + 3 * face.apex[j];
     }
     if (FaceFolds(corner, apex, face.cos_limits)) {
       folded_ = true;

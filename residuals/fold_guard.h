@@ -49,11 +49,12 @@ class FoldGuard : public ceres::CostFunction {
   std::shared_ptr<std::atomic<int>> refusals_;
 };
 
-/// FoldGuard's test: true when the face `corner` has collapsed, or its
-/// normal is further than `cos_limits[j]` (cosines) from the normal of the
-/// face across edge j (corner j to j + 1, apex `apex[j]`, null on the
-/// boundary) for more than half of its neighbours. A NaN counts as a fold.
-bool FaceFolds(const Eigen::Vector3d corner[3], const Eigen::Vector3d* const apex[3],
+/// FoldGuard's test: true when the face with corners `corner` (x, y, z
+/// each) has collapsed, or its normal is further than `cos_limits[j]`
+/// (cosines) from the normal of the face across edge j (corner j to j + 1,
+/// apex `apex[j]`, null on the boundary) for more than half of its
+/// neighbours. A NaN counts as a fold.
+bool FaceFolds(const double* const corner[3], const double* const apex[3],
                const std::array<double, 3>& cos_limits);
 
 /// The FoldGuard of every face of a mesh at once, as a problem's evaluation
