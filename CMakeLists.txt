@@ -22,15 +22,20 @@ include(CdspDependencies)
 include(CdspHelpers)
 include(CdspTestData)
 
+# Modules, each depending only on those above it (docs/architecture.md).
+add_subdirectory(core)
 add_subdirectory(curvature)
 add_subdirectory(io)
+add_subdirectory(render)
+add_subdirectory(openmesh)
 add_subdirectory(residuals)
 add_subdirectory(solver)
 
 # Umbrella target: everything the library offers.
 add_library(cdsp INTERFACE)
 add_library(cdsp::cdsp ALIAS cdsp)
-target_link_libraries(cdsp INTERFACE cdsp::curvature cdsp::io cdsp::residuals cdsp::solver)
+target_link_libraries(cdsp INTERFACE
+  cdsp::core cdsp::curvature cdsp::io cdsp::render cdsp::openmesh cdsp::residuals cdsp::solver)
 install(TARGETS cdsp EXPORT cdspTargets)
 
 if(CDSP_BUILD_EXAMPLES)

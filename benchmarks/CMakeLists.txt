@@ -25,7 +25,7 @@ if(TARGET cdsp_solver_flags)
   find_package(nlohmann_json 3 REQUIRED)
   add_executable(cdsp_bench cdsp_bench.cc)
   target_link_libraries(cdsp_bench PRIVATE
-    cdsp_solver_flags CHOLMOD::CHOLMOD glog::glog nlohmann_json::nlohmann_json cdsp_warnings)
+    cdsp_solver_flags cdsp::openmesh CHOLMOD::CHOLMOD glog::glog nlohmann_json::nlohmann_json cdsp_warnings)
   target_compile_definitions(cdsp_bench PRIVATE
     CDSP_CGAL_MESH_DIR="${CDSP_CGAL_MESH_DIR}")
   cdsp_openmesh_sources(cdsp_bench.cc)

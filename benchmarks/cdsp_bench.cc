@@ -31,17 +31,17 @@
 #include <string>
 #include <vector>
 
-#include "curvature/curvature_edits.h"
-#include "curvature/curvature_field.h"
-#include "curvature/mesh_topology.h"
-#include "curvature/procedural_shapes.h"
-#include "curvature/regions.h"
-#include "io/curvature_plots.h"
-#include "io/file_access.h"
-#include "io/mesh_io.h"
-#include "io/openmesh_conversion.h"
+#include "cdsp/curvature/curvature_edits.h"
+#include "cdsp/curvature/curvature_field.h"
+#include "cdsp/core/mesh_topology.h"
+#include "cdsp/core/procedural_shapes.h"
+#include "cdsp/curvature/regions.h"
+#include "cdsp/render/curvature_plots.h"
+#include "cdsp/io/file_access.h"
+#include "cdsp/io/mesh_io.h"
+#include "cdsp/openmesh/openmesh_conversion.h"
 #include "examples/solver_flags.h"
-#include "solver/reconstruction.h"
+#include "cdsp/solver/reconstruction.h"
 
 DEFINE_string(case, "suite",
               "What to run: demo (the README's command), scaling (icospheres), suite (everything), "

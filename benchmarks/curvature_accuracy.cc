@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "curvature/curvature_field.h"
-#include "curvature/procedural_shapes.h"
+#include "cdsp/curvature/curvature_field.h"
+#include "cdsp/core/procedural_shapes.h"
 
 namespace cdsp {
 namespace {

@@ -9,11 +9,11 @@
 
 #include <string>
 
-#include "curvature/curvature_field.h"
-#include "curvature/curvature_tensor.h"
-#include "curvature/mesh_topology.h"
-#include "curvature/regions.h"
-#include "io/mesh_io.h"
+#include "cdsp/curvature/curvature_field.h"
+#include "cdsp/curvature/curvature_tensor.h"
+#include "cdsp/core/mesh_topology.h"
+#include "cdsp/curvature/regions.h"
+#include "cdsp/io/mesh_io.h"
 
 namespace cdsp {
 namespace {

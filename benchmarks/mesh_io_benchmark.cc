@@ -8,9 +8,9 @@
 #include <OpenMesh/Core/IO/MeshIO.hh>
 #include <string>
 
-#include "io/mesh_io.h"
-#include "io/mesh_validation.h"
-#include "io/openmesh_conversion.h"
+#include "cdsp/io/mesh_io.h"
+#include "cdsp/io/mesh_validation.h"
+#include "cdsp/openmesh/openmesh_conversion.h"
 
 namespace cdsp {
 namespace {

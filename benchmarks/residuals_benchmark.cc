@@ -11,12 +11,12 @@
 #include <memory>
 #include <string>
 
-#include "curvature/curvature_edits.h"
-#include "io/mesh_io.h"
-#include "residuals/conformal_cost_function.h"
-#include "residuals/curvature_cost_function.h"
-#include "residuals/displacement_cost_function.h"
-#include "residuals/isometric_cost_function.h"
+#include "cdsp/curvature/curvature_edits.h"
+#include "cdsp/io/mesh_io.h"
+#include "cdsp/residuals/conformal_cost_function.h"
+#include "cdsp/residuals/curvature_cost_function.h"
+#include "cdsp/residuals/displacement_cost_function.h"
+#include "cdsp/residuals/isometric_cost_function.h"
 
 namespace cdsp {
 namespace {

@@ -8,16 +8,21 @@ target_compile_options(cdsp_warnings INTERFACE
 # cdsp_add_module(NAME SOURCES ... [HEADERS ...] [DEPENDS ...])
 # A static library libcdsp_NAME (target cdsp_NAME_library, alias
 # cdsp::NAME; programs may carry the plain names), exported and installed
-# with its headers under include/cdsp/NAME.
+# with its headers under include/cdsp/NAME. Its headers are included as
+# "cdsp/NAME/header.h" both here and once installed: the build tree's
+# include/cdsp/NAME is a link to the module's folder.
 function(cdsp_add_module name)
   cmake_parse_arguments(ARG "" "" "SOURCES;HEADERS;DEPENDS" ${ARGN})
   set(target cdsp_${name}_library)
   add_library(${target} ${ARG_SOURCES} ${ARG_HEADERS})
   add_library(cdsp::${name} ALIAS ${target})
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME cdsp_${name})
+  set(include_root ${PROJECT_BINARY_DIR}/include)
+  file(MAKE_DIRECTORY ${include_root}/cdsp)
+  file(CREATE_LINK ${CMAKE_CURRENT_SOURCE_DIR} ${include_root}/cdsp/${name} SYMBOLIC)
   target_include_directories(${target} PUBLIC
-    $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}>
-    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}/cdsp>)
+    $<BUILD_INTERFACE:${include_root}>
+    $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
   target_link_libraries(${target} PUBLIC ${ARG_DEPENDS}
     PRIVATE $<BUILD_INTERFACE:cdsp_warnings>)
   install(TARGETS ${target} EXPORT cdspTargets

@@ -1,4 +1,4 @@
-#include "curvature/curvature_edits.h"
+#include "cdsp/curvature/curvature_edits.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,8 +6,8 @@
 #include <string>
 #include <utility>
 
-#include "curvature/errors.h"
-#include "curvature/mesh_topology.h"
+#include "cdsp/core/errors.h"
+#include "cdsp/core/mesh_topology.h"
 
 namespace cdsp {
 namespace {

@@ -5,9 +5,9 @@
 #include <cstdint>
 #include <vector>
 
-#include "curvature/curvature_field.h"
-#include "curvature/mesh.h"
-#include "curvature/regions.h"
+#include "cdsp/curvature/curvature_field.h"
+#include "cdsp/core/mesh.h"
+#include "cdsp/curvature/regions.h"
 
 namespace cdsp {
 

@@ -1,11 +1,11 @@
-#include "curvature/curvature_field.h"
+#include "cdsp/curvature/curvature_field.h"
 
 #include <Eigen/Geometry>
 #include <string>
 
-#include "curvature/curvature_tensor.h"
-#include "curvature/discrete_geometry.h"
-#include "curvature/errors.h"
+#include "cdsp/curvature/curvature_tensor.h"
+#include "cdsp/core/discrete_geometry.h"
+#include "cdsp/core/errors.h"
 
 namespace cdsp {
 

@@ -4,10 +4,10 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "curvature/curvature_tensor.h"
-#include "curvature/mesh.h"
-#include "curvature/mesh_topology.h"
-#include "curvature/regions.h"
+#include "cdsp/curvature/curvature_tensor.h"
+#include "cdsp/core/mesh.h"
+#include "cdsp/core/mesh_topology.h"
+#include "cdsp/curvature/regions.h"
 
 namespace cdsp {
 

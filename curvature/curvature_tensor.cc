@@ -1,11 +1,11 @@
-#include "curvature/curvature_tensor.h"
+#include "cdsp/curvature/curvature_tensor.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 
-#include "curvature/discrete_geometry.h"
+#include "cdsp/core/discrete_geometry.h"
 
 namespace cdsp {
 

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "curvature/discrete_geometry.h"
-#include "curvature/mesh_topology.h"
-#include "curvature/regions.h"
+#include "cdsp/core/discrete_geometry.h"
+#include "cdsp/core/mesh_topology.h"
+#include "cdsp/curvature/regions.h"
 
 namespace cdsp {
 

@@ -1,4 +1,4 @@
-#include "curvature/regions.h"
+#include "cdsp/curvature/regions.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,7 +6,7 @@
 #include <mutex>
 #include <thread>
 
-#include "curvature/errors.h"
+#include "cdsp/core/errors.h"
 
 namespace cdsp {
 

@@ -4,8 +4,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "curvature/mesh.h"
-#include "curvature/mesh_topology.h"
+#include "cdsp/core/mesh.h"
+#include "cdsp/core/mesh_topology.h"
 
 namespace cdsp {
 

@@ -1,8 +1,8 @@
-#include "curvature/score.h"
+#include "cdsp/curvature/score.h"
 
 #include <string>
 
-#include "curvature/errors.h"
+#include "cdsp/core/errors.h"
 
 namespace cdsp {
 

@@ -3,8 +3,8 @@
 
 #include <vector>
 
-#include "curvature/curvature_edits.h"
-#include "curvature/curvature_field.h"
+#include "cdsp/curvature/curvature_edits.h"
+#include "cdsp/curvature/curvature_field.h"
 
 namespace cdsp {
 

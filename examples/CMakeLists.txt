@@ -9,7 +9,7 @@ add_library(cdsp_program_support STATIC program_support.cc program_support.h)
 target_include_directories(cdsp_program_support PUBLIC ${PROJECT_SOURCE_DIR})
 # cdsp::blas first, so that its BLAS serves every symbol it defines.
 target_link_libraries(cdsp_program_support
-  PUBLIC cdsp::blas cdsp::io cdsp_symbol_probe gflags
+  PUBLIC cdsp::blas cdsp::curvature cdsp::io cdsp_symbol_probe gflags
   PRIVATE cdsp_warnings)
 target_compile_definitions(cdsp_program_support
   PRIVATE CDSP_VERSION="${PROJECT_VERSION}")
@@ -22,13 +22,6 @@ target_link_libraries(cdsp_solver_flags PUBLIC cdsp_program_support cdsp::solver
 add_library(cdsp_edit_description STATIC edit_description.cc edit_description.h)
 target_include_directories(cdsp_edit_description PUBLIC ${PROJECT_SOURCE_DIR})
 target_link_libraries(cdsp_edit_description PUBLIC cdsp::curvature cdsp::io PRIVATE cdsp_warnings)
-
-# Noise, the position-domain smoothers and error measures of the denoising
-# comparison (the paper's Figure 8).
-add_library(cdsp_denoising_comparison STATIC denoising_comparison.cc denoising_comparison.h)
-cdsp_openmesh_sources(denoising_comparison.cc)
-target_include_directories(cdsp_denoising_comparison PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cdsp_denoising_comparison PUBLIC cdsp::curvature cdsp::io PRIVATE cdsp_warnings)
 
 find_package(nlohmann_json 3 QUIET)
 if(NOT nlohmann_json_FOUND)
@@ -44,8 +37,10 @@ endfunction()
 
 cdsp_add_program(cdsp_check)
 cdsp_add_program(cdsp_curvature)
+target_link_libraries(cdsp_curvature PRIVATE cdsp::render)
 cdsp_add_program(cdsp_edit)
-target_link_libraries(cdsp_edit PRIVATE cdsp_solver_flags cdsp_edit_description nlohmann_json::nlohmann_json)
+target_link_libraries(cdsp_edit PRIVATE
+  cdsp_solver_flags cdsp_edit_description cdsp::render nlohmann_json::nlohmann_json)
 
 # cdsp's energy in a Ceres problem of the program's own (the embedding API,
 # solver/shape_energy.h); the package test builds it against the installed
@@ -57,6 +52,7 @@ target_link_libraries(embed_in_problem PRIVATE cdsp::blas cdsp::io cdsp::solver 
 # The paper's experiments (docs/reproduction.md).
 cdsp_add_program(cdsp_reproduce)
 cdsp_openmesh_sources(cdsp_reproduce.cc)
-target_link_libraries(cdsp_reproduce PRIVATE cdsp_edit_description cdsp_denoising_comparison cdsp_solver_flags)
+target_link_libraries(cdsp_reproduce PRIVATE
+  cdsp_edit_description cdsp_solver_flags cdsp::openmesh cdsp::render)
 target_compile_definitions(cdsp_reproduce PRIVATE
   CDSP_CGAL_MESH_DIR="${CDSP_CGAL_MESH_DIR}")

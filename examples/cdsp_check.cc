@@ -11,10 +11,10 @@
 #include <string>
 
 #include "examples/program_support.h"
-#include "io/io_errors.h"
-#include "io/mesh_io.h"
-#include "io/mesh_statistics.h"
-#include "io/mesh_validation.h"
+#include "cdsp/io/io_errors.h"
+#include "cdsp/io/mesh_io.h"
+#include "cdsp/io/mesh_statistics.h"
+#include "cdsp/io/mesh_validation.h"
 
 DEFINE_string(input, "", "Mesh to check (.obj, .off, .ply, .stl).");
 DEFINE_bool(triangulate, false,

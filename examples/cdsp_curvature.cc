@@ -19,16 +19,16 @@
 #include <cstdio>
 #include <string>
 
-#include "curvature/curvature_field.h"
-#include "curvature/errors.h"
-#include "curvature/mesh_topology.h"
-#include "curvature/regions.h"
+#include "cdsp/curvature/curvature_field.h"
+#include "cdsp/core/errors.h"
+#include "cdsp/core/mesh_topology.h"
+#include "cdsp/curvature/regions.h"
 #include "examples/program_support.h"
-#include "io/curvature_plots.h"
-#include "io/file_access.h"
-#include "io/image.h"
-#include "io/mesh_io.h"
-#include "io/mesh_render.h"
+#include "cdsp/render/curvature_plots.h"
+#include "cdsp/io/file_access.h"
+#include "cdsp/render/image.h"
+#include "cdsp/io/mesh_io.h"
+#include "cdsp/render/mesh_render.h"
 
 DEFINE_string(input, "", "Mesh to analyse (.obj, .off, .ply, .stl).");
 DEFINE_double(scale, 0,

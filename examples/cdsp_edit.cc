@@ -24,23 +24,23 @@
 #include <sstream>
 #include <string>
 
-#include "curvature/curvature_edits.h"
-#include "curvature/curvature_field.h"
-#include "curvature/errors.h"
-#include "curvature/mesh_topology.h"
-#include "curvature/regions.h"
+#include "cdsp/curvature/curvature_edits.h"
+#include "cdsp/curvature/curvature_field.h"
+#include "cdsp/core/errors.h"
+#include "cdsp/core/mesh_topology.h"
+#include "cdsp/curvature/regions.h"
 #include "examples/edit_description.h"
 #include "examples/program_support.h"
 #include "examples/solver_flags.h"
-#include "io/curvature_plots.h"
-#include "io/edit_figure.h"
-#include "io/file_access.h"
-#include "io/image.h"
-#include "io/io_errors.h"
-#include "io/json_writer.h"
-#include "io/mesh_io.h"
-#include "io/mesh_render.h"
-#include "solver/reconstruction.h"
+#include "cdsp/render/curvature_plots.h"
+#include "cdsp/render/edit_figure.h"
+#include "cdsp/io/file_access.h"
+#include "cdsp/render/image.h"
+#include "cdsp/io/io_errors.h"
+#include "cdsp/io/json_writer.h"
+#include "cdsp/io/mesh_io.h"
+#include "cdsp/render/mesh_render.h"
+#include "cdsp/solver/reconstruction.h"
 
 DEFINE_string(input, "", "Mesh to edit (.obj, .off, .ply, .stl).");
 DEFINE_string(output, "", "Where to write the result (format by extension; not the input).");

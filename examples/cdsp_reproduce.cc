@@ -27,25 +27,25 @@
 #include <utility>
 #include <vector>
 
-#include "curvature/curvature_field.h"
-#include "curvature/procedural_shapes.h"
-#include "curvature/mesh_topology.h"
-#include "curvature/regions.h"
-#include "examples/denoising_comparison.h"
+#include "cdsp/curvature/curvature_field.h"
+#include "cdsp/core/procedural_shapes.h"
+#include "cdsp/core/mesh_topology.h"
+#include "cdsp/curvature/regions.h"
+#include "cdsp/openmesh/denoising_comparison.h"
 #include "examples/edit_description.h"
 #include "examples/program_support.h"
 #include "examples/solver_flags.h"
-#include "io/curvature_plots.h"
-#include "io/edit_figure.h"
-#include "io/file_access.h"
-#include "io/image.h"
-#include "io/io_errors.h"
-#include "io/json_writer.h"
-#include "io/mesh_io.h"
-#include "io/openmesh_conversion.h"
-#include "io/mesh_render.h"
-#include "io/mesh_statistics.h"
-#include "solver/reconstruction.h"
+#include "cdsp/render/curvature_plots.h"
+#include "cdsp/render/edit_figure.h"
+#include "cdsp/io/file_access.h"
+#include "cdsp/render/image.h"
+#include "cdsp/io/io_errors.h"
+#include "cdsp/io/json_writer.h"
+#include "cdsp/io/mesh_io.h"
+#include "cdsp/openmesh/openmesh_conversion.h"
+#include "cdsp/render/mesh_render.h"
+#include "cdsp/io/mesh_statistics.h"
+#include "cdsp/solver/reconstruction.h"
 
 DEFINE_string(out, "", "Folder for the results (must exist).");
 DEFINE_string(only, "", "Run only these experiments (comma-separated names; see --list).");
@@ -368,7 +368,7 @@ struct Outcome {
   std::vector<double> sigma_per_scale;  // NaN where the targets equal the original
   // Denoising: each method's error against the clean mesh, distances in
   // mean edge lengths.
-  std::vector<std::pair<std::string, program::ShapeError>> errors;
+  std::vector<std::pair<std::string, ShapeError>> errors;
 };
 
 // The flags' solver options with the experiment's own settings.
@@ -392,7 +392,7 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
   Mesh mesh = original;
   if (x.noise > 0) {
     const CurvatureField clean = ComputeCurvatureField(original, topology, BuildRegions(original, topology, 0));
-    mesh = program::AddNormalNoise(original, clean.normal, x.noise * statistics.edge_length_mean, 1);
+    mesh = AddNormalNoise(original, clean.normal, x.noise * statistics.edge_length_mean, 1);
   }
   ReconstructionOptions options = ExperimentOptions(x);
   const PrincipalRule rule = options.principal_rule;
@@ -429,13 +429,13 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
   Outcome o;
   Mesh laplacian, taubin;
   if (x.noise > 0) {
-    laplacian = program::OpenMeshLaplaceSmoothing(mesh, 10);
-    taubin = program::TaubinSmoothing(mesh, topology, 10);
+    laplacian = OpenMeshLaplaceSmoothing(mesh, 10);
+    taubin = TaubinSmoothing(mesh, topology, 10);
     for (const auto& [method, shape] : {std::pair<const char*, const Mesh*>{"noisy", &mesh},
                                         {"bilateral", &result.mesh},
                                         {"laplacian", &laplacian},
                                         {"taubin", &taubin}}) {
-      program::ShapeError error = program::CompareToReference(*shape, original);
+      ShapeError error = CompareToReference(*shape, original);
       error.rms_distance /= statistics.edge_length_mean;
       o.errors.emplace_back(method, error);
     }

@@ -2,10 +2,10 @@
 
 #include <cmath>
 
-#include "curvature/curvature_field.h"
-#include "curvature/errors.h"
-#include "curvature/regions.h"
-#include "io/curvature_plots.h"
+#include "cdsp/curvature/curvature_field.h"
+#include "cdsp/core/errors.h"
+#include "cdsp/curvature/regions.h"
+#include "cdsp/render/curvature_plots.h"
 
 namespace cdsp::program {
 

@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "curvature/curvature_edits.h"
-#include "curvature/mesh.h"
-#include "curvature/mesh_topology.h"
+#include "cdsp/curvature/curvature_edits.h"
+#include "cdsp/core/mesh.h"
+#include "cdsp/core/mesh_topology.h"
 
 namespace cdsp::program {
 

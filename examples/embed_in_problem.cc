@@ -14,10 +14,10 @@
 #include <cstdio>
 #include <vector>
 
-#include "io/io_errors.h"
-#include "io/mesh_io.h"
-#include "io/mesh_statistics.h"
-#include "solver/shape_energy.h"
+#include <cdsp/io/io_errors.h>
+#include <cdsp/io/mesh_io.h>
+#include <cdsp/io/mesh_statistics.h>
+#include <cdsp/solver/shape_energy.h>
 
 namespace {
 

@@ -15,8 +15,8 @@
 #include <new>
 #include <thread>
 
-#include "curvature/errors.h"
-#include "io/io_errors.h"
+#include "cdsp/core/errors.h"
+#include "cdsp/io/io_errors.h"
 
 namespace cdsp::program {
 

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "curvature/curvature_tensor.h"
+#include "cdsp/curvature/curvature_tensor.h"
 #include "examples/symbol_probe.h"
-#include "io/file_access.h"
+#include "cdsp/io/file_access.h"
 
 namespace cdsp::program {
 

@@ -7,7 +7,7 @@
 #include <string>
 #include <utility>
 
-#include "curvature/errors.h"
+#include "cdsp/core/errors.h"
 #include "examples/program_support.h"
 
 namespace {

@@ -3,7 +3,7 @@
 
 #include <gflags/gflags_declare.h>
 
-#include "solver/reconstruction.h"
+#include "cdsp/solver/reconstruction.h"
 
 // The reconstruction's flags, shared by the programs that solve: the energy
 // (--metric, --principal_rule, --curvature_weight, --metric_weight, --displacement_weight,

@@ -4,11 +4,11 @@
 #include <cstdio>
 #include <string>
 
-#include "curvature/errors.h"
-#include "curvature/mesh.h"
-#include "curvature/procedural_shapes.h"
-#include "io/file_access.h"
-#include "io/mesh_io.h"
+#include "cdsp/core/errors.h"
+#include "cdsp/core/mesh.h"
+#include "cdsp/core/procedural_shapes.h"
+#include "cdsp/io/file_access.h"
+#include "cdsp/io/mesh_io.h"
 
 int main(int argc, char** argv) {
   if (argc != 2) {

@@ -9,8 +9,8 @@
 #include <string>
 #include <string_view>
 
-#include "curvature/errors.h"
-#include "io/mesh_io.h"
+#include "cdsp/core/errors.h"
+#include "cdsp/io/mesh_io.h"
 
 namespace {
 

@@ -8,13 +8,13 @@
 #include <string_view>
 #include <vector>
 
-#include "curvature/curvature_edits.h"
-#include "curvature/curvature_field.h"
-#include "curvature/errors.h"
-#include "curvature/mesh_topology.h"
-#include "curvature/regions.h"
-#include "io/mesh_io.h"
-#include "solver/reconstruction.h"
+#include "cdsp/curvature/curvature_edits.h"
+#include "cdsp/curvature/curvature_field.h"
+#include "cdsp/core/errors.h"
+#include "cdsp/core/mesh_topology.h"
+#include "cdsp/curvature/regions.h"
+#include "cdsp/io/mesh_io.h"
+#include "cdsp/solver/reconstruction.h"
 
 namespace {
 constexpr int kMaxVertices = 300;

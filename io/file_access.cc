@@ -1,4 +1,4 @@
-#include "io/file_access.h"
+#include "cdsp/io/file_access.h"
 
 #include <fcntl.h>
 #include <sys/stat.h>
@@ -10,7 +10,7 @@
 #include <memory>
 #include <string>
 
-#include "io/io_errors.h"
+#include "cdsp/io/io_errors.h"
 
 namespace cdsp {
 namespace {

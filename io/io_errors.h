@@ -4,8 +4,8 @@
 #include <string>
 #include <vector>
 
-#include "curvature/errors.h"
-#include "io/mesh_validation.h"
+#include "cdsp/core/errors.h"
+#include "cdsp/io/mesh_validation.h"
 
 namespace cdsp {
 

@@ -1,9 +1,9 @@
-#include "io/json_writer.h"
+#include "cdsp/io/json_writer.h"
 
 #include <cmath>
 #include <cstdio>
 
-#include "io/mesh_formats.h"
+#include "cdsp/io/mesh_formats.h"
 
 namespace cdsp {
 

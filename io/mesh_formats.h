@@ -5,8 +5,8 @@
 #include <string_view>
 #include <vector>
 
-#include "curvature/mesh.h"
-#include "io/mesh_io.h"
+#include "cdsp/core/mesh.h"
+#include "cdsp/io/mesh_io.h"
 
 namespace cdsp::internal {
 

@@ -1,13 +1,13 @@
-#include "io/mesh_io.h"
+#include "cdsp/io/mesh_io.h"
 
 #include <algorithm>
 #include <cctype>
 #include <charconv>
 #include <string>
 
-#include "io/file_access.h"
-#include "io/io_errors.h"
-#include "io/mesh_formats.h"
+#include "cdsp/io/file_access.h"
+#include "cdsp/io/io_errors.h"
+#include "cdsp/io/mesh_formats.h"
 
 namespace cdsp {
 namespace {

@@ -7,7 +7,7 @@
 #include <string_view>
 #include <vector>
 
-#include "curvature/mesh.h"
+#include "cdsp/core/mesh.h"
 
 namespace cdsp {
 

@@ -1,4 +1,4 @@
-#include "io/mesh_statistics.h"
+#include "cdsp/io/mesh_statistics.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
@@ -6,8 +6,8 @@
 #include <limits>
 #include <vector>
 
-#include "curvature/edge_incidence.h"
-#include "io/disjoint_sets.h"
+#include "cdsp/core/edge_incidence.h"
+#include "cdsp/core/disjoint_sets.h"
 
 namespace cdsp {
 

@@ -3,7 +3,7 @@
 
 #include <Eigen/Core>
 
-#include "curvature/mesh.h"
+#include "cdsp/core/mesh.h"
 
 namespace cdsp {
 

@@ -1,12 +1,12 @@
-#include "io/mesh_validation.h"
+#include "cdsp/io/mesh_validation.h"
 
 #include <Eigen/Geometry>
 #include <algorithm>
 #include <cmath>
 #include <sstream>
 
-#include "curvature/edge_incidence.h"
-#include "io/disjoint_sets.h"
+#include "cdsp/core/edge_incidence.h"
+#include "cdsp/core/disjoint_sets.h"
 
 namespace cdsp {
 namespace {

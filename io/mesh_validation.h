@@ -4,7 +4,7 @@
 #include <string>
 #include <vector>
 
-#include "curvature/mesh.h"
+#include "cdsp/core/mesh.h"
 
 namespace cdsp {
 

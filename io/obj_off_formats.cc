@@ -3,9 +3,9 @@
 #include <cstdint>
 #include <string>
 
-#include "io/io_errors.h"
-#include "io/mesh_formats.h"
-#include "io/text_scanner.h"
+#include "cdsp/io/io_errors.h"
+#include "cdsp/io/mesh_formats.h"
+#include "cdsp/io/text_scanner.h"
 
 namespace cdsp::internal {
 namespace {

@@ -6,9 +6,9 @@
 #include <string>
 #include <vector>
 
-#include "io/io_errors.h"
-#include "io/mesh_formats.h"
-#include "io/text_scanner.h"
+#include "cdsp/io/io_errors.h"
+#include "cdsp/io/mesh_formats.h"
+#include "cdsp/io/text_scanner.h"
 
 namespace cdsp::internal {
 namespace {

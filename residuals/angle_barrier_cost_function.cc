@@ -1,9 +1,9 @@
-#include "residuals/angle_barrier_cost_function.h"
+#include "cdsp/residuals/angle_barrier_cost_function.h"
 
 #include <cmath>
 
-#include "residuals/corner_residuals.h"
-#include "residuals/numeric_twin.h"
+#include "cdsp/residuals/corner_residuals.h"
+#include "cdsp/residuals/numeric_twin.h"
 
 namespace cdsp {
 

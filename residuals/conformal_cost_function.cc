@@ -1,7 +1,7 @@
-#include "residuals/conformal_cost_function.h"
+#include "cdsp/residuals/conformal_cost_function.h"
 
-#include "residuals/corner_residuals.h"
-#include "residuals/numeric_twin.h"
+#include "cdsp/residuals/corner_residuals.h"
+#include "cdsp/residuals/numeric_twin.h"
 
 namespace cdsp {
 

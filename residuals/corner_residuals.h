@@ -3,7 +3,7 @@
 
 #include <Eigen/Core>
 
-#include "curvature/discrete_geometry.h"
+#include "cdsp/core/discrete_geometry.h"
 
 namespace cdsp::internal {
 

@@ -1,10 +1,10 @@
-#include "residuals/curvature_cost_function.h"
+#include "cdsp/residuals/curvature_cost_function.h"
 
 #include <algorithm>
 #include <cmath>
 
-#include "curvature/curvature_edits.h"
-#include "curvature/curvature_tensor.h"
+#include "cdsp/curvature/curvature_edits.h"
+#include "cdsp/curvature/curvature_tensor.h"
 
 namespace cdsp {
 namespace {

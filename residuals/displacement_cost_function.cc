@@ -1,8 +1,8 @@
-#include "residuals/displacement_cost_function.h"
+#include "cdsp/residuals/displacement_cost_function.h"
 
 #include <cmath>
 
-#include "residuals/numeric_twin.h"
+#include "cdsp/residuals/numeric_twin.h"
 
 namespace cdsp {
 

@@ -1,4 +1,4 @@
-#include "residuals/fold_guard.h"
+#include "cdsp/residuals/fold_guard.h"
 
 #include <Eigen/Geometry>
 #include <cmath>

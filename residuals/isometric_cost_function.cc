@@ -1,8 +1,8 @@
-#include "residuals/isometric_cost_function.h"
+#include "cdsp/residuals/isometric_cost_function.h"
 
 #include <Eigen/Core>
 
-#include "residuals/numeric_twin.h"
+#include "cdsp/residuals/numeric_twin.h"
 
 namespace cdsp {
 

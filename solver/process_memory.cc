@@ -1,4 +1,4 @@
-#include "solver/process_memory.h"
+#include "cdsp/solver/process_memory.h"
 
 #include <sys/resource.h>
 #include <unistd.h>

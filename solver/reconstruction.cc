@@ -1,4 +1,4 @@
-#include "solver/reconstruction.h"
+#include "cdsp/solver/reconstruction.h"
 
 #include <ceres/ceres.h>
 
@@ -11,10 +11,10 @@
 #include <memory>
 #include <thread>
 
-#include "curvature/discrete_geometry.h"
-#include "curvature/mesh_topology.h"
-#include "solver/process_memory.h"
-#include "solver/vertex_ordering.h"
+#include "cdsp/core/discrete_geometry.h"
+#include "cdsp/core/mesh_topology.h"
+#include "cdsp/solver/process_memory.h"
+#include "cdsp/solver/vertex_ordering.h"
 
 namespace cdsp {
 namespace {

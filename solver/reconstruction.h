@@ -5,10 +5,10 @@
 #include <string>
 #include <vector>
 
-#include "curvature/curvature_edits.h"
-#include "curvature/errors.h"
-#include "curvature/mesh.h"
-#include "solver/shape_energy.h"
+#include "cdsp/curvature/curvature_edits.h"
+#include "cdsp/core/errors.h"
+#include "cdsp/core/mesh.h"
+#include "cdsp/solver/shape_energy.h"
 
 namespace ceres {
 class Problem;

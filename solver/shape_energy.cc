@@ -1,4 +1,4 @@
-#include "solver/shape_energy.h"
+#include "cdsp/solver/shape_energy.h"
 
 #include <ceres/ceres.h>
 
@@ -9,13 +9,13 @@
 #include <limits>
 #include <string>
 
-#include "curvature/discrete_geometry.h"
-#include "residuals/angle_barrier_cost_function.h"
-#include "residuals/conformal_cost_function.h"
-#include "residuals/curvature_cost_function.h"
-#include "residuals/displacement_cost_function.h"
-#include "residuals/fold_guard.h"
-#include "residuals/isometric_cost_function.h"
+#include "cdsp/core/discrete_geometry.h"
+#include "cdsp/residuals/angle_barrier_cost_function.h"
+#include "cdsp/residuals/conformal_cost_function.h"
+#include "cdsp/residuals/curvature_cost_function.h"
+#include "cdsp/residuals/displacement_cost_function.h"
+#include "cdsp/residuals/fold_guard.h"
+#include "cdsp/residuals/isometric_cost_function.h"
 
 namespace cdsp {
 namespace {

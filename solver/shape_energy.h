@@ -12,14 +12,14 @@
 #include <memory>
 #include <vector>
 
-#include "curvature/curvature_edits.h"
-#include "curvature/curvature_field.h"
-#include "curvature/errors.h"
-#include "curvature/mesh.h"
-#include "curvature/mesh_topology.h"
-#include "residuals/fold_guard.h"
-#include "curvature/regions.h"
-#include "curvature/score.h"
+#include "cdsp/curvature/curvature_edits.h"
+#include "cdsp/curvature/curvature_field.h"
+#include "cdsp/core/errors.h"
+#include "cdsp/core/mesh.h"
+#include "cdsp/core/mesh_topology.h"
+#include "cdsp/residuals/fold_guard.h"
+#include "cdsp/curvature/regions.h"
+#include "cdsp/curvature/score.h"
 
 namespace cdsp {
 

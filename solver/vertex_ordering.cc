@@ -1,4 +1,4 @@
-#include "solver/vertex_ordering.h"
+#include "cdsp/solver/vertex_ordering.h"
 
 #include <cholmod.h>
 
@@ -6,7 +6,7 @@
 #include <numeric>
 #include <string>
 
-#include "curvature/errors.h"
+#include "cdsp/core/errors.h"
 
 namespace cdsp {
 

@@ -19,6 +19,7 @@ set(suites
   edit_figure_test.cc
   curvature_real_meshes_test.cc
   curvature_tensor_test.cc
+  denoising_comparison_test.cc
   discrete_geometry_test.cc
   edge_incidence_test.cc
   mesh_io_test.cc
@@ -32,14 +33,15 @@ set(suites
   shape_energy_test.cc
   topology_regions_test.cc)
 if(CDSP_BUILD_EXAMPLES)
-  list(APPEND suites denoising_comparison_test.cc programs_test.cc robustness_test.cc)
+  list(APPEND suites programs_test.cc robustness_test.cc)
 endif()
 add_executable(cdsp_tests ${suites})
-cdsp_openmesh_sources(real_meshes_test.cc mesh_statistics_test.cc curvature_real_meshes_test.cc)
+cdsp_openmesh_sources(real_meshes_test.cc mesh_statistics_test.cc curvature_real_meshes_test.cc
+  denoising_comparison_test.cc)
 target_link_libraries(cdsp_tests PRIVATE
   cdsp::cdsp cdsp_test_support GTest::gtest_main cdsp_warnings)
 if(CDSP_BUILD_EXAMPLES)
-  target_link_libraries(cdsp_tests PRIVATE cdsp_denoising_comparison cdsp_program_support)
+  target_link_libraries(cdsp_tests PRIVATE cdsp_program_support)
   target_compile_definitions(cdsp_tests PRIVATE
     CDSP_CHECK="$<TARGET_FILE:cdsp_check>"
     CDSP_CURVATURE="$<TARGET_FILE:cdsp_curvature>"
@@ -82,3 +84,26 @@ if(CDSP_BUILD_EXAMPLES)
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cdsp_reproduce_reduced.cmake)
   set_tests_properties(cdsp_reproduce_reduced PROPERTIES ENVIRONMENT "${CDSP_TEST_ENVIRONMENT}")
 endif()
+
+# A documentation page's first C++ block, compiled as the body of main (its
+# #include lines on top) and run in the libcgal-demo mesh folder: the docs'
+# examples cannot drift from the API.
+function(cdsp_doc_snippet name doc)
+  set_property(DIRECTORY APPEND PROPERTY CMAKE_CONFIGURE_DEPENDS ${doc})
+  file(READ ${doc} text)
+  if(NOT text MATCHES "```cpp\n([^`]*)```")
+    message(FATAL_ERROR "${doc} has no C++ block")
+  endif()
+  set(block "${CMAKE_MATCH_1}")
+  string(REGEX MATCHALL "#include [^\n]*" includes "${block}")
+  list(JOIN includes "\n" includes)
+  string(REGEX REPLACE "#include [^\n]*\n" "" body "${block}")
+  set(source ${CMAKE_CURRENT_BINARY_DIR}/doc_snippet_${name}.cc)
+  file(WRITE ${source}.new "${includes}\n\nint main() {\n${body}  return 0;\n}\n")
+  configure_file(${source}.new ${source} COPYONLY)
+  add_executable(doc_snippet_${name} ${source})
+  target_link_libraries(doc_snippet_${name} PRIVATE cdsp::cdsp cdsp_warnings)
+  add_test(NAME doc_snippet_${name} COMMAND doc_snippet_${name}
+    WORKING_DIRECTORY ${CDSP_CGAL_MESH_DIR})
+endfunction()
+cdsp_doc_snippet(curvature ${PROJECT_SOURCE_DIR}/docs/curvature.md)

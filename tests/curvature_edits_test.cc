@@ -1,13 +1,13 @@
-#include "curvature/curvature_edits.h"
+#include "cdsp/curvature/curvature_edits.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <limits>
 
-#include "curvature/errors.h"
-#include "curvature/procedural_shapes.h"
-#include "curvature/score.h"
+#include "cdsp/core/errors.h"
+#include "cdsp/core/procedural_shapes.h"
+#include "cdsp/curvature/score.h"
 
 namespace cdsp {
 namespace {

@@ -1,16 +1,16 @@
 // Plot helpers: colormap, percentiles, CSV, histogram, PNG and rendering.
-#include "io/curvature_plots.h"
+#include "cdsp/render/curvature_plots.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 #include <sstream>
 
-#include "curvature/curvature_field.h"
-#include "curvature/errors.h"
-#include "curvature/procedural_shapes.h"
-#include "io/image.h"
-#include "io/mesh_render.h"
+#include "cdsp/curvature/curvature_field.h"
+#include "cdsp/core/errors.h"
+#include "cdsp/core/procedural_shapes.h"
+#include "cdsp/render/image.h"
+#include "cdsp/render/mesh_render.h"
 
 namespace cdsp {
 namespace {

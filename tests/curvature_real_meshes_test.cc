@@ -7,15 +7,15 @@
 #include <algorithm>
 #include <cmath>
 
-#include "curvature/curvature_edits.h"
-#include "curvature/curvature_field.h"
-#include "curvature/curvature_tensor.h"
-#include "curvature/discrete_geometry.h"
-#include "curvature/score.h"
-#include "io/curvature_plots.h"
-#include "io/mesh_io.h"
-#include "io/mesh_statistics.h"
-#include "io/openmesh_conversion.h"
+#include "cdsp/curvature/curvature_edits.h"
+#include "cdsp/curvature/curvature_field.h"
+#include "cdsp/curvature/curvature_tensor.h"
+#include "cdsp/core/discrete_geometry.h"
+#include "cdsp/curvature/score.h"
+#include "cdsp/render/curvature_plots.h"
+#include "cdsp/io/mesh_io.h"
+#include "cdsp/io/mesh_statistics.h"
+#include "cdsp/openmesh/openmesh_conversion.h"
 #include "tests/test_support.h"
 
 namespace cdsp {

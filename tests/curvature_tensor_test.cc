@@ -1,7 +1,7 @@
 // The curvature tensor: values and directions on shapes with exact
 // curvatures, signs, degenerate input, and the analytic derivative against
 // central differences.
-#include "curvature/curvature_tensor.h"
+#include "cdsp/curvature/curvature_tensor.h"
 
 #include <gtest/gtest.h>
 
@@ -11,10 +11,10 @@
 #include <random>
 #include <sstream>
 
-#include "curvature/curvature_field.h"
-#include "curvature/errors.h"
-#include "curvature/procedural_shapes.h"
-#include "io/mesh_io.h"
+#include "cdsp/curvature/curvature_field.h"
+#include "cdsp/core/errors.h"
+#include "cdsp/core/procedural_shapes.h"
+#include "cdsp/io/mesh_io.h"
 #include "tests/test_support.h"
 
 namespace cdsp {

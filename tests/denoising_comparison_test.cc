@@ -1,15 +1,15 @@
 // The denoising comparison's pieces (Figure 8 of the paper): noise, the two
 // position-domain smoothers and the error measures, on shapes whose answer
 // is known.
-#include "examples/denoising_comparison.h"
+#include "cdsp/openmesh/denoising_comparison.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "curvature/errors.h"
-#include "curvature/procedural_shapes.h"
+#include "cdsp/core/errors.h"
+#include "cdsp/core/procedural_shapes.h"
 
 namespace cdsp::program {
 namespace {

@@ -1,8 +1,8 @@
-#include "curvature/edge_incidence.h"
+#include "cdsp/core/edge_incidence.h"
 
 #include <gtest/gtest.h>
 
-#include "curvature/procedural_shapes.h"
+#include "cdsp/core/procedural_shapes.h"
 
 namespace cdsp {
 namespace {

@@ -1,15 +1,15 @@
 // Labeled pictures: the bitmap font and the edit figure (renders, strip,
 // color scale).
-#include "io/edit_figure.h"
+#include "cdsp/render/edit_figure.h"
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
 
-#include "curvature/curvature_field.h"
-#include "curvature/errors.h"
-#include "curvature/procedural_shapes.h"
-#include "io/bitmap_font.h"
+#include "cdsp/curvature/curvature_field.h"
+#include "cdsp/core/errors.h"
+#include "cdsp/core/procedural_shapes.h"
+#include "cdsp/render/bitmap_font.h"
 
 namespace cdsp {
 namespace {

@@ -1,6 +1,6 @@
 // Reading and writing meshes: round trips in every format, parse errors,
 // atomic writes.
-#include "io/mesh_io.h"
+#include "cdsp/io/mesh_io.h"
 
 #include <gtest/gtest.h>
 #include <sys/resource.h>
@@ -10,8 +10,8 @@
 #include <cstring>
 #include <random>
 
-#include "curvature/procedural_shapes.h"
-#include "io/io_errors.h"
+#include "cdsp/core/procedural_shapes.h"
+#include "cdsp/io/io_errors.h"
 #include "tests/test_support.h"
 
 namespace cdsp {

@@ -1,12 +1,12 @@
-#include "io/mesh_statistics.h"
+#include "cdsp/io/mesh_statistics.h"
 
 #include <gtest/gtest.h>
 
 #include <cmath>
 
-#include "curvature/errors.h"
-#include "curvature/procedural_shapes.h"
-#include "io/openmesh_conversion.h"
+#include "cdsp/core/errors.h"
+#include "cdsp/core/procedural_shapes.h"
+#include "cdsp/openmesh/openmesh_conversion.h"
 
 namespace cdsp {
 namespace {

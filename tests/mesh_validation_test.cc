@@ -1,10 +1,10 @@
 // Every validation case: detected, typed, and described with file and place.
-#include "io/mesh_validation.h"
+#include "cdsp/io/mesh_validation.h"
 
 #include <gtest/gtest.h>
 
-#include "io/io_errors.h"
-#include "io/mesh_io.h"
+#include "cdsp/io/io_errors.h"
+#include "cdsp/io/mesh_io.h"
 #include "tests/test_support.h"
 
 namespace cdsp {

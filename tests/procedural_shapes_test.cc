@@ -1,15 +1,15 @@
 // The procedural shapes: valid meshes, on their surfaces, outward, with
 // exact curvatures that match independent formulas.
-#include "curvature/procedural_shapes.h"
+#include "cdsp/core/procedural_shapes.h"
 
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 
-#include "curvature/errors.h"
-#include "io/mesh_statistics.h"
-#include "io/mesh_validation.h"
+#include "cdsp/core/errors.h"
+#include "cdsp/io/mesh_statistics.h"
+#include "cdsp/io/mesh_validation.h"
 
 namespace cdsp {
 namespace {

@@ -5,11 +5,11 @@
 #include <cstdlib>
 #include <string>
 
-#include "curvature/errors.h"
+#include "cdsp/core/errors.h"
 #include "examples/program_support.h"
-#include "io/image.h"
-#include "io/io_errors.h"
-#include "io/mesh_io.h"
+#include "cdsp/render/image.h"
+#include "cdsp/io/io_errors.h"
+#include "cdsp/io/mesh_io.h"
 #include "tests/test_support.h"
 
 namespace cdsp {

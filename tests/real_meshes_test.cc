@@ -4,11 +4,11 @@
 
 #include <OpenMesh/Core/IO/MeshIO.hh>
 
-#include "io/io_errors.h"
-#include "io/mesh_io.h"
-#include "io/mesh_statistics.h"
-#include "io/mesh_validation.h"
-#include "io/openmesh_conversion.h"
+#include "cdsp/io/io_errors.h"
+#include "cdsp/io/mesh_io.h"
+#include "cdsp/io/mesh_statistics.h"
+#include "cdsp/io/mesh_validation.h"
+#include "cdsp/openmesh/openmesh_conversion.h"
 #include "tests/test_support.h"
 
 namespace cdsp {

@@ -1,5 +1,5 @@
 // The reconstruction solver on shapes whose answer is known.
-#include "solver/reconstruction.h"
+#include "cdsp/solver/reconstruction.h"
 
 #include <gtest/gtest.h>
 
@@ -10,12 +10,12 @@
 #include <limits>
 #include <thread>
 
-#include "curvature/curvature_field.h"
-#include "curvature/discrete_geometry.h"
-#include "curvature/errors.h"
-#include "curvature/procedural_shapes.h"
-#include "io/mesh_io.h"
-#include "io/mesh_statistics.h"
+#include "cdsp/curvature/curvature_field.h"
+#include "cdsp/core/discrete_geometry.h"
+#include "cdsp/core/errors.h"
+#include "cdsp/core/procedural_shapes.h"
+#include "cdsp/io/mesh_io.h"
+#include "cdsp/io/mesh_statistics.h"
 #include "tests/test_support.h"
 
 namespace cdsp {

@@ -9,18 +9,18 @@
 #include <memory>
 #include <random>
 
-#include "curvature/curvature_edits.h"
-#include "curvature/curvature_field.h"
-#include "curvature/curvature_tensor.h"
-#include "curvature/discrete_geometry.h"
-#include "curvature/procedural_shapes.h"
-#include "io/mesh_io.h"
-#include "residuals/angle_barrier_cost_function.h"
-#include "residuals/conformal_cost_function.h"
-#include "residuals/curvature_cost_function.h"
-#include "residuals/displacement_cost_function.h"
-#include "residuals/isometric_cost_function.h"
-#include "residuals/fold_guard.h"
+#include "cdsp/curvature/curvature_edits.h"
+#include "cdsp/curvature/curvature_field.h"
+#include "cdsp/curvature/curvature_tensor.h"
+#include "cdsp/core/discrete_geometry.h"
+#include "cdsp/core/procedural_shapes.h"
+#include "cdsp/io/mesh_io.h"
+#include "cdsp/residuals/angle_barrier_cost_function.h"
+#include "cdsp/residuals/conformal_cost_function.h"
+#include "cdsp/residuals/curvature_cost_function.h"
+#include "cdsp/residuals/displacement_cost_function.h"
+#include "cdsp/residuals/isometric_cost_function.h"
+#include "cdsp/residuals/fold_guard.h"
 #include "tests/test_support.h"
 
 namespace cdsp {

@@ -17,7 +17,7 @@
 #include <thread>
 #include <vector>
 
-#include "io/mesh_io.h"
+#include "cdsp/io/mesh_io.h"
 #include "tests/test_support.h"
 
 namespace cdsp {

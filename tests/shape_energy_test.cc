@@ -1,5 +1,5 @@
 // The embedding API: cdsp's energy added to a problem of the caller's own.
-#include "solver/shape_energy.h"
+#include "cdsp/solver/shape_energy.h"
 
 #include <random>
 #include <ceres/ceres.h>
@@ -9,9 +9,9 @@
 #include <cmath>
 #include <limits>
 
-#include "curvature/discrete_geometry.h"
-#include "curvature/procedural_shapes.h"
-#include "solver/reconstruction.h"
+#include "cdsp/core/discrete_geometry.h"
+#include "cdsp/core/procedural_shapes.h"
+#include "cdsp/solver/reconstruction.h"
 
 namespace cdsp {
 namespace {

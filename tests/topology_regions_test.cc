@@ -5,11 +5,11 @@
 #include <limits>
 #include <set>
 
-#include "curvature/errors.h"
-#include "curvature/mesh_topology.h"
-#include "curvature/procedural_shapes.h"
-#include "curvature/regions.h"
-#include "io/mesh_statistics.h"
+#include "cdsp/core/errors.h"
+#include "cdsp/core/mesh_topology.h"
+#include "cdsp/core/procedural_shapes.h"
+#include "cdsp/curvature/regions.h"
+#include "cdsp/io/mesh_statistics.h"
 
 namespace cdsp {
 namespace {

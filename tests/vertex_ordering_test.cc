@@ -1,5 +1,5 @@
 // The fill-reducing vertex order handed to the sparse Cholesky solver.
-#include "solver/vertex_ordering.h"
+#include "cdsp/solver/vertex_ordering.h"
 
 #include <gtest/gtest.h>
 
@@ -8,9 +8,9 @@
 #include <set>
 #include <vector>
 
-#include "curvature/mesh_topology.h"
-#include "curvature/procedural_shapes.h"
-#include "curvature/regions.h"
+#include "cdsp/core/mesh_topology.h"
+#include "cdsp/core/procedural_shapes.h"
+#include "cdsp/curvature/regions.h"
 
 namespace cdsp {
 namespace {

@@ -1,10 +1,10 @@
 // Reads a mesh through the installed cdsp package and prints its counts.
 #include <cstdio>
 
-#include "curvature/procedural_shapes.h"
-#include "io/mesh_io.h"
-#include "io/mesh_validation.h"
-#include "residuals/displacement_cost_function.h"
+#include <cdsp/core/procedural_shapes.h>
+#include <cdsp/io/mesh_io.h>
+#include <cdsp/io/mesh_validation.h>
+#include <cdsp/residuals/displacement_cost_function.h>
 
 int main(int argc, char** argv) {
   if (argc != 2) return 2;

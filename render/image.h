@@ -1,5 +1,5 @@
-#ifndef CDSP_IO_IMAGE_H_
-#define CDSP_IO_IMAGE_H_
+#ifndef CDSP_RENDER_IMAGE_H_
+#define CDSP_RENDER_IMAGE_H_
 
 #include <cstdint>
 #include <string>
@@ -26,4 +26,4 @@ RgbImage DecodePng(const std::string& bytes);
 
 }  // namespace cdsp
 
-#endif  // CDSP_IO_IMAGE_H_
+#endif  // CDSP_RENDER_IMAGE_H_

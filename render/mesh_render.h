@@ -1,12 +1,12 @@
-#ifndef CDSP_IO_MESH_RENDER_H_
-#define CDSP_IO_MESH_RENDER_H_
+#ifndef CDSP_RENDER_MESH_RENDER_H_
+#define CDSP_RENDER_MESH_RENDER_H_
 
 #include <array>
 #include <cstdint>
 #include <vector>
 
-#include "curvature/mesh.h"
-#include "io/image.h"
+#include "cdsp/core/mesh.h"
+#include "cdsp/render/image.h"
 
 namespace cdsp {
 
@@ -40,4 +40,4 @@ RgbImage RenderMesh(const Mesh& mesh, const std::vector<std::array<std::uint8_t,
 
 }  // namespace cdsp
 
-#endif  // CDSP_IO_MESH_RENDER_H_
+#endif  // CDSP_RENDER_MESH_RENDER_H_

@@ -1,4 +1,4 @@
-#include "examples/denoising_comparison.h"
+#include "cdsp/openmesh/denoising_comparison.h"
 
 #include <OpenMesh/Tools/Smoother/JacobiLaplaceSmootherT.hh>
 
@@ -6,11 +6,11 @@
 #include <cmath>
 #include <random>
 
-#include "curvature/errors.h"
-#include "io/curvature_plots.h"
-#include "io/openmesh_conversion.h"
+#include "cdsp/core/errors.h"
+#include "cdsp/core/statistics.h"
+#include "cdsp/openmesh/openmesh_conversion.h"
 
-namespace cdsp::program {
+namespace cdsp {
 namespace {
 
 constexpr double kPi = 3.14159265358979323846;
@@ -92,4 +92,4 @@ ShapeError CompareToReference(const Mesh& mesh, const Mesh& reference) {
   return error;
 }
 
-}  // namespace cdsp::program
+}  // namespace cdsp

@@ -1,5 +1,5 @@
-#ifndef CDSP_CURVATURE_DISCRETE_GEOMETRY_H_
-#define CDSP_CURVATURE_DISCRETE_GEOMETRY_H_
+#ifndef CDSP_CORE_DISCRETE_GEOMETRY_H_
+#define CDSP_CORE_DISCRETE_GEOMETRY_H_
 
 #include <Eigen/Core>
 
@@ -58,4 +58,4 @@ bool CornerAngleGradient(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
 
 }  // namespace cdsp
 
-#endif  // CDSP_CURVATURE_DISCRETE_GEOMETRY_H_
+#endif  // CDSP_CORE_DISCRETE_GEOMETRY_H_

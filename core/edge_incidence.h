@@ -1,10 +1,10 @@
-#ifndef CDSP_CURVATURE_EDGE_INCIDENCE_H_
-#define CDSP_CURVATURE_EDGE_INCIDENCE_H_
+#ifndef CDSP_CORE_EDGE_INCIDENCE_H_
+#define CDSP_CORE_EDGE_INCIDENCE_H_
 
 #include <array>
 #include <vector>
 
-#include "curvature/mesh.h"
+#include "cdsp/core/mesh.h"
 
 namespace cdsp {
 
@@ -39,4 +39,4 @@ EdgeIncidence BuildEdgeIncidence(const Mesh& mesh);
 
 }  // namespace cdsp
 
-#endif  // CDSP_CURVATURE_EDGE_INCIDENCE_H_
+#endif  // CDSP_CORE_EDGE_INCIDENCE_H_

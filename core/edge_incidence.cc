@@ -1,4 +1,4 @@
-#include "curvature/edge_incidence.h"
+#include "cdsp/core/edge_incidence.h"
 
 #include <algorithm>
 

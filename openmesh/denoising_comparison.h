@@ -1,5 +1,5 @@
-#ifndef CDSP_EXAMPLES_DENOISING_COMPARISON_H_
-#define CDSP_EXAMPLES_DENOISING_COMPARISON_H_
+#ifndef CDSP_OPENMESH_DENOISING_COMPARISON_H_
+#define CDSP_OPENMESH_DENOISING_COMPARISON_H_
 
 // The pieces of a denoising comparison (the paper's Figure 8): noise along
 // the normals, the two position-domain smoothers a user already has, and
@@ -9,10 +9,10 @@
 #include <cstdint>
 #include <vector>
 
-#include "curvature/mesh.h"
-#include "curvature/mesh_topology.h"
+#include "cdsp/core/mesh.h"
+#include "cdsp/core/mesh_topology.h"
 
-namespace cdsp::program {
+namespace cdsp {
 
 /// `mesh` with every vertex moved along its unit normal by Gaussian noise of
 /// standard deviation `sigma`. The same seed gives the same noise on every
@@ -38,6 +38,6 @@ struct ShapeError {
 };
 ShapeError CompareToReference(const Mesh& mesh, const Mesh& reference);
 
-}  // namespace cdsp::program
+}  // namespace cdsp
 
-#endif  // CDSP_EXAMPLES_DENOISING_COMPARISON_H_
+#endif  // CDSP_OPENMESH_DENOISING_COMPARISON_H_

@@ -1,4 +1,4 @@
-#include "curvature/discrete_geometry.h"
+#include "cdsp/core/discrete_geometry.h"
 
 #include <Eigen/Geometry>
 #include <cmath>

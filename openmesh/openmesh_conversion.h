@@ -1,9 +1,9 @@
-#ifndef CDSP_IO_OPENMESH_CONVERSION_H_
-#define CDSP_IO_OPENMESH_CONVERSION_H_
+#ifndef CDSP_OPENMESH_OPENMESH_CONVERSION_H_
+#define CDSP_OPENMESH_OPENMESH_CONVERSION_H_
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
 
-#include "curvature/mesh.h"
+#include "cdsp/core/mesh.h"
 
 namespace cdsp {
 
@@ -45,4 +45,4 @@ Mesh Decimate(const Mesh& mesh, int vertices);
 
 }  // namespace cdsp
 
-#endif  // CDSP_IO_OPENMESH_CONVERSION_H_
+#endif  // CDSP_OPENMESH_OPENMESH_CONVERSION_H_

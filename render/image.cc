@@ -1,10 +1,10 @@
-#include "io/image.h"
+#include "cdsp/render/image.h"
 
 #include <png.h>
 
 #include <cstring>
 
-#include "curvature/errors.h"
+#include "cdsp/core/errors.h"
 
 namespace cdsp {
 namespace {

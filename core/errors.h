@@ -1,5 +1,5 @@
-#ifndef CDSP_CURVATURE_ERRORS_H_
-#define CDSP_CURVATURE_ERRORS_H_
+#ifndef CDSP_CORE_ERRORS_H_
+#define CDSP_CORE_ERRORS_H_
 
 #include <stdexcept>
 #include <string>
@@ -49,4 +49,4 @@ class SolverError : public Error {
 
 }  // namespace cdsp
 
-#endif  // CDSP_CURVATURE_ERRORS_H_
+#endif  // CDSP_CORE_ERRORS_H_

@@ -1,11 +1,11 @@
-#ifndef CDSP_CURVATURE_PROCEDURAL_SHAPES_H_
-#define CDSP_CURVATURE_PROCEDURAL_SHAPES_H_
+#ifndef CDSP_CORE_PROCEDURAL_SHAPES_H_
+#define CDSP_CORE_PROCEDURAL_SHAPES_H_
 
 #include <Eigen/Core>
 #include <functional>
 #include <vector>
 
-#include "curvature/mesh.h"
+#include "cdsp/core/mesh.h"
 
 namespace cdsp {
 
@@ -83,4 +83,4 @@ ShapeWithCurvature HeightField(const HeightFunction& f, double half_extent,
 
 }  // namespace cdsp
 
-#endif  // CDSP_CURVATURE_PROCEDURAL_SHAPES_H_
+#endif  // CDSP_CORE_PROCEDURAL_SHAPES_H_

@@ -1,5 +1,5 @@
-#ifndef CDSP_IO_DISJOINT_SETS_H_
-#define CDSP_IO_DISJOINT_SETS_H_
+#ifndef CDSP_CORE_DISJOINT_SETS_H_
+#define CDSP_CORE_DISJOINT_SETS_H_
 
 #include <numeric>
 #include <utility>
@@ -33,4 +33,4 @@ class DisjointSets {
 
 }  // namespace cdsp::internal
 
-#endif  // CDSP_IO_DISJOINT_SETS_H_
+#endif  // CDSP_CORE_DISJOINT_SETS_H_

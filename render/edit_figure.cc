@@ -1,13 +1,13 @@
-#include "io/edit_figure.h"
+#include "cdsp/render/edit_figure.h"
 
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <utility>
 
-#include "curvature/errors.h"
-#include "io/bitmap_font.h"
-#include "io/curvature_plots.h"
+#include "cdsp/core/errors.h"
+#include "cdsp/render/bitmap_font.h"
+#include "cdsp/render/curvature_plots.h"
 
 namespace cdsp {
 namespace {

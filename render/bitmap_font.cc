@@ -1,4 +1,4 @@
-#include "io/bitmap_font.h"
+#include "cdsp/render/bitmap_font.h"
 
 #include <algorithm>
 #include <vector>

@@ -1,4 +1,4 @@
-#include "io/curvature_plots.h"
+#include "cdsp/render/curvature_plots.h"
 
 #include <algorithm>
 #include <cmath>
@@ -6,20 +6,10 @@
 #include <limits>
 #include <utility>
 
-#include "curvature/errors.h"
-#include "io/mesh_formats.h"
+#include "cdsp/core/errors.h"
+#include "cdsp/io/mesh_formats.h"
 
 namespace cdsp {
-
-double Percentile(std::vector<double> values, double p) {
-  if (values.empty()) throw InvalidInputError("percentile of no values");
-  if (!(p >= 0 && p <= 100)) throw InvalidInputError("a percentile must be within [0, 100]");
-  std::sort(values.begin(), values.end());
-  const double position = p / 100 * (values.size() - 1);
-  const std::size_t below = static_cast<std::size_t>(std::floor(position));
-  const std::size_t above = std::min(below + 1, values.size() - 1);
-  return values[below] + (position - below) * (values[above] - values[below]);
-}
 
 std::array<std::uint8_t, 3> DivergingColor(double t) {
   // Moreland's cool-warm map at t = −1, −0.5, 0, 0.5, 1.

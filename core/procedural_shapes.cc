@@ -1,4 +1,4 @@
-#include "curvature/procedural_shapes.h"
+#include "cdsp/core/procedural_shapes.h"
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
@@ -9,7 +9,7 @@
 #include <unordered_map>
 #include <utility>
 
-#include "curvature/errors.h"
+#include "cdsp/core/errors.h"
 
 namespace cdsp {
 namespace {

@@ -1,4 +1,4 @@
-#include "io/openmesh_conversion.h"
+#include "cdsp/openmesh/openmesh_conversion.h"
 
 #include <OpenMesh/Tools/Decimater/DecimaterT.hh>
 #include <OpenMesh/Tools/Decimater/ModAspectRatioT.hh>
@@ -9,7 +9,7 @@
 #include <string>
 #include <vector>
 
-#include "curvature/errors.h"
+#include "cdsp/core/errors.h"
 
 namespace cdsp {
 

@@ -1,11 +1,11 @@
-#ifndef CDSP_IO_BITMAP_FONT_H_
-#define CDSP_IO_BITMAP_FONT_H_
+#ifndef CDSP_RENDER_BITMAP_FONT_H_
+#define CDSP_RENDER_BITMAP_FONT_H_
 
 #include <array>
 #include <cstdint>
 #include <string>
 
-#include "io/image.h"
+#include "cdsp/render/image.h"
 
 namespace cdsp {
 
@@ -29,4 +29,4 @@ void DrawText(RgbImage& image, int x, int y, const std::string& text, const Text
 
 }  // namespace cdsp
 
-#endif  // CDSP_IO_BITMAP_FONT_H_
+#endif  // CDSP_RENDER_BITMAP_FONT_H_

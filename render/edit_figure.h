@@ -1,12 +1,12 @@
-#ifndef CDSP_IO_EDIT_FIGURE_H_
-#define CDSP_IO_EDIT_FIGURE_H_
+#ifndef CDSP_RENDER_EDIT_FIGURE_H_
+#define CDSP_RENDER_EDIT_FIGURE_H_
 
 #include <string>
 #include <vector>
 
-#include "curvature/mesh.h"
-#include "io/image.h"
-#include "io/mesh_render.h"
+#include "cdsp/core/mesh.h"
+#include "cdsp/render/image.h"
+#include "cdsp/render/mesh_render.h"
 
 namespace cdsp {
 
@@ -56,4 +56,4 @@ std::vector<FigurePanel> EditPanels(const Mesh& before, const Mesh& after, std::
 
 }  // namespace cdsp
 
-#endif  // CDSP_IO_EDIT_FIGURE_H_
+#endif  // CDSP_RENDER_EDIT_FIGURE_H_

@@ -1,9 +1,9 @@
-#include "curvature/mesh_topology.h"
+#include "cdsp/core/mesh_topology.h"
 
 #include <string>
 
-#include "curvature/edge_incidence.h"
-#include "curvature/errors.h"
+#include "cdsp/core/edge_incidence.h"
+#include "cdsp/core/errors.h"
 
 namespace cdsp {
 namespace {

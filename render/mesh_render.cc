@@ -1,4 +1,4 @@
-#include "io/mesh_render.h"
+#include "cdsp/render/mesh_render.h"
 
 #include <GL/gl.h>
 #include <GL/osmesa.h>
@@ -9,7 +9,7 @@
 #include <limits>
 #include <string>
 
-#include "curvature/errors.h"
+#include "cdsp/core/errors.h"
 
 namespace cdsp {
 namespace {

@@ -1,5 +1,5 @@
-#ifndef CDSP_CURVATURE_MESH_H_
-#define CDSP_CURVATURE_MESH_H_
+#ifndef CDSP_CORE_MESH_H_
+#define CDSP_CORE_MESH_H_
 
 #include <Eigen/Core>
 #include <array>
@@ -31,4 +31,4 @@ struct Mesh {
 
 }  // namespace cdsp
 
-#endif  // CDSP_CURVATURE_MESH_H_
+#endif  // CDSP_CORE_MESH_H_

@@ -1,10 +1,10 @@
-#ifndef CDSP_CURVATURE_MESH_TOPOLOGY_H_
-#define CDSP_CURVATURE_MESH_TOPOLOGY_H_
+#ifndef CDSP_CORE_MESH_TOPOLOGY_H_
+#define CDSP_CORE_MESH_TOPOLOGY_H_
 
 #include <array>
 #include <vector>
 
-#include "curvature/mesh.h"
+#include "cdsp/core/mesh.h"
 
 namespace cdsp {
 
@@ -51,4 +51,4 @@ MeshTopology BuildTopology(const Mesh& mesh);
 
 }  // namespace cdsp
 
-#endif  // CDSP_CURVATURE_MESH_TOPOLOGY_H_
+#endif  // CDSP_CORE_MESH_TOPOLOGY_H_

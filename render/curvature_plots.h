@@ -1,18 +1,15 @@
-#ifndef CDSP_IO_CURVATURE_PLOTS_H_
-#define CDSP_IO_CURVATURE_PLOTS_H_
+#ifndef CDSP_RENDER_CURVATURE_PLOTS_H_
+#define CDSP_RENDER_CURVATURE_PLOTS_H_
 
 #include <array>
 #include <cstdint>
 #include <string>
 #include <vector>
 
-#include "curvature/curvature_field.h"
+#include "cdsp/core/statistics.h"
+#include "cdsp/curvature/curvature_field.h"
 
 namespace cdsp {
-
-/// The p-th percentile (0–100) of `values`, linearly interpolated. Throws
-/// InvalidInputError for an empty list or p outside [0, 100].
-double Percentile(std::vector<double> values, double p);
 
 /// A diverging colormap (Moreland's cool-warm): blue at −1, light grey at
 /// 0, red at +1; `t` is clamped to [−1, 1].
@@ -48,4 +45,4 @@ std::string HistogramSvg(const std::vector<HistogramSeries>& series, const Histo
 
 }  // namespace cdsp
 
-#endif  // CDSP_IO_CURVATURE_PLOTS_H_
+#endif  // CDSP_RENDER_CURVATURE_PLOTS_H_

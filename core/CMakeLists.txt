@@ -1,0 +1,7 @@
+cdsp_add_module(core
+  SOURCES
+    discrete_geometry.cc edge_incidence.cc mesh_topology.cc procedural_shapes.cc statistics.cc
+  HEADERS
+    discrete_geometry.h disjoint_sets.h edge_incidence.h errors.h mesh.h mesh_topology.h
+    procedural_shapes.h statistics.h
+  DEPENDS Eigen3::Eigen)
