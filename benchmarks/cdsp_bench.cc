@@ -11,9 +11,9 @@
 // policy from its environment at start-up.
 
 #include <ceres/ceres.h>
+#include <cholmod.h>
 #include <gflags/gflags.h>
 #include <glog/logging.h>
-#include <cholmod.h>
 #include <sys/resource.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -31,34 +31,48 @@
 #include <string>
 #include <vector>
 
-#include "cdsp/curvature/curvature_edits.h"
-#include "cdsp/curvature/curvature_field.h"
 #include "cdsp/core/mesh_topology.h"
 #include "cdsp/core/procedural_shapes.h"
+#include "cdsp/curvature/curvature_edits.h"
+#include "cdsp/curvature/curvature_field.h"
 #include "cdsp/curvature/regions.h"
-#include "cdsp/render/curvature_plots.h"
 #include "cdsp/io/file_access.h"
 #include "cdsp/io/mesh_io.h"
 #include "cdsp/openmesh/openmesh_conversion.h"
-#include "examples/solver_flags.h"
+#include "cdsp/render/curvature_plots.h"
 #include "cdsp/solver/reconstruction.h"
+#include "examples/solver_flags.h"
 
 DEFINE_string(case, "suite",
-              "What to run: demo (the README's command), scaling (icospheres), suite (everything), "
+              "What to run: demo (the README's command), scaling (icospheres), "
+              "suite (everything), "
               "or a comma-separated list of case names (--list shows them).");
 DEFINE_bool(list, false, "List the cases and exit.");
-DEFINE_string(plot, "", "Write an SVG of time per LM iteration and peak memory against vertices to this file.");
-DEFINE_string(json, "", "Write the results as a JSON list of case objects to this file.");
-DEFINE_string(numeric, "small",
-              "Numeric-Jacobian solves beside the analytic ones: all, small (cases up to "
-              "--numeric_max_vertices), none.");
-DEFINE_int32(numeric_max_vertices, 50000, "Largest case solved with numeric Jacobians under --numeric=small.");
-DEFINE_int32(repetitions, 1, "Solves per case and Jacobian mode; the tables show medians.");
-DEFINE_string(omp_wait_policy, "passive", "OMP_WAIT_POLICY of the solves (passive, active, or empty: unset).");
-DEFINE_bool(floor, true, "Time the bare factorizations of the final normal matrix.");
+DEFINE_string(plot, "",
+              "Write an SVG of time per LM iteration and peak memory against "
+              "vertices to this file.");
+DEFINE_string(json, "",
+              "Write the results as a JSON list of case objects to this file.");
+DEFINE_string(
+    numeric, "small",
+    "Numeric-Jacobian solves beside the analytic ones: all, small (cases up to "
+    "--numeric_max_vertices), none.");
+DEFINE_int32(
+    numeric_max_vertices, 50000,
+    "Largest case solved with numeric Jacobians under --numeric=small.");
+DEFINE_int32(repetitions, 1,
+             "Solves per case and Jacobian mode; the tables show medians.");
+DEFINE_string(
+    omp_wait_policy, "passive",
+    "OMP_WAIT_POLICY of the solves (passive, active, or empty: unset).");
+DEFINE_bool(floor, true,
+            "Time the bare factorizations of the final normal matrix.");
 DEFINE_int32(floor_alternatives_max_vertices, 100000,
-             "Largest case whose floor is also timed with CHOLMOD's AMD and METIS orderings.");
-DEFINE_string(run_case, "", "(internal) run this one case in this process and print its JSON.");
+             "Largest case whose floor is also timed with CHOLMOD's AMD and "
+             "METIS orderings.");
+DEFINE_string(
+    run_case, "",
+    "(internal) run this one case in this process and print its JSON.");
 
 namespace cdsp {
 namespace {
@@ -68,7 +82,9 @@ using nlohmann::json;
 
 std::vector<std::string> g_arguments;  // this program's command line
 
-double Seconds(Clock::time_point since) { return std::chrono::duration<double>(Clock::now() - since).count(); }
+double Seconds(Clock::time_point since) {
+  return std::chrono::duration<double>(Clock::now() - since).count();
+}
 
 // ---------------------------------------------------------------------------
 // Cases
@@ -89,7 +105,9 @@ struct Case {
 TargetField SmallestScaleTargets(const Mesh& mesh) {
   const MeshTopology topology = BuildTopology(mesh);
   const RegionSet regions = BuildRegions(mesh, topology, 0);
-  return TargetsFromField(ComputeCurvatureField(mesh, topology, regions, program::SolverOptionsFromFlags().principal_rule));
+  return TargetsFromField(
+      ComputeCurvatureField(mesh, topology, regions,
+                            program::SolverOptionsFromFlags().principal_rule));
 }
 
 // Both curvatures clamped to [5th percentile of κ2, 95th percentile of κ1]:
@@ -107,20 +125,25 @@ CaseInput PercentileClamp(Mesh mesh) {
 std::vector<Case> AllCases() {
   const std::string cgal = CDSP_CGAL_MESH_DIR;
   std::vector<Case> cases;
-  cases.push_back({"demo", "bunny00, clamp [-54, 88], base (y < -0.48) fixed: the README's command", [cgal] {
-                     CaseInput p;
-                     p.mesh = ReadMesh(cgal + "/bunny00.off");
-                     TargetField t = SmallestScaleTargets(p.mesh);
-                     ClampCurvature(t, -54, 88);
-                     p.targets = {std::move(t)};
-                     p.fixed.resize(p.mesh.num_vertices());
-                     for (int v = 0; v < p.mesh.num_vertices(); ++v) p.fixed[v] = p.mesh.vertex(v).y() < -0.48;
-                     return p;
-                   }});
+  cases.push_back(
+      {"demo",
+       "bunny00, clamp [-54, 88], base (y < -0.48) fixed: the README's command",
+       [cgal] {
+         CaseInput p;
+         p.mesh = ReadMesh(cgal + "/bunny00.off");
+         TargetField t = SmallestScaleTargets(p.mesh);
+         ClampCurvature(t, -54, 88);
+         p.targets = {std::move(t)};
+         p.fixed.resize(p.mesh.num_vertices());
+         for (int v = 0; v < p.mesh.num_vertices(); ++v)
+           p.fixed[v] = p.mesh.vertex(v).y() < -0.48;
+         return p;
+       }});
   for (int level = 4; level <= 7; ++level) {
     const int vertices = 10 * (1 << (2 * level)) + 2;
     cases.push_back({"icosphere_" + std::to_string(vertices),
-                     "unit icosphere, " + std::to_string(level) + " subdivisions, κ → 0.8 κ",
+                     "unit icosphere, " + std::to_string(level) +
+                         " subdivisions, κ → 0.8 κ",
                      [level] {
                        CaseInput p;
                        p.mesh = Icosphere(level, 1).mesh;
@@ -132,19 +155,30 @@ std::vector<Case> AllCases() {
                      },
                      true});
   }
-  const auto clamp_case = [&](const std::string& name, const std::string& path) {
-    cases.push_back({name, path.substr(path.rfind('/') + 1) + ", clamp to [p5(κ2), p95(κ1)]",
-                     [path] { return PercentileClamp(ReadMesh(path)); }});
+  const auto clamp_case = [&](const std::string& name,
+                              const std::string& path) {
+    cases.push_back(
+        {name,
+         path.substr(path.rfind('/') + 1) + ", clamp to [p5(κ2), p95(κ1)]",
+         [path] { return PercentileClamp(ReadMesh(path)); }});
   };
   clamp_case("bunny00", cgal + "/bunny00.off");
   clamp_case("armadillo", cgal + "/armadillo.off");
   clamp_case("refined_elephant", cgal + "/refined_elephant.off");
-  cases.push_back({"refined_elephant_sqrt3", "refined_elephant after one √3 subdivision (133k vertices), clamp to "
-                   "[p5(κ2), p95(κ1)]",
-                   [cgal] { return PercentileClamp(Sqrt3Subdivide(ReadMesh(cgal + "/refined_elephant.off"), 1)); }});
-  cases.push_back({"bunny00_sqrt3x2", "bunny00 after two √3 subdivisions, clamp to [p5(κ2), p95(κ1)]", [cgal] {
-                     return PercentileClamp(Sqrt3Subdivide(ReadMesh(cgal + "/bunny00.off"), 2));
-                   }});
+  cases.push_back(
+      {"refined_elephant_sqrt3",
+       "refined_elephant after one √3 subdivision (133k vertices), clamp to "
+       "[p5(κ2), p95(κ1)]",
+       [cgal] {
+         return PercentileClamp(
+             Sqrt3Subdivide(ReadMesh(cgal + "/refined_elephant.off"), 1));
+       }});
+  cases.push_back(
+      {"bunny00_sqrt3x2",
+       "bunny00 after two √3 subdivisions, clamp to [p5(κ2), p95(κ1)]", [cgal] {
+         return PercentileClamp(
+             Sqrt3Subdivide(ReadMesh(cgal + "/bunny00.off"), 2));
+       }});
   return cases;
 }
 
@@ -159,7 +193,8 @@ struct FactorTiming {
 
 struct SolvedSystem {
   ceres::CRSMatrix jacobian;
-  std::vector<int> positions;  // elimination position per free vertex (empty: none given)
+  std::vector<int>
+      positions;  // elimination position per free vertex (empty: none given)
   double radius = 0;
 };
 
@@ -169,9 +204,11 @@ class CholmodFloor {
     cholmod_start(&common_);
     common_.supernodal = CHOLMOD_SUPERNODAL;
     const ceres::CRSMatrix& j = system.jacobian;
-    Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor, int>> jacobian(
-        j.num_rows, j.num_cols, static_cast<int>(j.values.size()), j.rows.data(), j.cols.data(), j.values.data());
-    Eigen::SparseMatrix<double, Eigen::ColMajor, int> normal = jacobian.transpose() * jacobian;
+    Eigen::Map<const Eigen::SparseMatrix<double, Eigen::RowMajor, int>>
+        jacobian(j.num_rows, j.num_cols, static_cast<int>(j.values.size()),
+                 j.rows.data(), j.cols.data(), j.values.data());
+    Eigen::SparseMatrix<double, Eigen::ColMajor, int> normal =
+        jacobian.transpose() * jacobian;
     for (int k = 0; k < normal.cols(); ++k) {
       // Levenberg–Marquardt's damping, as Ceres applies it.
       const double d = std::clamp(normal.coeff(k, k), 1e-6, 1e32);
@@ -201,7 +238,8 @@ class CholmodFloor {
   FactorTiming Given(const std::vector<int>& positions) {
     std::vector<int> perm(3 * positions.size());
     for (std::size_t k = 0; k < positions.size(); ++k)
-      for (int c = 0; c < 3; ++c) perm[3 * positions[k] + c] = static_cast<int>(3 * k + c);
+      for (int c = 0; c < 3; ++c)
+        perm[3 * positions[k] + c] = static_cast<int>(3 * k + c);
     common_.nmethods = 1;
     common_.method[0].ordering = CHOLMOD_GIVEN;
     return Factorize(perm.data());
@@ -215,7 +253,8 @@ class CholmodFloor {
 
  private:
   FactorTiming Factorize(int* perm) {
-    cholmod_factor* factor = cholmod_analyze_p(&matrix_, perm, nullptr, 0, &common_);
+    cholmod_factor* factor =
+        cholmod_analyze_p(&matrix_, perm, nullptr, 0, &common_);
     FactorTiming timing;
     timing.nonzeros = common_.lnz;
     timing.flops = common_.fl;
@@ -250,7 +289,9 @@ json RunCase(const Case& c) {
   const double setup_seconds = Seconds(start);
   ReconstructionOptions options = program::SolverOptionsFromFlags();
   options.progress = [](const ProgressEvent& e) {
-    if (e.outer) std::fprintf(stderr, "  outer %d: σ %.4f (%.1f s)\n", e.outer_iteration + 1, e.sigma, e.seconds);
+    if (e.outer)
+      std::fprintf(stderr, "  outer %d: σ %.4f (%.1f s)\n",
+                   e.outer_iteration + 1, e.sigma, e.seconds);
   };
   SolvedSystem system;
   const bool floor = FLAGS_floor && options.jacobian == JacobianMode::kAnalytic;
@@ -262,12 +303,14 @@ json RunCase(const Case& c) {
       if (inspection.outer_iteration > 0) return;
       ceres::Problem::EvaluateOptions evaluate;
       evaluate.parameter_blocks = inspection.free_blocks;
-      inspection.problem->Evaluate(evaluate, nullptr, nullptr, nullptr, &system.jacobian);
+      inspection.problem->Evaluate(evaluate, nullptr, nullptr, nullptr,
+                                   &system.jacobian);
       system.positions = inspection.elimination_positions;
       system.radius = inspection.trust_region_radius;
     };
   }
-  const ReconstructionResult result = Reconstruct(p.mesh, p.targets, p.fixed, options);
+  const ReconstructionResult result =
+      Reconstruct(p.mesh, p.targets, p.fixed, options);
   const ReconstructionReport& r = result.report;
   json row;
   row["case"] = c.name;
@@ -295,7 +338,8 @@ json RunCase(const Case& c) {
   row["minimizer_seconds"] = r.minimizer_seconds;
   row["setup_seconds"] = setup_seconds;
   row["total_seconds"] = r.total_seconds;
-  row["lm_iteration_seconds"] = r.minimizer_seconds / std::max(1, r.lm_iterations);
+  row["lm_iteration_seconds"] =
+      r.minimizer_seconds / std::max(1, r.lm_iterations);
   row["sigma"] = r.sigma;
   row["angle_change_rms_degrees"] = r.angle_change_rms_degrees;
   row["smallest_angle_degrees"] = r.smallest_angle_degrees;
@@ -304,13 +348,15 @@ json RunCase(const Case& c) {
   row["unreachable_targets"] = r.unreachable_targets;
   rusage usage;
   getrusage(RUSAGE_SELF, &usage);
-  row["peak_rss_mb"] = usage.ru_maxrss / 1024.0;  // before the floor's own matrices
+  row["peak_rss_mb"] =
+      usage.ru_maxrss / 1024.0;  // before the floor's own matrices
   if (floor && system.radius > 0) {
     CholmodFloor cholmod(system);
     // The solver's order: ours, or Ceres' minimum degree (CHOLMOD's AMD
     // stands in for it).
-    const FactorTiming solver =
-        system.positions.empty() ? cholmod.Method(CHOLMOD_AMD) : cholmod.Given(system.positions);
+    const FactorTiming solver = system.positions.empty()
+                                    ? cholmod.Method(CHOLMOD_AMD)
+                                    : cholmod.Given(system.positions);
     row["factorization_seconds"] = solver.seconds;
     // The demo's speed target is counted in these: the whole
     // reconstruction's time over one bare factorization.
@@ -326,7 +372,8 @@ json RunCase(const Case& c) {
       row["factorization_seconds_metis"] = metis.seconds;
       row["factor_nonzeros_metis"] = metis.nonzeros;
     }
-    row["floor_ratio"] = row["lm_iteration_seconds"].get<double>() / solver.seconds;
+    row["floor_ratio"] =
+        row["lm_iteration_seconds"].get<double>() / solver.seconds;
   }
   return row;
 }
@@ -343,8 +390,10 @@ json RunChild(const std::string& name, const std::string& jacobian) {
   if (pid == 0) {
     close(out[0]);
     dup2(out[1], STDOUT_FILENO);
-    if (FLAGS_omp_wait_policy.empty()) unsetenv("OMP_WAIT_POLICY");
-    else setenv("OMP_WAIT_POLICY", FLAGS_omp_wait_policy.c_str(), 1);
+    if (FLAGS_omp_wait_policy.empty())
+      unsetenv("OMP_WAIT_POLICY");
+    else
+      setenv("OMP_WAIT_POLICY", FLAGS_omp_wait_policy.c_str(), 1);
     // The same command line, run as one case: later flags win.
     std::vector<std::string> args = g_arguments;
     args.push_back("--run_case=" + name);
@@ -359,7 +408,8 @@ json RunChild(const std::string& name, const std::string& jacobian) {
   close(out[1]);
   std::string text;
   char buffer[4096];
-  for (ssize_t got; (got = read(out[0], buffer, sizeof buffer)) > 0;) text.append(buffer, got);
+  for (ssize_t got; (got = read(out[0], buffer, sizeof buffer)) > 0;)
+    text.append(buffer, got);
   close(out[0]);
   int status = 0;
   waitpid(pid, &status, 0);
@@ -367,8 +417,10 @@ json RunChild(const std::string& name, const std::string& jacobian) {
     json failed;
     failed["case"] = name;
     failed["jacobian"] = jacobian;
-    failed["error"] = WIFSIGNALED(status) ? "killed by signal " + std::to_string(WTERMSIG(status))
-                                          : "exit status " + std::to_string(WEXITSTATUS(status));
+    failed["error"] =
+        WIFSIGNALED(status)
+            ? "killed by signal " + std::to_string(WTERMSIG(status))
+            : "exit status " + std::to_string(WEXITSTATUS(status));
     return failed;
   }
   return json::parse(text);
@@ -400,29 +452,42 @@ std::string Fixed(const json& row, const char* key, int digits) {
 }
 
 void PrintTable(const std::vector<json>& rows) {
-  std::printf("%-18s %8s %8s %10s %5s %8s %8s %8s %8s %8s %8s %6s %7s %7s %7s %6s %8s\n", "case", "vertices",
-              "unknowns", "J nnz", "LM", "jac s", "res s", "linear s", "total s", "LM it s", "factor s", "floor×",
-              "total×", "J spd", "sigma", "min°", "RSS MB");
+  std::printf(
+      "%-18s %8s %8s %10s %5s %8s %8s %8s %8s %8s %8s %6s %7s %7s %7s %6s "
+      "%8s\n",
+      "case", "vertices", "unknowns", "J nnz", "LM", "jac s", "res s",
+      "linear s", "total s", "LM it s", "factor s", "floor×", "total×", "J spd",
+      "sigma", "min°", "RSS MB");
   for (const json& row : rows) {
     if (row.contains("error")) {
-      std::printf("%-18s %s\n", row["case"].get<std::string>().c_str(), row["error"].get<std::string>().c_str());
+      std::printf("%-18s %s\n", row["case"].get<std::string>().c_str(),
+                  row["error"].get<std::string>().c_str());
       continue;
     }
-    std::printf("%-18s %8d %8d %10ld %5d %8s %8s %8s %8s %8s %8s %6s %7s %7s %7s %6s %8s\n",
-                row["case"].get<std::string>().c_str(), row["vertices"].get<int>(), row["unknowns"].get<int>(),
-                row["jacobian_nonzeros"].get<long>(), row["lm_iterations"].get<int>(),
-                Fixed(row, "jacobian_seconds", 2).c_str(), Fixed(row, "residual_seconds", 2).c_str(),
-                Fixed(row, "linear_solver_seconds", 2).c_str(), Fixed(row, "total_seconds", 1).c_str(),
-                Fixed(row, "lm_iteration_seconds", 3).c_str(), Fixed(row, "factorization_seconds", 3).c_str(),
-                Fixed(row, "floor_ratio", 2).c_str(), Fixed(row, "total_in_factorizations", 1).c_str(),
-                Fixed(row, "jacobian_speedup", 1).c_str(),
-                Fixed(row, "sigma", 4).c_str(), Fixed(row, "smallest_angle_degrees", 1).c_str(),
-                Fixed(row, "peak_rss_mb", 0).c_str());
+    std::printf(
+        "%-18s %8d %8d %10ld %5d %8s %8s %8s %8s %8s %8s %6s %7s %7s %7s %6s "
+        "%8s\n",
+        row["case"].get<std::string>().c_str(), row["vertices"].get<int>(),
+        row["unknowns"].get<int>(), row["jacobian_nonzeros"].get<long>(),
+        row["lm_iterations"].get<int>(),
+        Fixed(row, "jacobian_seconds", 2).c_str(),
+        Fixed(row, "residual_seconds", 2).c_str(),
+        Fixed(row, "linear_solver_seconds", 2).c_str(),
+        Fixed(row, "total_seconds", 1).c_str(),
+        Fixed(row, "lm_iteration_seconds", 3).c_str(),
+        Fixed(row, "factorization_seconds", 3).c_str(),
+        Fixed(row, "floor_ratio", 2).c_str(),
+        Fixed(row, "total_in_factorizations", 1).c_str(),
+        Fixed(row, "jacobian_speedup", 1).c_str(),
+        Fixed(row, "sigma", 4).c_str(),
+        Fixed(row, "smallest_angle_degrees", 1).c_str(),
+        Fixed(row, "peak_rss_mb", 0).c_str());
   }
 }
 
 // Least-squares fit of log y = a + b log x: returns the exponent b.
-double PowerLawExponent(const std::vector<double>& x, const std::vector<double>& y) {
+double PowerLawExponent(const std::vector<double>& x,
+                        const std::vector<double>& y) {
   const int n = static_cast<int>(x.size());
   if (n < 2) return std::nan("");
   double sx = 0, sy = 0, sxx = 0, sxy = 0;
@@ -439,49 +504,70 @@ struct Series {
 };
 
 // A log-log plot of the series against vertices, with a fitted line each.
-std::string LogLogSvg(const std::vector<Series>& series, const std::string& y_label) {
-  const double width = 640, height = 420, left = 70, right = 20, top = 20, bottom = 50;
+std::string LogLogSvg(const std::vector<Series>& series,
+                      const std::string& y_label) {
+  const double width = 640, height = 420, left = 70, right = 20, top = 20,
+               bottom = 50;
   double x0 = 1e300, x1 = 0, y0 = 1e300, y1 = 0;
   for (const Series& s : series)
     for (std::size_t i = 0; i < s.x.size(); ++i) {
       x0 = std::min(x0, s.x[i]), x1 = std::max(x1, s.x[i]);
       y0 = std::min(y0, s.y[i]), y1 = std::max(y1, s.y[i]);
     }
-  const double lx0 = std::floor(std::log10(x0)), lx1 = std::ceil(std::log10(x1));
-  const double ly0 = std::floor(std::log10(y0)), ly1 = std::ceil(std::log10(y1));
-  const auto px = [&](double x) { return left + (std::log10(x) - lx0) / (lx1 - lx0) * (width - left - right); };
-  const auto py = [&](double y) { return height - bottom - (std::log10(y) - ly0) / (ly1 - ly0) * (height - top - bottom); };
+  const double lx0 = std::floor(std::log10(x0)),
+               lx1 = std::ceil(std::log10(x1));
+  const double ly0 = std::floor(std::log10(y0)),
+               ly1 = std::ceil(std::log10(y1));
+  const auto px = [&](double x) {
+    return left + (std::log10(x) - lx0) / (lx1 - lx0) * (width - left - right);
+  };
+  const auto py = [&](double y) {
+    return height - bottom -
+           (std::log10(y) - ly0) / (ly1 - ly0) * (height - top - bottom);
+  };
   std::ostringstream svg;
-  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width << "\" height=\"" << height
-      << "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
+  svg << "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" << width
+      << "\" height=\"" << height
+      << "\" font-family=\"sans-serif\" font-size=\"12\">\n<rect "
+         "width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   for (double e = lx0; e <= lx1; ++e)
-    svg << "<line x1=\"" << px(std::pow(10, e)) << "\" y1=\"" << top << "\" x2=\"" << px(std::pow(10, e)) << "\" y2=\""
-        << height - bottom << "\" stroke=\"#ddd\"/><text x=\"" << px(std::pow(10, e)) << "\" y=\"" << height - bottom + 16
-        << "\" text-anchor=\"middle\">1e" << e << "</text>\n";
+    svg << "<line x1=\"" << px(std::pow(10, e)) << "\" y1=\"" << top
+        << "\" x2=\"" << px(std::pow(10, e)) << "\" y2=\"" << height - bottom
+        << "\" stroke=\"#ddd\"/><text x=\"" << px(std::pow(10, e)) << "\" y=\""
+        << height - bottom + 16 << "\" text-anchor=\"middle\">1e" << e
+        << "</text>\n";
   for (double e = ly0; e <= ly1; ++e)
-    svg << "<line x1=\"" << left << "\" y1=\"" << py(std::pow(10, e)) << "\" x2=\"" << width - right << "\" y2=\""
-        << py(std::pow(10, e)) << "\" stroke=\"#ddd\"/><text x=\"" << left - 6 << "\" y=\"" << py(std::pow(10, e)) + 4
-        << "\" text-anchor=\"end\">1e" << e << "</text>\n";
-  svg << "<text x=\"" << (left + width - right) / 2 << "\" y=\"" << height - 12 << "\" text-anchor=\"middle\">vertices</text>\n"
-      << "<text transform=\"translate(16," << (top + height - bottom) / 2 << ") rotate(-90)\" text-anchor=\"middle\">"
-      << y_label << "</text>\n";
+    svg << "<line x1=\"" << left << "\" y1=\"" << py(std::pow(10, e))
+        << "\" x2=\"" << width - right << "\" y2=\"" << py(std::pow(10, e))
+        << "\" stroke=\"#ddd\"/><text x=\"" << left - 6 << "\" y=\""
+        << py(std::pow(10, e)) + 4 << "\" text-anchor=\"end\">1e" << e
+        << "</text>\n";
+  svg << "<text x=\"" << (left + width - right) / 2 << "\" y=\"" << height - 12
+      << "\" text-anchor=\"middle\">vertices</text>\n"
+      << "<text transform=\"translate(16," << (top + height - bottom) / 2
+      << ") rotate(-90)\" text-anchor=\"middle\">" << y_label << "</text>\n";
   int legend = 0;
   for (const Series& s : series) {
     for (std::size_t i = 0; i < s.x.size(); ++i)
-      svg << "<circle cx=\"" << px(s.x[i]) << "\" cy=\"" << py(s.y[i]) << "\" r=\"4\" fill=\"" << s.colour << "\"/>\n";
+      svg << "<circle cx=\"" << px(s.x[i]) << "\" cy=\"" << py(s.y[i])
+          << "\" r=\"4\" fill=\"" << s.colour << "\"/>\n";
     const double b = PowerLawExponent(s.x, s.y);
     if (std::isfinite(b)) {
       double a = 0;
-      for (std::size_t i = 0; i < s.x.size(); ++i) a += std::log(s.y[i]) - b * std::log(s.x[i]);
+      for (std::size_t i = 0; i < s.x.size(); ++i)
+        a += std::log(s.y[i]) - b * std::log(s.x[i]);
       a /= s.x.size();
-      const double xa = *std::min_element(s.x.begin(), s.x.end()), xb = *std::max_element(s.x.begin(), s.x.end());
-      svg << "<line x1=\"" << px(xa) << "\" y1=\"" << py(std::exp(a + b * std::log(xa))) << "\" x2=\"" << px(xb)
-          << "\" y2=\"" << py(std::exp(a + b * std::log(xb))) << "\" stroke=\"" << s.colour << "\"/>\n";
+      const double xa = *std::min_element(s.x.begin(), s.x.end()),
+                   xb = *std::max_element(s.x.begin(), s.x.end());
+      svg << "<line x1=\"" << px(xa) << "\" y1=\""
+          << py(std::exp(a + b * std::log(xa))) << "\" x2=\"" << px(xb)
+          << "\" y2=\"" << py(std::exp(a + b * std::log(xb))) << "\" stroke=\""
+          << s.colour << "\"/>\n";
     }
     char text[160];
     std::snprintf(text, sizeof text, "%s (exponent %.2f)", s.label.c_str(), b);
-    svg << "<text x=\"" << left + 10 << "\" y=\"" << top + 16 + 16 * legend++ << "\" fill=\"" << s.colour << "\">" << text
-        << "</text>\n";
+    svg << "<text x=\"" << left + 10 << "\" y=\"" << top + 16 + 16 * legend++
+        << "\" fill=\"" << s.colour << "\">" << text << "</text>\n";
   }
   svg << "</svg>\n";
   return svg.str();
@@ -489,28 +575,37 @@ std::string LogLogSvg(const std::vector<Series>& series, const std::string& y_la
 
 // Prints the exponents of time and memory against vertices and writes the plot.
 void ReportScaling(const std::vector<json>& rows) {
-  Series lm{"seconds per LM iteration", "#1f77b4", {}, {}}, factor{"bare factorization, seconds", "#2ca02c", {}, {}},
+  Series lm{"seconds per LM iteration", "#1f77b4", {}, {}},
+      factor{"bare factorization, seconds", "#2ca02c", {}, {}},
       memory{"peak RSS, MB", "#d62728", {}, {}};
   for (const json& row : rows) {
     if (row.contains("error") || row["case"] == "demo") continue;
     const double v = row["vertices"].get<double>();
-    lm.x.push_back(v), lm.y.push_back(row["lm_iteration_seconds"].get<double>());
+    lm.x.push_back(v),
+        lm.y.push_back(row["lm_iteration_seconds"].get<double>());
     memory.x.push_back(v), memory.y.push_back(row["peak_rss_mb"].get<double>());
-    if (row.contains("factorization_seconds")) factor.x.push_back(v), factor.y.push_back(row["factorization_seconds"].get<double>());
+    if (row.contains("factorization_seconds"))
+      factor.x.push_back(v),
+          factor.y.push_back(row["factorization_seconds"].get<double>());
   }
   if (lm.x.size() < 2) return;
-  std::printf("\nscaling over %zu cases: time per LM iteration ~ n^%.2f, bare factorization ~ n^%.2f, peak RSS ~ n^%.2f\n",
-              lm.x.size(), PowerLawExponent(lm.x, lm.y), PowerLawExponent(factor.x, factor.y),
-              PowerLawExponent(memory.x, memory.y));
+  std::printf(
+      "\nscaling over %zu cases: time per LM iteration ~ n^%.2f, bare "
+      "factorization ~ n^%.2f, peak RSS ~ n^%.2f\n",
+      lm.x.size(), PowerLawExponent(lm.x, lm.y),
+      PowerLawExponent(factor.x, factor.y),
+      PowerLawExponent(memory.x, memory.y));
   if (!FLAGS_plot.empty())
-    WriteFileAtomically(FLAGS_plot, LogLogSvg({lm, factor, memory}, "seconds / MB"));
+    WriteFileAtomically(FLAGS_plot,
+                        LogLogSvg({lm, factor, memory}, "seconds / MB"));
 }
 
 // The median row of --repetitions runs of one case (stops at a failed run).
 json RunRepeated(const std::string& name, const std::string& mode) {
   std::vector<json> runs;
   for (int k = 0; k < FLAGS_repetitions; ++k) {
-    std::fprintf(stderr, "%s (%s Jacobians), run %d of %d\n", name.c_str(), mode.c_str(), k + 1, FLAGS_repetitions);
+    std::fprintf(stderr, "%s (%s Jacobians), run %d of %d\n", name.c_str(),
+                 mode.c_str(), k + 1, FLAGS_repetitions);
     runs.push_back(RunChild(name, mode));
     if (runs.back().contains("error")) return runs.back();
   }
@@ -529,9 +624,11 @@ std::vector<Case> Selected(const std::vector<Case>& all) {
   }
   std::stringstream list(want);
   for (std::string name; std::getline(list, name, ',');) {
-    const auto found = std::find_if(all.begin(), all.end(), [&](const Case& c) { return c.name == name; });
+    const auto found = std::find_if(
+        all.begin(), all.end(), [&](const Case& c) { return c.name == name; });
     if (found == all.end()) {
-      std::fprintf(stderr, "cdsp_bench: no case '%s' (--list shows them)\n", name.c_str());
+      std::fprintf(stderr, "cdsp_bench: no case '%s' (--list shows them)\n",
+                   name.c_str());
       std::exit(1);
     }
     chosen.push_back(*found);
@@ -542,16 +639,20 @@ std::vector<Case> Selected(const std::vector<Case>& all) {
 int Main() {
   const std::vector<Case> all = AllCases();
   if (FLAGS_list) {
-    for (const Case& c : all) std::printf("%-18s %s\n", c.name.c_str(), c.description.c_str());
+    for (const Case& c : all)
+      std::printf("%-18s %s\n", c.name.c_str(), c.description.c_str());
     return 0;
   }
   if (!FLAGS_run_case.empty()) {
-    const auto found = std::find_if(all.begin(), all.end(), [](const Case& c) { return c.name == FLAGS_run_case; });
+    const auto found = std::find_if(all.begin(), all.end(), [](const Case& c) {
+      return c.name == FLAGS_run_case;
+    });
     if (found == all.end()) return 1;
     std::cout << RunCase(*found).dump() << std::endl;
     return 0;
   }
-  if (FLAGS_numeric != "all" && FLAGS_numeric != "small" && FLAGS_numeric != "none") {
+  if (FLAGS_numeric != "all" && FLAGS_numeric != "small" &&
+      FLAGS_numeric != "none") {
     std::fprintf(stderr, "cdsp_bench: --numeric must be all, small or none\n");
     return 1;
   }
@@ -559,30 +660,35 @@ int Main() {
   bool failed = false;
   for (const Case& c : Selected(all)) {
     json row = RunRepeated(c.name, "analytic");
-    const bool numeric = FLAGS_numeric == "all" ||
-                         (FLAGS_numeric == "small" && row.contains("vertices") &&
-                          row["vertices"].get<int>() <= FLAGS_numeric_max_vertices);
+    const bool numeric =
+        FLAGS_numeric == "all" ||
+        (FLAGS_numeric == "small" && row.contains("vertices") &&
+         row["vertices"].get<int>() <= FLAGS_numeric_max_vertices);
     if (numeric && !row.contains("error")) {
       const json other = RunRepeated(c.name, "numeric");
       if (other.contains("error")) {
         row["numeric"] = other;
       } else {
         const auto per_evaluation = [](const json& r) {
-          return r["jacobian_seconds"].get<double>() / std::max(1, r["jacobian_evaluations"].get<int>());
+          return r["jacobian_seconds"].get<double>() /
+                 std::max(1, r["jacobian_evaluations"].get<int>());
         };
         row["jacobian_speedup"] = per_evaluation(other) / per_evaluation(row);
-        row["solve_speedup"] = other["total_seconds"].get<double>() / row["total_seconds"].get<double>();
+        row["solve_speedup"] = other["total_seconds"].get<double>() /
+                               row["total_seconds"].get<double>();
         row["numeric"] = other;
       }
     }
-    failed = failed || row.contains("error") || (row.contains("numeric") && row["numeric"].contains("error"));
+    failed = failed || row.contains("error") ||
+             (row.contains("numeric") && row["numeric"].contains("error"));
     rows.push_back(row);
     PrintTable({row});
   }
   std::printf("\n");
   PrintTable(rows);
   ReportScaling(rows);
-  if (!FLAGS_json.empty()) WriteFileAtomically(FLAGS_json, json(rows).dump(2) + "\n");
+  if (!FLAGS_json.empty())
+    WriteFileAtomically(FLAGS_json, json(rows).dump(2) + "\n");
   return failed ? 1 : 0;
 }
 
@@ -591,9 +697,12 @@ int Main() {
 
 int main(int argc, char** argv) {
   gflags::SetUsageMessage(
-      "Benchmarks the reconstruction: time, iterations, memory, σ, analytic against numeric Jacobians and the "
-      "distance to a bare sparse Cholesky factorization.\nUsage: cdsp_bench [--case=demo|scaling|suite|NAME,...] "
-      "[--json=FILE] [--repetitions=N] [solver flags: --helpmatch=solver_flags]");
+      "Benchmarks the reconstruction: time, iterations, memory, σ, analytic "
+      "against numeric Jacobians and the "
+      "distance to a bare sparse Cholesky factorization.\nUsage: cdsp_bench "
+      "[--case=demo|scaling|suite|NAME,...] "
+      "[--json=FILE] [--repetitions=N] [solver flags: "
+      "--helpmatch=solver_flags]");
   cdsp::g_arguments.assign(argv, argv + argc);
   gflags::ParseCommandLineFlags(&argc, &argv, true);
   google::InitGoogleLogging(argv[0]);

@@ -8,14 +8,15 @@
 #include <string>
 #include <vector>
 
-#include "cdsp/curvature/curvature_field.h"
 #include "cdsp/core/procedural_shapes.h"
+#include "cdsp/curvature/curvature_field.h"
 
 namespace cdsp {
 namespace {
 
 struct Errors {
-  double max1 = 0, rms1 = 0, max2 = 0, rms2 = 0, min_k1 = 1e300, max_k1 = -1e300;
+  double max1 = 0, rms1 = 0, max2 = 0, rms2 = 0, min_k1 = 1e300,
+         max_k1 = -1e300;
   int vertices = 0;
 };
 
@@ -46,9 +47,11 @@ Errors Measure(const ShapeWithCurvature& shape, double radius, Keep keep,
 }
 
 template <typename Make, typename Keep>
-void Table(const char* title, const std::vector<std::string>& resolutions, Make make, Keep keep) {
+void Table(const char* title, const std::vector<std::string>& resolutions,
+           Make make, Keep keep) {
   std::printf("\n### %s\n\n", title);
-  std::printf("| mesh | vertices | scale | κ1 max | κ1 RMS | κ2 max | κ2 RMS |\n");
+  std::printf(
+      "| mesh | vertices | scale | κ1 max | κ1 RMS | κ2 max | κ2 RMS |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|\n");
   for (std::size_t r = 0; r < resolutions.size(); ++r) {
     const ShapeWithCurvature shape = make(static_cast<int>(r));
@@ -56,8 +59,9 @@ void Table(const char* title, const std::vector<std::string>& resolutions, Make 
     const double one_ring = AverageOneRingRadius(shape.mesh, topology);
     for (double scale : {0.0, 2.0, 4.0}) {
       const Errors e = Measure(shape, scale * one_ring, keep);
-      std::printf("| %s | %d | %g ρ̄ | %.2e | %.2e | %.2e | %.2e |\n", resolutions[r].c_str(),
-                  shape.mesh.num_vertices(), scale, e.max1, e.rms1, e.max2, e.rms2);
+      std::printf("| %s | %d | %g ρ̄ | %.2e | %.2e | %.2e | %.2e |\n",
+                  resolutions[r].c_str(), shape.mesh.num_vertices(), scale,
+                  e.max1, e.rms1, e.max2, e.rms2);
     }
   }
 }
@@ -71,9 +75,10 @@ void RulesTable() {
     ShapeWithCurvature shape;
     double keep_within;  // height fields: leave out the border's regions
   };
-  const HeightFunction saddle =
-      SumOf({GaussianBump(0.6, 0.35, {-0.45, 0}), GaussianBump(0.6, 0.35, {0.45, 0}),
-             GaussianBump(-0.5, 0.35, {0, -0.45}), GaussianBump(-0.5, 0.35, {0, 0.45})});
+  const HeightFunction saddle = SumOf({GaussianBump(0.6, 0.35, {-0.45, 0}),
+                                       GaussianBump(0.6, 0.35, {0.45, 0}),
+                                       GaussianBump(-0.5, 0.35, {0, -0.45}),
+                                       GaussianBump(-0.5, 0.35, {0, 0.45})});
   const std::vector<Case> cases = {
       {"icosphere 1", Icosphere(1, 1), 1e9},
       {"icosphere 2", Icosphere(2, 1), 1e9},
@@ -85,11 +90,16 @@ void RulesTable() {
       {"saddle, grid 32", HeightField(saddle, 1, 32), 0.8},
       {"mountains, grid 32", HeightField(MountainRange(), 1, 32), 0.8},
   };
-  const PrincipalRule rules[3] = {PrincipalRule::kTangentPlane, PrincipalRule::kNormalEigenvector,
+  const PrincipalRule rules[3] = {PrincipalRule::kTangentPlane,
+                                  PrincipalRule::kNormalEigenvector,
                                   PrincipalRule::kSmallestEigenvalue};
-  std::printf("\n### The three eigenvalue rules at the smallest scale (RMS | max of |Δκ1|, |Δκ2|)\n\n");
-  std::printf("| mesh | vertices | tangent_plane RMS | max | normal_eigenvector RMS | max |"
-              " smallest_eigenvalue RMS | max |\n");
+  std::printf(
+      "\n### The three eigenvalue rules at the smallest scale (RMS | max of "
+      "|Δκ1|, |Δκ2|)\n\n");
+  std::printf(
+      "| mesh | vertices | tangent_plane RMS | max | normal_eigenvector RMS | "
+      "max |"
+      " smallest_eigenvalue RMS | max |\n");
   std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const Case& c : cases) {
     auto keep = [&](const Eigen::Vector3d& p, double) {
@@ -108,25 +118,33 @@ void RulesTable() {
 void Run() {
   RulesTable();
   auto everywhere = [](const Eigen::Vector3d&, double) { return true; };
-  Table("Sphere, radius 1 (κ1 = κ2 = 1)", {"icosphere 3", "icosphere 4", "icosphere 5"},
-        [](int r) { return Icosphere(3 + r, 1); }, everywhere);
+  Table(
+      "Sphere, radius 1 (κ1 = κ2 = 1)",
+      {"icosphere 3", "icosphere 4", "icosphere 5"},
+      [](int r) { return Icosphere(3 + r, 1); }, everywhere);
   const int torus_sizes[3][2] = {{60, 20}, {120, 40}, {240, 80}};
-  Table("Torus R = 3, r = 1 (κ1 = 1, κ2 = cos v / (3 + cos v))",
-        {"60 × 20", "120 × 40", "240 × 80"},
-        [&](int r) { return Torus(3, 1, torus_sizes[r][0], torus_sizes[r][1]); }, everywhere);
+  Table(
+      "Torus R = 3, r = 1 (κ1 = 1, κ2 = cos v / (3 + cos v))",
+      {"60 × 20", "120 × 40", "240 × 80"},
+      [&](int r) { return Torus(3, 1, torus_sizes[r][0], torus_sizes[r][1]); },
+      everywhere);
   // Height 4, open ends: leave out vertices whose regions reach an end.
-  Table("Open cylinder r = 1, height 4 (κ1 = 1, κ2 = 0); vertices whose regions reach an end left out",
-        {"30 × 20", "60 × 40", "120 × 80"},
-        [](int r) { return OpenCylinder(1, 4, 30 << r, 20 << r); },
-        [](const Eigen::Vector3d& p, double radius) { return std::abs(p.z()) < 2 - radius - 0.25; });
+  Table(
+      "Open cylinder r = 1, height 4 (κ1 = 1, κ2 = 0); vertices whose regions "
+      "reach an end left out",
+      {"30 × 20", "60 × 40", "120 × 80"},
+      [](int r) { return OpenCylinder(1, 4, 30 << r, 20 << r); },
+      [](const Eigen::Vector3d& p, double radius) {
+        return std::abs(p.z()) < 2 - radius - 0.25;
+      });
 
   std::printf("\n### Torus R = 3, r = 1 at an absolute radius of 0.5\n\n");
   std::printf("| mesh | vertices | κ1 min | κ1 max |\n|---|---:|---:|---:|\n");
   for (const auto& size : torus_sizes) {
     const ShapeWithCurvature torus = Torus(3, 1, size[0], size[1]);
     const Errors e = Measure(torus, 0.5, everywhere);
-    std::printf("| %d × %d | %d | %.4f | %.4f |\n", size[0], size[1], torus.mesh.num_vertices(),
-                e.min_k1, e.max_k1);
+    std::printf("| %d × %d | %d | %.4f | %.4f |\n", size[0], size[1],
+                torus.mesh.num_vertices(), e.min_k1, e.max_k1);
   }
 }
 

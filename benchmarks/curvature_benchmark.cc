@@ -9,9 +9,9 @@
 
 #include <string>
 
+#include "cdsp/core/mesh_topology.h"
 #include "cdsp/curvature/curvature_field.h"
 #include "cdsp/curvature/curvature_tensor.h"
-#include "cdsp/core/mesh_topology.h"
 #include "cdsp/curvature/regions.h"
 #include "cdsp/io/mesh_io.h"
 
@@ -37,14 +37,18 @@ void BM_Topology(benchmark::State& state) {
 void BM_Regions(benchmark::State& state) {
   const Bunny& b = TheBunny();
   const double radius = state.range(0) * b.one_ring;
-  for (auto _ : state) benchmark::DoNotOptimize(BuildRegions(b.mesh, b.topology, radius));
+  for (auto _ : state)
+    benchmark::DoNotOptimize(BuildRegions(b.mesh, b.topology, radius));
 }
 
 // The curvature field of the mesh: what cdsp_curvature and the score do.
 void BM_CurvatureField(benchmark::State& state) {
   const Bunny& b = TheBunny();
-  const RegionSet regions = BuildRegions(b.mesh, b.topology, state.range(0) * b.one_ring);
-  for (auto _ : state) benchmark::DoNotOptimize(ComputeCurvatureField(b.mesh, b.topology, regions));
+  const RegionSet regions =
+      BuildRegions(b.mesh, b.topology, state.range(0) * b.one_ring);
+  for (auto _ : state)
+    benchmark::DoNotOptimize(
+        ComputeCurvatureField(b.mesh, b.topology, regions));
 }
 
 // Everything from a mesh with its topology to its curvatures at a scale:
@@ -54,7 +58,8 @@ void BM_CurvatureFromScratch(benchmark::State& state) {
   const double radius = state.range(0) * b.one_ring;
   for (auto _ : state) {
     const RegionSet regions = BuildRegions(b.mesh, b.topology, radius);
-    benchmark::DoNotOptimize(ComputeCurvatureField(b.mesh, b.topology, regions));
+    benchmark::DoNotOptimize(
+        ComputeCurvatureField(b.mesh, b.topology, regions));
   }
 }
 
@@ -62,25 +67,36 @@ void BM_CurvatureFromScratch(benchmark::State& state) {
 // curvature term needs.
 void BM_TensorDerivative(benchmark::State& state) {
   const Bunny& b = TheBunny();
-  const RegionSet regions = BuildRegions(b.mesh, b.topology, state.range(0) * b.one_ring);
+  const RegionSet regions =
+      BuildRegions(b.mesh, b.topology, state.range(0) * b.one_ring);
   std::vector<const double*> positions;
   std::vector<Eigen::Matrix3d> derivative;
   for (auto _ : state) {
     for (int v = 0; v < b.mesh.num_vertices(); ++v) {
       positions.clear();
       for (int k = 0; k < regions.num_dependencies(v); ++k)
-        positions.push_back(&b.mesh.positions[3 * regions.dependencies_of(v)[k]]);
+        positions.push_back(
+            &b.mesh.positions[3 * regions.dependencies_of(v)[k]]);
       CurvatureTensor tensor;
-      EvaluateCurvatureTensor(b.topology, regions, v, positions.data(), &tensor, &derivative);
+      EvaluateCurvatureTensor(b.topology, regions, v, positions.data(), &tensor,
+                              &derivative);
       benchmark::DoNotOptimize(derivative.data());
     }
   }
 }
 
 BENCHMARK(BM_Topology)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_Regions)->Arg(0)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_Regions)
+    ->Arg(0)
+    ->Arg(4)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_CurvatureField)->Arg(0)->Arg(4)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_CurvatureFromScratch)->Arg(0)->Arg(4)->Unit(benchmark::kMillisecond)->UseRealTime();
+BENCHMARK(BM_CurvatureFromScratch)
+    ->Arg(0)
+    ->Arg(4)
+    ->Unit(benchmark::kMillisecond)
+    ->UseRealTime();
 BENCHMARK(BM_TensorDerivative)->Arg(0)->Arg(4)->Unit(benchmark::kMillisecond);
 
 }  // namespace

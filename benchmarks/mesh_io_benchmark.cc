@@ -22,10 +22,16 @@ const std::string kBunny00 = std::string(CDSP_CGAL_MESH_DIR) + "/bunny00.off";
 // removed at exit.
 class LargePly {
  public:
-  LargePly() : path_("/tmp/cdsp-benchmark-large-" + std::to_string(::getpid()) + ".ply") {
+  LargePly()
+      : path_("/tmp/cdsp-benchmark-large-" + std::to_string(::getpid()) +
+              ".ply") {
     WriteOptions binary;
     binary.binary = true;
-    WriteMesh(path_, Sqrt3Subdivide(ReadMesh(std::string(CDSP_CGAL_MESH_DIR) + "/refined_elephant.off"), 1), binary);
+    WriteMesh(path_,
+              Sqrt3Subdivide(ReadMesh(std::string(CDSP_CGAL_MESH_DIR) +
+                                      "/refined_elephant.off"),
+                             1),
+              binary);
   }
   ~LargePly() { ::unlink(path_.c_str()); }
   const std::string& path() const { return path_; }

@@ -23,20 +23,26 @@ namespace {
 
 struct Bunny {
   Mesh mesh = ReadMesh(std::string(CDSP_CGAL_MESH_DIR) + "/bunny00.off");
-  std::shared_ptr<const MeshTopology> topology = std::make_shared<const MeshTopology>(BuildTopology(mesh));
+  std::shared_ptr<const MeshTopology> topology =
+      std::make_shared<const MeshTopology>(BuildTopology(mesh));
   double one_ring = AverageOneRingRadius(mesh, *topology);
   std::map<int, std::shared_ptr<const RegionSet>> regions;  // by scale
 
   const std::shared_ptr<const RegionSet>& RegionsAt(int scale) {
     auto& r = regions[scale];
-    if (!r) r = std::make_shared<const RegionSet>(BuildRegions(mesh, *topology, scale * one_ring));
+    if (!r)
+      r = std::make_shared<const RegionSet>(
+          BuildRegions(mesh, *topology, scale * one_ring));
     return r;
   }
   // Up to 64 vertices of the given valence.
   std::vector<int> WithValence(int valence) const {
     std::vector<int> found;
     for (int v = 0; v < mesh.num_vertices() && found.size() < 64; ++v)
-      if (topology->vertex_edge_offsets[v + 1] - topology->vertex_edge_offsets[v] == valence) found.push_back(v);
+      if (topology->vertex_edge_offsets[v + 1] -
+              topology->vertex_edge_offsets[v] ==
+          valence)
+        found.push_back(v);
     return found;
   }
 };
@@ -61,11 +67,14 @@ void RunCurvature(benchmark::State& state, bool analytic) {
   std::vector<std::vector<double*>> jacobians;
   for (int v : vertices) {
     if (analytic) {
-      costs.push_back(std::make_unique<CurvatureCostFunction>(b.topology, regions, v, 1, 0, kTargetK1 | kTargetK2, 1));
+      costs.push_back(std::make_unique<CurvatureCostFunction>(
+          b.topology, regions, v, 1, 0, kTargetK1 | kTargetK2, 1));
     } else {
-      costs.push_back(NumericCurvatureCostFunction(b.topology, regions, v, 1, 0, kTargetK1 | kTargetK2, 1));
+      costs.push_back(NumericCurvatureCostFunction(b.topology, regions, v, 1, 0,
+                                                   kTargetK1 | kTargetK2, 1));
     }
-    blocks.push_back(CurvatureParameterBlocks(*regions, v, b.mesh.positions.data()));
+    blocks.push_back(
+        CurvatureParameterBlocks(*regions, v, b.mesh.positions.data()));
     storage.emplace_back(blocks.back().size(), std::vector<double>(6));
     jacobians.emplace_back();
     for (auto& j : storage.back()) jacobians.back().push_back(j.data());
@@ -79,13 +88,18 @@ void RunCurvature(benchmark::State& state, bool analytic) {
   }
   state.SetItemsProcessed(state.iterations() * costs.size());
   // Seconds per vertex (residual block with Jacobian).
-  state.counters["per_vertex"] = benchmark::Counter(
-      static_cast<double>(costs.size()),
-      benchmark::Counter::kIsIterationInvariantRate | benchmark::Counter::kInvert);
+  state.counters["per_vertex"] =
+      benchmark::Counter(static_cast<double>(costs.size()),
+                         benchmark::Counter::kIsIterationInvariantRate |
+                             benchmark::Counter::kInvert);
 }
 
-void BM_CurvatureAnalytic(benchmark::State& state) { RunCurvature(state, true); }
-void BM_CurvatureNumeric(benchmark::State& state) { RunCurvature(state, false); }
+void BM_CurvatureAnalytic(benchmark::State& state) {
+  RunCurvature(state, true);
+}
+void BM_CurvatureNumeric(benchmark::State& state) {
+  RunCurvature(state, false);
+}
 
 void CurvatureArguments(benchmark::internal::Benchmark* b) {
   for (int scale : {0, 2, 4})
@@ -111,19 +125,26 @@ void RunFixed(benchmark::State& state, Make make) {
 }
 
 void BM_ConformalAnalytic(benchmark::State& state) {
-  RunFixed(state, [] { return std::make_unique<ConformalCostFunction>(std::array<double, 3>{1, 1, 1}, 1); });
+  RunFixed(state, [] {
+    return std::make_unique<ConformalCostFunction>(
+        std::array<double, 3>{1, 1, 1}, 1);
+  });
 }
 void BM_ConformalNumeric(benchmark::State& state) {
   RunFixed(state, [] { return NumericConformalCostFunction({1, 1, 1}, 1); });
 }
 void BM_IsometricAnalytic(benchmark::State& state) {
-  RunFixed(state, [] { return std::make_unique<IsometricCostFunction>(1.0, 1.0); });
+  RunFixed(state,
+           [] { return std::make_unique<IsometricCostFunction>(1.0, 1.0); });
 }
 void BM_IsometricNumeric(benchmark::State& state) {
   RunFixed(state, [] { return NumericIsometricCostFunction(1.0, 1.0); });
 }
 void BM_DisplacementAnalytic(benchmark::State& state) {
-  RunFixed(state, [] { return std::make_unique<DisplacementCostFunction>(std::array<double, 3>{0, 0, 0}, 1); });
+  RunFixed(state, [] {
+    return std::make_unique<DisplacementCostFunction>(
+        std::array<double, 3>{0, 0, 0}, 1);
+  });
 }
 void BM_DisplacementNumeric(benchmark::State& state) {
   RunFixed(state, [] { return NumericDisplacementCostFunction({0, 0, 0}, 1); });

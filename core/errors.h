@@ -36,7 +36,8 @@ class DegenerateGeometryError : public InvalidInputError {
 /// reconstruction's memory estimate, ReconstructionOptions::memory_limit_mb).
 class InsufficientMemoryError : public Error {
  public:
-  explicit InsufficientMemoryError(const std::string& message) : Error(message) {}
+  explicit InsufficientMemoryError(const std::string& message)
+      : Error(message) {}
 };
 
 /// A reconstruction that did not produce a usable shape: Ceres failed, the

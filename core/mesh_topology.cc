@@ -47,13 +47,15 @@ MeshTopology BuildTopology(const Mesh& mesh) {
   for (int e = 0; e < incidence.num_edges(); ++e) {
     const int uses = incidence.num_uses(e);
     const auto [a, b] = incidence.edges[e];
-    const std::string name = "edge " + std::to_string(a) + "-" + std::to_string(b);
+    const std::string name =
+        "edge " + std::to_string(a) + "-" + std::to_string(b);
     if (uses > 2) {
       throw InvalidInputError("BuildTopology: " + name + " has " +
                               std::to_string(uses) +
                               " faces (non-manifold); see ValidateMesh");
     }
-    if (uses == 2 && incidence.use(e, 0).forward == incidence.use(e, 1).forward) {
+    if (uses == 2 &&
+        incidence.use(e, 0).forward == incidence.use(e, 1).forward) {
       throw InvalidInputError("BuildTopology: the faces of " + name +
                               " are inconsistently oriented; see ValidateMesh");
     }
@@ -93,7 +95,8 @@ MeshTopology BuildTopology(const Mesh& mesh) {
   topology.boundary_vertex.assign(n, false);
   for (const TopologyEdge& edge : topology.edges) {
     if (edge.is_boundary())
-      topology.boundary_vertex[edge.from] = topology.boundary_vertex[edge.to] = true;
+      topology.boundary_vertex[edge.from] = topology.boundary_vertex[edge.to] =
+          true;
   }
   return topology;
 }

@@ -92,24 +92,28 @@ ShapeWithCurvature Icosphere(int subdivisions, double radius) {
 }
 
 ShapeWithCurvature Hemisphere(int rings, double radius) {
-  Require(rings >= 1 && rings <= 2000,
-          "Hemisphere: rings must be in [1, 2000], got " + std::to_string(rings));
+  Require(
+      rings >= 1 && rings <= 2000,
+      "Hemisphere: rings must be in [1, 2000], got " + std::to_string(rings));
   Require(radius > 0, "Hemisphere: radius must be positive");
   ShapeWithCurvature shape;
   auto add = [&](double polar, double azimuth) {
     const Eigen::Vector3d p(std::sin(polar) * std::cos(azimuth),
-                            std::sin(polar) * std::sin(azimuth), std::cos(polar));
+                            std::sin(polar) * std::sin(azimuth),
+                            std::cos(polar));
     AddVertex(shape, radius * p, 1 / radius, 1 / radius,
               Eigen::Vector3d::Zero(), Eigen::Vector3d::Zero());
   };
   add(0, 0);
   for (int i = 1; i <= rings; ++i)
-    for (int k = 0; k < 6 * i; ++k) add(0.5 * kPi * i / rings, 2 * kPi * k / (6 * i));
+    for (int k = 0; k < 6 * i; ++k)
+      add(0.5 * kPi * i / rings, 2 * kPi * k / (6 * i));
   // Ring i starts at vertex 1 + 3i(i − 1).
   auto at = [](int ring, int k) {
     return ring == 0 ? 0 : 1 + 3 * ring * (ring - 1) + k % (6 * ring);
   };
-  for (int k = 0; k < 6; ++k) shape.mesh.faces.push_back({0, at(1, k), at(1, k + 1)});
+  for (int k = 0; k < 6; ++k)
+    shape.mesh.faces.push_back({0, at(1, k), at(1, k + 1)});
   // Between ring i (inner, n_a vertices) and ring i + 1 (n_b), walk both
   // by azimuth and close a triangle on whichever vertex comes next; seen
   // from outside, azimuth runs counter-clockwise, so the faces face out.
@@ -186,7 +190,8 @@ ShapeWithCurvature OpenCylinder(double radius, double height, int around,
   return shape;
 }
 
-HeightFunction GaussianBump(double height, double width, const Eigen::Vector2d& center) {
+HeightFunction GaussianBump(double height, double width,
+                            const Eigen::Vector2d& center) {
   Require(width > 0, "GaussianBump: width must be positive");
   const double s2 = width * width;
   auto bump = [=](double x, double y) {
@@ -201,13 +206,15 @@ HeightFunction GaussianBump(double height, double width, const Eigen::Vector2d& 
   };
   f.hessian = [=](double x, double y) {
     const auto [d, g] = bump(x, y);
-    return Eigen::Matrix2d(g * (d * d.transpose() / (s2 * s2) - Eigen::Matrix2d::Identity() / s2));
+    return Eigen::Matrix2d(
+        g * (d * d.transpose() / (s2 * s2) - Eigen::Matrix2d::Identity() / s2));
   };
   return f;
 }
 
 HeightFunction SumOf(std::vector<HeightFunction> terms) {
-  auto shared = std::make_shared<const std::vector<HeightFunction>>(std::move(terms));
+  auto shared =
+      std::make_shared<const std::vector<HeightFunction>>(std::move(terms));
   HeightFunction f;
   f.value = [shared](double x, double y) {
     double sum = 0;
@@ -228,12 +235,16 @@ HeightFunction SumOf(std::vector<HeightFunction> terms) {
 }
 
 HeightFunction MountainRange() {
-  std::vector<HeightFunction> terms = {GaussianBump(0.6, 0.22, {0.1, -0.05}), GaussianBump(0.3, 0.15, {-0.5, 0.45}),
-                                       GaussianBump(0.25, 0.12, {0.55, 0.55}), GaussianBump(0.12, 0.3, {-0.45, -0.5})};
+  std::vector<HeightFunction> terms = {GaussianBump(0.6, 0.22, {0.1, -0.05}),
+                                       GaussianBump(0.3, 0.15, {-0.5, 0.45}),
+                                       GaussianBump(0.25, 0.12, {0.55, 0.55}),
+                                       GaussianBump(0.12, 0.3, {-0.45, -0.5})};
   // Knolls on the flanks: small features for edits to work on.
-  const double knolls[][2] = {{-0.2, -0.35}, {0.35, -0.3}, {0.4, 0.15}, {-0.15, 0.3},
-                              {-0.6, -0.05}, {0.7, -0.6}, {0.05, 0.65}, {-0.75, 0.75}};
-  for (const auto& c : knolls) terms.push_back(GaussianBump(0.04, 0.06, {c[0], c[1]}));
+  const double knolls[][2] = {{-0.2, -0.35}, {0.35, -0.3},  {0.4, 0.15},
+                              {-0.15, 0.3},  {-0.6, -0.05}, {0.7, -0.6},
+                              {0.05, 0.65},  {-0.75, 0.75}};
+  for (const auto& c : knolls)
+    terms.push_back(GaussianBump(0.04, 0.06, {c[0], c[1]}));
   return SumOf(std::move(terms));
 }
 

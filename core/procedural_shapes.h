@@ -62,8 +62,9 @@ struct HeightFunction {
 
 /// f(x, y) = height · exp(−((x − c_x)² + (y − c_y)²) / (2 width²)), c the
 /// bump's `center`.
-HeightFunction GaussianBump(double height, double width,
-                            const Eigen::Vector2d& center = Eigen::Vector2d::Zero());
+HeightFunction GaussianBump(
+    double height, double width,
+    const Eigen::Vector2d& center = Eigen::Vector2d::Zero());
 
 /// The sum of several height functions (values and derivatives add).
 HeightFunction SumOf(std::vector<HeightFunction> terms);

@@ -19,28 +19,32 @@ bool Selected(const EditScope& scope, int v) {
 void CheckSelection(const TargetField& targets, const EditScope& scope) {
   if (scope.selection != nullptr &&
       static_cast<int>(scope.selection->size()) != targets.size()) {
-    throw InvalidInputError("edit: the selection has " +
-                            std::to_string(scope.selection->size()) + " flags for " +
-                            std::to_string(targets.size()) + " vertices");
+    throw InvalidInputError(
+        "edit: the selection has " + std::to_string(scope.selection->size()) +
+        " flags for " + std::to_string(targets.size()) + " vertices");
   }
 }
 
 // κ̂1 ≥ κ̂2 wherever both are targets.
 void KeepOrdered(TargetField& targets) {
   for (int v = 0; v < targets.size(); ++v) {
-    if (targets.mask[v] == (kTargetK1 | kTargetK2) && targets.k1[v] < targets.k2[v])
+    if (targets.mask[v] == (kTargetK1 | kTargetK2) &&
+        targets.k1[v] < targets.k2[v])
       std::swap(targets.k1[v], targets.k2[v]);
   }
 }
 
 // Applies `change(value)` to every selected target the scope names.
 template <typename Change>
-void ForEachTarget(TargetField& targets, const EditScope& scope, Change change) {
+void ForEachTarget(TargetField& targets, const EditScope& scope,
+                   Change change) {
   CheckSelection(targets, scope);
   for (int v = 0; v < targets.size(); ++v) {
     if (!Selected(scope, v)) continue;
-    if (scope.which != Which::kK2 && (targets.mask[v] & kTargetK1)) targets.k1[v] = change(targets.k1[v]);
-    if (scope.which != Which::kK1 && (targets.mask[v] & kTargetK2)) targets.k2[v] = change(targets.k2[v]);
+    if (scope.which != Which::kK2 && (targets.mask[v] & kTargetK1))
+      targets.k1[v] = change(targets.k1[v]);
+    if (scope.which != Which::kK1 && (targets.mask[v] & kTargetK2))
+      targets.k2[v] = change(targets.k2[v]);
   }
   KeepOrdered(targets);
 }
@@ -51,16 +55,19 @@ template <typename Average>
 void Smooth(TargetField& targets, const EditScope& scope, int iterations,
             Average average) {
   CheckSelection(targets, scope);
-  if (iterations < 0) throw InvalidInputError("smoothing: iterations must be >= 0");
+  if (iterations < 0)
+    throw InvalidInputError("smoothing: iterations must be >= 0");
   for (int which = 0; which < 2; ++which) {
-    if ((which == 0 && scope.which == Which::kK2) || (which == 1 && scope.which == Which::kK1))
+    if ((which == 0 && scope.which == Which::kK2) ||
+        (which == 1 && scope.which == Which::kK1))
       continue;
     std::vector<double>& values = which == 0 ? targets.k1 : targets.k2;
     const std::uint8_t bit = which == 0 ? kTargetK1 : kTargetK2;
     for (int step = 0; step < iterations; ++step) {
       std::vector<double> next = values;
       for (int v = 0; v < targets.size(); ++v)
-        if (Selected(scope, v) && (targets.mask[v] & bit)) next[v] = average(v, values);
+        if (Selected(scope, v) && (targets.mask[v] & bit))
+          next[v] = average(v, values);
       values.swap(next);
     }
   }
@@ -69,15 +76,22 @@ void Smooth(TargetField& targets, const EditScope& scope, int iterations,
 
 void RequireFinite(double value, const char* what) {
   if (!std::isfinite(value))
-    throw InvalidInputError(std::string(what) + " must be a finite number, not " + (std::isnan(value) ? "nan" : value > 0 ? "inf" : "-inf"));
+    throw InvalidInputError(std::string(what) +
+                            " must be a finite number, not " +
+                            (std::isnan(value) ? "nan"
+                             : value > 0       ? "inf"
+                                               : "-inf"));
 }
 
 }  // namespace
 
-TargetField TargetsFromField(const CurvatureField& field, const std::vector<bool>* selection) {
-  if (selection != nullptr && static_cast<int>(selection->size()) != field.size()) {
-    throw InvalidInputError("targets: the selection has " + std::to_string(selection->size()) +
-                            " flags for " + std::to_string(field.size()) + " vertices");
+TargetField TargetsFromField(const CurvatureField& field,
+                             const std::vector<bool>* selection) {
+  if (selection != nullptr &&
+      static_cast<int>(selection->size()) != field.size()) {
+    throw InvalidInputError("targets: the selection has " +
+                            std::to_string(selection->size()) + " flags for " +
+                            std::to_string(field.size()) + " vertices");
   }
   TargetField targets;
   targets.radius = field.radius;
@@ -93,21 +107,25 @@ TargetField TargetsFromField(const CurvatureField& field, const std::vector<bool
 
 TargetField MeshCurvatureTargets(const Mesh& mesh, double radius) {
   const MeshTopology topology = BuildTopology(mesh);
-  return TargetsFromField(ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, radius)));
+  return TargetsFromField(ComputeCurvatureField(
+      mesh, topology, BuildRegions(mesh, topology, radius)));
 }
 
-std::vector<bool> SelectBall(const Mesh& mesh, const Eigen::Vector3d& center, double radius) {
+std::vector<bool> SelectBall(const Mesh& mesh, const Eigen::Vector3d& center,
+                             double radius) {
   std::vector<bool> selection(mesh.num_vertices());
   for (int v = 0; v < mesh.num_vertices(); ++v)
     selection[v] = (mesh.vertex(v) - center).norm() <= radius;
   return selection;
 }
 
-std::vector<bool> SelectVertices(int num_vertices, const std::vector<int>& ids) {
+std::vector<bool> SelectVertices(int num_vertices,
+                                 const std::vector<int>& ids) {
   std::vector<bool> selection(num_vertices, false);
   for (int id : ids) {
     if (id < 0 || id >= num_vertices) {
-      throw InvalidInputError("vertex " + std::to_string(id) + " does not exist (the mesh has " +
+      throw InvalidInputError("vertex " + std::to_string(id) +
+                              " does not exist (the mesh has " +
                               std::to_string(num_vertices) + " vertices)");
     }
     selection[id] = true;
@@ -115,7 +133,8 @@ std::vector<bool> SelectVertices(int num_vertices, const std::vector<int>& ids) 
   return selection;
 }
 
-void ScaleCurvature(TargetField& targets, double factor, const EditScope& scope) {
+void ScaleCurvature(TargetField& targets, double factor,
+                    const EditScope& scope) {
   RequireFinite(factor, "scale: the factor");
   ForEachTarget(targets, scope, [&](double k) { return factor * k; });
 }
@@ -129,21 +148,28 @@ void NegateCurvature(TargetField& targets, const EditScope& scope) {
   ForEachTarget(targets, scope, [](double k) { return -k; });
 }
 
-void ClampCurvature(TargetField& targets, double low, double high, const EditScope& scope) {
+void ClampCurvature(TargetField& targets, double low, double high,
+                    const EditScope& scope) {
   if (!(low <= high)) {
     char message[160];
-    std::snprintf(message, sizeof message, "clamp: the lower bound %g is above the upper bound %g", low, high);
+    std::snprintf(message, sizeof message,
+                  "clamp: the lower bound %g is above the upper bound %g", low,
+                  high);
     throw InvalidInputError(message);
   }
-  ForEachTarget(targets, scope, [&](double k) { return std::clamp(k, low, high); });
+  ForEachTarget(targets, scope,
+                [&](double k) { return std::clamp(k, low, high); });
 }
 
-void EnhanceFeatures(TargetField& targets, double lambda, const EditScope& scope) {
+void EnhanceFeatures(TargetField& targets, double lambda,
+                     const EditScope& scope) {
   RequireFinite(lambda, "enhance: the gain");
   CheckSelection(targets, scope);
   for (int v = 0; v < targets.size(); ++v) {
-    if (!Selected(scope, v) || targets.mask[v] != (kTargetK1 | kTargetK2)) continue;
-    const bool first_larger = std::abs(targets.k1[v]) >= std::abs(targets.k2[v]);
+    if (!Selected(scope, v) || targets.mask[v] != (kTargetK1 | kTargetK2))
+      continue;
+    const bool first_larger =
+        std::abs(targets.k1[v]) >= std::abs(targets.k2[v]);
     double& a = first_larger ? targets.k1[v] : targets.k2[v];
     const double b = first_larger ? targets.k2[v] : targets.k1[v];
     const double gain = lambda * (std::abs(a) - std::abs(b));
@@ -152,54 +178,68 @@ void EnhanceFeatures(TargetField& targets, double lambda, const EditScope& scope
   KeepOrdered(targets);
 }
 
-void SetFromField(TargetField& targets, const CurvatureField& coarse, const EditScope& scope) {
+void SetFromField(TargetField& targets, const CurvatureField& coarse,
+                  const EditScope& scope) {
   if (coarse.size() != targets.size()) {
-    throw InvalidInputError("cross-scale: the field has " + std::to_string(coarse.size()) +
-                            " vertices, the targets " + std::to_string(targets.size()));
+    throw InvalidInputError(
+        "cross-scale: the field has " + std::to_string(coarse.size()) +
+        " vertices, the targets " + std::to_string(targets.size()));
   }
   CheckSelection(targets, scope);
   for (int v = 0; v < targets.size(); ++v) {
     if (!Selected(scope, v)) continue;
-    if (scope.which != Which::kK2 && (targets.mask[v] & kTargetK1)) targets.k1[v] = coarse.k1[v];
-    if (scope.which != Which::kK1 && (targets.mask[v] & kTargetK2)) targets.k2[v] = coarse.k2[v];
+    if (scope.which != Which::kK2 && (targets.mask[v] & kTargetK1))
+      targets.k1[v] = coarse.k1[v];
+    if (scope.which != Which::kK1 && (targets.mask[v] & kTargetK2))
+      targets.k2[v] = coarse.k2[v];
   }
   KeepOrdered(targets);
 }
 
-void BilateralFilter(TargetField& targets, const Mesh& mesh, const RegionSet& neighbourhoods,
+void BilateralFilter(TargetField& targets, const Mesh& mesh,
+                     const RegionSet& neighbourhoods,
                      const BilateralOptions& options, const EditScope& scope) {
   if (!(options.spatial_sigma > 0) || !(options.range_sigma > 0)) {
     throw InvalidInputError("bilateral filter: both widths must be positive");
   }
   if (neighbourhoods.num_regions() != targets.size()) {
-    throw InvalidInputError("bilateral filter: the neighbourhoods do not belong to this mesh");
+    throw InvalidInputError(
+        "bilateral filter: the neighbourhoods do not belong to this mesh");
   }
-  const double spatial = 1 / (2 * options.spatial_sigma * options.spatial_sigma);
+  const double spatial =
+      1 / (2 * options.spatial_sigma * options.spatial_sigma);
   const double range = 1 / (2 * options.range_sigma * options.range_sigma);
-  Smooth(targets, scope, options.iterations, [&](int i, const std::vector<double>& k) {
-    double weighted = 0, total = 0;
-    for (int m = neighbourhoods.member_offsets[i]; m < neighbourhoods.member_offsets[i + 1]; ++m) {
-      const int j = neighbourhoods.members[m];
-      const double distance2 = (mesh.vertex(i) - mesh.vertex(j)).squaredNorm();
-      const double difference = k[i] - k[j];
-      const double weight = std::exp(-spatial * distance2 - range * difference * difference);
-      weighted += weight * k[j];
-      total += weight;
-    }
-    return total > 0 ? weighted / total : k[i];
-  });
+  Smooth(targets, scope, options.iterations,
+         [&](int i, const std::vector<double>& k) {
+           double weighted = 0, total = 0;
+           for (int m = neighbourhoods.member_offsets[i];
+                m < neighbourhoods.member_offsets[i + 1]; ++m) {
+             const int j = neighbourhoods.members[m];
+             const double distance2 =
+                 (mesh.vertex(i) - mesh.vertex(j)).squaredNorm();
+             const double difference = k[i] - k[j];
+             const double weight = std::exp(-spatial * distance2 -
+                                            range * difference * difference);
+             weighted += weight * k[j];
+             total += weight;
+           }
+           return total > 0 ? weighted / total : k[i];
+         });
 }
 
-void LaplacianSmoothing(TargetField& targets, const MeshTopology& topology, int iterations,
-                        const EditScope& scope) {
+void LaplacianSmoothing(TargetField& targets, const MeshTopology& topology,
+                        int iterations, const EditScope& scope) {
   if (topology.num_vertices != targets.size()) {
-    throw InvalidInputError("Laplacian smoothing: the topology does not belong to this mesh");
+    throw InvalidInputError(
+        "Laplacian smoothing: the topology does not belong to this mesh");
   }
   Smooth(targets, scope, iterations, [&](int v, const std::vector<double>& k) {
-    const int begin = topology.vertex_edge_offsets[v], end = topology.vertex_edge_offsets[v + 1];
+    const int begin = topology.vertex_edge_offsets[v],
+              end = topology.vertex_edge_offsets[v + 1];
     if (begin == end) return k[v];
     double sum = 0;
-    for (int e = begin; e < end; ++e) sum += k[topology.Neighbor(topology.vertex_edges[e], v)];
+    for (int e = begin; e < end; ++e)
+      sum += k[topology.Neighbor(topology.vertex_edges[e], v)];
     return sum / (end - begin);
   });
 }

@@ -5,8 +5,8 @@
 #include <cstdint>
 #include <vector>
 
-#include "cdsp/curvature/curvature_field.h"
 #include "cdsp/core/mesh.h"
+#include "cdsp/curvature/curvature_field.h"
 #include "cdsp/curvature/regions.h"
 
 namespace cdsp {
@@ -64,9 +64,11 @@ std::vector<bool> SelectVertices(int num_vertices, const std::vector<int>& ids);
 // surface's κ1 is its larger curvature by definition).
 
 /// κ̂ → a κ̂.
-void ScaleCurvature(TargetField& targets, double factor, const EditScope& scope = {});
+void ScaleCurvature(TargetField& targets, double factor,
+                    const EditScope& scope = {});
 /// κ̂ → c.
-void SetCurvature(TargetField& targets, double value, const EditScope& scope = {});
+void SetCurvature(TargetField& targets, double value,
+                  const EditScope& scope = {});
 /// κ̂ → −κ̂.
 void NegateCurvature(TargetField& targets, const EditScope& scope = {});
 /// κ̂ → min(max(κ̂, low), high); pass ±infinity for a one-sided clamp.
@@ -75,7 +77,8 @@ void ClampCurvature(TargetField& targets, double low, double high,
                     const EditScope& scope = {});
 /// Feature enhancement (paper §5): of κ̂1, κ̂2, the one of larger magnitude,
 /// κ_a, moves away from zero by λ (|κ_a| − |κ_b|). `scope.which` is ignored.
-void EnhanceFeatures(TargetField& targets, double lambda, const EditScope& scope = {});
+void EnhanceFeatures(TargetField& targets, double lambda,
+                     const EditScope& scope = {});
 /// Cross-scale: the targets become the curvatures of `coarse`, a field
 /// measured at a larger scale (the paper uses 4 × the one-ring radius).
 void SetFromField(TargetField& targets, const CurvatureField& coarse,
@@ -94,7 +97,8 @@ struct BilateralOptions {
 };
 void BilateralFilter(TargetField& targets, const Mesh& mesh,
                      const RegionSet& neighbourhoods,
-                     const BilateralOptions& options, const EditScope& scope = {});
+                     const BilateralOptions& options,
+                     const EditScope& scope = {});
 
 /// Plain Laplacian smoothing of curvatures, the bilateral filter's
 /// baseline: each step replaces κ̂_i by the mean over its one-ring

@@ -3,15 +3,16 @@
 #include <Eigen/Geometry>
 #include <string>
 
-#include "cdsp/curvature/curvature_tensor.h"
 #include "cdsp/core/discrete_geometry.h"
 #include "cdsp/core/errors.h"
+#include "cdsp/curvature/curvature_tensor.h"
 
 namespace cdsp {
 
 CurvatureField ComputeCurvatureField(const Mesh& mesh,
                                      const MeshTopology& topology,
-                                     const RegionSet& regions, PrincipalRule rule) {
+                                     const RegionSet& regions,
+                                     PrincipalRule rule) {
   const int n = mesh.num_vertices();
   CurvatureField field;
   field.radius = regions.radius;
@@ -29,18 +30,21 @@ CurvatureField ComputeCurvatureField(const Mesh& mesh,
   for (int e = 0; e < topology.num_edges(); ++e) {
     const TopologyEdge& edge = topology.edges[e];
     if (edge.is_boundary()) continue;
-    const Hinge hinge{mesh.vertex(edge.from), mesh.vertex(edge.to), mesh.vertex(edge.opposite0),
-                      mesh.vertex(edge.opposite1)};
+    const Hinge hinge{mesh.vertex(edge.from), mesh.vertex(edge.to),
+                      mesh.vertex(edge.opposite0), mesh.vertex(edge.opposite1)};
     edge_ok[e] = EdgeTensorTerm(hinge, &edge_terms[e]);
   }
-  std::vector<Eigen::Vector3d> face_normals(topology.faces.size());  // |N_f| = 2 A_f
+  std::vector<Eigen::Vector3d> face_normals(
+      topology.faces.size());  // |N_f| = 2 A_f
   for (std::size_t f = 0; f < topology.faces.size(); ++f) {
     const auto& t = topology.faces[f];
-    face_normals[f] = (mesh.vertex(t[1]) - mesh.vertex(t[0])).cross(mesh.vertex(t[2]) - mesh.vertex(t[0]));
+    face_normals[f] = (mesh.vertex(t[1]) - mesh.vertex(t[0]))
+                          .cross(mesh.vertex(t[2]) - mesh.vertex(t[0]));
   }
 
   for (int v = 0; v < n; ++v) {
-    if (regions.face_offsets[v] == regions.face_offsets[v + 1]) continue;  // no faces
+    if (regions.face_offsets[v] == regions.face_offsets[v + 1])
+      continue;  // no faces
     auto degenerate = [&] {
       return DegenerateGeometryError(
           v, "the curvature region of vertex " + std::to_string(v) +
@@ -48,7 +52,8 @@ CurvatureField ComputeCurvatureField(const Mesh& mesh,
     };
     double area = 0;
     Eigen::Vector3d face_normal = Eigen::Vector3d::Zero();
-    for (int k = regions.face_offsets[v]; k < regions.face_offsets[v + 1]; ++k) {
+    for (int k = regions.face_offsets[v]; k < regions.face_offsets[v + 1];
+         ++k) {
       const RegionElement& element = regions.faces[k];
       const double face_area = 0.5 * face_normals[element.index()].norm();
       if (!(face_area > 0)) throw degenerate();
@@ -56,12 +61,14 @@ CurvatureField ComputeCurvatureField(const Mesh& mesh,
       face_normal += face_normals[element.index()];
     }
     Eigen::Matrix3d weighted = Eigen::Matrix3d::Zero();
-    for (int k = regions.edge_offsets[v]; k < regions.edge_offsets[v + 1]; ++k) {
+    for (int k = regions.edge_offsets[v]; k < regions.edge_offsets[v + 1];
+         ++k) {
       const RegionElement& element = regions.edges[k];
       if (!edge_ok[element.index()]) throw degenerate();
       weighted += element.hits() / 2.0 * edge_terms[element.index()];
     }
-    const PrincipalCurvatures principal = DecomposeCurvatureTensor(weighted / area, face_normal, rule);
+    const PrincipalCurvatures principal =
+        DecomposeCurvatureTensor(weighted / area, face_normal, rule);
     // Orient the normal like the region's faces.
     const Eigen::Vector3d normal = principal.normal.dot(face_normal) < 0
                                        ? Eigen::Vector3d(-principal.normal)
@@ -76,7 +83,8 @@ CurvatureField ComputeCurvatureField(const Mesh& mesh,
   return field;
 }
 
-std::vector<double> MeanCurvatures(const std::vector<double>& k1, const std::vector<double>& k2) {
+std::vector<double> MeanCurvatures(const std::vector<double>& k1,
+                                   const std::vector<double>& k2) {
   std::vector<double> h(k1.size());
   for (std::size_t v = 0; v < h.size(); ++v) h[v] = 0.5 * (k1[v] + k2[v]);
   return h;

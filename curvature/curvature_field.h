@@ -4,9 +4,9 @@
 #include <Eigen/Core>
 #include <vector>
 
-#include "cdsp/curvature/curvature_tensor.h"
 #include "cdsp/core/mesh.h"
 #include "cdsp/core/mesh_topology.h"
+#include "cdsp/curvature/curvature_tensor.h"
 #include "cdsp/curvature/regions.h"
 
 namespace cdsp {
@@ -18,8 +18,8 @@ namespace cdsp {
 /// the region's area-weighted face normal (outward for an outward-oriented
 /// mesh) and (d1, d2, normal) is right-handed.
 struct CurvatureField {
-  double radius = 0;          ///< the scale's radius (0: smallest)
-  std::vector<double> k1;     ///< κ1 ≥ κ2, signed, convex positive
+  double radius = 0;       ///< the scale's radius (0: smallest)
+  std::vector<double> k1;  ///< κ1 ≥ κ2, signed, convex positive
   std::vector<double> k2;
   std::vector<Eigen::Vector3d> d1;      ///< unit direction of κ1
   std::vector<Eigen::Vector3d> d2;      ///< unit direction of κ2
@@ -37,13 +37,13 @@ struct CurvatureField {
 /// DegenerateGeometryError naming the first vertex whose region holds a
 /// zero-area face or zero-length edge. `rule` reads κ1, κ2 from each
 /// region's tensor (DecomposeCurvatureTensor, with the region's face normal).
-CurvatureField ComputeCurvatureField(const Mesh& mesh,
-                                     const MeshTopology& topology,
-                                     const RegionSet& regions,
-                                     PrincipalRule rule = PrincipalRule::kTangentPlane);
+CurvatureField ComputeCurvatureField(
+    const Mesh& mesh, const MeshTopology& topology, const RegionSet& regions,
+    PrincipalRule rule = PrincipalRule::kTangentPlane);
 
 /// H = (κ1 + κ2) / 2 at every vertex, of a field's or targets' curvatures.
-std::vector<double> MeanCurvatures(const std::vector<double>& k1, const std::vector<double>& k2);
+std::vector<double> MeanCurvatures(const std::vector<double>& k1,
+                                   const std::vector<double>& k2);
 
 }  // namespace cdsp
 

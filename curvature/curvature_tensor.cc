@@ -25,7 +25,8 @@ bool RegionArea(const MeshTopology& topology, const RegionSet& regions, int v,
     const RegionElement& element = regions.faces[k];
     const auto& face = topology.faces[element.index()];
     auto point = [&](int c) {
-      return Eigen::Map<const Eigen::Vector3d>(positions[regions.dependency_slot(v, face[c])]);
+      return Eigen::Map<const Eigen::Vector3d>(
+          positions[regions.dependency_slot(v, face[c])]);
     };
     const double face_area = TriangleArea(point(0), point(1), point(2));
     if (!(face_area > 0)) return false;
@@ -35,8 +36,8 @@ bool RegionArea(const MeshTopology& topology, const RegionSet& regions, int v,
 }
 
 // |B| and ∂|B|/∂x per dependency (Eq. 26).
-bool RegionAreaGradient(const MeshTopology& topology, const RegionSet& regions, int v,
-                        const double* const* positions, double* area,
+bool RegionAreaGradient(const MeshTopology& topology, const RegionSet& regions,
+                        int v, const double* const* positions, double* area,
                         std::vector<Eigen::Vector3d>* gradient) {
   gradient->assign(regions.num_dependencies(v), Eigen::Vector3d::Zero());
   *area = 0;
@@ -44,14 +45,19 @@ bool RegionAreaGradient(const MeshTopology& topology, const RegionSet& regions, 
     const RegionElement& element = regions.faces[k];
     const double fraction = element.hits() / 3.0;
     const auto& face = topology.faces[element.index()];
-    const int s[3] = {regions.dependency_slot(v, face[0]), regions.dependency_slot(v, face[1]),
+    const int s[3] = {regions.dependency_slot(v, face[0]),
+                      regions.dependency_slot(v, face[1]),
                       regions.dependency_slot(v, face[2])};
-    auto point = [&](int c) { return Eigen::Map<const Eigen::Vector3d>(positions[s[c]]); };
+    auto point = [&](int c) {
+      return Eigen::Map<const Eigen::Vector3d>(positions[s[c]]);
+    };
     double face_area;
     Eigen::Vector3d face_gradient[3];
-    if (!TriangleAreaGradient(point(0), point(1), point(2), &face_area, face_gradient))
+    if (!TriangleAreaGradient(point(0), point(1), point(2), &face_area,
+                              face_gradient))
       return false;
-    for (int c = 0; c < 3; ++c) (*gradient)[s[c]] += fraction * face_gradient[c];
+    for (int c = 0; c < 3; ++c)
+      (*gradient)[s[c]] += fraction * face_gradient[c];
     *area += fraction * face_area;
   }
   return true;
@@ -67,17 +73,23 @@ bool EdgeTensorTerm(const Hinge& hinge, Eigen::Matrix3d* term) {
   return true;
 }
 
-TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology, const RegionSet& regions, int v,
-                                     const double* const* positions, CurvatureTensor* tensor,
+TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology,
+                                     const RegionSet& regions, int v,
+                                     const double* const* positions,
+                                     CurvatureTensor* tensor,
                                      TensorDerivativeParts* parts) {
-  if (regions.face_offsets[v] == regions.face_offsets[v + 1]) return TensorStatus::kEmptyRegion;
+  if (regions.face_offsets[v] == regions.face_offsets[v + 1])
+    return TensorStatus::kEmptyRegion;
   auto slot = [&](int vertex) { return regions.dependency_slot(v, vertex); };
-  auto point = [&](int s) { return Eigen::Map<const Eigen::Vector3d>(positions[s]); };
+  auto point = [&](int s) {
+    return Eigen::Map<const Eigen::Vector3d>(positions[s]);
+  };
   double area;
   if (parts != nullptr) {
     parts->edges.clear();
     parts->edges.reserve(regions.edge_offsets[v + 1] - regions.edge_offsets[v]);
-    if (!RegionAreaGradient(topology, regions, v, positions, &area, &parts->area_gradient))
+    if (!RegionAreaGradient(topology, regions, v, positions, &area,
+                            &parts->area_gradient))
       return TensorStatus::kDegenerateFace;
   } else if (!RegionArea(topology, regions, v, positions, &area)) {
     return TensorStatus::kDegenerateFace;
@@ -88,7 +100,8 @@ TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology, const RegionS
     const RegionElement& element = regions.edges[k];
     const double fraction = element.hits() / 2.0;
     const TopologyEdge& edge = topology.edges[element.index()];
-    const int s[4] = {slot(edge.from), slot(edge.to), slot(edge.opposite0), slot(edge.opposite1)};
+    const int s[4] = {slot(edge.from), slot(edge.to), slot(edge.opposite0),
+                      slot(edge.opposite1)};
     const Hinge hinge{point(s[0]), point(s[1]), point(s[2]), point(s[3])};
     if (parts == nullptr) {
       Eigen::Matrix3d term;
@@ -96,7 +109,8 @@ TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology, const RegionS
       weighted += fraction * term;
       continue;
     }
-    TensorDerivativeParts::Edge part{{s[0], s[1], s[2], s[3]}, fraction, 0, hinge.q - hinge.p, {}};
+    TensorDerivativeParts::Edge part{
+        {s[0], s[1], s[2], s[3]}, fraction, 0, hinge.q - hinge.p, {}};
     if (!DihedralAngleGradient(hinge, &part.beta, part.beta_gradient.data()))
       return TensorStatus::kDegenerateFace;
     weighted += fraction * EdgeTerm(part.beta, part.e, part.e.norm());
@@ -107,15 +121,19 @@ TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology, const RegionS
   return TensorStatus::kOk;
 }
 
-TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology, const RegionSet& regions, int v,
-                                     const double* const* positions, CurvatureTensor* tensor,
+TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology,
+                                     const RegionSet& regions, int v,
+                                     const double* const* positions,
+                                     CurvatureTensor* tensor,
                                      std::vector<Eigen::Matrix3d>* derivative) {
   if (derivative == nullptr) {
-    return EvaluateCurvatureTensor(topology, regions, v, positions, tensor,
-                                   static_cast<TensorDerivativeParts*>(nullptr));
+    return EvaluateCurvatureTensor(
+        topology, regions, v, positions, tensor,
+        static_cast<TensorDerivativeParts*>(nullptr));
   }
   TensorDerivativeParts parts;
-  const TensorStatus status = EvaluateCurvatureTensor(topology, regions, v, positions, tensor, &parts);
+  const TensorStatus status =
+      EvaluateCurvatureTensor(topology, regions, v, positions, tensor, &parts);
   if (status != TensorStatus::kOk) return status;
   const int num_deps = regions.num_dependencies(v);
   derivative->assign(3 * num_deps, Eigen::Matrix3d::Zero());
@@ -128,7 +146,8 @@ TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology, const RegionS
     const double inside = edge.fraction * length;               // |e ∩ B|
     for (int j = 0; j < 4; ++j)
       for (int c = 0; c < 3; ++c)
-        (*derivative)[3 * edge.slots[j] + c] += edge.beta_gradient[j][c] * inside * outer;
+        (*derivative)[3 * edge.slots[j] + c] +=
+            edge.beta_gradient[j][c] * inside * outer;
     // The endpoints also move |e ∩ B| and ē ēᵀ: ∂/∂q = −∂/∂p.
     const Eigen::Vector3d unit = e / length;
     for (int c = 0; c < 3; ++c) {
@@ -136,7 +155,8 @@ TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology, const RegionS
       Eigen::Matrix3d d_outer = -outer * (2 * e[c] / length2);
       d_outer.row(c) += e.transpose() / length2;
       d_outer.col(c) += e / length2;
-      const Eigen::Matrix3d d_q = edge.beta * (edge.fraction * unit[c] * outer + inside * d_outer);
+      const Eigen::Matrix3d d_q =
+          edge.beta * (edge.fraction * unit[c] * outer + inside * d_outer);
       (*derivative)[3 * edge.slots[1] + c] += d_q;
       (*derivative)[3 * edge.slots[0] + c] -= d_q;
     }
@@ -144,12 +164,14 @@ TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology, const RegionS
   // ∂K = (∂K̂ − K ∂|B|) / |B| (Eq. 21).
   for (int j = 0; j < num_deps; ++j)
     for (int c = 0; c < 3; ++c)
-      (*derivative)[3 * j + c] =
-          ((*derivative)[3 * j + c] - tensor->matrix * parts.area_gradient[j][c]) / tensor->area;
+      (*derivative)[3 * j + c] = ((*derivative)[3 * j + c] -
+                                  tensor->matrix * parts.area_gradient[j][c]) /
+                                 tensor->area;
   return TensorStatus::kOk;
 }
 
-void DirectionalTensorDerivative(const TensorDerivativeParts& parts, const CurvatureTensor& tensor,
+void DirectionalTensorDerivative(const TensorDerivativeParts& parts,
+                                 const CurvatureTensor& tensor,
                                  const Eigen::Vector3d* directions, int count,
                                  std::vector<Eigen::Vector3d>* gradient) {
   const int num_deps = static_cast<int>(parts.area_gradient.size());
@@ -162,11 +184,12 @@ void DirectionalTensorDerivative(const TensorDerivativeParts& parts, const Curva
       const double along = e.dot(directions[i]);
       const double weight = along * along / length;  // (e · u)² / |e|
       for (int j = 0; j < 4; ++j)
-        (*gradient)[count * edge.slots[j] + i] += edge.fraction * weight * edge.beta_gradient[j];
+        (*gradient)[count * edge.slots[j] + i] +=
+            edge.fraction * weight * edge.beta_gradient[j];
       // ∂/∂q of (e · u)² / |e|; ∂/∂p is its negative.
-      const Eigen::Vector3d d_q =
-          edge.fraction * edge.beta *
-          ((2 * along / length) * directions[i] - (weight / (length * length)) * e);
+      const Eigen::Vector3d d_q = edge.fraction * edge.beta *
+                                  ((2 * along / length) * directions[i] -
+                                   (weight / (length * length)) * e);
       (*gradient)[count * edge.slots[1] + i] += d_q;
       (*gradient)[count * edge.slots[0] + i] -= d_q;
     }
@@ -183,16 +206,20 @@ void DirectionalTensorDerivative(const TensorDerivativeParts& parts, const Curva
 
 const char* PrincipalRuleName(PrincipalRule rule) {
   switch (rule) {
-    case PrincipalRule::kTangentPlane: return "tangent_plane";
-    case PrincipalRule::kNormalEigenvector: return "normal_eigenvector";
-    case PrincipalRule::kSmallestEigenvalue: return "smallest_eigenvalue";
+    case PrincipalRule::kTangentPlane:
+      return "tangent_plane";
+    case PrincipalRule::kNormalEigenvector:
+      return "normal_eigenvector";
+    case PrincipalRule::kSmallestEigenvalue:
+      return "smallest_eigenvalue";
   }
   return "unknown";
 }
 
 bool ParsePrincipalRule(const std::string& name, PrincipalRule* rule) {
-  for (PrincipalRule r : {PrincipalRule::kTangentPlane, PrincipalRule::kNormalEigenvector,
-                          PrincipalRule::kSmallestEigenvalue}) {
+  for (PrincipalRule r :
+       {PrincipalRule::kTangentPlane, PrincipalRule::kNormalEigenvector,
+        PrincipalRule::kSmallestEigenvalue}) {
     if (name == PrincipalRuleName(r)) {
       *rule = r;
       return true;
@@ -204,8 +231,9 @@ bool ParsePrincipalRule(const std::string& name, PrincipalRule* rule) {
 namespace {
 
 // κ1, κ2 as two of K's eigenvalues: the one at `dropped` belongs to the normal.
-void KeepTwoEigenvalues(const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>& solver, int dropped,
-                        PrincipalCurvatures* result) {
+void KeepTwoEigenvalues(
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>& solver, int dropped,
+    PrincipalCurvatures* result) {
   const Eigen::Vector3d& lambda = solver.eigenvalues();
   const int a = (dropped + 1) % 3, b = (dropped + 2) % 3;
   result->eigenvalues = lambda;
@@ -220,22 +248,25 @@ void KeepTwoEigenvalues(const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>& so
 
 }  // namespace
 
-PrincipalCurvatures DecomposeCurvatureTensor(const Eigen::Matrix3d& tensor,
-                                             const Eigen::Vector3d& surface_normal,
-                                             PrincipalRule rule) {
+PrincipalCurvatures DecomposeCurvatureTensor(
+    const Eigen::Matrix3d& tensor, const Eigen::Vector3d& surface_normal,
+    PrincipalRule rule) {
   PrincipalCurvatures result;
   const bool has_normal = surface_normal.squaredNorm() > 0;
   if (!has_normal || rule != PrincipalRule::kTangentPlane) {
     const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(tensor);
     int dropped = 0;
     if (has_normal && rule == PrincipalRule::kNormalEigenvector) {
-      (solver.eigenvectors().transpose() * surface_normal).cwiseAbs().maxCoeff(&dropped);
+      (solver.eigenvectors().transpose() * surface_normal)
+          .cwiseAbs()
+          .maxCoeff(&dropped);
     } else {
       solver.eigenvalues().cwiseAbs().minCoeff(&dropped);
     }
     KeepTwoEigenvalues(solver, dropped, &result);
     if (!has_normal) {
-      // The swap: the eigenvector of κ1's eigenvalue spans the minimal direction.
+      // The swap: the eigenvector of κ1's eigenvalue spans the minimal
+      // direction.
       result.d1 = result.u2;
       result.d2 = result.u1;
       result.normal = solver.eigenvectors().col(dropped);
@@ -264,7 +295,8 @@ Eigen::Vector3d RegionFaceNormal(const MeshTopology& topology,
                                  const RegionSet& regions, int v,
                                  const double* const* positions) {
   auto point = [&](int vertex) {
-    return Eigen::Map<const Eigen::Vector3d>(positions[regions.dependency_slot(v, vertex)]);
+    return Eigen::Map<const Eigen::Vector3d>(
+        positions[regions.dependency_slot(v, vertex)]);
   };
   Eigen::Vector3d normal = Eigen::Vector3d::Zero();
   for (int k = regions.face_offsets[v]; k < regions.face_offsets[v + 1]; ++k) {
@@ -275,16 +307,20 @@ Eigen::Vector3d RegionFaceNormal(const MeshTopology& topology,
   return normal;
 }
 
-void RegionFaceNormalDerivative(const MeshTopology& topology, const RegionSet& regions, int v,
-                                const double* const* positions, std::vector<Eigen::Vector3d>* edges) {
+void RegionFaceNormalDerivative(const MeshTopology& topology,
+                                const RegionSet& regions, int v,
+                                const double* const* positions,
+                                std::vector<Eigen::Vector3d>* edges) {
   edges->assign(regions.num_dependencies(v), Eigen::Vector3d::Zero());
   for (int k = regions.face_offsets[v]; k < regions.face_offsets[v + 1]; ++k) {
     const auto& f = topology.faces[regions.faces[k].index()];
-    const int s[3] = {regions.dependency_slot(v, f[0]), regions.dependency_slot(v, f[1]),
+    const int s[3] = {regions.dependency_slot(v, f[0]),
+                      regions.dependency_slot(v, f[1]),
                       regions.dependency_slot(v, f[2])};
-    const Eigen::Map<const Eigen::Vector3d> a(positions[s[0]]), b(positions[s[1]]),
-        c(positions[s[2]]);
-    // N_f = (b − a) × (c − a): dN_f = δa × (b − c) + δb × (c − a) + δc × (a − b).
+    const Eigen::Map<const Eigen::Vector3d> a(positions[s[0]]),
+        b(positions[s[1]]), c(positions[s[2]]);
+    // N_f = (b − a) × (c − a): dN_f = δa × (b − c) + δb × (c − a) + δc × (a −
+    // b).
     (*edges)[s[0]] += b - c;
     (*edges)[s[1]] += c - a;
     (*edges)[s[2]] += a - b;

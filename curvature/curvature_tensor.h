@@ -31,7 +31,8 @@ bool EdgeTensorTerm(const Hinge& hinge, Eigen::Matrix3d* term);
 enum class TensorStatus {
   kOk,
   kEmptyRegion,     ///< the vertex has no faces
-  kDegenerateFace,  ///< a face of the region has zero area, or an edge zero length
+  kDegenerateFace,  ///< a face of the region has zero area, or an edge zero
+                    ///< length
 };
 
 /// Evaluates K(v) for region `v` of `regions`. `positions[k]` points to the
@@ -44,11 +45,10 @@ enum class TensorStatus {
 ///
 /// On any status but kOk the outputs are unspecified; nothing is NaN when
 /// the status is kOk.
-TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology,
-                                     const RegionSet& regions, int v,
-                                     const double* const* positions,
-                                     CurvatureTensor* tensor,
-                                     std::vector<Eigen::Matrix3d>* derivative = nullptr);
+TensorStatus EvaluateCurvatureTensor(
+    const MeshTopology& topology, const RegionSet& regions, int v,
+    const double* const* positions, CurvatureTensor* tensor,
+    std::vector<Eigen::Matrix3d>* derivative = nullptr);
 
 /// What ∂K is made of, gathered by one pass over the region: per edge its
 /// hinge's dependency slots (p, q, r, s as in Hinge), its fraction inside
@@ -68,8 +68,10 @@ struct TensorDerivativeParts {
 /// K(v) as above (the same K to the bit) and, in `parts`, what its
 /// derivative needs: pass them to DirectionalTensorDerivative once the
 /// directions are known, so that β is computed once per edge.
-TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology, const RegionSet& regions, int v,
-                                     const double* const* positions, CurvatureTensor* tensor,
+TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology,
+                                     const RegionSet& regions, int v,
+                                     const double* const* positions,
+                                     CurvatureTensor* tensor,
                                      TensorDerivativeParts* parts);
 
 /// The gradients of uᵀ K u for `count` fixed directions u, without forming
@@ -80,7 +82,8 @@ TensorStatus EvaluateCurvatureTensor(const MeshTopology& topology, const RegionS
 /// for the region's k-th dependency; the vector is resized to
 /// count × num_dependencies. With orthonormal u_0, u_1, u_2 the three
 /// gradients sum to ∂ trace K.
-void DirectionalTensorDerivative(const TensorDerivativeParts& parts, const CurvatureTensor& tensor,
+void DirectionalTensorDerivative(const TensorDerivativeParts& parts,
+                                 const CurvatureTensor& tensor,
                                  const Eigen::Vector3d* directions, int count,
                                  std::vector<Eigen::Vector3d>* gradient);
 
@@ -158,8 +161,10 @@ Eigen::Vector3d RegionFaceNormal(const MeshTopology& topology,
 /// moving the region's k-th dependency by δ changes N by δ × edges[k] (so
 /// ∂(u · N)/∂x_k = edges[k] × u for any fixed u). `edges` is resized to
 /// num_dependencies. What the tangent-plane rule's derivative needs.
-void RegionFaceNormalDerivative(const MeshTopology& topology, const RegionSet& regions, int v,
-                                const double* const* positions, std::vector<Eigen::Vector3d>* edges);
+void RegionFaceNormalDerivative(const MeshTopology& topology,
+                                const RegionSet& regions, int v,
+                                const double* const* positions,
+                                std::vector<Eigen::Vector3d>* edges);
 
 }  // namespace cdsp
 

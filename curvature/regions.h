@@ -16,7 +16,8 @@ namespace cdsp {
 class RegionElement {
  public:
   RegionElement(int index, int hits)
-      : packed_((static_cast<std::uint32_t>(index) << 2) | static_cast<std::uint32_t>(hits)) {}
+      : packed_((static_cast<std::uint32_t>(index) << 2) |
+                static_cast<std::uint32_t>(hits)) {}
   int index() const { return static_cast<int>(packed_ >> 2); }
   int hits() const { return static_cast<int>(packed_ & 3u); }
 

@@ -6,11 +6,13 @@
 
 namespace cdsp {
 
-Score ComputeScore(const MultiScaleTargets& targets, const std::vector<CurvatureField>& original,
+Score ComputeScore(const MultiScaleTargets& targets,
+                   const std::vector<CurvatureField>& original,
                    const std::vector<CurvatureField>& achieved,
                    const std::vector<double>& vertex_areas) {
   if (original.size() != targets.size() || achieved.size() != targets.size()) {
-    throw InvalidInputError("score: need one original and one achieved field per target scale");
+    throw InvalidInputError(
+        "score: need one original and one achieved field per target scale");
   }
   Score score;
   for (std::size_t s = 0; s < targets.size(); ++s) {
@@ -18,21 +20,27 @@ Score ComputeScore(const MultiScaleTargets& targets, const std::vector<Curvature
     const int n = t.size();
     if (original[s].size() != n || achieved[s].size() != n ||
         static_cast<int>(vertex_areas.size()) != n) {
-      throw InvalidInputError("score: fields of different sizes at scale " + std::to_string(s));
+      throw InvalidInputError("score: fields of different sizes at scale " +
+                              std::to_string(s));
     }
     if (original[s].radius != t.radius || achieved[s].radius != t.radius) {
-      throw InvalidInputError("score: the fields at scale " + std::to_string(s) +
+      throw InvalidInputError("score: the fields at scale " +
+                              std::to_string(s) +
                               " are not at the targets' radius");
     }
     ScaleScore scale;
     scale.radius = t.radius;
     for (int v = 0; v < n; ++v) {
       auto add = [&](double target, double before, double after) {
-        scale.achieved_error += vertex_areas[v] * (target - after) * (target - after);
-        scale.initial_error += vertex_areas[v] * (target - before) * (target - before);
+        scale.achieved_error +=
+            vertex_areas[v] * (target - after) * (target - after);
+        scale.initial_error +=
+            vertex_areas[v] * (target - before) * (target - before);
       };
-      if (t.mask[v] & kTargetK1) add(t.k1[v], original[s].k1[v], achieved[s].k1[v]);
-      if (t.mask[v] & kTargetK2) add(t.k2[v], original[s].k2[v], achieved[s].k2[v]);
+      if (t.mask[v] & kTargetK1)
+        add(t.k1[v], original[s].k1[v], achieved[s].k1[v]);
+      if (t.mask[v] & kTargetK2)
+        add(t.k2[v], original[s].k2[v], achieved[s].k2[v]);
     }
     score.overall.achieved_error += scale.achieved_error;
     score.overall.initial_error += scale.initial_error;

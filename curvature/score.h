@@ -9,7 +9,8 @@
 namespace cdsp {
 
 /// How well targets were met at one scale, or overall (paper Eq. 16):
-///   σ = 1 − Σ_i A_i [(κ̂1 − κ'1)² + (κ̂2 − κ'2)²] / Σ_i A_i [(κ̂1 − κ1)² + (κ̂2 − κ2)²],
+///   σ = 1 − Σ_i A_i [(κ̂1 − κ'1)² + (κ̂2 − κ'2)²] / Σ_i A_i [(κ̂1 − κ1)² + (κ̂2 −
+///   κ2)²],
 /// κ the original curvatures, κ' the achieved ones, A_i the smallest-scale
 /// barycentric areas of the original mesh, the sums over set targets only.
 /// 1 means every target met; 0 no better than the original.
@@ -35,7 +36,8 @@ struct Score {
 /// at the scale of `targets[s]`; `vertex_areas` the original mesh's
 /// smallest-scale areas (CurvatureField::area at radius 0). Throws
 /// InvalidInputError when sizes or scales do not match.
-Score ComputeScore(const MultiScaleTargets& targets, const std::vector<CurvatureField>& original,
+Score ComputeScore(const MultiScaleTargets& targets,
+                   const std::vector<CurvatureField>& original,
                    const std::vector<CurvatureField>& achieved,
                    const std::vector<double>& vertex_areas);
 

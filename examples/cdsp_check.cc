@@ -10,11 +10,11 @@
 #include <cstdio>
 #include <string>
 
-#include "examples/program_support.h"
 #include "cdsp/io/io_errors.h"
 #include "cdsp/io/mesh_io.h"
 #include "cdsp/io/mesh_statistics.h"
 #include "cdsp/io/mesh_validation.h"
+#include "examples/program_support.h"
 
 DEFINE_string(input, "", "Mesh to check (.obj, .off, .ply, .stl).");
 DEFINE_bool(triangulate, false,

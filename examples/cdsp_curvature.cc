@@ -19,37 +19,41 @@
 #include <cstdio>
 #include <string>
 
-#include "cdsp/curvature/curvature_field.h"
 #include "cdsp/core/errors.h"
 #include "cdsp/core/mesh_topology.h"
+#include "cdsp/curvature/curvature_field.h"
 #include "cdsp/curvature/regions.h"
-#include "examples/program_support.h"
-#include "cdsp/render/curvature_plots.h"
 #include "cdsp/io/file_access.h"
-#include "cdsp/render/image.h"
 #include "cdsp/io/mesh_io.h"
+#include "cdsp/render/curvature_plots.h"
+#include "cdsp/render/image.h"
 #include "cdsp/render/mesh_render.h"
+#include "examples/program_support.h"
 
 DEFINE_string(input, "", "Mesh to analyse (.obj, .off, .ply, .stl).");
-DEFINE_double(scale, 0,
-              "Region radius as a multiple of the mesh's average one-ring radius "
-              "(0: the smallest scale, the barycentric cell; the paper's coarse "
-              "scale is 4).");
+DEFINE_double(
+    scale, 0,
+    "Region radius as a multiple of the mesh's average one-ring radius "
+    "(0: the smallest scale, the barycentric cell; the paper's coarse "
+    "scale is 4).");
 DEFINE_double(radius, 0, "Region radius in mesh units (instead of --scale).");
 DEFINE_string(out, ".", "Folder for the output files (must exist).");
 DEFINE_string(principal_rule, "tangent_plane",
-              "How the principal curvatures are read from the tensor: tangent_plane, normal_eigenvector or "
+              "How the principal curvatures are read from the tensor: "
+              "tangent_plane, normal_eigenvector or "
               "smallest_eigenvalue (the paper's).");
 DEFINE_string(plot, "mean", "What the colors show: k1, k2, mean or gaussian.");
 DEFINE_double(range, 0,
               "Half-width of the symmetric color range; 0: the --percentile-th "
               "percentile of the plotted quantity's magnitude.");
-DEFINE_double(percentile, 95, "Percentile that sets the color range (see --range).");
+DEFINE_double(percentile, 95,
+              "Percentile that sets the color range (see --range).");
 DEFINE_bool(png, true, "Render the plot to a PNG image.");
 DEFINE_int32(width, 800, "PNG width in pixels.");
 DEFINE_int32(height, 800, "PNG height in pixels.");
 DEFINE_double(azimuth, 0, "View: turn about the vertical (y) axis, degrees.");
-DEFINE_double(elevation, 0, "View: then turn about the horizontal (x) axis, degrees.");
+DEFINE_double(elevation, 0,
+              "View: then turn about the horizontal (x) axis, degrees.");
 DEFINE_int32(histogram_bins, 80, "Histogram bins.");
 DEFINE_bool(histogram_log, false, "Log-scale count axis for the histogram.");
 
@@ -57,9 +61,10 @@ namespace cdsp {
 namespace {
 
 void PrintSummary(const char* name, const std::vector<double>& values) {
-  std::printf("  %-3s min %10.4g  p5 %10.4g  p50 %10.4g  p95 %10.4g  max %10.4g\n", name,
-              Percentile(values, 0), Percentile(values, 5), Percentile(values, 50),
-              Percentile(values, 95), Percentile(values, 100));
+  std::printf(
+      "  %-3s min %10.4g  p5 %10.4g  p50 %10.4g  p95 %10.4g  max %10.4g\n",
+      name, Percentile(values, 0), Percentile(values, 5),
+      Percentile(values, 50), Percentile(values, 95), Percentile(values, 100));
 }
 
 int Analyse() {
@@ -68,14 +73,18 @@ int Analyse() {
     return program::kExitUsage;
   }
   if (FLAGS_scale != 0 && FLAGS_radius != 0) {
-    std::fprintf(stderr, "cdsp_curvature: error: give --scale or --radius, not both\n");
+    std::fprintf(stderr,
+                 "cdsp_curvature: error: give --scale or --radius, not both\n");
     return program::kExitUsage;
   }
   for (double value : {FLAGS_scale, FLAGS_radius})
     if (!(value >= 0) || !std::isfinite(value))
-      throw InvalidInputError("--scale and --radius must be finite numbers, not negative");
-  if (FLAGS_plot != "k1" && FLAGS_plot != "k2" && FLAGS_plot != "mean" && FLAGS_plot != "gaussian")
-    throw InvalidInputError("--plot must be k1, k2, mean or gaussian, not '" + FLAGS_plot + "'");
+      throw InvalidInputError(
+          "--scale and --radius must be finite numbers, not negative");
+  if (FLAGS_plot != "k1" && FLAGS_plot != "k2" && FLAGS_plot != "mean" &&
+      FLAGS_plot != "gaussian")
+    throw InvalidInputError("--plot must be k1, k2, mean or gaussian, not '" +
+                            FLAGS_plot + "'");
   if (!(FLAGS_range >= 0) || !std::isfinite(FLAGS_range))
     throw InvalidInputError("--range must be a finite number, not negative");
   const PrincipalRule rule = program::PrincipalRuleFlag(FLAGS_principal_rule);
@@ -86,9 +95,11 @@ int Analyse() {
   const Mesh mesh = ReadMesh(FLAGS_input);
   const MeshTopology topology = BuildTopology(mesh);
   const double one_ring = AverageOneRingRadius(mesh, topology);
-  const double radius = FLAGS_radius > 0 ? FLAGS_radius : FLAGS_scale * one_ring;
+  const double radius =
+      FLAGS_radius > 0 ? FLAGS_radius : FLAGS_scale * one_ring;
   const RegionSet regions = BuildRegions(mesh, topology, radius);
-  const CurvatureField field = ComputeCurvatureField(mesh, topology, regions, rule);
+  const CurvatureField field =
+      ComputeCurvatureField(mesh, topology, regions, rule);
 
   // Statistics over vertices that have a region (not unreferenced ones).
   std::vector<double> k1, k2, mean, gaussian;
@@ -99,9 +110,10 @@ int Analyse() {
     mean.push_back(field.mean(v));
     gaussian.push_back(field.gaussian(v));
   }
-  std::printf("%s: %d vertices, average one-ring radius %.6g, region radius %.6g%s\n",
-              FLAGS_input.c_str(), mesh.num_vertices(), one_ring, radius,
-              radius == 0 ? " (smallest scale)" : "");
+  std::printf(
+      "%s: %d vertices, average one-ring radius %.6g, region radius %.6g%s\n",
+      FLAGS_input.c_str(), mesh.num_vertices(), one_ring, radius,
+      radius == 0 ? " (smallest scale)" : "");
   PrintSummary("k1", k1);
   PrintSummary("k2", k2);
   PrintSummary("H", mean);
@@ -109,24 +121,27 @@ int Analyse() {
 
   std::vector<double> plotted(field.size());
   for (int v = 0; v < field.size(); ++v) {
-    plotted[v] = FLAGS_plot == "k1"   ? field.k1[v]
-                 : FLAGS_plot == "k2" ? field.k2[v]
+    plotted[v] = FLAGS_plot == "k1"     ? field.k1[v]
+                 : FLAGS_plot == "k2"   ? field.k2[v]
                  : FLAGS_plot == "mean" ? field.mean(v)
                                         : field.gaussian(v);
   }
-  const std::vector<double>& shown = FLAGS_plot == "k1"   ? k1
-                                     : FLAGS_plot == "k2" ? k2
+  const std::vector<double>& shown = FLAGS_plot == "k1"     ? k1
+                                     : FLAGS_plot == "k2"   ? k2
                                      : FLAGS_plot == "mean" ? mean
                                                             : gaussian;
   std::vector<double> magnitudes;
   for (double value : shown) magnitudes.push_back(std::abs(value));
-  double half_range = FLAGS_range > 0 ? FLAGS_range : Percentile(magnitudes, FLAGS_percentile);
+  double half_range =
+      FLAGS_range > 0 ? FLAGS_range : Percentile(magnitudes, FLAGS_percentile);
   if (!(half_range > 0)) half_range = 1;  // a flat mesh: every value is 0
-  std::printf("  colors: %s in [%.4g, %.4g]\n", FLAGS_plot.c_str(), -half_range, half_range);
+  std::printf("  colors: %s in [%.4g, %.4g]\n", FLAGS_plot.c_str(), -half_range,
+              half_range);
 
   VertexAttributes attributes;
   attributes.colors = DivergingColors(plotted, half_range);
-  attributes.scalars = {{"k1", field.k1}, {"k2", field.k2}, {"H", {}}, {"K", {}}};
+  attributes.scalars = {
+      {"k1", field.k1}, {"k2", field.k2}, {"H", {}}, {"K", {}}};
   for (int v = 0; v < field.size(); ++v) {
     attributes.scalars[2].values.push_back(field.mean(v));
     attributes.scalars[3].values.push_back(field.gaussian(v));
@@ -137,15 +152,17 @@ int Analyse() {
   binary.binary = true;
   std::vector<FileContent> files;
   files.push_back({stem + "_curvature.csv", CurvatureCsv(field)});
-  files.push_back({stem + "_curvature.ply",
-                   MeshFileContent(stem + "_curvature.ply", mesh, binary, &attributes)});
+  files.push_back(
+      {stem + "_curvature.ply",
+       MeshFileContent(stem + "_curvature.ply", mesh, binary, &attributes)});
   if (FLAGS_png) {
     RenderOptions view;
     view.width = FLAGS_width;
     view.height = FLAGS_height;
     view.azimuth_degrees = FLAGS_azimuth;
     view.elevation_degrees = FLAGS_elevation;
-    files.push_back({stem + "_curvature.png", EncodePng(RenderMesh(mesh, attributes.colors, view))});
+    files.push_back({stem + "_curvature.png",
+                     EncodePng(RenderMesh(mesh, attributes.colors, view))});
   }
   HistogramOptions histogram;
   histogram.bins = FLAGS_histogram_bins;
@@ -154,9 +171,11 @@ int Analyse() {
   histogram.high = Percentile(k1, 99.5);
   histogram.title = program::FileStem(FLAGS_input) + ": principal curvatures";
   files.push_back({stem + "_histogram.svg",
-                   HistogramSvg({{"k1", k1, "#b40426"}, {"k2", k2, "#3b4cc0"}}, histogram)});
+                   HistogramSvg({{"k1", k1, "#b40426"}, {"k2", k2, "#3b4cc0"}},
+                                histogram)});
   program::WriteOutputs(files);
-  for (const FileContent& file : files) std::printf("  wrote %s\n", file.path.c_str());
+  for (const FileContent& file : files)
+    std::printf("  wrote %s\n", file.path.c_str());
   return program::kExitOk;
 }
 
@@ -169,6 +188,7 @@ int main(int argc, char** argv) {
       "colored mesh, a rendering and a histogram.\n"
       "Usage: cdsp_curvature --input=MESH [--scale=S | --radius=R] [--out=DIR]",
       &argc, &argv);
-  cdsp::program::interrupts::Install("cdsp_curvature", 0);  // nothing to wait for
+  cdsp::program::interrupts::Install("cdsp_curvature",
+                                     0);  // nothing to wait for
   return cdsp::program::RunProgram("cdsp_curvature", cdsp::Analyse);
 }

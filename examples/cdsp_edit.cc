@@ -1,7 +1,9 @@
 // cdsp_edit: edit a mesh's principal curvatures and rebuild the surface.
 //
-//   cdsp_edit --input=MESH --output=MESH --op=OP [edit flags] [--report=FILE.json]
-//             [--plots=DIR] [--fix_below=y:VALUE | --fix_boundary | --fix_vertices=FILE]
+//   cdsp_edit --input=MESH --output=MESH --op=OP [edit flags]
+//   [--report=FILE.json]
+//             [--plots=DIR] [--fix_below=y:VALUE | --fix_boundary |
+//             --fix_vertices=FILE]
 //
 // OP is one of scale (--factor), set (--value), negate, clamp (--min, --max),
 // (or --spec=FILE.json for several scales and regions, docs/solver.md)
@@ -14,64 +16,88 @@
 // keeps the best shape reached so far there).
 #include <gflags/gflags.h>
 
-#include <nlohmann/json.hpp>
-
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <limits>
+#include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
-#include "cdsp/curvature/curvature_edits.h"
-#include "cdsp/curvature/curvature_field.h"
 #include "cdsp/core/errors.h"
 #include "cdsp/core/mesh_topology.h"
+#include "cdsp/curvature/curvature_edits.h"
+#include "cdsp/curvature/curvature_field.h"
 #include "cdsp/curvature/regions.h"
-#include "examples/edit_description.h"
-#include "examples/program_support.h"
-#include "examples/solver_flags.h"
-#include "cdsp/render/curvature_plots.h"
-#include "cdsp/render/edit_figure.h"
 #include "cdsp/io/file_access.h"
-#include "cdsp/render/image.h"
 #include "cdsp/io/io_errors.h"
 #include "cdsp/io/json_writer.h"
 #include "cdsp/io/mesh_io.h"
+#include "cdsp/render/curvature_plots.h"
+#include "cdsp/render/edit_figure.h"
+#include "cdsp/render/image.h"
 #include "cdsp/render/mesh_render.h"
 #include "cdsp/solver/reconstruction.h"
+#include "examples/edit_description.h"
+#include "examples/program_support.h"
+#include "examples/solver_flags.h"
 
 DEFINE_string(input, "", "Mesh to edit (.obj, .off, .ply, .stl).");
-DEFINE_string(output, "", "Where to write the result (format by extension; not the input).");
+DEFINE_string(
+    output, "",
+    "Where to write the result (format by extension; not the input).");
 DEFINE_string(report, "", "JSON report to write (optional).");
-DEFINE_string(plots, "", "Folder for pictures (optional): renders before and after, the mean curvature of the "
-              "original, target and result (PNG and colored PLY), and NAME_strip.png with all of them.");
-DEFINE_double(plot_azimuth, 0, "--plots view: turn about the vertical (y) axis, degrees.");
-DEFINE_double(plot_elevation, 0, "--plots view: then turn about the horizontal (x) axis, degrees.");
-DEFINE_int32(plot_size, 320, "--plots: side of each picture in NAME_strip.png, in pixels.");
-DEFINE_string(op, "", "The edit: scale, set, negate, clamp, enhance, cross_scale, bilateral, laplacian.");
-DEFINE_string(spec, "", "A JSON file of targets at several scales and edits in several regions (instead of --op; see docs/solver.md).");
+DEFINE_string(plots, "",
+              "Folder for pictures (optional): renders before and after, the "
+              "mean curvature of the "
+              "original, target and result (PNG and colored PLY), and "
+              "NAME_strip.png with all of them.");
+DEFINE_double(plot_azimuth, 0,
+              "--plots view: turn about the vertical (y) axis, degrees.");
+DEFINE_double(
+    plot_elevation, 0,
+    "--plots view: then turn about the horizontal (x) axis, degrees.");
+DEFINE_int32(plot_size, 320,
+             "--plots: side of each picture in NAME_strip.png, in pixels.");
+DEFINE_string(op, "",
+              "The edit: scale, set, negate, clamp, enhance, cross_scale, "
+              "bilateral, laplacian.");
+DEFINE_string(spec, "",
+              "A JSON file of targets at several scales and edits in several "
+              "regions (instead of --op; see docs/solver.md).");
 DEFINE_string(which, "both", "Curvature the edit changes: k1, k2 or both.");
 DEFINE_double(factor, 1, "scale: κ → factor κ.");
 DEFINE_double(value, 0, "set: κ → value.");
-DEFINE_double(min, -std::numeric_limits<double>::infinity(), "clamp: lower bound (default none).");
-DEFINE_double(max, std::numeric_limits<double>::infinity(), "clamp: upper bound (default none).");
+DEFINE_double(min, -std::numeric_limits<double>::infinity(),
+              "clamp: lower bound (default none).");
+DEFINE_double(max, std::numeric_limits<double>::infinity(),
+              "clamp: upper bound (default none).");
 DEFINE_double(lambda, 0.5, "enhance: gain λ of the dominant curvature.");
-DEFINE_double(coarse_scale, 4, "cross_scale: the coarse scale, in average one-ring radii.");
-DEFINE_double(spatial_sigma, 2, "bilateral: spatial Gaussian width, in average one-ring radii.");
+DEFINE_double(coarse_scale, 4,
+              "cross_scale: the coarse scale, in average one-ring radii.");
+DEFINE_double(spatial_sigma, 2,
+              "bilateral: spatial Gaussian width, in average one-ring radii.");
 DEFINE_double(range_sigma, 0,
-              "bilateral: curvature Gaussian width (0: the median |H| of the targets, H the mean curvature).");
+              "bilateral: curvature Gaussian width (0: the median |H| of the "
+              "targets, H the mean curvature).");
 DEFINE_int32(filter_iterations, 10, "bilateral, laplacian: smoothing steps.");
-DEFINE_double(scale, 0, "Scale of the targets, in average one-ring radii (0: smallest).");
-DEFINE_string(region_center, "", "Edit only within --region_radius of this point x,y,z.");
-DEFINE_double(region_radius, 0, "Radius of the edit region (with --region_center).");
-DEFINE_string(region_vertices, "", "Edit only these vertices (a file of vertex ids).");
-DEFINE_string(fix_below, "", "Fix vertices with a coordinate below a value, as AXIS:VALUE (x, y or z).");
+DEFINE_double(scale, 0,
+              "Scale of the targets, in average one-ring radii (0: smallest).");
+DEFINE_string(region_center, "",
+              "Edit only within --region_radius of this point x,y,z.");
+DEFINE_double(region_radius, 0,
+              "Radius of the edit region (with --region_center).");
+DEFINE_string(region_vertices, "",
+              "Edit only these vertices (a file of vertex ids).");
+DEFINE_string(
+    fix_below, "",
+    "Fix vertices with a coordinate below a value, as AXIS:VALUE (x, y or z).");
 DEFINE_bool(fix_boundary, false, "Fix every boundary vertex.");
 DEFINE_string(fix_vertices, "", "Fix these vertices (a file of vertex ids).");
 DEFINE_string(save_interrupted, "",
-              "When interrupted (Ctrl-C, SIGTERM), write the best shape reached so far to this file (never to "
+              "When interrupted (Ctrl-C, SIGTERM), write the best shape "
+              "reached so far to this file (never to "
               "--output; the other outputs are not written).");
 DEFINE_bool(quiet, false, "Print only the result line.");
 
@@ -90,9 +116,11 @@ std::vector<int> ReadVertexIds(const std::string& path, int num_vertices) {
   while (in >> token) {
     char* end = nullptr;
     const long id = std::strtol(token.c_str(), &end, 10);
-    if (*end != '\0') throw InvalidInputError(path + ": '" + token + "' is not a vertex id");
+    if (*end != '\0')
+      throw InvalidInputError(path + ": '" + token + "' is not a vertex id");
     if (id < 0 || id >= num_vertices)
-      throw InvalidInputError(path + ": vertex " + token + " does not exist (the mesh has " +
+      throw InvalidInputError(path + ": vertex " + token +
+                              " does not exist (the mesh has " +
                               std::to_string(num_vertices) + " vertices)");
     ids.push_back(static_cast<int>(id));
   }
@@ -109,10 +137,12 @@ bool SameFile(const std::string& a, const std::string& b) {
       return out;
     }
     const std::size_t slash = path.rfind('/');
-    const std::string folder = slash == std::string::npos ? "." : path.substr(0, slash);
+    const std::string folder =
+        slash == std::string::npos ? "." : path.substr(0, slash);
     char* dir = ::realpath(folder.c_str(), nullptr);
-    std::string out = (dir != nullptr ? std::string(dir) : folder) + "/" +
-                      (slash == std::string::npos ? path : path.substr(slash + 1));
+    std::string out =
+        (dir != nullptr ? std::string(dir) : folder) + "/" +
+        (slash == std::string::npos ? path : path.substr(slash + 1));
     std::free(dir);
     return out;
   };
@@ -136,31 +166,39 @@ EditDescription EditFromFlags() {
 }
 
 // A region that selects nothing is a mistake, not an edit of nothing.
-std::vector<bool> RequireSomeVertex(std::vector<bool> selection, const std::string& what) {
+std::vector<bool> RequireSomeVertex(std::vector<bool> selection,
+                                    const std::string& what) {
   if (std::find(selection.begin(), selection.end(), true) == selection.end())
     throw InvalidInputError(what + " contains no vertex of the mesh");
   return selection;
 }
 
-// A region of a spec: {"center": [x, y, z], "radius": r} or {"vertices": [ids]}.
-std::vector<bool> SpecRegion(const nlohmann::json& region, const Mesh& mesh, const std::string& where) {
+// A region of a spec: {"center": [x, y, z], "radius": r} or {"vertices":
+// [ids]}.
+std::vector<bool> SpecRegion(const nlohmann::json& region, const Mesh& mesh,
+                             const std::string& where) {
   for (const auto& [key, value] : region.items()) {
     if (key != "center" && key != "radius" && key != "vertices")
       throw InvalidInputError(where + ": unknown key '" + key + "'");
   }
   if (region.contains("vertices")) {
-    if (region.contains("center")) throw InvalidInputError(where + ": give center and radius, or vertices");
+    if (region.contains("center"))
+      throw InvalidInputError(where + ": give center and radius, or vertices");
     try {
-      return RequireSomeVertex(SelectVertices(mesh.num_vertices(), region.at("vertices").get<std::vector<int>>()),
-                               where);
+      return RequireSomeVertex(
+          SelectVertices(mesh.num_vertices(),
+                         region.at("vertices").get<std::vector<int>>()),
+          where);
     } catch (const InvalidInputError& error) {
       throw InvalidInputError(where + ": " + error.what());
     }
   }
   const auto center = region.at("center").get<std::vector<double>>();
   const double radius = region.at("radius").get<double>();
-  if (center.size() != 3 || !(radius > 0)) throw InvalidInputError(where + ": center needs 3 numbers and radius > 0");
-  return RequireSomeVertex(SelectBall(mesh, {center[0], center[1], center[2]}, radius), where);
+  if (center.size() != 3 || !(radius > 0))
+    throw InvalidInputError(where + ": center needs 3 numbers and radius > 0");
+  return RequireSomeVertex(
+      SelectBall(mesh, {center[0], center[1], center[2]}, radius), where);
 }
 
 // The targets a spec file describes (docs/solver.md).
@@ -169,7 +207,8 @@ MultiScaleTargets TargetsFromSpec(const std::string& path, const Analysis& a) {
   try {
     const nlohmann::json spec = nlohmann::json::parse(text);
     for (const auto& [key, value] : spec.items())
-      if (key != "scales") throw InvalidInputError(path + ": unknown key '" + key + "'");
+      if (key != "scales")
+        throw InvalidInputError(path + ": unknown key '" + key + "'");
     MultiScaleTargets targets;
     int s = 0;
     for (const nlohmann::json& entry : spec.at("scales")) {
@@ -178,30 +217,50 @@ MultiScaleTargets TargetsFromSpec(const std::string& path, const Analysis& a) {
         if (key != "scale" && key != "region" && key != "edits")
           throw InvalidInputError(where + ": unknown key '" + key + "'");
       const double scale = entry.value("scale", 0.0);
-      if (!(scale >= 0)) throw InvalidInputError(where + ": scale must not be negative");
-      const CurvatureField field =
-          ComputeCurvatureField(a.mesh, a.topology, BuildRegions(a.mesh, a.topology, scale * a.one_ring), a.rule);
+      if (!(scale >= 0))
+        throw InvalidInputError(where + ": scale must not be negative");
+      const CurvatureField field = ComputeCurvatureField(
+          a.mesh, a.topology,
+          BuildRegions(a.mesh, a.topology, scale * a.one_ring), a.rule);
       std::vector<bool> region;
-      if (entry.contains("region")) region = SpecRegion(entry.at("region"), a.mesh, where + ".region");
-      TargetField t = TargetsFromField(field, region.empty() ? nullptr : &region);
+      if (entry.contains("region"))
+        region = SpecRegion(entry.at("region"), a.mesh, where + ".region");
+      TargetField t =
+          TargetsFromField(field, region.empty() ? nullptr : &region);
       int k = 0;
-      for (const nlohmann::json& item : entry.value("edits", nlohmann::json::array())) {
-        const std::string edit_where = where + ".edits[" + std::to_string(k++) + "]";
+      for (const nlohmann::json& item :
+           entry.value("edits", nlohmann::json::array())) {
+        const std::string edit_where =
+            where + ".edits[" + std::to_string(k++) + "]";
         EditDescription e;
         for (const auto& [key, value] : item.items()) {
-          if (key == "op") e.op = value.get<std::string>();
-          else if (key == "which") e.which = ParseWhich(value.get<std::string>(), edit_where + ".which");
-          else if (key == "factor") e.factor = value.get<double>();
-          else if (key == "value") e.value = value.get<double>();
-          else if (key == "min") e.min = value.is_null() ? e.min : value.get<double>();
-          else if (key == "max") e.max = value.is_null() ? e.max : value.get<double>();
-          else if (key == "lambda") e.lambda = value.get<double>();
-          else if (key == "coarse_scale") e.coarse_scale = value.get<double>();
-          else if (key == "spatial_sigma") e.spatial_sigma = value.get<double>();
-          else if (key == "range_sigma") e.range_sigma = value.get<double>();
-          else if (key == "iterations") e.iterations = value.get<int>();
-          else if (key == "region") e.selection = SpecRegion(value, a.mesh, edit_where + ".region");
-          else throw InvalidInputError(edit_where + ": unknown key '" + key + "'");
+          if (key == "op")
+            e.op = value.get<std::string>();
+          else if (key == "which")
+            e.which =
+                ParseWhich(value.get<std::string>(), edit_where + ".which");
+          else if (key == "factor")
+            e.factor = value.get<double>();
+          else if (key == "value")
+            e.value = value.get<double>();
+          else if (key == "min")
+            e.min = value.is_null() ? e.min : value.get<double>();
+          else if (key == "max")
+            e.max = value.is_null() ? e.max : value.get<double>();
+          else if (key == "lambda")
+            e.lambda = value.get<double>();
+          else if (key == "coarse_scale")
+            e.coarse_scale = value.get<double>();
+          else if (key == "spatial_sigma")
+            e.spatial_sigma = value.get<double>();
+          else if (key == "range_sigma")
+            e.range_sigma = value.get<double>();
+          else if (key == "iterations")
+            e.iterations = value.get<int>();
+          else if (key == "region")
+            e.selection = SpecRegion(value, a.mesh, edit_where + ".region");
+          else
+            throw InvalidInputError(edit_where + ": unknown key '" + key + "'");
         }
         try {
           ApplyEdit(e, a, t);
@@ -218,16 +277,23 @@ MultiScaleTargets TargetsFromSpec(const std::string& path, const Analysis& a) {
   }
 }
 
-std::vector<bool> FixedVertices(const Mesh& mesh, const MeshTopology& topology) {
+std::vector<bool> FixedVertices(const Mesh& mesh,
+                                const MeshTopology& topology) {
   std::vector<bool> fixed(mesh.num_vertices(), false);
   if (!FLAGS_fix_below.empty()) {
     const std::size_t colon = FLAGS_fix_below.find(':');
     const std::string axis = FLAGS_fix_below.substr(0, colon);
     char* end = nullptr;
-    const double value = colon == std::string::npos ? 0 : std::strtod(FLAGS_fix_below.c_str() + colon + 1, &end);
+    const double value =
+        colon == std::string::npos
+            ? 0
+            : std::strtod(FLAGS_fix_below.c_str() + colon + 1, &end);
     const int c = axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : -1;
-    if (c < 0 || colon == std::string::npos || end == nullptr || *end != '\0' || end == FLAGS_fix_below.c_str() + colon + 1)
-      throw InvalidInputError("--fix_below must be AXIS:VALUE with AXIS x, y or z, not '" + FLAGS_fix_below + "'");
+    if (c < 0 || colon == std::string::npos || end == nullptr || *end != '\0' ||
+        end == FLAGS_fix_below.c_str() + colon + 1)
+      throw InvalidInputError(
+          "--fix_below must be AXIS:VALUE with AXIS x, y or z, not '" +
+          FLAGS_fix_below + "'");
     for (int v = 0; v < mesh.num_vertices(); ++v)
       if (mesh.positions[3 * v + c] < value) fixed[v] = true;
   }
@@ -235,18 +301,21 @@ std::vector<bool> FixedVertices(const Mesh& mesh, const MeshTopology& topology) 
     for (int v = 0; v < mesh.num_vertices(); ++v)
       if (topology.boundary_vertex[v]) fixed[v] = true;
   if (!FLAGS_fix_vertices.empty())
-    for (int v : ReadVertexIds(FLAGS_fix_vertices, mesh.num_vertices())) fixed[v] = true;
+    for (int v : ReadVertexIds(FLAGS_fix_vertices, mesh.num_vertices()))
+      fixed[v] = true;
   return fixed;
 }
 
 // The paper's Figure 5: the input and the result, the mean curvature of
 // the original, the targets and the result on one color scale (PLY and
 // PNG each), and all of them in one labeled strip.
-void AddPlots(const Mesh& original, const Mesh& result, const CurvatureField& before,
-              const TargetField& targets, const CurvatureField& after, const std::string& title,
+void AddPlots(const Mesh& original, const Mesh& result,
+              const CurvatureField& before, const TargetField& targets,
+              const CurvatureField& after, const std::string& title,
               std::vector<FileContent>& files) {
   const std::vector<FigurePanel> panels =
-      EditPanels(original, result, MeanCurvatures(before.k1, before.k2), MeanCurvatures(targets.k1, targets.k2),
+      EditPanels(original, result, MeanCurvatures(before.k1, before.k2),
+                 MeanCurvatures(targets.k1, targets.k2),
                  MeanCurvatures(after.k1, after.k2));
   FigureOptions options;
   options.view.azimuth_degrees = FLAGS_plot_azimuth;
@@ -257,22 +326,29 @@ void AddPlots(const Mesh& original, const Mesh& result, const CurvatureField& be
   const Figure figure = RenderFigure(panels, options);
   WriteOptions binary;
   binary.binary = true;
-  const std::string stem = FLAGS_plots + "/" + program::FileStem(FLAGS_input) + "_";
+  const std::string stem =
+      FLAGS_plots + "/" + program::FileStem(FLAGS_input) + "_";
   for (std::size_t k = 0; k < panels.size(); ++k) {
-    files.push_back({stem + panels[k].name + ".png", EncodePng(figure.pictures[k])});
+    files.push_back(
+        {stem + panels[k].name + ".png", EncodePng(figure.pictures[k])});
     if (panels[k].field.empty()) continue;
     VertexAttributes attributes;
-    attributes.colors = DivergingColors(panels[k].field, options.field_half_range);
+    attributes.colors =
+        DivergingColors(panels[k].field, options.field_half_range);
     attributes.scalars = {{"H", panels[k].field}};
     files.push_back({stem + panels[k].name + ".ply",
-                     MeshFileContent(stem + panels[k].name + ".ply", *panels[k].mesh, binary, &attributes)});
+                     MeshFileContent(stem + panels[k].name + ".ply",
+                                     *panels[k].mesh, binary, &attributes)});
   }
   files.push_back({stem + "strip.png", EncodePng(figure.strip)});
 }
 
 int Edit() {
-  if (FLAGS_input.empty() || FLAGS_output.empty() || (FLAGS_op.empty() && FLAGS_spec.empty())) {
-    std::fprintf(stderr, "cdsp_edit: error: --input, --output and --op (or --spec) are required\n");
+  if (FLAGS_input.empty() || FLAGS_output.empty() ||
+      (FLAGS_op.empty() && FLAGS_spec.empty())) {
+    std::fprintf(stderr,
+                 "cdsp_edit: error: --input, --output and --op (or --spec) are "
+                 "required\n");
     return program::kExitUsage;
   }
   if (!FLAGS_op.empty() && !FLAGS_spec.empty()) {
@@ -280,23 +356,32 @@ int Edit() {
     return program::kExitUsage;
   }
   if (SameFile(FLAGS_input, FLAGS_output)) {
-    std::fprintf(stderr, "cdsp_edit: error: --output is the input file; cdsp_edit never overwrites its input\n");
+    std::fprintf(stderr,
+                 "cdsp_edit: error: --output is the input file; cdsp_edit "
+                 "never overwrites its input\n");
     return program::kExitUsage;
   }
   if (!FLAGS_region_center.empty() && !FLAGS_region_vertices.empty()) {
-    std::fprintf(stderr, "cdsp_edit: error: give --region_center or --region_vertices, not both\n");
+    std::fprintf(stderr,
+                 "cdsp_edit: error: give --region_center or --region_vertices, "
+                 "not both\n");
     return program::kExitUsage;
   }
   if (!FLAGS_save_interrupted.empty() &&
-      (SameFile(FLAGS_save_interrupted, FLAGS_input) || SameFile(FLAGS_save_interrupted, FLAGS_output))) {
-    std::fprintf(stderr, "cdsp_edit: error: --save_interrupted must name a file other than --input and --output\n");
+      (SameFile(FLAGS_save_interrupted, FLAGS_input) ||
+       SameFile(FLAGS_save_interrupted, FLAGS_output))) {
+    std::fprintf(stderr,
+                 "cdsp_edit: error: --save_interrupted must name a file other "
+                 "than --input and --output\n");
     return program::kExitUsage;
   }
   // Unknown extensions fail before any work.
   MeshFormatFromPath(FLAGS_output);
-  if (!FLAGS_save_interrupted.empty()) MeshFormatFromPath(FLAGS_save_interrupted);
+  if (!FLAGS_save_interrupted.empty())
+    MeshFormatFromPath(FLAGS_save_interrupted);
   // Outputs that could not be written fail now, not after the solve.
-  for (const std::string* path : {&FLAGS_output, &FLAGS_report, &FLAGS_save_interrupted})
+  for (const std::string* path :
+       {&FLAGS_output, &FLAGS_report, &FLAGS_save_interrupted})
     if (!path->empty()) RequireWritableLocation(*path);
   if (!FLAGS_plots.empty()) RequireWritableFolder(FLAGS_plots);
   // The pictures come after the solve: a size they would refuse fails now.
@@ -313,20 +398,29 @@ int Edit() {
   const Analysis analysis{mesh, topology, one_ring, options.principal_rule};
 
   std::vector<bool> selection;
-  if (!FLAGS_spec.empty() && (!FLAGS_region_center.empty() || !FLAGS_region_vertices.empty()))
-    throw InvalidInputError("--spec carries its own regions; drop --region_center and --region_vertices");
+  if (!FLAGS_spec.empty() &&
+      (!FLAGS_region_center.empty() || !FLAGS_region_vertices.empty()))
+    throw InvalidInputError(
+        "--spec carries its own regions; drop --region_center and "
+        "--region_vertices");
   if (!FLAGS_region_center.empty()) {
     Eigen::Vector3d center;
     char comma1, comma2;
     std::istringstream text(FLAGS_region_center);
-    if (!(text >> center.x() >> comma1 >> center.y() >> comma2 >> center.z()) || comma1 != ',' || comma2 != ',')
-      throw InvalidInputError("--region_center must be x,y,z, not '" + FLAGS_region_center + "'");
-    if (!(FLAGS_region_radius > 0)) throw InvalidInputError("--region_radius must be positive with --region_center");
-    selection = RequireSomeVertex(SelectBall(mesh, center, FLAGS_region_radius),
-                                  "the region (--region_center, --region_radius)");
+    if (!(text >> center.x() >> comma1 >> center.y() >> comma2 >> center.z()) ||
+        comma1 != ',' || comma2 != ',')
+      throw InvalidInputError("--region_center must be x,y,z, not '" +
+                              FLAGS_region_center + "'");
+    if (!(FLAGS_region_radius > 0))
+      throw InvalidInputError(
+          "--region_radius must be positive with --region_center");
+    selection =
+        RequireSomeVertex(SelectBall(mesh, center, FLAGS_region_radius),
+                          "the region (--region_center, --region_radius)");
   } else if (!FLAGS_region_vertices.empty()) {
     selection = RequireSomeVertex(
-        SelectVertices(mesh.num_vertices(), ReadVertexIds(FLAGS_region_vertices, mesh.num_vertices())),
+        SelectVertices(mesh.num_vertices(), ReadVertexIds(FLAGS_region_vertices,
+                                                          mesh.num_vertices())),
         FLAGS_region_vertices);
   }
   MultiScaleTargets targets;
@@ -339,7 +433,8 @@ int Edit() {
     edit.selection = selection;
     // The spec path builds its own fields, one per scale.
     TargetField fine = TargetsFromField(ComputeCurvatureField(
-        mesh, topology, BuildRegions(mesh, topology, FLAGS_scale * one_ring), options.principal_rule));
+        mesh, topology, BuildRegions(mesh, topology, FLAGS_scale * one_ring),
+        options.principal_rule));
     ApplyEdit(edit, analysis, fine);
     targets.push_back(std::move(fine));
     op = edit.op;
@@ -349,20 +444,30 @@ int Edit() {
   if (!FLAGS_quiet) {
     int count = 0;
     for (bool f : fixed) count += f;
-    std::printf("%s: %d vertices (%d fixed), op %s, scale %g (radius %.4g)\n", FLAGS_input.c_str(),
-                mesh.num_vertices(), count, op.c_str(), FLAGS_scale, FLAGS_scale * one_ring);
+    std::printf("%s: %d vertices (%d fixed), op %s, scale %g (radius %.4g)\n",
+                FLAGS_input.c_str(), mesh.num_vertices(), count, op.c_str(),
+                FLAGS_scale, FLAGS_scale * one_ring);
   }
   if (!FLAGS_quiet) options.progress = program::PrintProgress;
   options.interrupted = [] { return program::interrupts::Interrupted(); };
-  const ReconstructionResult result = Reconstruct(mesh, targets, fixed, options);
+  const ReconstructionResult result =
+      Reconstruct(mesh, targets, fixed, options);
   const ReconstructionReport& r = result.report;
   if (program::interrupts::Interrupted()) {
     if (FLAGS_save_interrupted.empty()) {
-      std::fprintf(stderr, "cdsp_edit: stopped after %d LM iterations; nothing written\n", r.lm_iterations);
+      std::fprintf(
+          stderr,
+          "cdsp_edit: stopped after %d LM iterations; nothing written\n",
+          r.lm_iterations);
     } else {
-      program::WriteOutputs({{FLAGS_save_interrupted, MeshFileContent(FLAGS_save_interrupted, result.mesh)}});
-      std::fprintf(stderr, "cdsp_edit: stopped after %d LM iterations (sigma %.4f); wrote the best shape so far to %s, "
-                   "nothing else\n", r.lm_iterations, r.sigma, FLAGS_save_interrupted.c_str());
+      program::WriteOutputs(
+          {{FLAGS_save_interrupted,
+            MeshFileContent(FLAGS_save_interrupted, result.mesh)}});
+      std::fprintf(stderr,
+                   "cdsp_edit: stopped after %d LM iterations (sigma %.4f); "
+                   "wrote the best shape so far to %s, "
+                   "nothing else\n",
+                   r.lm_iterations, r.sigma, FLAGS_save_interrupted.c_str());
     }
     return program::interrupts::ExitCode();
   }
@@ -371,13 +476,18 @@ int Edit() {
   files.push_back({FLAGS_output, MeshFileContent(FLAGS_output, result.mesh)});
   if (!FLAGS_plots.empty()) {
     // The first scale's targets, measured at that scale.
-    const RegionSet plot_regions = BuildRegions(mesh, topology, targets[0].radius);
+    const RegionSet plot_regions =
+        BuildRegions(mesh, topology, targets[0].radius);
     char title[256];
-    std::snprintf(title, sizeof title, "%s: %s, σ %.3f", program::FileStem(FLAGS_input).c_str(), op.c_str(),
-                  r.sigma);
-    AddPlots(mesh, result.mesh, ComputeCurvatureField(mesh, topology, plot_regions, options.principal_rule),
-             targets[0], ComputeCurvatureField(result.mesh, topology, plot_regions, options.principal_rule), title,
-             files);
+    std::snprintf(title, sizeof title, "%s: %s, σ %.3f",
+                  program::FileStem(FLAGS_input).c_str(), op.c_str(), r.sigma);
+    AddPlots(mesh, result.mesh,
+             ComputeCurvatureField(mesh, topology, plot_regions,
+                                   options.principal_rule),
+             targets[0],
+             ComputeCurvatureField(result.mesh, topology, plot_regions,
+                                   options.principal_rule),
+             title, files);
   }
   if (!FLAGS_report.empty()) {
     JsonWriter json;
@@ -391,7 +501,8 @@ int Edit() {
     json.Key("faces").Value(mesh.num_faces());
     json.Key("fixed_vertices").Value(r.fixed_vertices);
     json.Key("op").Value(op);
-    json.Key("which").Value(FLAGS_spec.empty() ? FLAGS_which : std::string("spec"));
+    json.Key("which").Value(FLAGS_spec.empty() ? FLAGS_which
+                                               : std::string("spec"));
     json.Key("spec").Value(FLAGS_spec);
     json.Key("scale").Value(FLAGS_scale);
     json.Key("region_radius").Value(FLAGS_scale * one_ring);
@@ -478,16 +589,23 @@ int Edit() {
     files.push_back({FLAGS_report, json.str()});
   }
   program::WriteOutputs(files);
-  std::printf("sigma %.4f, %d outer and %d LM iterations (%d rejected), %.1f s; wrote %s\n", r.sigma,
-              r.outer_iterations, r.lm_iterations, r.rejected_lm_steps, r.total_seconds, FLAGS_output.c_str());
+  std::printf(
+      "sigma %.4f, %d outer and %d LM iterations (%d rejected), %.1f s; wrote "
+      "%s\n",
+      r.sigma, r.outer_iterations, r.lm_iterations, r.rejected_lm_steps,
+      r.total_seconds, FLAGS_output.c_str());
   if (r.unreachable_targets > 0)
-    std::printf("note: %d targets lie where every vertex that moves the curvature is fixed; no solve can "
-                "reach sigma above %.4f\n",
-                r.unreachable_targets, r.sigma_bound);
+    std::printf(
+        "note: %d targets lie where every vertex that moves the curvature is "
+        "fixed; no solve can "
+        "reach sigma above %.4f\n",
+        r.unreachable_targets, r.sigma_bound);
   if (r.sliver_faces > 0)
-    std::printf("note: %d faces have a corner below the sliver angle (smallest %.2f degrees): slivers the "
-                "angle barrier did not prevent; see --angle_barrier_weight\n",
-                r.sliver_faces, r.smallest_angle_degrees);
+    std::printf(
+        "note: %d faces have a corner below the sliver angle (smallest %.2f "
+        "degrees): slivers the "
+        "angle barrier did not prevent; see --angle_barrier_weight\n",
+        r.sliver_faces, r.smallest_angle_degrees);
   return program::kExitOk;
 }
 

@@ -1,6 +1,7 @@
 // cdsp_reproduce: the paper's experiments, side by side with its σ values.
 //
-//   cdsp_reproduce --out=DIR [--only=NAME,...] [--reduced] [--list] [solver flags]
+//   cdsp_reproduce --out=DIR [--only=NAME,...] [--reduced] [--list] [solver
+//   flags]
 //
 // Each experiment edits a mesh's curvatures (at one scale or two), rebuilds
 // the surface and measures σ with the library's score on the result. For
@@ -27,35 +28,45 @@
 #include <utility>
 #include <vector>
 
-#include "cdsp/curvature/curvature_field.h"
-#include "cdsp/core/procedural_shapes.h"
 #include "cdsp/core/mesh_topology.h"
+#include "cdsp/core/procedural_shapes.h"
+#include "cdsp/curvature/curvature_field.h"
 #include "cdsp/curvature/regions.h"
-#include "cdsp/openmesh/denoising_comparison.h"
-#include "examples/edit_description.h"
-#include "examples/program_support.h"
-#include "examples/solver_flags.h"
-#include "cdsp/render/curvature_plots.h"
-#include "cdsp/render/edit_figure.h"
 #include "cdsp/io/file_access.h"
-#include "cdsp/render/image.h"
 #include "cdsp/io/io_errors.h"
 #include "cdsp/io/json_writer.h"
 #include "cdsp/io/mesh_io.h"
-#include "cdsp/openmesh/openmesh_conversion.h"
-#include "cdsp/render/mesh_render.h"
 #include "cdsp/io/mesh_statistics.h"
+#include "cdsp/openmesh/denoising_comparison.h"
+#include "cdsp/openmesh/openmesh_conversion.h"
+#include "cdsp/render/curvature_plots.h"
+#include "cdsp/render/edit_figure.h"
+#include "cdsp/render/image.h"
+#include "cdsp/render/mesh_render.h"
 #include "cdsp/solver/reconstruction.h"
+#include "examples/edit_description.h"
+#include "examples/program_support.h"
+#include "examples/solver_flags.h"
 
 DEFINE_string(out, "", "Folder for the results (must exist).");
-DEFINE_string(only, "", "Run only these experiments (comma-separated names; see --list).");
-DEFINE_bool(reduced, false, "Small meshes and few iterations: checks that every experiment runs.");
-DEFINE_double(noise, 0.1, "Figure 8: the noise's standard deviation, in mean edge lengths.");
-DEFINE_int32(strip_size, 320, "Side of each picture in NAME_strip.png (every render and plot in a row), in pixels.");
+DEFINE_string(
+    only, "",
+    "Run only these experiments (comma-separated names; see --list).");
+DEFINE_bool(
+    reduced, false,
+    "Small meshes and few iterations: checks that every experiment runs.");
+DEFINE_double(
+    noise, 0.1,
+    "Figure 8: the noise's standard deviation, in mean edge lengths.");
+DEFINE_int32(strip_size, 320,
+             "Side of each picture in NAME_strip.png (every render and plot in "
+             "a row), in pixels.");
 DEFINE_bool(list, false, "List the experiments and exit.");
-DEFINE_string(cgal_meshes, CDSP_CGAL_MESH_DIR, "Folder of the libcgal-demo meshes.");
+DEFINE_string(cgal_meshes, CDSP_CGAL_MESH_DIR,
+              "Folder of the libcgal-demo meshes.");
 DEFINE_bool(edit_fixed, false,
-            "Edit the fixed vertices' targets too (by default they keep their curvatures: no solve can change "
+            "Edit the fixed vertices' targets too (by default they keep their "
+            "curvatures: no solve can change "
             "them, and sigma then has a bound below 1).");
 
 namespace cdsp {
@@ -69,8 +80,8 @@ enum class Fixing { kNone, kLowest5Percent, kBoundary };
 struct Setup {
   const Mesh& mesh;
   const MeshTopology& topology;
-  double one_ring;          // AverageOneRingRadius: the unit of scales
-  double size;              // half the bounding-box diagonal
+  double one_ring;               // AverageOneRingRadius: the unit of scales
+  double size;                   // half the bounding-box diagonal
   const CurvatureField& before;  // at the smallest scale
   PrincipalRule rule;            // for every field the targets need
 };
@@ -84,12 +95,13 @@ struct Experiment {
   std::string mesh, reduced_mesh;  // mesh specs (MeshFromSpec)
   Fixing fixing = Fixing::kNone;
   TargetBuilder targets;
-  std::optional<MetricTerm> metric;  // the experiment's own, whatever --metric says
+  std::optional<MetricTerm>
+      metric;  // the experiment's own, whatever --metric says
   std::optional<PrincipalRule> rule;  // the same for --principal_rule
   // The experiment's own first trust radius, whatever --initial_trust_radius
   // says (Figure 8: a noisy input's first Gauss–Newton step is unreliable).
   std::optional<double> initial_trust_radius;
-  bool k2_histogram = false;         // also NAME_k2_histogram.svg (Figure 7)
+  bool k2_histogram = false;  // also NAME_k2_histogram.svg (Figure 7)
   // Sets the renders' frame where the change is local (none: the whole mesh).
   std::function<void(const Mesh&, RenderOptions&)> close_up;
   double azimuth = 0, elevation = 0;  // the renders' view (RenderOptions)
@@ -101,10 +113,12 @@ struct Experiment {
 };
 
 // One edit at the smallest scale, as cdsp_edit --op makes it.
-TargetBuilder AtSmallestScale(std::function<program::EditDescription(const Setup&)> edit) {
+TargetBuilder AtSmallestScale(
+    std::function<program::EditDescription(const Setup&)> edit) {
   return [edit](const Setup& s) {
     TargetField targets = TargetsFromField(s.before);
-    program::ApplyEdit(edit(s), {s.mesh, s.topology, s.one_ring, s.rule}, targets);
+    program::ApplyEdit(edit(s), {s.mesh, s.topology, s.one_ring, s.rule},
+                       targets);
     return MultiScaleTargets{targets};
   };
 }
@@ -137,22 +151,27 @@ PeakDisk PeakDiskOf(const Mesh& mesh) {
     low = low.cwiseMin(Eigen::Vector2d(p.x(), p.z()));
     high = high.cwiseMax(Eigen::Vector2d(p.x(), p.z()));
   }
-  PeakDisk disk{mesh.vertex(peak), 0.125 * (high - low).norm(), std::vector<bool>(mesh.num_vertices())};
+  PeakDisk disk{mesh.vertex(peak), 0.125 * (high - low).norm(),
+                std::vector<bool>(mesh.num_vertices())};
   const Eigen::Vector2d center(disk.peak.x(), disk.peak.z());
   for (int v = 0; v < mesh.num_vertices(); ++v)
-    disk.inside[v] = (Eigen::Vector2d(mesh.vertex(v).x(), mesh.vertex(v).z()) - center).norm() <= disk.radius;
+    disk.inside[v] =
+        (Eigen::Vector2d(mesh.vertex(v).x(), mesh.vertex(v).z()) - center)
+            .norm() <= disk.radius;
   return disk;
 }
 
 // A close-up of the peak's disk (and the flanks just around it).
 void FramePeak(const Mesh& mesh, RenderOptions& view) {
   const PeakDisk disk = PeakDiskOf(mesh);
-  view.frame_center = {disk.peak.x(), disk.peak.y() - 0.3 * disk.radius, disk.peak.z()};
+  view.frame_center = {disk.peak.x(), disk.peak.y() - 0.3 * disk.radius,
+                       disk.peak.z()};
   view.frame_radius = 1.5 * disk.radius;
 }
 
 // The area-weighted mean curvature (κ1 + κ2) / 2 of `field` over `where`.
-double MeanCurvatureOver(const CurvatureField& field, const std::vector<bool>& where) {
+double MeanCurvatureOver(const CurvatureField& field,
+                         const std::vector<bool>& where) {
   double sum = 0, area = 0;
   for (int v = 0; v < field.size(); ++v) {
     if (!where[v]) continue;
@@ -166,8 +185,9 @@ double MeanCurvatureOver(const CurvatureField& field, const std::vector<bool>& w
 // `coarse_scale` one-ring radii both curvatures set, in the peak's disk,
 // to their mean there (the flanks' curvature spread evenly).
 MultiScaleTargets TerrainMultiScale(const Setup& s, double coarse_scale) {
-  const CurvatureField coarse =
-      ComputeCurvatureField(s.mesh, s.topology, BuildRegions(s.mesh, s.topology, coarse_scale * s.one_ring), s.rule);
+  const CurvatureField coarse = ComputeCurvatureField(
+      s.mesh, s.topology,
+      BuildRegions(s.mesh, s.topology, coarse_scale * s.one_ring), s.rule);
   const std::vector<bool> disk = PeakDiskOf(s.mesh).inside;
   TargetField wide = TargetsFromField(coarse, &disk);
   SetCurvature(wide, MeanCurvatureOver(coarse, disk));
@@ -179,16 +199,20 @@ MultiScaleTargets TerrainMultiScale(const Setup& s, double coarse_scale) {
 MultiScaleTargets TerrainSingleScale(const Setup& s) {
   const std::vector<bool> disk = PeakDiskOf(s.mesh).inside;
   TargetField targets = TargetsFromField(s.before);
-  SetCurvature(targets, MeanCurvatureOver(s.before, disk), {Which::kBoth, &disk});
+  SetCurvature(targets, MeanCurvatureOver(s.before, disk),
+               {Which::kBoth, &disk});
   return {targets};
 }
 
 // The paper gives constants for its models; ours are scaled by 1 / size,
 // size the half-diagonal of the mesh's bounding box (a unit sphere: √3).
 std::vector<Experiment> Experiments() {
-  const std::string blob = "cgal:blobby.off", bunny = "cgal:bunny00.off", small_bunny = "generated:small_bunny";
-  const std::string hemisphere = "generated:hemisphere", fandisk = "cgal:fandisk.off";
-  const std::string terrain = "generated:mountain", small_terrain = "generated:small_mountain";
+  const std::string blob = "cgal:blobby.off", bunny = "cgal:bunny00.off",
+                    small_bunny = "generated:small_bunny";
+  const std::string hemisphere = "generated:hemisphere",
+                    fandisk = "cgal:fandisk.off";
+  const std::string terrain = "generated:mountain",
+                    small_terrain = "generated:small_mountain";
   auto scale = [](double factor, Which which) {
     return AtSmallestScale([=](const Setup&) {
       program::EditDescription e = Op("scale", which);
@@ -203,8 +227,9 @@ std::vector<Experiment> Experiments() {
       return e;
     });
   };
-  auto make = [](std::string name, std::string figure, std::string description, double paper, std::string mesh,
-                 std::string reduced, Fixing fixing, TargetBuilder targets) {
+  auto make = [](std::string name, std::string figure, std::string description,
+                 double paper, std::string mesh, std::string reduced,
+                 Fixing fixing, TargetBuilder targets) {
     Experiment x;
     x.name = std::move(name);
     x.figure = std::move(figure);
@@ -218,48 +243,63 @@ std::vector<Experiment> Experiments() {
   };
   const std::string t1 = "Figure 2, Table 1", t5 = "Figure 5, Table 1";
   std::vector<Experiment> list = {
-      make("fig2_k1_double", t1, "κ1 → 2κ1", 0.950, blob, blob, Fixing::kLowest5Percent, scale(2, Which::kK1)),
-      make("fig2_k1_constant", t1, "κ1 → 2 (2 / size here)", 0.944, blob, blob, Fixing::kLowest5Percent,
-           set(2, Which::kK1)),
-      make("fig2_k2_zero", t1, "κ2 → 0", 0.858, blob, blob, Fixing::kLowest5Percent, set(0, Which::kK2)),
-      make("fig2_both_constant", t1, "κ1,2 → 1.5 (1.5 / size here)", 0.999, blob, blob, Fixing::kLowest5Percent,
-           set(1.5, Which::kBoth)),
-      make("fig2_k2_negate", t1, "κ2 → −κ2", 0.988, blob, blob, Fixing::kLowest5Percent, Simple("negate", Which::kK2)),
-      make("fig2_cross_scale", t1, "κ1,2 → κ'1,2 (4 one-ring radii)", 0.994, blob, blob, Fixing::kLowest5Percent,
-           Simple("cross_scale")),
-      make("fig4_conformal", "Figure 4", "κ × 0.5, conformal metric term", kNoPaperValue, hemisphere, hemisphere,
-           Fixing::kNone, scale(0.5, Which::kBoth)),
-      make("fig4_isometric", "Figure 4", "κ × 0.5, isometric metric term", kNoPaperValue, hemisphere, hemisphere,
-           Fixing::kNone, scale(0.5, Which::kBoth)),
-      make("fig5_clamp", t5, "clamp κ1,2 to [p5 κ2, p95 κ1]", 0.821, bunny, small_bunny, Fixing::kLowest5Percent,
+      make("fig2_k1_double", t1, "κ1 → 2κ1", 0.950, blob, blob,
+           Fixing::kLowest5Percent, scale(2, Which::kK1)),
+      make("fig2_k1_constant", t1, "κ1 → 2 (2 / size here)", 0.944, blob, blob,
+           Fixing::kLowest5Percent, set(2, Which::kK1)),
+      make("fig2_k2_zero", t1, "κ2 → 0", 0.858, blob, blob,
+           Fixing::kLowest5Percent, set(0, Which::kK2)),
+      make("fig2_both_constant", t1, "κ1,2 → 1.5 (1.5 / size here)", 0.999,
+           blob, blob, Fixing::kLowest5Percent, set(1.5, Which::kBoth)),
+      make("fig2_k2_negate", t1, "κ2 → −κ2", 0.988, blob, blob,
+           Fixing::kLowest5Percent, Simple("negate", Which::kK2)),
+      make("fig2_cross_scale", t1, "κ1,2 → κ'1,2 (4 one-ring radii)", 0.994,
+           blob, blob, Fixing::kLowest5Percent, Simple("cross_scale")),
+      make("fig4_conformal", "Figure 4", "κ × 0.5, conformal metric term",
+           kNoPaperValue, hemisphere, hemisphere, Fixing::kNone,
+           scale(0.5, Which::kBoth)),
+      make("fig4_isometric", "Figure 4", "κ × 0.5, isometric metric term",
+           kNoPaperValue, hemisphere, hemisphere, Fixing::kNone,
+           scale(0.5, Which::kBoth)),
+      make("fig5_clamp", t5, "clamp κ1,2 to [p5 κ2, p95 κ1]", 0.821, bunny,
+           small_bunny, Fixing::kLowest5Percent,
            AtSmallestScale([](const Setup& s) {  // the README's interval
              program::EditDescription e = Op("clamp");
              e.min = Percentile(s.before.k2, 5);
              e.max = Percentile(s.before.k1, 95);
              return e;
            })),
-      make("fig5_cross_scale", t5, "cross-scale smoothing (4 one-ring radii)", 0.963, bunny, small_bunny,
-           Fixing::kLowest5Percent, Simple("cross_scale")),
-      make("fig5_enhance", t5, "feature enhancement (λ 0.5)", 0.721, bunny, small_bunny, Fixing::kLowest5Percent,
-           Simple("enhance")),
-      make("fig6_enhance", "Figure 6 (c)", "feature enhancement (λ 0.5), boundary fixed", kNoPaperValue, terrain,
-           small_terrain, Fixing::kBoundary, Simple("enhance")),
+      make("fig5_cross_scale", t5, "cross-scale smoothing (4 one-ring radii)",
+           0.963, bunny, small_bunny, Fixing::kLowest5Percent,
+           Simple("cross_scale")),
+      make("fig5_enhance", t5, "feature enhancement (λ 0.5)", 0.721, bunny,
+           small_bunny, Fixing::kLowest5Percent, Simple("enhance")),
+      make("fig6_enhance", "Figure 6 (c)",
+           "feature enhancement (λ 0.5), boundary fixed", kNoPaperValue,
+           terrain, small_terrain, Fixing::kBoundary, Simple("enhance")),
       make("fig6_multi_scale", "Figure 6 (b)",
-           "original κ at the smallest scale; at 6 one-ring radii κ1,2 → their mean in the peak's disk",
+           "original κ at the smallest scale; at 6 one-ring radii κ1,2 → their "
+           "mean in the peak's disk",
            kNoPaperValue, terrain, small_terrain, Fixing::kBoundary,
            [](const Setup& s) { return TerrainMultiScale(s, 6); }),
-      make("fig6_single_scale", "Figure 6 (d)", "κ1,2 → their mean in the peak's disk (smallest scale)",
-           kNoPaperValue, terrain, small_terrain, Fixing::kBoundary, TerrainSingleScale),
-      make("fig7_one_sided_clamp", "Figure 7", "clamp κ1,2 to [−5 / size, ∞)", kNoPaperValue, fandisk, fandisk,
-           Fixing::kNone, AtSmallestScale([](const Setup& s) {
+      make("fig6_single_scale", "Figure 6 (d)",
+           "κ1,2 → their mean in the peak's disk (smallest scale)",
+           kNoPaperValue, terrain, small_terrain, Fixing::kBoundary,
+           TerrainSingleScale),
+      make("fig7_one_sided_clamp", "Figure 7", "clamp κ1,2 to [−5 / size, ∞)",
+           kNoPaperValue, fandisk, fandisk, Fixing::kNone,
+           AtSmallestScale([](const Setup& s) {
              program::EditDescription e = Op("clamp");
              e.min = -5 / s.size;
              return e;
            })),
-      make("fig8_bilateral_fandisk", "Figure 8", "bilateral filter, 10 steps, on normal noise (--noise)", kNoPaperValue,
-           fandisk, fandisk, Fixing::kNone, Simple("bilateral")),
-      make("fig8_bilateral_bunny", "Figure 8", "bilateral filter, 10 steps, on normal noise (--noise)", kNoPaperValue,
-           bunny, small_bunny, Fixing::kNone, Simple("bilateral")),
+      make("fig8_bilateral_fandisk", "Figure 8",
+           "bilateral filter, 10 steps, on normal noise (--noise)",
+           kNoPaperValue, fandisk, fandisk, Fixing::kNone, Simple("bilateral")),
+      make("fig8_bilateral_bunny", "Figure 8",
+           "bilateral filter, 10 steps, on normal noise (--noise)",
+           kNoPaperValue, bunny, small_bunny, Fixing::kNone,
+           Simple("bilateral")),
   };
   for (Experiment& x : list) {
     if (x.name == "fig4_conformal") x.metric = MetricTerm::kConformal;
@@ -273,12 +313,14 @@ std::vector<Experiment> Experiments() {
       // rule (docs/reproduction.md, Figure 8).
       x.rule = PrincipalRule::kNormalEigenvector;
     }
-    if (x.mesh == fandisk) {  // the machine part's faces and fillets at an angle
+    if (x.mesh ==
+        fandisk) {  // the machine part's faces and fillets at an angle
       x.azimuth = 40;
       x.elevation = 25;
     }
     if (x.mesh == terrain) x.elevation = 35;  // from above the flanks
-    if (x.name == "fig6_multi_scale" || x.name == "fig6_single_scale") x.close_up = FramePeak;
+    if (x.name == "fig6_multi_scale" || x.name == "fig6_single_scale")
+      x.close_up = FramePeak;
   }
   return list;
 }
@@ -291,9 +333,12 @@ std::vector<Experiment> Experiments() {
 Mesh MakeMesh(const std::string& kind, const std::string& name) {
   if (kind == "cgal") return ReadMesh(FLAGS_cgal_meshes + "/" + name);
   if (name == "hemisphere") return Hemisphere(24, 1).mesh;
-  if (name == "small_bunny") return Decimate(ReadMesh(FLAGS_cgal_meshes + "/bunny00.off"), 3500);
-  Mesh mesh = HeightField(MountainRange(), 1, name == "mountain" ? 100 : 40).mesh;
-  for (int v = 0; v < mesh.num_vertices(); ++v) {  // z up → y up, a rotation (orientation kept)
+  if (name == "small_bunny")
+    return Decimate(ReadMesh(FLAGS_cgal_meshes + "/bunny00.off"), 3500);
+  Mesh mesh =
+      HeightField(MountainRange(), 1, name == "mountain" ? 100 : 40).mesh;
+  for (int v = 0; v < mesh.num_vertices();
+       ++v) {  // z up → y up, a rotation (orientation kept)
     const Eigen::Vector3d p = mesh.vertex(v);
     mesh.positions[3 * v + 1] = p.z();
     mesh.positions[3 * v + 2] = -p.y();
@@ -305,13 +350,16 @@ Mesh MakeMesh(const std::string& kind, const std::string& name) {
 void RequireMeshFiles(const Experiment& x) {
   const std::string spec = FLAGS_reduced ? x.reduced_mesh : x.mesh;
   const std::string file = spec == "generated:small_bunny" ? "bunny00.off"
-                           : spec.rfind("cgal:", 0) == 0  ? spec.substr(5)
-                                                          : "";
+                           : spec.rfind("cgal:", 0) == 0   ? spec.substr(5)
+                                                           : "";
   if (file.empty()) return;
   const std::string path = FLAGS_cgal_meshes + "/" + file;
   if (::access(path.c_str(), R_OK) != 0)
-    throw IoError(path, "missing: the libcgal-demo meshes come with Debian's package libcgal-demo, unpacked "
-                  "when cdsp is configured (scripts/setup.sh installs it and configures again)");
+    throw IoError(path,
+                  "missing: the libcgal-demo meshes come with Debian's package "
+                  "libcgal-demo, unpacked "
+                  "when cdsp is configured (scripts/setup.sh installs it and "
+                  "configures again)");
 }
 
 // Each mesh is made once per run (several experiments share one).
@@ -320,19 +368,24 @@ Mesh MeshFromSpec(const std::string& spec, std::string* name) {
   const std::size_t colon = spec.find(':');
   *name = spec.substr(colon + 1);
   auto found = made.find(spec);
-  if (found == made.end()) found = made.emplace(spec, MakeMesh(spec.substr(0, colon), *name)).first;
+  if (found == made.end())
+    found = made.emplace(spec, MakeMesh(spec.substr(0, colon), *name)).first;
   return found->second;
 }
 
-std::vector<bool> Fixed(const Mesh& mesh, const MeshTopology& topology, Fixing fixing) {
+std::vector<bool> Fixed(const Mesh& mesh, const MeshTopology& topology,
+                        Fixing fixing) {
   std::vector<bool> fixed(mesh.num_vertices(), false);
   if (fixing == Fixing::kBoundary) {
-    for (int v = 0; v < mesh.num_vertices(); ++v) fixed[v] = topology.boundary_vertex[v];
+    for (int v = 0; v < mesh.num_vertices(); ++v)
+      fixed[v] = topology.boundary_vertex[v];
   } else if (fixing == Fixing::kLowest5Percent) {
     std::vector<double> heights;
-    for (int v = 0; v < mesh.num_vertices(); ++v) heights.push_back(mesh.positions[3 * v + 1]);
+    for (int v = 0; v < mesh.num_vertices(); ++v)
+      heights.push_back(mesh.positions[3 * v + 1]);
     const double below = Percentile(heights, 5);
-    for (int v = 0; v < mesh.num_vertices(); ++v) fixed[v] = mesh.positions[3 * v + 1] <= below;
+    for (int v = 0; v < mesh.num_vertices(); ++v)
+      fixed[v] = mesh.positions[3 * v + 1] <= below;
   }
   return fixed;
 }
@@ -340,12 +393,15 @@ std::vector<bool> Fixed(const Mesh& mesh, const MeshTopology& topology, Fixing f
 // The fixed vertices keep their curvatures as targets: the edit asks
 // nothing of vertices that cannot move (docs/reproduction.md, "Fixed
 // vertices"). At the smallest scale that is the setup's own field.
-void KeepFixedCurvatures(const Setup& s, const std::vector<bool>& fixed, MultiScaleTargets& targets) {
+void KeepFixedCurvatures(const Setup& s, const std::vector<bool>& fixed,
+                         MultiScaleTargets& targets) {
   for (TargetField& t : targets) {
     const CurvatureField original =
         t.radius == s.before.radius
             ? s.before
-            : ComputeCurvatureField(s.mesh, s.topology, BuildRegions(s.mesh, s.topology, t.radius), s.rule);
+            : ComputeCurvatureField(s.mesh, s.topology,
+                                    BuildRegions(s.mesh, s.topology, t.radius),
+                                    s.rule);
     for (int v = 0; v < s.mesh.num_vertices(); ++v) {
       if (!fixed[v]) continue;
       t.k1[v] = original.k1[v];
@@ -361,11 +417,14 @@ std::string Fixed3(double value) {
 }
 
 struct Outcome {
-  double sigma = 0, sigma_bound = 1, seconds = 0, angle_rms = 0, smallest_angle = 0, area_ratio = 0;
-  int lm_iterations = 0, rejected_steps = 0, rejected_by_guard = 0, factorizations = 0, sliver_faces = 0,
-      flipped = 0, degenerate = 0, vertices = 0;
+  double sigma = 0, sigma_bound = 1, seconds = 0, angle_rms = 0,
+         smallest_angle = 0, area_ratio = 0;
+  int lm_iterations = 0, rejected_steps = 0, rejected_by_guard = 0,
+      factorizations = 0, sliver_faces = 0, flipped = 0, degenerate = 0,
+      vertices = 0;
   std::string mesh;
-  std::vector<double> sigma_per_scale;  // NaN where the targets equal the original
+  std::vector<double>
+      sigma_per_scale;  // NaN where the targets equal the original
   // Denoising: each method's error against the clean mesh, distances in
   // mean edge lengths.
   std::vector<std::pair<std::string, ShapeError>> errors;
@@ -376,7 +435,8 @@ ReconstructionOptions ExperimentOptions(const Experiment& x) {
   ReconstructionOptions options = program::SolverOptionsFromFlags();
   if (x.metric) options.metric = *x.metric;
   if (x.rule) options.principal_rule = *x.rule;
-  if (x.initial_trust_radius) options.initial_trust_radius = *x.initial_trust_radius;
+  if (x.initial_trust_radius)
+    options.initial_trust_radius = *x.initial_trust_radius;
   if (FLAGS_reduced) {  // about 8 accepted steps in all, as 4 short solves
     options.max_outer_iterations = 4;
     options.max_lm_iterations = 8;
@@ -386,35 +446,46 @@ ReconstructionOptions ExperimentOptions(const Experiment& x) {
 
 Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
   std::string mesh_name;
-  const Mesh original = MeshFromSpec(FLAGS_reduced ? x.reduced_mesh : x.mesh, &mesh_name);
+  const Mesh original =
+      MeshFromSpec(FLAGS_reduced ? x.reduced_mesh : x.mesh, &mesh_name);
   const MeshTopology topology = BuildTopology(original);
   const MeshStatistics statistics = ComputeMeshStatistics(original);
   Mesh mesh = original;
   if (x.noise > 0) {
-    const CurvatureField clean = ComputeCurvatureField(original, topology, BuildRegions(original, topology, 0));
-    mesh = AddNormalNoise(original, clean.normal, x.noise * statistics.edge_length_mean, 1);
+    const CurvatureField clean = ComputeCurvatureField(
+        original, topology, BuildRegions(original, topology, 0));
+    mesh = AddNormalNoise(original, clean.normal,
+                          x.noise * statistics.edge_length_mean, 1);
   }
   ReconstructionOptions options = ExperimentOptions(x);
   const PrincipalRule rule = options.principal_rule;
   const double one_ring = AverageOneRingRadius(mesh, topology);
-  const CurvatureField before = ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, 0), rule);
-  const Setup setup{mesh, topology, one_ring, 0.5 * statistics.bounding_box_diagonal, before, rule};
+  const CurvatureField before = ComputeCurvatureField(
+      mesh, topology, BuildRegions(mesh, topology, 0), rule);
+  const Setup setup{mesh,     topology,
+                    one_ring, 0.5 * statistics.bounding_box_diagonal,
+                    before,   rule};
   MultiScaleTargets targets = x.targets(setup);
   const std::vector<bool> fixed = Fixed(mesh, topology, x.fixing);
   if (!FLAGS_edit_fixed) KeepFixedCurvatures(setup, fixed, targets);
 
   options.interrupted = [] { return program::interrupts::Interrupted(); };
   options.progress = program::PrintProgress;
-  std::printf("%s: %s, %d vertices\n", x.name.c_str(), mesh_name.c_str(), mesh.num_vertices());
-  const ReconstructionResult result = Reconstruct(mesh, targets, fixed, options);
+  std::printf("%s: %s, %d vertices\n", x.name.c_str(), mesh_name.c_str(),
+              mesh.num_vertices());
+  const ReconstructionResult result =
+      Reconstruct(mesh, targets, fixed, options);
   if (result.report.interrupted) return {};  // the caller stops
 
   // Plots at the coarsest target scale (the edited one), one color range.
   const double radius = targets.back().radius;
   const CurvatureField plot_before =
-      radius > 0 ? ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, radius), rule) : before;
-  const CurvatureField after =
-      ComputeCurvatureField(result.mesh, topology, BuildRegions(mesh, topology, radius), rule);
+      radius > 0
+          ? ComputeCurvatureField(mesh, topology,
+                                  BuildRegions(mesh, topology, radius), rule)
+          : before;
+  const CurvatureField after = ComputeCurvatureField(
+      result.mesh, topology, BuildRegions(mesh, topology, radius), rule);
   TargetField shown = targets.back();
   for (int v = 0; v < shown.size(); ++v) {
     if (shown.mask[v] == 0) {  // no target here: the original shows
@@ -423,18 +494,19 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
     }
   }
   const std::string stem = FLAGS_out + "/" + x.name;
-  std::vector<FigurePanel> panels =
-      EditPanels(mesh, result.mesh, MeanCurvatures(plot_before.k1, plot_before.k2),
-                 MeanCurvatures(shown.k1, shown.k2), MeanCurvatures(after.k1, after.k2));
+  std::vector<FigurePanel> panels = EditPanels(
+      mesh, result.mesh, MeanCurvatures(plot_before.k1, plot_before.k2),
+      MeanCurvatures(shown.k1, shown.k2), MeanCurvatures(after.k1, after.k2));
   Outcome o;
   Mesh laplacian, taubin;
   if (x.noise > 0) {
     laplacian = OpenMeshLaplaceSmoothing(mesh, 10);
     taubin = TaubinSmoothing(mesh, topology, 10);
-    for (const auto& [method, shape] : {std::pair<const char*, const Mesh*>{"noisy", &mesh},
-                                        {"bilateral", &result.mesh},
-                                        {"laplacian", &laplacian},
-                                        {"taubin", &taubin}}) {
+    for (const auto& [method, shape] :
+         {std::pair<const char*, const Mesh*>{"noisy", &mesh},
+          {"bilateral", &result.mesh},
+          {"laplacian", &laplacian},
+          {"taubin", &taubin}}) {
       ShapeError error = CompareToReference(*shape, original);
       error.rms_distance /= statistics.edge_length_mean;
       o.errors.emplace_back(method, error);
@@ -442,7 +514,9 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
     panels[0].label = "noisy";
     panels[1].label = "bilateral";
     panels.insert(panels.begin(), {"clean", "clean", &original, {}});
-    panels.insert(panels.begin() + 3, {{"laplacian", "Laplacian", &laplacian, {}}, {"taubin", "Taubin", &taubin, {}}});
+    panels.insert(panels.begin() + 3,
+                  {{"laplacian", "Laplacian", &laplacian, {}},
+                   {"taubin", "Taubin", &taubin, {}}});
   }
   FigureOptions figure_options;
   figure_options.view.width = figure_options.view.height = 360;
@@ -450,10 +524,12 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
   figure_options.view.elevation_degrees = x.elevation;
   if (x.close_up) x.close_up(mesh, figure_options.view);
   figure_options.panel_size = FLAGS_strip_size;
-  figure_options.title = x.name + " (" + x.figure + "): " + x.description + ", σ " + Fixed3(result.report.sigma);
+  figure_options.title = x.name + " (" + x.figure + "): " + x.description +
+                         ", σ " + Fixed3(result.report.sigma);
   const Figure figure = RenderFigure(panels, figure_options);
   for (std::size_t k = 0; k < panels.size(); ++k)
-    files.push_back({stem + "_" + panels[k].name + ".png", EncodePng(figure.pictures[k])});
+    files.push_back(
+        {stem + "_" + panels[k].name + ".png", EncodePng(figure.pictures[k])});
   files.push_back({stem + "_strip.png", EncodePng(figure.strip)});
   if (x.k2_histogram) {
     HistogramOptions histogram;
@@ -461,10 +537,15 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
     histogram.title = x.name + ": κ2 before and after";
     histogram.value_label = "κ2";
     const std::vector<double> k2_after =
-        radius > 0 ? ComputeCurvatureField(result.mesh, topology, BuildRegions(mesh, topology, 0), rule).k2
-                   : after.k2;
+        radius > 0
+            ? ComputeCurvatureField(result.mesh, topology,
+                                    BuildRegions(mesh, topology, 0), rule)
+                  .k2
+            : after.k2;
     files.push_back({stem + "_k2_histogram.svg",
-                     HistogramSvg({{"before", before.k2, "#1f77b4"}, {"after", k2_after, "#d62728"}}, histogram)});
+                     HistogramSvg({{"before", before.k2, "#1f77b4"},
+                                   {"after", k2_after, "#d62728"}},
+                                  histogram)});
   }
   files.push_back({stem + ".ply", MeshFileContent(stem + ".ply", result.mesh)});
 
@@ -473,7 +554,8 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
   o.seconds = result.report.total_seconds;
   o.angle_rms = result.report.angle_change_rms_degrees;
   o.smallest_angle = result.report.smallest_angle_degrees;
-  o.area_ratio = ComputeMeshStatistics(result.mesh).total_area / ComputeMeshStatistics(mesh).total_area;
+  o.area_ratio = ComputeMeshStatistics(result.mesh).total_area /
+                 ComputeMeshStatistics(mesh).total_area;
   o.lm_iterations = result.report.lm_iterations;
   o.rejected_steps = result.report.rejected_lm_steps;
   o.rejected_by_guard = result.report.rejected_by_guard;
@@ -491,7 +573,8 @@ int Reproduce() {
   const std::vector<Experiment> experiments = Experiments();
   if (FLAGS_list) {
     for (const Experiment& x : experiments)
-      std::printf("%-22s %-18s %s\n", x.name.c_str(), x.figure.c_str(), x.description.c_str());
+      std::printf("%-22s %-18s %s\n", x.name.c_str(), x.figure.c_str(),
+                  x.description.c_str());
     return program::kExitOk;
   }
   if (FLAGS_out.empty()) {
@@ -499,7 +582,8 @@ int Reproduce() {
     return program::kExitUsage;
   }
   if (!(FLAGS_noise > 0 && std::isfinite(FLAGS_noise)))
-    throw InvalidInputError("--noise must be a positive number of mean edge lengths");
+    throw InvalidInputError(
+        "--noise must be a positive number of mean edge lengths");
   if (FLAGS_strip_size < 16 || FLAGS_strip_size > 2048)
     throw InvalidInputError("--strip_size must be between 16 and 2048 pixels");
   RequireWritableFolder(FLAGS_out);
@@ -509,10 +593,14 @@ int Reproduce() {
   for (const std::string& name : only) {
     bool known = false;
     for (const Experiment& x : experiments) known = known || x.name == name;
-    if (!known) throw InvalidInputError("--only: no experiment '" + name + "' (see --list)");
+    if (!known)
+      throw InvalidInputError("--only: no experiment '" + name +
+                              "' (see --list)");
   }
   for (const Experiment& x : experiments)
-    if (only.empty() || std::find(only.begin(), only.end(), x.name) != only.end()) RequireMeshFiles(x);
+    if (only.empty() ||
+        std::find(only.begin(), only.end(), x.name) != only.end())
+      RequireMeshFiles(x);
 
   JsonWriter json;
   json.BeginObject();
@@ -525,24 +613,32 @@ int Reproduce() {
     std::snprintf(row, sizeof row, format, values...);
     table += row;
   };
-  add_row("%-22s %-14s %8s %8s %8s %8s %6s %8s %6s %9s %8s\n", "experiment", "mesh", "vertices", "sigma", "bound",
-          "paper", "LM", "rejected", "guard", "min angle", "seconds");
+  add_row("%-22s %-14s %8s %8s %8s %8s %6s %8s %6s %9s %8s\n", "experiment",
+          "mesh", "vertices", "sigma", "bound", "paper", "LM", "rejected",
+          "guard", "min angle", "seconds");
   std::string denoising;
   for (const Experiment& x : experiments) {
-    if (!only.empty() && std::find(only.begin(), only.end(), x.name) == only.end()) continue;
+    if (!only.empty() &&
+        std::find(only.begin(), only.end(), x.name) == only.end())
+      continue;
     const Outcome o = Run(x, files);
     if (program::interrupts::Interrupted()) {
-      std::fprintf(stderr, "cdsp_reproduce: stopped in %s; nothing written\n", x.name.c_str());
+      std::fprintf(stderr, "cdsp_reproduce: stopped in %s; nothing written\n",
+                   x.name.c_str());
       return program::interrupts::ExitCode();
     }
     char paper[16] = "-";
-    if (std::isfinite(x.paper_sigma)) std::snprintf(paper, sizeof paper, "%.3f", x.paper_sigma);
-    add_row("%-22s %-14s %8d %8.3f %8.3f %8s %6d %8d %6d %9.2f %8.1f\n", x.name.c_str(), o.mesh.c_str(), o.vertices,
-            o.sigma, o.sigma_bound, paper, o.lm_iterations, o.rejected_steps, o.rejected_by_guard, o.smallest_angle, o.seconds);
+    if (std::isfinite(x.paper_sigma))
+      std::snprintf(paper, sizeof paper, "%.3f", x.paper_sigma);
+    add_row("%-22s %-14s %8d %8.3f %8.3f %8s %6d %8d %6d %9.2f %8.1f\n",
+            x.name.c_str(), o.mesh.c_str(), o.vertices, o.sigma, o.sigma_bound,
+            paper, o.lm_iterations, o.rejected_steps, o.rejected_by_guard,
+            o.smallest_angle, o.seconds);
     for (const auto& [method, error] : o.errors) {
       char row[160];
-      std::snprintf(row, sizeof row, "%-22s %-10s %12.3f %14.2f %13.2f\n", x.name.c_str(), method.c_str(),
-                    error.rms_distance, error.mean_normal_degrees, error.p95_normal_degrees);
+      std::snprintf(row, sizeof row, "%-22s %-10s %12.3f %14.2f %13.2f\n",
+                    x.name.c_str(), method.c_str(), error.rms_distance,
+                    error.mean_normal_degrees, error.p95_normal_degrees);
       denoising += row;
     }
     json.BeginObject();
@@ -586,8 +682,11 @@ int Reproduce() {
   program::WriteOutputs(files);
   std::printf("\n%s", table.c_str());
   if (!denoising.empty()) {
-    std::printf("\nagainst the clean mesh (distances in mean edge lengths):\n%-22s %-10s %12s %14s %13s\n%s",
-                "experiment", "method", "RMS distance", "normal mean °", "normal p95 °", denoising.c_str());
+    std::printf(
+        "\nagainst the clean mesh (distances in mean edge lengths):\n%-22s "
+        "%-10s %12s %14s %13s\n%s",
+        "experiment", "method", "RMS distance", "normal mean °", "normal p95 °",
+        denoising.c_str());
   }
   std::printf("wrote %zu files to %s\n", files.size(), FLAGS_out.c_str());
   return program::kExitOk;
@@ -600,8 +699,10 @@ int main(int argc, char** argv) {
   cdsp::program::UsePassiveOpenMpWaiting(argv);
   // The paper runs the metric evolution to convergence: longer than the
   // library's default stop (docs/reproduction.md, "Solver settings").
-  gflags::SetCommandLineOptionWithMode("outer_iterations", "30", gflags::SET_FLAGS_DEFAULT);
-  gflags::SetCommandLineOptionWithMode("min_sigma_gain", "1e-4", gflags::SET_FLAGS_DEFAULT);
+  gflags::SetCommandLineOptionWithMode("outer_iterations", "30",
+                                       gflags::SET_FLAGS_DEFAULT);
+  gflags::SetCommandLineOptionWithMode("min_sigma_gain", "1e-4",
+                                       gflags::SET_FLAGS_DEFAULT);
   cdsp::program::ParseCommandLine(
       "Runs the paper's experiments and compares σ with its values.\n"
       "Usage: cdsp_reproduce --out=DIR [--only=NAME,...] [--reduced] [--list]",

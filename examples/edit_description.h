@@ -9,9 +9,9 @@
 #include <string>
 #include <vector>
 
-#include "cdsp/curvature/curvature_edits.h"
 #include "cdsp/core/mesh.h"
 #include "cdsp/core/mesh_topology.h"
+#include "cdsp/curvature/curvature_edits.h"
 
 namespace cdsp::program {
 
@@ -23,7 +23,8 @@ struct Analysis {
   const Mesh& mesh;
   const MeshTopology& topology;
   double one_ring;  ///< AverageOneRingRadius: the unit of the edits' scales
-  PrincipalRule rule = PrincipalRule::kTangentPlane;  ///< for fields the edits compute
+  PrincipalRule rule =
+      PrincipalRule::kTangentPlane;  ///< for fields the edits compute
 };
 
 /// One edit. `op` is scale (factor), set (value), negate, clamp (min, max),
@@ -34,7 +35,8 @@ struct EditDescription {
   std::string op;
   Which which = Which::kBoth;
   double factor = 1, value = 0;
-  double min = -std::numeric_limits<double>::infinity(), max = std::numeric_limits<double>::infinity();
+  double min = -std::numeric_limits<double>::infinity(),
+         max = std::numeric_limits<double>::infinity();
   double lambda = 0.5, coarse_scale = 4, spatial_sigma = 2, range_sigma = 0;
   int iterations = 10;
   std::vector<bool> selection;  ///< empty: everywhere
@@ -42,7 +44,8 @@ struct EditDescription {
 
 /// Applies `edit` to `targets` (at their own scale). Throws
 /// InvalidInputError for an unknown op or a parameter out of range.
-void ApplyEdit(const EditDescription& edit, const Analysis& analysis, TargetField& targets);
+void ApplyEdit(const EditDescription& edit, const Analysis& analysis,
+               TargetField& targets);
 
 }  // namespace cdsp::program
 

@@ -8,22 +8,22 @@
 // own solver settings. cdsp contributes the curvature, metric and
 // displacement terms for "all curvatures × 0.8", and σ says how well those
 // targets were met next to the pull.
+#include <cdsp/io/io_errors.h>
+#include <cdsp/io/mesh_io.h>
+#include <cdsp/io/mesh_statistics.h>
+#include <cdsp/solver/shape_energy.h>
 #include <ceres/ceres.h>
 
 #include <algorithm>
 #include <cstdio>
 #include <vector>
 
-#include <cdsp/io/io_errors.h>
-#include <cdsp/io/mesh_io.h>
-#include <cdsp/io/mesh_statistics.h>
-#include <cdsp/solver/shape_energy.h>
-
 namespace {
 
 // The program's own term: ‖p − goal‖, weighted.
 struct PullToPoint {
-  PullToPoint(const Eigen::Vector3d& goal, double weight) : goal(goal), weight(weight) {}
+  PullToPoint(const Eigen::Vector3d& goal, double weight)
+      : goal(goal), weight(weight) {}
   template <typename T>
   bool operator()(const T* p, T* residual) const {
     for (int i = 0; i < 3; ++i) residual[i] = weight * (p[i] - goal[i]);
@@ -50,15 +50,20 @@ int Run(const char* input, const char* output) {
   // Its own residual, on the same blocks.
   std::vector<int> by_height(n);
   for (int v = 0; v < n; ++v) by_height[v] = v;
-  std::sort(by_height.begin(), by_height.end(),
-            [&](int a, int b) { return mesh.positions[3 * a + 1] < mesh.positions[3 * b + 1]; });
+  std::sort(by_height.begin(), by_height.end(), [&](int a, int b) {
+    return mesh.positions[3 * a + 1] < mesh.positions[3 * b + 1];
+  });
   const int top = by_height.back();
-  const double diagonal = cdsp::ComputeMeshStatistics(mesh).bounding_box_diagonal;
-  const Eigen::Vector3d goal = mesh.vertex(top) + Eigen::Vector3d(0, 0.1 * diagonal, 0);
-  problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PullToPoint, 3, 3>(new PullToPoint(goal, 10.0)), nullptr,
-                           &positions[3 * top]);
+  const double diagonal =
+      cdsp::ComputeMeshStatistics(mesh).bounding_box_diagonal;
+  const Eigen::Vector3d goal =
+      mesh.vertex(top) + Eigen::Vector3d(0, 0.1 * diagonal, 0);
+  problem.AddResidualBlock(new ceres::AutoDiffCostFunction<PullToPoint, 3, 3>(
+                               new PullToPoint(goal, 10.0)),
+                           nullptr, &positions[3 * top]);
   for (int k = 0; k < n / 10; ++k)
-    if (energy.referenced()[by_height[k]]) problem.SetParameterBlockConstant(&positions[3 * by_height[k]]);
+    if (energy.referenced()[by_height[k]])
+      problem.SetParameterBlockConstant(&positions[3 * by_height[k]]);
 
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
@@ -66,13 +71,22 @@ int Run(const char* input, const char* output) {
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
 
-  const double distance = (Eigen::Map<const Eigen::Vector3d>(&positions[3 * top]) - goal).norm();
-  std::printf("%d vertices, %zu curvature + %zu metric + %zu displacement blocks and 1 of our own\n", n,
-              blocks.curvature.size(), blocks.metric.size(), blocks.displacement.size());
-  std::printf("%s after %d iterations: curvature cost %.4g, pulled vertex %.4g from its goal (was %.4g)\n",
-              summary.IsSolutionUsable() ? "solved" : "failed", static_cast<int>(summary.iterations.size()) - 1,
-              cdsp::BlocksCost(problem, blocks.curvature), distance, (mesh.vertex(top) - goal).norm());
-  std::printf("sigma %.4f\n", energy.Evaluate(positions.data()).overall.sigma());
+  const double distance =
+      (Eigen::Map<const Eigen::Vector3d>(&positions[3 * top]) - goal).norm();
+  std::printf(
+      "%d vertices, %zu curvature + %zu metric + %zu displacement blocks and 1 "
+      "of our own\n",
+      n, blocks.curvature.size(), blocks.metric.size(),
+      blocks.displacement.size());
+  std::printf(
+      "%s after %d iterations: curvature cost %.4g, pulled vertex %.4g from "
+      "its goal (was %.4g)\n",
+      summary.IsSolutionUsable() ? "solved" : "failed",
+      static_cast<int>(summary.iterations.size()) - 1,
+      cdsp::BlocksCost(problem, blocks.curvature), distance,
+      (mesh.vertex(top) - goal).norm());
+  std::printf("sigma %.4f\n",
+              energy.Evaluate(positions.data()).overall.sigma());
   if (output != nullptr) {
     cdsp::Mesh result = mesh;
     result.positions = positions;

@@ -1,7 +1,6 @@
 #include "examples/program_support.h"
 
 #include <gflags/gflags.h>
-
 #include <signal.h>
 #include <unistd.h>
 
@@ -34,8 +33,10 @@ void UsePassiveOpenMpWaiting(char** argv) {
 }
 
 void ParseCommandLine(const std::string& usage, int* argc, char*** argv) {
-  gflags::SetUsageMessage(usage + "\n(--helpshort lists this program's own flags; --helpmatch=solver_flags the "
-                                  "solver's, for the programs that solve)");
+  gflags::SetUsageMessage(usage +
+                          "\n(--helpshort lists this program's own flags; "
+                          "--helpmatch=solver_flags the "
+                          "solver's, for the programs that solve)");
   gflags::SetVersionString(VersionText());
   gflags::ParseCommandLineFlags(argc, argv, /*remove_flags=*/true);
   if (*argc > 1) {
@@ -48,8 +49,10 @@ void ParseCommandLine(const std::string& usage, int* argc, char*** argv) {
 PrincipalRule PrincipalRuleFlag(const std::string& name) {
   PrincipalRule rule;
   if (!ParsePrincipalRule(name, &rule))
-    throw InvalidInputError("--principal_rule must be tangent_plane, normal_eigenvector or smallest_eigenvalue, not '" +
-                            name + "'");
+    throw InvalidInputError(
+        "--principal_rule must be tangent_plane, normal_eigenvector or "
+        "smallest_eigenvalue, not '" +
+        name + "'");
   return rule;
 }
 
@@ -76,7 +79,8 @@ void ForceEnd(int signal) {
   std::unique_lock<std::mutex> lock(mutex);
   writers_done.wait(lock, [] { return writers == 0; });
   if (committed) return;
-  std::fprintf(stderr, "%s: stopped (%s); nothing written\n", program_name, SignalName());
+  std::fprintf(stderr, "%s: stopped (%s); nothing written\n", program_name,
+               SignalName());
   std::fflush(stderr);
   std::_Exit(128 + signal);
 }
@@ -100,11 +104,15 @@ void Watch(double grace_seconds) {
       continue;
     }
     if (wait_for_program) {
-      std::fprintf(stderr, "%s: interrupted (%s): stopping after the current iteration to save the best shape "
-                           "so far (again to quit at once)\n", program_name, SignalName());
+      std::fprintf(stderr,
+                   "%s: interrupted (%s): stopping after the current iteration "
+                   "to save the best shape "
+                   "so far (again to quit at once)\n",
+                   program_name, SignalName());
       continue;
     }
-    std::fprintf(stderr, "%s: interrupted (%s): stopping\n", program_name, SignalName());
+    std::fprintf(stderr, "%s: interrupted (%s): stopping\n", program_name,
+                 SignalName());
     std::thread([signal, grace_seconds] {
       std::this_thread::sleep_for(std::chrono::duration<double>(grace_seconds));
       ForceEnd(signal);
@@ -132,7 +140,9 @@ void Install(const char* program, double grace_seconds) {
 
 bool Interrupted() { return received.load() != 0; }
 int Signal() { return received.load(); }
-const char* SignalName() { return received.load() == SIGTERM ? "SIGTERM" : "SIGINT"; }
+const char* SignalName() {
+  return received.load() == SIGTERM ? "SIGTERM" : "SIGINT";
+}
 int ExitCode() { return 128 + received.load(); }
 void SetWaitForProgram(bool wait) { wait_for_program = wait; }
 
@@ -171,7 +181,8 @@ int RunProgram(const char* program, const std::function<int()>& body) {
     return fail(kExitInternal, e.what());
   } catch (const SolverError& e) {
     return fail(kExitSolverFailed, e.what());
-  } catch (const Error& e) {  // rendering, PNG encoding, ordering: not the solve's fault
+  } catch (const Error&
+               e) {  // rendering, PNG encoding, ordering: not the solve's fault
     return fail(kExitInternal, e.what());
   } catch (const std::bad_alloc&) {
     return fail(kExitInternal, "out of memory");

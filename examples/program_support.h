@@ -6,8 +6,8 @@
 #include <vector>
 
 #include "cdsp/curvature/curvature_tensor.h"
-#include "examples/symbol_probe.h"
 #include "cdsp/io/file_access.h"
+#include "examples/symbol_probe.h"
 
 namespace cdsp::program {
 
@@ -18,7 +18,8 @@ enum ExitCode {
   kExitInvalidInput =
       2,  ///< input refused: unparsable or invalid mesh, bad option value
   kExitFileSystem = 3,  ///< a file could not be opened, read or written
-  kExitInternal = 4,    ///< out of memory (or refused as too large), a library failure outside the solve, or a bug
+  kExitInternal = 4,    ///< out of memory (or refused as too large), a library
+                        ///< failure outside the solve, or a bug
   kExitSolverFailed = 5,  ///< the reconstruction produced no usable shape
 };
 

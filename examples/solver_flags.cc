@@ -14,42 +14,60 @@ namespace {
 const cdsp::ReconstructionOptions kDefaults;
 }  // namespace
 
-DEFINE_string(metric, "conformal", "Metric term: conformal (angles) or isometric (lengths).");
-DEFINE_string(principal_rule, "tangent_plane",
-              "How the principal curvatures are read from the tensor, for the targets and the fit: tangent_plane "
-              "(continuous), normal_eigenvector or smallest_eigenvalue (the paper's).");
-DEFINE_double(curvature_weight, kDefaults.curvature_weight, "Weight of the curvature term.");
-DEFINE_double(metric_weight, kDefaults.metric_weight, "Weight of the metric term (relative to the mesh's area).");
+DEFINE_string(metric, "conformal",
+              "Metric term: conformal (angles) or isometric (lengths).");
+DEFINE_string(
+    principal_rule, "tangent_plane",
+    "How the principal curvatures are read from the tensor, for the targets "
+    "and the fit: tangent_plane "
+    "(continuous), normal_eigenvector or smallest_eigenvalue (the paper's).");
+DEFINE_double(curvature_weight, kDefaults.curvature_weight,
+              "Weight of the curvature term.");
+DEFINE_double(metric_weight, kDefaults.metric_weight,
+              "Weight of the metric term (relative to the mesh's area).");
 DEFINE_double(displacement_weight, kDefaults.displacement_weight,
               "Weight of the displacement term (relative to area and size).");
 DEFINE_double(angle_barrier_weight, kDefaults.angle_barrier_weight,
-              "Weight of the angle barrier that keeps triangles away from slivers (0: none).");
+              "Weight of the angle barrier that keeps triangles away from "
+              "slivers (0: none).");
 DEFINE_double(floor_angle, kDefaults.floor_angle_degrees,
-              "Inner angle, in degrees, below which the angle barrier starts to cost (or the input's, if smaller).");
+              "Inner angle, in degrees, below which the angle barrier starts "
+              "to cost (or the input's, if smaller).");
 DEFINE_bool(fold_guard, kDefaults.fold_guard,
-            "Refuse every trial step that folds two neighbouring faces more than --fold_angle apart.");
+            "Refuse every trial step that folds two neighbouring faces more "
+            "than --fold_angle apart.");
 DEFINE_double(fold_angle, kDefaults.fold_angle_degrees,
-              "Angle between neighbouring faces' normals, in degrees, that the fold guard refuses.");
-DEFINE_int32(outer_iterations, kDefaults.max_outer_iterations, "Most metric-evolution iterations.");
+              "Angle between neighbouring faces' normals, in degrees, that the "
+              "fold guard refuses.");
+DEFINE_int32(outer_iterations, kDefaults.max_outer_iterations,
+             "Most metric-evolution iterations.");
 DEFINE_int32(lm_iterations, kDefaults.max_lm_iterations,
-             "Most Levenberg-Marquardt iterations per outer iteration, rejected steps included.");
+             "Most Levenberg-Marquardt iterations per outer iteration, "
+             "rejected steps included.");
 DEFINE_int32(lm_steps, kDefaults.max_lm_steps,
-             "End each outer iteration after this many accepted Levenberg-Marquardt steps (0: at convergence).");
+             "End each outer iteration after this many accepted "
+             "Levenberg-Marquardt steps (0: at convergence).");
 DEFINE_double(initial_trust_radius, kDefaults.initial_trust_radius,
-              "Trust-region radius at the start of each solve (smaller: a more cautious first step).");
+              "Trust-region radius at the start of each solve (smaller: a more "
+              "cautious first step).");
 DEFINE_bool(carry_trust_radius, kDefaults.carry_trust_radius,
-            "Start each solve after the first at the trust radius the previous one ended with.");
+            "Start each solve after the first at the trust radius the previous "
+            "one ended with.");
 DEFINE_string(strategy, "levenberg_marquardt",
-              "Trust-region strategy: levenberg_marquardt or dogleg (re-uses a factorization after a rejected step).");
+              "Trust-region strategy: levenberg_marquardt or dogleg (re-uses a "
+              "factorization after a rejected step).");
 DEFINE_double(min_sigma_gain, kDefaults.min_sigma_gain,
-              "Stop the metric evolution when an outer iteration gains less σ than this.");
+              "Stop the metric evolution when an outer iteration gains less σ "
+              "than this.");
 DEFINE_int32(threads, kDefaults.threads, "Threads (0: all cores).");
 DEFINE_string(jacobian, "analytic", "Jacobians: analytic or numeric.");
 DEFINE_string(ordering, "nested_dissection",
-              "Elimination order of the sparse Cholesky factorization: nested_dissection (METIS) or "
+              "Elimination order of the sparse Cholesky factorization: "
+              "nested_dissection (METIS) or "
               "solver_default (Ceres' minimum degree).");
 DEFINE_double(memory_limit_mb, kDefaults.memory_limit_mb,
-              "Refuse a solve estimated to need more memory than this, in MB (0: what the machine has available).");
+              "Refuse a solve estimated to need more memory than this, in MB "
+              "(0: what the machine has available).");
 DEFINE_bool(verbose, false, "Print every Levenberg-Marquardt iteration.");
 
 namespace cdsp::program {
@@ -63,39 +81,63 @@ std::string Shortest(double value) {
 
 ReconstructionOptions SolverOptionsFromFlags() {
   ReconstructionOptions options;
-  if (FLAGS_metric == "conformal") options.metric = MetricTerm::kConformal;
-  else if (FLAGS_metric == "isometric") options.metric = MetricTerm::kIsometric;
-  else throw InvalidInputError("--metric must be conformal or isometric, not '" + FLAGS_metric + "'");
-  options.principal_rule = PrincipalRuleFlag(FLAGS_principal_rule);
-  if (FLAGS_jacobian == "analytic") options.jacobian = JacobianMode::kAnalytic;
-  else if (FLAGS_jacobian == "numeric") options.jacobian = JacobianMode::kNumeric;
-  else throw InvalidInputError("--jacobian must be analytic or numeric, not '" + FLAGS_jacobian + "'");
-  if (FLAGS_ordering == "nested_dissection") options.ordering = FillOrdering::kNestedDissection;
-  else if (FLAGS_ordering == "solver_default") options.ordering = FillOrdering::kSolverDefault;
+  if (FLAGS_metric == "conformal")
+    options.metric = MetricTerm::kConformal;
+  else if (FLAGS_metric == "isometric")
+    options.metric = MetricTerm::kIsometric;
   else
-    throw InvalidInputError("--ordering must be nested_dissection or solver_default, not '" + FLAGS_ordering + "'");
-  if (FLAGS_strategy == "levenberg_marquardt") options.strategy = StepStrategy::kLevenbergMarquardt;
-  else if (FLAGS_strategy == "dogleg") options.strategy = StepStrategy::kDogleg;
-  else throw InvalidInputError("--strategy must be levenberg_marquardt or dogleg, not '" + FLAGS_strategy + "'");
+    throw InvalidInputError("--metric must be conformal or isometric, not '" +
+                            FLAGS_metric + "'");
+  options.principal_rule = PrincipalRuleFlag(FLAGS_principal_rule);
+  if (FLAGS_jacobian == "analytic")
+    options.jacobian = JacobianMode::kAnalytic;
+  else if (FLAGS_jacobian == "numeric")
+    options.jacobian = JacobianMode::kNumeric;
+  else
+    throw InvalidInputError("--jacobian must be analytic or numeric, not '" +
+                            FLAGS_jacobian + "'");
+  if (FLAGS_ordering == "nested_dissection")
+    options.ordering = FillOrdering::kNestedDissection;
+  else if (FLAGS_ordering == "solver_default")
+    options.ordering = FillOrdering::kSolverDefault;
+  else
+    throw InvalidInputError(
+        "--ordering must be nested_dissection or solver_default, not '" +
+        FLAGS_ordering + "'");
+  if (FLAGS_strategy == "levenberg_marquardt")
+    options.strategy = StepStrategy::kLevenbergMarquardt;
+  else if (FLAGS_strategy == "dogleg")
+    options.strategy = StepStrategy::kDogleg;
+  else
+    throw InvalidInputError(
+        "--strategy must be levenberg_marquardt or dogleg, not '" +
+        FLAGS_strategy + "'");
   auto require = [](bool ok, const std::string& message) {
     if (!ok) throw InvalidInputError(message);
   };
-  for (const auto& [name, value] : {std::pair<const char*, double>{"--curvature_weight", FLAGS_curvature_weight},
-                                    {"--metric_weight", FLAGS_metric_weight},
-                                    {"--displacement_weight", FLAGS_displacement_weight},
-                                    {"--angle_barrier_weight", FLAGS_angle_barrier_weight},
-                                    {"--memory_limit_mb", FLAGS_memory_limit_mb}})
+  for (const auto& [name, value] :
+       {std::pair<const char*, double>{"--curvature_weight",
+                                       FLAGS_curvature_weight},
+        {"--metric_weight", FLAGS_metric_weight},
+        {"--displacement_weight", FLAGS_displacement_weight},
+        {"--angle_barrier_weight", FLAGS_angle_barrier_weight},
+        {"--memory_limit_mb", FLAGS_memory_limit_mb}})
     require(value >= 0 && std::isfinite(value),
-            std::string(name) + " must be a finite number, not negative (not " + Shortest(value) + ")");
+            std::string(name) + " must be a finite number, not negative (not " +
+                Shortest(value) + ")");
   require(FLAGS_outer_iterations >= 1 && FLAGS_lm_iterations >= 1,
           "--outer_iterations and --lm_iterations must be at least 1");
   require(FLAGS_lm_steps >= 0, "--lm_steps must not be negative");
-  require(FLAGS_initial_trust_radius > 0 && std::isfinite(FLAGS_initial_trust_radius),
-          "--initial_trust_radius must be a positive finite number, not " + Shortest(FLAGS_initial_trust_radius));
+  require(FLAGS_initial_trust_radius > 0 &&
+              std::isfinite(FLAGS_initial_trust_radius),
+          "--initial_trust_radius must be a positive finite number, not " +
+              Shortest(FLAGS_initial_trust_radius));
   require(FLAGS_floor_angle > 0 && FLAGS_floor_angle < 60,
-          "--floor_angle must lie between 0 and 60 degrees, not " + Shortest(FLAGS_floor_angle));
+          "--floor_angle must lie between 0 and 60 degrees, not " +
+              Shortest(FLAGS_floor_angle));
   require(FLAGS_fold_angle > 0 && FLAGS_fold_angle < 180,
-          "--fold_angle must lie between 0 and 180 degrees, not " + Shortest(FLAGS_fold_angle));
+          "--fold_angle must lie between 0 and 180 degrees, not " +
+              Shortest(FLAGS_fold_angle));
   require(FLAGS_threads >= 0, "--threads must not be negative");
   options.memory_limit_mb = FLAGS_memory_limit_mb;
   options.curvature_weight = FLAGS_curvature_weight;
@@ -117,9 +159,11 @@ ReconstructionOptions SolverOptionsFromFlags() {
 
 void PrintProgress(const ProgressEvent& e) {
   if (e.outer) {
-    std::printf("outer %d: sigma %.4f, cost %.6g, %.1f s\n", e.outer_iteration + 1, e.sigma, e.cost, e.seconds);
+    std::printf("outer %d: sigma %.4f, cost %.6g, %.1f s\n",
+                e.outer_iteration + 1, e.sigma, e.cost, e.seconds);
   } else if (FLAGS_verbose) {
-    std::printf("  lm %d: cost %.6g, step %.3g, %.1f s\n", e.lm_iteration, e.cost, e.step_norm, e.seconds);
+    std::printf("  lm %d: cost %.6g, step %.3g, %.1f s\n", e.lm_iteration,
+                e.cost, e.step_norm, e.seconds);
   }
   std::fflush(stdout);
 }

@@ -6,11 +6,12 @@
 #include "cdsp/solver/reconstruction.h"
 
 // The reconstruction's flags, shared by the programs that solve: the energy
-// (--metric, --principal_rule, --curvature_weight, --metric_weight, --displacement_weight,
+// (--metric, --principal_rule, --curvature_weight, --metric_weight,
+// --displacement_weight,
 // --angle_barrier_weight, --floor_angle) and the solver (--outer_iterations,
 // --lm_iterations, --lm_steps, --initial_trust_radius, --carry_trust_radius,
-// --strategy, --min_sigma_gain, --threads, --jacobian, --ordering). Defaults are
-// ReconstructionOptions' own. --verbose makes PrintProgress show every
+// --strategy, --min_sigma_gain, --threads, --jacobian, --ordering). Defaults
+// are ReconstructionOptions' own. --verbose makes PrintProgress show every
 // Levenberg-Marquardt iteration.
 DECLARE_string(metric);
 DECLARE_string(principal_rule);

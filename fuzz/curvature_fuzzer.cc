@@ -7,10 +7,10 @@
 #include <string_view>
 #include <vector>
 
-#include "cdsp/curvature/curvature_edits.h"
-#include "cdsp/curvature/curvature_field.h"
 #include "cdsp/core/errors.h"
 #include "cdsp/core/mesh_topology.h"
+#include "cdsp/curvature/curvature_edits.h"
+#include "cdsp/curvature/curvature_field.h"
 #include "cdsp/curvature/regions.h"
 #include "cdsp/curvature/score.h"
 #include "cdsp/io/mesh_io.h"
@@ -26,19 +26,23 @@ void RequireFinite(const std::vector<double>& values) {
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data,
+                                      std::size_t size) {
   cdsp::Mesh mesh;
   cdsp::MeshTopology topology;
   std::vector<cdsp::CurvatureField> fields;
   double one_ring = 0;
   try {
-    mesh = cdsp::ParseMesh("input.off", std::string_view(reinterpret_cast<const char*>(data), size));
+    mesh = cdsp::ParseMesh(
+        "input.off",
+        std::string_view(reinterpret_cast<const char*>(data), size));
     if (mesh.num_vertices() > kMaxVertices) return 0;
     topology = cdsp::BuildTopology(mesh);
     one_ring = cdsp::AverageOneRingRadius(mesh, topology);
     for (const double scale : {0.0, 2.0})
       fields.push_back(cdsp::ComputeCurvatureField(
-          mesh, topology, cdsp::BuildRegions(mesh, topology, scale * one_ring)));
+          mesh, topology,
+          cdsp::BuildRegions(mesh, topology, scale * one_ring)));
   } catch (const cdsp::Error&) {
     return 0;  // refused with a message
   }
@@ -48,17 +52,32 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     RequireFinite(field.area);
   }
   // Every edit on the finest scale, each from the original targets.
-  const cdsp::RegionSet neighbourhoods = cdsp::BuildRegions(mesh, topology, 4 * one_ring);
+  const cdsp::RegionSet neighbourhoods =
+      cdsp::BuildRegions(mesh, topology, 4 * one_ring);
   for (int edit = 0; edit < 8; ++edit) {
     cdsp::TargetField targets = cdsp::TargetsFromField(fields[0]);
     switch (edit) {
-      case 0: cdsp::ScaleCurvature(targets, 2); break;
-      case 1: cdsp::SetCurvature(targets, 1.5); break;
-      case 2: cdsp::NegateCurvature(targets); break;
-      case 3: cdsp::ClampCurvature(targets, -1, 1); break;
-      case 4: cdsp::EnhanceFeatures(targets, 0.5); break;
-      case 5: cdsp::SetFromField(targets, fields[1]); break;
-      case 6: cdsp::LaplacianSmoothing(targets, topology, 3); break;
+      case 0:
+        cdsp::ScaleCurvature(targets, 2);
+        break;
+      case 1:
+        cdsp::SetCurvature(targets, 1.5);
+        break;
+      case 2:
+        cdsp::NegateCurvature(targets);
+        break;
+      case 3:
+        cdsp::ClampCurvature(targets, -1, 1);
+        break;
+      case 4:
+        cdsp::EnhanceFeatures(targets, 0.5);
+        break;
+      case 5:
+        cdsp::SetFromField(targets, fields[1]);
+        break;
+      case 6:
+        cdsp::LaplacianSmoothing(targets, topology, 3);
+        break;
       case 7: {
         cdsp::BilateralOptions options;
         options.spatial_sigma = 2 * one_ring;
@@ -70,7 +89,8 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
     }
     RequireFinite(targets.k1);
     RequireFinite(targets.k2);
-    const cdsp::Score score = cdsp::ComputeScore({targets}, {fields[0]}, {fields[0]}, fields[0].area);
+    const cdsp::Score score =
+        cdsp::ComputeScore({targets}, {fields[0]}, {fields[0]}, fields[0].area);
     // The original shape achieves nothing of an edit: σ = 0, or 1 when the
     // edit left the curvatures as they were.
     const double sigma = score.overall.sigma();

@@ -38,15 +38,19 @@ int main(int argc, char** argv) {
         if (format == ".ply" || format == ".stl") {
           cdsp::WriteOptions binary;
           binary.binary = true;
-          cdsp::WriteMesh(folder + "/" + shape.name + "_binary" + extension, shape.mesh, binary);
+          cdsp::WriteMesh(folder + "/" + shape.name + "_binary" + extension,
+                          shape.mesh, binary);
         }
       }
     }
     // Polygons, for the readers' triangulation.
     cdsp::WriteFileAtomically(folder + "/quads.obj",
-                              "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv 2 1 0\nf 1 2 3 4\nf 2 5 6 3\n");
-    cdsp::WriteFileAtomically(folder + "/quads.off", "OFF\n6 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0 0\n2 1 0\n"
-                                                     "4 0 1 2 3\n4 1 4 5 2\n");
+                              "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 2 0 0\nv "
+                              "2 1 0\nf 1 2 3 4\nf 2 5 6 3\n");
+    cdsp::WriteFileAtomically(
+        folder + "/quads.off",
+        "OFF\n6 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0 0\n2 1 0\n"
+        "4 0 1 2 3\n4 1 4 5 2\n");
   } catch (const cdsp::Error& e) {
     std::fprintf(stderr, "cdsp_fuzz_seeds: error: %s\n", e.what());
     return 3;

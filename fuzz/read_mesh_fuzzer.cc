@@ -32,7 +32,8 @@ void ReadBack(const cdsp::Mesh& mesh, bool binary) {
 
 }  // namespace
 
-extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
+extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data,
+                                      std::size_t size) {
   const std::string_view content(reinterpret_cast<const char*>(data), size);
   for (const bool triangulate : {false, true}) {
     cdsp::ReadOptions options;

@@ -152,13 +152,17 @@ int FolderProblem(const std::string& folder) {
 }  // namespace
 
 void RequireWritableFolder(const std::string& folder) {
-  if (const int error = FolderProblem(folder)) throw IoError(folder, "cannot write there: " + Reason(error));
+  if (const int error = FolderProblem(folder))
+    throw IoError(folder, "cannot write there: " + Reason(error));
 }
 
 void RequireWritableLocation(const std::string& path) {
   const std::size_t slash = path.rfind('/');
-  const std::string folder = slash == std::string::npos ? "." : slash == 0 ? "/" : path.substr(0, slash);
-  if (const int error = FolderProblem(folder)) throw IoError(path, "cannot write: " + Reason(error));
+  const std::string folder = slash == std::string::npos ? "."
+                             : slash == 0               ? "/"
+                                                        : path.substr(0, slash);
+  if (const int error = FolderProblem(folder))
+    throw IoError(path, "cannot write: " + Reason(error));
 }
 
 }  // namespace cdsp

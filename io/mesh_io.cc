@@ -135,8 +135,8 @@ MeshFormat MeshFormatFromPath(const std::string& path) {
                     " (cdsp reads and writes .obj, .off, .ply, .stl)");
 }
 
-Mesh ParseMesh(const std::string& path, std::string_view content, const ReadOptions& options,
-               VertexAttributes* attributes) {
+Mesh ParseMesh(const std::string& path, std::string_view content,
+               const ReadOptions& options, VertexAttributes* attributes) {
   internal::PolygonSoup soup;
   switch (MeshFormatFromPath(path)) {
     case MeshFormat::kObj:
@@ -163,25 +163,36 @@ Mesh ParseMesh(const std::string& path, std::string_view content, const ReadOpti
 
 Mesh ReadMesh(const std::string& path, const ReadOptions& options,
               VertexAttributes* attributes) {
-  MeshFormatFromPath(path);  // an unknown extension fails before the file is read
+  MeshFormatFromPath(
+      path);  // an unknown extension fails before the file is read
   return ParseMesh(path, ReadFileContent(path), options, attributes);
 }
 
 std::string MeshFileContent(const std::string& path, const Mesh& mesh,
-                            const WriteOptions& options, const VertexAttributes* attributes) {
+                            const WriteOptions& options,
+                            const VertexAttributes* attributes) {
   const MeshFormat format = MeshFormatFromPath(path);
   CheckWritable(path, mesh, format, options, attributes);
   std::string content;
   switch (format) {
-    case MeshFormat::kObj: internal::FormatObj(mesh, content); break;
-    case MeshFormat::kOff: internal::FormatOff(mesh, content); break;
-    case MeshFormat::kPly: internal::FormatPly(mesh, attributes, options.binary, content); break;
-    case MeshFormat::kStl: internal::FormatStl(mesh, options.binary, content); break;
+    case MeshFormat::kObj:
+      internal::FormatObj(mesh, content);
+      break;
+    case MeshFormat::kOff:
+      internal::FormatOff(mesh, content);
+      break;
+    case MeshFormat::kPly:
+      internal::FormatPly(mesh, attributes, options.binary, content);
+      break;
+    case MeshFormat::kStl:
+      internal::FormatStl(mesh, options.binary, content);
+      break;
   }
   return content;
 }
 
-void WriteMesh(const std::string& path, const Mesh& mesh, const WriteOptions& options,
+void WriteMesh(const std::string& path, const Mesh& mesh,
+               const WriteOptions& options,
                const VertexAttributes* attributes) {
   WriteFileAtomically(path, MeshFileContent(path, mesh, options, attributes));
 }

@@ -6,8 +6,8 @@
 #include <limits>
 #include <vector>
 
-#include "cdsp/core/edge_incidence.h"
 #include "cdsp/core/disjoint_sets.h"
+#include "cdsp/core/edge_incidence.h"
 
 namespace cdsp {
 

@@ -5,8 +5,8 @@
 #include <cmath>
 #include <sstream>
 
-#include "cdsp/core/edge_incidence.h"
 #include "cdsp/core/disjoint_sets.h"
+#include "cdsp/core/edge_incidence.h"
 
 namespace cdsp {
 namespace {

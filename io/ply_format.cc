@@ -375,9 +375,12 @@ PolygonSoup ParsePly(const std::string& path, std::string_view data) {
           for (int k = 0; k < static_cast<int>(count); ++k) {
             const double value = reader.Read(property.type, element.name, item);
             if (static_cast<int>(p) == face_list) {
-              if (!(std::abs(value) <= INT32_MAX) || value != std::floor(value)) {
-                throw MeshParseError(path, reader.line(),
-                                     "face " + std::to_string(item) + " has a vertex index that is not an integer");
+              if (!(std::abs(value) <= INT32_MAX) ||
+                  value != std::floor(value)) {
+                throw MeshParseError(
+                    path, reader.line(),
+                    "face " + std::to_string(item) +
+                        " has a vertex index that is not an integer");
               }
               soup.face_indices.push_back(static_cast<int>(value));
             }
@@ -438,7 +441,8 @@ void FormatPly(const Mesh& mesh, const VertexAttributes* attributes,
   out += "property list uchar int vertex_indices\nend_header\n";
 
   static const std::vector<ScalarProperty> kNoScalars;
-  const auto& scalars = attributes != nullptr ? attributes->scalars : kNoScalars;
+  const auto& scalars =
+      attributes != nullptr ? attributes->scalars : kNoScalars;
   for (int v = 0; v < mesh.num_vertices(); ++v) {
     if (binary) {
       for (int k = 0; k < 3; ++k)

@@ -1,8 +1,7 @@
 #include "cdsp/openmesh/denoising_comparison.h"
 
-#include <OpenMesh/Tools/Smoother/JacobiLaplaceSmootherT.hh>
-
 #include <Eigen/Geometry>
+#include <OpenMesh/Tools/Smoother/JacobiLaplaceSmootherT.hh>
 #include <cmath>
 #include <random>
 
@@ -20,7 +19,8 @@ constexpr double kPi = 3.14159265358979323846;
 void UmbrellaStep(const MeshTopology& topology, double factor, Mesh& mesh) {
   const std::vector<double> old = mesh.positions;
   for (int v = 0; v < mesh.num_vertices(); ++v) {
-    const int begin = topology.vertex_edge_offsets[v], end = topology.vertex_edge_offsets[v + 1];
+    const int begin = topology.vertex_edge_offsets[v],
+              end = topology.vertex_edge_offsets[v + 1];
     if (topology.boundary_vertex[v] || begin == end) continue;
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     for (int i = begin; i < end; ++i) {
@@ -28,33 +28,42 @@ void UmbrellaStep(const MeshTopology& topology, double factor, Mesh& mesh) {
       mean += Eigen::Vector3d(old[3 * w], old[3 * w + 1], old[3 * w + 2]);
     }
     mean /= end - begin;
-    for (int k = 0; k < 3; ++k) mesh.positions[3 * v + k] = old[3 * v + k] + factor * (mean[k] - old[3 * v + k]);
+    for (int k = 0; k < 3; ++k)
+      mesh.positions[3 * v + k] =
+          old[3 * v + k] + factor * (mean[k] - old[3 * v + k]);
   }
 }
 
 Eigen::Vector3d FaceNormal(const Mesh& mesh, const std::array<int, 3>& f) {
-  return (mesh.vertex(f[1]) - mesh.vertex(f[0])).cross(mesh.vertex(f[2]) - mesh.vertex(f[0]));
+  return (mesh.vertex(f[1]) - mesh.vertex(f[0]))
+      .cross(mesh.vertex(f[2]) - mesh.vertex(f[0]));
 }
 
 }  // namespace
 
-Mesh AddNormalNoise(const Mesh& mesh, const std::vector<Eigen::Vector3d>& normals, double sigma,
+Mesh AddNormalNoise(const Mesh& mesh,
+                    const std::vector<Eigen::Vector3d>& normals, double sigma,
                     std::uint64_t seed) {
   if (static_cast<int>(normals.size()) != mesh.num_vertices())
     throw InvalidInputError("noise: one normal per vertex expected");
   // std::mt19937_64's output is fixed by the standard; the distributions are
   // not, so the uniform and Gaussian (Box-Muller) are done here.
   std::mt19937_64 bits(seed);
-  auto uniform = [&bits] { return (static_cast<double>(bits() >> 11) + 0.5) * 0x1.0p-53; };
+  auto uniform = [&bits] {
+    return (static_cast<double>(bits() >> 11) + 0.5) * 0x1.0p-53;
+  };
   Mesh noisy = mesh;
   for (int v = 0; v < mesh.num_vertices(); ++v) {
-    const double gaussian = std::sqrt(-2 * std::log(uniform())) * std::cos(2 * kPi * uniform());
-    for (int k = 0; k < 3; ++k) noisy.positions[3 * v + k] += sigma * gaussian * normals[v][k];
+    const double gaussian =
+        std::sqrt(-2 * std::log(uniform())) * std::cos(2 * kPi * uniform());
+    for (int k = 0; k < 3; ++k)
+      noisy.positions[3 * v + k] += sigma * gaussian * normals[v][k];
   }
   return noisy;
 }
 
-Mesh TaubinSmoothing(const Mesh& mesh, const MeshTopology& topology, int steps, double lambda, double mu) {
+Mesh TaubinSmoothing(const Mesh& mesh, const MeshTopology& topology, int steps,
+                     double lambda, double mu) {
   Mesh smooth = mesh;
   for (int step = 0; step < steps; ++step) {
     UmbrellaStep(topology, lambda, smooth);
@@ -65,7 +74,8 @@ Mesh TaubinSmoothing(const Mesh& mesh, const MeshTopology& topology, int steps, 
 
 Mesh OpenMeshLaplaceSmoothing(const Mesh& mesh, int steps) {
   OpenMeshTriangleMesh openmesh = ToOpenMesh(mesh);
-  using Smoother = OpenMesh::Smoother::JacobiLaplaceSmootherT<OpenMeshTriangleMesh>;
+  using Smoother =
+      OpenMesh::Smoother::JacobiLaplaceSmootherT<OpenMeshTriangleMesh>;
   Smoother smoother(openmesh);
   smoother.initialize(Smoother::Tangential_and_Normal, Smoother::C0);
   smoother.smooth(steps);
@@ -73,12 +83,16 @@ Mesh OpenMeshLaplaceSmoothing(const Mesh& mesh, int steps) {
 }
 
 ShapeError CompareToReference(const Mesh& mesh, const Mesh& reference) {
-  if (mesh.num_vertices() != reference.num_vertices() || mesh.faces != reference.faces)
-    throw InvalidInputError("compare: the meshes must have the same vertices and faces");
+  if (mesh.num_vertices() != reference.num_vertices() ||
+      mesh.faces != reference.faces)
+    throw InvalidInputError(
+        "compare: the meshes must have the same vertices and faces");
   ShapeError error;
   double sum = 0;
-  for (int v = 0; v < mesh.num_vertices(); ++v) sum += (mesh.vertex(v) - reference.vertex(v)).squaredNorm();
-  error.rms_distance = mesh.num_vertices() > 0 ? std::sqrt(sum / mesh.num_vertices()) : 0;
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    sum += (mesh.vertex(v) - reference.vertex(v)).squaredNorm();
+  error.rms_distance =
+      mesh.num_vertices() > 0 ? std::sqrt(sum / mesh.num_vertices()) : 0;
   std::vector<double> angles;
   for (const auto& f : mesh.faces) {
     const Eigen::Vector3d a = FaceNormal(mesh, f), b = FaceNormal(reference, f);

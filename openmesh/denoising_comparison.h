@@ -17,14 +17,15 @@ namespace cdsp {
 /// `mesh` with every vertex moved along its unit normal by Gaussian noise of
 /// standard deviation `sigma`. The same seed gives the same noise on every
 /// platform (the generator and the Gaussian are this project's own).
-Mesh AddNormalNoise(const Mesh& mesh, const std::vector<Eigen::Vector3d>& normals, double sigma,
+Mesh AddNormalNoise(const Mesh& mesh,
+                    const std::vector<Eigen::Vector3d>& normals, double sigma,
                     std::uint64_t seed);
 
 /// Taubin's λ|μ smoothing (a low-pass filter that does not shrink):
 /// `steps` times, a uniform umbrella step with factor `lambda`, then one
 /// with `mu` (negative, |mu| a little above lambda). Boundary vertices stay.
-Mesh TaubinSmoothing(const Mesh& mesh, const MeshTopology& topology, int steps, double lambda = 0.5,
-                     double mu = -0.53);
+Mesh TaubinSmoothing(const Mesh& mesh, const MeshTopology& topology, int steps,
+                     double lambda = 0.5, double mu = -0.53);
 
 /// OpenMesh's isotropic Laplacian smoother (JacobiLaplaceSmootherT, uniform
 /// weights, tangential and normal, C0), `steps` iterations.
@@ -32,7 +33,7 @@ Mesh OpenMeshLaplaceSmoothing(const Mesh& mesh, int steps);
 
 /// A result against the clean mesh with the same vertices and faces.
 struct ShapeError {
-  double rms_distance = 0;        ///< of corresponding vertices
+  double rms_distance = 0;         ///< of corresponding vertices
   double mean_normal_degrees = 0;  ///< angle between corresponding face normals
   double p95_normal_degrees = 0;   ///< its 95th percentile
 };

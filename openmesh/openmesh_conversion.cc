@@ -5,7 +5,6 @@
 #include <OpenMesh/Tools/Decimater/ModNormalFlippingT.hh>
 #include <OpenMesh/Tools/Decimater/ModQuadricT.hh>
 #include <OpenMesh/Tools/Subdivider/Uniform/Sqrt3T.hh>
-
 #include <string>
 #include <vector>
 
@@ -85,7 +84,8 @@ Mesh Sqrt3Subdivide(const Mesh& mesh, int steps) {
 }
 
 Mesh Decimate(const Mesh& mesh, int vertices) {
-  if (vertices < 4) throw InvalidInputError("decimate: the target must be at least 4 vertices");
+  if (vertices < 4)
+    throw InvalidInputError("decimate: the target must be at least 4 vertices");
   OpenMeshTriangleMesh simplified = ToOpenMesh(mesh);
   simplified.request_vertex_status();
   simplified.request_edge_status();
@@ -95,7 +95,8 @@ Mesh Decimate(const Mesh& mesh, int vertices) {
   using Decimater = OpenMesh::Decimater::DecimaterT<OpenMeshTriangleMesh>;
   Decimater decimater(simplified);
   OpenMesh::Decimater::ModQuadricT<OpenMeshTriangleMesh>::Handle quadric;
-  OpenMesh::Decimater::ModNormalFlippingT<OpenMeshTriangleMesh>::Handle flipping;
+  OpenMesh::Decimater::ModNormalFlippingT<OpenMeshTriangleMesh>::Handle
+      flipping;
   OpenMesh::Decimater::ModAspectRatioT<OpenMeshTriangleMesh>::Handle aspect;
   decimater.add(quadric);
   decimater.add(flipping);

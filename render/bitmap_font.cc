@@ -7,7 +7,8 @@ namespace cdsp {
 namespace {
 
 // Glyphs stand on row 6; rows 7 and 8 hold descenders (g, j, p, q, y).
-constexpr int kGlyphWidth = 5, kGlyphHeight = 9, kCellWidth = 6, kCellHeight = 10;
+constexpr int kGlyphWidth = 5, kGlyphHeight = 9, kCellWidth = 6,
+              kCellHeight = 10;
 
 // One byte per row, top to bottom; bit 4 is the leftmost pixel.
 using Glyph = std::array<std::uint8_t, kGlyphHeight>;
@@ -134,14 +135,19 @@ std::vector<char32_t> CodePoints(const std::string& text) {
   std::vector<char32_t> codes;
   for (std::size_t i = 0; i < text.size();) {
     const auto byte = static_cast<unsigned char>(text[i]);
-    const int length = byte < 0x80 ? 1 : (byte >> 5) == 0x6 ? 2 : (byte >> 4) == 0xe ? 3 : (byte >> 3) == 0x1e ? 4 : 0;
+    const int length = byte < 0x80           ? 1
+                       : (byte >> 5) == 0x6  ? 2
+                       : (byte >> 4) == 0xe  ? 3
+                       : (byte >> 3) == 0x1e ? 4
+                                             : 0;
     if (length == 0 || i + length > text.size()) {
       codes.push_back('?');
       ++i;
       continue;
     }
     char32_t code = length == 1 ? byte : byte & (0x7f >> length);
-    for (int k = 1; k < length; ++k) code = (code << 6) | (static_cast<unsigned char>(text[i + k]) & 0x3f);
+    for (int k = 1; k < length; ++k)
+      code = (code << 6) | (static_cast<unsigned char>(text[i + k]) & 0x3f);
     codes.push_back(code);
     i += length;
   }
@@ -163,7 +169,8 @@ int TextWidth(const std::string& text, const TextStyle& style) {
 
 int TextHeight(const TextStyle& style) { return kCellHeight * style.scale; }
 
-void DrawText(RgbImage& image, int x, int y, const std::string& text, const TextStyle& style) {
+void DrawText(RgbImage& image, int x, int y, const std::string& text,
+              const TextStyle& style) {
   int left = x;
   for (char32_t code : CodePoints(text)) {
     const Glyph& glyph = GlyphOf(code);
@@ -172,9 +179,12 @@ void DrawText(RgbImage& image, int x, int y, const std::string& text, const Text
         if (!((glyph[row] >> (kGlyphWidth - 1 - column)) & 1)) continue;
         for (int dy = 0; dy < style.scale; ++dy)
           for (int dx = 0; dx < style.scale; ++dx) {
-            const int px = left + column * style.scale + dx, py = y + row * style.scale + dy;
-            if (px < 0 || py < 0 || px >= image.width || py >= image.height) continue;
-            std::copy(style.color.begin(), style.color.end(), &image.pixels[3 * (std::size_t(py) * image.width + px)]);
+            const int px = left + column * style.scale + dx,
+                      py = y + row * style.scale + dy;
+            if (px < 0 || py < 0 || px >= image.width || py >= image.height)
+              continue;
+            std::copy(style.color.begin(), style.color.end(),
+                      &image.pixels[3 * (std::size_t(py) * image.width + px)]);
           }
       }
     left += kCellWidth * style.scale;

@@ -25,7 +25,8 @@ int TextHeight(const TextStyle& style = {});
 
 /// Draws `text` with its top-left corner at (x, y); pixels outside the
 /// image are skipped.
-void DrawText(RgbImage& image, int x, int y, const std::string& text, const TextStyle& style = {});
+void DrawText(RgbImage& image, int x, int y, const std::string& text,
+              const TextStyle& style = {});
 
 }  // namespace cdsp
 

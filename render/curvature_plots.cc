@@ -25,16 +25,19 @@ std::array<std::uint8_t, 3> DivergingColor(double t) {
   const double w = position - stop;
   std::array<std::uint8_t, 3> color;
   for (int c = 0; c < 3; ++c)
-    color[c] = static_cast<std::uint8_t>(std::lround((1 - w) * kStops[stop][c] + w * kStops[stop + 1][c]));
+    color[c] = static_cast<std::uint8_t>(
+        std::lround((1 - w) * kStops[stop][c] + w * kStops[stop + 1][c]));
   return color;
 }
 
-std::vector<std::array<std::uint8_t, 3>> DivergingColors(const std::vector<double>& values,
-                                                         double half_range) {
-  if (!(half_range > 0)) throw InvalidInputError("the color range must be positive");
+std::vector<std::array<std::uint8_t, 3>> DivergingColors(
+    const std::vector<double>& values, double half_range) {
+  if (!(half_range > 0))
+    throw InvalidInputError("the color range must be positive");
   std::vector<std::array<std::uint8_t, 3>> colors;
   colors.reserve(values.size());
-  for (double value : values) colors.push_back(DivergingColor(value / half_range));
+  for (double value : values)
+    colors.push_back(DivergingColor(value / half_range));
   return colors;
 }
 
@@ -42,11 +45,13 @@ std::string CurvatureCsv(const CurvatureField& field) {
   std::string out = "vertex,k1,k2,H,K,d1x,d1y,d1z,d2x,d2y,d2z,nx,ny,nz\n";
   for (int v = 0; v < field.size(); ++v) {
     internal::AppendNumber(static_cast<long long>(v), out);
-    for (double value : {field.k1[v], field.k2[v], field.mean(v), field.gaussian(v)}) {
+    for (double value :
+         {field.k1[v], field.k2[v], field.mean(v), field.gaussian(v)}) {
       out += ',';
       internal::AppendNumber(value, out);
     }
-    for (const Eigen::Vector3d* vector : {&field.d1[v], &field.d2[v], &field.normal[v]}) {
+    for (const Eigen::Vector3d* vector :
+         {&field.d1[v], &field.d2[v], &field.normal[v]}) {
       for (int c = 0; c < 3; ++c) {
         out += ',';
         internal::AppendNumber((*vector)[c], out);
@@ -68,10 +73,14 @@ std::string Number(double value) {
 std::string Escape(const std::string& text) {
   std::string out;
   for (char c : text) {
-    if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '&') out += "&amp;";
-    else out += c;
+    if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '&')
+      out += "&amp;";
+    else
+      out += c;
   }
   return out;
 }
@@ -86,15 +95,18 @@ std::vector<double> NiceTicks(double low, double high, int wanted) {
     if (step >= raw) break;
   }
   std::vector<double> ticks;
-  for (double t = std::ceil(low / step) * step; t <= high + 1e-9 * step; t += step)
+  for (double t = std::ceil(low / step) * step; t <= high + 1e-9 * step;
+       t += step)
     ticks.push_back(std::abs(t) < 1e-12 * step ? 0 : t);
   return ticks;
 }
 
 }  // namespace
 
-std::string HistogramSvg(const std::vector<HistogramSeries>& series, const HistogramOptions& options) {
-  if (options.bins < 1) throw InvalidInputError("a histogram needs at least one bin");
+std::string HistogramSvg(const std::vector<HistogramSeries>& series,
+                         const HistogramOptions& options) {
+  if (options.bins < 1)
+    throw InvalidInputError("a histogram needs at least one bin");
   double low = options.low, high = options.high;
   if (low == high) {
     low = std::numeric_limits<double>::infinity();
@@ -118,76 +130,96 @@ std::string HistogramSvg(const std::vector<HistogramSeries>& series, const Histo
     for (double v : s.values) {
       if (!(v == v)) continue;
       clipped += v < low || v > high;
-      const int bin = std::clamp(static_cast<int>((v - low) / (high - low) * options.bins), 0,
-                                 options.bins - 1);
+      const int bin =
+          std::clamp(static_cast<int>((v - low) / (high - low) * options.bins),
+                     0, options.bins - 1);
       ++bins[bin];
     }
     for (double c : bins) largest = std::max(largest, c);
     counts.push_back(std::move(bins));
   }
   // Plot area.
-  const double width = 720, height = 420, left = 70, right = 20, top = 40, bottom = 50;
+  const double width = 720, height = 420, left = 70, right = 20, top = 40,
+               bottom = 50;
   const double plot_w = width - left - right, plot_h = height - top - bottom;
-  const double axis_max = options.log_counts ? std::ceil(std::log10(largest + 1)) : largest;
+  const double axis_max =
+      options.log_counts ? std::ceil(std::log10(largest + 1)) : largest;
   auto y_of = [&](double count) {
     const double h = options.log_counts ? std::log10(count + 1) : count;
     return top + plot_h * (1 - h / axis_max);
   };
-  auto x_of = [&](double value) { return left + plot_w * (value - low) / (high - low); };
+  auto x_of = [&](double value) {
+    return left + plot_w * (value - low) / (high - low);
+  };
 
-  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" + Number(width) +
-                    "\" height=\"" + Number(height) + "\" font-family=\"sans-serif\" font-size=\"12\">\n";
+  std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
+                    Number(width) + "\" height=\"" + Number(height) +
+                    "\" font-family=\"sans-serif\" font-size=\"12\">\n";
   svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   if (!options.title.empty())
-    svg += "<text x=\"" + Number(width / 2) + "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" +
+    svg += "<text x=\"" + Number(width / 2) +
+           "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" +
            Escape(options.title) + "</text>\n";
   for (std::size_t s = 0; s < series.size(); ++s) {
     std::string path = "M" + Number(x_of(low)) + "," + Number(y_of(0));
     for (int b = 0; b < options.bins; ++b) {
       const double y = y_of(counts[s][b]);
-      path += " L" + Number(x_of(low + (high - low) * b / options.bins)) + "," + Number(y);
-      path += " L" + Number(x_of(low + (high - low) * (b + 1) / options.bins)) + "," + Number(y);
+      path += " L" + Number(x_of(low + (high - low) * b / options.bins)) + "," +
+              Number(y);
+      path += " L" + Number(x_of(low + (high - low) * (b + 1) / options.bins)) +
+              "," + Number(y);
     }
     path += " L" + Number(x_of(high)) + "," + Number(y_of(0));
-    svg += "<path d=\"" + path + "\" fill=\"" + series[s].color + "\" fill-opacity=\"0.25\" stroke=\"" +
-           series[s].color + "\" stroke-width=\"1.5\"/>\n";
-    svg += "<rect x=\"" + Number(width - right - 120) + "\" y=\"" + Number(top + 8 + 18 * s) +
-           "\" width=\"12\" height=\"12\" fill=\"" + series[s].color + "\"/>\n";
-    svg += "<text x=\"" + Number(width - right - 102) + "\" y=\"" + Number(top + 18 + 18 * s) + "\">" +
-           Escape(series[s].name) + "</text>\n";
+    svg += "<path d=\"" + path + "\" fill=\"" + series[s].color +
+           "\" fill-opacity=\"0.25\" stroke=\"" + series[s].color +
+           "\" stroke-width=\"1.5\"/>\n";
+    svg += "<rect x=\"" + Number(width - right - 120) + "\" y=\"" +
+           Number(top + 8 + 18 * s) + "\" width=\"12\" height=\"12\" fill=\"" +
+           series[s].color + "\"/>\n";
+    svg += "<text x=\"" + Number(width - right - 102) + "\" y=\"" +
+           Number(top + 18 + 18 * s) + "\">" + Escape(series[s].name) +
+           "</text>\n";
   }
   // Axes and ticks.
-  svg += "<path d=\"M" + Number(left) + "," + Number(top) + " V" + Number(top + plot_h) + " H" +
-         Number(left + plot_w) + "\" fill=\"none\" stroke=\"black\"/>\n";
+  svg += "<path d=\"M" + Number(left) + "," + Number(top) + " V" +
+         Number(top + plot_h) + " H" + Number(left + plot_w) +
+         "\" fill=\"none\" stroke=\"black\"/>\n";
   for (double value : NiceTicks(low, high, 6)) {
     const double x = x_of(value);
-    svg += "<line x1=\"" + Number(x) + "\" y1=\"" + Number(top + plot_h) + "\" x2=\"" + Number(x) +
-           "\" y2=\"" + Number(top + plot_h + 5) + "\" stroke=\"black\"/>\n";
-    svg += "<text x=\"" + Number(x) + "\" y=\"" + Number(top + plot_h + 19) + "\" text-anchor=\"middle\">" +
-           Number(value) + "</text>\n";
+    svg += "<line x1=\"" + Number(x) + "\" y1=\"" + Number(top + plot_h) +
+           "\" x2=\"" + Number(x) + "\" y2=\"" + Number(top + plot_h + 5) +
+           "\" stroke=\"black\"/>\n";
+    svg += "<text x=\"" + Number(x) + "\" y=\"" + Number(top + plot_h + 19) +
+           "\" text-anchor=\"middle\">" + Number(value) + "</text>\n";
   }
   const std::vector<double> count_ticks =
       options.log_counts ? std::vector<double>() : NiceTicks(0, axis_max, 4);
   const int log_ticks = options.log_counts ? static_cast<int>(axis_max) : -1;
   std::vector<std::pair<double, double>> ticks;  // (count + 1 or count, label)
-  for (int t = 0; t <= log_ticks; ++t) ticks.push_back({std::pow(10.0, t) - 1, std::pow(10.0, t)});
+  for (int t = 0; t <= log_ticks; ++t)
+    ticks.push_back({std::pow(10.0, t) - 1, std::pow(10.0, t)});
   for (double c : count_ticks) ticks.push_back({c, c});
   for (const auto& [count, label] : ticks) {
     const double y = y_of(count);
-    svg += "<line x1=\"" + Number(left - 5) + "\" y1=\"" + Number(y) + "\" x2=\"" + Number(left) +
-           "\" y2=\"" + Number(y) + "\" stroke=\"black\"/>\n";
-    svg += "<text x=\"" + Number(left - 8) + "\" y=\"" + Number(y + 4) + "\" text-anchor=\"end\">" +
-           Number(label) + "</text>\n";
+    svg += "<line x1=\"" + Number(left - 5) + "\" y1=\"" + Number(y) +
+           "\" x2=\"" + Number(left) + "\" y2=\"" + Number(y) +
+           "\" stroke=\"black\"/>\n";
+    svg += "<text x=\"" + Number(left - 8) + "\" y=\"" + Number(y + 4) +
+           "\" text-anchor=\"end\">" + Number(label) + "</text>\n";
   }
   if (clipped > 0) {
-    svg += "<text x=\"" + Number(left + 6) + "\" y=\"" + Number(top + 14) + "\" fill=\"#555\">" +
-           Number(clipped) + " values outside the axis are counted in the end bins</text>\n";
+    svg += "<text x=\"" + Number(left + 6) + "\" y=\"" + Number(top + 14) +
+           "\" fill=\"#555\">" + Number(clipped) +
+           " values outside the axis are counted in the end bins</text>\n";
   }
-  svg += "<text x=\"" + Number(left + plot_w / 2) + "\" y=\"" + Number(height - 10) +
-         "\" text-anchor=\"middle\">" + Escape(options.value_label) + "</text>\n";
+  svg += "<text x=\"" + Number(left + plot_w / 2) + "\" y=\"" +
+         Number(height - 10) + "\" text-anchor=\"middle\">" +
+         Escape(options.value_label) + "</text>\n";
   svg += "<text transform=\"translate(16," + Number(top + plot_h / 2) +
          ") rotate(-90)\" text-anchor=\"middle\">" +
-         std::string(options.log_counts ? "vertices (log scale, count + 1)" : "vertices") + "</text>\n";
+         std::string(options.log_counts ? "vertices (log scale, count + 1)"
+                                        : "vertices") +
+         "</text>\n";
   svg += "</svg>\n";
   return svg;
 }

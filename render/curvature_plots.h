@@ -16,11 +16,12 @@ namespace cdsp {
 std::array<std::uint8_t, 3> DivergingColor(double t);
 
 /// One color per value, value / half_range mapped by DivergingColor.
-std::vector<std::array<std::uint8_t, 3>> DivergingColors(const std::vector<double>& values,
-                                                         double half_range);
+std::vector<std::array<std::uint8_t, 3>> DivergingColors(
+    const std::vector<double>& values, double half_range);
 
-/// The per-vertex table: a header `vertex,k1,k2,H,K,d1x,d1y,d1z,d2x,d2y,d2z,nx,ny,nz`
-/// and one row per vertex, numbers in shortest round-trip form.
+/// The per-vertex table: a header
+/// `vertex,k1,k2,H,K,d1x,d1y,d1z,d2x,d2y,d2z,nx,ny,nz` and one row per vertex,
+/// numbers in shortest round-trip form.
 std::string CurvatureCsv(const CurvatureField& field);
 
 /// One data set of a histogram.
@@ -32,8 +33,9 @@ struct HistogramSeries {
 
 struct HistogramOptions {
   int bins = 80;
-  double low = 0;   ///< the value axis; values outside are counted in the end bins
-  double high = 0;  ///< (low == high: the data's range)
+  double low =
+      0;  ///< the value axis; values outside are counted in the end bins
+  double high = 0;          ///< (low == high: the data's range)
   bool log_counts = false;  ///< a log10 count axis (the paper's Figure 7)
   std::string title;
   std::string value_label = "curvature";
@@ -41,7 +43,8 @@ struct HistogramOptions {
 
 /// An SVG histogram of several series over the same bins, drawn as outlined
 /// step curves with axes, ticks and a legend.
-std::string HistogramSvg(const std::vector<HistogramSeries>& series, const HistogramOptions& options);
+std::string HistogramSvg(const std::vector<HistogramSeries>& series,
+                         const HistogramOptions& options);
 
 }  // namespace cdsp
 

@@ -41,7 +41,8 @@ struct Figure {
 /// Renders the panels (RenderMesh, OSMesa). Throws InvalidInputError for a
 /// panel without a mesh, a field of the wrong size or a size out of range,
 /// and cdsp::Error when no OpenGL context can be made.
-Figure RenderFigure(const std::vector<FigurePanel>& panels, const FigureOptions& options);
+Figure RenderFigure(const std::vector<FigurePanel>& panels,
+                    const FigureOptions& options);
 
 /// The half range of a diverging plot of `values`: the 95th percentile of
 /// their magnitudes, or 1 for a field that is zero (nearly) everywhere.
@@ -51,8 +52,10 @@ double FieldRange(const std::vector<double>& values);
 /// the result shaded ("before", "after"), then the mean curvature of the
 /// input ("original"), the targets ("target", on the input) and the result
 /// ("achieved"), on one color scale.
-std::vector<FigurePanel> EditPanels(const Mesh& before, const Mesh& after, std::vector<double> original,
-                                    std::vector<double> target, std::vector<double> achieved);
+std::vector<FigurePanel> EditPanels(const Mesh& before, const Mesh& after,
+                                    std::vector<double> original,
+                                    std::vector<double> target,
+                                    std::vector<double> achieved);
 
 }  // namespace cdsp
 

@@ -23,7 +23,8 @@ struct Reader {
 
 void ReadBytes(png_structp png, png_bytep data, png_size_t size) {
   auto* reader = static_cast<Reader*>(png_get_io_ptr(png));
-  if (reader->offset + size > reader->bytes->size()) png_error(png, "truncated PNG");
+  if (reader->offset + size > reader->bytes->size())
+    png_error(png, "truncated PNG");
   std::memcpy(data, reader->bytes->data() + reader->offset, size);
   reader->offset += size;
 }
@@ -32,7 +33,8 @@ void ReadBytes(png_structp png, png_bytep data, png_size_t size) {
 
 std::string EncodePng(const RgbImage& image) {
   std::string out;
-  png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_structp png =
+      png_create_write_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
   if (info == nullptr) {
     png_destroy_write_struct(&png, nullptr);
@@ -45,21 +47,26 @@ std::string EncodePng(const RgbImage& image) {
     throw Error("PNG encoder failed");
   }
   png_set_write_fn(png, &out, AppendBytes, Flush);
-  png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB, PNG_INTERLACE_NONE,
-               PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
-  png_set_compression_level(png, 9);  // small files for documentation; encoding time is negligible
+  png_set_IHDR(png, info, image.width, image.height, 8, PNG_COLOR_TYPE_RGB,
+               PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT,
+               PNG_FILTER_TYPE_DEFAULT);
+  png_set_compression_level(
+      png, 9);  // small files for documentation; encoding time is negligible
   png_write_info(png, info);
   for (int y = 0; y < image.height; ++y)
-    png_write_row(png, const_cast<png_bytep>(image.pixels.data() + 3 * y * image.width));
+    png_write_row(
+        png, const_cast<png_bytep>(image.pixels.data() + 3 * y * image.width));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
   return out;
 }
 
 RgbImage DecodePng(const std::string& bytes) {
-  if (bytes.size() < 8 || png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8) != 0)
+  if (bytes.size() < 8 ||
+      png_sig_cmp(reinterpret_cast<png_const_bytep>(bytes.data()), 0, 8) != 0)
     throw Error("not a PNG image");
-  png_structp png = png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
+  png_structp png =
+      png_create_read_struct(PNG_LIBPNG_VER_STRING, nullptr, nullptr, nullptr);
   png_infop info = png != nullptr ? png_create_info_struct(png) : nullptr;
   if (info == nullptr) {
     png_destroy_read_struct(&png, nullptr, nullptr);

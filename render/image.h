@@ -13,7 +13,9 @@ struct RgbImage {
   int height = 0;
   std::vector<std::uint8_t> pixels;  ///< 3 × width × height
 
-  const std::uint8_t* pixel(int x, int y) const { return &pixels[3 * (y * width + x)]; }
+  const std::uint8_t* pixel(int x, int y) const {
+    return &pixels[3 * (y * width + x)];
+  }
 };
 
 /// The image encoded as a PNG file (libpng). Throws cdsp::Error if the

@@ -20,14 +20,17 @@ class OffscreenContext {
   OffscreenContext(int width, int height)
       : buffer_(4 * static_cast<std::size_t>(width) * height) {
     context_ = OSMesaCreateContextExt(OSMESA_RGBA, 24, 0, 0, nullptr);
-    if (context_ == nullptr) throw Error("OSMesa: cannot create an OpenGL context");
-    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width, height)) {
+    if (context_ == nullptr)
+      throw Error("OSMesa: cannot create an OpenGL context");
+    if (!OSMesaMakeCurrent(context_, buffer_.data(), GL_UNSIGNED_BYTE, width,
+                           height)) {
       OSMesaDestroyContext(context_);
       throw Error("OSMesa: cannot bind the image buffer");
     }
   }
   ~OffscreenContext() {
-    // Unbind first: Mesa frees the framebuffer it made for the binding only then.
+    // Unbind first: Mesa frees the framebuffer it made for the binding only
+    // then.
     OSMesaMakeCurrent(nullptr, nullptr, 0, 0, 0);
     OSMesaDestroyContext(context_);
   }
@@ -52,7 +55,8 @@ Eigen::AlignedBox3d FaceBoundingBox(const Mesh& mesh) {
 
 }  // namespace
 
-void FrameMeshes(const std::vector<const Mesh*>& meshes, RenderOptions& options) {
+void FrameMeshes(const std::vector<const Mesh*>& meshes,
+                 RenderOptions& options) {
   Eigen::AlignedBox3d box;
   for (const Mesh* mesh : meshes)
     if (!mesh->faces.empty()) box.extend(FaceBoundingBox(*mesh));
@@ -61,14 +65,18 @@ void FrameMeshes(const std::vector<const Mesh*>& meshes, RenderOptions& options)
   options.frame_radius = std::max(0.5 * box.diagonal().norm(), 1e-300);
 }
 
-RgbImage RenderMesh(const Mesh& mesh, const std::vector<std::array<std::uint8_t, 3>>& colors,
+RgbImage RenderMesh(const Mesh& mesh,
+                    const std::vector<std::array<std::uint8_t, 3>>& colors,
                     const RenderOptions& options) {
   if (static_cast<int>(colors.size()) != mesh.num_vertices()) {
-    throw InvalidInputError("render: " + std::to_string(colors.size()) + " colors for " +
+    throw InvalidInputError("render: " + std::to_string(colors.size()) +
+                            " colors for " +
                             std::to_string(mesh.num_vertices()) + " vertices");
   }
-  if (options.width < 1 || options.height < 1 || options.width > 16384 || options.height > 16384) {
-    throw InvalidInputError("render: the image size must be between 1 and 16384 pixels a side");
+  if (options.width < 1 || options.height < 1 || options.width > 16384 ||
+      options.height > 16384) {
+    throw InvalidInputError(
+        "render: the image size must be between 1 and 16384 pixels a side");
   }
   // View: centre the frame (by default the mesh's bounding box), turn,
   // scale the frame's sphere to fit. A mesh without faces shows nothing.
@@ -78,18 +86,24 @@ RgbImage RenderMesh(const Mesh& mesh, const std::vector<std::array<std::uint8_t,
     frame.frame_radius = 1;
     FrameMeshes({&mesh}, frame);
   }
-  const Eigen::Vector3d center(frame.frame_center[0], frame.frame_center[1], frame.frame_center[2]);
+  const Eigen::Vector3d center(frame.frame_center[0], frame.frame_center[1],
+                               frame.frame_center[2]);
   const double radius = frame.frame_radius;
   const Eigen::Matrix3d turn =
-      (Eigen::AngleAxisd(options.elevation_degrees * kPi / 180, Eigen::Vector3d::UnitX()) *
-       Eigen::AngleAxisd(options.azimuth_degrees * kPi / 180, Eigen::Vector3d::UnitY()))
+      (Eigen::AngleAxisd(options.elevation_degrees * kPi / 180,
+                         Eigen::Vector3d::UnitX()) *
+       Eigen::AngleAxisd(options.azimuth_degrees * kPi / 180,
+                         Eigen::Vector3d::UnitY()))
           .toRotationMatrix();
   std::vector<Eigen::Vector3d> points(mesh.num_vertices());
-  for (int v = 0; v < mesh.num_vertices(); ++v) points[v] = turn * (mesh.vertex(v) - center) / radius;
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    points[v] = turn * (mesh.vertex(v) - center) / radius;
   // Area-weighted vertex normals for smooth shading.
-  std::vector<Eigen::Vector3d> normals(mesh.num_vertices(), Eigen::Vector3d::Zero());
+  std::vector<Eigen::Vector3d> normals(mesh.num_vertices(),
+                                       Eigen::Vector3d::Zero());
   for (const auto& f : mesh.faces) {
-    const Eigen::Vector3d n = (points[f[1]] - points[f[0]]).cross(points[f[2]] - points[f[0]]);
+    const Eigen::Vector3d n =
+        (points[f[1]] - points[f[0]]).cross(points[f[2]] - points[f[0]]);
     for (int v : f) normals[v] += n;
   }
 
@@ -130,8 +144,10 @@ RgbImage RenderMesh(const Mesh& mesh, const std::vector<std::array<std::uint8_t,
   image.pixels.resize(3 * static_cast<std::size_t>(image.width) * image.height);
   const std::vector<std::uint8_t>& rgba = context.buffer();
   for (int y = 0; y < image.height; ++y) {
-    const std::uint8_t* source = &rgba[4 * static_cast<std::size_t>(image.height - 1 - y) * image.width];
-    std::uint8_t* target = &image.pixels[3 * static_cast<std::size_t>(y) * image.width];
+    const std::uint8_t* source =
+        &rgba[4 * static_cast<std::size_t>(image.height - 1 - y) * image.width];
+    std::uint8_t* target =
+        &image.pixels[3 * static_cast<std::size_t>(y) * image.width];
     for (int x = 0; x < image.width; ++x)
       for (int c = 0; c < 3; ++c) target[3 * x + c] = source[4 * x + c];
   }

@@ -29,13 +29,15 @@ struct RenderOptions {
 
 /// Sets `options`' frame to the bounding sphere of the union of the meshes'
 /// bounding boxes (the view in which each of them fits).
-void FrameMeshes(const std::vector<const Mesh*>& meshes, RenderOptions& options);
+void FrameMeshes(const std::vector<const Mesh*>& meshes,
+                 RenderOptions& options);
 
 /// Renders `mesh` off screen (OpenGL through OSMesa) with one color per
 /// vertex, shaded by a light at the camera (two-sided, so open surfaces
 /// show both sides). Throws cdsp::Error when no OpenGL context can be made
 /// and InvalidInputError for colors of the wrong count or a bad size.
-RgbImage RenderMesh(const Mesh& mesh, const std::vector<std::array<std::uint8_t, 3>>& colors,
+RgbImage RenderMesh(const Mesh& mesh,
+                    const std::vector<std::array<std::uint8_t, 3>>& colors,
                     const RenderOptions& options = {});
 
 }  // namespace cdsp

@@ -7,8 +7,9 @@
 
 namespace cdsp {
 
-AngleBarrierCostFunction::AngleBarrierCostFunction(const std::array<double, 3>& floor_angles, double weight,
-                                                   const std::array<double, 3>& wall_angles)
+AngleBarrierCostFunction::AngleBarrierCostFunction(
+    const std::array<double, 3>& floor_angles, double weight,
+    const std::array<double, 3>& wall_angles)
     : weight_(weight) {
   for (int j = 0; j < 3; ++j) {
     floor_sines_[j] = std::sin(floor_angles[j]);
@@ -16,24 +17,29 @@ AngleBarrierCostFunction::AngleBarrierCostFunction(const std::array<double, 3>& 
   }
 }
 
-bool AngleBarrierCostFunction::Evaluate(double const* const* parameters, double* residuals,
+bool AngleBarrierCostFunction::Evaluate(double const* const* parameters,
+                                        double* residuals,
                                         double** jacobians) const {
   return internal::EvaluateCornerResiduals(
-      parameters, residuals, jacobians, [this](int j, double angle, double* residual, double* slope) {
+      parameters, residuals, jacobians,
+      [this](int j, double angle, double* residual, double* slope) {
         if (!(std::sin(angle) > wall_sines_[j])) return false;
         const double t = std::sin(angle) / floor_sines_[j];
         *residual = t < 1 ? weight_ * (1 - t) * (1 - t) / t : 0;
         // dr/dα = w ψ'(t) dt/dα, ψ'(t) = (t² − 1) / t², dt/dα = cos α / sin θ.
-        *slope = t < 1 ? weight_ * (t * t - 1) / (t * t) * std::cos(angle) / floor_sines_[j] : 0;
+        *slope = t < 1 ? weight_ * (t * t - 1) / (t * t) * std::cos(angle) /
+                             floor_sines_[j]
+                       : 0;
         return true;
       });
 }
 
-std::unique_ptr<ceres::CostFunction> NumericAngleBarrierCostFunction(const std::array<double, 3>& floor_angles,
-                                                                      double weight,
-                                                                      const std::array<double, 3>& wall_angles) {
+std::unique_ptr<ceres::CostFunction> NumericAngleBarrierCostFunction(
+    const std::array<double, 3>& floor_angles, double weight,
+    const std::array<double, 3>& wall_angles) {
   return internal::NumericTwin<3, 3, 3, 3>(
-      std::make_shared<AngleBarrierCostFunction>(floor_angles, weight, wall_angles));
+      std::make_shared<AngleBarrierCostFunction>(floor_angles, weight,
+                                                 wall_angles));
 }
 
 }  // namespace cdsp

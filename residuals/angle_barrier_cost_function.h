@@ -36,8 +36,10 @@ class AngleBarrierCostFunction : public ceres::SizedCostFunction<3, 3, 3, 3> {
  public:
   /// `floor_angles` and `wall_angles` in radians, each floor in (0, π/2)
   /// and each wall in [0, floor).
-  AngleBarrierCostFunction(const std::array<double, 3>& floor_angles, double weight,
-                           const std::array<double, 3>& wall_angles = {0, 0, 0});
+  AngleBarrierCostFunction(const std::array<double, 3>& floor_angles,
+                           double weight,
+                           const std::array<double, 3>& wall_angles = {0, 0,
+                                                                       0});
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
 

@@ -5,10 +5,12 @@
 
 namespace cdsp {
 
-bool ConformalCostFunction::Evaluate(double const* const* parameters, double* residuals,
+bool ConformalCostFunction::Evaluate(double const* const* parameters,
+                                     double* residuals,
                                      double** jacobians) const {
   return internal::EvaluateCornerResiduals(
-      parameters, residuals, jacobians, [this](int j, double angle, double* residual, double* slope) {
+      parameters, residuals, jacobians,
+      [this](int j, double angle, double* residual, double* slope) {
         *residual = weight_ * (reference_angles_[j] - angle);
         *slope = -weight_;
         return true;

@@ -20,7 +20,8 @@ namespace cdsp {
 /// Returns false for a face of zero area.
 class ConformalCostFunction : public ceres::SizedCostFunction<3, 3, 3, 3> {
  public:
-  ConformalCostFunction(const std::array<double, 3>& reference_angles, double weight)
+  ConformalCostFunction(const std::array<double, 3>& reference_angles,
+                        double weight)
       : reference_angles_(reference_angles), weight_(weight) {}
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;

@@ -14,22 +14,25 @@ namespace cdsp::internal {
 /// rule with ∂α from Eq. 28–30 (`CornerAngleGradient`). Returns false for a
 /// collapsed face or a refused corner.
 template <typename Corner>
-bool EvaluateCornerResiduals(double const* const* parameters, double* residuals, double** jacobians,
-                             const Corner& corner) {
+bool EvaluateCornerResiduals(double const* const* parameters, double* residuals,
+                             double** jacobians, const Corner& corner) {
   using Point = Eigen::Map<const Eigen::Vector3d>;
-  const Point vertex[3] = {Point(parameters[0]), Point(parameters[1]), Point(parameters[2])};
+  const Point vertex[3] = {Point(parameters[0]), Point(parameters[1]),
+                           Point(parameters[2])};
   for (int j = 0; j < 3; ++j) {
     // The angle at corner j, with the other two in counter-clockwise order.
     const int b = (j + 1) % 3, c = (j + 2) % 3;
     double angle, slope;
     Eigen::Vector3d gradient[3];
-    if (!CornerAngleGradient(vertex[j], vertex[b], vertex[c], &angle, gradient)) return false;
+    if (!CornerAngleGradient(vertex[j], vertex[b], vertex[c], &angle, gradient))
+      return false;
     if (!corner(j, angle, &residuals[j], &slope)) return false;
     if (jacobians == nullptr) continue;
     const int block[3] = {j, b, c};
     for (int k = 0; k < 3; ++k) {
       if (jacobians[block[k]] == nullptr) continue;
-      for (int d = 0; d < 3; ++d) jacobians[block[k]][3 * j + d] = slope * gradient[k][d];
+      for (int d = 0; d < 3; ++d)
+        jacobians[block[k]][3 * j + d] = slope * gradient[k][d];
     }
   }
   return true;

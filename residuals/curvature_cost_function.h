@@ -7,8 +7,8 @@
 #include <memory>
 #include <vector>
 
-#include "cdsp/curvature/curvature_tensor.h"
 #include "cdsp/core/mesh_topology.h"
+#include "cdsp/curvature/curvature_tensor.h"
 #include "cdsp/curvature/regions.h"
 
 namespace cdsp {
@@ -54,8 +54,9 @@ namespace cdsp {
 class CurvatureCostFunction : public ceres::CostFunction {
  public:
   CurvatureCostFunction(std::shared_ptr<const MeshTopology> topology,
-                        std::shared_ptr<const RegionSet> regions, int vertex, double target_k1,
-                        double target_k2, std::uint8_t mask, double weight,
+                        std::shared_ptr<const RegionSet> regions, int vertex,
+                        double target_k1, double target_k2, std::uint8_t mask,
+                        double weight,
                         PrincipalRule rule = PrincipalRule::kTangentPlane);
 
   bool Evaluate(double const* const* parameters, double* residuals,
@@ -79,10 +80,12 @@ class CurvatureCostFunction : public ceres::CostFunction {
   // from DirectionalTensorDerivative along (u1, u2) and (u1, u2, u1 × u2).
   std::vector<Eigen::Vector2d> TangentPlaneDerivative(
       double const* const* parameters, const Eigen::Matrix3d& tensor,
-      const std::vector<Eigen::Vector3d>& gradient, const Eigen::Vector3d& face_normal,
+      const std::vector<Eigen::Vector3d>& gradient,
+      const Eigen::Vector3d& face_normal,
       const PrincipalCurvatures& principal) const;
-  std::vector<Eigen::Vector2d> EigenvalueDerivative(const std::vector<Eigen::Vector3d>& gradient,
-                                                    const PrincipalCurvatures& principal) const;
+  std::vector<Eigen::Vector2d> EigenvalueDerivative(
+      const std::vector<Eigen::Vector3d>& gradient,
+      const PrincipalCurvatures& principal) const;
 
   std::shared_ptr<const MeshTopology> topology_;
   std::shared_ptr<const RegionSet> regions_;
@@ -99,14 +102,15 @@ class CurvatureCostFunction : public ceres::CostFunction {
 /// differences over CurvatureCostFunction::Evaluate without Jacobians): for
 /// tests and for the analytic-versus-numeric comparison.
 std::unique_ptr<ceres::CostFunction> NumericCurvatureCostFunction(
-    std::shared_ptr<const MeshTopology> topology, std::shared_ptr<const RegionSet> regions,
-    int vertex, double target_k1, double target_k2, std::uint8_t mask, double weight,
+    std::shared_ptr<const MeshTopology> topology,
+    std::shared_ptr<const RegionSet> regions, int vertex, double target_k1,
+    double target_k2, std::uint8_t mask, double weight,
     PrincipalRule rule = PrincipalRule::kTangentPlane);
 
 /// The parameter blocks of a curvature term in a flat position buffer
 /// (3 doubles per vertex): pass them to ceres::Problem::AddResidualBlock.
-std::vector<double*> CurvatureParameterBlocks(const RegionSet& regions, int vertex,
-                                              double* positions);
+std::vector<double*> CurvatureParameterBlocks(const RegionSet& regions,
+                                              int vertex, double* positions);
 
 }  // namespace cdsp
 

@@ -6,7 +6,8 @@
 
 namespace cdsp {
 
-bool DisplacementCostFunction::Evaluate(double const* const* parameters, double* residuals,
+bool DisplacementCostFunction::Evaluate(double const* const* parameters,
+                                        double* residuals,
                                         double** jacobians) const {
   for (int c = 0; c < 3; ++c) {
     residuals[c] = weight_ * (parameters[0][c] - reference_[c]);
@@ -14,14 +15,16 @@ bool DisplacementCostFunction::Evaluate(double const* const* parameters, double*
   }
   if (jacobians != nullptr && jacobians[0] != nullptr) {
     for (int r = 0; r < 3; ++r)
-      for (int c = 0; c < 3; ++c) jacobians[0][3 * r + c] = r == c ? weight_ : 0;
+      for (int c = 0; c < 3; ++c)
+        jacobians[0][3 * r + c] = r == c ? weight_ : 0;
   }
   return true;
 }
 
 std::unique_ptr<ceres::CostFunction> NumericDisplacementCostFunction(
     const std::array<double, 3>& reference, double weight) {
-  return internal::NumericTwin<3, 3>(std::make_shared<DisplacementCostFunction>(reference, weight));
+  return internal::NumericTwin<3, 3>(
+      std::make_shared<DisplacementCostFunction>(reference, weight));
 }
 
 }  // namespace cdsp

@@ -15,7 +15,8 @@ namespace cdsp {
 /// Parameter block: v' (3 doubles). Jacobian: 3 × 3, w I.
 class DisplacementCostFunction : public ceres::SizedCostFunction<3, 3> {
  public:
-  DisplacementCostFunction(const std::array<double, 3>& reference, double weight)
+  DisplacementCostFunction(const std::array<double, 3>& reference,
+                           double weight)
       : reference_(reference), weight_(weight) {}
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;

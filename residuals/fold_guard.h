@@ -38,7 +38,8 @@ class FoldGuard : public ceres::CostFunction {
   /// corner j to corner j + 1), −1 on the boundary; `limits[j]` the largest
   /// angle (radians) allowed between the normals of this face and that one;
   /// `num_blocks` the parameter blocks in all.
-  FoldGuard(const std::array<int, 3>& apex_blocks, const std::array<double, 3>& limits, int num_blocks,
+  FoldGuard(const std::array<int, 3>& apex_blocks,
+            const std::array<double, 3>& limits, int num_blocks,
             std::shared_ptr<std::atomic<int>> refusals = nullptr);
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
@@ -66,16 +67,17 @@ bool FaceFolds(const double* const corner[3], const double* const apex[3],
 class MeshFoldGuard : public ceres::EvaluationCallback {
  public:
   struct Face {
-    std::array<int, 3> corners;         ///< vertex indices
+    std::array<int, 3> corners;           ///< vertex indices
     std::array<int, 3> apex{-1, -1, -1};  ///< across edge j, −1 on the boundary
-    std::array<double, 3> limit{};       ///< radians, as FoldGuard's limits
+    std::array<double, 3> limit{};        ///< radians, as FoldGuard's limits
   };
   /// `positions`: the problem's parameter buffer (3 doubles per vertex),
   /// which must outlive the guard. Each new point with a fold adds one to
   /// `refusals` when given, whichever residual fails first.
   MeshFoldGuard(const std::vector<Face>& faces, const double* positions,
                 std::shared_ptr<std::atomic<int>> refusals = nullptr);
-  void PrepareForEvaluation(bool evaluate_jacobians, bool new_evaluation_point) override;
+  void PrepareForEvaluation(bool evaluate_jacobians,
+                            bool new_evaluation_point) override;
   /// Whether a face folded at the point last prepared.
   bool folded() const { return folded_; }
 

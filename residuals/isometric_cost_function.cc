@@ -6,10 +6,11 @@
 
 namespace cdsp {
 
-bool IsometricCostFunction::Evaluate(double const* const* parameters, double* residuals,
+bool IsometricCostFunction::Evaluate(double const* const* parameters,
+                                     double* residuals,
                                      double** jacobians) const {
-  const Eigen::Vector3d e =
-      Eigen::Map<const Eigen::Vector3d>(parameters[1]) - Eigen::Map<const Eigen::Vector3d>(parameters[0]);
+  const Eigen::Vector3d e = Eigen::Map<const Eigen::Vector3d>(parameters[1]) -
+                            Eigen::Map<const Eigen::Vector3d>(parameters[0]);
   const double length = e.norm();
   if (!(length > 0) || !(reference_length_ > 0)) return false;
   residuals[0] = weight_ * (1 - length / reference_length_);
@@ -22,8 +23,8 @@ bool IsometricCostFunction::Evaluate(double const* const* parameters, double* re
   return true;
 }
 
-std::unique_ptr<ceres::CostFunction> NumericIsometricCostFunction(double reference_length,
-                                                                  double weight) {
+std::unique_ptr<ceres::CostFunction> NumericIsometricCostFunction(
+    double reference_length, double weight) {
   return internal::NumericTwin<1, 3, 3>(
       std::make_shared<IsometricCostFunction>(reference_length, weight));
 }

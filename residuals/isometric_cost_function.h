@@ -28,8 +28,8 @@ class IsometricCostFunction : public ceres::SizedCostFunction<1, 3, 3> {
 };
 
 /// The same residual with Ceres' central-difference Jacobian.
-std::unique_ptr<ceres::CostFunction> NumericIsometricCostFunction(double reference_length,
-                                                                  double weight);
+std::unique_ptr<ceres::CostFunction> NumericIsometricCostFunction(
+    double reference_length, double weight);
 
 }  // namespace cdsp
 

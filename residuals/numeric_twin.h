@@ -11,7 +11,8 @@ namespace cdsp::internal {
 /// differentiates its residuals (central differences) instead of using its
 /// Jacobian: the very same residual code, differentiated numerically.
 template <int kResiduals, int... kBlocks>
-std::unique_ptr<ceres::CostFunction> NumericTwin(std::shared_ptr<const ceres::CostFunction> analytic) {
+std::unique_ptr<ceres::CostFunction> NumericTwin(
+    std::shared_ptr<const ceres::CostFunction> analytic) {
   struct Residual {
     std::shared_ptr<const ceres::CostFunction> cost;
     bool operator()(const double* a, double* residuals) const {
@@ -22,12 +23,14 @@ std::unique_ptr<ceres::CostFunction> NumericTwin(std::shared_ptr<const ceres::Co
       const double* parameters[] = {a, b};
       return cost->Evaluate(parameters, residuals, nullptr);
     }
-    bool operator()(const double* a, const double* b, const double* c, double* residuals) const {
+    bool operator()(const double* a, const double* b, const double* c,
+                    double* residuals) const {
       const double* parameters[] = {a, b, c};
       return cost->Evaluate(parameters, residuals, nullptr);
     }
   };
-  return std::make_unique<ceres::NumericDiffCostFunction<Residual, ceres::CENTRAL, kResiduals, kBlocks...>>(
+  return std::make_unique<ceres::NumericDiffCostFunction<
+      Residual, ceres::CENTRAL, kResiduals, kBlocks...>>(
       new Residual{std::move(analytic)});
 }
 

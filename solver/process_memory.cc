@@ -42,7 +42,8 @@ double AvailableMemoryMb() {
     std::fclose(file);
   }
   double max = 0, current = 0;
-  if (ReadNumber("/sys/fs/cgroup/memory.max", &max) && ReadNumber("/sys/fs/cgroup/memory.current", &current)) {
+  if (ReadNumber("/sys/fs/cgroup/memory.max", &max) &&
+      ReadNumber("/sys/fs/cgroup/memory.current", &current)) {
     const double cgroup_free = std::max((max - current) / 1048576, 0.0);
     if (available == 0 || cgroup_free < available) available = cgroup_free;
   }

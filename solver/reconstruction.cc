@@ -41,7 +41,8 @@ struct FreeVertices {
   int count = 0;
 };
 
-FreeVertices FindFreeVertices(const std::vector<bool>& referenced, const std::vector<bool>& fixed) {
+FreeVertices FindFreeVertices(const std::vector<bool>& referenced,
+                              const std::vector<bool>& fixed) {
   FreeVertices free;
   const int n = static_cast<int>(referenced.size());
   free.is_free.resize(n);
@@ -53,15 +54,23 @@ FreeVertices FindFreeVertices(const std::vector<bool>& referenced, const std::ve
   return free;
 }
 
-void CheckArguments(const Mesh& mesh, const std::vector<bool>& fixed, const ReconstructionOptions& options) {
+void CheckArguments(const Mesh& mesh, const std::vector<bool>& fixed,
+                    const ReconstructionOptions& options) {
   if (static_cast<int>(fixed.size()) != mesh.num_vertices()) {
-    throw InvalidInputError("reconstruction: " + std::to_string(fixed.size()) + " fixed flags for " +
+    throw InvalidInputError("reconstruction: " + std::to_string(fixed.size()) +
+                            " fixed flags for " +
                             std::to_string(mesh.num_vertices()) + " vertices");
   }
-  if (options.max_outer_iterations < 1 || options.max_lm_iterations < 1 || options.max_lm_steps < 0)
-    throw InvalidInputError("reconstruction: iteration limits must be at least 1 (the step limit at least 0)");
-  if (!(options.initial_trust_radius > 0 && std::isfinite(options.initial_trust_radius)))
-    throw InvalidInputError("reconstruction: the initial trust radius must be a positive finite number");
+  if (options.max_outer_iterations < 1 || options.max_lm_iterations < 1 ||
+      options.max_lm_steps < 0)
+    throw InvalidInputError(
+        "reconstruction: iteration limits must be at least 1 (the step limit "
+        "at least 0)");
+  if (!(options.initial_trust_radius > 0 &&
+        std::isfinite(options.initial_trust_radius)))
+    throw InvalidInputError(
+        "reconstruction: the initial trust radius must be a positive finite "
+        "number");
 }
 
 // One outer iteration's problem over its own copy of the positions.
@@ -75,12 +84,15 @@ struct OuterProblem {
 // The fold guard as one evaluation callback and one verdict row, not a
 // residual per face: a sixth of the Jacobian's non-zeros fewer. The verdict
 // comes first, so a folded trial point costs no other evaluation.
-OuterProblem BuildProblem(const ShapeEnergy& energy, const Mesh& reference, const std::vector<bool>& fixed) {
+OuterProblem BuildProblem(const ShapeEnergy& energy, const Mesh& reference,
+                          const std::vector<bool>& fixed) {
   OuterProblem outer;
   outer.x = reference.positions;
   const int n = reference.num_vertices();
   int verdict_vertex = 0;
-  while (verdict_vertex < n && !(energy.referenced()[verdict_vertex] && !fixed[verdict_vertex])) ++verdict_vertex;
+  while (verdict_vertex < n &&
+         !(energy.referenced()[verdict_vertex] && !fixed[verdict_vertex]))
+    ++verdict_vertex;
   auto refusals = std::make_shared<std::atomic<int>>(0);
   ceres::Problem::Options problem_options;
   if (energy.options().fold_guard && verdict_vertex < n) {
@@ -90,12 +102,16 @@ OuterProblem BuildProblem(const ShapeEnergy& energy, const Mesh& reference, cons
   outer.problem = std::make_unique<ceres::Problem>(problem_options);
   ceres::ResidualBlockId verdict = nullptr;
   if (outer.guard)
-    verdict = outer.problem->AddResidualBlock(new FoldVerdict(outer.guard.get()), nullptr, &outer.x[3 * verdict_vertex]);
-  outer.terms = energy.AddTo(*outer.problem, outer.x.data(), reference, /*per_face_guards=*/false);
+    verdict =
+        outer.problem->AddResidualBlock(new FoldVerdict(outer.guard.get()),
+                                        nullptr, &outer.x[3 * verdict_vertex]);
+  outer.terms = energy.AddTo(*outer.problem, outer.x.data(), reference,
+                             /*per_face_guards=*/false);
   outer.terms.guard_refusals = refusals;
   if (verdict != nullptr) outer.terms.guard.push_back(verdict);
   for (int v = 0; v < n; ++v)
-    if (energy.referenced()[v] && fixed[v]) outer.problem->SetParameterBlockConstant(&outer.x[3 * v]);
+    if (energy.referenced()[v] && fixed[v])
+      outer.problem->SetParameterBlockConstant(&outer.x[3 * v]);
   return outer;
 }
 
@@ -122,7 +138,9 @@ Coupling CouplingOf(const OuterProblem& outer, const FreeVertices& free) {
     }
     coupling.offsets.push_back(static_cast<int>(coupling.vertices.size()));
     coupling.jacobian_nonzeros +=
-        3L * outer.problem->GetCostFunctionForResidualBlock(id)->num_residuals() * free_blocks;
+        3L *
+        outer.problem->GetCostFunctionForResidualBlock(id)->num_residuals() *
+        free_blocks;
   }
   return coupling;
 }
@@ -133,12 +151,14 @@ Coupling CouplingOf(const OuterProblem& outer, const FreeVertices& free) {
 // (values, padded), and what Ceres keeps per parameter and residual.
 // Refuses when it exceeds `limit_mb` (0: the memory available now, plus
 // what the process already holds).
-void CheckMemory(const CouplingGraph& graph, long jacobian_nonzeros, double factor_nonzeros, double limit_mb,
+void CheckMemory(const CouplingGraph& graph, long jacobian_nonzeros,
+                 double factor_nonzeros, double limit_mb,
                  ReconstructionReport& report) {
   const double free = graph.num_vertices();
   const double normal_nonzeros = 9 * graph.neighbours.size() / 2.0 + 6 * free;
   const double scalar_factor = 9 * (factor_nonzeros - free) + 6 * free;
-  const double bytes = 12.0 * jacobian_nonzeros + 12 * normal_nonzeros + kFactorBytesPerNonzero * scalar_factor +
+  const double bytes = 12.0 * jacobian_nonzeros + 12 * normal_nonzeros +
+                       kFactorBytesPerNonzero * scalar_factor +
                        kBytesPerFreeVertex * free;
   const double held_mb = CurrentMemoryMb();
   const double needed_mb = bytes / (1 << 20);
@@ -148,11 +168,14 @@ void CheckMemory(const CouplingGraph& graph, long jacobian_nonzeros, double fact
   if (limit > 0 && report.estimated_memory_mb > limit) {
     char message[400];
     std::snprintf(message, sizeof message,
-                  "reconstruction: the solve needs about %.0f MB more (%.0f free vertices: %.3g M Jacobian and "
-                  "%.3g M factor non-zeros) on top of the %.0f MB in use, but %s %.0f MB; use a coarser mesh, fix "
+                  "reconstruction: the solve needs about %.0f MB more (%.0f "
+                  "free vertices: %.3g M Jacobian and "
+                  "%.3g M factor non-zeros) on top of the %.0f MB in use, but "
+                  "%s %.0f MB; use a coarser mesh, fix "
                   "more vertices, or raise the limit",
-                  needed_mb, free, jacobian_nonzeros / 1e6, scalar_factor / 1e6, held_mb,
-                  limit_mb > 0 ? "the limit is" : "the machine has", limit);
+                  needed_mb, free, jacobian_nonzeros / 1e6, scalar_factor / 1e6,
+                  held_mb, limit_mb > 0 ? "the limit is" : "the machine has",
+                  limit);
     throw InsufficientMemoryError(message);
   }
 }
@@ -160,45 +183,58 @@ void CheckMemory(const CouplingGraph& graph, long jacobian_nonzeros, double fact
 // The elimination position of each free vertex (nested dissection of the
 // coupling graph), after the memory check its factor's size allows. The
 // residuals' structure is the same in every outer iteration.
-std::vector<int> PlanFactorization(const OuterProblem& outer, const FreeVertices& free,
-                                   const ReconstructionOptions& options, ReconstructionReport& report) {
+std::vector<int> PlanFactorization(const OuterProblem& outer,
+                                   const FreeVertices& free,
+                                   const ReconstructionOptions& options,
+                                   ReconstructionReport& report) {
   const Coupling coupling = CouplingOf(outer, free);
   report.unknowns = 3 * free.count;
   report.jacobian_nonzeros = coupling.jacobian_nonzeros;
-  const CouplingGraph graph = BuildCouplingGraph(free.count, coupling.offsets, coupling.vertices);
+  const CouplingGraph graph =
+      BuildCouplingGraph(free.count, coupling.offsets, coupling.vertices);
   double factor_nonzeros = 0;
-  std::vector<int> positions = NestedDissectionPositions(graph, &factor_nonzeros);
-  CheckMemory(graph, coupling.jacobian_nonzeros, factor_nonzeros, options.memory_limit_mb, report);
+  std::vector<int> positions =
+      NestedDissectionPositions(graph, &factor_nonzeros);
+  CheckMemory(graph, coupling.jacobian_nonzeros, factor_nonzeros,
+              options.memory_limit_mb, report);
   return positions;
 }
 
 // One ordering group per free vertex, numbered in elimination order: Ceres
 // then eliminates in exactly this order (constrained minimum degree with
 // singleton groups). Fixed blocks are constant and drop out.
-std::shared_ptr<ceres::ParameterBlockOrdering> EliminationOrdering(OuterProblem& outer, const FreeVertices& free,
-                                                                   const std::vector<int>& positions) {
+std::shared_ptr<ceres::ParameterBlockOrdering> EliminationOrdering(
+    OuterProblem& outer, const FreeVertices& free,
+    const std::vector<int>& positions) {
   auto ordering = std::make_shared<ceres::ParameterBlockOrdering>();
   for (int v = 0; v < static_cast<int>(free.index.size()); ++v) {
-    if (free.index[v] >= 0) ordering->AddElementToGroup(&outer.x[3 * v], positions[free.index[v]]);
-    else if (outer.problem->HasParameterBlock(&outer.x[3 * v])) ordering->AddElementToGroup(&outer.x[3 * v], free.count);
+    if (free.index[v] >= 0)
+      ordering->AddElementToGroup(&outer.x[3 * v], positions[free.index[v]]);
+    else if (outer.problem->HasParameterBlock(&outer.x[3 * v]))
+      ordering->AddElementToGroup(&outer.x[3 * v], free.count);
   }
   return ordering;
 }
 
 // Ceres' options for one solve: the strategy, the linear solver, and the
 // convergence test of Eq. 14 (see ReconstructionOptions::max_lm_iterations).
-ceres::Solver::Options SolverOptions(const ReconstructionOptions& options, double radius) {
+ceres::Solver::Options SolverOptions(const ReconstructionOptions& options,
+                                     double radius) {
   ceres::Solver::Options solver;
   solver.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   solver.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
-  solver.trust_region_strategy_type =
-      options.strategy == StepStrategy::kDogleg ? ceres::DOGLEG : ceres::LEVENBERG_MARQUARDT;
+  solver.trust_region_strategy_type = options.strategy == StepStrategy::kDogleg
+                                          ? ceres::DOGLEG
+                                          : ceres::LEVENBERG_MARQUARDT;
   solver.max_num_iterations = options.max_lm_iterations;
   solver.initial_trust_region_radius = radius;
-  solver.num_threads = options.threads > 0 ? options.threads
-                                           : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+  solver.num_threads =
+      options.threads > 0
+          ? options.threads
+          : static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
   solver.function_tolerance = options.epsilon;
-  solver.gradient_tolerance = 0;  // SolveMonitor tests it, relative to the initial cost
+  solver.gradient_tolerance =
+      0;  // SolveMonitor tests it, relative to the initial cost
   solver.parameter_tolerance = options.epsilon;
   solver.logging_type = ceres::SILENT;
   return solver;
@@ -208,17 +244,26 @@ ceres::Solver::Options SolverOptions(const ReconstructionOptions& options, doubl
 // rejected, and ends the solve when interrupted or after the step limit.
 class SolveMonitor : public ceres::IterationCallback {
  public:
-  SolveMonitor(const ReconstructionOptions& options, int outer, Clock::time_point start,
-               const std::atomic<int>& guard_refusals, ReconstructionReport& report)
-      : options_(options), outer_(outer), start_(start), guard_refusals_(guard_refusals), report_(report),
+  SolveMonitor(const ReconstructionOptions& options, int outer,
+               Clock::time_point start, const std::atomic<int>& guard_refusals,
+               ReconstructionReport& report)
+      : options_(options),
+        outer_(outer),
+        start_(start),
+        guard_refusals_(guard_refusals),
+        report_(report),
         refusals_seen_(guard_refusals.load()) {}
 
-  ceres::CallbackReturnType operator()(const ceres::IterationSummary& summary) override {
+  ceres::CallbackReturnType operator()(
+      const ceres::IterationSummary& summary) override {
     const int refusals = guard_refusals_.load();
     if (summary.iteration > 0 && !summary.step_is_successful) {
-      if (refusals > refusals_seen_) ++report_.rejected_by_guard;
-      else if (!summary.step_is_valid || !(std::abs(summary.cost) < 1e300)) ++report_.rejected_non_finite;
-      else ++report_.rejected_cost_increase;
+      if (refusals > refusals_seen_)
+        ++report_.rejected_by_guard;
+      else if (!summary.step_is_valid || !(std::abs(summary.cost) < 1e300))
+        ++report_.rejected_non_finite;
+      else
+        ++report_.rejected_cost_increase;
     }
     refusals_seen_ = refusals;
     if (options_.progress) {
@@ -233,15 +278,19 @@ class SolveMonitor : public ceres::IterationCallback {
     // Eq. 14's gradient test, relative to the solve's initial cost, which
     // only iteration 0 knows (evaluating it beforehand cost a full pass).
     if (summary.iteration == 0)
-      gradient_tolerance_ = options_.epsilon * options_.epsilon * (1 + summary.cost);
+      gradient_tolerance_ =
+          options_.epsilon * options_.epsilon * (1 + summary.cost);
     if (summary.iteration == 0 || summary.step_is_successful) {
-      if (summary.gradient_max_norm <= gradient_tolerance_) return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+      if (summary.gradient_max_norm <= gradient_tolerance_)
+        return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     }
     if (summary.iteration > 0 && summary.step_is_successful) {
       last_accepted_radius_ = summary.trust_region_radius;
-      if (options_.max_lm_steps > 0 && ++accepted_ >= options_.max_lm_steps) return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+      if (options_.max_lm_steps > 0 && ++accepted_ >= options_.max_lm_steps)
+        return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     }
-    if (options_.interrupted && options_.interrupted()) return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    if (options_.interrupted && options_.interrupted())
+      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     return ceres::SOLVER_CONTINUE;
   }
 
@@ -260,15 +309,17 @@ class SolveMonitor : public ceres::IterationCallback {
   double gradient_tolerance_ = 0;
 };
 
-void AddSolveStatistics(const ceres::Solver::Summary& summary, const ReconstructionOptions& options,
+void AddSolveStatistics(const ceres::Solver::Summary& summary,
+                        const ReconstructionOptions& options,
                         ReconstructionReport& report) {
   const int lm_iterations = static_cast<int>(summary.iterations.size()) - 1;
   report.lm_iterations += lm_iterations;
   report.lm_iterations_per_outer_iteration.push_back(lm_iterations);
   report.rejected_lm_steps += summary.num_unsuccessful_steps;
-  report.factorizations += options.strategy == StepStrategy::kDogleg
-                               ? summary.num_successful_steps + (lm_iterations > 0 ? 1 : 0)
-                               : lm_iterations;
+  report.factorizations +=
+      options.strategy == StepStrategy::kDogleg
+          ? summary.num_successful_steps + (lm_iterations > 0 ? 1 : 0)
+          : lm_iterations;
   report.jacobian_evaluations += summary.num_jacobian_evaluations;
   report.residual_evaluations += summary.num_residual_evaluations;
   report.jacobian_seconds += summary.jacobian_evaluation_time_in_seconds;
@@ -280,7 +331,8 @@ void AddSolveStatistics(const ceres::Solver::Summary& summary, const Reconstruct
 // Faces folded over more than half of their edge neighbours (their
 // normals further apart than the fold guard allows), and faces of
 // (numerically) zero area.
-void CountBadFaces(const ShapeEnergy& energy, const Mesh& after, int* folded, int* degenerate) {
+void CountBadFaces(const ShapeEnergy& energy, const Mesh& after, int* folded,
+                   int* degenerate) {
   const MeshTopology& topology = energy.topology();
   const int faces = static_cast<int>(after.faces.size());
   std::vector<int> neighbours(faces, 0), against(faces, 0);
@@ -297,16 +349,20 @@ void CountBadFaces(const ShapeEnergy& energy, const Mesh& after, int* folded, in
   *folded = *degenerate = 0;
   for (int f = 0; f < faces; ++f) {
     const auto& face = after.faces[f];
-    const Eigen::Vector3d a = after.vertex(face[0]), b = after.vertex(face[1]), c = after.vertex(face[2]);
-    const double longest = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
-    if (!((b - a).cross(c - a).norm() > 1e-12 * longest)) ++*degenerate;
-    else if (2 * against[f] > neighbours[f]) ++*folded;
+    const Eigen::Vector3d a = after.vertex(face[0]), b = after.vertex(face[1]),
+                          c = after.vertex(face[2]);
+    const double longest = std::max(
+        {(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+    if (!((b - a).cross(c - a).norm() > 1e-12 * longest))
+      ++*degenerate;
+    else if (2 * against[f] > neighbours[f])
+      ++*folded;
   }
 }
 
 // Angles, slivers and displacement of the result against the input.
-void MeasureShape(const ShapeEnergy& energy, const Mesh& result, const FreeVertices& free,
-                  ReconstructionReport& report) {
+void MeasureShape(const ShapeEnergy& energy, const Mesh& result,
+                  const FreeVertices& free, ReconstructionReport& report) {
   const Mesh& mesh = energy.mesh();
   double angle_sum = 0;
   report.smallest_angle_degrees = mesh.faces.empty() ? 0 : 180;
@@ -315,17 +371,22 @@ void MeasureShape(const ShapeEnergy& energy, const Mesh& result, const FreeVerti
     bool sliver = false;
     for (int j = 0; j < 3; ++j) {
       const int a = f[j], b = f[(j + 1) % 3], c = f[(j + 2) % 3];
-      const double after = CornerAngle(result.vertex(a), result.vertex(b), result.vertex(c));
-      const double before = CornerAngle(mesh.vertex(a), mesh.vertex(b), mesh.vertex(c));
+      const double after =
+          CornerAngle(result.vertex(a), result.vertex(b), result.vertex(c));
+      const double before =
+          CornerAngle(mesh.vertex(a), mesh.vertex(b), mesh.vertex(c));
       const double change = std::abs(after - before) * kDegrees;
-      report.smallest_angle_degrees = std::min(report.smallest_angle_degrees, after * kDegrees);
+      report.smallest_angle_degrees =
+          std::min(report.smallest_angle_degrees, after * kDegrees);
       sliver |= std::sin(after) < std::sin(energy.sliver_angles()[i][j]);
       angle_sum += change * change;
-      report.angle_change_max_degrees = std::max(report.angle_change_max_degrees, change);
+      report.angle_change_max_degrees =
+          std::max(report.angle_change_max_degrees, change);
     }
     report.sliver_faces += sliver;
   }
-  report.angle_change_rms_degrees = mesh.faces.empty() ? 0 : std::sqrt(angle_sum / (3 * mesh.faces.size()));
+  report.angle_change_rms_degrees =
+      mesh.faces.empty() ? 0 : std::sqrt(angle_sum / (3 * mesh.faces.size()));
   Eigen::Vector3d low = Eigen::Vector3d::Constant(1e300), high = -low;
   double largest = 0;
   for (int v = 0; v < mesh.num_vertices(); ++v) {
@@ -350,20 +411,26 @@ struct Evolution {
 
 // One outer iteration: a solve from `evolution.current` as the reference.
 // Returns false when the metric evolution should stop.
-bool OuterIteration(int outer, const ShapeEnergy& energy, const std::vector<bool>& fixed, const FreeVertices& free,
-                    const ReconstructionOptions& options, Clock::time_point start, Evolution& evolution,
+bool OuterIteration(int outer, const ShapeEnergy& energy,
+                    const std::vector<bool>& fixed, const FreeVertices& free,
+                    const ReconstructionOptions& options,
+                    Clock::time_point start, Evolution& evolution,
                     ReconstructionReport& report) {
   OuterProblem problem = BuildProblem(energy, evolution.current, fixed);
   const EnergyBlocks& terms = problem.terms;
   if (outer == 0) {
-    report.curvature_energy_before = BlocksCost(*problem.problem, terms.curvature);
+    report.curvature_energy_before =
+        BlocksCost(*problem.problem, terms.curvature);
     report.metric_energy_before = BlocksCost(*problem.problem, terms.metric);
-    report.displacement_energy_before = BlocksCost(*problem.problem, terms.displacement);
-    evolution.elimination_positions = PlanFactorization(problem, free, options, report);
+    report.displacement_energy_before =
+        BlocksCost(*problem.problem, terms.displacement);
+    evolution.elimination_positions =
+        PlanFactorization(problem, free, options, report);
   }
   ceres::Solver::Options solver = SolverOptions(options, evolution.radius);
   if (options.ordering == FillOrdering::kNestedDissection)
-    solver.linear_solver_ordering = EliminationOrdering(problem, free, evolution.elimination_positions);
+    solver.linear_solver_ordering =
+        EliminationOrdering(problem, free, evolution.elimination_positions);
   SolveMonitor monitor(options, outer, start, *terms.guard_refusals, report);
   solver.callbacks.push_back(&monitor);
   ceres::Solver::Summary summary;
@@ -371,13 +438,17 @@ bool OuterIteration(int outer, const ShapeEnergy& energy, const std::vector<bool
   // The start is the last shape, valid by construction: only an energy
   // that overflows fails there.
   if (summary.iterations.empty() || !std::isfinite(summary.initial_cost))
-    throw SolverError("the energy is not finite at the start of outer iteration " + std::to_string(outer + 1) +
-                      " (targets far beyond the mesh's curvatures?)");
+    throw SolverError(
+        "the energy is not finite at the start of outer iteration " +
+        std::to_string(outer + 1) +
+        " (targets far beyond the mesh's curvatures?)");
   if (!summary.IsSolutionUsable())
-    throw SolverError("the solver failed in outer iteration " + std::to_string(outer + 1) + ": " + summary.message);
+    throw SolverError("the solver failed in outer iteration " +
+                      std::to_string(outer + 1) + ": " + summary.message);
   AddSolveStatistics(summary, options, report);
   if (options.carry_trust_radius && monitor.last_accepted_radius() > 0)
-    evolution.radius = std::min(monitor.last_accepted_radius(), options.initial_trust_radius);
+    evolution.radius =
+        std::min(monitor.last_accepted_radius(), options.initial_trust_radius);
   if (options.inspect_solve) {
     SolveInspection inspection;
     inspection.outer_iteration = outer;
@@ -386,34 +457,42 @@ bool OuterIteration(int outer, const ShapeEnergy& energy, const std::vector<bool
       if (free.is_free[v]) inspection.free_blocks.push_back(&problem.x[3 * v]);
     if (options.ordering == FillOrdering::kNestedDissection)
       inspection.elimination_positions = evolution.elimination_positions;
-    inspection.trust_region_radius = summary.iterations.back().trust_region_radius;
+    inspection.trust_region_radius =
+        summary.iterations.back().trust_region_radius;
     options.inspect_solve(inspection);
   }
   for (double value : problem.x)
-    if (!std::isfinite(value)) throw SolverError("the solver produced non-finite positions");
+    if (!std::isfinite(value))
+      throw SolverError("the solver produced non-finite positions");
 
   Score score;
   try {
     score = energy.Evaluate(problem.x.data());
   } catch (const DegenerateGeometryError& e) {
-    throw SolverError(std::string("the solve made the mesh degenerate: ") + e.what());
+    throw SolverError(std::string("the solve made the mesh degenerate: ") +
+                      e.what());
   }
   const double sigma = score.overall.sigma();
   if (!std::isfinite(sigma))
-    throw SolverError("σ is not finite after outer iteration " + std::to_string(outer + 1) +
+    throw SolverError("σ is not finite after outer iteration " +
+                      std::to_string(outer + 1) +
                       " (targets far beyond the mesh's curvatures?)");
-  if (outer > 0 && sigma < evolution.sigma) return false;  // never lower σ: keep the previous shape
+  if (outer > 0 && sigma < evolution.sigma)
+    return false;  // never lower σ: keep the previous shape
   const double gain = sigma - evolution.sigma;
   evolution.current.positions = problem.x;
   evolution.sigma = sigma;
   evolution.sigma_per_scale.clear();
   for (const auto& scale : score.per_scale)
-    evolution.sigma_per_scale.push_back(scale.defined() ? scale.sigma() : std::numeric_limits<double>::quiet_NaN());
+    evolution.sigma_per_scale.push_back(
+        scale.defined() ? scale.sigma()
+                        : std::numeric_limits<double>::quiet_NaN());
   report.sigma_per_outer_iteration.push_back(sigma);
   report.outer_iterations = outer + 1;
   report.curvature_energy_after = BlocksCost(*problem.problem, terms.curvature);
   report.metric_energy_after = BlocksCost(*problem.problem, terms.metric);
-  report.displacement_energy_after = BlocksCost(*problem.problem, terms.displacement);
+  report.displacement_energy_after =
+      BlocksCost(*problem.problem, terms.displacement);
   if (options.progress) {
     ProgressEvent event;
     event.outer = true;
@@ -428,30 +507,41 @@ bool OuterIteration(int outer, const ShapeEnergy& energy, const std::vector<bool
 
 }  // namespace
 
-ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targets,
+ReconstructionResult Reconstruct(const Mesh& mesh,
+                                 const MultiScaleTargets& targets,
                                  const std::vector<bool>& fixed,
                                  const ReconstructionOptions& options) {
   const Clock::time_point start = Clock::now();
   CheckArguments(mesh, fixed, options);
   const ShapeEnergy energy(mesh, targets, options);
   const FreeVertices free = FindFreeVertices(energy.referenced(), fixed);
-  if (free.count == 0) throw InvalidInputError("reconstruction: every vertex is fixed; there is nothing to solve");
+  if (free.count == 0)
+    throw InvalidInputError(
+        "reconstruction: every vertex is fixed; there is nothing to solve");
 
   ReconstructionReport report;
-  report.sigma_bound = energy.BestScore(fixed, &report.unreachable_targets).overall.sigma();
+  report.sigma_bound =
+      energy.BestScore(fixed, &report.unreachable_targets).overall.sigma();
   Evolution evolution;
   evolution.current = mesh;
   evolution.sigma_per_scale.assign(targets.size(), 0);
   evolution.radius = options.initial_trust_radius;
-  auto interrupted = [&options] { return options.interrupted && options.interrupted(); };
-  for (int outer = 0; outer < options.max_outer_iterations && !interrupted(); ++outer)
-    if (!OuterIteration(outer, energy, fixed, free, options, start, evolution, report)) break;
+  auto interrupted = [&options] {
+    return options.interrupted && options.interrupted();
+  };
+  for (int outer = 0; outer < options.max_outer_iterations && !interrupted();
+       ++outer)
+    if (!OuterIteration(outer, energy, fixed, free, options, start, evolution,
+                        report))
+      break;
   report.interrupted = interrupted();
 
-  CountBadFaces(energy, evolution.current, &report.flipped_faces, &report.degenerate_faces);
+  CountBadFaces(energy, evolution.current, &report.flipped_faces,
+                &report.degenerate_faces);
   if (report.flipped_faces > 0 || report.degenerate_faces > 0) {
-    throw SolverError("the result has " + std::to_string(report.flipped_faces) + " folded and " +
-                      std::to_string(report.degenerate_faces) + " degenerate faces");
+    throw SolverError("the result has " + std::to_string(report.flipped_faces) +
+                      " folded and " + std::to_string(report.degenerate_faces) +
+                      " degenerate faces");
   }
   report.sigma = evolution.sigma;
   report.sigma_per_scale = evolution.sigma_per_scale;

@@ -5,9 +5,9 @@
 #include <string>
 #include <vector>
 
-#include "cdsp/curvature/curvature_edits.h"
 #include "cdsp/core/errors.h"
 #include "cdsp/core/mesh.h"
+#include "cdsp/curvature/curvature_edits.h"
 #include "cdsp/solver/shape_energy.h"
 
 namespace ceres {
@@ -135,8 +135,8 @@ struct ReconstructionReport {
   /// In the order of the targets; NaN where σ is undefined (the scale's
   /// targets equal the original curvatures, as for "keep the fine scale").
   std::vector<double> sigma_per_scale;
-  double sigma = 0;                     ///< overall (Eq. 16)
-  double initial_sigma = 0;             ///< before any solve: 0
+  double sigma = 0;          ///< overall (Eq. 16)
+  double initial_sigma = 0;  ///< before any solve: 0
   std::vector<double> sigma_per_outer_iteration;
   int outer_iterations = 0;
   int lm_iterations = 0;  ///< successful and unsuccessful steps, all solves
@@ -155,7 +155,7 @@ struct ReconstructionReport {
   std::vector<int> lm_iterations_per_outer_iteration;
   int jacobian_evaluations = 0;
   int residual_evaluations = 0;
-  int unknowns = 0;           ///< 3 × free vertices
+  int unknowns = 0;            ///< 3 × free vertices
   long jacobian_nonzeros = 0;  ///< of the first solve's Jacobian
   /// Energies per term (½ k Σ, as Ceres' cost) before the first and after
   /// the last solve.
@@ -180,9 +180,9 @@ struct ReconstructionReport {
   double max_displacement_relative = 0;
   /// Faces folded over: whose normal is further from more than half of its
   /// edge neighbours' than the fold guard allows (ShapeEnergyOptions::
-  /// fold_angle_degrees, FoldLimit); and faces of (numerically) zero area. Either makes the result
-  /// unusable (SolverError). A face may turn far from its input
-  /// orientation without folding: a large smooth deformation does.
+  /// fold_angle_degrees, FoldLimit); and faces of (numerically) zero area.
+  /// Either makes the result unusable (SolverError). A face may turn far from
+  /// its input orientation without folding: a large smooth deformation does.
   int flipped_faces = 0;
   int degenerate_faces = 0;
   double jacobian_seconds = 0;
@@ -217,7 +217,8 @@ struct ReconstructionResult {
 ///
 /// Throws InvalidInputError for an invalid mesh or targets that do not fit
 /// it, and SolverError when no usable shape results.
-ReconstructionResult Reconstruct(const Mesh& mesh, const MultiScaleTargets& targets,
+ReconstructionResult Reconstruct(const Mesh& mesh,
+                                 const MultiScaleTargets& targets,
                                  const std::vector<bool>& fixed,
                                  const ReconstructionOptions& options = {});
 

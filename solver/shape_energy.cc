@@ -4,10 +4,10 @@
 
 #include <algorithm>
 #include <array>
-#include <tuple>
 #include <cmath>
 #include <limits>
 #include <string>
+#include <tuple>
 
 #include "cdsp/core/discrete_geometry.h"
 #include "cdsp/residuals/angle_barrier_cost_function.h"
@@ -24,29 +24,39 @@ constexpr double kPi = 3.14159265358979323846;
 
 void CheckTargets(const Mesh& mesh, const MultiScaleTargets& targets) {
   const int n = mesh.num_vertices();
-  if (targets.empty()) throw InvalidInputError("shape energy: no curvature targets");
+  if (targets.empty())
+    throw InvalidInputError("shape energy: no curvature targets");
   for (const TargetField& t : targets) {
-    if (t.size() != n || static_cast<int>(t.mask.size()) != n || static_cast<int>(t.k2.size()) != n)
-      throw InvalidInputError("shape energy: targets for " + std::to_string(t.size()) + " vertices on a mesh of " +
-                              std::to_string(n));
+    if (t.size() != n || static_cast<int>(t.mask.size()) != n ||
+        static_cast<int>(t.k2.size()) != n)
+      throw InvalidInputError("shape energy: targets for " +
+                              std::to_string(t.size()) +
+                              " vertices on a mesh of " + std::to_string(n));
     for (int v = 0; v < n; ++v) {
-      if ((t.mask[v] & kTargetK1 && !std::isfinite(t.k1[v])) || (t.mask[v] & kTargetK2 && !std::isfinite(t.k2[v])))
-        throw InvalidInputError("shape energy: the target of vertex " + std::to_string(v) + " is not finite");
+      if ((t.mask[v] & kTargetK1 && !std::isfinite(t.k1[v])) ||
+          (t.mask[v] & kTargetK2 && !std::isfinite(t.k2[v])))
+        throw InvalidInputError("shape energy: the target of vertex " +
+                                std::to_string(v) + " is not finite");
     }
   }
 }
 
 // Takes a cost function of either kind: the analytic one, or its numeric twin.
 template <typename Analytic, typename Numeric>
-ceres::CostFunction* Choose(JacobianMode mode, Analytic analytic, Numeric numeric) {
+ceres::CostFunction* Choose(JacobianMode mode, Analytic analytic,
+                            Numeric numeric) {
   return mode == JacobianMode::kAnalytic ? analytic() : numeric().release();
 }
 
 }  // namespace
 
 double HingeAngle(const Mesh& mesh, const TopologyEdge& e) {
-  const Eigen::Vector3d n0 = (mesh.vertex(e.to) - mesh.vertex(e.from)).cross(mesh.vertex(e.opposite0) - mesh.vertex(e.from));
-  const Eigen::Vector3d n1 = (mesh.vertex(e.from) - mesh.vertex(e.to)).cross(mesh.vertex(e.opposite1) - mesh.vertex(e.to));
+  const Eigen::Vector3d n0 =
+      (mesh.vertex(e.to) - mesh.vertex(e.from))
+          .cross(mesh.vertex(e.opposite0) - mesh.vertex(e.from));
+  const Eigen::Vector3d n1 =
+      (mesh.vertex(e.from) - mesh.vertex(e.to))
+          .cross(mesh.vertex(e.opposite1) - mesh.vertex(e.to));
   return std::atan2(n0.cross(n1).norm(), n0.dot(n1));
 }
 
@@ -56,24 +66,31 @@ double FoldLimit(double input_angle, double fold_angle) {
   return std::min(std::max(fold_angle, input_angle + kPi / 18), kPi);
 }
 
-ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets, const ShapeEnergyOptions& options)
+ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets,
+                         const ShapeEnergyOptions& options)
     : mesh_(mesh), targets_(std::move(targets)), options_(options) {
   CheckTargets(mesh_, targets_);
-  if (!(options.curvature_weight >= 0) || !(options.metric_weight >= 0) || !(options.displacement_weight >= 0) ||
-      !(options.angle_barrier_weight >= 0) || !std::isfinite(options.angle_barrier_weight))
+  if (!(options.curvature_weight >= 0) || !(options.metric_weight >= 0) ||
+      !(options.displacement_weight >= 0) ||
+      !(options.angle_barrier_weight >= 0) ||
+      !std::isfinite(options.angle_barrier_weight))
     throw InvalidInputError("shape energy: weights must not be negative");
   if (!(options.fold_angle_degrees > 0 && options.fold_angle_degrees < 180))
-    throw InvalidInputError("shape energy: the fold angle must lie in (0°, 180°)");
+    throw InvalidInputError(
+        "shape energy: the fold angle must lie in (0°, 180°)");
   if (!(options.floor_angle_degrees > 0 && options.floor_angle_degrees < 60))
-    throw InvalidInputError("shape energy: the floor angle must lie in (0°, 60°)");
+    throw InvalidInputError(
+        "shape energy: the floor angle must lie in (0°, 60°)");
   topology_ = std::make_shared<const MeshTopology>(BuildTopology(mesh_));
   // Regions and original curvatures per target scale: topology, kept fixed.
   for (const TargetField& t : targets_) {
-    regions_.push_back(std::make_shared<const RegionSet>(BuildRegions(mesh_, *topology_, t.radius)));
-    original_.push_back(
-        ComputeCurvatureField(mesh_, *topology_, *regions_.back(), options_.principal_rule));
+    regions_.push_back(std::make_shared<const RegionSet>(
+        BuildRegions(mesh_, *topology_, t.radius)));
+    original_.push_back(ComputeCurvatureField(
+        mesh_, *topology_, *regions_.back(), options_.principal_rule));
   }
-  cells_ = std::make_shared<const RegionSet>(BuildRegions(mesh_, *topology_, 0));
+  cells_ =
+      std::make_shared<const RegionSet>(BuildRegions(mesh_, *topology_, 0));
   areas_ = ComputeCurvatureField(mesh_, *topology_, *cells_).area;
   const int n = mesh_.num_vertices();
   referenced_.assign(n, false);
@@ -87,8 +104,11 @@ ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets, const Shap
   }
   k_curvature_ = options.curvature_weight;
   k_metric_ = options.metric_weight / total_area;
-  k_displacement_ = options.displacement_weight / (referenced_count * total_area);
-  k_barrier_ = mesh_.faces.empty() ? 0 : options.angle_barrier_weight / mesh_.faces.size();
+  k_displacement_ =
+      options.displacement_weight / (referenced_count * total_area);
+  k_barrier_ = mesh_.faces.empty()
+                   ? 0
+                   : options.angle_barrier_weight / mesh_.faces.size();
   // Each corner's floor: the option's, or the corner's own angle (or its
   // supplement: sin α is what the barrier sees) when the mesh has it smaller.
   const double floor = options.floor_angle_degrees * kPi / 180;
@@ -97,28 +117,35 @@ ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets, const Shap
   for (std::size_t i = 0; i < mesh_.faces.size(); ++i) {
     const auto& f = mesh_.faces[i];
     for (int j = 0; j < 3; ++j) {
-      const double angle = CornerAngle(mesh_.vertex(f[j]), mesh_.vertex(f[(j + 1) % 3]), mesh_.vertex(f[(j + 2) % 3]));
+      const double angle =
+          CornerAngle(mesh_.vertex(f[j]), mesh_.vertex(f[(j + 1) % 3]),
+                      mesh_.vertex(f[(j + 2) % 3]));
       thinnest[i][j] = std::min(angle, kPi - angle);
       mesh_thinnest = std::min(mesh_thinnest, thinnest[i][j]);
     }
   }
-  const double wall = std::min(kSliverAngleDegrees * kPi / 180, mesh_thinnest / 2);
+  const double wall =
+      std::min(kSliverAngleDegrees * kPi / 180, mesh_thinnest / 2);
   for (const auto& corners : thinnest) {
     std::array<double, 3> angles;
-    for (int j = 0; j < 3; ++j) angles[j] = std::max(std::min(floor, corners[j]), 1e-9);
+    for (int j = 0; j < 3; ++j)
+      angles[j] = std::max(std::min(floor, corners[j]), 1e-9);
     floor_angles_.push_back(angles);
     sliver_angles_.push_back({wall, wall, wall});
   }
   const double fold = options.fold_angle_degrees * kPi / 180;
   face_hinges_.assign(mesh_.faces.size(), FaceHinges{});
   for (const TopologyEdge& e : topology_->edges) {
-    fold_limits_.push_back(e.is_boundary() ? kPi : FoldLimit(HingeAngle(mesh_, e), fold));
+    fold_limits_.push_back(
+        e.is_boundary() ? kPi : FoldLimit(HingeAngle(mesh_, e), fold));
     if (e.is_boundary()) continue;
     // Each face's corner j runs edge (j, j + 1): face0 runs from → to.
-    for (const auto& [face, apex, start] : {std::tuple<int, int, int>{e.face0, e.opposite1, e.from},
-                                            std::tuple<int, int, int>{e.face1, e.opposite0, e.to}}) {
+    for (const auto& [face, apex, start] :
+         {std::tuple<int, int, int>{e.face0, e.opposite1, e.from},
+          std::tuple<int, int, int>{e.face1, e.opposite0, e.to}}) {
       const auto& corners = mesh_.faces[face];
-      const int j = static_cast<int>(std::find(corners.begin(), corners.end(), start) - corners.begin());
+      const int j = static_cast<int>(
+          std::find(corners.begin(), corners.end(), start) - corners.begin());
       face_hinges_[face].apex[j] = apex;
       face_hinges_[face].limit[j] = fold_limits_.back();
     }
@@ -133,13 +160,15 @@ std::unique_ptr<MeshFoldGuard> ShapeEnergy::MakeFoldGuard(
   return std::make_unique<MeshFoldGuard>(faces, positions, std::move(refusals));
 }
 
-EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* positions) const {
+EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem,
+                                double* positions) const {
   return AddTo(problem, positions, mesh_);
 }
 
 // The angle barrier and the fold guard: both measured against the mesh
 // itself, whatever the reference.
-void ShapeEnergy::AddTriangleGuards(ceres::Problem& problem, double* x, bool per_face_guards,
+void ShapeEnergy::AddTriangleGuards(ceres::Problem& problem, double* x,
+                                    bool per_face_guards,
                                     EnergyBlocks& blocks) const {
   const JacobianMode mode = options_.jacobian;
   if (k_barrier_ > 0) {
@@ -147,10 +176,17 @@ void ShapeEnergy::AddTriangleGuards(ceres::Problem& problem, double* x, bool per
     for (std::size_t f = 0; f < mesh_.faces.size(); ++f) {
       const auto& face = mesh_.faces[f];
       ceres::CostFunction* cost = Choose(
-          mode, [&] { return new AngleBarrierCostFunction(floor_angles_[f], w, sliver_angles_[f]); },
-          [&] { return NumericAngleBarrierCostFunction(floor_angles_[f], w, sliver_angles_[f]); });
-      blocks.barrier.push_back(
-          problem.AddResidualBlock(cost, nullptr, &x[3 * face[0]], &x[3 * face[1]], &x[3 * face[2]]));
+          mode,
+          [&] {
+            return new AngleBarrierCostFunction(floor_angles_[f], w,
+                                                sliver_angles_[f]);
+          },
+          [&] {
+            return NumericAngleBarrierCostFunction(floor_angles_[f], w,
+                                                   sliver_angles_[f]);
+          });
+      blocks.barrier.push_back(problem.AddResidualBlock(
+          cost, nullptr, &x[3 * face[0]], &x[3 * face[1]], &x[3 * face[2]]));
     }
   }
   if (options_.fold_guard && per_face_guards) {
@@ -162,24 +198,32 @@ void ShapeEnergy::AddTriangleGuards(ceres::Problem& problem, double* x, bool per
       for (int j = 0; j < 3; ++j) {
         if (hinges.apex[j] < 0) continue;
         double* apex = &x[3 * hinges.apex[j]];
-        apex_blocks[j] = static_cast<int>(std::find(corners.begin(), corners.end(), apex) - corners.begin());
-        if (apex_blocks[j] == static_cast<int>(corners.size())) corners.push_back(apex);
+        apex_blocks[j] = static_cast<int>(
+            std::find(corners.begin(), corners.end(), apex) - corners.begin());
+        if (apex_blocks[j] == static_cast<int>(corners.size()))
+          corners.push_back(apex);
       }
       blocks.guard.push_back(problem.AddResidualBlock(
-          new FoldGuard(apex_blocks, hinges.limit, static_cast<int>(corners.size()), blocks.guard_refusals), nullptr,
-          corners));
+          new FoldGuard(apex_blocks, hinges.limit,
+                        static_cast<int>(corners.size()),
+                        blocks.guard_refusals),
+          nullptr, corners));
     }
   }
 }
 
-EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x, const Mesh& reference,
+EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x,
+                                const Mesh& reference,
                                 bool per_face_guards) const {
   const int n = mesh_.num_vertices();
   if (reference.num_vertices() != n || reference.faces != mesh_.faces)
-    throw InvalidInputError("shape energy: the reference shape has other vertices or faces than the mesh");
+    throw InvalidInputError(
+        "shape energy: the reference shape has other vertices or faces than "
+        "the mesh");
   const JacobianMode mode = options_.jacobian;
   EnergyBlocks blocks;
-  const std::vector<double> reference_areas = ComputeCurvatureField(reference, *topology_, *cells_).area;
+  const std::vector<double> reference_areas =
+      ComputeCurvatureField(reference, *topology_, *cells_).area;
   for (std::size_t s = 0; s < targets_.size(); ++s) {
     const TargetField& t = targets_[s];
     const RegionSet& regions = *regions_[s];
@@ -187,50 +231,69 @@ EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x, const Mesh& 
       if (t.mask[v] == 0 || regions.num_dependencies(v) == 0) continue;
       const double w = std::sqrt(k_curvature_ * reference_areas[v]);
       ceres::CostFunction* cost = Choose(
-          mode, [&] { return new CurvatureCostFunction(topology_, regions_[s], v, t.k1[v], t.k2[v], t.mask[v], w,
-                                                 options_.principal_rule); },
-          [&] { return NumericCurvatureCostFunction(topology_, regions_[s], v, t.k1[v], t.k2[v], t.mask[v], w,
-                                                    options_.principal_rule); });
-      blocks.curvature.push_back(problem.AddResidualBlock(cost, nullptr, CurvatureParameterBlocks(regions, v, x)));
+          mode,
+          [&] {
+            return new CurvatureCostFunction(topology_, regions_[s], v, t.k1[v],
+                                             t.k2[v], t.mask[v], w,
+                                             options_.principal_rule);
+          },
+          [&] {
+            return NumericCurvatureCostFunction(topology_, regions_[s], v,
+                                                t.k1[v], t.k2[v], t.mask[v], w,
+                                                options_.principal_rule);
+          });
+      blocks.curvature.push_back(problem.AddResidualBlock(
+          cost, nullptr, CurvatureParameterBlocks(regions, v, x)));
     }
   }
   if (options_.metric == MetricTerm::kConformal) {
     for (const auto& f : reference.faces) {
       std::array<double, 3> angles;
       for (int j = 0; j < 3; ++j)
-        angles[j] = CornerAngle(reference.vertex(f[j]), reference.vertex(f[(j + 1) % 3]),
+        angles[j] = CornerAngle(reference.vertex(f[j]),
+                                reference.vertex(f[(j + 1) % 3]),
                                 reference.vertex(f[(j + 2) % 3]));
       const double w =
-          std::sqrt(k_metric_ * TriangleArea(reference.vertex(f[0]), reference.vertex(f[1]), reference.vertex(f[2])));
+          std::sqrt(k_metric_ * TriangleArea(reference.vertex(f[0]),
+                                             reference.vertex(f[1]),
+                                             reference.vertex(f[2])));
       ceres::CostFunction* cost = Choose(
           mode, [&] { return new ConformalCostFunction(angles, w); },
           [&] { return NumericConformalCostFunction(angles, w); });
-      blocks.metric.push_back(problem.AddResidualBlock(cost, nullptr, &x[3 * f[0]], &x[3 * f[1]], &x[3 * f[2]]));
+      blocks.metric.push_back(problem.AddResidualBlock(
+          cost, nullptr, &x[3 * f[0]], &x[3 * f[1]], &x[3 * f[2]]));
     }
   } else {
     for (const TopologyEdge& e : topology_->edges) {
       // The edge's barycentric area: a third of each adjacent face.
-      double area = TriangleArea(reference.vertex(e.from), reference.vertex(e.to), reference.vertex(e.opposite0));
+      double area =
+          TriangleArea(reference.vertex(e.from), reference.vertex(e.to),
+                       reference.vertex(e.opposite0));
       if (!e.is_boundary())
-        area += TriangleArea(reference.vertex(e.to), reference.vertex(e.from), reference.vertex(e.opposite1));
-      const double length = (reference.vertex(e.to) - reference.vertex(e.from)).norm();
+        area += TriangleArea(reference.vertex(e.to), reference.vertex(e.from),
+                             reference.vertex(e.opposite1));
+      const double length =
+          (reference.vertex(e.to) - reference.vertex(e.from)).norm();
       const double w = std::sqrt(k_metric_ * area / 3);
       ceres::CostFunction* cost = Choose(
           mode, [&] { return new IsometricCostFunction(length, w); },
           [&] { return NumericIsometricCostFunction(length, w); });
-      blocks.metric.push_back(problem.AddResidualBlock(cost, nullptr, &x[3 * e.from], &x[3 * e.to]));
+      blocks.metric.push_back(problem.AddResidualBlock(
+          cost, nullptr, &x[3 * e.from], &x[3 * e.to]));
     }
   }
   AddTriangleGuards(problem, x, per_face_guards, blocks);
   for (int v = 0; v < n; ++v) {
     if (!referenced_[v]) continue;
-    const std::array<double, 3> at = {reference.positions[3 * v], reference.positions[3 * v + 1],
+    const std::array<double, 3> at = {reference.positions[3 * v],
+                                      reference.positions[3 * v + 1],
                                       reference.positions[3 * v + 2]};
     const double w = std::sqrt(k_displacement_);
     ceres::CostFunction* cost = Choose(
         mode, [&] { return new DisplacementCostFunction(at, w); },
         [&] { return NumericDisplacementCostFunction(at, w); });
-    blocks.displacement.push_back(problem.AddResidualBlock(cost, nullptr, &x[3 * v]));
+    blocks.displacement.push_back(
+        problem.AddResidualBlock(cost, nullptr, &x[3 * v]));
   }
   return blocks;
 }
@@ -240,11 +303,14 @@ Score ShapeEnergy::Evaluate(const double* positions) const {
   shape.positions.assign(positions, positions + 3 * mesh_.num_vertices());
   shape.faces = mesh_.faces;
   std::vector<CurvatureField> achieved;
-  for (const auto& regions : regions_) achieved.push_back(ComputeCurvatureField(shape, *topology_, *regions, options_.principal_rule));
+  for (const auto& regions : regions_)
+    achieved.push_back(ComputeCurvatureField(shape, *topology_, *regions,
+                                             options_.principal_rule));
   return ComputeScore(targets_, original_, achieved, areas_);
 }
 
-Score ShapeEnergy::BestScore(const std::vector<bool>& fixed, int* unreachable) const {
+Score ShapeEnergy::BestScore(const std::vector<bool>& fixed,
+                             int* unreachable) const {
   if (unreachable != nullptr) *unreachable = 0;
   std::vector<CurvatureField> best = original_;
   for (std::size_t s = 0; s < regions_.size(); ++s) {
@@ -259,20 +325,23 @@ Score ShapeEnergy::BestScore(const std::vector<bool>& fixed, int* unreachable) c
         if (t.mask[v] & kTargetK1) best[s].k1[v] = t.k1[v];
         if (t.mask[v] & kTargetK2) best[s].k2[v] = t.k2[v];
       } else if (unreachable != nullptr) {
-        *unreachable += ((t.mask[v] & kTargetK1) && t.k1[v] != original_[s].k1[v]) +
-                        ((t.mask[v] & kTargetK2) && t.k2[v] != original_[s].k2[v]);
+        *unreachable +=
+            ((t.mask[v] & kTargetK1) && t.k1[v] != original_[s].k1[v]) +
+            ((t.mask[v] & kTargetK2) && t.k2[v] != original_[s].k2[v]);
       }
     }
   }
   return ComputeScore(targets_, original_, best, areas_);
 }
 
-double BlocksCost(ceres::Problem& problem, const std::vector<ceres::ResidualBlockId>& blocks) {
+double BlocksCost(ceres::Problem& problem,
+                  const std::vector<ceres::ResidualBlockId>& blocks) {
   if (blocks.empty()) return 0;
   ceres::Problem::EvaluateOptions options;
   options.residual_blocks = blocks;
   double cost = 0;
-  if (!problem.Evaluate(options, &cost, nullptr, nullptr, nullptr)) return std::numeric_limits<double>::infinity();
+  if (!problem.Evaluate(options, &cost, nullptr, nullptr, nullptr))
+    return std::numeric_limits<double>::infinity();
   return cost;
 }
 

@@ -12,14 +12,14 @@
 #include <memory>
 #include <vector>
 
-#include "cdsp/curvature/curvature_edits.h"
-#include "cdsp/curvature/curvature_field.h"
 #include "cdsp/core/errors.h"
 #include "cdsp/core/mesh.h"
 #include "cdsp/core/mesh_topology.h"
-#include "cdsp/residuals/fold_guard.h"
+#include "cdsp/curvature/curvature_edits.h"
+#include "cdsp/curvature/curvature_field.h"
 #include "cdsp/curvature/regions.h"
 #include "cdsp/curvature/score.h"
+#include "cdsp/residuals/fold_guard.h"
 
 namespace cdsp {
 
@@ -83,9 +83,11 @@ constexpr double kSliverAngleDegrees = 5;
 
 /// The residual blocks one ShapeEnergy::AddTo call added, per term.
 struct EnergyBlocks {
-  std::vector<ceres::ResidualBlockId> curvature, metric, barrier, guard, displacement;
+  std::vector<ceres::ResidualBlockId> curvature, metric, barrier, guard,
+      displacement;
   /// How many evaluations the fold guards have refused so far.
-  std::shared_ptr<std::atomic<int>> guard_refusals = std::make_shared<std::atomic<int>>(0);
+  std::shared_ptr<std::atomic<int>> guard_refusals =
+      std::make_shared<std::atomic<int>>(0);
 };
 
 /// cdsp's energy on one mesh: its topology, the regions and original
@@ -98,7 +100,8 @@ class ShapeEnergy {
   /// non-finite target), for negative weights or an empty `targets`, and
   /// DegenerateGeometryError (an InvalidInputError) for a mesh whose
   /// curvatures are undefined.
-  ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets, const ShapeEnergyOptions& options = {});
+  ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets,
+              const ShapeEnergyOptions& options = {});
 
   /// Adds the energy's residual blocks to `problem` over `positions`, a
   /// buffer of 3 doubles per vertex of the mesh, owned by the caller, that
@@ -116,8 +119,8 @@ class ShapeEnergy {
   /// options().fold_guard asks for them: the caller guards the problem with
   /// MakeFoldGuard instead.
   EnergyBlocks AddTo(ceres::Problem& problem, double* positions) const;
-  EnergyBlocks AddTo(ceres::Problem& problem, double* positions, const Mesh& reference,
-                     bool per_face_guards = true) const;
+  EnergyBlocks AddTo(ceres::Problem& problem, double* positions,
+                     const Mesh& reference, bool per_face_guards = true) const;
 
   /// The fold guard of every face at once over `positions` (the buffer
   /// AddTo was given), with the same limits as the per-face guards: set it
@@ -126,7 +129,8 @@ class ShapeEnergy {
   /// Jacobian then has one guard row instead of one per face.
   /// Its refusals go to `refusals` (pass the EnergyBlocks' counter).
   std::unique_ptr<MeshFoldGuard> MakeFoldGuard(
-      const double* positions, std::shared_ptr<std::atomic<int>> refusals = nullptr) const;
+      const double* positions,
+      std::shared_ptr<std::atomic<int>> refusals = nullptr) const;
 
   /// σ (Eq. 16) of the shape at `positions` (3 doubles per vertex), per
   /// target scale and overall. Throws DegenerateGeometryError when that
@@ -139,7 +143,8 @@ class ShapeEnergy {
   /// their curvature cannot change, so their targets count as not met.
   /// `unreachable` (optional) counts those targets that differ from the
   /// original curvature, over all scales.
-  Score BestScore(const std::vector<bool>& fixed, int* unreachable = nullptr) const;
+  Score BestScore(const std::vector<bool>& fixed,
+                  int* unreachable = nullptr) const;
 
   const Mesh& mesh() const { return mesh_; }
   const MeshTopology& topology() const { return *topology_; }
@@ -149,9 +154,13 @@ class ShapeEnergy {
   const std::vector<double>& areas() const { return areas_; }
   /// Each face's floor angles (radians), corner by corner, as the angle
   /// barrier uses them.
-  const std::vector<std::array<double, 3>>& floor_angles() const { return floor_angles_; }
+  const std::vector<std::array<double, 3>>& floor_angles() const {
+    return floor_angles_;
+  }
   /// Each face's sliver angles (radians), corner by corner.
-  const std::vector<std::array<double, 3>>& sliver_angles() const { return sliver_angles_; }
+  const std::vector<std::array<double, 3>>& sliver_angles() const {
+    return sliver_angles_;
+  }
   /// Each edge's fold limit (radians), as the fold guard uses it; π on the
   /// boundary.
   const std::vector<double>& fold_limits() const { return fold_limits_; }
@@ -159,8 +168,8 @@ class ShapeEnergy {
   const std::vector<bool>& referenced() const { return referenced_; }
 
  private:
-  void AddTriangleGuards(ceres::Problem& problem, double* x, bool per_face_guards,
-                         EnergyBlocks& blocks) const;
+  void AddTriangleGuards(ceres::Problem& problem, double* x,
+                         bool per_face_guards, EnergyBlocks& blocks) const;
 
   Mesh mesh_;
   MultiScaleTargets targets_;
@@ -168,10 +177,10 @@ class ShapeEnergy {
   std::shared_ptr<const MeshTopology> topology_;
   std::vector<std::shared_ptr<const RegionSet>> regions_;  ///< per target scale
   std::vector<CurvatureField> original_;                   ///< per target scale
-  std::shared_ptr<const RegionSet> cells_;                  ///< radius 0
+  std::shared_ptr<const RegionSet> cells_;                 ///< radius 0
   std::vector<double> areas_;
   std::vector<bool> referenced_;
-  std::vector<std::array<double, 3>> floor_angles_;  ///< per face, radians
+  std::vector<std::array<double, 3>> floor_angles_;   ///< per face, radians
   std::vector<std::array<double, 3>> sliver_angles_;  ///< per face, radians
   std::vector<double> fold_limits_;                   ///< per edge, radians
   /// Per face, per corner j: the apex of the face across edge (j, j + 1)
@@ -197,7 +206,8 @@ double FoldLimit(double input_angle, double fold_angle);
 /// Ceres' cost (½ Σ of squared residuals) of `blocks` at the problem's
 /// current parameter values; 0 for no blocks, infinity where a block's
 /// evaluation fails (a guard's refusal, as Ceres counts it).
-double BlocksCost(ceres::Problem& problem, const std::vector<ceres::ResidualBlockId>& blocks);
+double BlocksCost(ceres::Problem& problem,
+                  const std::vector<ceres::ResidualBlockId>& blocks);
 
 }  // namespace cdsp
 

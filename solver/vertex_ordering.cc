@@ -10,7 +10,8 @@
 
 namespace cdsp {
 
-CouplingGraph BuildCouplingGraph(int num_vertices, const std::vector<int>& residual_offsets,
+CouplingGraph BuildCouplingGraph(int num_vertices,
+                                 const std::vector<int>& residual_offsets,
                                  const std::vector<int>& residual_vertices) {
   // Vertex → residuals, then per vertex the union of its residuals' vertices.
   std::vector<int> first(num_vertices + 1, 0);
@@ -20,7 +21,8 @@ CouplingGraph BuildCouplingGraph(int num_vertices, const std::vector<int>& resid
   std::vector<int> fill(first.begin(), first.end() - 1);
   const int num_residuals = static_cast<int>(residual_offsets.size()) - 1;
   for (int r = 0; r < num_residuals; ++r)
-    for (int i = residual_offsets[r]; i < residual_offsets[r + 1]; ++i) residuals_of[fill[residual_vertices[i]]++] = r;
+    for (int i = residual_offsets[r]; i < residual_offsets[r + 1]; ++i)
+      residuals_of[fill[residual_vertices[i]]++] = r;
 
   CouplingGraph graph;
   graph.offsets.assign(1, 0);
@@ -45,7 +47,8 @@ CouplingGraph BuildCouplingGraph(int num_vertices, const std::vector<int>& resid
   return graph;
 }
 
-std::vector<int> NestedDissectionPositions(const CouplingGraph& graph, double* factor_nonzeros) {
+std::vector<int> NestedDissectionPositions(const CouplingGraph& graph,
+                                           double* factor_nonzeros) {
   const int n = graph.num_vertices();
   std::vector<int> position(n);
   std::iota(position.begin(), position.end(), 0);
@@ -78,7 +81,8 @@ std::vector<int> NestedDissectionPositions(const CouplingGraph& graph, double* f
     const int status = common.status;
     cholmod_finish(&common);
     const std::string message =
-        "CHOLMOD could not order the coupling graph (status " + std::to_string(status) + ")";
+        "CHOLMOD could not order the coupling graph (status " +
+        std::to_string(status) + ")";
     if (status == CHOLMOD_OUT_OF_MEMORY) throw InsufficientMemoryError(message);
     throw Error(message);
   }

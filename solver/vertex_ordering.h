@@ -20,7 +20,8 @@ struct CouplingGraph {
 /// The coupling graph of residuals given as vertex lists (compressed rows:
 /// residual r depends on residual_vertices[residual_offsets[r] ..
 /// residual_offsets[r + 1]]), over vertices 0 .. num_vertices - 1.
-CouplingGraph BuildCouplingGraph(int num_vertices, const std::vector<int>& residual_offsets,
+CouplingGraph BuildCouplingGraph(int num_vertices,
+                                 const std::vector<int>& residual_offsets,
                                  const std::vector<int>& residual_vertices);
 
 /// Nested dissection of the graph (METIS, through CHOLMOD) with its
@@ -28,7 +29,8 @@ CouplingGraph BuildCouplingGraph(int num_vertices, const std::vector<int>& resid
 /// elimination order. When `factor_nonzeros` is given, it receives the
 /// non-zeros of the graph's Cholesky factor in that order (diagonal
 /// included; CHOLMOD's symbolic count).
-std::vector<int> NestedDissectionPositions(const CouplingGraph& graph, double* factor_nonzeros = nullptr);
+std::vector<int> NestedDissectionPositions(const CouplingGraph& graph,
+                                           double* factor_nonzeros = nullptr);
 
 }  // namespace cdsp
 

@@ -48,7 +48,8 @@ TEST(CurvatureEdits, OnlySetTargetsChange) {
   t.mask[1] = kTargetK2;
   ScaleCurvature(t, 10);
   EXPECT_EQ(t.k1, (std::vector<double>{30, 3}));
-  EXPECT_EQ(t.k2, (std::vector<double>{10, 10}));  // vertex 1: only κ̂2 is a target
+  EXPECT_EQ(t.k2,
+            (std::vector<double>{10, 10}));  // vertex 1: only κ̂2 is a target
 }
 
 TEST(CurvatureEdits, ClampTwoAndOneSided) {
@@ -75,9 +76,10 @@ TEST(CurvatureEdits, CrossScaleTakesTheCoarseField) {
   const ShapeWithCurvature torus = Torus(3, 1, 30, 12);
   const MeshTopology topology = BuildTopology(torus.mesh);
   const double rho = AverageOneRingRadius(torus.mesh, topology);
-  const CurvatureField fine = ComputeCurvatureField(torus.mesh, topology, BuildRegions(torus.mesh, topology, 0));
-  const CurvatureField coarse =
-      ComputeCurvatureField(torus.mesh, topology, BuildRegions(torus.mesh, topology, 4 * rho));
+  const CurvatureField fine = ComputeCurvatureField(
+      torus.mesh, topology, BuildRegions(torus.mesh, topology, 0));
+  const CurvatureField coarse = ComputeCurvatureField(
+      torus.mesh, topology, BuildRegions(torus.mesh, topology, 4 * rho));
   TargetField t = TargetsFromField(fine);
   EXPECT_EQ(t.radius, 0);
   SetFromField(t, coarse);
@@ -90,7 +92,8 @@ TEST(CurvatureEdits, CrossScaleTakesTheCoarseField) {
 TEST(CurvatureEdits, BilateralFilterFollowsEquation15) {
   // A strip of vertices 0..5 on a line, all neighbours of each other.
   Mesh mesh;
-  for (int i = 0; i < 6; ++i) mesh.positions.insert(mesh.positions.end(), {double(i), 0, 0});
+  for (int i = 0; i < 6; ++i)
+    mesh.positions.insert(mesh.positions.end(), {double(i), 0, 0});
   RegionSet all;
   all.member_offsets = {0};
   for (int i = 0; i < 6; ++i) {
@@ -130,9 +133,11 @@ TEST(CurvatureEdits, LaplacianAveragesTheOneRing) {
   t.k1[v] = 6;
   LaplacianSmoothing(t, topology, 1, {Which::kK1});
   EXPECT_EQ(t.k1[v], 0);  // its neighbours were all 0
-  for (int e = topology.vertex_edge_offsets[v]; e < topology.vertex_edge_offsets[v + 1]; ++e) {
+  for (int e = topology.vertex_edge_offsets[v];
+       e < topology.vertex_edge_offsets[v + 1]; ++e) {
     const int w = topology.Neighbor(topology.vertex_edges[e], v);
-    const int valence = topology.vertex_edge_offsets[w + 1] - topology.vertex_edge_offsets[w];
+    const int valence =
+        topology.vertex_edge_offsets[w + 1] - topology.vertex_edge_offsets[w];
     EXPECT_DOUBLE_EQ(t.k1[w], 6.0 / valence);
   }
   EXPECT_EQ(t.k2, std::vector<double>(shape.mesh.num_vertices(), -1));
@@ -147,7 +152,8 @@ TEST(CurvatureEdits, Selections) {
     count += cap[v];
   }
   EXPECT_GT(count, 0);
-  EXPECT_EQ(SelectVertices(4, {1, 3}), (std::vector<bool>{false, true, false, true}));
+  EXPECT_EQ(SelectVertices(4, {1, 3}),
+            (std::vector<bool>{false, true, false, true}));
   EXPECT_THROW(SelectVertices(4, {4}), InvalidInputError);
   TargetField t = Field({1, 1}, {0, 0});
   const std::vector<bool> wrong(3, true);
@@ -170,7 +176,8 @@ TEST(Score, Equation16) {
   EXPECT_DOUBLE_EQ(score.per_scale[0].sigma(), 1 - 1.5 / 4);
   EXPECT_DOUBLE_EQ(score.overall.sigma(), 1 - 1.5 / 4);
   // Met everywhere: σ = 1; unchanged: σ = 0.
-  EXPECT_EQ(ComputeScore({t}, {original}, {original}, areas).overall.sigma(), 0);
+  EXPECT_EQ(ComputeScore({t}, {original}, {original}, areas).overall.sigma(),
+            0);
   CurvatureField met = original;
   met.k1 = {2, 2, 1};
   EXPECT_EQ(ComputeScore({t}, {original}, {met}, areas).overall.sigma(), 1);
@@ -183,11 +190,13 @@ TEST(Score, Equation16) {
                                   {achieved, achieved_coarse}, areas);
   EXPECT_DOUBLE_EQ(both.overall.achieved_error, 3);
   EXPECT_DOUBLE_EQ(both.overall.initial_error, 8);
-  EXPECT_THROW(ComputeScore({t, coarse}, {original, original}, {achieved, achieved}, areas),
+  EXPECT_THROW(ComputeScore({t, coarse}, {original, original},
+                            {achieved, achieved}, areas),
                InvalidInputError);
   // Targets equal to the original: σ undefined.
   const TargetField same = Field({1, 1, 1}, {0, 0, 0});
-  EXPECT_FALSE(ComputeScore({same}, {original}, {original}, areas).overall.defined());
+  EXPECT_FALSE(
+      ComputeScore({same}, {original}, {original}, areas).overall.defined());
 }
 
 }  // namespace

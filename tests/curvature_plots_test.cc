@@ -6,9 +6,9 @@
 #include <cmath>
 #include <sstream>
 
-#include "cdsp/curvature/curvature_field.h"
 #include "cdsp/core/errors.h"
 #include "cdsp/core/procedural_shapes.h"
+#include "cdsp/curvature/curvature_field.h"
 #include "cdsp/render/image.h"
 #include "cdsp/render/mesh_render.h"
 
@@ -25,20 +25,22 @@ TEST(Percentile, InterpolatesBetweenSortedValues) {
 }
 
 TEST(DivergingColor, BlueNeutralRed) {
-  const auto blue = DivergingColor(-1), neutral = DivergingColor(0), red = DivergingColor(1);
+  const auto blue = DivergingColor(-1), neutral = DivergingColor(0),
+             red = DivergingColor(1);
   EXPECT_GT(blue[2], blue[0]);
   EXPECT_EQ(neutral[0], neutral[1]);
   EXPECT_EQ(neutral[1], neutral[2]);
   EXPECT_GT(red[0], red[2]);
   EXPECT_EQ(DivergingColor(-7), blue);  // clamped
-  EXPECT_EQ(DivergingColors({-2, 0, 2}, 2), (std::vector<std::array<std::uint8_t, 3>>{blue, neutral, red}));
+  EXPECT_EQ(DivergingColors({-2, 0, 2}, 2),
+            (std::vector<std::array<std::uint8_t, 3>>{blue, neutral, red}));
 }
 
 TEST(CurvatureCsv, HeaderAndOneRowPerVertex) {
   const ShapeWithCurvature sphere = Icosphere(1, 1);
   const MeshTopology topology = BuildTopology(sphere.mesh);
-  const CurvatureField field =
-      ComputeCurvatureField(sphere.mesh, topology, BuildRegions(sphere.mesh, topology, 0));
+  const CurvatureField field = ComputeCurvatureField(
+      sphere.mesh, topology, BuildRegions(sphere.mesh, topology, 0));
   const std::string csv = CurvatureCsv(field);
   std::istringstream lines(csv);
   std::string line;
@@ -65,14 +67,16 @@ TEST(HistogramSvg, DrawsEverySeriesAndCountsClippedValues) {
   options.low = 0;
   options.high = 4;
   options.title = "a & b";
-  const std::string svg = HistogramSvg({{"k1", {0.5, 1.5, 1.6, 9}, "red"}, {"k2", {-3, 3.5}, "blue"}}, options);
+  const std::string svg = HistogramSvg(
+      {{"k1", {0.5, 1.5, 1.6, 9}, "red"}, {"k2", {-3, 3.5}, "blue"}}, options);
   EXPECT_EQ(svg.rfind("<svg", 0), 0u);
   EXPECT_NE(svg.find("a &amp; b"), std::string::npos);
   EXPECT_NE(svg.find(">k1<"), std::string::npos);
   EXPECT_NE(svg.find(">k2<"), std::string::npos);
   EXPECT_NE(svg.find("2 values outside the axis"), std::string::npos);
   options.log_counts = true;
-  EXPECT_NE(HistogramSvg({{"k1", {1, 2}, "red"}}, options).find("log scale"), std::string::npos);
+  EXPECT_NE(HistogramSvg({{"k1", {1, 2}, "red"}}, options).find("log scale"),
+            std::string::npos);
 }
 
 TEST(Png, RoundTrip) {
@@ -91,7 +95,8 @@ TEST(Png, RoundTrip) {
 
 TEST(RenderMesh, ShowsTheColoredMeshOnTheBackground) {
   const Mesh sphere = Icosphere(3, 1).mesh;
-  const std::vector<std::array<std::uint8_t, 3>> red(sphere.num_vertices(), {200, 0, 0});
+  const std::vector<std::array<std::uint8_t, 3>> red(sphere.num_vertices(),
+                                                     {200, 0, 0});
   RenderOptions options;
   options.width = 64;
   options.height = 48;
@@ -115,11 +120,14 @@ TEST(RenderMesh, ShowsTheColoredMeshOnTheBackground) {
 
 TEST(RenderMesh, AFrameGivesSeveralMeshesOneView) {
   const Mesh small = Icosphere(3, 1).mesh, large = Icosphere(3, 2).mesh;
-  const std::vector<std::array<std::uint8_t, 3>> red(small.num_vertices(), {200, 0, 0});
-  auto width_on_middle_row = [&](const Mesh& mesh, const RenderOptions& options) {
+  const std::vector<std::array<std::uint8_t, 3>> red(small.num_vertices(),
+                                                     {200, 0, 0});
+  auto width_on_middle_row = [&](const Mesh& mesh,
+                                 const RenderOptions& options) {
     const RgbImage image = RenderMesh(mesh, red, options);
     int covered = 0;
-    for (int x = 0; x < image.width; ++x) covered += image.pixel(x, image.height / 2)[1] != 255;
+    for (int x = 0; x < image.width; ++x)
+      covered += image.pixel(x, image.height / 2)[1] != 255;
     return covered;
   };
   RenderOptions own;
@@ -129,7 +137,8 @@ TEST(RenderMesh, AFrameGivesSeveralMeshesOneView) {
   RenderOptions shared = own;
   FrameMeshes({&small, &large}, shared);
   EXPECT_NEAR(shared.frame_radius, 2 * std::sqrt(3.0), 1e-9);
-  const int small_width = width_on_middle_row(small, shared), large_width = width_on_middle_row(large, shared);
+  const int small_width = width_on_middle_row(small, shared),
+            large_width = width_on_middle_row(large, shared);
   EXPECT_NEAR(2.0 * small_width / large_width, 1, 0.05);
 }
 

@@ -6,14 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
-
 #include <cmath>
 #include <random>
 #include <sstream>
 
-#include "cdsp/curvature/curvature_field.h"
 #include "cdsp/core/errors.h"
 #include "cdsp/core/procedural_shapes.h"
+#include "cdsp/curvature/curvature_field.h"
 #include "cdsp/io/mesh_io.h"
 #include "tests/test_support.h"
 
@@ -30,7 +29,8 @@ struct Analysis {
 
 Analysis Analyze(const Mesh& mesh, double scale) {
   Analysis a{BuildTopology(mesh), {}, {}};
-  a.regions = BuildRegions(mesh, a.topology, scale * AverageOneRingRadius(mesh, a.topology));
+  a.regions = BuildRegions(mesh, a.topology,
+                           scale * AverageOneRingRadius(mesh, a.topology));
   a.field = ComputeCurvatureField(mesh, a.topology, a.regions);
   return a;
 }
@@ -83,9 +83,11 @@ TEST(CurvatureTensor, CylinderValuesAndDirections) {
       // tensor's eigenvector of κ1's eigenvalue is the axis itself.
       EXPECT_GT(std::abs(a.field.d1[v].dot(cylinder.d1[v])), 1 - 1e-8) << v;
       EXPECT_GT(std::abs(a.field.d2[v].z()), 1 - 1e-8) << v;
-      const Eigen::Vector3d radial(cylinder.mesh.vertex(v).x(), cylinder.mesh.vertex(v).y(), 0);
+      const Eigen::Vector3d radial(cylinder.mesh.vertex(v).x(),
+                                   cylinder.mesh.vertex(v).y(), 0);
       EXPECT_GT(a.field.normal[v].dot(radial.normalized()), 1 - 1e-8) << v;
-      EXPECT_NEAR(a.field.d1[v].cross(a.field.d2[v]).dot(a.field.normal[v]), 1, 1e-12);
+      EXPECT_NEAR(a.field.d1[v].cross(a.field.d2[v]).dot(a.field.normal[v]), 1,
+                  1e-12);
     }
     EXPECT_GT(checked, 1000);
   }
@@ -111,7 +113,8 @@ Error CurvatureError(const ShapeWithCurvature& shape, double scale) {
   const Analysis a = Analyze(shape.mesh, scale);
   Error e;
   for (int v = 0; v < shape.mesh.num_vertices(); ++v) {
-    for (double d : {a.field.k1[v] - shape.k1[v], a.field.k2[v] - shape.k2[v]}) {
+    for (double d :
+         {a.field.k1[v] - shape.k1[v], a.field.k2[v] - shape.k2[v]}) {
       e.max = std::max(e.max, std::abs(d));
       e.rms += d * d;
     }
@@ -145,7 +148,8 @@ TEST(CurvatureTensor, IcosphereRmsErrorFallsWithResolution) {
   // The twelve valence-5 vertices keep a 14% error at the smallest scale
   // whatever the level; the RMS error halves per level (their share of
   // the vertices quarters).
-  const Error levels[3] = {CurvatureError(Icosphere(3, 1), 0), CurvatureError(Icosphere(4, 1), 0),
+  const Error levels[3] = {CurvatureError(Icosphere(3, 1), 0),
+                           CurvatureError(Icosphere(4, 1), 0),
                            CurvatureError(Icosphere(5, 1), 0)};
   for (int l = 0; l < 3; ++l) EXPECT_NEAR(levels[l].max, 0.145, 0.005) << l;
   EXPECT_LT(levels[1].rms, 0.6 * levels[0].rms);
@@ -156,13 +160,16 @@ TEST(CurvatureTensor, IcosphereRmsErrorFallsWithResolution) {
 
 TEST(CurvatureTensor, CylinderMatchesItsClosedFormAtEveryResolutionAndScale) {
   for (int around : {30, 60, 120}) {
-    const ShapeWithCurvature cylinder = OpenCylinder(1, 4, around, around * 2 / 3);
+    const ShapeWithCurvature cylinder =
+        OpenCylinder(1, 4, around, around * 2 / 3);
     const double expected = (kPi / around) / std::sin(kPi / around);
     for (double scale : {0.0, 2.0, 4.0}) {
       const Analysis a = Analyze(cylinder.mesh, scale);
       for (int v = 0; v < cylinder.mesh.num_vertices(); ++v) {
-        if (std::abs(cylinder.mesh.vertex(v).z()) > 1) continue;  // away from the ends
-        EXPECT_NEAR(a.field.k1[v], expected, 1e-9) << around << " " << scale << " " << v;
+        if (std::abs(cylinder.mesh.vertex(v).z()) > 1)
+          continue;  // away from the ends
+        EXPECT_NEAR(a.field.k1[v], expected, 1e-9)
+            << around << " " << scale << " " << v;
         EXPECT_NEAR(a.field.k2[v], 0, 1e-12);
       }
     }
@@ -190,9 +197,11 @@ TEST(DecomposeCurvatureTensor, TheSwapAndTheNormalChoice) {
   // by the swap κ1's direction is the eigenvector of κ2's eigenvalue.
   const Eigen::Matrix3d tensor = Eigen::Vector3d(0, 1, 2).asDiagonal();
   const Eigen::Vector3d tilted(3, 0.1, 0);
-  for (PrincipalRule rule : {PrincipalRule::kNormalEigenvector, PrincipalRule::kSmallestEigenvalue}) {
+  for (PrincipalRule rule : {PrincipalRule::kNormalEigenvector,
+                             PrincipalRule::kSmallestEigenvalue}) {
     for (const Eigen::Vector3d& hint : {Eigen::Vector3d(0, 0, 0), tilted}) {
-      const PrincipalCurvatures p = DecomposeCurvatureTensor(tensor, hint, rule);
+      const PrincipalCurvatures p =
+          DecomposeCurvatureTensor(tensor, hint, rule);
       // With a hint, directions lie in the plane orthogonal to it, here
       // tilted by atan(0.1 / 3) from the eigenvectors: cos = 0.99944.
       const double tolerance = hint.isZero() ? 1e-12 : 1e-3;
@@ -218,8 +227,10 @@ TEST(DecomposeCurvatureTensor, TheSwapAndTheNormalChoice) {
   // tells the normal (y) from the zero-curvature tangent (x). Every rule
   // that is given it agrees.
   const Eigen::Matrix3d cylinder = Eigen::Vector3d(0, 0, 1).asDiagonal();
-  for (PrincipalRule rule : {PrincipalRule::kTangentPlane, PrincipalRule::kNormalEigenvector}) {
-    const PrincipalCurvatures c = DecomposeCurvatureTensor(cylinder, Eigen::Vector3d(0, 2, 0), rule);
+  for (PrincipalRule rule :
+       {PrincipalRule::kTangentPlane, PrincipalRule::kNormalEigenvector}) {
+    const PrincipalCurvatures c =
+        DecomposeCurvatureTensor(cylinder, Eigen::Vector3d(0, 2, 0), rule);
     EXPECT_EQ(c.k1, 1);
     EXPECT_EQ(c.k2, 0);
     EXPECT_NEAR(std::abs(c.d1.x()), 1, 1e-12);  // around the axis z
@@ -228,20 +239,29 @@ TEST(DecomposeCurvatureTensor, TheSwapAndTheNormalChoice) {
   }
 }
 
-TEST(DecomposeCurvatureTensor, TheTangentPlaneRuleIsContinuousWhereTheOthersJump) {
+TEST(DecomposeCurvatureTensor,
+     TheTangentPlaneRuleIsContinuousWhereTheOthersJump) {
   // Two eigenvectors of K turn past each other in their angle to the
   // normal: the normal-eigenvector rule switches which eigenvalue it drops
   // and κ jumps; the tangent-plane rule moves by the small turn only.
   const Eigen::Matrix3d tensor = Eigen::Vector3d(1, 3, 5).asDiagonal();
-  auto normal_at = [](double angle) { return Eigen::Vector3d(std::cos(angle), std::sin(angle), 0); };
-  const double a = 0.25 * kPi - 1e-6, b = 0.25 * kPi + 1e-6;  // x and y equally near at 45°
-  const PrincipalCurvatures jump_before = DecomposeCurvatureTensor(tensor, normal_at(a), PrincipalRule::kNormalEigenvector);
-  const PrincipalCurvatures jump_after = DecomposeCurvatureTensor(tensor, normal_at(b), PrincipalRule::kNormalEigenvector);
+  auto normal_at = [](double angle) {
+    return Eigen::Vector3d(std::cos(angle), std::sin(angle), 0);
+  };
+  const double a = 0.25 * kPi - 1e-6,
+               b = 0.25 * kPi + 1e-6;  // x and y equally near at 45°
+  const PrincipalCurvatures jump_before = DecomposeCurvatureTensor(
+      tensor, normal_at(a), PrincipalRule::kNormalEigenvector);
+  const PrincipalCurvatures jump_after = DecomposeCurvatureTensor(
+      tensor, normal_at(b), PrincipalRule::kNormalEigenvector);
   EXPECT_EQ(jump_before.k2, 3);  // dropped x
   EXPECT_EQ(jump_after.k2, 1);   // dropped y
-  const PrincipalCurvatures before = DecomposeCurvatureTensor(tensor, normal_at(a));
-  const PrincipalCurvatures after = DecomposeCurvatureTensor(tensor, normal_at(b));
-  EXPECT_NEAR(before.k2, 2, 1e-5);  // the tangent (−sin, cos, 0) at 45°: ½ (1 + 3)
+  const PrincipalCurvatures before =
+      DecomposeCurvatureTensor(tensor, normal_at(a));
+  const PrincipalCurvatures after =
+      DecomposeCurvatureTensor(tensor, normal_at(b));
+  EXPECT_NEAR(before.k2, 2,
+              1e-5);  // the tangent (−sin, cos, 0) at 45°: ½ (1 + 3)
   EXPECT_NEAR(after.k2 - before.k2, 0, 1e-5);
   EXPECT_EQ(before.k1, 5);
 }
@@ -252,7 +272,8 @@ TEST(RegionFaceNormal, PointsAlongTheSurfaceNormal) {
   const RegionSet regions = BuildRegions(sphere, topology, 0);
   for (int v = 0; v < sphere.num_vertices(); v += 11) {
     const auto positions = PositionsOf(regions, v, sphere.positions);
-    const Eigen::Vector3d n = RegionFaceNormal(topology, regions, v, positions.data());
+    const Eigen::Vector3d n =
+        RegionFaceNormal(topology, regions, v, positions.data());
     EXPECT_GT(n.normalized().dot(sphere.vertex(v)), 0.999);
   }
 }
@@ -268,10 +289,11 @@ TEST(CurvatureTensor, DegenerateGeometryIsReportedNotNaN) {
   CurvatureTensor tensor;
   std::vector<Eigen::Matrix3d> derivative;
   const auto positions = PositionsOf(regions, face[0], mesh.positions);
-  EXPECT_EQ(EvaluateCurvatureTensor(topology, regions, face[0], positions.data(), &tensor),
+  EXPECT_EQ(EvaluateCurvatureTensor(topology, regions, face[0],
+                                    positions.data(), &tensor),
             TensorStatus::kDegenerateFace);
-  EXPECT_EQ(EvaluateCurvatureTensor(topology, regions, face[0], positions.data(), &tensor,
-                                    &derivative),
+  EXPECT_EQ(EvaluateCurvatureTensor(topology, regions, face[0],
+                                    positions.data(), &tensor, &derivative),
             TensorStatus::kDegenerateFace);
   try {
     ComputeCurvatureField(mesh, topology, regions);
@@ -283,8 +305,8 @@ TEST(CurvatureTensor, DegenerateGeometryIsReportedNotNaN) {
   Mesh extra = Icosphere(2, 1).mesh;
   extra.positions.insert(extra.positions.end(), {5, 5, 5});
   const MeshTopology extra_topology = BuildTopology(extra);
-  const CurvatureField field =
-      ComputeCurvatureField(extra, extra_topology, BuildRegions(extra, extra_topology, 0));
+  const CurvatureField field = ComputeCurvatureField(
+      extra, extra_topology, BuildRegions(extra, extra_topology, 0));
   EXPECT_EQ(field.k1.back(), 0);
   EXPECT_EQ(field.area.back(), 0);
 }
@@ -302,18 +324,21 @@ double Perturbed(Mesh& mesh, double amount, unsigned seed) {
 }
 
 // The contracted derivative equals uᵀ (∂K) u for random unit directions u.
-void ExpectDirectionalDerivativeMatches(const MeshTopology& topology, const RegionSet& regions,
-                                        int v, const double* const* positions,
-                                        const CurvatureTensor& tensor,
-                                        const std::vector<Eigen::Matrix3d>& derivative) {
+void ExpectDirectionalDerivativeMatches(
+    const MeshTopology& topology, const RegionSet& regions, int v,
+    const double* const* positions, const CurvatureTensor& tensor,
+    const std::vector<Eigen::Matrix3d>& derivative) {
   std::mt19937 random(v);
   std::normal_distribution<double> normal(0, 1);
   Eigen::Vector3d directions[3];
-  for (auto& u : directions) u = Eigen::Vector3d(normal(random), normal(random), normal(random)).normalized();
+  for (auto& u : directions)
+    u = Eigen::Vector3d(normal(random), normal(random), normal(random))
+            .normalized();
   CurvatureTensor same;
   TensorDerivativeParts parts;
-  ASSERT_EQ(EvaluateCurvatureTensor(topology, regions, v, positions, &same, &parts),
-            TensorStatus::kOk);
+  ASSERT_EQ(
+      EvaluateCurvatureTensor(topology, regions, v, positions, &same, &parts),
+      TensorStatus::kOk);
   EXPECT_TRUE(same.matrix == tensor.matrix);
   std::vector<Eigen::Vector3d> gradient;
   DirectionalTensorDerivative(parts, same, directions, 3, &gradient);
@@ -322,7 +347,8 @@ void ExpectDirectionalDerivativeMatches(const MeshTopology& topology, const Regi
   for (int k = 0; k < regions.num_dependencies(v); ++k)
     for (int i = 0; i < 3; ++i)
       for (int c = 0; c < 3; ++c) {
-        const double full = directions[i].dot(derivative[3 * k + c] * directions[i]);
+        const double full =
+            directions[i].dot(derivative[3 * k + c] * directions[i]);
         largest = std::max(largest, std::abs(full));
         error = std::max(error, std::abs(full - gradient[3 * k + i][c]));
       }
@@ -346,15 +372,18 @@ void ExpectDerivativeMatches(const Mesh& mesh, double radius, int samples,
     const auto pointers = PositionsOf(regions, v, positions);
     CurvatureTensor tensor;
     std::vector<Eigen::Matrix3d> analytic;
-    ASSERT_EQ(EvaluateCurvatureTensor(topology, regions, v, pointers.data(), &tensor, &analytic),
+    ASSERT_EQ(EvaluateCurvatureTensor(topology, regions, v, pointers.data(),
+                                      &tensor, &analytic),
               TensorStatus::kOk);
     CurvatureTensor plain;
-    ASSERT_EQ(EvaluateCurvatureTensor(topology, regions, v, pointers.data(), &plain),
-              TensorStatus::kOk);
+    ASSERT_EQ(
+        EvaluateCurvatureTensor(topology, regions, v, pointers.data(), &plain),
+        TensorStatus::kOk);
     // The same K to the bit, with or without the derivative.
     EXPECT_TRUE(plain.matrix == tensor.matrix);
     EXPECT_EQ(plain.area, tensor.area);
-    ExpectDirectionalDerivativeMatches(topology, regions, v, pointers.data(), tensor, analytic);
+    ExpectDirectionalDerivativeMatches(topology, regions, v, pointers.data(),
+                                       tensor, analytic);
     double largest = 0, error = 0;
     for (int k = 0; k < regions.num_dependencies(v); ++k) {
       for (int c = 0; c < 3; ++c) {
@@ -368,7 +397,8 @@ void ExpectDerivativeMatches(const Mesh& mesh, double radius, int samples,
         x = saved;
         const Eigen::Matrix3d numeric = (plus.matrix - minus.matrix) / (2 * h);
         largest = std::max(largest, numeric.cwiseAbs().maxCoeff());
-        error = std::max(error, (numeric - analytic[3 * k + c]).cwiseAbs().maxCoeff());
+        error = std::max(error,
+                         (numeric - analytic[3 * k + c]).cwiseAbs().maxCoeff());
       }
     }
     ASSERT_GT(largest, 0);
@@ -377,7 +407,8 @@ void ExpectDerivativeMatches(const Mesh& mesh, double radius, int samples,
   EXPECT_LE(worst, 1e-6);
   std::ostringstream text;
   text << std::scientific << worst;
-  ::testing::Test::RecordProperty(std::string(name) + "_worst_relative_error", text.str());
+  ::testing::Test::RecordProperty(std::string(name) + "_worst_relative_error",
+                                  text.str());
 }
 
 TEST(CurvatureTensorDerivative, ProceduralShapes) {
@@ -401,7 +432,8 @@ TEST(CurvatureTensorDerivative, RealMeshes) {
   for (const char* name : {"cow.off", "fandisk.off"}) {
     Mesh mesh = ReadMesh(testing::CgalMesh(name));
     const double rho = Perturbed(mesh, 0.02, 7);
-    for (double scale : {0.0, 2.0, 4.0}) ExpectDerivativeMatches(mesh, scale * rho, 30, name);
+    for (double scale : {0.0, 2.0, 4.0})
+      ExpectDerivativeMatches(mesh, scale * rho, 30, name);
   }
 }
 

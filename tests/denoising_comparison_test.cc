@@ -17,7 +17,8 @@ namespace {
 // The unit sphere's outward normals are its positions.
 std::vector<Eigen::Vector3d> SphereNormals(const Mesh& sphere) {
   std::vector<Eigen::Vector3d> normals;
-  for (int v = 0; v < sphere.num_vertices(); ++v) normals.push_back(sphere.vertex(v).normalized());
+  for (int v = 0; v < sphere.num_vertices(); ++v)
+    normals.push_back(sphere.vertex(v).normalized());
   return normals;
 }
 
@@ -36,14 +37,17 @@ TEST(AddNormalNoise, IsGaussianAlongTheNormalsAndRepeatable) {
     const double along = move.dot(sphere.vertex(v).normalized());
     sum += along;
     squares += along * along;
-    sideways = std::max(sideways, (move - along * sphere.vertex(v).normalized()).norm());
+    sideways = std::max(sideways,
+                        (move - along * sphere.vertex(v).normalized()).norm());
   }
   const int n = sphere.num_vertices();
   EXPECT_NEAR(sum / n, 0, 4 * 0.01 / std::sqrt(n));
   EXPECT_NEAR(std::sqrt(squares / n), 0.01, 0.0005);
   EXPECT_LT(sideways, 1e-15);
-  EXPECT_EQ(AddNormalNoise(sphere, SphereNormals(sphere), 0.01, 7).positions, noisy.positions);
-  EXPECT_NE(AddNormalNoise(sphere, SphereNormals(sphere), 0.01, 8).positions, noisy.positions);
+  EXPECT_EQ(AddNormalNoise(sphere, SphereNormals(sphere), 0.01, 7).positions,
+            noisy.positions);
+  EXPECT_NE(AddNormalNoise(sphere, SphereNormals(sphere), 0.01, 8).positions,
+            noisy.positions);
   EXPECT_THROW(AddNormalNoise(sphere, {}, 0.01, 7), InvalidInputError);
 }
 
@@ -65,7 +69,9 @@ TEST(CompareToReference, MeasuresDistanceAndNormalTurn) {
   // A flat square turned by 10° about x: every face normal turns by 10°.
   const Mesh flat = HeightField(GaussianBump(0, 1), 1, 8).mesh;
   Mesh turned = flat;
-  const Eigen::Matrix3d turn = Eigen::AngleAxisd(10 * M_PI / 180, Eigen::Vector3d::UnitX()).toRotationMatrix();
+  const Eigen::Matrix3d turn =
+      Eigen::AngleAxisd(10 * M_PI / 180, Eigen::Vector3d::UnitX())
+          .toRotationMatrix();
   for (int v = 0; v < turned.num_vertices(); ++v) {
     const Eigen::Vector3d p = turn * flat.vertex(v);
     for (int k = 0; k < 3; ++k) turned.positions[3 * v + k] = p[k];
@@ -74,7 +80,8 @@ TEST(CompareToReference, MeasuresDistanceAndNormalTurn) {
   EXPECT_NEAR(rotation.mean_normal_degrees, 10, 1e-9);
   EXPECT_NEAR(rotation.p95_normal_degrees, 10, 1e-9);
 
-  EXPECT_THROW(CompareToReference(Icosphere(2, 1).mesh, sphere), InvalidInputError);
+  EXPECT_THROW(CompareToReference(Icosphere(2, 1).mesh, sphere),
+               InvalidInputError);
 }
 
 TEST(Smoothers, RemoveNoiseAndOnlyLaplaceShrinks) {
@@ -82,11 +89,15 @@ TEST(Smoothers, RemoveNoiseAndOnlyLaplaceShrinks) {
   const Mesh noisy = AddNormalNoise(sphere, SphereNormals(sphere), 0.02, 1);
   const Mesh laplace = OpenMeshLaplaceSmoothing(noisy, 10);
   const Mesh taubin = TaubinSmoothing(noisy, BuildTopology(noisy), 10);
-  const double noise_error = CompareToReference(noisy, sphere).mean_normal_degrees;
-  EXPECT_LT(CompareToReference(laplace, sphere).mean_normal_degrees, noise_error / 2);
-  EXPECT_LT(CompareToReference(taubin, sphere).mean_normal_degrees, noise_error / 2);
+  const double noise_error =
+      CompareToReference(noisy, sphere).mean_normal_degrees;
+  EXPECT_LT(CompareToReference(laplace, sphere).mean_normal_degrees,
+            noise_error / 2);
+  EXPECT_LT(CompareToReference(taubin, sphere).mean_normal_degrees,
+            noise_error / 2);
   // Laplacian smoothing pulls a sphere inward; Taubin's μ step undoes it.
-  const double laplace_shrink = 1 - MeanRadius(laplace), taubin_shrink = std::abs(1 - MeanRadius(taubin));
+  const double laplace_shrink = 1 - MeanRadius(laplace),
+               taubin_shrink = std::abs(1 - MeanRadius(taubin));
   EXPECT_GT(laplace_shrink, 0.005);
   EXPECT_LT(taubin_shrink, laplace_shrink / 5);
 }
@@ -97,8 +108,10 @@ TEST(Smoothers, TaubinKeepsTheBoundary) {
   const Mesh smooth = TaubinSmoothing(cap, topology, 5);
   int moved_inside = 0;
   for (int v = 0; v < cap.num_vertices(); ++v) {
-    if (topology.boundary_vertex[v]) EXPECT_EQ(smooth.vertex(v), cap.vertex(v));
-    else moved_inside += smooth.vertex(v) != cap.vertex(v);
+    if (topology.boundary_vertex[v])
+      EXPECT_EQ(smooth.vertex(v), cap.vertex(v));
+    else
+      moved_inside += smooth.vertex(v) != cap.vertex(v);
   }
   EXPECT_GT(moved_inside, 0);
 }

@@ -14,7 +14,10 @@ constexpr double kPi = 3.14159265358979323846;
 // other face folded down by `fold` radians about the edge (convex for
 // fold > 0).
 Hinge FoldedHinge(double fold) {
-  return {{0, 0, 0}, {1, 0, 0}, {0.3, 1, 0}, {0.6, -std::cos(fold), -std::sin(fold)}};
+  return {{0, 0, 0},
+          {1, 0, 0},
+          {0.3, 1, 0},
+          {0.6, -std::cos(fold), -std::sin(fold)}};
 }
 
 TEST(DihedralAngle, SignAndMagnitudeWithoutAngleLimits) {
@@ -37,8 +40,8 @@ TEST(DihedralAngle, DegenerateFacesAreReported) {
 
 // Central differences of `f` with respect to each coordinate of `points`.
 template <typename F>
-std::vector<Eigen::Vector3d> NumericGradient(F f, std::vector<Eigen::Vector3d> points,
-                                             double h) {
+std::vector<Eigen::Vector3d> NumericGradient(
+    F f, std::vector<Eigen::Vector3d> points, double h) {
   std::vector<Eigen::Vector3d> gradient(points.size());
   for (std::size_t i = 0; i < points.size(); ++i) {
     for (int c = 0; c < 3; ++c) {
@@ -62,7 +65,8 @@ TEST(DihedralAngleGradient, MatchesCentralDifferences) {
     const double fold = 3 * uniform(random);
     Hinge hinge = FoldedHinge(fold);
     for (Eigen::Vector3d* p : {&hinge.p, &hinge.q, &hinge.r, &hinge.s})
-      *p += 0.2 * Eigen::Vector3d(uniform(random), uniform(random), uniform(random));
+      *p += 0.2 *
+            Eigen::Vector3d(uniform(random), uniform(random), uniform(random));
     double beta;
     Eigen::Vector3d analytic[4];
     ASSERT_TRUE(DihedralAngleGradient(hinge, &beta, analytic));
@@ -76,7 +80,8 @@ TEST(DihedralAngleGradient, MatchesCentralDifferences) {
     double scale = 0;
     for (const auto& g : numeric) scale = std::max(scale, g.norm());
     for (int j = 0; j < 4; ++j)
-      EXPECT_LE((analytic[j] - numeric[j]).norm(), 1e-7 * scale) << trial << " vertex " << j;
+      EXPECT_LE((analytic[j] - numeric[j]).norm(), 1e-7 * scale)
+          << trial << " vertex " << j;
   }
 }
 
@@ -85,15 +90,19 @@ TEST(TriangleAreaGradient, MatchesCentralDifferences) {
   std::uniform_real_distribution<double> uniform(-1, 1);
   for (int trial = 0; trial < 100; ++trial) {
     std::vector<Eigen::Vector3d> t(3);
-    for (auto& p : t) p = Eigen::Vector3d(uniform(random), uniform(random), uniform(random));
+    for (auto& p : t)
+      p = Eigen::Vector3d(uniform(random), uniform(random), uniform(random));
     double area;
     Eigen::Vector3d analytic[3];
     ASSERT_TRUE(TriangleAreaGradient(t[0], t[1], t[2], &area, analytic));
     EXPECT_DOUBLE_EQ(area, TriangleArea(t[0], t[1], t[2]));
     const auto numeric = NumericGradient(
-        [](const std::vector<Eigen::Vector3d>& x) { return TriangleArea(x[0], x[1], x[2]); }, t,
-        1e-6);
-    for (int j = 0; j < 3; ++j) EXPECT_LE((analytic[j] - numeric[j]).norm(), 1e-8);
+        [](const std::vector<Eigen::Vector3d>& x) {
+          return TriangleArea(x[0], x[1], x[2]);
+        },
+        t, 1e-6);
+    for (int j = 0; j < 3; ++j)
+      EXPECT_LE((analytic[j] - numeric[j]).norm(), 1e-8);
   }
 }
 

@@ -6,9 +6,9 @@
 
 #include <algorithm>
 
-#include "cdsp/curvature/curvature_field.h"
 #include "cdsp/core/errors.h"
 #include "cdsp/core/procedural_shapes.h"
+#include "cdsp/curvature/curvature_field.h"
 #include "cdsp/render/bitmap_font.h"
 
 namespace cdsp {
@@ -22,15 +22,19 @@ RgbImage White(int width, int height) {
   return image;
 }
 
-bool Inked(const RgbImage& image, int x, int y) { return image.pixel(x, y)[0] != 255; }
+bool Inked(const RgbImage& image, int x, int y) {
+  return image.pixel(x, y)[0] != 255;
+}
 
 // The inked pixels' bounding box: {left, top, right, bottom}, exclusive.
-std::array<int, 4> InkBox(const RgbImage& image, int x0, int y0, int x1, int y1) {
+std::array<int, 4> InkBox(const RgbImage& image, int x0, int y0, int x1,
+                          int y1) {
   std::array<int, 4> box = {x1, y1, x0, y0};
   for (int y = y0; y < y1; ++y)
     for (int x = x0; x < x1; ++x)
-      if (Inked(image, x, y)) box = {std::min(box[0], x), std::min(box[1], y), std::max(box[2], x + 1),
-                                     std::max(box[3], y + 1)};
+      if (Inked(image, x, y))
+        box = {std::min(box[0], x), std::min(box[1], y),
+               std::max(box[2], x + 1), std::max(box[3], y + 1)};
   return box;
 }
 
@@ -43,7 +47,8 @@ TEST(BitmapFont, MeasuresAndDrawsInsideItsCells) {
   DrawText(image, 5, 3, "H", style);
   // 'H': both 7-row stems, 5 columns wide, from the cell's top-left corner.
   EXPECT_EQ(InkBox(image, 0, 0, 60, 30), (std::array<int, 4>{5, 3, 15, 17}));
-  EXPECT_TRUE(Inked(image, 5, 10) && Inked(image, 14, 10) && !Inked(image, 9, 4));
+  EXPECT_TRUE(Inked(image, 5, 10) && Inked(image, 14, 10) &&
+              !Inked(image, 9, 4));
   EXPECT_EQ(image.pixel(5, 3)[0], style.color[0]);
 }
 
@@ -58,14 +63,16 @@ TEST(BitmapFont, DescendersUnknownCharactersAndClipping) {
   EXPECT_EQ(unknown.pixels, question.pixels);
   RgbImage clipped = White(4, 4);
   DrawText(clipped, -3, -3, "WWW", style);  // no write outside the image
-  EXPECT_TRUE(Inked(clipped, 0, 0) || Inked(clipped, 1, 0) || Inked(clipped, 0, 1));
+  EXPECT_TRUE(Inked(clipped, 0, 0) || Inked(clipped, 1, 0) ||
+              Inked(clipped, 0, 1));
 }
 
 TEST(EditFigure, StripHoldsEveryPanelLabeledWithTheColorScale) {
   const Mesh before = Icosphere(2, 1).mesh;
   Mesh after = before;
   for (double& x : after.positions) x *= 0.8;
-  const std::vector<double> h(before.num_vertices(), 1.0), lower(before.num_vertices(), 0.5);
+  const std::vector<double> h(before.num_vertices(), 1.0),
+      lower(before.num_vertices(), 0.5);
   std::vector<FigurePanel> panels = EditPanels(before, after, h, lower, lower);
   ASSERT_EQ(panels.size(), 5u);
   EXPECT_EQ(panels[0].name, "before");
@@ -91,7 +98,7 @@ TEST(EditFigure, StripHoldsEveryPanelLabeledWithTheColorScale) {
   // Labels above the panels; the color bar under the three colored panels
   // only, blue at its left end and red at its right.
   const int bar_y = strip.height - 8 - 2 * 20 - 2 - 7;
-  EXPECT_FALSE(Inked(strip, 8 + 24, bar_y));           // under "before"
+  EXPECT_FALSE(Inked(strip, 8 + 24, bar_y));  // under "before"
   const std::uint8_t* left = strip.pixel(2 * (48 + 8) + 8, bar_y);
   const std::uint8_t* right = strip.pixel(5 * (48 + 8) - 1, bar_y);
   EXPECT_GT(left[2], left[0]);
@@ -106,10 +113,13 @@ TEST(EditFigure, RefusesBadPanelsAndSizes) {
   const Mesh sphere = Icosphere(1, 1).mesh;
   FigureOptions options;
   options.view.width = options.view.height = 32;
-  EXPECT_THROW(RenderFigure({{"x", "x", nullptr, {}}}, options), InvalidInputError);
-  EXPECT_THROW(RenderFigure({{"x", "x", &sphere, {1, 2}}}, options), InvalidInputError);
+  EXPECT_THROW(RenderFigure({{"x", "x", nullptr, {}}}, options),
+               InvalidInputError);
+  EXPECT_THROW(RenderFigure({{"x", "x", &sphere, {1, 2}}}, options),
+               InvalidInputError);
   options.panel_size = 8;
-  EXPECT_THROW(RenderFigure({{"x", "x", &sphere, {}}}, options), InvalidInputError);
+  EXPECT_THROW(RenderFigure({{"x", "x", &sphere, {}}}, options),
+               InvalidInputError);
 }
 
 TEST(FieldRange, NinetyFifthPercentileOfMagnitudesOrOne) {

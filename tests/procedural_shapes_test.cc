@@ -73,7 +73,9 @@ TEST(Hemisphere, CountsBoundaryOrientationAndShape) {
       EXPECT_EQ(shape.k2[v], 0.5);
     }
     for (const auto& f : shape.mesh.faces) {  // outward: along the centroid
-      const Eigen::Vector3d a = shape.mesh.vertex(f[0]), b = shape.mesh.vertex(f[1]), c = shape.mesh.vertex(f[2]);
+      const Eigen::Vector3d a = shape.mesh.vertex(f[0]),
+                            b = shape.mesh.vertex(f[1]),
+                            c = shape.mesh.vertex(f[2]);
       EXPECT_GT((b - a).cross(c - a).dot(a + b + c), 0);
     }
   }
@@ -139,15 +141,19 @@ TEST(HeightFunction, MountainRangeDerivativesAndPeak) {
   // value and gradient, and the main peak as the highest grid point.
   const HeightFunction f = MountainRange();
   const double h = 1e-5;
-  for (const Eigen::Vector2d& p : {Eigen::Vector2d(0.1, -0.05), Eigen::Vector2d(-0.3, 0.2), Eigen::Vector2d(0.6, 0.5),
-                                   Eigen::Vector2d(-0.9, -0.7)}) {
+  for (const Eigen::Vector2d& p :
+       {Eigen::Vector2d(0.1, -0.05), Eigen::Vector2d(-0.3, 0.2),
+        Eigen::Vector2d(0.6, 0.5), Eigen::Vector2d(-0.9, -0.7)}) {
     const Eigen::Vector2d dx(h, 0), dy(0, h);
-    const Eigen::Vector2d gradient((f.value(p.x() + h, p.y()) - f.value(p.x() - h, p.y())) / (2 * h),
-                                   (f.value(p.x(), p.y() + h) - f.value(p.x(), p.y() - h)) / (2 * h));
+    const Eigen::Vector2d gradient(
+        (f.value(p.x() + h, p.y()) - f.value(p.x() - h, p.y())) / (2 * h),
+        (f.value(p.x(), p.y() + h) - f.value(p.x(), p.y() - h)) / (2 * h));
     EXPECT_LT((f.gradient(p.x(), p.y()) - gradient).norm(), 1e-8);
     Eigen::Matrix2d hessian;
-    hessian.col(0) = (f.gradient(p.x() + h, p.y()) - f.gradient(p.x() - h, p.y())) / (2 * h);
-    hessian.col(1) = (f.gradient(p.x(), p.y() + h) - f.gradient(p.x(), p.y() - h)) / (2 * h);
+    hessian.col(0) =
+        (f.gradient(p.x() + h, p.y()) - f.gradient(p.x() - h, p.y())) / (2 * h);
+    hessian.col(1) =
+        (f.gradient(p.x(), p.y() + h) - f.gradient(p.x(), p.y() - h)) / (2 * h);
     EXPECT_LT((f.hessian(p.x(), p.y()) - hessian).norm(), 1e-6);
   }
   const Mesh terrain = HeightField(f, 1, 40).mesh;

@@ -6,10 +6,10 @@
 #include <string>
 
 #include "cdsp/core/errors.h"
-#include "examples/program_support.h"
-#include "cdsp/render/image.h"
 #include "cdsp/io/io_errors.h"
 #include "cdsp/io/mesh_io.h"
+#include "cdsp/render/image.h"
+#include "examples/program_support.h"
 #include "tests/test_support.h"
 
 namespace cdsp {
@@ -31,17 +31,26 @@ TEST(Programs, EachKindOfErrorHasItsExitCode) {
   // outside the solve.
   using program::RunProgram;
   EXPECT_EQ(RunProgram("test", [] { return 0; }), program::kExitOk);
-  EXPECT_EQ(RunProgram("test", []() -> int { throw InvalidInputError("bad"); }), program::kExitInvalidInput);
-  EXPECT_EQ(RunProgram("test", []() -> int { throw IoError("x.off", "missing"); }), program::kExitFileSystem);
-  EXPECT_EQ(RunProgram("test", []() -> int { throw InsufficientMemoryError("big"); }), program::kExitInternal);
-  EXPECT_EQ(RunProgram("test", []() -> int { throw SolverError("folded"); }), program::kExitSolverFailed);
-  EXPECT_EQ(RunProgram("test", []() -> int { throw Error("PNG encoder failed"); }), program::kExitInternal);
+  EXPECT_EQ(RunProgram("test", []() -> int { throw InvalidInputError("bad"); }),
+            program::kExitInvalidInput);
+  EXPECT_EQ(
+      RunProgram("test", []() -> int { throw IoError("x.off", "missing"); }),
+      program::kExitFileSystem);
+  EXPECT_EQ(
+      RunProgram("test", []() -> int { throw InsufficientMemoryError("big"); }),
+      program::kExitInternal);
+  EXPECT_EQ(RunProgram("test", []() -> int { throw SolverError("folded"); }),
+            program::kExitSolverFailed);
+  EXPECT_EQ(
+      RunProgram("test", []() -> int { throw Error("PNG encoder failed"); }),
+      program::kExitInternal);
 }
 
 TEST(CdspCheck, VersionNamesOpenBlas) {
   const ProgramRun run = RunProgram(CDSP_CHECK, "--version");
   EXPECT_EQ(run.exit_code, 0);
-  EXPECT_EQ(run.out.rfind("cdsp_check version " CDSP_VERSION "\n", 0), 0u) << run.out;
+  EXPECT_EQ(run.out.rfind("cdsp_check version " CDSP_VERSION "\n", 0), 0u)
+      << run.out;
   EXPECT_TRUE(Contains(run.out, "BLAS (dgemm_): ")) << run.out;
   EXPECT_TRUE(Contains(run.out, "openblas")) << run.out;
 }
@@ -66,8 +75,8 @@ TEST(CdspCheck, NonManifoldMeshFails) {
       CDSP_CHECK,
       "--input=" + Quote(testing::FixtureMesh("nonmanifold_book.off")));
   EXPECT_EQ(run.exit_code, 2);
-  EXPECT_TRUE(
-      Contains(run.out, "error: 3 non-manifold edges (first: edge 0-1 in faces 1 7 13)"))
+  EXPECT_TRUE(Contains(
+      run.out, "error: 3 non-manifold edges (first: edge 0-1 in faces 1 7 13)"))
       << run.out;
   EXPECT_TRUE(Contains(run.out, "invalid: 1 kind of error")) << run.out;
 }
@@ -127,27 +136,33 @@ namespace {
 TEST(CdspCurvature, WritesTableMeshPictureAndHistogram) {
   testing::ScratchFolder folder;
   const std::string input = testing::CgalMesh("elephant.off");
-  const ProgramRun run = RunProgram(
-      CDSP_CURVATURE, "--input=" + Quote(input) + " --out=" + Quote(folder.path()) +
-                          " --scale=2 --width=120 --height=90 --plot=k1");
+  const ProgramRun run =
+      RunProgram(CDSP_CURVATURE,
+                 "--input=" + Quote(input) + " --out=" + Quote(folder.path()) +
+                     " --scale=2 --width=120 --height=90 --plot=k1");
   ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
   EXPECT_TRUE(Contains(run.out, "2775 vertices")) << run.out;
   EXPECT_TRUE(Contains(run.out, "  k1  min")) << run.out;
-  EXPECT_EQ(folder.Entries(), (std::vector<std::string>{"elephant_curvature.csv", "elephant_curvature.ply",
-                                                        "elephant_curvature.png", "elephant_histogram.svg"}));
+  EXPECT_EQ(folder.Entries(),
+            (std::vector<std::string>{
+                "elephant_curvature.csv", "elephant_curvature.ply",
+                "elephant_curvature.png", "elephant_histogram.svg"}));
   const std::string csv = FileBytes(folder.File("elephant_curvature.csv"));
   EXPECT_EQ(csv.rfind("vertex,k1,k2,", 0), 0u);
   EXPECT_EQ(std::count(csv.begin(), csv.end(), '\n'), 2775 + 1);
   VertexAttributes attributes;
-  const Mesh plot = ReadMesh(folder.File("elephant_curvature.ply"), {}, &attributes);
+  const Mesh plot =
+      ReadMesh(folder.File("elephant_curvature.ply"), {}, &attributes);
   EXPECT_EQ(plot.num_vertices(), 2775);
   EXPECT_EQ(attributes.colors.size(), 2775u);
   ASSERT_EQ(attributes.scalars.size(), 4u);
   EXPECT_EQ(attributes.scalars[0].name, "k1");
-  const RgbImage image = DecodePng(FileBytes(folder.File("elephant_curvature.png")));
+  const RgbImage image =
+      DecodePng(FileBytes(folder.File("elephant_curvature.png")));
   EXPECT_EQ(image.width, 120);
   EXPECT_EQ(image.height, 90);
-  EXPECT_EQ(FileBytes(folder.File("elephant_histogram.svg")).rfind("<svg", 0), 0u);
+  EXPECT_EQ(FileBytes(folder.File("elephant_histogram.svg")).rfind("<svg", 0),
+            0u);
 }
 
 TEST(CdspCurvature, BadInputWritesNothing) {
@@ -160,10 +175,14 @@ TEST(CdspCurvature, BadInputWritesNothing) {
     std::string fragment;
   };
   const Case cases[] = {
-      {"--input=" + Quote(testing::FixtureMesh("nonmanifold_book.off")) + out, 2, "3 non-manifold edges"},
-      {"--input=" + elephant + " --scale=2 --radius=1" + out, 1, "give --scale or --radius, not both"},
-      {"--input=" + elephant + " --plot=curl" + out, 2, "--plot must be k1, k2, mean or gaussian"},
-      {"--input=" + elephant + " --out=" + Quote(folder.File("missing")), 3, "cannot write"},
+      {"--input=" + Quote(testing::FixtureMesh("nonmanifold_book.off")) + out,
+       2, "3 non-manifold edges"},
+      {"--input=" + elephant + " --scale=2 --radius=1" + out, 1,
+       "give --scale or --radius, not both"},
+      {"--input=" + elephant + " --plot=curl" + out, 2,
+       "--plot must be k1, k2, mean or gaussian"},
+      {"--input=" + elephant + " --out=" + Quote(folder.File("missing")), 3,
+       "cannot write"},
       {"--input=" + elephant + " --width=0" + out, 2, "image size"},
   };
   for (const Case& c : cases) {
@@ -186,7 +205,8 @@ namespace {
 double JsonNumber(const std::string& json, const std::string& key) {
   const std::size_t at = json.find("\"" + key + "\":");
   EXPECT_NE(at, std::string::npos) << key;
-  return at == std::string::npos ? 0 : std::stod(json.substr(at + key.size() + 3));
+  return at == std::string::npos ? 0
+                                 : std::stod(json.substr(at + key.size() + 3));
 }
 
 TEST(CdspEdit, ClampsAnElephantEndToEnd) {
@@ -194,9 +214,12 @@ TEST(CdspEdit, ClampsAnElephantEndToEnd) {
   const std::string input = testing::CgalMesh("elephant.off");
   const std::string before = FileBytes(input);
   const ProgramRun run = RunProgram(
-      CDSP_EDIT, "--input=" + Quote(input) + " --output=" + Quote(folder.File("out.ply")) +
-                     " --report=" + Quote(folder.File("report.json")) + " --plots=" + Quote(folder.path()) +
-                     " --op=clamp --min=-38 --max=100 --fix_below=y:-0.45 --outer_iterations=2"
+      CDSP_EDIT, "--input=" + Quote(input) +
+                     " --output=" + Quote(folder.File("out.ply")) +
+                     " --report=" + Quote(folder.File("report.json")) +
+                     " --plots=" + Quote(folder.path()) +
+                     " --op=clamp --min=-38 --max=100 --fix_below=y:-0.45 "
+                     "--outer_iterations=2"
                      " --lm_iterations=10 --threads=1");
   ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
   EXPECT_TRUE(Contains(run.out, "sigma ")) << run.out;
@@ -211,24 +234,29 @@ TEST(CdspEdit, ClampsAnElephantEndToEnd) {
   EXPECT_LE(sigma, 1);
   EXPECT_EQ(JsonNumber(report, "vertices"), 2775);
   EXPECT_EQ(JsonNumber(report, "flipped_faces"), 0);
-  EXPECT_GE(JsonNumber(report, "lm_iterations"), JsonNumber(report, "outer_iterations"));
+  EXPECT_GE(JsonNumber(report, "lm_iterations"),
+            JsonNumber(report, "outer_iterations"));
   EXPECT_GT(JsonNumber(report, "fixed_vertices"), 0);
   // Fixed vertices (y < −0.45) did not move.
   for (int v = 0; v < original.num_vertices(); ++v)
     if (original.vertex(v).y() < -0.45) {
       EXPECT_EQ(result.vertex(v), original.vertex(v)) << v;
     }
-  for (const char* name : {"elephant_before.png", "elephant_after.png", "elephant_original.png",
-                           "elephant_target.png", "elephant_achieved.png", "elephant_original.ply",
-                           "elephant_target.ply", "elephant_achieved.ply"})
+  for (const char* name :
+       {"elephant_before.png", "elephant_after.png", "elephant_original.png",
+        "elephant_target.png", "elephant_achieved.png", "elephant_original.ply",
+        "elephant_target.ply", "elephant_achieved.ply"})
     EXPECT_TRUE(testing::FileExists(folder.File(name))) << name;
   // The strip: five labeled 320-pixel panels in a row, 8 pixels apart.
-  const RgbImage strip = DecodePng(FileBytes(folder.File("elephant_strip.png")));
+  const RgbImage strip =
+      DecodePng(FileBytes(folder.File("elephant_strip.png")));
   EXPECT_EQ(strip.width, 5 * 320 + 6 * 8);
   EXPECT_GT(strip.height, 320);
   // before and after share one view: the renders differ, but not in size.
-  const RgbImage before_render = DecodePng(FileBytes(folder.File("elephant_before.png")));
-  const RgbImage after_render = DecodePng(FileBytes(folder.File("elephant_after.png")));
+  const RgbImage before_render =
+      DecodePng(FileBytes(folder.File("elephant_before.png")));
+  const RgbImage after_render =
+      DecodePng(FileBytes(folder.File("elephant_after.png")));
   EXPECT_EQ(before_render.width, after_render.width);
   EXPECT_NE(before_render.pixels, after_render.pixels);
 }
@@ -238,9 +266,11 @@ TEST(CdspEdit, SoftMetricDoesNotFoldFaces) {
   // orientation guard; now no accepted step folds one.
   testing::ScratchFolder folder;
   const ProgramRun run = RunProgram(
-      CDSP_EDIT, "--input=" + Quote(testing::CgalMesh("elephant.off")) + " --output=" +
-                     Quote(folder.File("out.off")) + " --report=" + Quote(folder.File("r.json")) +
-                     " --op=clamp --min=-38 --max=100 --fix_below=y:-0.45 --metric_weight=100 --threads=1 --quiet");
+      CDSP_EDIT, "--input=" + Quote(testing::CgalMesh("elephant.off")) +
+                     " --output=" + Quote(folder.File("out.off")) +
+                     " --report=" + Quote(folder.File("r.json")) +
+                     " --op=clamp --min=-38 --max=100 --fix_below=y:-0.45 "
+                     "--metric_weight=100 --threads=1 --quiet");
   ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
   EXPECT_EQ(JsonNumber(FileBytes(folder.File("r.json")), "flipped_faces"), 0);
 }
@@ -254,18 +284,23 @@ TEST(CdspEdit, EveryEditReachesItsScoreOnTheElephant) {
     double bound;
   };
   const Case cases[] = {
-      {"--op=scale --which=k1 --factor=2", 0.90},    {"--op=set --which=k1 --value=40", 0.60},
-      {"--op=set --which=k2 --value=0", 0.84},        {"--op=negate --which=k2", 0.64},
-      {"--op=clamp --min=-38 --max=100", 0.93},       {"--op=enhance --lambda=0.5", 0.91},
-      {"--op=cross_scale --coarse_scale=4", 0.89},    {"--op=bilateral", 0.83},
+      {"--op=scale --which=k1 --factor=2", 0.90},
+      {"--op=set --which=k1 --value=40", 0.60},
+      {"--op=set --which=k2 --value=0", 0.84},
+      {"--op=negate --which=k2", 0.64},
+      {"--op=clamp --min=-38 --max=100", 0.93},
+      {"--op=enhance --lambda=0.5", 0.91},
+      {"--op=cross_scale --coarse_scale=4", 0.89},
+      {"--op=bilateral", 0.83},
       {"--op=laplacian", 0.86},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.flags);
     testing::ScratchFolder folder;
     const ProgramRun run = RunProgram(
-        CDSP_EDIT, "--input=" + Quote(testing::CgalMesh("elephant.off")) + " --output=" +
-                       Quote(folder.File("out.off")) + " --report=" + Quote(folder.File("r.json")) +
+        CDSP_EDIT, "--input=" + Quote(testing::CgalMesh("elephant.off")) +
+                       " --output=" + Quote(folder.File("out.off")) +
+                       " --report=" + Quote(folder.File("r.json")) +
                        " --fix_below=y:-0.45 --quiet " + c.flags);
     ASSERT_EQ(run.exit_code, 0) << run.err;
     EXPECT_GE(JsonNumber(FileBytes(folder.File("r.json")), "sigma"), c.bound);
@@ -274,16 +309,17 @@ TEST(CdspEdit, EveryEditReachesItsScoreOnTheElephant) {
 
 TEST(CdspEdit, SpecFileWithTwoScalesAndARegion) {
   testing::ScratchFolder folder;
-  const std::string spec = folder.Write(
-      "spec.json",
-      R"({"scales": [
+  const std::string spec = folder.Write("spec.json",
+                                        R"({"scales": [
             {"scale": 0},
             {"scale": 3, "region": {"center": [0, 0.3, 0], "radius": 0.2},
              "edits": [{"op": "scale", "which": "both", "factor": 0.5}]}]})");
   const ProgramRun run = RunProgram(
-      CDSP_EDIT, "--input=" + Quote(testing::CgalMesh("elephant.off")) + " --output=" +
-                     Quote(folder.File("out.off")) + " --report=" + Quote(folder.File("r.json")) +
-                     " --spec=" + Quote(spec) + " --fix_below=y:-0.45 --outer_iterations=2 --quiet");
+      CDSP_EDIT, "--input=" + Quote(testing::CgalMesh("elephant.off")) +
+                     " --output=" + Quote(folder.File("out.off")) +
+                     " --report=" + Quote(folder.File("r.json")) +
+                     " --spec=" + Quote(spec) +
+                     " --fix_below=y:-0.45 --outer_iterations=2 --quiet");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const std::string report = FileBytes(folder.File("r.json"));
   // The kept fine scale has no σ (its targets are the original); the
@@ -298,16 +334,19 @@ TEST(CdspEdit, SpecFileWithTwoScalesAndARegion) {
       {R"({"scales": [{"scale": 0, "edits": [{"op": "scale", "factr": 2}]}]})",
        "scales[0].edits[0]: unknown key 'factr'"},
       {R"({"scales": [)", "parse error"},
-      {R"({"scales": [{"scale": 0, "edits": [{"op": "twist"}]}]})", "the edit must be"},
-      {R"({"scales": [{"scale": 0, "region": {"vertices": [99999]}}]})", "vertex 99999 does not exist"},
+      {R"({"scales": [{"scale": 0, "edits": [{"op": "twist"}]}]})",
+       "the edit must be"},
+      {R"({"scales": [{"scale": 0, "region": {"vertices": [99999]}}]})",
+       "vertex 99999 does not exist"},
       {R"({"scales": []})", "no scales"},
   };
   for (const Case& c : bad) {
     SCOPED_TRACE(c.text);
     testing::ScratchFolder empty;
     const ProgramRun failed = RunProgram(
-        CDSP_EDIT, "--input=" + Quote(testing::CgalMesh("elephant.off")) + " --output=" +
-                       Quote(empty.File("out.off")) + " --spec=" + Quote(empty.Write("s.json", c.text)));
+        CDSP_EDIT, "--input=" + Quote(testing::CgalMesh("elephant.off")) +
+                       " --output=" + Quote(empty.File("out.off")) +
+                       " --spec=" + Quote(empty.Write("s.json", c.text)));
     EXPECT_EQ(failed.exit_code, 2) << failed.err;
     EXPECT_TRUE(Contains(failed.err, c.fragment)) << failed.err;
     EXPECT_TRUE(Contains(failed.err, "s.json")) << failed.err;
@@ -317,7 +356,8 @@ TEST(CdspEdit, SpecFileWithTwoScalesAndARegion) {
 
 TEST(CdspEdit, RefusesBadRequestsAndWritesNothing) {
   testing::ScratchFolder folder;
-  const std::string copy = folder.Write("in.off", FileBytes(testing::CgalMesh("elephant.off")));
+  const std::string copy =
+      folder.Write("in.off", FileBytes(testing::CgalMesh("elephant.off")));
   const std::string before = FileBytes(copy);
   const std::string in = " --input=" + Quote(copy);
   const std::string out = " --output=" + Quote(folder.File("out.off"));
@@ -327,17 +367,25 @@ TEST(CdspEdit, RefusesBadRequestsAndWritesNothing) {
     std::string fragment;
   };
   const Case cases[] = {
-      {in + " --output=" + Quote(copy) + " --op=clamp", 1, "never overwrites its input"},
+      {in + " --output=" + Quote(copy) + " --op=clamp", 1,
+       "never overwrites its input"},
       {in + out, 1, "--input, --output and --op (or --spec) are required"},
-      {in + out + " --op=clamp --spec=x.json", 1, "give --op or --spec, not both"},
+      {in + out + " --op=clamp --spec=x.json", 1,
+       "give --op or --spec, not both"},
       {in + out + " --op=twist", 2, "the edit must be"},
       {in + out + " --op=clamp --min=2 --max=1", 2, "clamp: the lower bound"},
-      {in + out + " --op=clamp --fix_below=w:1", 2, "--fix_below must be AXIS:VALUE"},
-      {in + out + " --op=scale --factor=0.5 --metric=rigid", 2, "--metric must be"},
+      {in + out + " --op=clamp --fix_below=w:1", 2,
+       "--fix_below must be AXIS:VALUE"},
+      {in + out + " --op=scale --factor=0.5 --metric=rigid", 2,
+       "--metric must be"},
       {in + out + " --op=negate --principal_rule=closest", 2,
-       "--principal_rule must be tangent_plane, normal_eigenvector or smallest_eigenvalue, not 'closest'"},
-      {in + " --output=" + Quote(folder.File("out.xyz")) + " --op=negate", 3, "unknown extension"},
-      {in + out + " --op=set --region_vertices=" + Quote(folder.File("missing.txt")), 3, "cannot open"},
+       "--principal_rule must be tangent_plane, normal_eigenvector or "
+       "smallest_eigenvalue, not 'closest'"},
+      {in + " --output=" + Quote(folder.File("out.xyz")) + " --op=negate", 3,
+       "unknown extension"},
+      {in + out +
+           " --op=set --region_vertices=" + Quote(folder.File("missing.txt")),
+       3, "cannot open"},
   };
   for (const Case& c : cases) {
     SCOPED_TRACE(c.arguments);

@@ -24,7 +24,7 @@ class RealMesh : public ::testing::TestWithParam<Expected> {
  protected:
   std::string Path() const {
     return GetParam().fixture ? testing::FixtureMesh(GetParam().name)
-                             : testing::CgalMesh(GetParam().name);
+                              : testing::CgalMesh(GetParam().name);
   }
 };
 
@@ -62,18 +62,17 @@ TEST_P(RealMesh, AgreesWithOpenMeshOnValidMeshes) {
 
 INSTANTIATE_TEST_SUITE_P(
     Meshes, RealMesh,
-    ::testing::Values(Expected{"bunny00.off", false, 37706, 75408, 0, 0, 0},
-                      Expected{"fandisk.off", false, 6475, 12946, 0, 0, 0},
-                      Expected{"cow.off", false, 2904, 5804, 0, 0, 0},
-                      Expected{"holes_and_isolated.ply", true, 165, 310, 5, 2,
-                               0},
-                      Expected{"elephant.off", false, 2775, 5558, 0, 0, 3},
-                      Expected{"knot1.off", false, 3200, 6400, 0, 0, 1},
-                      Expected{"refined_elephant.off", false, 44460, 88928, 0,
-                               0, 3},
-                      Expected{"three_peaks.off", false, 1907, 3671, 0, 1, 0},
-                      Expected{"camel.off", false, 9770, 19536, 0, 0, 0},
-                      Expected{"mushroom.off", false, 2337, 4608, 0, 1, 0}),
+    ::testing::Values(
+        Expected{"bunny00.off", false, 37706, 75408, 0, 0, 0},
+        Expected{"fandisk.off", false, 6475, 12946, 0, 0, 0},
+        Expected{"cow.off", false, 2904, 5804, 0, 0, 0},
+        Expected{"holes_and_isolated.ply", true, 165, 310, 5, 2, 0},
+        Expected{"elephant.off", false, 2775, 5558, 0, 0, 3},
+        Expected{"knot1.off", false, 3200, 6400, 0, 0, 1},
+        Expected{"refined_elephant.off", false, 44460, 88928, 0, 0, 3},
+        Expected{"three_peaks.off", false, 1907, 3671, 0, 1, 0},
+        Expected{"camel.off", false, 9770, 19536, 0, 0, 0},
+        Expected{"mushroom.off", false, 2337, 4608, 0, 1, 0}),
     [](const auto& info) {
       std::string name = info.param.name;
       for (char& c : name)
@@ -113,11 +112,13 @@ TEST(RealMeshes, DecimatedBunnyIsASmallerValidBunny) {
   const Mesh small = Decimate(bunny, 3500);
   EXPECT_EQ(small.num_vertices(), 3500);
   EXPECT_TRUE(ValidateMesh(small).ok());
-  const MeshStatistics before = ComputeMeshStatistics(bunny), after = ComputeMeshStatistics(small);
+  const MeshStatistics before = ComputeMeshStatistics(bunny),
+                       after = ComputeMeshStatistics(small);
   EXPECT_EQ(after.genus, before.genus);
   EXPECT_EQ(after.boundary_loops, 0);
   EXPECT_EQ(after.connected_components, 1);
-  EXPECT_NEAR(after.bounding_box_diagonal, before.bounding_box_diagonal, 0.01 * before.bounding_box_diagonal);
+  EXPECT_NEAR(after.bounding_box_diagonal, before.bounding_box_diagonal,
+              0.01 * before.bounding_box_diagonal);
   EXPECT_NEAR(after.total_area, before.total_area, 0.02 * before.total_area);
   EXPECT_GT(after.min_angle_degrees, 5);
   EXPECT_THROW(Decimate(bunny, 3), InvalidInputError);
@@ -127,10 +128,12 @@ TEST(RealMeshes, Sqrt3SubdivisionTriplesTheFaces) {
   // Each √3 step adds a vertex per face and splits each face into three.
   const Mesh elephant = ReadMesh(testing::CgalMesh("elephant.off"));
   const Mesh refined = Sqrt3Subdivide(elephant, 1);
-  EXPECT_EQ(refined.num_vertices(), elephant.num_vertices() + elephant.num_faces());
+  EXPECT_EQ(refined.num_vertices(),
+            elephant.num_vertices() + elephant.num_faces());
   EXPECT_EQ(refined.num_faces(), 3 * elephant.num_faces());
   EXPECT_TRUE(ValidateMesh(refined).ok());
-  EXPECT_EQ(ComputeMeshStatistics(refined).genus, ComputeMeshStatistics(elephant).genus);
+  EXPECT_EQ(ComputeMeshStatistics(refined).genus,
+            ComputeMeshStatistics(elephant).genus);
 }
 
 }  // namespace

@@ -10,10 +10,10 @@
 #include <limits>
 #include <thread>
 
-#include "cdsp/curvature/curvature_field.h"
 #include "cdsp/core/discrete_geometry.h"
 #include "cdsp/core/errors.h"
 #include "cdsp/core/procedural_shapes.h"
+#include "cdsp/curvature/curvature_field.h"
 #include "cdsp/io/mesh_io.h"
 #include "cdsp/io/mesh_statistics.h"
 #include "tests/test_support.h"
@@ -21,16 +21,21 @@
 namespace cdsp {
 namespace {
 
-std::vector<bool> NoneFixed(const Mesh& mesh) { return std::vector<bool>(mesh.num_vertices(), false); }
+std::vector<bool> NoneFixed(const Mesh& mesh) {
+  return std::vector<bool>(mesh.num_vertices(), false);
+}
 
 // The vertices with y below `y` (the elephant's feet below −0.45).
 std::vector<bool> FixedBelowY(const Mesh& mesh, double y) {
   std::vector<bool> fixed(mesh.num_vertices());
-  for (int v = 0; v < mesh.num_vertices(); ++v) fixed[v] = mesh.vertex(v).y() < y;
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    fixed[v] = mesh.vertex(v).y() < y;
   return fixed;
 }
 
-double TotalArea(const Mesh& mesh) { return ComputeMeshStatistics(mesh).total_area; }
+double TotalArea(const Mesh& mesh) {
+  return ComputeMeshStatistics(mesh).total_area;
+}
 
 TEST(Reconstruct, SphereWithConstantCurvatureTakesItsRadius) {
   // κ → 1/2 on a unit sphere: a sphere of radius 2. The estimator's own
@@ -38,18 +43,23 @@ TEST(Reconstruct, SphereWithConstantCurvatureTakesItsRadius) {
   const Mesh sphere = Icosphere(3, 1).mesh;
   TargetField targets = MeshCurvatureTargets(sphere);
   SetCurvature(targets, 0.5);
-  const ReconstructionResult result = Reconstruct(sphere, {targets}, NoneFixed(sphere));
+  const ReconstructionResult result =
+      Reconstruct(sphere, {targets}, NoneFixed(sphere));
   double radius = 0;
-  for (int v = 0; v < sphere.num_vertices(); ++v) radius += result.mesh.vertex(v).norm() / sphere.num_vertices();
+  for (int v = 0; v < sphere.num_vertices(); ++v)
+    radius += result.mesh.vertex(v).norm() / sphere.num_vertices();
   EXPECT_NEAR(radius, 2, 0.02);
   EXPECT_GT(result.report.sigma, 0.999);
-  EXPECT_LT(result.report.angle_change_rms_degrees, 0.1);  // a sphere scaled, not reshaped
+  EXPECT_LT(result.report.angle_change_rms_degrees,
+            0.1);  // a sphere scaled, not reshaped
   EXPECT_EQ(result.report.flipped_faces, 0);
   double smallest = 180;
   for (const auto& f : sphere.faces)
     for (int j = 0; j < 3; ++j)
-      smallest = std::min(smallest, CornerAngle(sphere.vertex(f[j]), sphere.vertex(f[(j + 1) % 3]),
-                                                sphere.vertex(f[(j + 2) % 3])) * 180 / M_PI);
+      smallest = std::min(smallest, CornerAngle(sphere.vertex(f[j]),
+                                                sphere.vertex(f[(j + 1) % 3]),
+                                                sphere.vertex(f[(j + 2) % 3])) *
+                                        180 / M_PI);
   EXPECT_NEAR(result.report.smallest_angle_degrees, smallest, 0.2);
   EXPECT_LE(result.report.rejected_lm_steps, result.report.lm_iterations);
 }
@@ -70,18 +80,20 @@ TEST(Reconstruct, HemisphereHalvedConformalKeepsAnglesIsometricKeepsArea) {
   conformal.metric_weight = 100;
   ReconstructionOptions isometric = conformal;
   isometric.metric = MetricTerm::kIsometric;
-  const ReconstructionResult a = Reconstruct(hemisphere, {targets}, NoneFixed(hemisphere), conformal);
-  const ReconstructionResult b = Reconstruct(hemisphere, {targets}, NoneFixed(hemisphere), isometric);
+  const ReconstructionResult a =
+      Reconstruct(hemisphere, {targets}, NoneFixed(hemisphere), conformal);
+  const ReconstructionResult b =
+      Reconstruct(hemisphere, {targets}, NoneFixed(hemisphere), isometric);
   const double area = TotalArea(hemisphere);
   EXPECT_GT(a.report.sigma, 0.99);
   EXPECT_GT(b.report.sigma, 0.99);
-  EXPECT_GT(TotalArea(a.mesh), 1.15 * area);      // measured 1.18
+  EXPECT_GT(TotalArea(a.mesh), 1.15 * area);        // measured 1.18
   EXPECT_LT(a.report.angle_change_rms_degrees, 1);  // measured 0.53
   // Measured 1.025: each solve keeps its reference's lengths, and the metric
   // evolution's fifteen short solves let them drift a little (1.002 with
   // four converged solves).
   EXPECT_NEAR(TotalArea(b.mesh), area, 0.04 * area);
-  EXPECT_GT(b.report.angle_change_rms_degrees, 3);    // measured 7.4
+  EXPECT_GT(b.report.angle_change_rms_degrees, 3);  // measured 7.4
 }
 
 TEST(Reconstruct, FlatteningABumpWithItsBoundaryFixed) {
@@ -92,7 +104,8 @@ TEST(Reconstruct, FlatteningABumpWithItsBoundaryFixed) {
   SetCurvature(targets, 0, {Which::kK2});
   std::vector<bool> fixed(bump.num_vertices(), false);
   const MeshTopology topology = BuildTopology(bump);
-  for (int v = 0; v < bump.num_vertices(); ++v) fixed[v] = topology.boundary_vertex[v];
+  for (int v = 0; v < bump.num_vertices(); ++v)
+    fixed[v] = topology.boundary_vertex[v];
   const ReconstructionResult result = Reconstruct(bump, {targets}, fixed);
   double before = 0, after = 0;
   for (int v = 0; v < bump.num_vertices(); ++v) {
@@ -110,7 +123,9 @@ TEST(Reconstruct, ZeroMinimalCurvatureMakesACapCylinderLike) {
   HeightFunction cap;
   const double a = 1.2, b = 0.5;
   cap.value = [=](double x, double y) { return -(a * x * x + b * y * y) / 2; };
-  cap.gradient = [=](double x, double y) { return Eigen::Vector2d(-a * x, -b * y); };
+  cap.gradient = [=](double x, double y) {
+    return Eigen::Vector2d(-a * x, -b * y);
+  };
   cap.hessian = [=](double, double) {
     Eigen::Matrix2d h;
     h << -a, 0, 0, -b;
@@ -119,10 +134,13 @@ TEST(Reconstruct, ZeroMinimalCurvatureMakesACapCylinderLike) {
   const Mesh mesh = HeightField(cap, 0.6, 24).mesh;
   TargetField targets = MeshCurvatureTargets(mesh);
   SetCurvature(targets, 0, {Which::kK2});
-  const ReconstructionResult result = Reconstruct(mesh, {targets}, NoneFixed(mesh));
+  const ReconstructionResult result =
+      Reconstruct(mesh, {targets}, NoneFixed(mesh));
   const MeshTopology topology = BuildTopology(mesh);
-  const CurvatureField before = ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, 0));
-  const CurvatureField after = ComputeCurvatureField(result.mesh, topology, BuildRegions(mesh, topology, 0));
+  const CurvatureField before =
+      ComputeCurvatureField(mesh, topology, BuildRegions(mesh, topology, 0));
+  const CurvatureField after = ComputeCurvatureField(
+      result.mesh, topology, BuildRegions(mesh, topology, 0));
   double k1_before = 0, k1_after = 0, k2_before = 0, k2_after = 0;
   int interior = 0;
   for (int v = 0; v < mesh.num_vertices(); ++v) {
@@ -134,7 +152,8 @@ TEST(Reconstruct, ZeroMinimalCurvatureMakesACapCylinderLike) {
     ++interior;
   }
   EXPECT_LT(std::abs(k2_after), 0.2 * std::abs(k2_before));  // straightened
-  EXPECT_NEAR(k1_after / interior, k1_before / interior, 0.2 * k1_before / interior);  // kept
+  EXPECT_NEAR(k1_after / interior, k1_before / interior,
+              0.2 * k1_before / interior);  // kept
   EXPECT_GT(result.report.sigma, 0.8);
 }
 
@@ -144,7 +163,8 @@ TEST(Reconstruct, FixedVerticesStayBitIdentical) {
   ScaleCurvature(targets, 0.7);
   std::vector<bool> fixed(elephant.num_vertices(), false);
   double low = 1e300;
-  for (int v = 0; v < elephant.num_vertices(); ++v) low = std::min(low, elephant.vertex(v).y());
+  for (int v = 0; v < elephant.num_vertices(); ++v)
+    low = std::min(low, elephant.vertex(v).y());
   int count = 0;
   for (int v = 0; v < elephant.num_vertices(); ++v) {
     fixed[v] = elephant.vertex(v).y() < low + 0.03;
@@ -152,17 +172,21 @@ TEST(Reconstruct, FixedVerticesStayBitIdentical) {
   }
   ReconstructionOptions options;
   options.max_outer_iterations = 2;
-  const ReconstructionResult result = Reconstruct(elephant, {targets}, fixed, options);
+  const ReconstructionResult result =
+      Reconstruct(elephant, {targets}, fixed, options);
   ASSERT_GT(count, 10);
   EXPECT_EQ(result.report.fixed_vertices, count);
   for (int v = 0; v < elephant.num_vertices(); ++v) {
     if (!fixed[v]) continue;
-    for (int c = 0; c < 3; ++c) EXPECT_EQ(result.mesh.positions[3 * v + c], elephant.positions[3 * v + c]);
+    for (int c = 0; c < 3; ++c)
+      EXPECT_EQ(result.mesh.positions[3 * v + c],
+                elephant.positions[3 * v + c]);
   }
   EXPECT_NE(result.mesh.positions, elephant.positions);
   // σ never falls from one outer iteration to the next.
   const auto& sigmas = result.report.sigma_per_outer_iteration;
-  for (std::size_t k = 1; k < sigmas.size(); ++k) EXPECT_GE(sigmas[k], sigmas[k - 1]);
+  for (std::size_t k = 1; k < sigmas.size(); ++k)
+    EXPECT_GE(sigmas[k], sigmas[k - 1]);
 }
 
 TEST(Reconstruct, TargetsWhereEverythingIsFixedBoundSigma) {
@@ -172,18 +196,21 @@ TEST(Reconstruct, TargetsWhereEverythingIsFixedBoundSigma) {
   TargetField targets = MeshCurvatureTargets(elephant);
   ScaleCurvature(targets, 0.7);
   double low = 1e300;
-  for (int v = 0; v < elephant.num_vertices(); ++v) low = std::min(low, elephant.vertex(v).y());
+  for (int v = 0; v < elephant.num_vertices(); ++v)
+    low = std::min(low, elephant.vertex(v).y());
   const std::vector<bool> fixed = FixedBelowY(elephant, low + 0.12);
   std::vector<bool> stuck(elephant.num_vertices(), true);
   for (const auto& face : elephant.faces)
     for (int v : face)
       for (int u : face) stuck[v] = stuck[v] && fixed[u];
   const MeshTopology topology = BuildTopology(elephant);
-  const CurvatureField original = ComputeCurvatureField(elephant, topology, BuildRegions(elephant, topology, 0));
+  const CurvatureField original = ComputeCurvatureField(
+      elephant, topology, BuildRegions(elephant, topology, 0));
   double unmet = 0, total = 0;
   int unreachable = 0;
   for (int v = 0; v < elephant.num_vertices(); ++v) {
-    const double e = std::pow(0.3 * original.k1[v], 2) + std::pow(0.3 * original.k2[v], 2);
+    const double e =
+        std::pow(0.3 * original.k1[v], 2) + std::pow(0.3 * original.k2[v], 2);
     total += original.area[v] * e;
     if (!stuck[v]) continue;
     unmet += original.area[v] * e;
@@ -192,14 +219,18 @@ TEST(Reconstruct, TargetsWhereEverythingIsFixedBoundSigma) {
   ASSERT_GT(unreachable, 20);
   ReconstructionOptions options;
   options.max_outer_iterations = 3;
-  const ReconstructionResult result = Reconstruct(elephant, {targets}, fixed, options);
+  const ReconstructionResult result =
+      Reconstruct(elephant, {targets}, fixed, options);
   EXPECT_NEAR(result.report.sigma_bound, 1 - unmet / total, 1e-9);
   EXPECT_LT(result.report.sigma_bound, 0.99);
   EXPECT_EQ(result.report.unreachable_targets, unreachable);
   EXPECT_LE(result.report.sigma, result.report.sigma_bound);
   // Nothing fixed: every target can be met.
   int none = -1;
-  EXPECT_EQ(ShapeEnergy(elephant, {targets}).BestScore(NoneFixed(elephant), &none).overall.sigma(), 1);
+  EXPECT_EQ(ShapeEnergy(elephant, {targets})
+                .BestScore(NoneFixed(elephant), &none)
+                .overall.sigma(),
+            1);
   EXPECT_EQ(none, 0);
 }
 
@@ -213,18 +244,22 @@ TEST(Reconstruct, ScansWithSliversKeepTheirSmallestAngleAboveTheWall) {
     double smallest = 180;
     for (const auto& f : scan.faces)
       for (int j = 0; j < 3; ++j)
-        smallest = std::min(smallest, CornerAngle(scan.vertex(f[j]), scan.vertex(f[(j + 1) % 3]),
-                                                  scan.vertex(f[(j + 2) % 3])) * 180 / 3.14159265358979323846);
+        smallest = std::min(smallest, CornerAngle(scan.vertex(f[j]),
+                                                  scan.vertex(f[(j + 1) % 3]),
+                                                  scan.vertex(f[(j + 2) % 3])) *
+                                          180 / 3.14159265358979323846);
     ASSERT_LT(smallest, 1);
     TargetField targets = MeshCurvatureTargets(scan);
     ScaleCurvature(targets, 0.5);
     ReconstructionOptions options;
     options.max_outer_iterations = 2;
-    const ReconstructionResult result = Reconstruct(scan, {targets}, NoneFixed(scan), options);
+    const ReconstructionResult result =
+        Reconstruct(scan, {targets}, NoneFixed(scan), options);
     EXPECT_GT(result.report.sigma, 0.1);
     EXPECT_EQ(result.report.flipped_faces, 0);
     EXPECT_EQ(result.report.sliver_faces, 0);
-    EXPECT_GE(result.report.smallest_angle_degrees, std::min(5.0, smallest / 2));
+    EXPECT_GE(result.report.smallest_angle_degrees,
+              std::min(5.0, smallest / 2));
   }
 }
 
@@ -239,12 +274,15 @@ TEST(Reconstruct, ScalingTheMeshScalesTheResult) {
   ScaleCurvature(big_targets, 0.8, {Which::kK1});
   ReconstructionOptions options;
   options.threads = 1;
-  const ReconstructionResult a = Reconstruct(sphere, {small_targets}, NoneFixed(sphere), options);
-  const ReconstructionResult b = Reconstruct(big, {big_targets}, NoneFixed(big), options);
+  const ReconstructionResult a =
+      Reconstruct(sphere, {small_targets}, NoneFixed(sphere), options);
+  const ReconstructionResult b =
+      Reconstruct(big, {big_targets}, NoneFixed(big), options);
   EXPECT_NEAR(a.report.sigma, b.report.sigma, 1e-6);
   double worst = 0;
   for (std::size_t i = 0; i < sphere.positions.size(); ++i)
-    worst = std::max(worst, std::abs(b.mesh.positions[i] / 1000 - a.mesh.positions[i]));
+    worst = std::max(
+        worst, std::abs(b.mesh.positions[i] / 1000 - a.mesh.positions[i]));
   EXPECT_LT(worst, 1e-6);
 }
 
@@ -255,11 +293,14 @@ TEST(Reconstruct, OneThreadRunsAreIdenticalAndAnalyticMatchesNumeric) {
   ReconstructionOptions options;
   options.threads = 1;
   options.max_outer_iterations = 2;
-  const ReconstructionResult first = Reconstruct(torus, {targets}, NoneFixed(torus), options);
-  const ReconstructionResult second = Reconstruct(torus, {targets}, NoneFixed(torus), options);
+  const ReconstructionResult first =
+      Reconstruct(torus, {targets}, NoneFixed(torus), options);
+  const ReconstructionResult second =
+      Reconstruct(torus, {targets}, NoneFixed(torus), options);
   EXPECT_EQ(first.mesh.positions, second.mesh.positions);
   options.jacobian = JacobianMode::kNumeric;
-  const ReconstructionResult numeric = Reconstruct(torus, {targets}, NoneFixed(torus), options);
+  const ReconstructionResult numeric =
+      Reconstruct(torus, {targets}, NoneFixed(torus), options);
   EXPECT_NEAR(numeric.report.sigma, first.report.sigma, 1e-4);
 }
 
@@ -276,8 +317,13 @@ TEST(Reconstruct, TwoSolvesAtOnceMatchTwoInTurn) {
   options.threads = 1;
   options.max_outer_iterations = 2;
   options.max_lm_iterations = 8;
-  auto solve_torus = [&] { return Reconstruct(torus, {torus_targets}, NoneFixed(torus), options); };
-  auto solve_elephant = [&] { return Reconstruct(elephant, {elephant_targets}, NoneFixed(elephant), options); };
+  auto solve_torus = [&] {
+    return Reconstruct(torus, {torus_targets}, NoneFixed(torus), options);
+  };
+  auto solve_elephant = [&] {
+    return Reconstruct(elephant, {elephant_targets}, NoneFixed(elephant),
+                       options);
+  };
   const ReconstructionResult torus_alone = solve_torus();
   const ReconstructionResult elephant_alone = solve_elephant();
   ReconstructionResult torus_together, elephant_together;
@@ -302,7 +348,9 @@ TEST(Reconstruct, TheFirstTrustRadiusBoundsTheFirstStep) {
     options.max_outer_iterations = 1;
     options.max_lm_iterations = 1;
     options.initial_trust_radius = radius;
-    options.inspect_solve = [&](const SolveInspection& inspection) { *radius_after = inspection.trust_region_radius; };
+    options.inspect_solve = [&](const SolveInspection& inspection) {
+      *radius_after = inspection.trust_region_radius;
+    };
     double step = 0;
     options.progress = [&](const ProgressEvent& e) {
       if (!e.outer && e.lm_iteration == 1) step = e.step_norm;
@@ -311,7 +359,8 @@ TEST(Reconstruct, TheFirstTrustRadiusBoundsTheFirstStep) {
     return step;
   };
   double small_after = 0, large_after = 0;
-  const double small = first_step(0.01, &small_after), large = first_step(1e4, &large_after);
+  const double small = first_step(0.01, &small_after),
+               large = first_step(1e4, &large_after);
   EXPECT_GT(small_after, 0);
   EXPECT_LE(small_after, 3 * 0.01 * (1 + 1e-12));
   EXPECT_GT(large_after, 1e4);
@@ -320,7 +369,8 @@ TEST(Reconstruct, TheFirstTrustRadiusBoundsTheFirstStep) {
   ReconstructionOptions bad;
   for (double radius : {0.0, -1.0, std::numeric_limits<double>::infinity()}) {
     bad.initial_trust_radius = radius;
-    EXPECT_THROW(Reconstruct(sphere, {targets}, NoneFixed(sphere), bad), InvalidInputError);
+    EXPECT_THROW(Reconstruct(sphere, {targets}, NoneFixed(sphere), bad),
+                 InvalidInputError);
   }
 }
 
@@ -332,34 +382,42 @@ TEST(Reconstruct, TheFillOrderingChangesSpeedNotResult) {
   ScaleCurvature(targets, 0.7);
   std::vector<bool> fixed(elephant.num_vertices());
   double low = 1e300;
-  for (int v = 0; v < elephant.num_vertices(); ++v) low = std::min(low, elephant.vertex(v).y());
-  for (int v = 0; v < elephant.num_vertices(); ++v) fixed[v] = elephant.vertex(v).y() < low + 0.03;
+  for (int v = 0; v < elephant.num_vertices(); ++v)
+    low = std::min(low, elephant.vertex(v).y());
+  for (int v = 0; v < elephant.num_vertices(); ++v)
+    fixed[v] = elephant.vertex(v).y() < low + 0.03;
   ReconstructionOptions options;
   options.max_outer_iterations = 1;
   options.max_lm_iterations = 5;
   int inspected = 0;
   options.inspect_solve = [&](const SolveInspection& inspection) {
     ++inspected;
-    EXPECT_EQ(inspection.elimination_positions.size(), inspection.free_blocks.size());
+    EXPECT_EQ(inspection.elimination_positions.size(),
+              inspection.free_blocks.size());
     EXPECT_GT(inspection.trust_region_radius, 0);
   };
-  const ReconstructionResult nested = Reconstruct(elephant, {targets}, fixed, options);
+  const ReconstructionResult nested =
+      Reconstruct(elephant, {targets}, fixed, options);
   EXPECT_EQ(inspected, 1);
   options.ordering = FillOrdering::kSolverDefault;
   options.inspect_solve = nullptr;
-  const ReconstructionResult other = Reconstruct(elephant, {targets}, fixed, options);
+  const ReconstructionResult other =
+      Reconstruct(elephant, {targets}, fixed, options);
   EXPECT_EQ(nested.report.lm_iterations, other.report.lm_iterations);
   EXPECT_NEAR(nested.report.sigma, other.report.sigma, 1e-8);
   double worst = 0;
   for (std::size_t i = 0; i < elephant.positions.size(); ++i)
-    worst = std::max(worst, std::abs(nested.mesh.positions[i] - other.mesh.positions[i]));
+    worst = std::max(
+        worst, std::abs(nested.mesh.positions[i] - other.mesh.positions[i]));
   EXPECT_LT(worst, 1e-9);
   EXPECT_GT(nested.report.sigma, 0.1);
-  const int free = static_cast<int>(std::count(fixed.begin(), fixed.end(), false));
+  const int free =
+      static_cast<int>(std::count(fixed.begin(), fixed.end(), false));
   EXPECT_EQ(nested.report.unknowns, 3 * free);
   EXPECT_GT(nested.report.jacobian_nonzeros, 0);
   ASSERT_EQ(nested.report.lm_iterations_per_outer_iteration.size(), 1u);
-  EXPECT_EQ(nested.report.lm_iterations_per_outer_iteration[0], nested.report.lm_iterations);
+  EXPECT_EQ(nested.report.lm_iterations_per_outer_iteration[0],
+            nested.report.lm_iterations);
 }
 
 TEST(Reconstruct, AStepLimitEndsEachSolveEarly) {
@@ -368,20 +426,24 @@ TEST(Reconstruct, AStepLimitEndsEachSolveEarly) {
   SetCurvature(targets, 0.5);
   ReconstructionOptions options;
   options.max_outer_iterations = 1;
-  const ReconstructionResult converged = Reconstruct(sphere, {targets}, NoneFixed(sphere), options);
+  const ReconstructionResult converged =
+      Reconstruct(sphere, {targets}, NoneFixed(sphere), options);
   options.max_lm_steps = 1;
   int accepted = 0;
   options.progress = [&](const ProgressEvent& e) {
-    if (!e.outer && e.lm_iteration > 0) ++accepted;  // rejected steps report too; none on this sphere
+    if (!e.outer && e.lm_iteration > 0)
+      ++accepted;  // rejected steps report too; none on this sphere
   };
-  const ReconstructionResult limited = Reconstruct(sphere, {targets}, NoneFixed(sphere), options);
+  const ReconstructionResult limited =
+      Reconstruct(sphere, {targets}, NoneFixed(sphere), options);
   EXPECT_EQ(limited.report.lm_iterations, 1);
   EXPECT_EQ(accepted, 1);
   EXPECT_GT(converged.report.lm_iterations, 1);
   EXPECT_GT(limited.report.sigma, 0);
   EXPECT_LT(limited.report.sigma, converged.report.sigma);
   options.max_lm_steps = -1;
-  EXPECT_THROW(Reconstruct(sphere, {targets}, NoneFixed(sphere), options), InvalidInputError);
+  EXPECT_THROW(Reconstruct(sphere, {targets}, NoneFixed(sphere), options),
+               InvalidInputError);
 }
 
 TEST(Reconstruct, ALargeFoldFreeDeformationPassesTheFoldTest) {
@@ -391,7 +453,8 @@ TEST(Reconstruct, ALargeFoldFreeDeformationPassesTheFoldTest) {
   // fold test against the neighbours lets it through.
   const Mesh blob = ReadMesh(testing::CgalMesh("blobby.off"));
   const MeshStatistics stats = ComputeMeshStatistics(blob);
-  const double size = 0.5 * (stats.bounding_box_max - stats.bounding_box_min).norm();
+  const double size =
+      0.5 * (stats.bounding_box_max - stats.bounding_box_min).norm();
   TargetField targets = MeshCurvatureTargets(blob);
   SetCurvature(targets, 1.5 / size);
   std::vector<bool> fixed(blob.num_vertices(), false);
@@ -399,13 +462,15 @@ TEST(Reconstruct, ALargeFoldFreeDeformationPassesTheFoldTest) {
   ReconstructionOptions options;
   options.max_outer_iterations = 1;
   options.max_lm_steps = 0;  // one solve to convergence
-  const ReconstructionResult result = Reconstruct(blob, {targets}, fixed, options);
+  const ReconstructionResult result =
+      Reconstruct(blob, {targets}, fixed, options);
   EXPECT_EQ(result.report.flipped_faces, 0);
   EXPECT_GT(result.report.sigma, 0.85);
   int turned = 0;  // faces whose normal turned past 90° from the input's
   for (const auto& f : blob.faces) {
     auto normal = [&f](const Mesh& m) {
-      return Eigen::Vector3d((m.vertex(f[1]) - m.vertex(f[0])).cross(m.vertex(f[2]) - m.vertex(f[0])));
+      return Eigen::Vector3d((m.vertex(f[1]) - m.vertex(f[0]))
+                                 .cross(m.vertex(f[2]) - m.vertex(f[0])));
     };
     turned += normal(blob).dot(normal(result.mesh)) < 0;
   }
@@ -421,21 +486,29 @@ TEST(Reconstruct, TheReportCountsFactorizationsAndWhyStepsWereRejected) {
   options.max_outer_iterations = 1;
   options.max_lm_steps = 0;  // one solve to convergence
   options.threads = 1;
-  const ReconstructionReport r = Reconstruct(elephant, {targets}, FixedBelowY(elephant, -0.45), options).report;
-  EXPECT_GT(r.rejected_lm_steps, 0);  // this edit has some of each kind but non-finite
+  const ReconstructionReport r =
+      Reconstruct(elephant, {targets}, FixedBelowY(elephant, -0.45), options)
+          .report;
+  EXPECT_GT(r.rejected_lm_steps,
+            0);  // this edit has some of each kind but non-finite
   // The mesh-wide guard sees the trial points (Ceres copies them to the
   // positions before its evaluation callback) and refuses some.
   EXPECT_GT(r.rejected_by_guard, 0);
   EXPECT_GT(r.rejected_cost_increase, 0);
-  EXPECT_EQ(r.rejected_by_guard + r.rejected_non_finite + r.rejected_cost_increase, r.rejected_lm_steps);
+  EXPECT_EQ(
+      r.rejected_by_guard + r.rejected_non_finite + r.rejected_cost_increase,
+      r.rejected_lm_steps);
   EXPECT_EQ(r.factorizations, r.lm_iterations);
   // The input's smallest angle is 30°: the barrier keeps the result's
   // corners above 5°.
   EXPECT_EQ(r.sliver_faces, 0);
   EXPECT_GE(r.smallest_angle_degrees, 5);
   options.strategy = StepStrategy::kDogleg;
-  const ReconstructionReport dogleg = Reconstruct(elephant, {targets}, FixedBelowY(elephant, -0.45), options).report;
-  EXPECT_LT(dogleg.factorizations, dogleg.lm_iterations);  // a rejected step re-uses its factorization
+  const ReconstructionReport dogleg =
+      Reconstruct(elephant, {targets}, FixedBelowY(elephant, -0.45), options)
+          .report;
+  EXPECT_LT(dogleg.factorizations,
+            dogleg.lm_iterations);  // a rejected step re-uses its factorization
 }
 
 TEST(Reconstruct, TwoScalesAtOnce) {
@@ -446,12 +519,15 @@ TEST(Reconstruct, TwoScalesAtOnce) {
   const double rho = AverageOneRingRadius(sphere, topology);
   const TargetField fine = MeshCurvatureTargets(sphere);
   const std::vector<bool> cap = SelectBall(sphere, {0, 0, 1}, 0.6);
-  TargetField coarse =
-      TargetsFromField(ComputeCurvatureField(sphere, topology, BuildRegions(sphere, topology, 3 * rho)), &cap);
+  TargetField coarse = TargetsFromField(
+      ComputeCurvatureField(sphere, topology,
+                            BuildRegions(sphere, topology, 3 * rho)),
+      &cap);
   SetCurvature(coarse, 0.5);
   ReconstructionOptions options;
   options.max_outer_iterations = 2;
-  const ReconstructionResult result = Reconstruct(sphere, {fine, coarse}, NoneFixed(sphere), options);
+  const ReconstructionResult result =
+      Reconstruct(sphere, {fine, coarse}, NoneFixed(sphere), options);
   ASSERT_EQ(result.report.sigma_per_scale.size(), 2u);
   EXPECT_GT(result.report.sigma_per_scale[1], 0.2);
   EXPECT_GT(result.report.sigma, 0);
@@ -460,14 +536,17 @@ TEST(Reconstruct, TwoScalesAtOnce) {
 TEST(Reconstruct, RefusesBadInput) {
   const Mesh sphere = Icosphere(1, 1).mesh;
   TargetField targets = MeshCurvatureTargets(sphere);
-  EXPECT_THROW(Reconstruct(sphere, {targets}, std::vector<bool>(3, false)), InvalidInputError);
+  EXPECT_THROW(Reconstruct(sphere, {targets}, std::vector<bool>(3, false)),
+               InvalidInputError);
   EXPECT_THROW(Reconstruct(sphere, {}, NoneFixed(sphere)), InvalidInputError);
   TargetField bad = targets;
   bad.k1[4] = std::nan("");
-  EXPECT_THROW(Reconstruct(sphere, {bad}, NoneFixed(sphere)), InvalidInputError);
+  EXPECT_THROW(Reconstruct(sphere, {bad}, NoneFixed(sphere)),
+               InvalidInputError);
   ReconstructionOptions negative;
   negative.metric_weight = -1;
-  EXPECT_THROW(Reconstruct(sphere, {targets}, NoneFixed(sphere), negative), InvalidInputError);
+  EXPECT_THROW(Reconstruct(sphere, {targets}, NoneFixed(sphere), negative),
+               InvalidInputError);
 }
 
 TEST(Reconstruct, AnInterruptStopsAtTheBestShapeSoFar) {
@@ -478,7 +557,8 @@ TEST(Reconstruct, AnInterruptStopsAtTheBestShapeSoFar) {
   int lm_events = 0;
   options.progress = [&](const ProgressEvent& e) { lm_events += !e.outer; };
   options.interrupted = [&] { return lm_events >= 3; };
-  const ReconstructionResult stopped = Reconstruct(sphere, {targets}, NoneFixed(sphere), options);
+  const ReconstructionResult stopped =
+      Reconstruct(sphere, {targets}, NoneFixed(sphere), options);
   EXPECT_TRUE(stopped.report.interrupted);
   EXPECT_EQ(stopped.report.outer_iterations, 1);
   EXPECT_EQ(stopped.report.lm_iterations, 2);  // events for iterations 0, 1, 2
@@ -487,14 +567,16 @@ TEST(Reconstruct, AnInterruptStopsAtTheBestShapeSoFar) {
   EXPECT_NE(stopped.mesh.positions, sphere.positions);
   // Asked before anything ran: the input itself, nothing solved.
   options.interrupted = [] { return true; };
-  const ReconstructionResult at_once = Reconstruct(sphere, {targets}, NoneFixed(sphere), options);
+  const ReconstructionResult at_once =
+      Reconstruct(sphere, {targets}, NoneFixed(sphere), options);
   EXPECT_TRUE(at_once.report.interrupted);
   EXPECT_EQ(at_once.report.lm_iterations, 0);
   EXPECT_EQ(at_once.mesh.positions, sphere.positions);
   EXPECT_EQ(at_once.report.sigma, 0);
   // Never asked: a full solve.
   options.interrupted = [] { return false; };
-  EXPECT_FALSE(Reconstruct(sphere, {targets}, NoneFixed(sphere), options).report.interrupted);
+  EXPECT_FALSE(Reconstruct(sphere, {targets}, NoneFixed(sphere), options)
+                   .report.interrupted);
 }
 
 TEST(Reconstruct, SolverFaultsAreErrorsNotResults) {
@@ -505,7 +587,9 @@ TEST(Reconstruct, SolverFaultsAreErrorsNotResults) {
   TargetField targets = MeshCurvatureTargets(sphere);
   ScaleCurvature(targets, 0.8);
   const std::array<int, 3> face = sphere.faces[7];
-  auto solve_with = [&](const std::function<void(std::vector<double*>&)>& corrupt) -> std::string {
+  auto solve_with =
+      [&](const std::function<void(std::vector<double*>&)>& corrupt)
+      -> std::string {
     ReconstructionOptions options;
     options.max_outer_iterations = 1;
     options.max_lm_iterations = 3;
@@ -525,9 +609,11 @@ TEST(Reconstruct, SolverFaultsAreErrorsNotResults) {
     for (int c : {1, 2})
       for (int i = 0; i < 3; ++i) x[face[c]][i] = x[face[0]][i];
   });
-  EXPECT_EQ(collapsed.rfind("the solve made the mesh degenerate: ", 0), 0u) << collapsed;
+  EXPECT_EQ(collapsed.rfind("the solve made the mesh degenerate: ", 0), 0u)
+      << collapsed;
   // A NaN coordinate.
-  const std::string nan = solve_with([&](std::vector<double*>& x) { x[5][1] = std::nan(""); });
+  const std::string nan =
+      solve_with([&](std::vector<double*>& x) { x[5][1] = std::nan(""); });
   EXPECT_EQ(nan, "the solver produced non-finite positions");
   // A flipped face: two of its corners swapped.
   const std::string flipped = solve_with([&](std::vector<double*>& x) {
@@ -543,13 +629,16 @@ TEST(Reconstruct, ReportsProgress) {
   int lm = 0, outer = 0;
   ReconstructionOptions options;
   options.progress = [&](const ProgressEvent& e) { (e.outer ? outer : lm)++; };
-  const ReconstructionResult result = Reconstruct(sphere, {targets}, NoneFixed(sphere), options);
+  const ReconstructionResult result =
+      Reconstruct(sphere, {targets}, NoneFixed(sphere), options);
   EXPECT_EQ(outer, result.report.outer_iterations);
   // One event per LM iteration and one for each solve's start (a last
   // solve whose σ fell is not an outer iteration of the result).
-  const int solves = static_cast<int>(result.report.lm_iterations_per_outer_iteration.size());
+  const int solves =
+      static_cast<int>(result.report.lm_iterations_per_outer_iteration.size());
   EXPECT_EQ(lm, result.report.lm_iterations + solves);
-  EXPECT_TRUE(solves == outer || solves == outer + 1) << solves << " solves, " << outer << " outer";
+  EXPECT_TRUE(solves == outer || solves == outer + 1)
+      << solves << " solves, " << outer << " outer";
   EXPECT_LE(result.report.rejected_lm_steps, result.report.lm_iterations);
   EXPECT_GT(result.report.linear_solver_seconds, 0);
   EXPECT_GT(result.report.peak_memory_mb, 0);

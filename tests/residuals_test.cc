@@ -9,18 +9,18 @@
 #include <memory>
 #include <random>
 
+#include "cdsp/core/discrete_geometry.h"
+#include "cdsp/core/procedural_shapes.h"
 #include "cdsp/curvature/curvature_edits.h"
 #include "cdsp/curvature/curvature_field.h"
 #include "cdsp/curvature/curvature_tensor.h"
-#include "cdsp/core/discrete_geometry.h"
-#include "cdsp/core/procedural_shapes.h"
 #include "cdsp/io/mesh_io.h"
 #include "cdsp/residuals/angle_barrier_cost_function.h"
 #include "cdsp/residuals/conformal_cost_function.h"
 #include "cdsp/residuals/curvature_cost_function.h"
 #include "cdsp/residuals/displacement_cost_function.h"
-#include "cdsp/residuals/isometric_cost_function.h"
 #include "cdsp/residuals/fold_guard.h"
+#include "cdsp/residuals/isometric_cost_function.h"
 #include "tests/test_support.h"
 
 namespace cdsp {
@@ -30,24 +30,30 @@ namespace {
 // Jacobians of `cost` at `parameters`, compared entry by entry relative to
 // the largest entry: Ceres' own per-entry relative error is meaningless for
 // entries that are zero up to rounding (1e-12 against −1e-12 counts as 2).
-double CheckGradient(const ceres::CostFunction& cost, const std::vector<double*>& parameters) {
+double CheckGradient(const ceres::CostFunction& cost,
+                     const std::vector<double*>& parameters) {
   ceres::NumericDiffOptions options;
   // Ridders starts from 1% of a coordinate's value by default. On a mesh
   // whose edges are a few percent of its coordinates and whose curvature
-  // derivatives reach 1e4 (a 3.5k-vertex scanned bunny), steps that large, and even 1e-4,
-  // give extrapolations off by up to 10% here, while plain central
+  // derivatives reach 1e4 (a 3.5k-vertex scanned bunny), steps that large, and
+  // even 1e-4, give extrapolations off by up to 10% here, while plain central
   // differences at 1e-5 to 1e-9 agree with each other and with the
   // Jacobian to 1e-8. From 1e-6 Ridders converges.
   options.ridders_relative_initial_step_size = 1e-6;
   const ceres::GradientChecker checker(
-      &cost, static_cast<const std::vector<const ceres::Manifold*>*>(nullptr), options);
+      &cost, static_cast<const std::vector<const ceres::Manifold*>*>(nullptr),
+      options);
   ceres::GradientChecker::ProbeResults results;
   checker.Probe(parameters.data(), 1e-6, &results);
   EXPECT_TRUE(results.return_value) << results.error_log;
   double largest = 0, error = 0;
   for (std::size_t k = 0; k < results.jacobians.size(); ++k) {
-    largest = std::max(largest, results.numeric_jacobians[k].cwiseAbs().maxCoeff());
-    error = std::max(error, (results.jacobians[k] - results.numeric_jacobians[k]).cwiseAbs().maxCoeff());
+    largest =
+        std::max(largest, results.numeric_jacobians[k].cwiseAbs().maxCoeff());
+    error =
+        std::max(error, (results.jacobians[k] - results.numeric_jacobians[k])
+                            .cwiseAbs()
+                            .maxCoeff());
   }
   return largest > 0 ? error / largest : error;
 }
@@ -70,12 +76,17 @@ Scene MakeScene(Mesh mesh, double noise, unsigned seed) {
 }
 
 // Smallest gap between the eigenvalues of K(v), relative to the largest.
-double RelativeEigenvalueGap(const MeshTopology& topology, const RegionSet& regions, int v,
+double RelativeEigenvalueGap(const MeshTopology& topology,
+                             const RegionSet& regions, int v,
                              const std::vector<double*>& blocks) {
   std::vector<const double*> pointers(blocks.begin(), blocks.end());
   CurvatureTensor tensor;
-  if (EvaluateCurvatureTensor(topology, regions, v, pointers.data(), &tensor) != TensorStatus::kOk) return 0;
-  const Eigen::Vector3d l = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(tensor.matrix).eigenvalues();
+  if (EvaluateCurvatureTensor(topology, regions, v, pointers.data(), &tensor) !=
+      TensorStatus::kOk)
+    return 0;
+  const Eigen::Vector3d l =
+      Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(tensor.matrix)
+          .eigenvalues();
   return std::min(l[1] - l[0], l[2] - l[1]) / l.cwiseAbs().maxCoeff();
 }
 
@@ -83,7 +94,8 @@ double RelativeEigenvalueGap(const MeshTopology& topology, const RegionSet& regi
 // of the largest entry: where they do not, κ bends too sharply over the
 // step (a nearly degenerate triangle nearby, say) for any finite
 // difference to judge a Jacobian to 1e-6.
-bool FiniteDifferencesConverge(const ceres::CostFunction& cost, std::vector<double*> blocks, double h) {
+bool FiniteDifferencesConverge(const ceres::CostFunction& cost,
+                               std::vector<double*> blocks, double h) {
   const int m = cost.num_residuals();
   double largest = 0, disagreement = 0;
   for (double* block : blocks) {
@@ -98,11 +110,13 @@ bool FiniteDifferencesConverge(const ceres::CostFunction& cost, std::vector<doub
         block[c] = saved - step;
         cost.Evaluate(blocks.data(), minus, nullptr);
         block[c] = saved;
-        for (int r = 0; r < m; ++r) derivative[s][r] = (plus[r] - minus[r]) / (2 * step);
+        for (int r = 0; r < m; ++r)
+          derivative[s][r] = (plus[r] - minus[r]) / (2 * step);
       }
       for (int r = 0; r < m; ++r) {
         largest = std::max(largest, std::abs(derivative[1][r]));
-        disagreement = std::max(disagreement, std::abs(derivative[0][r] - derivative[1][r]));
+        disagreement = std::max(disagreement,
+                                std::abs(derivative[0][r] - derivative[1][r]));
       }
     }
   }
@@ -111,9 +125,11 @@ bool FiniteDifferencesConverge(const ceres::CostFunction& cost, std::vector<doub
 
 // The Jacobian of `cost` against central differences at step h, relative
 // to the largest entry.
-double CentralDifferenceError(const ceres::CostFunction& cost, std::vector<double*> blocks, double h) {
+double CentralDifferenceError(const ceres::CostFunction& cost,
+                              std::vector<double*> blocks, double h) {
   const int m = cost.num_residuals();
-  std::vector<std::vector<double>> storage(blocks.size(), std::vector<double>(3 * m));
+  std::vector<std::vector<double>> storage(blocks.size(),
+                                           std::vector<double>(3 * m));
   std::vector<double*> jacobians;
   for (auto& j : storage) jacobians.push_back(j.data());
   double residuals[3];
@@ -146,11 +162,12 @@ double CentralDifferenceError(const ceres::CostFunction& cost, std::vector<doubl
 // checked vertices; at most a tenth of the candidates may be skipped.
 //
 // Ceres 2.1's Ridders extrapolation (GradientChecker's numeric reference)
-// is itself off by up to 1.5e-5 at a few vertices of a 3.5k-vertex scanned bunny, where central
-// differences at 1e-7 ρ̄ agree with the Jacobian to 1e-9. There the
-// central differences are the reference, for at most a tenth of the
+// is itself off by up to 1.5e-5 at a few vertices of a 3.5k-vertex scanned
+// bunny, where central differences at 1e-7 ρ̄ agree with the Jacobian to 1e-9.
+// There the central differences are the reference, for at most a tenth of the
 // samples.
-double WorstCurvatureError(Scene& scene, double scale, int samples, unsigned seed,
+double WorstCurvatureError(Scene& scene, double scale, int samples,
+                           unsigned seed,
                            PrincipalRule rule = PrincipalRule::kTangentPlane) {
   auto regions = std::make_shared<const RegionSet>(
       BuildRegions(scene.mesh, *scene.topology, scale * scene.one_ring));
@@ -160,13 +177,17 @@ double WorstCurvatureError(Scene& scene, double scale, int samples, unsigned see
   const std::uint8_t masks[] = {kTargetK1 | kTargetK2, kTargetK1, kTargetK2};
   double worst = 0;
   int checked = 0, rough = 0, second_reference = 0;
-  for (int attempt = 0; checked < samples && attempt < 50 * samples; ++attempt) {
+  for (int attempt = 0; checked < samples && attempt < 50 * samples;
+       ++attempt) {
     const int v = pick(random);
     if (regions->num_dependencies(v) == 0) continue;
-    const std::vector<double*> blocks = CurvatureParameterBlocks(*regions, v, scene.mesh.positions.data());
-    if (RelativeEigenvalueGap(*scene.topology, *regions, v, blocks) < 0.05) continue;
-    const CurvatureCostFunction cost(scene.topology, regions, v, target(random), target(random),
-                                     masks[checked % 3], 0.7, rule);
+    const std::vector<double*> blocks =
+        CurvatureParameterBlocks(*regions, v, scene.mesh.positions.data());
+    if (RelativeEigenvalueGap(*scene.topology, *regions, v, blocks) < 0.05)
+      continue;
+    const CurvatureCostFunction cost(scene.topology, regions, v, target(random),
+                                     target(random), masks[checked % 3], 0.7,
+                                     rule);
     if (!FiniteDifferencesConverge(cost, blocks, 1e-5 * scene.one_ring)) {
       ++rough;
       continue;
@@ -187,17 +208,25 @@ double WorstCurvatureError(Scene& scene, double scale, int samples, unsigned see
 
 TEST(CurvatureCostFunction, GradientCheckOnProceduralMeshes) {
   std::vector<std::pair<const char*, Scene>> scenes;
-  scenes.emplace_back("icosphere", MakeScene(Icosphere(3, 1).mesh, 0.2, 1));  // umbilic unless perturbed
+  scenes.emplace_back("icosphere", MakeScene(Icosphere(3, 1).mesh, 0.2,
+                                             1));  // umbilic unless perturbed
   scenes.emplace_back("torus", MakeScene(Torus(3, 1, 40, 16).mesh, 0.05, 2));
-  scenes.emplace_back("cylinder", MakeScene(OpenCylinder(1, 2, 24, 8).mesh, 0.05, 3));
-  scenes.emplace_back("height field", MakeScene(HeightField(GaussianBump(0.5, 0.5), 1.5, 20).mesh, 0.05, 4));
+  scenes.emplace_back("cylinder",
+                      MakeScene(OpenCylinder(1, 2, 24, 8).mesh, 0.05, 3));
+  scenes.emplace_back(
+      "height field",
+      MakeScene(HeightField(GaussianBump(0.5, 0.5), 1.5, 20).mesh, 0.05, 4));
   for (auto& [name, scene] : scenes) {
     for (double scale : {0.0, 2.0, 4.0}) {
       SCOPED_TRACE(std::string(name) + " at " + std::to_string(scale));
       EXPECT_LE(WorstCurvatureError(scene, scale, 30, 5), 1e-6);
       // The rules that drop an eigenvalue of K (Eq. 18) too.
-      EXPECT_LE(WorstCurvatureError(scene, scale, 10, 5, PrincipalRule::kNormalEigenvector), 1e-6);
-      EXPECT_LE(WorstCurvatureError(scene, scale, 10, 5, PrincipalRule::kSmallestEigenvalue), 1e-6);
+      EXPECT_LE(WorstCurvatureError(scene, scale, 10, 5,
+                                    PrincipalRule::kNormalEigenvector),
+                1e-6);
+      EXPECT_LE(WorstCurvatureError(scene, scale, 10, 5,
+                                    PrincipalRule::kSmallestEigenvalue),
+                1e-6);
     }
   }
 }
@@ -217,17 +246,22 @@ TEST(CurvatureCostFunction, ValueIsTheCurvatureModulesToTheBit) {
   for (double scale : {0.0, 2.0}) {
     auto regions = std::make_shared<const RegionSet>(
         BuildRegions(scene.mesh, *scene.topology, scale * scene.one_ring));
-    const CurvatureField field = ComputeCurvatureField(scene.mesh, *scene.topology, *regions);
+    const CurvatureField field =
+        ComputeCurvatureField(scene.mesh, *scene.topology, *regions);
     for (int v = 0; v < scene.mesh.num_vertices(); v += 13) {
       // Target 0, weight 1: the residuals are −κ1, −κ2 exactly.
-      const CurvatureCostFunction cost(scene.topology, regions, v, 0, 0, kTargetK1 | kTargetK2, 1);
-      const std::vector<double*> blocks = CurvatureParameterBlocks(*regions, v, scene.mesh.positions.data());
+      const CurvatureCostFunction cost(scene.topology, regions, v, 0, 0,
+                                       kTargetK1 | kTargetK2, 1);
+      const std::vector<double*> blocks =
+          CurvatureParameterBlocks(*regions, v, scene.mesh.positions.data());
       double residuals[2], with_jacobian[2];
       ASSERT_TRUE(cost.Evaluate(blocks.data(), residuals, nullptr));
-      std::vector<std::vector<double>> storage(blocks.size(), std::vector<double>(6));
+      std::vector<std::vector<double>> storage(blocks.size(),
+                                               std::vector<double>(6));
       std::vector<double*> jacobians;
       for (auto& j : storage) jacobians.push_back(j.data());
-      ASSERT_TRUE(cost.Evaluate(blocks.data(), with_jacobian, jacobians.data()));
+      ASSERT_TRUE(
+          cost.Evaluate(blocks.data(), with_jacobian, jacobians.data()));
       EXPECT_EQ(-residuals[0], field.k1[v]);
       EXPECT_EQ(-residuals[1], field.k2[v]);
       EXPECT_EQ(with_jacobian[0], residuals[0]);
@@ -238,11 +272,15 @@ TEST(CurvatureCostFunction, ValueIsTheCurvatureModulesToTheBit) {
 
 TEST(CurvatureCostFunction, NullJacobiansAndDegenerateGeometry) {
   Scene scene = MakeScene(Icosphere(2, 1).mesh, 0.02, 8);
-  auto regions = std::make_shared<const RegionSet>(BuildRegions(scene.mesh, *scene.topology, 0));
-  const CurvatureCostFunction cost(scene.topology, regions, 0, 1, 1, kTargetK1 | kTargetK2, 1);
-  std::vector<double*> blocks = CurvatureParameterBlocks(*regions, 0, scene.mesh.positions.data());
+  auto regions = std::make_shared<const RegionSet>(
+      BuildRegions(scene.mesh, *scene.topology, 0));
+  const CurvatureCostFunction cost(scene.topology, regions, 0, 1, 1,
+                                   kTargetK1 | kTargetK2, 1);
+  std::vector<double*> blocks =
+      CurvatureParameterBlocks(*regions, 0, scene.mesh.positions.data());
   // Only some blocks want a Jacobian.
-  std::vector<std::vector<double>> storage(blocks.size(), std::vector<double>(6, -7));
+  std::vector<std::vector<double>> storage(blocks.size(),
+                                           std::vector<double>(6, -7));
   std::vector<double*> jacobians(blocks.size(), nullptr);
   jacobians[1] = storage[1].data();
   double residuals[2];
@@ -250,7 +288,10 @@ TEST(CurvatureCostFunction, NullJacobiansAndDegenerateGeometry) {
   EXPECT_NE(storage[1][0], -7);
   EXPECT_EQ(storage[0][0], -7);
   // A face collapsed to a line: false, no NaN.
-  const auto face = scene.mesh.faces[scene.topology->vertex_faces[scene.topology->vertex_face_offsets[0]]];
+  const auto face =
+      scene.mesh
+          .faces[scene.topology
+                     ->vertex_faces[scene.topology->vertex_face_offsets[0]]];
   scene.mesh.vertex(face[0]) = scene.mesh.vertex(face[1]);
   residuals[0] = residuals[1] = 5;
   EXPECT_FALSE(cost.Evaluate(blocks.data(), residuals, jacobians.data()));
@@ -258,25 +299,31 @@ TEST(CurvatureCostFunction, NullJacobiansAndDegenerateGeometry) {
 
 // Row of ∂κ/∂x (one principal curvature) for every dependency, as one
 // vector, from the analytic Jacobian.
-Eigen::VectorXd AnalyticRow(const CurvatureCostFunction& cost, std::vector<double*> blocks, int row) {
+Eigen::VectorXd AnalyticRow(const CurvatureCostFunction& cost,
+                            std::vector<double*> blocks, int row) {
   const int n = static_cast<int>(blocks.size());
-  std::vector<std::vector<double>> storage(n, std::vector<double>(3 * cost.num_residuals()));
+  std::vector<std::vector<double>> storage(
+      n, std::vector<double>(3 * cost.num_residuals()));
   std::vector<double*> jacobians;
   for (auto& j : storage) jacobians.push_back(j.data());
   double residuals[2];
   EXPECT_TRUE(cost.Evaluate(blocks.data(), residuals, jacobians.data()));
   Eigen::VectorXd gradient(3 * n);
   for (int k = 0; k < n; ++k)
-    for (int c = 0; c < 3; ++c) gradient[3 * k + c] = -storage[k][3 * row + c];  // weight 1: −∂r = ∂κ
+    for (int c = 0; c < 3; ++c)
+      gradient[3 * k + c] = -storage[k][3 * row + c];  // weight 1: −∂r = ∂κ
   return gradient;
 }
 
 // Central differences of f(K) over every dependency coordinate.
 template <typename F>
-Eigen::VectorXd NumericGradientOfTensor(const MeshTopology& topology, const RegionSet& regions, int v,
-                                        std::vector<double>& positions, double h, F f) {
+Eigen::VectorXd NumericGradientOfTensor(const MeshTopology& topology,
+                                        const RegionSet& regions, int v,
+                                        std::vector<double>& positions,
+                                        double h, F f) {
   const int n = regions.num_dependencies(v);
-  std::vector<double*> blocks = CurvatureParameterBlocks(regions, v, positions.data());
+  std::vector<double*> blocks =
+      CurvatureParameterBlocks(regions, v, positions.data());
   std::vector<const double*> pointers(blocks.begin(), blocks.end());
   Eigen::VectorXd gradient(3 * n);
   for (int k = 0; k < n; ++k) {
@@ -294,84 +341,110 @@ Eigen::VectorXd NumericGradientOfTensor(const MeshTopology& topology, const Regi
   return gradient;
 }
 
-TEST(CurvatureCostFunction, EigenvalueRulesTakeTheOtherCurvatureFromHAtCylindricPoints) {
-  // By the rules that drop an eigenvalue of K, on an exact cylinder κ2's eigenvalue and the normal's are both zero:
-  // κ2 is not differentiable there. The derivative used is Eq. 19's:
-  // ∂κ2 = 2 ∂H − ∂κ1 = ∂(trace K − κ1), the derivative of the sum of the two
-  // eigenvalues that meet, which is smooth. It must match central
-  // differences of that sum, and κ1 (distinct) keeps Eq. 18.
+TEST(CurvatureCostFunction,
+     EigenvalueRulesTakeTheOtherCurvatureFromHAtCylindricPoints) {
+  // By the rules that drop an eigenvalue of K, on an exact cylinder κ2's
+  // eigenvalue and the normal's are both zero: κ2 is not differentiable there.
+  // The derivative used is Eq. 19's: ∂κ2 = 2 ∂H − ∂κ1 = ∂(trace K − κ1), the
+  // derivative of the sum of the two eigenvalues that meet, which is smooth. It
+  // must match central differences of that sum, and κ1 (distinct) keeps Eq. 18.
   Mesh cylinder = OpenCylinder(1, 2, 24, 8).mesh;
-  const auto topology = std::make_shared<const MeshTopology>(BuildTopology(cylinder));
-  const auto regions = std::make_shared<const RegionSet>(BuildRegions(cylinder, *topology, 0));
+  const auto topology =
+      std::make_shared<const MeshTopology>(BuildTopology(cylinder));
+  const auto regions =
+      std::make_shared<const RegionSet>(BuildRegions(cylinder, *topology, 0));
   const int v = 4 * 24 + 5;  // a middle ring vertex
-  const CurvatureCostFunction cost(topology, regions, v, 0, 0, kTargetK1 | kTargetK2, 1,
+  const CurvatureCostFunction cost(topology, regions, v, 0, 0,
+                                   kTargetK1 | kTargetK2, 1,
                                    PrincipalRule::kNormalEigenvector);
-  const std::vector<double*> blocks = CurvatureParameterBlocks(*regions, v, cylinder.positions.data());
+  const std::vector<double*> blocks =
+      CurvatureParameterBlocks(*regions, v, cylinder.positions.data());
   const Eigen::VectorXd dk1 = AnalyticRow(cost, blocks, 0);
   const Eigen::VectorXd dk2 = AnalyticRow(cost, blocks, 1);
   const double h = 1e-6;
   auto largest_eigenvalue = [](const Eigen::Matrix3d& K) {
     return Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(K).eigenvalues()[2];
   };
-  auto pair_sum = [&](const Eigen::Matrix3d& K) { return K.trace() - largest_eigenvalue(K); };
-  const Eigen::VectorXd numeric_k1 =
-      NumericGradientOfTensor(*topology, *regions, v, cylinder.positions, h, largest_eigenvalue);
-  const Eigen::VectorXd numeric_pair = NumericGradientOfTensor(*topology, *regions, v, cylinder.positions, h, pair_sum);
-  EXPECT_LE((dk1 - numeric_k1).cwiseAbs().maxCoeff(), 1e-6 * numeric_k1.cwiseAbs().maxCoeff());
-  EXPECT_LE((dk2 - numeric_pair).cwiseAbs().maxCoeff(), 1e-6 * numeric_pair.cwiseAbs().maxCoeff());
+  auto pair_sum = [&](const Eigen::Matrix3d& K) {
+    return K.trace() - largest_eigenvalue(K);
+  };
+  const Eigen::VectorXd numeric_k1 = NumericGradientOfTensor(
+      *topology, *regions, v, cylinder.positions, h, largest_eigenvalue);
+  const Eigen::VectorXd numeric_pair = NumericGradientOfTensor(
+      *topology, *regions, v, cylinder.positions, h, pair_sum);
+  EXPECT_LE((dk1 - numeric_k1).cwiseAbs().maxCoeff(),
+            1e-6 * numeric_k1.cwiseAbs().maxCoeff());
+  EXPECT_LE((dk2 - numeric_pair).cwiseAbs().maxCoeff(),
+            1e-6 * numeric_pair.cwiseAbs().maxCoeff());
   EXPECT_GT(dk2.norm(), 0);
 }
 
 TEST(CurvatureCostFunction, EigenvalueRulesTakeBothCurvaturesFromHAtUmbilics) {
-  // By the rules that drop an eigenvalue of K, at an umbilic κ1 = κ2 and neither is differentiable. Both rows are ∂H
-  // with H = ½ trace K (Eq. 20): the average of the derivatives of the two
-  // eigenvalues that meet, plus half the normal eigenvalue's derivative.
-  // A vertex of an icosphere's valence-5 vertex is an exact umbilic by
-  // symmetry.
+  // By the rules that drop an eigenvalue of K, at an umbilic κ1 = κ2 and
+  // neither is differentiable. Both rows are ∂H with H = ½ trace K (Eq. 20):
+  // the average of the derivatives of the two eigenvalues that meet, plus half
+  // the normal eigenvalue's derivative. A vertex of an icosphere's valence-5
+  // vertex is an exact umbilic by symmetry.
   Mesh sphere = Icosphere(2, 1).mesh;
-  const auto topology = std::make_shared<const MeshTopology>(BuildTopology(sphere));
-  const auto regions = std::make_shared<const RegionSet>(BuildRegions(sphere, *topology, 0));
+  const auto topology =
+      std::make_shared<const MeshTopology>(BuildTopology(sphere));
+  const auto regions =
+      std::make_shared<const RegionSet>(BuildRegions(sphere, *topology, 0));
   const int v = 0;  // an original icosahedron vertex: five-fold symmetric
-  const CurvatureCostFunction cost(topology, regions, v, 0, 0, kTargetK1 | kTargetK2, 1,
+  const CurvatureCostFunction cost(topology, regions, v, 0, 0,
+                                   kTargetK1 | kTargetK2, 1,
                                    PrincipalRule::kNormalEigenvector);
-  const std::vector<double*> blocks = CurvatureParameterBlocks(*regions, v, sphere.positions.data());
+  const std::vector<double*> blocks =
+      CurvatureParameterBlocks(*regions, v, sphere.positions.data());
   const Eigen::VectorXd dk1 = AnalyticRow(cost, blocks, 0);
   const Eigen::VectorXd dk2 = AnalyticRow(cost, blocks, 1);
   EXPECT_EQ(dk1, dk2);
   const Eigen::VectorXd numeric_h = NumericGradientOfTensor(
-      *topology, *regions, v, sphere.positions, 1e-6, [](const Eigen::Matrix3d& K) { return 0.5 * K.trace(); });
-  EXPECT_LE((dk1 - numeric_h).cwiseAbs().maxCoeff(), 1e-6 * numeric_h.cwiseAbs().maxCoeff());
+      *topology, *regions, v, sphere.positions, 1e-6,
+      [](const Eigen::Matrix3d& K) { return 0.5 * K.trace(); });
+  EXPECT_LE((dk1 - numeric_h).cwiseAbs().maxCoeff(),
+            1e-6 * numeric_h.cwiseAbs().maxCoeff());
   // The average of ∂κ1 and ∂κ2 (the two largest eigenvalues' sum is smooth
   // at the umbilic) differs from ∂H by half the normal eigenvalue's
   // derivative, which is small next to the curvature's.
   auto curvature_sum = [](const Eigen::Matrix3d& K) {
-    const Eigen::Vector3d l = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(K).eigenvalues();
+    const Eigen::Vector3d l =
+        Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(K).eigenvalues();
     return 0.5 * (l[1] + l[2]);
   };
-  const Eigen::VectorXd average =
-      NumericGradientOfTensor(*topology, *regions, v, sphere.positions, 1e-6, curvature_sum);
+  const Eigen::VectorXd average = NumericGradientOfTensor(
+      *topology, *regions, v, sphere.positions, 1e-6, curvature_sum);
   EXPECT_LE((dk1 - average).norm(), 0.15 * average.norm());
 }
 
-TEST(CurvatureCostFunction, TangentPlaneRuleIsSmoothAtCylindricPointsAndAveragesAtUmbilics) {
+TEST(CurvatureCostFunction,
+     TangentPlaneRuleIsSmoothAtCylindricPointsAndAveragesAtUmbilics) {
   // The tangent-plane rule has no normal eigenvalue to meet: on an exact
   // cylinder κ2 = 0 is a simple eigenvalue of the restricted tensor and
   // Jacobian and central differences agree.
   Mesh cylinder = OpenCylinder(1, 2, 24, 8).mesh;
   auto topology = std::make_shared<const MeshTopology>(BuildTopology(cylinder));
-  auto regions = std::make_shared<const RegionSet>(BuildRegions(cylinder, *topology, 0));
+  auto regions =
+      std::make_shared<const RegionSet>(BuildRegions(cylinder, *topology, 0));
   const int middle = 4 * 24 + 5;
-  const CurvatureCostFunction on_cylinder(topology, regions, middle, 0, 0, kTargetK1 | kTargetK2, 1);
-  EXPECT_LE(CentralDifferenceError(on_cylinder,
-                                   CurvatureParameterBlocks(*regions, middle, cylinder.positions.data()), 1e-6),
-            1e-6);
+  const CurvatureCostFunction on_cylinder(topology, regions, middle, 0, 0,
+                                          kTargetK1 | kTargetK2, 1);
+  EXPECT_LE(
+      CentralDifferenceError(
+          on_cylinder,
+          CurvatureParameterBlocks(*regions, middle, cylinder.positions.data()),
+          1e-6),
+      1e-6);
   // At an umbilic both rows are the derivative of (κ1 + κ2)/2 = ½ trace P K P,
   // which is smooth (the normal n turns with the faces).
   Mesh sphere = Icosphere(2, 1).mesh;
   topology = std::make_shared<const MeshTopology>(BuildTopology(sphere));
-  regions = std::make_shared<const RegionSet>(BuildRegions(sphere, *topology, 0));
-  const CurvatureCostFunction at_umbilic(topology, regions, 0, 0, 0, kTargetK1 | kTargetK2, 1);
-  std::vector<double*> blocks = CurvatureParameterBlocks(*regions, 0, sphere.positions.data());
+  regions =
+      std::make_shared<const RegionSet>(BuildRegions(sphere, *topology, 0));
+  const CurvatureCostFunction at_umbilic(topology, regions, 0, 0, 0,
+                                         kTargetK1 | kTargetK2, 1);
+  std::vector<double*> blocks =
+      CurvatureParameterBlocks(*regions, 0, sphere.positions.data());
   const Eigen::VectorXd dk1 = AnalyticRow(at_umbilic, blocks, 0);
   EXPECT_EQ(dk1, AnalyticRow(at_umbilic, blocks, 1));
   Eigen::VectorXd numeric_mean(dk1.size());
@@ -385,9 +458,11 @@ TEST(CurvatureCostFunction, TangentPlaneRuleIsSmoothAtCylindricPointsAndAverages
     x = saved - h;
     ASSERT_TRUE(at_umbilic.Evaluate(blocks.data(), minus, nullptr));
     x = saved;
-    numeric_mean[j] = -0.5 * ((plus[0] + plus[1]) - (minus[0] + minus[1])) / (2 * h);
+    numeric_mean[j] =
+        -0.5 * ((plus[0] + plus[1]) - (minus[0] + minus[1])) / (2 * h);
   }
-  EXPECT_LE((dk1 - numeric_mean).cwiseAbs().maxCoeff(), 1e-6 * numeric_mean.cwiseAbs().maxCoeff());
+  EXPECT_LE((dk1 - numeric_mean).cwiseAbs().maxCoeff(),
+            1e-6 * numeric_mean.cwiseAbs().maxCoeff());
   EXPECT_GT(dk1.norm(), 0);
 }
 
@@ -412,16 +487,19 @@ TEST(MetricCostFunctions, ValuesAndDegenerateInput) {
   const double* face[] = {a, b, c};
   double r[3];
   const double pi = 3.14159265358979323846;
-  ASSERT_TRUE(ConformalCostFunction({pi / 2, pi / 4, pi / 4}, 2).Evaluate(face, r, nullptr));
+  ASSERT_TRUE(ConformalCostFunction({pi / 2, pi / 4, pi / 4}, 2)
+                  .Evaluate(face, r, nullptr));
   EXPECT_NEAR(r[0], 0, 1e-15);
   EXPECT_NEAR(r[1], 0, 1e-15);
-  ASSERT_TRUE(ConformalCostFunction({pi / 3, pi / 3, pi / 3}, 2).Evaluate(face, r, nullptr));
+  ASSERT_TRUE(ConformalCostFunction({pi / 3, pi / 3, pi / 3}, 2)
+                  .Evaluate(face, r, nullptr));
   EXPECT_NEAR(r[0], 2 * (pi / 3 - pi / 2), 1e-15);
   const double* edge[] = {a, b};
   ASSERT_TRUE(IsometricCostFunction(2, 3).Evaluate(edge, r, nullptr));
   EXPECT_DOUBLE_EQ(r[0], 3 * (1 - 0.5));
   const double* vertex[] = {b};
-  ASSERT_TRUE(DisplacementCostFunction({0.5, 0, 0}, 2).Evaluate(vertex, r, nullptr));
+  ASSERT_TRUE(
+      DisplacementCostFunction({0.5, 0, 0}, 2).Evaluate(vertex, r, nullptr));
   EXPECT_EQ(r[0], 1);
   // Jacobians for some blocks only.
   double j1[9] = {0}, j_edge[3] = {0};
@@ -448,7 +526,8 @@ TEST(FoldGuard, FailsWhenTheFaceTurnsOverNotAtACrease) {
   const double* star[] = {a, b, c, ab, bc, ca};
   const double degrees = 3.14159265358979323846 / 180;
   auto refusals = std::make_shared<std::atomic<int>>(0);
-  const FoldGuard guard({3, 4, 5}, {150 * degrees, 150 * degrees, 150 * degrees}, 6, refusals);
+  const FoldGuard guard(
+      {3, 4, 5}, {150 * degrees, 150 * degrees, 150 * degrees}, 6, refusals);
   ASSERT_EQ(guard.parameter_block_sizes().size(), 6u);
   double r = 7, j[6][3];
   double* jacobians[] = {j[0], j[1], j[2], j[3], j[4], j[5]};
@@ -483,7 +562,8 @@ TEST(FoldGuard, FailsWhenTheFaceTurnsOverNotAtACrease) {
 TEST(AngleBarrier, GradientCheckBelowAndAboveTheFloor) {
   std::mt19937 random(4);
   std::uniform_real_distribution<double> uniform(-1, 1);
-  const double floor = 30 * 3.14159265358979323846 / 180;  // random triangles often cross it
+  const double floor =
+      30 * 3.14159265358979323846 / 180;  // random triangles often cross it
   const AngleBarrierCostFunction barrier({floor, floor, floor}, 0.7);
   int active = 0;
   for (int trial = 0; trial < 50; ++trial) {
@@ -501,7 +581,8 @@ TEST(AngleBarrier, GradientCheckBelowAndAboveTheFloor) {
 
 TEST(AngleBarrier, ZeroAboveTheFloorRisingWithoutBoundBelow) {
   const double degrees = 3.14159265358979323846 / 180;
-  const AngleBarrierCostFunction barrier({10 * degrees, 10 * degrees, 10 * degrees}, 2);
+  const AngleBarrierCostFunction barrier(
+      {10 * degrees, 10 * degrees, 10 * degrees}, 2);
   // A right isosceles triangle: 90°, 45°, 45°.
   double a[3] = {0, 0, 0}, b[3] = {1, 0, 0}, c[3] = {0, 1, 0};
   const double* face[] = {a, b, c};
@@ -532,8 +613,9 @@ TEST(AngleBarrier, ZeroAboveTheFloorRisingWithoutBoundBelow) {
   c[1] = 0;
   EXPECT_FALSE(barrier.Evaluate(face, r, nullptr));
   // With a wall at 5°: 6° costs, 4° is refused.
-  const AngleBarrierCostFunction walled({10 * degrees, 10 * degrees, 10 * degrees}, 2,
-                                        {5 * degrees, 5 * degrees, 5 * degrees});
+  const AngleBarrierCostFunction walled(
+      {10 * degrees, 10 * degrees, 10 * degrees}, 2,
+      {5 * degrees, 5 * degrees, 5 * degrees});
   c[1] = std::tan(6 * degrees);
   ASSERT_TRUE(walled.Evaluate(face, r, nullptr));
   EXPECT_GT(r[1], 0);
@@ -548,10 +630,12 @@ TEST(NumericTwins, ResidualsAreTheFormulasComputedIndependently) {
   // the curvature field of the whole mesh.
   double a[3] = {0.1, 0.2, 0}, b[3] = {1, 0.1, 0.2}, c[3] = {0.2, 1.1, -0.1};
   const double* face[] = {a, b, c};
-  const Eigen::Vector3d p[3] = {Eigen::Vector3d(a), Eigen::Vector3d(b), Eigen::Vector3d(c)};
+  const Eigen::Vector3d p[3] = {Eigen::Vector3d(a), Eigen::Vector3d(b),
+                                Eigen::Vector3d(c)};
   double analytic[3], numeric[3];
   ConformalCostFunction({1, 1, 1}, 0.5).Evaluate(face, analytic, nullptr);
-  NumericConformalCostFunction({1, 1, 1}, 0.5)->Evaluate(face, numeric, nullptr);
+  NumericConformalCostFunction({1, 1, 1}, 0.5)
+      ->Evaluate(face, numeric, nullptr);
   for (int k = 0; k < 3; ++k) {
     const double angle = CornerAngle(p[k], p[(k + 1) % 3], p[(k + 2) % 3]);
     EXPECT_NEAR(analytic[k], 0.5 * (1 - angle), 1e-14) << k;  // w (α_ref − α')
@@ -559,19 +643,30 @@ TEST(NumericTwins, ResidualsAreTheFormulasComputedIndependently) {
   }
   AngleBarrierCostFunction({1, 1, 1}, 0.5).Evaluate(face, analytic, nullptr);
   for (int k = 0; k < 3; ++k) {
-    const double t = std::sin(CornerAngle(p[k], p[(k + 1) % 3], p[(k + 2) % 3])) / std::sin(1.0);
-    EXPECT_NEAR(analytic[k], t < 1 ? 0.5 * (1 - t) * (1 - t) / t : 0, 1e-14) << k;  // w ψ(t)
+    const double t =
+        std::sin(CornerAngle(p[k], p[(k + 1) % 3], p[(k + 2) % 3])) /
+        std::sin(1.0);
+    EXPECT_NEAR(analytic[k], t < 1 ? 0.5 * (1 - t) * (1 - t) / t : 0, 1e-14)
+        << k;  // w ψ(t)
   }
-  EXPECT_GT(analytic[0] + analytic[1] + analytic[2], 0);  // 1 rad floors: active here
+  EXPECT_GT(analytic[0] + analytic[1] + analytic[2],
+            0);  // 1 rad floors: active here
   Scene scene = MakeScene(Torus(3, 1, 20, 10).mesh, 0.05, 10);
-  auto regions = std::make_shared<const RegionSet>(BuildRegions(scene.mesh, *scene.topology, 0));
-  const CurvatureField field = ComputeCurvatureField(scene.mesh, *scene.topology, *regions);
-  const std::vector<double*> blocks = CurvatureParameterBlocks(*regions, 7, scene.mesh.positions.data());
-  CurvatureCostFunction(scene.topology, regions, 7, 1, 0, kTargetK1 | kTargetK2, 2).Evaluate(blocks.data(), analytic, nullptr);
-  NumericCurvatureCostFunction(scene.topology, regions, 7, 1, 0, kTargetK1 | kTargetK2, 2)
+  auto regions = std::make_shared<const RegionSet>(
+      BuildRegions(scene.mesh, *scene.topology, 0));
+  const CurvatureField field =
+      ComputeCurvatureField(scene.mesh, *scene.topology, *regions);
+  const std::vector<double*> blocks =
+      CurvatureParameterBlocks(*regions, 7, scene.mesh.positions.data());
+  CurvatureCostFunction(scene.topology, regions, 7, 1, 0, kTargetK1 | kTargetK2,
+                        2)
+      .Evaluate(blocks.data(), analytic, nullptr);
+  NumericCurvatureCostFunction(scene.topology, regions, 7, 1, 0,
+                               kTargetK1 | kTargetK2, 2)
       ->Evaluate(blocks.data(), numeric, nullptr);
   const double scale = std::abs(field.k1[7]) + std::abs(field.k2[7]);
-  EXPECT_NEAR(analytic[0], 2 * (1 - field.k1[7]), 1e-12 * scale);  // w (κ̂1 − κ'1)
+  EXPECT_NEAR(analytic[0], 2 * (1 - field.k1[7]),
+              1e-12 * scale);  // w (κ̂1 − κ'1)
   EXPECT_NEAR(analytic[1], 2 * (0 - field.k2[7]), 1e-12 * scale);
   EXPECT_EQ(numeric[0], analytic[0]);
   EXPECT_EQ(numeric[1], analytic[1]);
@@ -580,38 +675,52 @@ TEST(NumericTwins, ResidualsAreTheFormulasComputedIndependently) {
 // A small reconstruction: pull a torus patch toward κ × 0.8 with conformal
 // and displacement terms, once with analytic and once with numeric
 // Jacobians.
-ceres::Solver::Summary SolveSmallProblem(bool analytic, std::vector<double>* positions) {
+ceres::Solver::Summary SolveSmallProblem(bool analytic,
+                                         std::vector<double>* positions) {
   const Mesh torus = Torus(3, 1, 24, 12).mesh;
   *positions = torus.positions;
-  const auto topology = std::make_shared<const MeshTopology>(BuildTopology(torus));
-  const auto regions = std::make_shared<const RegionSet>(BuildRegions(torus, *topology, 0));
-  const CurvatureField field = ComputeCurvatureField(torus, *topology, *regions);
+  const auto topology =
+      std::make_shared<const MeshTopology>(BuildTopology(torus));
+  const auto regions =
+      std::make_shared<const RegionSet>(BuildRegions(torus, *topology, 0));
+  const CurvatureField field =
+      ComputeCurvatureField(torus, *topology, *regions);
   ceres::Problem::Options problem_options;
   ceres::Problem problem(problem_options);
   for (int v = 0; v < torus.num_vertices(); ++v) {
     const double w = std::sqrt(field.area[v]);
-    std::vector<double*> blocks = CurvatureParameterBlocks(*regions, v, positions->data());
+    std::vector<double*> blocks =
+        CurvatureParameterBlocks(*regions, v, positions->data());
     const double t1 = 0.8 * field.k1[v], t2 = 0.8 * field.k2[v];
     ceres::CostFunction* cost =
-        analytic ? static_cast<ceres::CostFunction*>(
-                       new CurvatureCostFunction(topology, regions, v, t1, t2, kTargetK1 | kTargetK2, w))
-                 : NumericCurvatureCostFunction(topology, regions, v, t1, t2, kTargetK1 | kTargetK2, w).release();
+        analytic ? static_cast<ceres::CostFunction*>(new CurvatureCostFunction(
+                       topology, regions, v, t1, t2, kTargetK1 | kTargetK2, w))
+                 : NumericCurvatureCostFunction(topology, regions, v, t1, t2,
+                                                kTargetK1 | kTargetK2, w)
+                       .release();
     problem.AddResidualBlock(cost, nullptr, blocks);
-    const std::array<double, 3> reference = {torus.positions[3 * v], torus.positions[3 * v + 1],
+    const std::array<double, 3> reference = {torus.positions[3 * v],
+                                             torus.positions[3 * v + 1],
                                              torus.positions[3 * v + 2]};
-    problem.AddResidualBlock(analytic ? static_cast<ceres::CostFunction*>(new DisplacementCostFunction(reference, 0.05))
-                                      : NumericDisplacementCostFunction(reference, 0.05).release(),
-                             nullptr, positions->data() + 3 * v);
+    problem.AddResidualBlock(
+        analytic ? static_cast<ceres::CostFunction*>(
+                       new DisplacementCostFunction(reference, 0.05))
+                 : NumericDisplacementCostFunction(reference, 0.05).release(),
+        nullptr, positions->data() + 3 * v);
   }
   for (const auto& f : torus.faces) {
     std::array<double, 3> angles;
     for (int j = 0; j < 3; ++j)
-      angles[j] = CornerAngle(torus.vertex(f[j]), torus.vertex(f[(j + 1) % 3]), torus.vertex(f[(j + 2) % 3]));
-    const double w = std::sqrt(TriangleArea(torus.vertex(f[0]), torus.vertex(f[1]), torus.vertex(f[2])));
-    problem.AddResidualBlock(analytic ? static_cast<ceres::CostFunction*>(new ConformalCostFunction(angles, w))
-                                      : NumericConformalCostFunction(angles, w).release(),
-                             nullptr, positions->data() + 3 * f[0], positions->data() + 3 * f[1],
-                             positions->data() + 3 * f[2]);
+      angles[j] = CornerAngle(torus.vertex(f[j]), torus.vertex(f[(j + 1) % 3]),
+                              torus.vertex(f[(j + 2) % 3]));
+    const double w = std::sqrt(TriangleArea(
+        torus.vertex(f[0]), torus.vertex(f[1]), torus.vertex(f[2])));
+    problem.AddResidualBlock(
+        analytic ? static_cast<ceres::CostFunction*>(
+                       new ConformalCostFunction(angles, w))
+                 : NumericConformalCostFunction(angles, w).release(),
+        nullptr, positions->data() + 3 * f[0], positions->data() + 3 * f[1],
+        positions->data() + 3 * f[2]);
   }
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
@@ -626,17 +735,21 @@ ceres::Solver::Summary SolveSmallProblem(bool analytic, std::vector<double>* pos
 
 TEST(ResidualLibrary, AnalyticAndNumericSolvesReachTheSameMinimum) {
   std::vector<double> analytic_positions, numeric_positions;
-  const ceres::Solver::Summary analytic = SolveSmallProblem(true, &analytic_positions);
-  const ceres::Solver::Summary numeric = SolveSmallProblem(false, &numeric_positions);
+  const ceres::Solver::Summary analytic =
+      SolveSmallProblem(true, &analytic_positions);
+  const ceres::Solver::Summary numeric =
+      SolveSmallProblem(false, &numeric_positions);
   ASSERT_TRUE(analytic.IsSolutionUsable());
   ASSERT_TRUE(numeric.IsSolutionUsable());
   EXPECT_LT(analytic.final_cost, 0.5 * analytic.initial_cost);
   // Same minimum: costs within 1e-6 relative, positions within 1e-5 of the
   // torus' size (central differences carry ~1e-8 relative Jacobian error).
-  EXPECT_NEAR(analytic.final_cost, numeric.final_cost, 1e-6 * numeric.final_cost);
+  EXPECT_NEAR(analytic.final_cost, numeric.final_cost,
+              1e-6 * numeric.final_cost);
   double difference = 0;
   for (std::size_t i = 0; i < analytic_positions.size(); ++i)
-    difference = std::max(difference, std::abs(analytic_positions[i] - numeric_positions[i]));
+    difference = std::max(
+        difference, std::abs(analytic_positions[i] - numeric_positions[i]));
   EXPECT_LT(difference, 1e-5 * 4);
   EXPECT_LE(analytic.iterations.size(), numeric.iterations.size());
 }

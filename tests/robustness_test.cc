@@ -37,7 +37,9 @@ struct CatalogueRow {
 std::string InBackticks(const std::string& cell) {
   const std::size_t open = cell.find('`');
   const std::size_t close = cell.find('`', open + 1);
-  return open == std::string::npos || close == std::string::npos ? "" : cell.substr(open + 1, close - open - 1);
+  return open == std::string::npos || close == std::string::npos
+             ? ""
+             : cell.substr(open + 1, close - open - 1);
 }
 
 // Rows "| problem | `command` | exit | `message` |" of the catalogue.
@@ -49,12 +51,14 @@ std::vector<CatalogueRow> ReadCatalogue() {
     if (line.rfind("| ", 0) != 0) continue;
     std::vector<std::string> cells;
     std::stringstream cells_in(line.substr(1));
-    for (std::string cell; std::getline(cells_in, cell, '|');) cells.push_back(cell);
+    for (std::string cell; std::getline(cells_in, cell, '|');)
+      cells.push_back(cell);
     if (cells.size() < 4) continue;
     CatalogueRow row;
     row.line = number;
     row.command = InBackticks(cells[1]);
-    if (row.command.rfind("cdsp_", 0) != 0) continue;  // a header or a row of another table
+    if (row.command.rfind("cdsp_", 0) != 0)
+      continue;  // a header or a row of another table
     row.exit_code = std::stoi(cells[2]);
     row.message = InBackticks(cells[3]);
     rows.push_back(row);
@@ -69,14 +73,20 @@ bool Matches(const std::string& text, const std::string& pattern) {
   bool first = true;
   for (;;) {
     const std::size_t wildcard = pattern.find(any, from);
-    const std::string piece = pattern.substr(from, wildcard == std::string::npos ? std::string::npos : wildcard - from);
+    const std::string piece =
+        pattern.substr(from, wildcard == std::string::npos ? std::string::npos
+                                                           : wildcard - from);
     if (wildcard == std::string::npos) {
       // The last piece ends the text.
-      return text.size() >= at + piece.size() && text.compare(text.size() - piece.size(), piece.size(), piece) == 0 &&
+      return text.size() >= at + piece.size() &&
+             text.compare(text.size() - piece.size(), piece.size(), piece) ==
+                 0 &&
              (!first || text.size() == piece.size());
     }
-    const std::size_t found = first ? (text.compare(0, piece.size(), piece) == 0 ? 0 : std::string::npos)
-                                    : text.find(piece, at);
+    const std::size_t found =
+        first ? (text.compare(0, piece.size(), piece) == 0 ? 0
+                                                           : std::string::npos)
+              : text.find(piece, at);
     if (found == std::string::npos) return false;
     at = found + piece.size();
     from = wildcard + any.size();
@@ -92,22 +102,28 @@ std::uint64_t Checksum(const std::string& bytes) {  // FNV-1a
 
 const std::map<std::string, std::string>& Programs() {
   static const std::map<std::string, std::string> programs = {
-      {"cdsp_check", CDSP_CHECK}, {"cdsp_curvature", CDSP_CURVATURE}, {"cdsp_edit", CDSP_EDIT},
+      {"cdsp_check", CDSP_CHECK},
+      {"cdsp_curvature", CDSP_CURVATURE},
+      {"cdsp_edit", CDSP_EDIT},
       {"cdsp_reproduce", CDSP_REPRODUCE}};
   return programs;
 }
 
-// A folder holding the catalogue's inputs: tests/robustness/, elephant.off (libcgal-demo),
-// a folder named folder.off, and an empty out/ for outputs.
+// A folder holding the catalogue's inputs: tests/robustness/, elephant.off
+// (libcgal-demo), a folder named folder.off, and an empty out/ for outputs.
 class CatalogueFolder {
  public:
   CatalogueFolder() {
-    for (const std::string& name : testing::ScratchFolder::EntriesOf(CDSP_ROBUSTNESS_INPUTS))
-      inputs_[name] = folder_.Write(name, FileBytes(std::string(CDSP_ROBUSTNESS_INPUTS) + "/" + name));
-    inputs_["elephant.off"] = folder_.Write("elephant.off", FileBytes(testing::CgalMesh("elephant.off")));
+    for (const std::string& name :
+         testing::ScratchFolder::EntriesOf(CDSP_ROBUSTNESS_INPUTS))
+      inputs_[name] = folder_.Write(
+          name, FileBytes(std::string(CDSP_ROBUSTNESS_INPUTS) + "/" + name));
+    inputs_["elephant.off"] = folder_.Write(
+        "elephant.off", FileBytes(testing::CgalMesh("elephant.off")));
     ::mkdir(folder_.File("folder.off").c_str(), 0755);
     ::mkdir(folder_.File("out").c_str(), 0755);
-    for (const auto& [name, path] : inputs_) checksums_[name] = Checksum(FileBytes(path));
+    for (const auto& [name, path] : inputs_)
+      checksums_[name] = Checksum(FileBytes(path));
     entries_ = folder_.Entries();
   }
   const std::string& path() const { return folder_.path(); }
@@ -115,9 +131,12 @@ class CatalogueFolder {
   // Everything as it was: the same entries, the same bytes, out/ empty.
   void ExpectUntouched() const {
     EXPECT_EQ(folder_.Entries(), entries_);
-    EXPECT_EQ(testing::ScratchFolder::EntriesOf(folder_.File("out")), std::vector<std::string>{});
-    EXPECT_EQ(testing::ScratchFolder::EntriesOf(folder_.File("folder.off")), std::vector<std::string>{});
-    for (const auto& [name, path] : inputs_) EXPECT_EQ(Checksum(FileBytes(path)), checksums_.at(name)) << name;
+    EXPECT_EQ(testing::ScratchFolder::EntriesOf(folder_.File("out")),
+              std::vector<std::string>{});
+    EXPECT_EQ(testing::ScratchFolder::EntriesOf(folder_.File("folder.off")),
+              std::vector<std::string>{});
+    for (const auto& [name, path] : inputs_)
+      EXPECT_EQ(Checksum(FileBytes(path)), checksums_.at(name)) << name;
   }
 
  private:
@@ -129,15 +148,19 @@ class CatalogueFolder {
 
 TEST(Robustness, EveryCatalogueRowFailsAsDocumentedAndLosesNothing) {
   const std::vector<CatalogueRow> rows = ReadCatalogue();
-  ASSERT_GE(rows.size(), 40u) << "the catalogue in " << CDSP_ROBUSTNESS_DOC << " was not read";
+  ASSERT_GE(rows.size(), 40u)
+      << "the catalogue in " << CDSP_ROBUSTNESS_DOC << " was not read";
   const CatalogueFolder folder;
   for (const CatalogueRow& row : rows) {
-    SCOPED_TRACE("docs/robustness.md:" + std::to_string(row.line) + ": " + row.command);
+    SCOPED_TRACE("docs/robustness.md:" + std::to_string(row.line) + ": " +
+                 row.command);
     const std::size_t space = row.command.find(' ');
     const std::string name = row.command.substr(0, space);
     ASSERT_EQ(Programs().count(name), 1u) << name;
     const testing::ProgramRun run = testing::RunProgram(
-        Programs().at(name), space == std::string::npos ? "" : row.command.substr(space + 1), folder.path());
+        Programs().at(name),
+        space == std::string::npos ? "" : row.command.substr(space + 1),
+        folder.path());
     EXPECT_EQ(run.exit_code, row.exit_code) << run.err;
     EXPECT_TRUE(Matches(run.err, row.message + "\n")) << "stderr: " << run.err;
     folder.ExpectUntouched();
@@ -150,7 +173,8 @@ TEST(Robustness, WildcardsMatchAnyTextAndNothingElse) {
   EXPECT_FALSE(Matches("xabc\n", "abc\n"));
   EXPECT_TRUE(Matches("a 70 MB b\n", "a … b\n"));
   EXPECT_TRUE(Matches("a  b\n", "a … b\n"));  // "…" may match nothing
-  EXPECT_FALSE(Matches("a b\n", "a … b\n"));  // but the spaces around it are text
+  EXPECT_FALSE(
+      Matches("a b\n", "a … b\n"));  // but the spaces around it are text
   EXPECT_FALSE(Matches("a 70 MB c\n", "a … b\n"));
   EXPECT_TRUE(Matches("x: 1 and 2\n", "x: … and …\n"));
 }
@@ -158,12 +182,16 @@ TEST(Robustness, WildcardsMatchAnyTextAndNothingElse) {
 // A program started in the background, its output captured to files.
 class RunningProgram {
  public:
-  RunningProgram(const std::string& program, const std::vector<std::string>& arguments, const std::string& folder)
+  RunningProgram(const std::string& program,
+                 const std::vector<std::string>& arguments,
+                 const std::string& folder)
       : out_(capture_.File("out")), err_(capture_.File("err")) {
     pid_ = ::fork();
     if (pid_ == 0) {
       if (::chdir(folder.c_str()) != 0) ::_exit(126);
-      if (!std::freopen(out_.c_str(), "w", stdout) || !std::freopen(err_.c_str(), "w", stderr)) ::_exit(126);
+      if (!std::freopen(out_.c_str(), "w", stdout) ||
+          !std::freopen(err_.c_str(), "w", stderr))
+        ::_exit(126);
       std::vector<char*> argv;
       std::string name = program;
       argv.push_back(name.data());
@@ -183,7 +211,8 @@ class RunningProgram {
   // Waits until stdout contains `text` (false after `seconds`, or if the
   // program ended first).
   bool WaitForOutput(const std::string& text, double seconds) {
-    const auto end = std::chrono::steady_clock::now() + std::chrono::duration<double>(seconds);
+    const auto end = std::chrono::steady_clock::now() +
+                     std::chrono::duration<double>(seconds);
     while (std::chrono::steady_clock::now() < end) {
       if (FileBytes(out_).find(text) != std::string::npos) return true;
       int status = 0;
@@ -218,9 +247,15 @@ class RunningProgram {
 // A solve of the elephant long enough to be interrupted in the middle: every
 // iteration printed, one thread.
 std::vector<std::string> LongSolve(const std::vector<std::string>& extra) {
-  std::vector<std::string> arguments = {"--input=elephant.off", "--output=out/r.off", "--report=out/r.json",
-                                        "--op=clamp",           "--min=-5",           "--max=5",
-                                        "--verbose",            "--threads=1",        "--outer_iterations=20",
+  std::vector<std::string> arguments = {"--input=elephant.off",
+                                        "--output=out/r.off",
+                                        "--report=out/r.json",
+                                        "--op=clamp",
+                                        "--min=-5",
+                                        "--max=5",
+                                        "--verbose",
+                                        "--threads=1",
+                                        "--outer_iterations=20",
                                         "--min_sigma_gain=0"};
   arguments.insert(arguments.end(), extra.begin(), extra.end());
   return arguments;
@@ -233,7 +268,8 @@ TEST(Robustness, SigintStopsTheSolveAndWritesNothing) {
   edit.Signal(SIGINT);
   EXPECT_EQ(edit.Wait(), 128 + SIGINT) << edit.err();
   EXPECT_TRUE(Matches(edit.err(),
-                      "cdsp_edit: interrupted (SIGINT): stopping\ncdsp_edit: stopped after … LM iterations; "
+                      "cdsp_edit: interrupted (SIGINT): stopping\ncdsp_edit: "
+                      "stopped after … LM iterations; "
                       "nothing written\n"))
       << edit.err();
   folder.ExpectUntouched();
@@ -241,16 +277,20 @@ TEST(Robustness, SigintStopsTheSolveAndWritesNothing) {
 
 TEST(Robustness, SigtermWithSaveInterruptedKeepsTheBestShapeApart) {
   const CatalogueFolder folder;
-  RunningProgram edit(CDSP_EDIT, LongSolve({"--save_interrupted=out/best.ply"}), folder.path());
+  RunningProgram edit(CDSP_EDIT, LongSolve({"--save_interrupted=out/best.ply"}),
+                      folder.path());
   ASSERT_TRUE(edit.WaitForOutput("outer 1:", 300)) << edit.err();
   edit.Signal(SIGTERM);
   EXPECT_EQ(edit.Wait(), 128 + SIGTERM) << edit.err();
   EXPECT_TRUE(Matches(edit.err(),
-                      "cdsp_edit: interrupted (SIGTERM): stopping after the current iteration to save the best shape "
-                      "so far (again to quit at once)\ncdsp_edit: stopped after … LM iterations (sigma 0.…); wrote "
+                      "cdsp_edit: interrupted (SIGTERM): stopping after the "
+                      "current iteration to save the best shape "
+                      "so far (again to quit at once)\ncdsp_edit: stopped "
+                      "after … LM iterations (sigma 0.…); wrote "
                       "the best shape so far to out/best.ply, nothing else\n"))
       << edit.err();
-  EXPECT_EQ(testing::ScratchFolder::EntriesOf(folder.path() + "/out"), std::vector<std::string>{"best.ply"});
+  EXPECT_EQ(testing::ScratchFolder::EntriesOf(folder.path() + "/out"),
+            std::vector<std::string>{"best.ply"});
   const Mesh best = ReadMesh(folder.path() + "/out/best.ply");
   const Mesh input = ReadMesh(folder.path() + "/elephant.off");
   EXPECT_EQ(best.faces, input.faces);
@@ -261,7 +301,8 @@ TEST(Robustness, ASecondSignalQuitsAtOnce) {
   // With --save_interrupted the first signal waits for the iteration; the
   // second ends the program without saving.
   const CatalogueFolder folder;
-  RunningProgram edit(CDSP_EDIT, LongSolve({"--save_interrupted=out/best.ply"}), folder.path());
+  RunningProgram edit(CDSP_EDIT, LongSolve({"--save_interrupted=out/best.ply"}),
+                      folder.path());
   ASSERT_TRUE(edit.WaitForOutput("  lm 1:", 120)) << edit.err();
   edit.Signal(SIGINT);
   edit.Signal(SIGINT);
@@ -270,9 +311,12 @@ TEST(Robustness, ASecondSignalQuitsAtOnce) {
   // Either the second signal came first (nothing saved), or the iteration
   // ended between the two and the save had begun (it then completes).
   if (testing::ScratchFolder::EntriesOf(folder.path() + "/out").empty()) {
-    EXPECT_TRUE(Matches(edit.err(), "…\ncdsp_edit: stopped (SIGINT); nothing written\n")) << edit.err();
+    EXPECT_TRUE(Matches(edit.err(),
+                        "…\ncdsp_edit: stopped (SIGINT); nothing written\n"))
+        << edit.err();
   } else {
-    EXPECT_EQ(testing::ScratchFolder::EntriesOf(folder.path() + "/out"), std::vector<std::string>{"best.ply"});
+    EXPECT_EQ(testing::ScratchFolder::EntriesOf(folder.path() + "/out"),
+              std::vector<std::string>{"best.ply"});
   }
 }
 

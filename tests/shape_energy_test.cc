@@ -1,13 +1,13 @@
 // The embedding API: cdsp's energy added to a problem of the caller's own.
 #include "cdsp/solver/shape_energy.h"
 
-#include <random>
 #include <ceres/ceres.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <random>
 
 #include "cdsp/core/discrete_geometry.h"
 #include "cdsp/core/procedural_shapes.h"
@@ -34,7 +34,8 @@ TEST(ShapeEnergy, BlocksCoverTheTermsOverTheirVertices) {
   const EnergyBlocks blocks = energy.AddTo(problem, x.data());
   const int n = sphere.num_vertices(), f = sphere.num_faces();
   EXPECT_EQ(blocks.curvature.size(), static_cast<std::size_t>(n));
-  EXPECT_EQ(blocks.metric.size(), static_cast<std::size_t>(f));  // conformal: one per face
+  EXPECT_EQ(blocks.metric.size(),
+            static_cast<std::size_t>(f));  // conformal: one per face
   EXPECT_EQ(blocks.barrier.size(), static_cast<std::size_t>(f));
   EXPECT_EQ(blocks.guard.size(), static_cast<std::size_t>(f));
   EXPECT_EQ(blocks.displacement.size(), static_cast<std::size_t>(n));
@@ -44,8 +45,12 @@ TEST(ShapeEnergy, BlocksCoverTheTermsOverTheirVertices) {
     for (int i = 0; i < f; ++i) {
       std::vector<double*> parameters;
       problem.GetParameterBlocksForResidualBlock((*term)[i], &parameters);
-      ASSERT_EQ(parameters.size(), term == &blocks.guard ? 6u : 3u);  // the guard: and the neighbours' apexes
-      for (int k = 0; k < 3; ++k) EXPECT_EQ(parameters[k], &x[3 * sphere.faces[i][k]]);
+      ASSERT_EQ(parameters.size(),
+                term == &blocks.guard
+                    ? 6u
+                    : 3u);  // the guard: and the neighbours' apexes
+      for (int k = 0; k < 3; ++k)
+        EXPECT_EQ(parameters[k], &x[3 * sphere.faces[i][k]]);
     }
   }
   // An icosphere's angles are all above the 15° floor: the barrier is zero.
@@ -71,7 +76,8 @@ TEST(ShapeEnergy, MixedWithTheCallersResidualAndSolverSettings) {
   EXPECT_EQ(energy.Evaluate(x.data()).overall.sigma(), 0);
   const double curvature_cost_before = BlocksCost(problem, blocks.curvature);
   const Eigen::Vector3d goal = 2 * sphere.vertex(0);
-  problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Pull, 3, 3>(new Pull{{goal.x(), goal.y(), goal.z()}}),
+  problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Pull, 3, 3>(
+                               new Pull{{goal.x(), goal.y(), goal.z()}}),
                            nullptr, &x[0]);
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
@@ -82,7 +88,8 @@ TEST(ShapeEnergy, MixedWithTheCallersResidualAndSolverSettings) {
   ASSERT_TRUE(summary.IsSolutionUsable()) << summary.FullReport();
   EXPECT_LT((Eigen::Map<const Eigen::Vector3d>(&x[0]) - goal).norm(), 0.05);
   EXPECT_GT(energy.Evaluate(x.data()).overall.sigma(), 0.95);
-  EXPECT_LT(BlocksCost(problem, blocks.curvature), 0.01 * curvature_cost_before);
+  EXPECT_LT(BlocksCost(problem, blocks.curvature),
+            0.01 * curvature_cost_before);
 }
 
 TEST(ShapeEnergy, TheSameTermsAsTheReconstruction) {
@@ -98,23 +105,28 @@ TEST(ShapeEnergy, TheSameTermsAsTheReconstruction) {
   reconstruction.ordering = FillOrdering::kSolverDefault;
   double reconstruction_cost = 0;
   reconstruction.inspect_solve = [&](const SolveInspection& inspection) {
-    inspection.problem->Evaluate(ceres::Problem::EvaluateOptions(), &reconstruction_cost, nullptr, nullptr,
+    inspection.problem->Evaluate(ceres::Problem::EvaluateOptions(),
+                                 &reconstruction_cost, nullptr, nullptr,
                                  nullptr);
   };
-  Reconstruct(torus, {targets}, std::vector<bool>(torus.num_vertices(), false), reconstruction);
+  Reconstruct(torus, {targets}, std::vector<bool>(torus.num_vertices(), false),
+              reconstruction);
   const ShapeEnergy energy(torus, {targets}, reconstruction);
   std::vector<double> x = torus.positions;
   ceres::Problem problem;
   energy.AddTo(problem, x.data());
   double start_cost = 0;
-  problem.Evaluate(ceres::Problem::EvaluateOptions(), &start_cost, nullptr, nullptr, nullptr);
+  problem.Evaluate(ceres::Problem::EvaluateOptions(), &start_cost, nullptr,
+                   nullptr, nullptr);
   ceres::Solver::Options options;
   options.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   options.max_num_iterations = 1;
   options.initial_trust_region_radius = reconstruction.initial_trust_radius;
   options.num_threads = 1;
-  options.function_tolerance = options.parameter_tolerance = reconstruction.epsilon;
-  options.gradient_tolerance = reconstruction.epsilon * reconstruction.epsilon * (1 + start_cost);
+  options.function_tolerance = options.parameter_tolerance =
+      reconstruction.epsilon;
+  options.gradient_tolerance =
+      reconstruction.epsilon * reconstruction.epsilon * (1 + start_cost);
   ceres::Solver::Summary summary;
   ceres::Solve(options, &problem, &summary);
   EXPECT_GT(start_cost, 0);
@@ -130,15 +142,20 @@ TEST(ShapeEnergy, TheBarrierKeepsTheInputsOwnSlivers) {
   auto squeezed = [&](double amount) {  // the fraction of the way there
     Mesh mesh = grid;
     for (int k = 0; k < 3; ++k)
-      mesh.positions[3 * centre + k] += amount * (grid.positions[3 * below + k] - grid.positions[3 * centre + k]);
+      mesh.positions[3 * centre + k] +=
+          amount *
+          (grid.positions[3 * below + k] - grid.positions[3 * centre + k]);
     return mesh;
   };
   auto smallest_angle = [](const Mesh& mesh) {
     double smallest = 180;
     for (const auto& face : mesh.faces)
       for (int j = 0; j < 3; ++j)
-        smallest = std::min(smallest, CornerAngle(mesh.vertex(face[j]), mesh.vertex(face[(j + 1) % 3]),
-                                                  mesh.vertex(face[(j + 2) % 3])) * 180 / 3.14159265358979323846);
+        smallest =
+            std::min(smallest, CornerAngle(mesh.vertex(face[j]),
+                                           mesh.vertex(face[(j + 1) % 3]),
+                                           mesh.vertex(face[(j + 2) % 3])) *
+                                   180 / 3.14159265358979323846);
     return smallest;
   };
   const Mesh input = squeezed(0.9);
@@ -150,17 +167,21 @@ TEST(ShapeEnergy, TheBarrierKeepsTheInputsOwnSlivers) {
   const EnergyBlocks blocks = energy.AddTo(problem, x.data());
   EXPECT_EQ(BlocksCost(problem, blocks.barrier), 0);
   const Mesh thinner = squeezed(0.91);
-  std::copy(thinner.positions.begin(), thinner.positions.end(), x.begin());  // the problem's buffer
+  std::copy(thinner.positions.begin(), thinner.positions.end(),
+            x.begin());  // the problem's buffer
   EXPECT_GT(BlocksCost(problem, blocks.barrier), 0);
   EXPECT_TRUE(std::isfinite(BlocksCost(problem, blocks.barrier)));
   // Below half the mesh's smallest angle a corner is refused: the cost is
   // infinite. The wall is the same for every corner.
   for (const auto& corners : energy.sliver_angles())
-    for (double wall : corners) EXPECT_NEAR(wall * 180 / 3.14159265358979323846, std::min(5.0, smallest / 2), 1e-9);
+    for (double wall : corners)
+      EXPECT_NEAR(wall * 180 / 3.14159265358979323846,
+                  std::min(5.0, smallest / 2), 1e-9);
   const Mesh sliver = squeezed(0.99);
   ASSERT_LT(smallest_angle(sliver), smallest / 2);
   std::copy(sliver.positions.begin(), sliver.positions.end(), x.begin());
-  EXPECT_EQ(BlocksCost(problem, blocks.barrier), std::numeric_limits<double>::infinity());
+  EXPECT_EQ(BlocksCost(problem, blocks.barrier),
+            std::numeric_limits<double>::infinity());
   // Without the floors of its own, the same input would pay for them.
   const ShapeEnergy fresh(grid, {MeshCurvatureTargets(grid)});
   ceres::Problem other;
@@ -181,15 +202,18 @@ TEST(ShapeEnergy, TheGuardRefusesAFoldNotATurn) {
   ceres::Problem problem;
   const EnergyBlocks blocks = energy.AddTo(problem, x.data());
   double cost = 0;
-  EXPECT_TRUE(problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr));
+  EXPECT_TRUE(problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost,
+                               nullptr, nullptr, nullptr));
   EXPECT_EQ(blocks.guard_refusals->load(), 0);
   // One vertex moved across one of its edges (a, b) to the far side: its
   // face folds onto the face beyond the edge. (Pushed straight in past its
   // neighbours' plane it would only make a crease.)
   const auto& face = sphere.faces[0];
   const int v = face[0], a = face[1], b = face[2];
-  for (int k = 0; k < 3; ++k) x[3 * v + k] = x[3 * a + k] + x[3 * b + k] - x[3 * v + k];
-  EXPECT_FALSE(problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr));
+  for (int k = 0; k < 3; ++k)
+    x[3 * v + k] = x[3 * a + k] + x[3 * b + k] - x[3 * v + k];
+  EXPECT_FALSE(problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost,
+                                nullptr, nullptr, nullptr));
   EXPECT_GT(blocks.guard_refusals->load(), 0);
 }
 
@@ -203,20 +227,24 @@ TEST(ShapeEnergy, TheMeshWideGuardRefusesWhatThePerFaceGuardsRefuse) {
   ceres::Problem per_face;
   const EnergyBlocks face_blocks = energy.AddTo(per_face, x.data());
   auto refusals = std::make_shared<std::atomic<int>>(0);
-  const std::unique_ptr<MeshFoldGuard> guard = energy.MakeFoldGuard(y.data(), refusals);
+  const std::unique_ptr<MeshFoldGuard> guard =
+      energy.MakeFoldGuard(y.data(), refusals);
   ceres::Problem::Options with_callback;
   with_callback.evaluation_callback = guard.get();
   ceres::Problem mesh_wide(with_callback);
-  const EnergyBlocks mesh_blocks = energy.AddTo(mesh_wide, y.data(), sphere, false);
+  const EnergyBlocks mesh_blocks =
+      energy.AddTo(mesh_wide, y.data(), sphere, false);
   EXPECT_TRUE(mesh_blocks.guard.empty());
-  const ceres::ResidualBlockId verdict =
-      mesh_wide.AddResidualBlock(new FoldVerdict(guard.get()), nullptr, y.data());
+  const ceres::ResidualBlockId verdict = mesh_wide.AddResidualBlock(
+      new FoldVerdict(guard.get()), nullptr, y.data());
   std::mt19937 random(5);
   int refused = 0, passed = 0;
   for (int trial = 0; trial < 40; ++trial) {
     std::normal_distribution<double> shake(0, 0.01 * (trial + 1));
-    for (std::size_t i = 0; i < x.size(); ++i) x[i] = y[i] = sphere.positions[i] + shake(random);
-    // The guards alone: a shake this size also makes slivers the barrier refuses.
+    for (std::size_t i = 0; i < x.size(); ++i)
+      x[i] = y[i] = sphere.positions[i] + shake(random);
+    // The guards alone: a shake this size also makes slivers the barrier
+    // refuses.
     const bool face_ok = std::isfinite(BlocksCost(per_face, face_blocks.guard));
     const bool mesh_ok = std::isfinite(BlocksCost(mesh_wide, {verdict}));
     EXPECT_EQ(face_ok, mesh_ok) << "trial " << trial;
@@ -242,42 +270,52 @@ TEST(ShapeEnergy, AnInputWithAFoldIsAValidStart) {
       if (other[j] == b && other[(j + 1) % 3] == a) d = other[(j + 2) % 3];
   ASSERT_GE(d, 0);
   for (int k = 0; k < 3; ++k) {
-    const double middle = 0.5 * (folded.positions[3 * a + k] + folded.positions[3 * b + k]);
-    folded.positions[3 * v + k] = middle + 0.5 * (folded.positions[3 * d + k] - middle);
+    const double middle =
+        0.5 * (folded.positions[3 * a + k] + folded.positions[3 * b + k]);
+    folded.positions[3 * v + k] =
+        middle + 0.5 * (folded.positions[3 * d + k] - middle);
   }
   const ShapeEnergy energy(folded, {MeshCurvatureTargets(folded)});
   std::vector<double> x = folded.positions;
   ceres::Problem problem;
   const EnergyBlocks blocks = energy.AddTo(problem, x.data());
   double cost = 0;
-  EXPECT_TRUE(problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr, nullptr));
+  EXPECT_TRUE(problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost,
+                               nullptr, nullptr, nullptr));
   EXPECT_EQ(blocks.guard_refusals->load(), 0);
 }
 
 TEST(ShapeEnergy, TheFoldLimitNeverRefusesTheInputsOwnAngle) {
   const double pi = 3.14159265358979323846, fold = 150 * pi / 180;
   EXPECT_DOUBLE_EQ(FoldLimit(0.1, fold), fold);
-  EXPECT_DOUBLE_EQ(FoldLimit(150 * pi / 180, fold), 160 * pi / 180);  // 10° beyond a sharp crease
-  for (double angle : {170.0, 179.5, 180.0}) EXPECT_GE(FoldLimit(angle * pi / 180, fold), angle * pi / 180) << angle;
+  EXPECT_DOUBLE_EQ(FoldLimit(150 * pi / 180, fold),
+                   160 * pi / 180);  // 10° beyond a sharp crease
+  for (double angle : {170.0, 179.5, 180.0})
+    EXPECT_GE(FoldLimit(angle * pi / 180, fold), angle * pi / 180) << angle;
 }
 
 TEST(ShapeEnergy, RefusesWhatDoesNotFit) {
   const Mesh sphere = Icosphere(1, 1).mesh;
   const Mesh other = Icosphere(2, 1).mesh;
   EXPECT_THROW(ShapeEnergy(sphere, {}), InvalidInputError);
-  EXPECT_THROW(ShapeEnergy(sphere, {MeshCurvatureTargets(other)}), InvalidInputError);
+  EXPECT_THROW(ShapeEnergy(sphere, {MeshCurvatureTargets(other)}),
+               InvalidInputError);
   ShapeEnergyOptions negative;
   negative.metric_weight = -1;
-  EXPECT_THROW(ShapeEnergy(sphere, {MeshCurvatureTargets(sphere)}, negative), InvalidInputError);
+  EXPECT_THROW(ShapeEnergy(sphere, {MeshCurvatureTargets(sphere)}, negative),
+               InvalidInputError);
   ShapeEnergyOptions barrier;
   barrier.angle_barrier_weight = -1;
-  EXPECT_THROW(ShapeEnergy(sphere, {MeshCurvatureTargets(sphere)}, barrier), InvalidInputError);
+  EXPECT_THROW(ShapeEnergy(sphere, {MeshCurvatureTargets(sphere)}, barrier),
+               InvalidInputError);
   ShapeEnergyOptions fold;
   fold.fold_angle_degrees = 180;
-  EXPECT_THROW(ShapeEnergy(sphere, {MeshCurvatureTargets(sphere)}, fold), InvalidInputError);
+  EXPECT_THROW(ShapeEnergy(sphere, {MeshCurvatureTargets(sphere)}, fold),
+               InvalidInputError);
   ShapeEnergyOptions floor;
   floor.floor_angle_degrees = 60;
-  EXPECT_THROW(ShapeEnergy(sphere, {MeshCurvatureTargets(sphere)}, floor), InvalidInputError);
+  EXPECT_THROW(ShapeEnergy(sphere, {MeshCurvatureTargets(sphere)}, floor),
+               InvalidInputError);
   TargetField nan = MeshCurvatureTargets(sphere);
   nan.k1[3] = std::nan("");
   EXPECT_THROW(ShapeEnergy(sphere, {nan}), InvalidInputError);

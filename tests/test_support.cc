@@ -17,7 +17,8 @@ namespace {
 // The path, after a test failure that says where the file comes from when
 // it is missing.
 std::string RequireFile(const std::string& path, const std::string& source) {
-  if (!FileExists(path)) ADD_FAILURE() << "test mesh " << path << " is missing: " << source;
+  if (!FileExists(path))
+    ADD_FAILURE() << "test mesh " << path << " is missing: " << source;
   return path;
 }
 
@@ -44,12 +45,14 @@ void RemoveTree(const std::string& path) {
 
 std::string FixtureMesh(const std::string& name) {
   return RequireFile(std::string(CDSP_FIXTURE_MESH_DIR) + "/" + name,
-                     "it belongs to the source tree (tests/meshes/); restore it from the repository");
+                     "it belongs to the source tree (tests/meshes/); restore "
+                     "it from the repository");
 }
 
 std::string CgalMesh(const std::string& name) {
   return RequireFile(std::string(CDSP_CGAL_MESH_DIR) + "/" + name,
-                     "it comes from Debian's libcgal-demo, unpacked when cdsp is configured; scripts/setup.sh "
+                     "it comes from Debian's libcgal-demo, unpacked when cdsp "
+                     "is configured; scripts/setup.sh "
                      "installs the package and configures again");
 }
 
@@ -79,7 +82,9 @@ std::string ScratchFolder::Write(const std::string& name,
   return path;
 }
 
-std::vector<std::string> ScratchFolder::Entries() const { return EntriesOf(path_); }
+std::vector<std::string> ScratchFolder::Entries() const {
+  return EntriesOf(path_);
+}
 
 std::vector<std::string> ScratchFolder::EntriesOf(const std::string& folder) {
   std::vector<std::string> names;
@@ -108,17 +113,21 @@ bool FileExists(const std::string& path) {
 
 std::string Quote(const std::string& text) {
   std::string quoted = "'";
-  for (char c : text) quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
+  for (char c : text)
+    quoted += c == '\'' ? std::string("'\\''") : std::string(1, c);
   return quoted + "'";
 }
 
-ProgramRun RunProgram(const std::string& program, const std::string& arguments, const std::string& folder) {
+ProgramRun RunProgram(const std::string& program, const std::string& arguments,
+                      const std::string& folder) {
   ScratchFolder capture;
-  const std::string command = (folder.empty() ? "" : "cd " + Quote(folder) + " && ") + Quote(program) + " " +
-                              arguments + " >" + Quote(capture.File("out")) + " 2>" + Quote(capture.File("err"));
+  const std::string command =
+      (folder.empty() ? "" : "cd " + Quote(folder) + " && ") + Quote(program) +
+      " " + arguments + " >" + Quote(capture.File("out")) + " 2>" +
+      Quote(capture.File("err"));
   const int status = std::system(command.c_str());
-  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, FileBytes(capture.File("out")),
-          FileBytes(capture.File("err"))};
+  return {WIFEXITED(status) ? WEXITSTATUS(status) : -1,
+          FileBytes(capture.File("out")), FileBytes(capture.File("err"))};
 }
 
 }  // namespace cdsp::testing

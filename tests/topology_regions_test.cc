@@ -41,12 +41,14 @@ TEST(MeshTopology, HingesAreConsistentWithTheFaces) {
   EXPECT_EQ(boundary, 2 * 12);
   // Every vertex lists its faces and edges.
   for (int v = 0; v < mesh.num_vertices(); ++v) {
-    for (int k = topology.vertex_face_offsets[v]; k < topology.vertex_face_offsets[v + 1]; ++k) {
+    for (int k = topology.vertex_face_offsets[v];
+         k < topology.vertex_face_offsets[v + 1]; ++k) {
       const auto& f = mesh.faces[topology.vertex_faces[k]];
       EXPECT_NE(std::find(f.begin(), f.end(), v), f.end());
     }
-    EXPECT_EQ(topology.vertex_edge_offsets[v + 1] - topology.vertex_edge_offsets[v],
-              topology.boundary_vertex[v] ? 4 : 6);
+    EXPECT_EQ(
+        topology.vertex_edge_offsets[v + 1] - topology.vertex_edge_offsets[v],
+        topology.boundary_vertex[v] ? 4 : 6);
   }
 }
 
@@ -72,24 +74,29 @@ TEST(Regions, SmallestScaleIsTheBarycentricCell) {
     // incident ones, each a half. Dependencies: the closed one-ring.
     EXPECT_EQ(regions.member_offsets[v + 1] - regions.member_offsets[v], 1);
     std::set<int> faces, edges, ring = {v};
-    for (int k = regions.face_offsets[v]; k < regions.face_offsets[v + 1]; ++k) {
+    for (int k = regions.face_offsets[v]; k < regions.face_offsets[v + 1];
+         ++k) {
       EXPECT_EQ(regions.faces[k].hits(), 1);
       faces.insert(regions.faces[k].index());
     }
-    for (int k = regions.edge_offsets[v]; k < regions.edge_offsets[v + 1]; ++k) {
+    for (int k = regions.edge_offsets[v]; k < regions.edge_offsets[v + 1];
+         ++k) {
       EXPECT_EQ(regions.edges[k].hits(), 1);
       edges.insert(regions.edges[k].index());
     }
-    std::set<int> incident_faces(topology.vertex_faces.begin() + topology.vertex_face_offsets[v],
-                                 topology.vertex_faces.begin() + topology.vertex_face_offsets[v + 1]);
-    std::set<int> incident_edges(topology.vertex_edges.begin() + topology.vertex_edge_offsets[v],
-                                 topology.vertex_edges.begin() + topology.vertex_edge_offsets[v + 1]);
+    std::set<int> incident_faces(
+        topology.vertex_faces.begin() + topology.vertex_face_offsets[v],
+        topology.vertex_faces.begin() + topology.vertex_face_offsets[v + 1]);
+    std::set<int> incident_edges(
+        topology.vertex_edges.begin() + topology.vertex_edge_offsets[v],
+        topology.vertex_edges.begin() + topology.vertex_edge_offsets[v + 1]);
     for (int e : incident_edges) ring.insert(topology.Neighbor(e, v));
     EXPECT_EQ(faces, incident_faces);
     EXPECT_EQ(edges, incident_edges);
-    EXPECT_EQ(std::set<int>(regions.dependencies_of(v),
-                            regions.dependencies_of(v) + regions.num_dependencies(v)),
-              ring);
+    EXPECT_EQ(
+        std::set<int>(regions.dependencies_of(v),
+                      regions.dependencies_of(v) + regions.num_dependencies(v)),
+        ring);
   }
 }
 
@@ -103,23 +110,28 @@ TEST(Regions, LargerScalesAreUnionsOfCellsWithinTheRadius) {
     // through such vertices, so members = the vertices within the radius.
     std::vector<int> expected;
     for (int w = 0; w < mesh.num_vertices(); ++w)
-      if ((mesh.vertex(w) - mesh.vertex(v)).norm() <= radius) expected.push_back(w);
-    const std::vector<int> members(regions.members.begin() + regions.member_offsets[v],
-                                   regions.members.begin() + regions.member_offsets[v + 1]);
+      if ((mesh.vertex(w) - mesh.vertex(v)).norm() <= radius)
+        expected.push_back(w);
+    const std::vector<int> members(
+        regions.members.begin() + regions.member_offsets[v],
+        regions.members.begin() + regions.member_offsets[v + 1]);
     EXPECT_EQ(members, expected);
     EXPECT_GT(members.size(), 7u);
     // Fractions: the number of a face's (edge's) vertices that are members.
-    for (int k = regions.face_offsets[v]; k < regions.face_offsets[v + 1]; ++k) {
+    for (int k = regions.face_offsets[v]; k < regions.face_offsets[v + 1];
+         ++k) {
       int hits = 0;
       for (int w : mesh.faces[regions.faces[k].index()])
         hits += std::binary_search(members.begin(), members.end(), w);
       EXPECT_EQ(regions.faces[k].hits(), hits);
     }
-    for (int k = regions.edge_offsets[v]; k < regions.edge_offsets[v + 1]; ++k) {
+    for (int k = regions.edge_offsets[v]; k < regions.edge_offsets[v + 1];
+         ++k) {
       const TopologyEdge& e = topology.edges[regions.edges[k].index()];
-      EXPECT_EQ(regions.edges[k].hits(),
-                int(std::binary_search(members.begin(), members.end(), e.from)) +
-                    int(std::binary_search(members.begin(), members.end(), e.to)));
+      EXPECT_EQ(
+          regions.edges[k].hits(),
+          int(std::binary_search(members.begin(), members.end(), e.from)) +
+              int(std::binary_search(members.begin(), members.end(), e.to)));
     }
   }
 }
@@ -129,7 +141,8 @@ TEST(Regions, RefuseARadiusThatIsNotAFiniteNumberAtLeastZero) {
   // component; a negative radius acted as a positive one.
   const Mesh sphere = Icosphere(2, 1).mesh;
   const MeshTopology topology = BuildTopology(sphere);
-  for (double radius : {std::nan(""), -0.1, std::numeric_limits<double>::infinity()}) {
+  for (double radius :
+       {std::nan(""), -0.1, std::numeric_limits<double>::infinity()}) {
     SCOPED_TRACE(radius);
     EXPECT_THROW(BuildRegions(sphere, topology, radius), InvalidInputError);
   }

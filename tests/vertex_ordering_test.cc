@@ -20,7 +20,8 @@ TEST(CouplingGraph, JoinsTheVerticesOfEachResidual) {
   const CouplingGraph graph = BuildCouplingGraph(5, {0, 3, 5}, {0, 1, 2, 2, 3});
   ASSERT_EQ(graph.num_vertices(), 5);
   const auto row = [&](int v) {
-    return std::vector<int>(graph.neighbours.begin() + graph.offsets[v], graph.neighbours.begin() + graph.offsets[v + 1]);
+    return std::vector<int>(graph.neighbours.begin() + graph.offsets[v],
+                            graph.neighbours.begin() + graph.offsets[v + 1]);
   };
   EXPECT_EQ(row(0), (std::vector<int>{1, 2}));
   EXPECT_EQ(row(1), (std::vector<int>{0, 2}));
@@ -31,14 +32,16 @@ TEST(CouplingGraph, JoinsTheVerticesOfEachResidual) {
 
 // Non-zeros of the Cholesky factor when eliminating in `position` order
 // (the elimination game: eliminating a vertex joins its later neighbours).
-long FactorNonzeros(const CouplingGraph& graph, const std::vector<int>& position) {
+long FactorNonzeros(const CouplingGraph& graph,
+                    const std::vector<int>& position) {
   const int n = graph.num_vertices();
   std::vector<std::set<int>> later(n);  // by position
   std::vector<int> vertex_at(n);
   for (int v = 0; v < n; ++v) vertex_at[position[v]] = v;
   for (int v = 0; v < n; ++v)
     for (int k = graph.offsets[v]; k < graph.offsets[v + 1]; ++k)
-      if (position[graph.neighbours[k]] > position[v]) later[position[v]].insert(position[graph.neighbours[k]]);
+      if (position[graph.neighbours[k]] > position[v])
+        later[position[v]].insert(position[graph.neighbours[k]]);
   long nonzeros = 0;
   for (int p = 0; p < n; ++p) {
     nonzeros += static_cast<long>(later[p].size()) + 1;
@@ -58,7 +61,8 @@ CouplingGraph SphereCoupling(int subdivisions) {
   const RegionSet regions = BuildRegions(mesh, topology, 0);
   std::vector<int> offsets{0}, vertices;
   for (int v = 0; v < mesh.num_vertices(); ++v) {
-    vertices.insert(vertices.end(), regions.dependencies_of(v), regions.dependencies_of(v) + regions.num_dependencies(v));
+    vertices.insert(vertices.end(), regions.dependencies_of(v),
+                    regions.dependencies_of(v) + regions.num_dependencies(v));
     offsets.push_back(static_cast<int>(vertices.size()));
   }
   return BuildCouplingGraph(mesh.num_vertices(), offsets, vertices);
@@ -84,7 +88,8 @@ bool Postordered(const CouplingGraph& graph, const std::vector<int>& position) {
   std::vector<std::set<int>> later(n);  // by position
   for (int v = 0; v < n; ++v)
     for (int k = graph.offsets[v]; k < graph.offsets[v + 1]; ++k)
-      if (position[graph.neighbours[k]] > position[v]) later[position[v]].insert(position[graph.neighbours[k]]);
+      if (position[graph.neighbours[k]] > position[v])
+        later[position[v]].insert(position[graph.neighbours[k]]);
   std::vector<int> parent(n, -1), first_descendant(n), subtree_size(n, 1);
   std::iota(first_descendant.begin(), first_descendant.end(), 0);
   for (int p = 0; p < n; ++p) {
@@ -92,7 +97,8 @@ bool Postordered(const CouplingGraph& graph, const std::vector<int>& position) {
     parent[p] = *later[p].begin();
     for (int q : later[p])
       if (q != parent[p]) later[parent[p]].insert(q);
-    first_descendant[parent[p]] = std::min(first_descendant[parent[p]], first_descendant[p]);
+    first_descendant[parent[p]] =
+        std::min(first_descendant[parent[p]], first_descendant[p]);
     subtree_size[parent[p]] += subtree_size[p];
   }
   for (int p = 0; p < n; ++p)

@@ -1,7 +1,7 @@
 // Reads a mesh with nothing but cdsp::io and prints its counts.
-#include <cstdio>
-
 #include <cdsp/io/mesh_io.h>
+
+#include <cstdio>
 
 int main(int argc, char** argv) {
   if (argc != 2) return 2;
