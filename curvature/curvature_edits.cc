@@ -7,7 +7,9 @@
 #include <utility>
 
 #include "cdsp/core/errors.h"
+#include "cdsp/core/format.h"
 #include "cdsp/core/mesh_topology.h"
+#include "cdsp/core/statistics.h"
 
 namespace cdsp {
 namespace {
@@ -196,19 +198,47 @@ void SetFromField(TargetField& targets, const CurvatureField& coarse,
   KeepOrdered(targets);
 }
 
+namespace {
+
+// The bilateral filter's widths, with the defaults of BilateralOptions.
+std::pair<double, double> BilateralWidths(const TargetField& targets,
+                                          const RegionSet& neighbourhoods,
+                                          const BilateralOptions& options) {
+  for (const double width : {options.spatial_sigma, options.range_sigma})
+    if (!(width >= 0) || !std::isfinite(width))
+      throw InvalidInputError(
+          "bilateral filter: a width must be a finite number >= 0 (0: its "
+          "default), not " +
+          FormatNumber(width));
+  const double spatial = options.spatial_sigma > 0 ? options.spatial_sigma
+                                                   : neighbourhoods.radius / 2;
+  if (!(spatial > 0))
+    throw InvalidInputError(
+        "bilateral filter: the spatial width defaults to half the "
+        "neighbourhoods' radius, which is 0");
+  if (options.range_sigma > 0) return {spatial, options.range_sigma};
+  std::vector<double> magnitudes;
+  for (int v = 0; v < targets.size(); ++v)
+    if (targets.mask[v] == (kTargetK1 | kTargetK2))
+      magnitudes.push_back(std::abs(0.5 * (targets.k1[v] + targets.k2[v])));
+  const double median = magnitudes.empty() ? 0 : Percentile(magnitudes, 50);
+  // A flat input has no curvature scale; any width then leaves it flat.
+  return {spatial, median > 0 ? median : 1};
+}
+
+}  // namespace
+
 void BilateralFilter(TargetField& targets, const Mesh& mesh,
                      const RegionSet& neighbourhoods,
                      const BilateralOptions& options, const EditScope& scope) {
-  if (!(options.spatial_sigma > 0) || !(options.range_sigma > 0)) {
-    throw InvalidInputError("bilateral filter: both widths must be positive");
-  }
   if (neighbourhoods.num_regions() != targets.size()) {
     throw InvalidInputError(
         "bilateral filter: the neighbourhoods do not belong to this mesh");
   }
-  const double spatial =
-      1 / (2 * options.spatial_sigma * options.spatial_sigma);
-  const double range = 1 / (2 * options.range_sigma * options.range_sigma);
+  const auto [spatial_sigma, range_sigma] =
+      BilateralWidths(targets, neighbourhoods, options);
+  const double spatial = 1 / (2 * spatial_sigma * spatial_sigma);
+  const double range = 1 / (2 * range_sigma * range_sigma);
   Smooth(targets, scope, options.iterations,
          [&](int i, const std::vector<double>& k) {
            double weighted = 0, total = 0;

@@ -91,13 +91,19 @@ void SetFromField(TargetField& targets, const CurvatureField& coarse,
 /// its radius), φc and φs Gaussians of widths `spatial_sigma` and
 /// `range_sigma`, applied to κ1 and κ2 separately, `iterations` times.
 struct BilateralOptions {
+  /// 0: half the neighbourhoods' radius (they reach 2 σ, where φc has
+  /// fallen to e⁻²).
   double spatial_sigma = 0;
+  /// 0: the median of |H| = |κ̂1 + κ̂2| / 2 over the targets set.
   double range_sigma = 0;
   int iterations = 1;
 };
+/// Throws InvalidInputError for a negative, NaN or infinite width, a zero
+/// spatial width with neighbourhoods of radius 0, or neighbourhoods of
+/// another mesh.
 void BilateralFilter(TargetField& targets, const Mesh& mesh,
                      const RegionSet& neighbourhoods,
-                     const BilateralOptions& options,
+                     const BilateralOptions& options = {},
                      const EditScope& scope = {});
 
 /// Plain Laplacian smoothing of curvatures, the bilateral filter's

@@ -18,10 +18,9 @@ target_compile_definitions(cdsp_program_support
 add_library(cdsp_solver_flags STATIC solver_flags.cc solver_flags.h)
 target_link_libraries(cdsp_solver_flags PUBLIC cdsp_program_support cdsp::solver PRIVATE cdsp_warnings)
 
-# Curvature edits by name and parameters, for the programs that edit.
-add_library(cdsp_edit_description STATIC edit_description.cc edit_description.h)
-target_include_directories(cdsp_edit_description PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cdsp_edit_description PUBLIC cdsp::curvature cdsp::io PRIVATE cdsp_warnings)
+# The edit table's parameters as flags, for the programs that edit.
+add_library(cdsp_edit_flags STATIC edit_flags.cc edit_flags.h)
+target_link_libraries(cdsp_edit_flags PUBLIC cdsp_program_support cdsp::curvature PRIVATE cdsp_warnings)
 
 find_package(nlohmann_json 3 QUIET)
 if(NOT nlohmann_json_FOUND)
@@ -40,7 +39,7 @@ cdsp_add_program(cdsp_curvature)
 target_link_libraries(cdsp_curvature PRIVATE cdsp::render)
 cdsp_add_program(cdsp_edit)
 target_link_libraries(cdsp_edit PRIVATE
-  cdsp_solver_flags cdsp_edit_description cdsp::render nlohmann_json::nlohmann_json)
+  cdsp_solver_flags cdsp_edit_flags cdsp::render nlohmann_json::nlohmann_json)
 
 # cdsp's energy in a Ceres problem of the program's own (the embedding API,
 # solver/shape_energy.h); the package test builds it against the installed
@@ -53,6 +52,6 @@ target_link_libraries(embed_in_problem PRIVATE cdsp::blas cdsp::io cdsp::solver 
 cdsp_add_program(cdsp_reproduce)
 cdsp_openmesh_sources(cdsp_reproduce.cc)
 target_link_libraries(cdsp_reproduce PRIVATE
-  cdsp_edit_description cdsp_solver_flags cdsp::openmesh cdsp::render)
+  cdsp_edit_flags cdsp_solver_flags cdsp::openmesh cdsp::render)
 target_compile_definitions(cdsp_reproduce PRIVATE
   CDSP_CGAL_MESH_DIR="${CDSP_CGAL_MESH_DIR}")

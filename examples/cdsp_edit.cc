@@ -5,12 +5,11 @@
 //             [--plots=DIR] [--fix_below=y:VALUE | --fix_boundary |
 //             --fix_vertices=FILE]
 //
-// OP is one of scale (--factor), set (--value), negate, clamp (--min, --max),
-// (or --spec=FILE.json for several scales and regions, docs/solver.md)
-// enhance (--lambda), cross_scale (--coarse_scale), bilateral
-// (--spatial_sigma, --range_sigma, --filter_iterations) and laplacian
-// (--filter_iterations); --which=k1|k2|both picks the curvature,
-// --region_center=x,y,z with --region_radius=R or --region_vertices=FILE
+// OP is an edit of the library's table (curvature/edit_table.h; --helpshort
+// lists them with one flag per parameter, docs/solver.md explains them), or
+// --spec=FILE.json gives several scales and regions. --which=k1|k2|both
+// picks the curvature, --region_center=x,y,z with --region_radius=R or
+// --region_vertices=FILE
 // limits the edit. Every output is written together at the end, or none:
 // Ctrl-C or SIGTERM stops the solve and writes nothing (--save_interrupted=FILE
 // keeps the best shape reached so far there).
@@ -39,7 +38,8 @@
 #include "cdsp/render/image.h"
 #include "cdsp/render/mesh_render.h"
 #include "cdsp/solver/reconstruction.h"
-#include "examples/edit_description.h"
+#include "cdsp/curvature/edit_table.h"
+#include "examples/edit_flags.h"
 #include "examples/program_support.h"
 #include "examples/solver_flags.h"
 
@@ -60,28 +60,13 @@ DEFINE_double(
     "--plots view: then turn about the horizontal (x) axis, degrees.");
 DEFINE_int32(plot_size, 320,
              "--plots: side of each picture in NAME_strip.png, in pixels.");
-DEFINE_string(op, "",
-              "The edit: scale, set, negate, clamp, enhance, cross_scale, "
-              "bilateral, laplacian.");
+DEFINE_string(op, "", cdsp::program::EditFlagHelp());
+// --factor, --value, --min, … : one flag per parameter of the edit table.
+static const bool kEditFlags = cdsp::program::RegisterEditFlags(__FILE__);
 DEFINE_string(spec, "",
               "A JSON file of targets at several scales and edits in several "
               "regions (instead of --op; see docs/solver.md).");
 DEFINE_string(which, "both", "Curvature the edit changes: k1, k2 or both.");
-DEFINE_double(factor, 1, "scale: κ → factor κ.");
-DEFINE_double(value, 0, "set: κ → value.");
-DEFINE_double(min, -std::numeric_limits<double>::infinity(),
-              "clamp: lower bound (default none).");
-DEFINE_double(max, std::numeric_limits<double>::infinity(),
-              "clamp: upper bound (default none).");
-DEFINE_double(lambda, 0.5, "enhance: gain λ of the dominant curvature.");
-DEFINE_double(coarse_scale, 4,
-              "cross_scale: the coarse scale, in average one-ring radii.");
-DEFINE_double(spatial_sigma, 2,
-              "bilateral: spatial Gaussian width, in average one-ring radii.");
-DEFINE_double(range_sigma, 0,
-              "bilateral: curvature Gaussian width (0: the median |H| of the "
-              "targets, H the mean curvature).");
-DEFINE_int32(filter_iterations, 10, "bilateral, laplacian: smoothing steps.");
 DEFINE_double(scale, 0,
               "Scale of the targets, in average one-ring radii (0: smallest).");
 DEFINE_string(region_center, "",
@@ -104,10 +89,6 @@ DEFINE_bool(quiet, false, "Print only the result line.");
 namespace cdsp {
 namespace {
 
-using program::Analysis;
-using program::ApplyEdit;
-using program::EditDescription;
-using program::ParseWhich;
 
 std::vector<int> ReadVertexIds(const std::string& path, int num_vertices) {
   std::istringstream in(ReadFileContent(path));
@@ -149,22 +130,6 @@ bool SameFile(const std::string& a, const std::string& b) {
   return resolve(a) == resolve(b);
 }
 
-EditDescription EditFromFlags() {
-  EditDescription e;
-  e.op = FLAGS_op;
-  e.which = ParseWhich(FLAGS_which, "--which");
-  e.factor = FLAGS_factor;
-  e.value = FLAGS_value;
-  e.min = FLAGS_min;
-  e.max = FLAGS_max;
-  e.lambda = FLAGS_lambda;
-  e.coarse_scale = FLAGS_coarse_scale;
-  e.spatial_sigma = FLAGS_spatial_sigma;
-  e.range_sigma = FLAGS_range_sigma;
-  e.iterations = FLAGS_filter_iterations;
-  return e;
-}
-
 // A region that selects nothing is a mistake, not an edit of nothing.
 std::vector<bool> RequireSomeVertex(std::vector<bool> selection,
                                     const std::string& what) {
@@ -201,8 +166,33 @@ std::vector<bool> SpecRegion(const nlohmann::json& region, const Mesh& mesh,
       SelectBall(mesh, {center[0], center[1], center[2]}, radius), where);
 }
 
+// An edit of a spec: "op", "which", "region" and the edit's parameters
+// (null for an absent clamp bound).
+EditRequest SpecEdit(const nlohmann::json& item, const Mesh& mesh,
+                     const std::string& where) {
+  EditRequest e;
+  for (const auto& [key, value] : item.items()) {
+    const EditParameter* parameter = FindEditParameter(key);
+    if (key == "op") {
+      e.name = value.get<std::string>();
+    } else if (key == "which") {
+      e.which = ParseWhich(value.get<std::string>(), where + ".which");
+    } else if (key == "region") {
+      e.selection = SpecRegion(value, mesh, where + ".region");
+    } else if (parameter == nullptr) {
+      throw InvalidInputError(where + ": unknown key '" + key + "'");
+    } else if (value.is_null() && parameter->kind == EditValueKind::kBound) {
+      e.values[key] = parameter->default_value;
+    } else {
+      e.values[key] = value.get<double>();
+    }
+  }
+  return e;
+}
+
 // The targets a spec file describes (docs/solver.md).
-MultiScaleTargets TargetsFromSpec(const std::string& path, const Analysis& a) {
+MultiScaleTargets TargetsFromSpec(const std::string& path,
+                                  const EditContext& a) {
   const std::string text = ReadFileContent(path);
   try {
     const nlohmann::json spec = nlohmann::json::parse(text);
@@ -232,36 +222,7 @@ MultiScaleTargets TargetsFromSpec(const std::string& path, const Analysis& a) {
            entry.value("edits", nlohmann::json::array())) {
         const std::string edit_where =
             where + ".edits[" + std::to_string(k++) + "]";
-        EditDescription e;
-        for (const auto& [key, value] : item.items()) {
-          if (key == "op")
-            e.op = value.get<std::string>();
-          else if (key == "which")
-            e.which =
-                ParseWhich(value.get<std::string>(), edit_where + ".which");
-          else if (key == "factor")
-            e.factor = value.get<double>();
-          else if (key == "value")
-            e.value = value.get<double>();
-          else if (key == "min")
-            e.min = value.is_null() ? e.min : value.get<double>();
-          else if (key == "max")
-            e.max = value.is_null() ? e.max : value.get<double>();
-          else if (key == "lambda")
-            e.lambda = value.get<double>();
-          else if (key == "coarse_scale")
-            e.coarse_scale = value.get<double>();
-          else if (key == "spatial_sigma")
-            e.spatial_sigma = value.get<double>();
-          else if (key == "range_sigma")
-            e.range_sigma = value.get<double>();
-          else if (key == "iterations")
-            e.iterations = value.get<int>();
-          else if (key == "region")
-            e.selection = SpecRegion(value, a.mesh, edit_where + ".region");
-          else
-            throw InvalidInputError(edit_where + ": unknown key '" + key + "'");
-        }
+        const EditRequest e = SpecEdit(item, a.mesh, edit_where);
         try {
           ApplyEdit(e, a, t);
         } catch (const InvalidInputError& error) {
@@ -395,7 +356,7 @@ int Edit() {
   const Mesh mesh = ReadMesh(FLAGS_input);
   const MeshTopology topology = BuildTopology(mesh);
   const double one_ring = AverageOneRingRadius(mesh, topology);
-  const Analysis analysis{mesh, topology, one_ring, options.principal_rule};
+  const EditContext analysis{mesh, topology, one_ring, options.principal_rule};
 
   std::vector<bool> selection;
   if (!FLAGS_spec.empty() &&
@@ -429,7 +390,7 @@ int Edit() {
     targets = TargetsFromSpec(FLAGS_spec, analysis);
     op = "spec";
   } else {
-    EditDescription edit = EditFromFlags();
+    EditRequest edit = program::EditFromFlags(FLAGS_op, FLAGS_which);
     edit.selection = selection;
     // The spec path builds its own fields, one per scale.
     TargetField fine = TargetsFromField(ComputeCurvatureField(
@@ -437,7 +398,7 @@ int Edit() {
         options.principal_rule));
     ApplyEdit(edit, analysis, fine);
     targets.push_back(std::move(fine));
-    op = edit.op;
+    op = edit.name;
   }
 
   const std::vector<bool> fixed = FixedVertices(mesh, topology);
@@ -566,15 +527,8 @@ int Edit() {
     if (FLAGS_spec.empty()) {
       // The edit's own parameters (the flags; unused ones keep their defaults).
       json.Key("edit").BeginObject();
-      json.Key("factor").Value(FLAGS_factor);
-      json.Key("value").Value(FLAGS_value);
-      json.Key("min").Value(FLAGS_min);
-      json.Key("max").Value(FLAGS_max);
-      json.Key("lambda").Value(FLAGS_lambda);
-      json.Key("coarse_scale").Value(FLAGS_coarse_scale);
-      json.Key("spatial_sigma").Value(FLAGS_spatial_sigma);
-      json.Key("range_sigma").Value(FLAGS_range_sigma);
-      json.Key("filter_iterations").Value(FLAGS_filter_iterations);
+      for (const EditParameter& p : EditParameters())
+        json.Key(p.name).Value(program::EditFlagValue(p.name));
       json.Key("region_center").Value(FLAGS_region_center);
       json.Key("region_radius").Value(FLAGS_region_radius);
       json.Key("region_vertices").Value(FLAGS_region_vertices);

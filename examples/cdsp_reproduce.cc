@@ -44,7 +44,7 @@
 #include "cdsp/render/image.h"
 #include "cdsp/render/mesh_render.h"
 #include "cdsp/solver/reconstruction.h"
-#include "examples/edit_description.h"
+#include "cdsp/curvature/edit_table.h"
 #include "examples/program_support.h"
 #include "examples/solver_flags.h"
 
@@ -114,18 +114,17 @@ struct Experiment {
 
 // One edit at the smallest scale, as cdsp_edit --op makes it.
 TargetBuilder AtSmallestScale(
-    std::function<program::EditDescription(const Setup&)> edit) {
+    std::function<EditRequest(const Setup&)> edit) {
   return [edit](const Setup& s) {
     TargetField targets = TargetsFromField(s.before);
-    program::ApplyEdit(edit(s), {s.mesh, s.topology, s.one_ring, s.rule},
-                       targets);
+    ApplyEdit(edit(s), {s.mesh, s.topology, s.one_ring, s.rule}, targets);
     return MultiScaleTargets{targets};
   };
 }
 
-program::EditDescription Op(const std::string& op, Which which = Which::kBoth) {
-  program::EditDescription e;
-  e.op = op;
+EditRequest Op(const std::string& op, Which which = Which::kBoth) {
+  EditRequest e;
+  e.name = op;
   e.which = which;
   return e;
 }
@@ -215,15 +214,15 @@ std::vector<Experiment> Experiments() {
                     small_terrain = "generated:small_mountain";
   auto scale = [](double factor, Which which) {
     return AtSmallestScale([=](const Setup&) {
-      program::EditDescription e = Op("scale", which);
-      e.factor = factor;
+      EditRequest e = Op("scale", which);
+      e.values["factor"] = factor;
       return e;
     });
   };
   auto set = [](double value, Which which) {
     return AtSmallestScale([=](const Setup& s) {
-      program::EditDescription e = Op("set", which);
-      e.value = value / s.size;
+      EditRequest e = Op("set", which);
+      e.values["value"] = value / s.size;
       return e;
     });
   };
@@ -264,9 +263,9 @@ std::vector<Experiment> Experiments() {
       make("fig5_clamp", t5, "clamp κ1,2 to [p5 κ2, p95 κ1]", 0.821, bunny,
            small_bunny, Fixing::kLowest5Percent,
            AtSmallestScale([](const Setup& s) {  // the README's interval
-             program::EditDescription e = Op("clamp");
-             e.min = Percentile(s.before.k2, 5);
-             e.max = Percentile(s.before.k1, 95);
+             EditRequest e = Op("clamp");
+             e.values["min"] = Percentile(s.before.k2, 5);
+             e.values["max"] = Percentile(s.before.k1, 95);
              return e;
            })),
       make("fig5_cross_scale", t5, "cross-scale smoothing (4 one-ring radii)",
@@ -289,8 +288,8 @@ std::vector<Experiment> Experiments() {
       make("fig7_one_sided_clamp", "Figure 7", "clamp κ1,2 to [−5 / size, ∞)",
            kNoPaperValue, fandisk, fandisk, Fixing::kNone,
            AtSmallestScale([](const Setup& s) {
-             program::EditDescription e = Op("clamp");
-             e.min = -5 / s.size;
+             EditRequest e = Op("clamp");
+             e.values["min"] = -5 / s.size;
              return e;
            })),
       make("fig8_bilateral_fandisk", "Figure 8",

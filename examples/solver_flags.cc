@@ -8,6 +8,7 @@
 #include <utility>
 
 #include "cdsp/core/errors.h"
+#include "cdsp/core/format.h"
 #include "examples/program_support.h"
 
 namespace {
@@ -71,14 +72,6 @@ DEFINE_double(memory_limit_mb, kDefaults.memory_limit_mb,
 DEFINE_bool(verbose, false, "Print every Levenberg-Marquardt iteration.");
 
 namespace cdsp::program {
-namespace {
-std::string Shortest(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%g", value);
-  return text;
-}
-}  // namespace
-
 ReconstructionOptions SolverOptionsFromFlags() {
   ReconstructionOptions options;
   if (FLAGS_metric == "conformal")
@@ -124,20 +117,20 @@ ReconstructionOptions SolverOptionsFromFlags() {
         {"--memory_limit_mb", FLAGS_memory_limit_mb}})
     require(value >= 0 && std::isfinite(value),
             std::string(name) + " must be a finite number, not negative (not " +
-                Shortest(value) + ")");
+                FormatNumber(value) + ")");
   require(FLAGS_outer_iterations >= 1 && FLAGS_lm_iterations >= 1,
           "--outer_iterations and --lm_iterations must be at least 1");
   require(FLAGS_lm_steps >= 0, "--lm_steps must not be negative");
   require(FLAGS_initial_trust_radius > 0 &&
               std::isfinite(FLAGS_initial_trust_radius),
           "--initial_trust_radius must be a positive finite number, not " +
-              Shortest(FLAGS_initial_trust_radius));
+              FormatNumber(FLAGS_initial_trust_radius));
   require(FLAGS_floor_angle > 0 && FLAGS_floor_angle < 60,
           "--floor_angle must lie between 0 and 60 degrees, not " +
-              Shortest(FLAGS_floor_angle));
+              FormatNumber(FLAGS_floor_angle));
   require(FLAGS_fold_angle > 0 && FLAGS_fold_angle < 180,
           "--fold_angle must lie between 0 and 180 degrees, not " +
-              Shortest(FLAGS_fold_angle));
+              FormatNumber(FLAGS_fold_angle));
   require(FLAGS_threads >= 0, "--threads must not be negative");
   options.memory_limit_mb = FLAGS_memory_limit_mb;
   options.curvature_weight = FLAGS_curvature_weight;

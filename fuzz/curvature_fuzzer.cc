@@ -10,6 +10,7 @@
 #include "cdsp/core/errors.h"
 #include "cdsp/core/mesh_topology.h"
 #include "cdsp/curvature/curvature_edits.h"
+#include "cdsp/curvature/edit_table.h"
 #include "cdsp/curvature/curvature_field.h"
 #include "cdsp/curvature/regions.h"
 #include "cdsp/curvature/score.h"
@@ -51,41 +52,22 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data,
     RequireFinite(field.k2);
     RequireFinite(field.area);
   }
-  // Every edit on the finest scale, each from the original targets.
-  const cdsp::RegionSet neighbourhoods =
-      cdsp::BuildRegions(mesh, topology, 4 * one_ring);
-  for (int edit = 0; edit < 8; ++edit) {
+  // Every edit of the table on the finest scale, each from the original
+  // targets, with its defaults (a bound at ±1, so that clamping acts).
+  const cdsp::EditContext context{mesh, topology, one_ring};
+  for (const cdsp::EditDefinition& edit : cdsp::EditDefinitions()) {
+    cdsp::EditRequest request;
+    request.name = edit.name;
+    for (const std::string& name : edit.parameters) {
+      const cdsp::EditParameter& p = *cdsp::FindEditParameter(name);
+      if (p.kind == cdsp::EditValueKind::kBound)
+        request.values[name] = p.default_value < 0 ? -1 : 1;
+    }
     cdsp::TargetField targets = cdsp::TargetsFromField(fields[0]);
-    switch (edit) {
-      case 0:
-        cdsp::ScaleCurvature(targets, 2);
-        break;
-      case 1:
-        cdsp::SetCurvature(targets, 1.5);
-        break;
-      case 2:
-        cdsp::NegateCurvature(targets);
-        break;
-      case 3:
-        cdsp::ClampCurvature(targets, -1, 1);
-        break;
-      case 4:
-        cdsp::EnhanceFeatures(targets, 0.5);
-        break;
-      case 5:
-        cdsp::SetFromField(targets, fields[1]);
-        break;
-      case 6:
-        cdsp::LaplacianSmoothing(targets, topology, 3);
-        break;
-      case 7: {
-        cdsp::BilateralOptions options;
-        options.spatial_sigma = 2 * one_ring;
-        options.range_sigma = 1;
-        options.iterations = 2;
-        cdsp::BilateralFilter(targets, mesh, neighbourhoods, options);
-        break;
-      }
+    try {
+      cdsp::ApplyEdit(request, context, targets);
+    } catch (const cdsp::Error&) {
+      continue;  // refused with a message (a degenerate coarse region)
     }
     RequireFinite(targets.k1);
     RequireFinite(targets.k2);

@@ -1,7 +1,10 @@
 // Fuzz target: a two-iteration reconstruction (κ → κ/2) on any small OFF
 // mesh that survives validation, with the boundary fixed. The solve may
 // refuse (InvalidInputError) or fail (SolverError); when it returns, the
-// shape is finite and σ at most 1.
+// shape is finite and σ at most 1. Only cdsp::Error is caught on purpose:
+// the library's contract is that nothing else escapes it, so any other
+// exception (a std::runtime_error from a dependency, say) ends the run as a
+// finding.
 #include <cmath>
 #include <cstdint>
 #include <cstdlib>

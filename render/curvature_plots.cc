@@ -7,6 +7,7 @@
 #include <utility>
 
 #include "cdsp/core/errors.h"
+#include "cdsp/core/format.h"
 #include "cdsp/io/mesh_formats.h"
 
 namespace cdsp {
@@ -63,12 +64,6 @@ std::string CurvatureCsv(const CurvatureField& field) {
 }
 
 namespace {
-
-std::string Number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.4g", value);
-  return text;
-}
 
 std::string Escape(const std::string& text) {
   std::string out;
@@ -153,44 +148,44 @@ std::string HistogramSvg(const std::vector<HistogramSeries>& series,
   };
 
   std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
-                    Number(width) + "\" height=\"" + Number(height) +
+                    FormatNumber(width, 4) + "\" height=\"" + FormatNumber(height, 4) +
                     "\" font-family=\"sans-serif\" font-size=\"12\">\n";
   svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   if (!options.title.empty())
-    svg += "<text x=\"" + Number(width / 2) +
+    svg += "<text x=\"" + FormatNumber(width / 2, 4) +
            "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" +
            Escape(options.title) + "</text>\n";
   for (std::size_t s = 0; s < series.size(); ++s) {
-    std::string path = "M" + Number(x_of(low)) + "," + Number(y_of(0));
+    std::string path = "M" + FormatNumber(x_of(low), 4) + "," + FormatNumber(y_of(0), 4);
     for (int b = 0; b < options.bins; ++b) {
       const double y = y_of(counts[s][b]);
-      path += " L" + Number(x_of(low + (high - low) * b / options.bins)) + "," +
-              Number(y);
-      path += " L" + Number(x_of(low + (high - low) * (b + 1) / options.bins)) +
-              "," + Number(y);
+      path += " L" + FormatNumber(x_of(low + (high - low) * b / options.bins), 4) + "," +
+              FormatNumber(y, 4);
+      path += " L" + FormatNumber(x_of(low + (high - low) * (b + 1) / options.bins), 4) +
+              "," + FormatNumber(y, 4);
     }
-    path += " L" + Number(x_of(high)) + "," + Number(y_of(0));
+    path += " L" + FormatNumber(x_of(high), 4) + "," + FormatNumber(y_of(0), 4);
     svg += "<path d=\"" + path + "\" fill=\"" + series[s].color +
            "\" fill-opacity=\"0.25\" stroke=\"" + series[s].color +
            "\" stroke-width=\"1.5\"/>\n";
-    svg += "<rect x=\"" + Number(width - right - 120) + "\" y=\"" +
-           Number(top + 8 + 18 * s) + "\" width=\"12\" height=\"12\" fill=\"" +
+    svg += "<rect x=\"" + FormatNumber(width - right - 120, 4) + "\" y=\"" +
+           FormatNumber(top + 8 + 18 * s, 4) + "\" width=\"12\" height=\"12\" fill=\"" +
            series[s].color + "\"/>\n";
-    svg += "<text x=\"" + Number(width - right - 102) + "\" y=\"" +
-           Number(top + 18 + 18 * s) + "\">" + Escape(series[s].name) +
+    svg += "<text x=\"" + FormatNumber(width - right - 102, 4) + "\" y=\"" +
+           FormatNumber(top + 18 + 18 * s, 4) + "\">" + Escape(series[s].name) +
            "</text>\n";
   }
   // Axes and ticks.
-  svg += "<path d=\"M" + Number(left) + "," + Number(top) + " V" +
-         Number(top + plot_h) + " H" + Number(left + plot_w) +
+  svg += "<path d=\"M" + FormatNumber(left, 4) + "," + FormatNumber(top, 4) + " V" +
+         FormatNumber(top + plot_h, 4) + " H" + FormatNumber(left + plot_w, 4) +
          "\" fill=\"none\" stroke=\"black\"/>\n";
   for (double value : NiceTicks(low, high, 6)) {
     const double x = x_of(value);
-    svg += "<line x1=\"" + Number(x) + "\" y1=\"" + Number(top + plot_h) +
-           "\" x2=\"" + Number(x) + "\" y2=\"" + Number(top + plot_h + 5) +
+    svg += "<line x1=\"" + FormatNumber(x, 4) + "\" y1=\"" + FormatNumber(top + plot_h, 4) +
+           "\" x2=\"" + FormatNumber(x, 4) + "\" y2=\"" + FormatNumber(top + plot_h + 5, 4) +
            "\" stroke=\"black\"/>\n";
-    svg += "<text x=\"" + Number(x) + "\" y=\"" + Number(top + plot_h + 19) +
-           "\" text-anchor=\"middle\">" + Number(value) + "</text>\n";
+    svg += "<text x=\"" + FormatNumber(x, 4) + "\" y=\"" + FormatNumber(top + plot_h + 19, 4) +
+           "\" text-anchor=\"middle\">" + FormatNumber(value, 4) + "</text>\n";
   }
   const std::vector<double> count_ticks =
       options.log_counts ? std::vector<double>() : NiceTicks(0, axis_max, 4);
@@ -201,21 +196,21 @@ std::string HistogramSvg(const std::vector<HistogramSeries>& series,
   for (double c : count_ticks) ticks.push_back({c, c});
   for (const auto& [count, label] : ticks) {
     const double y = y_of(count);
-    svg += "<line x1=\"" + Number(left - 5) + "\" y1=\"" + Number(y) +
-           "\" x2=\"" + Number(left) + "\" y2=\"" + Number(y) +
+    svg += "<line x1=\"" + FormatNumber(left - 5, 4) + "\" y1=\"" + FormatNumber(y, 4) +
+           "\" x2=\"" + FormatNumber(left, 4) + "\" y2=\"" + FormatNumber(y, 4) +
            "\" stroke=\"black\"/>\n";
-    svg += "<text x=\"" + Number(left - 8) + "\" y=\"" + Number(y + 4) +
-           "\" text-anchor=\"end\">" + Number(label) + "</text>\n";
+    svg += "<text x=\"" + FormatNumber(left - 8, 4) + "\" y=\"" + FormatNumber(y + 4, 4) +
+           "\" text-anchor=\"end\">" + FormatNumber(label, 4) + "</text>\n";
   }
   if (clipped > 0) {
-    svg += "<text x=\"" + Number(left + 6) + "\" y=\"" + Number(top + 14) +
-           "\" fill=\"#555\">" + Number(clipped) +
+    svg += "<text x=\"" + FormatNumber(left + 6, 4) + "\" y=\"" + FormatNumber(top + 14, 4) +
+           "\" fill=\"#555\">" + FormatNumber(clipped, 4) +
            " values outside the axis are counted in the end bins</text>\n";
   }
-  svg += "<text x=\"" + Number(left + plot_w / 2) + "\" y=\"" +
-         Number(height - 10) + "\" text-anchor=\"middle\">" +
+  svg += "<text x=\"" + FormatNumber(left + plot_w / 2, 4) + "\" y=\"" +
+         FormatNumber(height - 10, 4) + "\" text-anchor=\"middle\">" +
          Escape(options.value_label) + "</text>\n";
-  svg += "<text transform=\"translate(16," + Number(top + plot_h / 2) +
+  svg += "<text transform=\"translate(16," + FormatNumber(top + plot_h / 2, 4) +
          ") rotate(-90)\" text-anchor=\"middle\">" +
          std::string(options.log_counts ? "vertices (log scale, count + 1)"
                                         : "vertices") +

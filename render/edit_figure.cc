@@ -6,6 +6,7 @@
 #include <utility>
 
 #include "cdsp/core/errors.h"
+#include "cdsp/core/format.h"
 #include "cdsp/render/bitmap_font.h"
 #include "cdsp/render/curvature_plots.h"
 
@@ -38,12 +39,6 @@ void DrawCentered(RgbImage& image, int x, int y, int width,
   DrawText(image, x - TextWidth(text, style) / 2, y, text, style);
 }
 
-std::string Number(double value) {
-  char text[32];
-  std::snprintf(text, sizeof text, "%.3g", value);
-  return text;
-}
-
 // The bar from −half_range (left) to +half_range under [left, right), its
 // ends and middle labeled, the field's name below.
 void DrawColorScale(RgbImage& image, int left, int right, int top,
@@ -57,8 +52,8 @@ void DrawColorScale(RgbImage& image, int left, int right, int top,
   }
   const TextStyle style;
   const int text_top = top + kBarHeight + 2;
-  const std::string low = "-" + Number(half_range),
-                    high = "+" + Number(half_range);
+  const std::string low = "-" + FormatNumber(half_range, 3),
+                    high = "+" + FormatNumber(half_range, 3);
   DrawText(image, left, text_top, low, style);
   DrawText(image, (left + right - TextWidth("0", style)) / 2, text_top, "0",
            style);

@@ -22,6 +22,7 @@ set(suites
   denoising_comparison_test.cc
   discrete_geometry_test.cc
   edge_incidence_test.cc
+  edit_table_test.cc
   mesh_io_test.cc
   mesh_statistics_test.cc
   mesh_validation_test.cc
@@ -40,6 +41,8 @@ cdsp_openmesh_sources(real_meshes_test.cc mesh_statistics_test.cc curvature_real
   denoising_comparison_test.cc)
 target_link_libraries(cdsp_tests PRIVATE
   cdsp::cdsp cdsp_test_support GTest::gtest_main cdsp_warnings)
+target_compile_definitions(cdsp_tests PRIVATE
+  CDSP_CURVATURE_DOC="${PROJECT_SOURCE_DIR}/docs/curvature.md")
 if(CDSP_BUILD_EXAMPLES)
   target_link_libraries(cdsp_tests PRIVATE cdsp_program_support)
   target_compile_definitions(cdsp_tests PRIVATE

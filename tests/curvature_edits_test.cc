@@ -121,7 +121,18 @@ TEST(CurvatureEdits, BilateralFilterFollowsEquation15) {
   }
   EXPECT_NEAR(t.k1[2], weighted / total, 1e-12);
   EXPECT_GT(t.k1[2], 0.1);
+  // Zero widths are the defaults: σc half the neighbourhoods' radius, σs the
+  // median |H| (0.5 here); neighbourhoods of radius 0 give no σc.
   EXPECT_THROW(BilateralFilter(t, mesh, all, {0, 1, 1}), InvalidInputError);
+  all.radius = 2;
+  TargetField defaults = step, explicit_widths = step;
+  BilateralFilter(defaults, mesh, all);
+  BilateralFilter(explicit_widths, mesh, all, {1.0, 0.5, 1});
+  EXPECT_EQ(defaults.k1, explicit_widths.k1);
+  EXPECT_NE(defaults.k1, step.k1);
+  EXPECT_THROW(BilateralFilter(t, mesh, all, {-1, 1, 1}), InvalidInputError);
+  EXPECT_THROW(BilateralFilter(t, mesh, all, {1, std::nan(""), 1}),
+               InvalidInputError);
 }
 
 TEST(CurvatureEdits, LaplacianAveragesTheOneRing) {
