@@ -3,6 +3,8 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "cdsp/core/mesh_geometry.h"
+
 namespace cdsp {
 
 bool DihedralAngle(const Hinge& h, double* beta) {
@@ -59,8 +61,7 @@ bool TriangleAreaGradient(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
 
 double CornerAngle(const Eigen::Vector3d& a, const Eigen::Vector3d& b,
                    const Eigen::Vector3d& c) {
-  const Eigen::Vector3d u = b - a, w = c - a;
-  return std::atan2(u.cross(w).norm(), u.dot(w));
+  return AngleBetween(b - a, c - a);
 }
 
 bool CornerAngleGradient(const Eigen::Vector3d& a, const Eigen::Vector3d& b,

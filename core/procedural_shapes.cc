@@ -10,11 +10,10 @@
 #include <utility>
 
 #include "cdsp/core/errors.h"
+#include "cdsp/core/mesh_geometry.h"
 
 namespace cdsp {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 void Require(bool condition, const std::string& message) {
   if (!condition) throw InvalidInputError(message);

@@ -115,7 +115,8 @@ std::string JoinNames(const std::vector<std::string>& names,
 // Table cells: a | inside would end the cell.
 std::string Cell(const std::string& text) {
   std::string out;
-  for (const char c : text) out += c == '|' ? std::string("\\|") : std::string(1, c);
+  for (const char c : text)
+    out += c == '|' ? std::string("\\|") : std::string(1, c);
   return out;
 }
 
@@ -234,9 +235,8 @@ void CheckEditRequest(const EditRequest& request) {
 void ApplyEdit(const EditRequest& request, const EditContext& context,
                TargetField& targets) {
   CheckEditRequest(request);
-  const EditScope scope{request.which, request.selection.empty()
-                                           ? nullptr
-                                           : &request.selection};
+  const EditScope scope{
+      request.which, request.selection.empty() ? nullptr : &request.selection};
   FindEdit(request.name).apply(request, context, targets, scope);
 }
 
@@ -244,7 +244,8 @@ std::string EditTableMarkdown() {
   std::string text = "| edit | parameters | what it does |\n|---|---|---|\n";
   for (const EditDefinition& edit : EditDefinitions()) {
     std::vector<std::string> names;
-    for (const std::string& name : edit.parameters) names.push_back("`" + name + "`");
+    for (const std::string& name : edit.parameters)
+      names.push_back("`" + name + "`");
     text += "| `" + edit.name + "` | " +
             (names.empty() ? std::string("none") : JoinNames(names, "and")) +
             " | " + Cell(edit.summary) + " |\n";

@@ -28,6 +28,7 @@
 #include "cdsp/core/mesh_topology.h"
 #include "cdsp/curvature/curvature_edits.h"
 #include "cdsp/curvature/curvature_field.h"
+#include "cdsp/curvature/edit_table.h"
 #include "cdsp/curvature/regions.h"
 #include "cdsp/io/file_access.h"
 #include "cdsp/io/io_errors.h"
@@ -38,7 +39,6 @@
 #include "cdsp/render/image.h"
 #include "cdsp/render/mesh_render.h"
 #include "cdsp/solver/reconstruction.h"
-#include "cdsp/curvature/edit_table.h"
 #include "examples/edit_flags.h"
 #include "examples/program_support.h"
 #include "examples/solver_flags.h"
@@ -88,7 +88,6 @@ DEFINE_bool(quiet, false, "Print only the result line.");
 
 namespace cdsp {
 namespace {
-
 
 std::vector<int> ReadVertexIds(const std::string& path, int num_vertices) {
   std::istringstream in(ReadFileContent(path));

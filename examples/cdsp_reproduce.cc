@@ -31,6 +31,7 @@
 #include "cdsp/core/mesh_topology.h"
 #include "cdsp/core/procedural_shapes.h"
 #include "cdsp/curvature/curvature_field.h"
+#include "cdsp/curvature/edit_table.h"
 #include "cdsp/curvature/regions.h"
 #include "cdsp/io/file_access.h"
 #include "cdsp/io/io_errors.h"
@@ -44,7 +45,6 @@
 #include "cdsp/render/image.h"
 #include "cdsp/render/mesh_render.h"
 #include "cdsp/solver/reconstruction.h"
-#include "cdsp/curvature/edit_table.h"
 #include "examples/program_support.h"
 #include "examples/solver_flags.h"
 
@@ -113,8 +113,7 @@ struct Experiment {
 };
 
 // One edit at the smallest scale, as cdsp_edit --op makes it.
-TargetBuilder AtSmallestScale(
-    std::function<EditRequest(const Setup&)> edit) {
+TargetBuilder AtSmallestScale(std::function<EditRequest(const Setup&)> edit) {
   return [edit](const Setup& s) {
     TargetField targets = TargetsFromField(s.before);
     ApplyEdit(edit(s), {s.mesh, s.topology, s.one_ring, s.rule}, targets);
@@ -174,7 +173,7 @@ double MeanCurvatureOver(const CurvatureField& field,
   double sum = 0, area = 0;
   for (int v = 0; v < field.size(); ++v) {
     if (!where[v]) continue;
-    sum += field.area[v] * 0.5 * (field.k1[v] + field.k2[v]);
+    sum += field.area[v] * field.mean(v);
     area += field.area[v];
   }
   return area > 0 ? sum / area : 0;

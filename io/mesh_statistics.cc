@@ -6,8 +6,10 @@
 #include <limits>
 #include <vector>
 
+#include "cdsp/core/discrete_geometry.h"
 #include "cdsp/core/disjoint_sets.h"
 #include "cdsp/core/edge_incidence.h"
+#include "cdsp/core/mesh_geometry.h"
 
 namespace cdsp {
 
@@ -22,20 +24,13 @@ MeshStatistics ComputeMeshStatistics(const Mesh& mesh) {
   for (const auto& face : mesh.faces)
     for (int v : face) referenced[v] = true;
   int referenced_count = 0;
-  Eigen::Vector3d low =
-      Eigen::Vector3d::Constant(std::numeric_limits<double>::infinity());
-  Eigen::Vector3d high = -low;
-  for (int v = 0; v < stats.vertices; ++v) {
-    if (!referenced[v]) continue;
-    ++referenced_count;
-    low = low.cwiseMin(mesh.vertex(v));
-    high = high.cwiseMax(mesh.vertex(v));
-  }
+  for (int v = 0; v < stats.vertices; ++v) referenced_count += referenced[v];
   stats.unreferenced_vertices = stats.vertices - referenced_count;
-  if (referenced_count > 0) {
-    stats.bounding_box_min = low;
-    stats.bounding_box_max = high;
-    stats.bounding_box_diagonal = (high - low).norm();
+  const Eigen::AlignedBox3d box = UsedBoundingBox(mesh);
+  if (!box.isEmpty()) {
+    stats.bounding_box_min = box.min();
+    stats.bounding_box_max = box.max();
+    stats.bounding_box_diagonal = box.diagonal().norm();
   }
 
   internal::DisjointSets components(stats.vertices);
@@ -70,7 +65,6 @@ MeshStatistics ComputeMeshStatistics(const Mesh& mesh) {
                  stats.euler_characteristic) /
                 2;
 
-  constexpr double kDegrees = 180.0 / 3.14159265358979323846;
   int measured = 0;
   double min_angle_sum = 0, aspect_sum = 0;
   stats.face_area_min = std::numeric_limits<double>::infinity();
@@ -80,15 +74,14 @@ MeshStatistics ComputeMeshStatistics(const Mesh& mesh) {
       continue;
     const Eigen::Vector3d p[3] = {mesh.vertex(face[0]), mesh.vertex(face[1]),
                                   mesh.vertex(face[2])};
-    const double area = 0.5 * (p[1] - p[0]).cross(p[2] - p[0]).norm();
+    const double area = TriangleArea(p[0], p[1], p[2]);
     stats.total_area += area;
     stats.face_area_min = std::min(stats.face_area_min, area);
     double smallest = 180, lengths[3];
     for (int c = 0; c < 3; ++c) {
       const Eigen::Vector3d u = p[(c + 1) % 3] - p[c],
                             w = p[(c + 2) % 3] - p[c];
-      smallest = std::min(smallest,
-                          std::atan2(u.cross(w).norm(), u.dot(w)) * kDegrees);
+      smallest = std::min(smallest, AngleBetween(u, w) * kDegreesPerRadian);
       lengths[c] = u.norm();
     }
     // R = abc / (4A), r = 2A / (a + b + c).

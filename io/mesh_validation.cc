@@ -7,6 +7,7 @@
 
 #include "cdsp/core/disjoint_sets.h"
 #include "cdsp/core/edge_incidence.h"
+#include "cdsp/core/mesh_geometry.h"
 
 namespace cdsp {
 namespace {
@@ -149,13 +150,10 @@ MeshValidation ValidateMesh(const Mesh& mesh) {
       repeated.Add([&] { return FaceText(mesh, f); });
       continue;
     }
-    const Eigen::Vector3d a = mesh.vertex(t[0]), b = mesh.vertex(t[1]),
-                          c = mesh.vertex(t[2]);
-    if (!a.allFinite() || !b.allFinite() || !c.allFinite()) continue;
-    const double twice_area = (b - a).cross(c - a).norm();
-    const double longest = std::max(
-        {(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
-    if (twice_area <= kZeroAreaRatio * longest) {
+    if (!mesh.vertex(t[0]).allFinite() || !mesh.vertex(t[1]).allFinite() ||
+        !mesh.vertex(t[2]).allFinite())
+      continue;  // reported as a NaN coordinate
+    if (IsZeroAreaFace(mesh, f)) {
       zero_area.Add([&] { return FaceText(mesh, f); });
     }
   }

@@ -55,14 +55,12 @@ MeshProblem MakeMeshProblem(MeshProblemKind kind, int count, std::string first);
 /// sees). Never throws; a mesh that passes can be processed by every cdsp
 /// algorithm. Boundaries and several connected components are allowed.
 ///
-/// A face has zero area when twice its area is at most kZeroAreaRatio times
-/// its longest edge squared: its corners are collinear up to rounding.
+/// A face has zero area when twice its area is at most kZeroAreaRatio
+/// (core/mesh_geometry.h) times its longest edge squared: its corners are
+/// collinear up to rounding. A needle triangle with a 1e-6 rad angle has a
+/// ratio of about 1e-6, far above that; rounding errors of collinear points
+/// are near 1e-16.
 MeshValidation ValidateMesh(const Mesh& mesh);
-
-/// See ValidateMesh. A needle triangle with a 1e-6 rad angle has a ratio of
-/// about 1e-6, far above this; rounding errors of collinear points are near
-/// 1e-16.
-inline constexpr double kZeroAreaRatio = 1e-12;
 
 }  // namespace cdsp
 

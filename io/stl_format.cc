@@ -5,6 +5,7 @@
 #include <string>
 #include <unordered_map>
 
+#include "cdsp/core/mesh_geometry.h"
 #include "cdsp/io/io_errors.h"
 #include "cdsp/io/mesh_formats.h"
 #include "cdsp/io/text_scanner.h"
@@ -141,10 +142,8 @@ PolygonSoup ParseStl(const std::string& path, std::string_view data) {
 }
 
 void FormatStl(const Mesh& mesh, bool binary, std::string& out) {
-  auto normal = [&](const std::array<int, 3>& face) {
-    const Eigen::Vector3d a = mesh.vertex(face[0]);
-    const Eigen::Vector3d n =
-        (mesh.vertex(face[1]) - a).cross(mesh.vertex(face[2]) - a);
+  auto normal = [&](int f) {
+    const Eigen::Vector3d n = FaceAreaVector(mesh, f);
     const double length = n.norm();
     return length > 0 ? Eigen::Vector3d(n / length) : Eigen::Vector3d::Zero();
   };
@@ -154,9 +153,10 @@ void FormatStl(const Mesh& mesh, bool binary, std::string& out) {
     out += header;
     const auto count = static_cast<std::uint32_t>(mesh.num_faces());
     out.append(reinterpret_cast<const char*>(&count), sizeof count);
-    for (const auto& face : mesh.faces) {
+    for (int f = 0; f < mesh.num_faces(); ++f) {
+      const auto& face = mesh.faces[f];
       float values[12];
-      const Eigen::Vector3d n = normal(face);
+      const Eigen::Vector3d n = normal(f);
       for (int k = 0; k < 3; ++k) values[k] = static_cast<float>(n[k]);
       for (int c = 0; c < 3; ++c)
         for (int k = 0; k < 3; ++k)
@@ -168,9 +168,10 @@ void FormatStl(const Mesh& mesh, bool binary, std::string& out) {
     return;
   }
   out += "solid cdsp\n";
-  for (const auto& face : mesh.faces) {
+  for (int f = 0; f < mesh.num_faces(); ++f) {
+    const auto& face = mesh.faces[f];
     out += "facet normal ";
-    AppendNumbers(normal(face).data(), 3, out);
+    AppendNumbers(normal(f).data(), 3, out);
     out += "\n outer loop\n";
     for (int c = 0; c < 3; ++c) {
       out += "  vertex ";

@@ -6,13 +6,12 @@
 #include <random>
 
 #include "cdsp/core/errors.h"
+#include "cdsp/core/mesh_geometry.h"
 #include "cdsp/core/statistics.h"
 #include "cdsp/openmesh/openmesh_conversion.h"
 
 namespace cdsp {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // One umbrella step: every interior vertex moves by factor × (mean of its
 // neighbors − itself), all from the same old positions.
@@ -32,11 +31,6 @@ void UmbrellaStep(const MeshTopology& topology, double factor, Mesh& mesh) {
       mesh.positions[3 * v + k] =
           old[3 * v + k] + factor * (mean[k] - old[3 * v + k]);
   }
-}
-
-Eigen::Vector3d FaceNormal(const Mesh& mesh, const std::array<int, 3>& f) {
-  return (mesh.vertex(f[1]) - mesh.vertex(f[0]))
-      .cross(mesh.vertex(f[2]) - mesh.vertex(f[0]));
 }
 
 }  // namespace
@@ -94,10 +88,10 @@ ShapeError CompareToReference(const Mesh& mesh, const Mesh& reference) {
   error.rms_distance =
       mesh.num_vertices() > 0 ? std::sqrt(sum / mesh.num_vertices()) : 0;
   std::vector<double> angles;
-  for (const auto& f : mesh.faces) {
-    const Eigen::Vector3d a = FaceNormal(mesh, f), b = FaceNormal(reference, f);
-    angles.push_back(std::atan2(a.cross(b).norm(), a.dot(b)) * 180 / kPi);
-  }
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    angles.push_back(
+        AngleBetween(FaceAreaVector(mesh, f), FaceAreaVector(reference, f)) *
+        kDegreesPerRadian);
   if (angles.empty()) return error;
   double total = 0;
   for (double angle : angles) total += angle;

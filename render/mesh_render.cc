@@ -10,6 +10,7 @@
 #include <string>
 
 #include "cdsp/core/errors.h"
+#include "cdsp/core/mesh_geometry.h"
 
 namespace cdsp {
 namespace {
@@ -43,23 +44,13 @@ class OffscreenContext {
   OSMesaContext context_;
 };
 
-constexpr double kPi = 3.14159265358979323846;
-
-// Of the vertices that faces use (unreferenced ones do not show).
-Eigen::AlignedBox3d FaceBoundingBox(const Mesh& mesh) {
-  Eigen::AlignedBox3d box;
-  for (const auto& f : mesh.faces)
-    for (int v : f) box.extend(mesh.vertex(v));
-  return box;
-}
-
 }  // namespace
 
 void FrameMeshes(const std::vector<const Mesh*>& meshes,
                  RenderOptions& options) {
   Eigen::AlignedBox3d box;
   for (const Mesh* mesh : meshes)
-    if (!mesh->faces.empty()) box.extend(FaceBoundingBox(*mesh));
+    if (!mesh->faces.empty()) box.extend(UsedBoundingBox(*mesh));
   if (box.isEmpty()) return;
   options.frame_center = {box.center().x(), box.center().y(), box.center().z()};
   options.frame_radius = std::max(0.5 * box.diagonal().norm(), 1e-300);

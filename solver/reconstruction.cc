@@ -12,6 +12,7 @@
 #include <thread>
 
 #include "cdsp/core/discrete_geometry.h"
+#include "cdsp/core/mesh_geometry.h"
 #include "cdsp/core/mesh_topology.h"
 #include "cdsp/solver/process_memory.h"
 #include "cdsp/solver/vertex_ordering.h"
@@ -24,8 +25,6 @@ using Clock = std::chrono::steady_clock;
 double Seconds(Clock::time_point since) {
   return std::chrono::duration<double>(Clock::now() - since).count();
 }
-
-constexpr double kDegrees = 180 / 3.14159265358979323846;
 
 // Measured constants of the memory estimate (docs/solver.md): the factor's
 // supernodal padding and workspace, and the per-vertex objects (residual
@@ -348,12 +347,7 @@ void CountBadFaces(const ShapeEnergy& energy, const Mesh& after, int* folded,
   }
   *folded = *degenerate = 0;
   for (int f = 0; f < faces; ++f) {
-    const auto& face = after.faces[f];
-    const Eigen::Vector3d a = after.vertex(face[0]), b = after.vertex(face[1]),
-                          c = after.vertex(face[2]);
-    const double longest = std::max(
-        {(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
-    if (!((b - a).cross(c - a).norm() > 1e-12 * longest))
+    if (IsZeroAreaFace(after, f))
       ++*degenerate;
     else if (2 * against[f] > neighbours[f])
       ++*folded;
@@ -375,9 +369,9 @@ void MeasureShape(const ShapeEnergy& energy, const Mesh& result,
           CornerAngle(result.vertex(a), result.vertex(b), result.vertex(c));
       const double before =
           CornerAngle(mesh.vertex(a), mesh.vertex(b), mesh.vertex(c));
-      const double change = std::abs(after - before) * kDegrees;
+      const double change = std::abs(after - before) * kDegreesPerRadian;
       report.smallest_angle_degrees =
-          std::min(report.smallest_angle_degrees, after * kDegrees);
+          std::min(report.smallest_angle_degrees, after * kDegreesPerRadian);
       sliver |= std::sin(after) < std::sin(energy.sliver_angles()[i][j]);
       angle_sum += change * change;
       report.angle_change_max_degrees =
@@ -387,17 +381,15 @@ void MeasureShape(const ShapeEnergy& energy, const Mesh& result,
   }
   report.angle_change_rms_degrees =
       mesh.faces.empty() ? 0 : std::sqrt(angle_sum / (3 * mesh.faces.size()));
-  Eigen::Vector3d low = Eigen::Vector3d::Constant(1e300), high = -low;
   double largest = 0;
   for (int v = 0; v < mesh.num_vertices(); ++v) {
     if (!energy.referenced()[v]) continue;
-    low = low.cwiseMin(mesh.vertex(v));
-    high = high.cwiseMax(mesh.vertex(v));
     largest = std::max(largest, (result.vertex(v) - mesh.vertex(v)).norm());
     report.fixed_vertices += !free.is_free[v];
     report.free_vertices += free.is_free[v];
   }
-  report.max_displacement_relative = largest / (high - low).norm();
+  report.max_displacement_relative =
+      largest / UsedBoundingBox(mesh).diagonal().norm();
 }
 
 // The metric evolution's state between solves.

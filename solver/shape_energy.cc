@@ -10,6 +10,7 @@
 #include <tuple>
 
 #include "cdsp/core/discrete_geometry.h"
+#include "cdsp/core/mesh_geometry.h"
 #include "cdsp/residuals/angle_barrier_cost_function.h"
 #include "cdsp/residuals/conformal_cost_function.h"
 #include "cdsp/residuals/curvature_cost_function.h"
@@ -19,8 +20,6 @@
 
 namespace cdsp {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 void CheckTargets(const Mesh& mesh, const MultiScaleTargets& targets) {
   const int n = mesh.num_vertices();
@@ -57,7 +56,7 @@ double HingeAngle(const Mesh& mesh, const TopologyEdge& e) {
   const Eigen::Vector3d n1 =
       (mesh.vertex(e.from) - mesh.vertex(e.to))
           .cross(mesh.vertex(e.opposite1) - mesh.vertex(e.to));
-  return std::atan2(n0.cross(n1).norm(), n0.dot(n1));
+  return AngleBetween(n0, n1);
 }
 
 double FoldLimit(double input_angle, double fold_angle) {

@@ -23,6 +23,7 @@ set(suites
   discrete_geometry_test.cc
   edge_incidence_test.cc
   edit_table_test.cc
+  mesh_geometry_test.cc
   mesh_io_test.cc
   mesh_statistics_test.cc
   mesh_validation_test.cc

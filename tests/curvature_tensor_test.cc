@@ -11,6 +11,7 @@
 #include <sstream>
 
 #include "cdsp/core/errors.h"
+#include "cdsp/core/mesh_geometry.h"
 #include "cdsp/core/procedural_shapes.h"
 #include "cdsp/curvature/curvature_field.h"
 #include "cdsp/io/mesh_io.h"
@@ -18,8 +19,6 @@
 
 namespace cdsp {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 struct Analysis {
   MeshTopology topology;

@@ -5,10 +5,10 @@
 #include <cmath>
 #include <random>
 
+#include "cdsp/core/mesh_geometry.h"
+
 namespace cdsp {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Hinge over the x axis: face (p, q, r) in the xy-plane (normal +z), the
 // other face folded down by `fold` radians about the edge (convex for

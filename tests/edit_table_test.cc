@@ -46,8 +46,8 @@ TEST(EditTable, EveryParameterBelongsToAnEditAndEveryEditsParameterExists) {
   for (const EditParameter& p : EditParameters()) {
     int users = 0;
     for (const EditDefinition& edit : EditDefinitions())
-      users += std::count(edit.parameters.begin(), edit.parameters.end(),
-                          p.name);
+      users +=
+          std::count(edit.parameters.begin(), edit.parameters.end(), p.name);
     EXPECT_GT(users, 0) << p.name;
     EXPECT_EQ(FindEditParameter(p.name), &p);
   }
@@ -89,17 +89,16 @@ TEST(EditTable, ByNameEqualsTheEditFunctions) {
        }},
       {Request("cross_scale"),
        [](TargetField& t, const Sphere& s) {
-         SetFromField(t, ComputeCurvatureField(
-                             s.shape.mesh, s.topology,
-                             BuildRegions(s.shape.mesh, s.topology,
-                                          4 * s.one_ring)));
+         SetFromField(
+             t, ComputeCurvatureField(
+                    s.shape.mesh, s.topology,
+                    BuildRegions(s.shape.mesh, s.topology, 4 * s.one_ring)));
        }},
       {Request("bilateral", {{"range_sigma", 0.3}}),
        [](TargetField& t, const Sphere& s) {
-         BilateralFilter(
-             t, s.shape.mesh,
-             BuildRegions(s.shape.mesh, s.topology, 4 * s.one_ring),
-             {2 * s.one_ring, 0.3, 10});
+         BilateralFilter(t, s.shape.mesh,
+                         BuildRegions(s.shape.mesh, s.topology, 4 * s.one_ring),
+                         {2 * s.one_ring, 0.3, 10});
        }},
   };
   for (const Case& c : cases) {
@@ -141,13 +140,15 @@ TEST(EditTable, RefusalsNameTheEditAndTheParameter) {
   EXPECT_EQ(MessageOf(Request("clamp", {{"min", nan}})),
             "clamp: min must be a number or +-inf (no bound), not nan");
   EXPECT_EQ(MessageOf(Request("clamp", {{"min", -inf}})), "");
-  EXPECT_EQ(MessageOf(Request("cross_scale", {{"coarse_scale", 0}})),
-            "cross_scale: coarse_scale must be a positive finite number, not 0");
+  EXPECT_EQ(
+      MessageOf(Request("cross_scale", {{"coarse_scale", 0}})),
+      "cross_scale: coarse_scale must be a positive finite number, not 0");
   EXPECT_EQ(MessageOf(Request("bilateral", {{"range_sigma", -1}})),
             "bilateral: range_sigma must be a finite number >= 0, not -1");
   EXPECT_EQ(MessageOf(Request("bilateral", {{"range_sigma", 0}})), "");
-  EXPECT_EQ(MessageOf(Request("laplacian", {{"filter_iterations", 2.5}})),
-            "laplacian: filter_iterations must be a whole number >= 0, not 2.5");
+  EXPECT_EQ(
+      MessageOf(Request("laplacian", {{"filter_iterations", 2.5}})),
+      "laplacian: filter_iterations must be a whole number >= 0, not 2.5");
   // Checks after the table's: a coarse scale below the targets' own.
   const Sphere s;
   TargetField coarse = TargetsFromField(s.field);

@@ -8,13 +8,12 @@
 #include <cmath>
 
 #include "cdsp/core/errors.h"
+#include "cdsp/core/mesh_geometry.h"
 #include "cdsp/io/mesh_statistics.h"
 #include "cdsp/io/mesh_validation.h"
 
 namespace cdsp {
 namespace {
-
-constexpr double kPi = 3.14159265358979323846;
 
 // Six times the signed volume enclosed (positive for outward normals).
 double SignedVolume(const Mesh& mesh) {

@@ -12,6 +12,7 @@
 
 #include "cdsp/core/discrete_geometry.h"
 #include "cdsp/core/errors.h"
+#include "cdsp/core/mesh_geometry.h"
 #include "cdsp/core/procedural_shapes.h"
 #include "cdsp/curvature/curvature_field.h"
 #include "cdsp/io/mesh_io.h"
@@ -247,7 +248,7 @@ TEST(Reconstruct, ScansWithSliversKeepTheirSmallestAngleAboveTheWall) {
         smallest = std::min(smallest, CornerAngle(scan.vertex(f[j]),
                                                   scan.vertex(f[(j + 1) % 3]),
                                                   scan.vertex(f[(j + 2) % 3])) *
-                                          180 / 3.14159265358979323846);
+                                          kDegreesPerRadian);
     ASSERT_LT(smallest, 1);
     TargetField targets = MeshCurvatureTargets(scan);
     ScaleCurvature(targets, 0.5);

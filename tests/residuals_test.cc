@@ -10,6 +10,7 @@
 #include <random>
 
 #include "cdsp/core/discrete_geometry.h"
+#include "cdsp/core/mesh_geometry.h"
 #include "cdsp/core/procedural_shapes.h"
 #include "cdsp/curvature/curvature_edits.h"
 #include "cdsp/curvature/curvature_field.h"
@@ -486,7 +487,7 @@ TEST(MetricCostFunctions, ValuesAndDegenerateInput) {
   double a[3] = {0, 0, 0}, b[3] = {1, 0, 0}, c[3] = {0, 1, 0};
   const double* face[] = {a, b, c};
   double r[3];
-  const double pi = 3.14159265358979323846;
+  const double pi = kPi;
   ASSERT_TRUE(ConformalCostFunction({pi / 2, pi / 4, pi / 4}, 2)
                   .Evaluate(face, r, nullptr));
   EXPECT_NEAR(r[0], 0, 1e-15);
@@ -524,7 +525,7 @@ TEST(FoldGuard, FailsWhenTheFaceTurnsOverNotAtACrease) {
   double a[3] = {0, 0, 0}, b[3] = {1, 0, 0}, c[3] = {0, 1, 0};
   double ab[3] = {0.5, -1, 0}, bc[3] = {1, 1, 0}, ca[3] = {-1, 0.5, 0};
   const double* star[] = {a, b, c, ab, bc, ca};
-  const double degrees = 3.14159265358979323846 / 180;
+  const double degrees = kPi / 180;
   auto refusals = std::make_shared<std::atomic<int>>(0);
   const FoldGuard guard(
       {3, 4, 5}, {150 * degrees, 150 * degrees, 150 * degrees}, 6, refusals);
@@ -562,8 +563,7 @@ TEST(FoldGuard, FailsWhenTheFaceTurnsOverNotAtACrease) {
 TEST(AngleBarrier, GradientCheckBelowAndAboveTheFloor) {
   std::mt19937 random(4);
   std::uniform_real_distribution<double> uniform(-1, 1);
-  const double floor =
-      30 * 3.14159265358979323846 / 180;  // random triangles often cross it
+  const double floor = 30 * kPi / 180;  // random triangles often cross it
   const AngleBarrierCostFunction barrier({floor, floor, floor}, 0.7);
   int active = 0;
   for (int trial = 0; trial < 50; ++trial) {
@@ -580,7 +580,7 @@ TEST(AngleBarrier, GradientCheckBelowAndAboveTheFloor) {
 }
 
 TEST(AngleBarrier, ZeroAboveTheFloorRisingWithoutBoundBelow) {
-  const double degrees = 3.14159265358979323846 / 180;
+  const double degrees = kPi / 180;
   const AngleBarrierCostFunction barrier(
       {10 * degrees, 10 * degrees, 10 * degrees}, 2);
   // A right isosceles triangle: 90°, 45°, 45°.

@@ -10,6 +10,7 @@
 #include <random>
 
 #include "cdsp/core/discrete_geometry.h"
+#include "cdsp/core/mesh_geometry.h"
 #include "cdsp/core/procedural_shapes.h"
 #include "cdsp/solver/reconstruction.h"
 
@@ -155,7 +156,7 @@ TEST(ShapeEnergy, TheBarrierKeepsTheInputsOwnSlivers) {
             std::min(smallest, CornerAngle(mesh.vertex(face[j]),
                                            mesh.vertex(face[(j + 1) % 3]),
                                            mesh.vertex(face[(j + 2) % 3])) *
-                                   180 / 3.14159265358979323846);
+                                   kDegreesPerRadian);
     return smallest;
   };
   const Mesh input = squeezed(0.9);
@@ -175,8 +176,7 @@ TEST(ShapeEnergy, TheBarrierKeepsTheInputsOwnSlivers) {
   // infinite. The wall is the same for every corner.
   for (const auto& corners : energy.sliver_angles())
     for (double wall : corners)
-      EXPECT_NEAR(wall * 180 / 3.14159265358979323846,
-                  std::min(5.0, smallest / 2), 1e-9);
+      EXPECT_NEAR(wall * kDegreesPerRadian, std::min(5.0, smallest / 2), 1e-9);
   const Mesh sliver = squeezed(0.99);
   ASSERT_LT(smallest_angle(sliver), smallest / 2);
   std::copy(sliver.positions.begin(), sliver.positions.end(), x.begin());
@@ -286,7 +286,7 @@ TEST(ShapeEnergy, AnInputWithAFoldIsAValidStart) {
 }
 
 TEST(ShapeEnergy, TheFoldLimitNeverRefusesTheInputsOwnAngle) {
-  const double pi = 3.14159265358979323846, fold = 150 * pi / 180;
+  const double pi = kPi, fold = 150 * pi / 180;
   EXPECT_DOUBLE_EQ(FoldLimit(0.1, fold), fold);
   EXPECT_DOUBLE_EQ(FoldLimit(150 * pi / 180, fold),
                    160 * pi / 180);  // 10° beyond a sharp crease

@@ -1,0 +1,38 @@
+#include "cdsp/core/mesh_geometry.h"
+
+#include <algorithm>
+#include <cmath>
+
+namespace cdsp {
+
+Eigen::Vector3d FaceAreaVector(const Mesh& mesh, int f) {
+  const auto& t = mesh.faces[f];
+  const Eigen::Vector3d a = mesh.vertex(t[0]);
+  return (mesh.vertex(t[1]) - a).cross(mesh.vertex(t[2]) - a);
+}
+
+double FaceArea(const Mesh& mesh, int f) {
+  return 0.5 * FaceAreaVector(mesh, f).norm();
+}
+
+bool IsZeroAreaFace(const Mesh& mesh, int f) {
+  const auto& t = mesh.faces[f];
+  const Eigen::Vector3d a = mesh.vertex(t[0]), b = mesh.vertex(t[1]),
+                        c = mesh.vertex(t[2]);
+  const double longest = std::max(
+      {(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+  return !((b - a).cross(c - a).norm() > kZeroAreaRatio * longest);
+}
+
+double AngleBetween(const Eigen::Vector3d& u, const Eigen::Vector3d& w) {
+  return std::atan2(u.cross(w).norm(), u.dot(w));
+}
+
+Eigen::AlignedBox3d UsedBoundingBox(const Mesh& mesh) {
+  Eigen::AlignedBox3d box;
+  for (const auto& f : mesh.faces)
+    for (int v : f) box.extend(mesh.vertex(v));
+  return box;
+}
+
+}  // namespace cdsp

@@ -1,0 +1,71 @@
+#include "cdsp/core/mesh_geometry.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "cdsp/core/format.h"
+#include "cdsp/core/procedural_shapes.h"
+
+namespace cdsp {
+namespace {
+
+TEST(MeshGeometry, FaceAreaVectorAndArea) {
+  Mesh mesh;
+  mesh.positions = {0, 0, 0, 2, 0, 0, 0, 3, 0};
+  mesh.faces = {{0, 1, 2}, {0, 2, 1}};
+  EXPECT_EQ(FaceAreaVector(mesh, 0), Eigen::Vector3d(0, 0, 6));
+  EXPECT_EQ(FaceAreaVector(mesh, 1), Eigen::Vector3d(0, 0, -6));
+  EXPECT_EQ(FaceArea(mesh, 0), 3);
+  // The icosphere's faces add up to nearly the sphere's area.
+  const Mesh sphere = Icosphere(3, 1).mesh;
+  double area = 0;
+  for (int f = 0; f < sphere.num_faces(); ++f) area += FaceArea(sphere, f);
+  EXPECT_NEAR(area, 4 * kPi, 0.05 * 4 * kPi);
+  EXPECT_LT(area, 4 * kPi);
+}
+
+TEST(MeshGeometry, ZeroAreaIsRelativeToTheFacesSize) {
+  Mesh mesh;
+  // Collinear up to rounding, at two very different sizes; and a needle
+  // with an angle of 1e-6 rad, which is small but not zero.
+  mesh.positions = {0, 0, 0, 1e-8, 0, 0, 2e-8, 1e-30, 0,
+                    0, 0, 0, 1e8,  0, 0, 2e8,  1e-10, 0,
+                    0, 0, 0, 1,    0, 0, 1,    1e-6,  0};
+  mesh.faces = {{0, 1, 2}, {3, 4, 5}, {6, 7, 8}};
+  EXPECT_TRUE(IsZeroAreaFace(mesh, 0));
+  EXPECT_TRUE(IsZeroAreaFace(mesh, 1));
+  EXPECT_FALSE(IsZeroAreaFace(mesh, 2));
+  mesh.positions[0] = std::nan("");
+  EXPECT_TRUE(IsZeroAreaFace(mesh, 0));
+}
+
+TEST(MeshGeometry, AngleBetweenIsAccurateNearZeroAndPi) {
+  const Eigen::Vector3d x(1, 0, 0);
+  EXPECT_NEAR(AngleBetween(x, Eigen::Vector3d(1, 1e-9, 0)), 1e-9, 1e-20);
+  EXPECT_NEAR(AngleBetween(x, Eigen::Vector3d(-1, 1e-9, 0)), kPi - 1e-9, 1e-15);
+  EXPECT_DOUBLE_EQ(AngleBetween(x, Eigen::Vector3d(0, 0, 5)), kPi / 2);
+  EXPECT_DOUBLE_EQ(90 / kDegreesPerRadian, kPi / 2);
+}
+
+TEST(MeshGeometry, TheBoundingBoxHoldsOnlyUsedVertices) {
+  Mesh mesh;
+  mesh.positions = {0, 0, 0, 1, 0, 0, 0, 2, 0, 100, 100, 100};
+  EXPECT_TRUE(UsedBoundingBox(mesh).isEmpty());
+  mesh.faces = {{0, 1, 2}};
+  const Eigen::AlignedBox3d box = UsedBoundingBox(mesh);
+  EXPECT_EQ(box.min(), Eigen::Vector3d(0, 0, 0));
+  EXPECT_EQ(box.max(), Eigen::Vector3d(1, 2, 0));
+}
+
+TEST(Format, NumbersAsPrintfWritesThem) {
+  EXPECT_EQ(FormatNumber(0.5), "0.5");
+  EXPECT_EQ(FormatNumber(1234567), "1.23457e+06");
+  EXPECT_EQ(FormatNumber(3.14159, 3), "3.14");
+  EXPECT_EQ(FormatNumber(-std::numeric_limits<double>::infinity()), "-inf");
+  EXPECT_EQ(FormatNumber(std::nan("")), "nan");
+}
+
+}  // namespace
+}  // namespace cdsp
