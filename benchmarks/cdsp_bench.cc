@@ -41,6 +41,7 @@
 #include "cdsp/openmesh/openmesh_conversion.h"
 #include "cdsp/render/curvature_plots.h"
 #include "cdsp/solver/reconstruction.h"
+#include "cdsp/solver/report_json.h"
 #include "examples/solver_flags.h"
 
 DEFINE_string(case, "suite",
@@ -78,7 +79,7 @@ namespace cdsp {
 namespace {
 
 using Clock = std::chrono::steady_clock;
-using nlohmann::json;
+using json = nlohmann::ordered_json;
 
 std::vector<std::string> g_arguments;  // this program's command line
 
@@ -320,32 +321,10 @@ json RunCase(const Case& c) {
   row["max_lm_steps"] = options.max_lm_steps;
   row["max_outer_iterations"] = options.max_outer_iterations;
   row["vertices"] = p.mesh.num_vertices();
-  row["unknowns"] = r.unknowns;
-  row["jacobian_nonzeros"] = r.jacobian_nonzeros;
-  row["outer_iterations"] = r.outer_iterations;
-  row["lm_iterations"] = r.lm_iterations;
-  row["lm_iterations_per_outer"] = r.lm_iterations_per_outer_iteration;
-  row["rejected_lm_steps"] = r.rejected_lm_steps;
-  row["rejected_by_guard"] = r.rejected_by_guard;
-  row["rejected_non_finite"] = r.rejected_non_finite;
-  row["rejected_cost_increase"] = r.rejected_cost_increase;
-  row["factorizations"] = r.factorizations;
-  row["jacobian_evaluations"] = r.jacobian_evaluations;
-  row["residual_evaluations"] = r.residual_evaluations;
-  row["jacobian_seconds"] = r.jacobian_seconds;
-  row["residual_seconds"] = r.residual_seconds;
-  row["linear_solver_seconds"] = r.linear_solver_seconds;
-  row["minimizer_seconds"] = r.minimizer_seconds;
   row["setup_seconds"] = setup_seconds;
-  row["total_seconds"] = r.total_seconds;
   row["lm_iteration_seconds"] =
       r.minimizer_seconds / std::max(1, r.lm_iterations);
-  row["sigma"] = r.sigma;
-  row["angle_change_rms_degrees"] = r.angle_change_rms_degrees;
-  row["smallest_angle_degrees"] = r.smallest_angle_degrees;
-  row["sliver_faces"] = r.sliver_faces;
-  row["sigma_bound"] = r.sigma_bound;
-  row["unreachable_targets"] = r.unreachable_targets;
+  row.update(ReportToJson(r));
   rusage usage;
   getrusage(RUSAGE_SELF, &usage);
   row["peak_rss_mb"] =

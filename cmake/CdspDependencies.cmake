@@ -21,6 +21,7 @@ cdsp_require(METIS libmetis-dev)
 cdsp_require(CHOLMOD libsuitesparse-dev)
 cdsp_require(OSMesa libosmesa6-dev)
 cdsp_require(PNG libpng-dev)
+cdsp_require(nlohmann_json nlohmann-json3-dev 3)
 
 # CHOLMOD's dense kernels must run on OpenBLAS, but Debian's libceres links
 # ATLAS's libf77blas, whose dgemm_ would win the symbol lookup. cdsp::blas

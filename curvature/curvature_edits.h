@@ -5,6 +5,7 @@
 #include <cstdint>
 #include <vector>
 
+#include "cdsp/core/enum_names.h"
 #include "cdsp/core/mesh.h"
 #include "cdsp/curvature/curvature_field.h"
 #include "cdsp/curvature/regions.h"
@@ -43,6 +44,11 @@ TargetField MeshCurvatureTargets(const Mesh& mesh, double radius = 0);
 
 /// Which principal curvature an edit changes.
 enum class Which { kK1, kK2, kBoth };
+template <>
+struct EnumNames<Which> {
+  static constexpr std::pair<Which, const char*> kTable[] = {
+      {Which::kK1, "k1"}, {Which::kK2, "k2"}, {Which::kBoth, "both"}};
+};
 
 /// Where and on what an edit acts: `which` curvature, at the vertices
 /// flagged in `selection` (all when null). Every other target keeps its

@@ -204,30 +204,6 @@ void DirectionalTensorDerivative(const TensorDerivativeParts& parts,
   }
 }
 
-const char* PrincipalRuleName(PrincipalRule rule) {
-  switch (rule) {
-    case PrincipalRule::kTangentPlane:
-      return "tangent_plane";
-    case PrincipalRule::kNormalEigenvector:
-      return "normal_eigenvector";
-    case PrincipalRule::kSmallestEigenvalue:
-      return "smallest_eigenvalue";
-  }
-  return "unknown";
-}
-
-bool ParsePrincipalRule(const std::string& name, PrincipalRule* rule) {
-  for (PrincipalRule r :
-       {PrincipalRule::kTangentPlane, PrincipalRule::kNormalEigenvector,
-        PrincipalRule::kSmallestEigenvalue}) {
-    if (name == PrincipalRuleName(r)) {
-      *rule = r;
-      return true;
-    }
-  }
-  return false;
-}
-
 namespace {
 
 // κ1, κ2 as two of K's eigenvalues: the one at `dropped` belongs to the normal.

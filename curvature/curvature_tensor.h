@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "cdsp/core/discrete_geometry.h"
+#include "cdsp/core/enum_names.h"
 #include "cdsp/core/mesh_topology.h"
 #include "cdsp/curvature/regions.h"
 
@@ -105,11 +106,13 @@ enum class PrincipalRule {
   kSmallestEigenvalue,
 };
 
-/// The name of a rule as the programs spell it: "tangent_plane",
-/// "normal_eigenvector", "smallest_eigenvalue".
-const char* PrincipalRuleName(PrincipalRule rule);
-/// Parses a name of PrincipalRuleName; false when it is none of them.
-bool ParsePrincipalRule(const std::string& name, PrincipalRule* rule);
+template <>
+struct EnumNames<PrincipalRule> {
+  static constexpr std::pair<PrincipalRule, const char*> kTable[] = {
+      {PrincipalRule::kTangentPlane, "tangent_plane"},
+      {PrincipalRule::kNormalEigenvector, "normal_eigenvector"},
+      {PrincipalRule::kSmallestEigenvalue, "smallest_eigenvalue"}};
+};
 
 /// The principal curvatures in a tensor.
 ///

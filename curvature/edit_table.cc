@@ -122,25 +122,6 @@ std::string Cell(const std::string& text) {
 
 }  // namespace
 
-Which ParseWhich(const std::string& text, const std::string& where) {
-  for (const Which which : {Which::kK1, Which::kK2, Which::kBoth})
-    if (text == WhichName(which)) return which;
-  throw InvalidInputError(where + " must be k1, k2 or both, not '" + text +
-                          "'");
-}
-
-const char* WhichName(Which which) {
-  switch (which) {
-    case Which::kK1:
-      return "k1";
-    case Which::kK2:
-      return "k2";
-    case Which::kBoth:
-      return "both";
-  }
-  return "";
-}
-
 const std::vector<EditParameter>& EditParameters() {
   static const std::vector<EditParameter> parameters = {
       {"factor", 1, EditValueKind::kNumber, "κ → factor κ"},

@@ -36,11 +36,6 @@ struct EditParameter {
   std::string help;
 };
 
-/// Which curvature an edit changes, by name: "k1", "k2" or "both". Throws
-/// InvalidInputError naming `where` for any other text.
-Which ParseWhich(const std::string& text, const std::string& where);
-const char* WhichName(Which which);
-
 /// What the edits need to know of the mesh.
 struct EditContext {
   const Mesh& mesh;

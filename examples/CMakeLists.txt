@@ -22,11 +22,6 @@ target_link_libraries(cdsp_solver_flags PUBLIC cdsp_program_support cdsp::solver
 add_library(cdsp_edit_flags STATIC edit_flags.cc edit_flags.h)
 target_link_libraries(cdsp_edit_flags PUBLIC cdsp_program_support cdsp::curvature PRIVATE cdsp_warnings)
 
-find_package(nlohmann_json 3 QUIET)
-if(NOT nlohmann_json_FOUND)
-  message(FATAL_ERROR "cdsp_edit needs nlohmann-json (Debian package nlohmann-json3-dev). "
-    "Run scripts/setup.sh, or configure with -DCDSP_BUILD_EXAMPLES=OFF.")
-endif()
 
 function(cdsp_add_program name)
   add_executable(${name} ${name}.cc)
@@ -52,6 +47,6 @@ target_link_libraries(embed_in_problem PRIVATE cdsp::blas cdsp::io cdsp::solver 
 cdsp_add_program(cdsp_reproduce)
 cdsp_openmesh_sources(cdsp_reproduce.cc)
 target_link_libraries(cdsp_reproduce PRIVATE
-  cdsp_edit_flags cdsp_solver_flags cdsp::openmesh cdsp::render)
+  cdsp_edit_flags cdsp_solver_flags cdsp::openmesh cdsp::render nlohmann_json::nlohmann_json)
 target_compile_definitions(cdsp_reproduce PRIVATE
   CDSP_CGAL_MESH_DIR="${CDSP_CGAL_MESH_DIR}")

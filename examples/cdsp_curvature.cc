@@ -87,7 +87,8 @@ int Analyse() {
                             FLAGS_plot + "'");
   if (!(FLAGS_range >= 0) || !std::isfinite(FLAGS_range))
     throw InvalidInputError("--range must be a finite number, not negative");
-  const PrincipalRule rule = program::PrincipalRuleFlag(FLAGS_principal_rule);
+  const PrincipalRule rule =
+      ParseName<PrincipalRule>(FLAGS_principal_rule, "--principal_rule");
   RequireWritableFolder(FLAGS_out);  // before the work, not after
   if (!(FLAGS_percentile > 0 && FLAGS_percentile <= 100))
     throw InvalidInputError("--percentile must be in (0, 100]");

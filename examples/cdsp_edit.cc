@@ -32,13 +32,13 @@
 #include "cdsp/curvature/regions.h"
 #include "cdsp/io/file_access.h"
 #include "cdsp/io/io_errors.h"
-#include "cdsp/io/json_writer.h"
 #include "cdsp/io/mesh_io.h"
 #include "cdsp/render/curvature_plots.h"
 #include "cdsp/render/edit_figure.h"
 #include "cdsp/render/image.h"
 #include "cdsp/render/mesh_render.h"
 #include "cdsp/solver/reconstruction.h"
+#include "cdsp/solver/report_json.h"
 #include "examples/edit_flags.h"
 #include "examples/program_support.h"
 #include "examples/solver_flags.h"
@@ -175,7 +175,7 @@ EditRequest SpecEdit(const nlohmann::json& item, const Mesh& mesh,
     if (key == "op") {
       e.name = value.get<std::string>();
     } else if (key == "which") {
-      e.which = ParseWhich(value.get<std::string>(), where + ".which");
+      e.which = ParseName<Which>(value.get<std::string>(), where + ".which");
     } else if (key == "region") {
       e.selection = SpecRegion(value, mesh, where + ".region");
     } else if (parameter == nullptr) {
@@ -266,282 +266,163 @@ std::vector<bool> FixedVertices(const Mesh& mesh,
   return fixed;
 }
 
-// The paper's Figure 5: the input and the result, the mean curvature of
-// the original, the targets and the result on one color scale (PLY and
-// PNG each), and all of them in one labeled strip.
-void AddPlots(const Mesh& original, const Mesh& result,
-              const CurvatureField& before, const TargetField& targets,
-              const CurvatureField& after, const std::string& title,
+// The paper's Figure 5 (render/edit_figure.h) for the first scale's
+// targets, measured at that scale.
+void AddPlots(const Mesh& mesh, const ReconstructionResult& result,
+              const TargetField& targets, const std::string& op,
+              const ReconstructionOptions& options,
               std::vector<FileContent>& files) {
-  const std::vector<FigurePanel> panels =
-      EditPanels(original, result, MeanCurvatures(before.k1, before.k2),
-                 MeanCurvatures(targets.k1, targets.k2),
-                 MeanCurvatures(after.k1, after.k2));
-  FigureOptions options;
-  options.view.azimuth_degrees = FLAGS_plot_azimuth;
-  options.view.elevation_degrees = FLAGS_plot_elevation;
-  options.panel_size = FLAGS_plot_size;
-  options.field_half_range = FieldRange(panels[2].field);
-  options.title = title;
-  const Figure figure = RenderFigure(panels, options);
-  WriteOptions binary;
-  binary.binary = true;
-  const std::string stem =
-      FLAGS_plots + "/" + program::FileStem(FLAGS_input) + "_";
-  for (std::size_t k = 0; k < panels.size(); ++k) {
-    files.push_back(
-        {stem + panels[k].name + ".png", EncodePng(figure.pictures[k])});
-    if (panels[k].field.empty()) continue;
-    VertexAttributes attributes;
-    attributes.colors =
-        DivergingColors(panels[k].field, options.field_half_range);
-    attributes.scalars = {{"H", panels[k].field}};
-    files.push_back({stem + panels[k].name + ".ply",
-                     MeshFileContent(stem + panels[k].name + ".ply",
-                                     *panels[k].mesh, binary, &attributes)});
-  }
-  files.push_back({stem + "strip.png", EncodePng(figure.strip)});
+  const MeshTopology topology = BuildTopology(mesh);
+  const RegionSet regions = BuildRegions(mesh, topology, targets.radius);
+  FigureOptions figure;
+  figure.view.azimuth_degrees = FLAGS_plot_azimuth;
+  figure.view.elevation_degrees = FLAGS_plot_elevation;
+  figure.panel_size = FLAGS_plot_size;
+  char title[256];
+  std::snprintf(title, sizeof title, "%s: %s, σ %.3f",
+                program::FileStem(FLAGS_input).c_str(), op.c_str(),
+                result.report.sigma);
+  figure.title = title;
+  const CurvatureField before =
+      ComputeCurvatureField(mesh, topology, regions, options.principal_rule);
+  const CurvatureField after = ComputeCurvatureField(
+      result.mesh, topology, regions, options.principal_rule);
+  const std::vector<FileContent> pictures = FigureFiles(
+      EditPanels(mesh, result.mesh, MeanCurvatures(before.k1, before.k2),
+                 TargetMeanCurvatures(targets, before),
+                 MeanCurvatures(after.k1, after.k2)),
+      figure, FLAGS_plots + "/" + program::FileStem(FLAGS_input) + "_", true);
+  files.insert(files.end(), pictures.begin(), pictures.end());
 }
 
-int Edit() {
+// What the command line gets wrong before anything is read ("" if nothing).
+std::string UsageProblem() {
   if (FLAGS_input.empty() || FLAGS_output.empty() ||
-      (FLAGS_op.empty() && FLAGS_spec.empty())) {
-    std::fprintf(stderr,
-                 "cdsp_edit: error: --input, --output and --op (or --spec) are "
-                 "required\n");
-    return program::kExitUsage;
-  }
-  if (!FLAGS_op.empty() && !FLAGS_spec.empty()) {
-    std::fprintf(stderr, "cdsp_edit: error: give --op or --spec, not both\n");
-    return program::kExitUsage;
-  }
-  if (SameFile(FLAGS_input, FLAGS_output)) {
-    std::fprintf(stderr,
-                 "cdsp_edit: error: --output is the input file; cdsp_edit "
-                 "never overwrites its input\n");
-    return program::kExitUsage;
-  }
-  if (!FLAGS_region_center.empty() && !FLAGS_region_vertices.empty()) {
-    std::fprintf(stderr,
-                 "cdsp_edit: error: give --region_center or --region_vertices, "
-                 "not both\n");
-    return program::kExitUsage;
-  }
+      (FLAGS_op.empty() && FLAGS_spec.empty()))
+    return "--input, --output and --op (or --spec) are required";
+  if (!FLAGS_op.empty() && !FLAGS_spec.empty())
+    return "give --op or --spec, not both";
+  if (SameFile(FLAGS_input, FLAGS_output))
+    return "--output is the input file; cdsp_edit never overwrites its input";
+  if (!FLAGS_region_center.empty() && !FLAGS_region_vertices.empty())
+    return "give --region_center or --region_vertices, not both";
   if (!FLAGS_save_interrupted.empty() &&
       (SameFile(FLAGS_save_interrupted, FLAGS_input) ||
-       SameFile(FLAGS_save_interrupted, FLAGS_output))) {
-    std::fprintf(stderr,
-                 "cdsp_edit: error: --save_interrupted must name a file other "
-                 "than --input and --output\n");
-    return program::kExitUsage;
-  }
-  // Unknown extensions fail before any work.
+       SameFile(FLAGS_save_interrupted, FLAGS_output)))
+    return "--save_interrupted must name a file other than --input and "
+           "--output";
+  return "";
+}
+
+// Everything that would fail after the solve fails now: unknown extensions,
+// outputs that cannot be written, values the pictures would refuse.
+void CheckOutputs() {
   MeshFormatFromPath(FLAGS_output);
   if (!FLAGS_save_interrupted.empty())
     MeshFormatFromPath(FLAGS_save_interrupted);
-  // Outputs that could not be written fail now, not after the solve.
   for (const std::string* path :
        {&FLAGS_output, &FLAGS_report, &FLAGS_save_interrupted})
     if (!path->empty()) RequireWritableLocation(*path);
   if (!FLAGS_plots.empty()) RequireWritableFolder(FLAGS_plots);
-  // The pictures come after the solve: a size they would refuse fails now.
   if (FLAGS_plot_size < 16 || FLAGS_plot_size > 4096)
     throw InvalidInputError("--plot_size must be between 16 and 4096 pixels");
-  program::interrupts::SetWaitForProgram(!FLAGS_save_interrupted.empty());
-  ReconstructionOptions options = program::SolverOptionsFromFlags();
   if (!(FLAGS_scale >= 0) || !std::isfinite(FLAGS_scale))
     throw InvalidInputError("--scale must be a finite number, not negative");
-
-  const Mesh mesh = ReadMesh(FLAGS_input);
-  const MeshTopology topology = BuildTopology(mesh);
-  const double one_ring = AverageOneRingRadius(mesh, topology);
-  const EditContext analysis{mesh, topology, one_ring, options.principal_rule};
-
-  std::vector<bool> selection;
   if (!FLAGS_spec.empty() &&
       (!FLAGS_region_center.empty() || !FLAGS_region_vertices.empty()))
     throw InvalidInputError(
         "--spec carries its own regions; drop --region_center and "
         "--region_vertices");
-  if (!FLAGS_region_center.empty()) {
-    Eigen::Vector3d center;
-    char comma1, comma2;
-    std::istringstream text(FLAGS_region_center);
-    if (!(text >> center.x() >> comma1 >> center.y() >> comma2 >> center.z()) ||
-        comma1 != ',' || comma2 != ',')
-      throw InvalidInputError("--region_center must be x,y,z, not '" +
-                              FLAGS_region_center + "'");
-    if (!(FLAGS_region_radius > 0))
-      throw InvalidInputError(
-          "--region_radius must be positive with --region_center");
-    selection =
-        RequireSomeVertex(SelectBall(mesh, center, FLAGS_region_radius),
-                          "the region (--region_center, --region_radius)");
-  } else if (!FLAGS_region_vertices.empty()) {
-    selection = RequireSomeVertex(
+}
+
+// --region_center with --region_radius, or --region_vertices (empty: none).
+std::vector<bool> EditRegion(const Mesh& mesh) {
+  if (!FLAGS_region_vertices.empty())
+    return RequireSomeVertex(
         SelectVertices(mesh.num_vertices(), ReadVertexIds(FLAGS_region_vertices,
                                                           mesh.num_vertices())),
         FLAGS_region_vertices);
-  }
-  MultiScaleTargets targets;
-  std::string op;
+  if (FLAGS_region_center.empty()) return {};
+  Eigen::Vector3d center;
+  char comma1, comma2;
+  std::istringstream text(FLAGS_region_center);
+  if (!(text >> center.x() >> comma1 >> center.y() >> comma2 >> center.z()) ||
+      comma1 != ',' || comma2 != ',')
+    throw InvalidInputError("--region_center must be x,y,z, not '" +
+                            FLAGS_region_center + "'");
+  if (!(FLAGS_region_radius > 0))
+    throw InvalidInputError(
+        "--region_radius must be positive with --region_center");
+  return RequireSomeVertex(SelectBall(mesh, center, FLAGS_region_radius),
+                           "the region (--region_center, --region_radius)");
+}
+
+// The targets of --spec, or of --op at --scale; `op` names them.
+MultiScaleTargets BuildTargets(const EditContext& c, std::string* op) {
   if (!FLAGS_spec.empty()) {
-    targets = TargetsFromSpec(FLAGS_spec, analysis);
-    op = "spec";
-  } else {
-    EditRequest edit = program::EditFromFlags(FLAGS_op, FLAGS_which);
-    edit.selection = selection;
-    // The spec path builds its own fields, one per scale.
-    TargetField fine = TargetsFromField(ComputeCurvatureField(
-        mesh, topology, BuildRegions(mesh, topology, FLAGS_scale * one_ring),
-        options.principal_rule));
-    ApplyEdit(edit, analysis, fine);
-    targets.push_back(std::move(fine));
-    op = edit.name;
+    *op = "spec";
+    return TargetsFromSpec(FLAGS_spec, c);
   }
+  EditRequest edit = program::EditFromFlags(FLAGS_op, FLAGS_which);
+  edit.selection = EditRegion(c.mesh);
+  TargetField targets = TargetsFromField(ComputeCurvatureField(
+      c.mesh, c.topology,
+      BuildRegions(c.mesh, c.topology, FLAGS_scale * c.one_ring), c.rule));
+  ApplyEdit(edit, c, targets);
+  *op = edit.name;
+  return {std::move(targets)};
+}
 
-  const std::vector<bool> fixed = FixedVertices(mesh, topology);
-  if (!FLAGS_quiet) {
-    int count = 0;
-    for (bool f : fixed) count += f;
-    std::printf("%s: %d vertices (%d fixed), op %s, scale %g (radius %.4g)\n",
-                FLAGS_input.c_str(), mesh.num_vertices(), count, op.c_str(),
-                FLAGS_scale, FLAGS_scale * one_ring);
-  }
-  if (!FLAGS_quiet) options.progress = program::PrintProgress;
-  options.interrupted = [] { return program::interrupts::Interrupted(); };
-  const ReconstructionResult result =
-      Reconstruct(mesh, targets, fixed, options);
+// Ctrl-C or SIGTERM: nothing written, or only the best shape so far.
+int ReportInterruption(const ReconstructionResult& result) {
   const ReconstructionReport& r = result.report;
-  if (program::interrupts::Interrupted()) {
-    if (FLAGS_save_interrupted.empty()) {
-      std::fprintf(
-          stderr,
-          "cdsp_edit: stopped after %d LM iterations; nothing written\n",
-          r.lm_iterations);
-    } else {
-      program::WriteOutputs(
-          {{FLAGS_save_interrupted,
-            MeshFileContent(FLAGS_save_interrupted, result.mesh)}});
-      std::fprintf(stderr,
-                   "cdsp_edit: stopped after %d LM iterations (sigma %.4f); "
-                   "wrote the best shape so far to %s, "
-                   "nothing else\n",
-                   r.lm_iterations, r.sigma, FLAGS_save_interrupted.c_str());
-    }
-    return program::interrupts::ExitCode();
+  if (FLAGS_save_interrupted.empty()) {
+    std::fprintf(stderr,
+                 "cdsp_edit: stopped after %d LM iterations; nothing written\n",
+                 r.lm_iterations);
+  } else {
+    program::WriteOutputs(
+        {{FLAGS_save_interrupted,
+          MeshFileContent(FLAGS_save_interrupted, result.mesh)}});
+    std::fprintf(stderr,
+                 "cdsp_edit: stopped after %d LM iterations (sigma %.4f); "
+                 "wrote the best shape so far to %s, nothing else\n",
+                 r.lm_iterations, r.sigma, FLAGS_save_interrupted.c_str());
   }
+  return program::interrupts::ExitCode();
+}
 
-  std::vector<FileContent> files;
-  files.push_back({FLAGS_output, MeshFileContent(FLAGS_output, result.mesh)});
-  if (!FLAGS_plots.empty()) {
-    // The first scale's targets, measured at that scale.
-    const RegionSet plot_regions =
-        BuildRegions(mesh, topology, targets[0].radius);
-    char title[256];
-    std::snprintf(title, sizeof title, "%s: %s, σ %.3f",
-                  program::FileStem(FLAGS_input).c_str(), op.c_str(), r.sigma);
-    AddPlots(mesh, result.mesh,
-             ComputeCurvatureField(mesh, topology, plot_regions,
-                                   options.principal_rule),
-             targets[0],
-             ComputeCurvatureField(result.mesh, topology, plot_regions,
-                                   options.principal_rule),
-             title, files);
+// The solver's report (solver/report_json.h) and what this run was.
+std::string ReportFile(const ReconstructionReport& r,
+                       const ReconstructionOptions& options, const Mesh& mesh,
+                       const std::string& op, double one_ring) {
+  nlohmann::ordered_json j = ReportToJson(r);
+  j["input"] = FLAGS_input;
+  j["output"] = FLAGS_output;
+  j["vertices"] = mesh.num_vertices();
+  j["faces"] = mesh.num_faces();
+  j["op"] = op;
+  j["which"] = FLAGS_spec.empty() ? FLAGS_which : std::string("spec");
+  j["spec"] = FLAGS_spec;
+  j["scale"] = FLAGS_scale;
+  j["region_radius"] = FLAGS_scale * one_ring;
+  j["options"] = OptionsToJson(options);
+  if (FLAGS_spec.empty()) {
+    // Every parameter of the table, given or default.
+    nlohmann::ordered_json& edit = j["edit"];
+    for (const EditParameter& p : EditParameters())
+      edit[p.name] = program::EditFlagValue(p.name);
+    edit["region_center"] = FLAGS_region_center;
+    edit["region_radius"] = FLAGS_region_radius;
+    edit["region_vertices"] = FLAGS_region_vertices;
   }
-  if (!FLAGS_report.empty()) {
-    JsonWriter json;
-    json.BeginObject();
-    json.Key("sigma").Value(r.sigma);
-    json.Key("sigma_per_scale").Value(r.sigma_per_scale);
-    json.Key("sigma_per_outer_iteration").Value(r.sigma_per_outer_iteration);
-    json.Key("input").Value(FLAGS_input);
-    json.Key("output").Value(FLAGS_output);
-    json.Key("vertices").Value(mesh.num_vertices());
-    json.Key("faces").Value(mesh.num_faces());
-    json.Key("fixed_vertices").Value(r.fixed_vertices);
-    json.Key("op").Value(op);
-    json.Key("which").Value(FLAGS_spec.empty() ? FLAGS_which
-                                               : std::string("spec"));
-    json.Key("spec").Value(FLAGS_spec);
-    json.Key("scale").Value(FLAGS_scale);
-    json.Key("region_radius").Value(FLAGS_scale * one_ring);
-    json.Key("outer_iterations").Value(r.outer_iterations);
-    json.Key("lm_iterations").Value(r.lm_iterations);
-    json.Key("rejected_lm_steps").Value(r.rejected_lm_steps);
-    json.Key("rejected_by").BeginObject();
-    json.Key("fold_guard").Value(r.rejected_by_guard);
-    json.Key("non_finite").Value(r.rejected_non_finite);
-    json.Key("cost_increase").Value(r.rejected_cost_increase);
-    json.EndObject();
-    json.Key("factorizations").Value(r.factorizations);
-    json.Key("energies").BeginObject();
-    json.Key("curvature_before").Value(r.curvature_energy_before);
-    json.Key("curvature_after").Value(r.curvature_energy_after);
-    json.Key("metric_before").Value(r.metric_energy_before);
-    json.Key("metric_after").Value(r.metric_energy_after);
-    json.Key("displacement_before").Value(r.displacement_energy_before);
-    json.Key("displacement_after").Value(r.displacement_energy_after);
-    json.EndObject();
-    json.Key("angle_change_rms_degrees").Value(r.angle_change_rms_degrees);
-    json.Key("angle_change_max_degrees").Value(r.angle_change_max_degrees);
-    json.Key("smallest_angle_degrees").Value(r.smallest_angle_degrees);
-    json.Key("sliver_faces").Value(r.sliver_faces);
-    json.Key("sigma_bound").Value(r.sigma_bound);
-    json.Key("unreachable_targets").Value(r.unreachable_targets);
-    json.Key("max_displacement_relative").Value(r.max_displacement_relative);
-    json.Key("flipped_faces").Value(r.flipped_faces);
-    json.Key("degenerate_faces").Value(r.degenerate_faces);
-    json.Key("seconds").BeginObject();
-    json.Key("jacobian").Value(r.jacobian_seconds);
-    json.Key("residual").Value(r.residual_seconds);
-    json.Key("linear_solver").Value(r.linear_solver_seconds);
-    json.Key("total").Value(r.total_seconds);
-    json.EndObject();
-    json.Key("peak_memory_mb").Value(r.peak_memory_mb);
-    json.Key("estimated_memory_mb").Value(r.estimated_memory_mb);
-    json.Key("factor_nonzeros").Value(r.factor_nonzeros);
-    json.Key("options").BeginObject();
-    json.Key("metric").Value(FLAGS_metric);
-    json.Key("curvature_weight").Value(options.curvature_weight);
-    json.Key("metric_weight").Value(options.metric_weight);
-    json.Key("displacement_weight").Value(options.displacement_weight);
-    json.Key("angle_barrier_weight").Value(options.angle_barrier_weight);
-    json.Key("floor_angle_degrees").Value(options.floor_angle_degrees);
-    json.Key("fold_guard").Value(options.fold_guard);
-    json.Key("fold_angle_degrees").Value(options.fold_angle_degrees);
-    json.Key("initial_trust_radius").Value(options.initial_trust_radius);
-    json.Key("carry_trust_radius").Value(options.carry_trust_radius);
-    json.Key("strategy").Value(FLAGS_strategy);
-    json.Key("max_outer_iterations").Value(options.max_outer_iterations);
-    json.Key("max_lm_iterations").Value(options.max_lm_iterations);
-    json.Key("max_lm_steps").Value(options.max_lm_steps);
-    json.Key("threads").Value(options.threads);
-    json.Key("jacobian").Value(FLAGS_jacobian);
-    json.Key("ordering").Value(FLAGS_ordering);
-    json.Key("min_sigma_gain").Value(options.min_sigma_gain);
-    json.Key("memory_limit_mb").Value(options.memory_limit_mb);
-    json.Key("epsilon").Value(options.epsilon);
-    json.EndObject();
-    if (FLAGS_spec.empty()) {
-      // The edit's own parameters (the flags; unused ones keep their defaults).
-      json.Key("edit").BeginObject();
-      for (const EditParameter& p : EditParameters())
-        json.Key(p.name).Value(program::EditFlagValue(p.name));
-      json.Key("region_center").Value(FLAGS_region_center);
-      json.Key("region_radius").Value(FLAGS_region_radius);
-      json.Key("region_vertices").Value(FLAGS_region_vertices);
-      json.EndObject();
-    }
-    json.Key("fixed").BeginObject();
-    json.Key("below").Value(FLAGS_fix_below);
-    json.Key("boundary").Value(FLAGS_fix_boundary);
-    json.Key("vertices_file").Value(FLAGS_fix_vertices);
-    json.EndObject();
-    json.EndObject();
-    files.push_back({FLAGS_report, json.str()});
-  }
-  program::WriteOutputs(files);
+  j["fixed"] = {{"below", FLAGS_fix_below},
+                {"boundary", FLAGS_fix_boundary},
+                {"vertices_file", FLAGS_fix_vertices}};
+  return j.dump() + "\n";
+}
+
+void PrintResult(const ReconstructionReport& r) {
   std::printf(
       "sigma %.4f, %d outer and %d LM iterations (%d rejected), %.1f s; wrote "
       "%s\n",
@@ -550,15 +431,53 @@ int Edit() {
   if (r.unreachable_targets > 0)
     std::printf(
         "note: %d targets lie where every vertex that moves the curvature is "
-        "fixed; no solve can "
-        "reach sigma above %.4f\n",
+        "fixed; no solve can reach sigma above %.4f\n",
         r.unreachable_targets, r.sigma_bound);
   if (r.sliver_faces > 0)
     std::printf(
         "note: %d faces have a corner below the sliver angle (smallest %.2f "
-        "degrees): slivers the "
-        "angle barrier did not prevent; see --angle_barrier_weight\n",
+        "degrees): slivers the angle barrier did not prevent; see "
+        "--angle_barrier_weight\n",
         r.sliver_faces, r.smallest_angle_degrees);
+}
+
+int Edit() {
+  const std::string usage = UsageProblem();
+  if (!usage.empty()) {
+    std::fprintf(stderr, "cdsp_edit: error: %s\n", usage.c_str());
+    return program::kExitUsage;
+  }
+  CheckOutputs();
+  program::interrupts::SetWaitForProgram(!FLAGS_save_interrupted.empty());
+  ReconstructionOptions options = program::SolverOptionsFromFlags();
+  const Mesh mesh = ReadMesh(FLAGS_input);
+  const MeshTopology topology = BuildTopology(mesh);
+  const double one_ring = AverageOneRingRadius(mesh, topology);
+  std::string op;
+  const MultiScaleTargets targets =
+      BuildTargets({mesh, topology, one_ring, options.principal_rule}, &op);
+  const std::vector<bool> fixed = FixedVertices(mesh, topology);
+  if (!FLAGS_quiet) {
+    std::printf("%s: %d vertices (%d fixed), op %s, scale %g (radius %.4g)\n",
+                FLAGS_input.c_str(), mesh.num_vertices(),
+                static_cast<int>(std::count(fixed.begin(), fixed.end(), true)),
+                op.c_str(), FLAGS_scale, FLAGS_scale * one_ring);
+    options.progress = program::PrintProgress;
+  }
+  options.interrupted = [] { return program::interrupts::Interrupted(); };
+  const ReconstructionResult result =
+      Reconstruct(mesh, targets, fixed, options);
+  if (program::interrupts::Interrupted()) return ReportInterruption(result);
+
+  std::vector<FileContent> files;
+  files.push_back({FLAGS_output, MeshFileContent(FLAGS_output, result.mesh)});
+  if (!FLAGS_plots.empty())
+    AddPlots(mesh, result, targets[0], op, options, files);
+  if (!FLAGS_report.empty())
+    files.push_back(
+        {FLAGS_report, ReportFile(result.report, options, mesh, op, one_ring)});
+  program::WriteOutputs(files);
+  PrintResult(result.report);
   return program::kExitOk;
 }
 

@@ -35,7 +35,6 @@
 #include "cdsp/curvature/regions.h"
 #include "cdsp/io/file_access.h"
 #include "cdsp/io/io_errors.h"
-#include "cdsp/io/json_writer.h"
 #include "cdsp/io/mesh_io.h"
 #include "cdsp/io/mesh_statistics.h"
 #include "cdsp/openmesh/denoising_comparison.h"
@@ -45,6 +44,7 @@
 #include "cdsp/render/image.h"
 #include "cdsp/render/mesh_render.h"
 #include "cdsp/solver/reconstruction.h"
+#include "cdsp/solver/report_json.h"
 #include "examples/program_support.h"
 #include "examples/solver_flags.h"
 
@@ -415,14 +415,10 @@ std::string Fixed3(double value) {
 }
 
 struct Outcome {
-  double sigma = 0, sigma_bound = 1, seconds = 0, angle_rms = 0,
-         smallest_angle = 0, area_ratio = 0;
-  int lm_iterations = 0, rejected_steps = 0, rejected_by_guard = 0,
-      factorizations = 0, sliver_faces = 0, flipped = 0, degenerate = 0,
-      vertices = 0;
+  ReconstructionReport report;
+  double area_ratio = 0;  // the result's area over the input's
+  int vertices = 0;
   std::string mesh;
-  std::vector<double>
-      sigma_per_scale;  // NaN where the targets equal the original
   // Denoising: each method's error against the clean mesh, distances in
   // mean edge lengths.
   std::vector<std::pair<std::string, ShapeError>> errors;
@@ -484,17 +480,11 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
           : before;
   const CurvatureField after = ComputeCurvatureField(
       result.mesh, topology, BuildRegions(mesh, topology, radius), rule);
-  TargetField shown = targets.back();
-  for (int v = 0; v < shown.size(); ++v) {
-    if (shown.mask[v] == 0) {  // no target here: the original shows
-      shown.k1[v] = plot_before.k1[v];
-      shown.k2[v] = plot_before.k2[v];
-    }
-  }
   const std::string stem = FLAGS_out + "/" + x.name;
   std::vector<FigurePanel> panels = EditPanels(
       mesh, result.mesh, MeanCurvatures(plot_before.k1, plot_before.k2),
-      MeanCurvatures(shown.k1, shown.k2), MeanCurvatures(after.k1, after.k2));
+      TargetMeanCurvatures(targets.back(), plot_before),
+      MeanCurvatures(after.k1, after.k2));
   Outcome o;
   Mesh laplacian, taubin;
   if (x.noise > 0) {
@@ -524,11 +514,9 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
   figure_options.panel_size = FLAGS_strip_size;
   figure_options.title = x.name + " (" + x.figure + "): " + x.description +
                          ", σ " + Fixed3(result.report.sigma);
-  const Figure figure = RenderFigure(panels, figure_options);
-  for (std::size_t k = 0; k < panels.size(); ++k)
-    files.push_back(
-        {stem + "_" + panels[k].name + ".png", EncodePng(figure.pictures[k])});
-  files.push_back({stem + "_strip.png", EncodePng(figure.strip)});
+  const std::vector<FileContent> pictures =
+      FigureFiles(panels, figure_options, stem + "_", false);
+  files.insert(files.end(), pictures.begin(), pictures.end());
   if (x.k2_histogram) {
     HistogramOptions histogram;
     histogram.log_counts = true;
@@ -547,24 +535,34 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
   }
   files.push_back({stem + ".ply", MeshFileContent(stem + ".ply", result.mesh)});
 
-  o.sigma = result.report.sigma;
-  o.sigma_per_scale = result.report.sigma_per_scale;
-  o.seconds = result.report.total_seconds;
-  o.angle_rms = result.report.angle_change_rms_degrees;
-  o.smallest_angle = result.report.smallest_angle_degrees;
+  o.report = result.report;
   o.area_ratio = ComputeMeshStatistics(result.mesh).total_area /
                  ComputeMeshStatistics(mesh).total_area;
-  o.lm_iterations = result.report.lm_iterations;
-  o.rejected_steps = result.report.rejected_lm_steps;
-  o.rejected_by_guard = result.report.rejected_by_guard;
-  o.factorizations = result.report.factorizations;
-  o.sliver_faces = result.report.sliver_faces;
-  o.sigma_bound = result.report.sigma_bound;
-  o.flipped = result.report.flipped_faces;
-  o.degenerate = result.report.degenerate_faces;
   o.vertices = mesh.num_vertices();
   o.mesh = mesh_name;
   return o;
+}
+
+// The experiment, its result and the solver's report (solver/report_json.h).
+nlohmann::ordered_json ExperimentJson(const Experiment& x, const Outcome& o) {
+  nlohmann::ordered_json j = {{"name", x.name},
+                              {"figure", x.figure},
+                              {"edit", x.description},
+                              {"mesh", o.mesh},
+                              {"vertices", o.vertices},
+                              {"paper_sigma", x.paper_sigma},
+                              {"area_ratio", o.area_ratio}};
+  if (!o.errors.empty()) {
+    j["noise_mean_edge_lengths"] = x.noise;
+    nlohmann::ordered_json& against = j["against_clean"];
+    for (const auto& [method, error] : o.errors)
+      against[method] = {
+          {"rms_distance_mean_edge_lengths", error.rms_distance},
+          {"mean_normal_error_degrees", error.mean_normal_degrees},
+          {"p95_normal_error_degrees", error.p95_normal_degrees}};
+  }
+  j.update(ReportToJson(o.report));
+  return j;
 }
 
 int Reproduce() {
@@ -600,10 +598,8 @@ int Reproduce() {
         std::find(only.begin(), only.end(), x.name) != only.end())
       RequireMeshFiles(x);
 
-  JsonWriter json;
-  json.BeginObject();
-  json.Key("reduced").Value(FLAGS_reduced);
-  json.Key("experiments").BeginArray();
+  nlohmann::ordered_json summary = {{"reduced", FLAGS_reduced},
+                                    {"experiments", nlohmann::json::array()}};
   std::vector<FileContent> files;
   std::string table;
   auto add_row = [&table](const char* format, auto... values) {
@@ -628,10 +624,11 @@ int Reproduce() {
     char paper[16] = "-";
     if (std::isfinite(x.paper_sigma))
       std::snprintf(paper, sizeof paper, "%.3f", x.paper_sigma);
+    const ReconstructionReport& r = o.report;
     add_row("%-22s %-14s %8d %8.3f %8.3f %8s %6d %8d %6d %9.2f %8.1f\n",
-            x.name.c_str(), o.mesh.c_str(), o.vertices, o.sigma, o.sigma_bound,
-            paper, o.lm_iterations, o.rejected_steps, o.rejected_by_guard,
-            o.smallest_angle, o.seconds);
+            x.name.c_str(), o.mesh.c_str(), o.vertices, r.sigma, r.sigma_bound,
+            paper, r.lm_iterations, r.rejected_lm_steps, r.rejected_by_guard,
+            r.smallest_angle_degrees, r.total_seconds);
     for (const auto& [method, error] : o.errors) {
       char row[160];
       std::snprintf(row, sizeof row, "%-22s %-10s %12.3f %14.2f %13.2f\n",
@@ -639,44 +636,9 @@ int Reproduce() {
                     error.mean_normal_degrees, error.p95_normal_degrees);
       denoising += row;
     }
-    json.BeginObject();
-    json.Key("name").Value(x.name);
-    json.Key("figure").Value(x.figure);
-    json.Key("edit").Value(x.description);
-    json.Key("mesh").Value(o.mesh);
-    json.Key("vertices").Value(o.vertices);
-    json.Key("sigma").Value(o.sigma);
-    json.Key("paper_sigma").Value(x.paper_sigma);
-    json.Key("sigma_bound").Value(o.sigma_bound);
-    json.Key("sigma_per_scale").Value(o.sigma_per_scale);
-    json.Key("lm_iterations").Value(o.lm_iterations);
-    json.Key("rejected_lm_steps").Value(o.rejected_steps);
-    json.Key("rejected_by_guard").Value(o.rejected_by_guard);
-    json.Key("factorizations").Value(o.factorizations);
-    json.Key("smallest_angle_degrees").Value(o.smallest_angle);
-    json.Key("sliver_faces").Value(o.sliver_faces);
-    json.Key("area_ratio").Value(o.area_ratio);
-    if (!o.errors.empty()) {
-      json.Key("noise_mean_edge_lengths").Value(x.noise);
-      json.Key("against_clean").BeginObject();
-      for (const auto& [method, error] : o.errors) {
-        json.Key(method).BeginObject();
-        json.Key("rms_distance_mean_edge_lengths").Value(error.rms_distance);
-        json.Key("mean_normal_error_degrees").Value(error.mean_normal_degrees);
-        json.Key("p95_normal_error_degrees").Value(error.p95_normal_degrees);
-        json.EndObject();
-      }
-      json.EndObject();
-    }
-    json.Key("angle_change_rms_degrees").Value(o.angle_rms);
-    json.Key("flipped_faces").Value(o.flipped);
-    json.Key("degenerate_faces").Value(o.degenerate);
-    json.Key("seconds").Value(o.seconds);
-    json.EndObject();
+    summary["experiments"].push_back(ExperimentJson(x, o));
   }
-  json.EndArray();
-  json.EndObject();
-  files.push_back({FLAGS_out + "/summary.json", json.str()});
+  files.push_back({FLAGS_out + "/summary.json", summary.dump() + "\n"});
   program::WriteOutputs(files);
   std::printf("\n%s", table.c_str());
   if (!denoising.empty()) {

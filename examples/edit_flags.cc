@@ -73,7 +73,7 @@ double EditFlagValue(const std::string& name) {
 EditRequest EditFromFlags(const std::string& name, const std::string& which) {
   EditRequest request;
   request.name = name;
-  request.which = ParseWhich(which, "--which");
+  request.which = ParseName<Which>(which, "--which");
   for (const EditParameter& p : EditParameters())
     if (!google::GetCommandLineFlagInfoOrDie(p.name.c_str()).is_default)
       request.values[p.name] = EditFlagValue(p.name);

@@ -46,16 +46,6 @@ void ParseCommandLine(const std::string& usage, int* argc, char*** argv) {
   }
 }
 
-PrincipalRule PrincipalRuleFlag(const std::string& name) {
-  PrincipalRule rule;
-  if (!ParsePrincipalRule(name, &rule))
-    throw InvalidInputError(
-        "--principal_rule must be tangent_plane, normal_eigenvector or "
-        "smallest_eigenvalue, not '" +
-        name + "'");
-  return rule;
-}
-
 std::string FileStem(const std::string& path) {
   const std::size_t slash = path.rfind('/');
   std::string name = slash == std::string::npos ? path : path.substr(slash + 1);

@@ -43,10 +43,6 @@ void ParseCommandLine(const std::string& usage, int* argc, char*** argv);
 /// ("out/bunny00.off" → "bunny00"), for naming derived outputs.
 std::string FileStem(const std::string& path);
 
-/// The rule named by a --principal_rule value; InvalidInputError for a name
-/// that is none.
-PrincipalRule PrincipalRuleFlag(const std::string& name);
-
 /// Ctrl-C (SIGINT) and SIGTERM for programs that run long. Install() in
 /// main() catches both (a signal the caller ignores stays ignored) and
 /// hands them to a watcher thread, so no work is cut off mid-write.

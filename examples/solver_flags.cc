@@ -74,37 +74,12 @@ DEFINE_bool(verbose, false, "Print every Levenberg-Marquardt iteration.");
 namespace cdsp::program {
 ReconstructionOptions SolverOptionsFromFlags() {
   ReconstructionOptions options;
-  if (FLAGS_metric == "conformal")
-    options.metric = MetricTerm::kConformal;
-  else if (FLAGS_metric == "isometric")
-    options.metric = MetricTerm::kIsometric;
-  else
-    throw InvalidInputError("--metric must be conformal or isometric, not '" +
-                            FLAGS_metric + "'");
-  options.principal_rule = PrincipalRuleFlag(FLAGS_principal_rule);
-  if (FLAGS_jacobian == "analytic")
-    options.jacobian = JacobianMode::kAnalytic;
-  else if (FLAGS_jacobian == "numeric")
-    options.jacobian = JacobianMode::kNumeric;
-  else
-    throw InvalidInputError("--jacobian must be analytic or numeric, not '" +
-                            FLAGS_jacobian + "'");
-  if (FLAGS_ordering == "nested_dissection")
-    options.ordering = FillOrdering::kNestedDissection;
-  else if (FLAGS_ordering == "solver_default")
-    options.ordering = FillOrdering::kSolverDefault;
-  else
-    throw InvalidInputError(
-        "--ordering must be nested_dissection or solver_default, not '" +
-        FLAGS_ordering + "'");
-  if (FLAGS_strategy == "levenberg_marquardt")
-    options.strategy = StepStrategy::kLevenbergMarquardt;
-  else if (FLAGS_strategy == "dogleg")
-    options.strategy = StepStrategy::kDogleg;
-  else
-    throw InvalidInputError(
-        "--strategy must be levenberg_marquardt or dogleg, not '" +
-        FLAGS_strategy + "'");
+  options.metric = ParseName<MetricTerm>(FLAGS_metric, "--metric");
+  options.principal_rule =
+      ParseName<PrincipalRule>(FLAGS_principal_rule, "--principal_rule");
+  options.jacobian = ParseName<JacobianMode>(FLAGS_jacobian, "--jacobian");
+  options.ordering = ParseName<FillOrdering>(FLAGS_ordering, "--ordering");
+  options.strategy = ParseName<StepStrategy>(FLAGS_strategy, "--strategy");
   auto require = [](bool ok, const std::string& message) {
     if (!ok) throw InvalidInputError(message);
   };

@@ -7,6 +7,7 @@
 
 #include "cdsp/core/errors.h"
 #include "cdsp/core/format.h"
+#include "cdsp/io/mesh_io.h"
 #include "cdsp/render/bitmap_font.h"
 #include "cdsp/render/curvature_plots.h"
 
@@ -143,6 +144,43 @@ std::vector<FigurePanel> EditPanels(const Mesh& before, const Mesh& after,
   panels.push_back({"target", "target H", &before, std::move(target)});
   panels.push_back({"achieved", "achieved H", &after, std::move(achieved)});
   return panels;
+}
+
+std::vector<double> TargetMeanCurvatures(const TargetField& targets,
+                                         const CurvatureField& original) {
+  std::vector<double> h(targets.size());
+  for (int v = 0; v < targets.size(); ++v)
+    h[v] = targets.mask[v] == 0 ? original.mean(v)
+                                : 0.5 * (targets.k1[v] + targets.k2[v]);
+  return h;
+}
+
+std::vector<FileContent> FigureFiles(const std::vector<FigurePanel>& panels,
+                                     const FigureOptions& options,
+                                     const std::string& stem,
+                                     bool colored_meshes) {
+  FigureOptions resolved = options;
+  for (const FigurePanel& panel : panels)
+    if (resolved.field_half_range == 0 && !panel.field.empty())
+      resolved.field_half_range = FieldRange(panel.field);
+  const Figure figure = RenderFigure(panels, resolved);
+  std::vector<FileContent> files;
+  WriteOptions binary;
+  binary.binary = true;
+  for (std::size_t k = 0; k < panels.size(); ++k) {
+    const std::string name = stem + panels[k].name;
+    files.push_back({name + ".png", EncodePng(figure.pictures[k])});
+    if (!colored_meshes || panels[k].field.empty()) continue;
+    VertexAttributes attributes;
+    attributes.colors =
+        DivergingColors(panels[k].field, resolved.field_half_range);
+    attributes.scalars = {{"H", panels[k].field}};
+    files.push_back(
+        {name + ".ply",
+         MeshFileContent(name + ".ply", *panels[k].mesh, binary, &attributes)});
+  }
+  files.push_back({stem + "strip.png", EncodePng(figure.strip)});
+  return files;
 }
 
 }  // namespace cdsp

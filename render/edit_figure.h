@@ -5,6 +5,9 @@
 #include <vector>
 
 #include "cdsp/core/mesh.h"
+#include "cdsp/curvature/curvature_edits.h"
+#include "cdsp/curvature/curvature_field.h"
+#include "cdsp/io/file_access.h"
 #include "cdsp/render/image.h"
 #include "cdsp/render/mesh_render.h"
 
@@ -56,6 +59,20 @@ std::vector<FigurePanel> EditPanels(const Mesh& before, const Mesh& after,
                                     std::vector<double> original,
                                     std::vector<double> target,
                                     std::vector<double> achieved);
+
+/// The mean curvature the targets ask for, H = (κ̂1 + κ̂2) / 2, and the
+/// original's H where a vertex has no target.
+std::vector<double> TargetMeanCurvatures(const TargetField& targets,
+                                         const CurvatureField& original);
+
+/// The figure as files, every name STEM + part: a PNG per panel
+/// (STEM<name>.png), with `colored_meshes` a binary PLY per colored panel
+/// (its mesh colored as in the picture, the field as vertex property "H"),
+/// and STEMstrip.png.
+std::vector<FileContent> FigureFiles(const std::vector<FigurePanel>& panels,
+                                     const FigureOptions& options,
+                                     const std::string& stem,
+                                     bool colored_meshes);
 
 }  // namespace cdsp
 

@@ -1,4 +1,5 @@
 cdsp_add_module(solver
-  SOURCES process_memory.cc reconstruction.cc shape_energy.cc vertex_ordering.cc
-  HEADERS process_memory.h reconstruction.h shape_energy.h vertex_ordering.h
-  DEPENDS cdsp::residuals cdsp::curvature CHOLMOD::CHOLMOD)
+  SOURCES
+    process_memory.cc reconstruction.cc report_json.cc shape_energy.cc vertex_ordering.cc
+  HEADERS process_memory.h reconstruction.h report_json.h shape_energy.h vertex_ordering.h
+  DEPENDS cdsp::residuals cdsp::curvature CHOLMOD::CHOLMOD nlohmann_json::nlohmann_json)

@@ -37,6 +37,19 @@ enum class StepStrategy {
   kDogleg,
 };
 
+template <>
+struct EnumNames<FillOrdering> {
+  static constexpr std::pair<FillOrdering, const char*> kTable[] = {
+      {FillOrdering::kNestedDissection, "nested_dissection"},
+      {FillOrdering::kSolverDefault, "solver_default"}};
+};
+template <>
+struct EnumNames<StepStrategy> {
+  static constexpr std::pair<StepStrategy, const char*> kTable[] = {
+      {StepStrategy::kLevenbergMarquardt, "levenberg_marquardt"},
+      {StepStrategy::kDogleg, "dogleg"}};
+};
+
 /// What `ReconstructionOptions::inspect_solve` sees after each solve.
 struct SolveInspection {
   int outer_iteration = 0;

@@ -33,6 +33,19 @@ enum class MetricTerm {
 /// the same residuals (for checks and comparisons).
 enum class JacobianMode { kAnalytic, kNumeric };
 
+template <>
+struct EnumNames<MetricTerm> {
+  static constexpr std::pair<MetricTerm, const char*> kTable[] = {
+      {MetricTerm::kConformal, "conformal"},
+      {MetricTerm::kIsometric, "isometric"}};
+};
+template <>
+struct EnumNames<JacobianMode> {
+  static constexpr std::pair<JacobianMode, const char*> kTable[] = {
+      {JacobianMode::kAnalytic, "analytic"},
+      {JacobianMode::kNumeric, "numeric"}};
+};
+
 /// The energy's terms and weights. The energy is (paper Eq. 9, with the
 /// metric term chosen by `metric`)
 ///   E = ½ (k_c E_c + k_metric E_metric + k_d E_d),

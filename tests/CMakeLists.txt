@@ -23,6 +23,7 @@ set(suites
   discrete_geometry_test.cc
   edge_incidence_test.cc
   edit_table_test.cc
+  enum_names_test.cc
   mesh_geometry_test.cc
   mesh_io_test.cc
   mesh_statistics_test.cc
@@ -30,6 +31,7 @@ set(suites
   procedural_shapes_test.cc
   real_meshes_test.cc
   reconstruction_test.cc
+  report_json_test.cc
   vertex_ordering_test.cc
   residuals_test.cc
   shape_energy_test.cc

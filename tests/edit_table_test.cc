@@ -155,9 +155,7 @@ TEST(EditTable, RefusalsNameTheEditAndTheParameter) {
   coarse.radius = 5 * s.one_ring;
   EXPECT_THROW(ApplyEdit(Request("cross_scale"), s.context(), coarse),
                InvalidInputError);
-  EXPECT_THROW(ParseWhich("k3", "--which"), InvalidInputError);
-  for (const Which which : {Which::kK1, Which::kK2, Which::kBoth})
-    EXPECT_EQ(ParseWhich(WhichName(which), "x"), which);
+  EXPECT_THROW(ParseName<Which>("k3", "--which"), InvalidInputError);
 }
 
 TEST(EditTable, TheDocsShowTheTable) {

@@ -1,0 +1,23 @@
+#ifndef CDSP_SOLVER_REPORT_JSON_H_
+#define CDSP_SOLVER_REPORT_JSON_H_
+
+// The reconstruction's report and options as JSON: the one layout that
+// cdsp_edit --report, cdsp_bench --json and cdsp_reproduce's summary write.
+
+#include <nlohmann/json.hpp>
+
+#include "cdsp/solver/reconstruction.h"
+
+namespace cdsp {
+
+/// Every field of `report`, under the field's own name, "sigma" first. A NaN
+/// (a σ that is 0/0) is written out (dump) as null.
+nlohmann::ordered_json ReportToJson(const ReconstructionReport& report);
+
+/// Every option of `options` under its field's name, enums by their names
+/// (EnumNames); the callbacks are left out.
+nlohmann::ordered_json OptionsToJson(const ReconstructionOptions& options);
+
+}  // namespace cdsp
+
+#endif  // CDSP_SOLVER_REPORT_JSON_H_

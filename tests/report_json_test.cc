@@ -1,0 +1,48 @@
+#include "cdsp/solver/report_json.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+
+namespace cdsp {
+namespace {
+
+TEST(ReportJson, SigmaFirstEveryFieldUnderItsNameAndNanAsNull) {
+  ReconstructionReport report;
+  report.sigma = 0.75;
+  report.sigma_per_scale = {std::nan(""), 0.5};
+  report.rejected_by_guard = 3;
+  report.factorizations = 11;
+  report.smallest_angle_degrees = 8.5;
+  report.jacobian_nonzeros = 1234567890123L;
+  const nlohmann::ordered_json j = ReportToJson(report);
+  EXPECT_EQ(j.begin().key(), "sigma");
+  EXPECT_EQ(j["sigma"], 0.75);
+  // Written out, a NaN is null.
+  EXPECT_NE(j.dump().find("\"sigma_per_scale\":[null,0.5]"), std::string::npos)
+      << j.dump();
+  EXPECT_EQ(j["rejected_by_guard"], 3);
+  EXPECT_EQ(j["factorizations"], 11);
+  EXPECT_EQ(j["smallest_angle_degrees"], 8.5);
+  EXPECT_EQ(j["jacobian_nonzeros"], 1234567890123L);
+  EXPECT_EQ(j["interrupted"], false);
+  EXPECT_GE(j.size(), 40u);
+}
+
+TEST(ReportJson, OptionsByTheirNames) {
+  ReconstructionOptions options;
+  options.metric = MetricTerm::kIsometric;
+  options.strategy = StepStrategy::kDogleg;
+  options.metric_weight = 300;
+  const nlohmann::ordered_json j = OptionsToJson(options);
+  EXPECT_EQ(j["metric"], "isometric");
+  EXPECT_EQ(j["strategy"], "dogleg");
+  EXPECT_EQ(j["principal_rule"], "tangent_plane");
+  EXPECT_EQ(j["ordering"], "nested_dissection");
+  EXPECT_EQ(j["metric_weight"], 300);
+  EXPECT_EQ(j["max_lm_steps"], options.max_lm_steps);
+  EXPECT_FALSE(j.contains("progress"));
+}
+
+}  // namespace
+}  // namespace cdsp
