@@ -66,6 +66,27 @@ void Table(const char* title, const std::vector<std::string>& resolutions,
   }
 }
 
+// How many of the vertices `keep` accepts have the paper's rule drop
+// another eigenvalue of K than the one whose eigenvector is the normal's.
+template <typename Keep>
+int Disagreements(const ShapeWithCurvature& shape, Keep keep) {
+  const MeshTopology topology = BuildTopology(shape.mesh);
+  const RegionSet regions = BuildRegions(shape.mesh, topology, 0);
+  const CurvatureField ours = ComputeCurvatureField(
+      shape.mesh, topology, regions, PrincipalRule::kNormalEigenvector);
+  const CurvatureField paper = ComputeCurvatureField(
+      shape.mesh, topology, regions, PrincipalRule::kSmallestEigenvalue);
+  int count = 0;
+  for (int v = 0; v < ours.size(); ++v) {
+    const double scale = std::abs(ours.k1[v]) + std::abs(ours.k2[v]) + 1e-300;
+    count += keep(shape.mesh.vertex(v), 0.0) &&
+             std::abs(ours.k1[v] - paper.k1[v]) +
+                     std::abs(ours.k2[v] - paper.k2[v]) >
+                 1e-12 * scale;
+  }
+  return count;
+}
+
 // The three rules of DecomposeCurvatureTensor side by side on coarse
 // meshes, where the tensor's normal eigenvalue is far from zero and the
 // rules disagree.
@@ -82,6 +103,8 @@ void RulesTable() {
   const std::vector<Case> cases = {
       {"icosphere 1", Icosphere(1, 1), 1e9},
       {"icosphere 2", Icosphere(2, 1), 1e9},
+      {"ellipsoid 1 × 0.7 × 0.4, 162", Ellipsoid(2, 1, 0.7, 0.4), 1e9},
+      {"ellipsoid 1 × 0.7 × 0.4, 642", Ellipsoid(3, 1, 0.7, 0.4), 1e9},
       {"torus 24 × 8", Torus(3, 1, 24, 8), 1e9},
       {"torus 36 × 12", Torus(3, 1, 36, 12), 1e9},
       {"bump, grid 12", HeightField(GaussianBump(0.5, 0.4), 1, 12), 0.75},
@@ -99,8 +122,9 @@ void RulesTable() {
   std::printf(
       "| mesh | vertices | tangent_plane RMS | max | normal_eigenvector RMS | "
       "max |"
-      " smallest_eigenvalue RMS | max |\n");
-  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|\n");
+      " smallest_eigenvalue RMS | max | vertices where the paper's rule drops "
+      "another eigenvalue than the normal's |\n");
+  std::printf("|---|---:|---:|---:|---:|---:|---:|---:|---:|\n");
   for (const Case& c : cases) {
     auto keep = [&](const Eigen::Vector3d& p, double) {
       return std::abs(p.x()) < c.keep_within && std::abs(p.y()) < c.keep_within;
@@ -111,7 +135,7 @@ void RulesTable() {
       std::printf(" | %.3f | %.3f", std::hypot(e.rms1, e.rms2) / std::sqrt(2.0),
                   std::max(e.max1, e.max2));
     }
-    std::printf(" |\n");
+    std::printf(" | %d |\n", Disagreements(c.shape, keep));
   }
 }
 

@@ -90,6 +90,34 @@ ShapeWithCurvature Icosphere(int subdivisions, double radius) {
   return shape;
 }
 
+ShapeWithCurvature Ellipsoid(int subdivisions, double a, double b,
+                             double c) {
+  Require(a > 0 && b > 0 && c > 0,
+          "Ellipsoid: the semi-axes must be positive");
+  ShapeWithCurvature shape = Icosphere(subdivisions, 1);
+  const Eigen::Vector3d axes(a, b, c);
+  const Eigen::Matrix3d hessian =
+      Eigen::Vector3d(2 / (a * a), 2 / (b * b), 2 / (c * c)).asDiagonal();
+  for (int v = 0; v < shape.mesh.num_vertices(); ++v) {
+    const Eigen::Vector3d p = shape.mesh.vertex(v).cwiseProduct(axes);
+    for (int k = 0; k < 3; ++k) shape.mesh.positions[3 * v + k] = p[k];
+    const Eigen::Vector3d gradient = hessian * p;
+    const Eigen::Vector3d n = gradient.normalized();
+    const Eigen::Matrix3d tangent = Eigen::Matrix3d::Identity() - n * n.transpose();
+    const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> solver(
+        tangent * hessian * tangent / gradient.norm());
+    // Ascending eigenvalues: 0 (the normal's) first, then κ2, κ1 (> 0).
+    shape.k2[v] = solver.eigenvalues()[1];
+    shape.k1[v] = solver.eigenvalues()[2];
+    const bool umbilic = shape.k1[v] - shape.k2[v] < 1e-12 * shape.k1[v];
+    shape.d2[v] = umbilic ? Eigen::Vector3d::Zero()
+                          : Eigen::Vector3d(solver.eigenvectors().col(1));
+    shape.d1[v] = umbilic ? Eigen::Vector3d::Zero()
+                          : Eigen::Vector3d(solver.eigenvectors().col(2));
+  }
+  return shape;
+}
+
 ShapeWithCurvature Hemisphere(int rings, double radius) {
   Require(
       rings >= 1 && rings <= 2000,

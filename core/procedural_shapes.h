@@ -30,6 +30,13 @@ struct ShapeWithCurvature {
 /// 40,962 (6), 163,842 (7). κ1 = κ2 = 1/radius, umbilic everywhere.
 ShapeWithCurvature Icosphere(int subdivisions, double radius);
 
+/// The ellipsoid x²/a² + y²/b² + z²/c² = 1: Icosphere(subdivisions, 1)
+/// with each vertex scaled by (a, b, c). Its curvatures are those of the
+/// shape operator S = P ∇²F P / |∇F| of F = x²/a² + y²/b² + z²/c² (P the
+/// projection onto the tangent plane): κ1 κ2 = 1 / (a²b²c² h⁴) and
+/// κ1 + κ2 = (a² + b² + c² − |p|²) / (a²b²c² h³), h² = x²/a⁴ + y²/b⁴ + z²/c⁴.
+ShapeWithCurvature Ellipsoid(int subdivisions, double a, double b, double c);
+
 /// Upper half (z ≥ 0) of the sphere of `radius` centred at the origin, an
 /// open surface with one boundary loop on z = 0: the pole and `rings`
 /// rings of constant polar angle, ring i (1…rings) at angle (π/2)·i/rings

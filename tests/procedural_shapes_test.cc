@@ -53,6 +53,33 @@ TEST(Icosphere, CountsRadiusAndCurvature) {
   EXPECT_GT(volume, 0.999 * 4 * kPi / 3);
 }
 
+TEST(Ellipsoid, CurvaturesMatchTheClosedForms) {
+  const double a = 1, b = 0.7, c = 0.4;
+  const ShapeWithCurvature e = Ellipsoid(2, a, b, c);
+  ASSERT_EQ(e.mesh.num_vertices(), 162);
+  const double abc2 = a * a * b * b * c * c;
+  for (int v = 0; v < e.mesh.num_vertices(); ++v) {
+    const Eigen::Vector3d p = e.mesh.vertex(v);
+    EXPECT_NEAR(p.cwiseQuotient(Eigen::Vector3d(a, b, c)).norm(), 1, 1e-12);
+    const double h = p.cwiseQuotient(Eigen::Vector3d(a * a, b * b, c * c)).norm();
+    EXPECT_NEAR(e.k1[v] * e.k2[v], 1 / (abc2 * std::pow(h, 4)),
+                1e-9 * e.k1[v] * e.k2[v]) << v;
+    EXPECT_NEAR(e.k1[v] + e.k2[v],
+                (a * a + b * b + c * c - p.squaredNorm()) / (abc2 * h * h * h),
+                1e-9 * e.k1[v]) << v;
+    EXPECT_GE(e.k1[v], e.k2[v]);
+    EXPECT_NEAR(e.d1[v].norm(), 1, 1e-9);
+    EXPECT_NEAR(e.d1[v].dot(e.d2[v]), 0, 1e-9);
+  }
+  const ShapeWithCurvature sphere = Ellipsoid(1, 2, 2, 2);
+  for (int v = 0; v < sphere.mesh.num_vertices(); ++v) {
+    EXPECT_NEAR(sphere.k1[v], 0.5, 1e-12);
+    EXPECT_NEAR(sphere.k2[v], 0.5, 1e-12);
+    EXPECT_EQ(sphere.d1[v], Eigen::Vector3d::Zero());  // umbilic everywhere
+  }
+  EXPECT_THROW(Ellipsoid(1, 1, 0, 1), InvalidInputError);
+}
+
 TEST(Hemisphere, CountsBoundaryOrientationAndShape) {
   for (int rings : {1, 2, 24}) {
     SCOPED_TRACE(rings);
