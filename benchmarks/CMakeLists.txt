@@ -16,7 +16,8 @@ cdsp_add_benchmark(mesh_io_benchmark)
 cdsp_openmesh_sources(mesh_io_benchmark.cc)
 cdsp_add_benchmark(curvature_benchmark)
 add_executable(curvature_accuracy curvature_accuracy.cc)
-target_link_libraries(curvature_accuracy PRIVATE cdsp::curvature cdsp_warnings)
+target_link_libraries(curvature_accuracy PRIVATE cdsp::curvature cdsp::io cdsp_warnings)
+target_compile_definitions(curvature_accuracy PRIVATE CDSP_CGAL_MESH_DIR="${CDSP_CGAL_MESH_DIR}")
 cdsp_add_benchmark(residuals_benchmark)
 
 # The reconstruction harness (a gflags program sharing cdsp_edit's solver

@@ -10,6 +10,7 @@
 
 #include "cdsp/core/procedural_shapes.h"
 #include "cdsp/curvature/curvature_field.h"
+#include "cdsp/io/mesh_io.h"
 
 namespace cdsp {
 namespace {
@@ -139,8 +140,32 @@ void RulesTable() {
   }
 }
 
+// Real meshes have no exact answer, but show how often the rules part.
+void RealMeshRules() {
+  std::printf(
+      "\n### Where the paper's rule drops another eigenvalue than the "
+      "normal's, on libcgal-demo meshes\n\n| mesh | vertices | such vertices "
+      "| share |\n|---|---:|---:|---:|\n");
+  for (const char* name : {"elephant", "cow", "bunny00", "fandisk",
+                           "mannequin-devil", "ChineseDragon-10kv", "man"}) {
+    const std::string path = std::string(CDSP_CGAL_MESH_DIR) + "/" + name + ".off";
+    ShapeWithCurvature shape;
+    try {
+      shape.mesh = ReadMesh(path);
+    } catch (const Error& error) {
+      std::printf("| %s | %s | | |\n", name, error.what());
+      continue;
+    }
+    const int count = Disagreements(
+        shape, [](const Eigen::Vector3d&, double) { return true; });
+    std::printf("| %s | %d | %d | %.1f%% |\n", name, shape.mesh.num_vertices(),
+                count, 100.0 * count / shape.mesh.num_vertices());
+  }
+}
+
 void Run() {
   RulesTable();
+  RealMeshRules();
   auto everywhere = [](const Eigen::Vector3d&, double) { return true; };
   Table(
       "Sphere, radius 1 (κ1 = κ2 = 1)",
