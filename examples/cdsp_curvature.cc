@@ -67,16 +67,15 @@ void PrintSummary(const char* name, const std::vector<double>& values) {
       Percentile(values, 50), Percentile(values, 95), Percentile(values, 100));
 }
 
-int Analyse() {
-  if (FLAGS_input.empty()) {
-    std::fprintf(stderr, "cdsp_curvature: error: --input=MESH is required\n");
-    return program::kExitUsage;
-  }
-  if (FLAGS_scale != 0 && FLAGS_radius != 0) {
-    std::fprintf(stderr,
-                 "cdsp_curvature: error: give --scale or --radius, not both\n");
-    return program::kExitUsage;
-  }
+// The flags' problems: "" when none stops the program before it starts.
+std::string UsageProblem() {
+  if (FLAGS_input.empty()) return "--input=MESH is required";
+  if (FLAGS_scale != 0 && FLAGS_radius != 0)
+    return "give --scale or --radius, not both";
+  return "";
+}
+
+void CheckValues() {
   for (double value : {FLAGS_scale, FLAGS_radius})
     if (!(value >= 0) || !std::isfinite(value))
       throw InvalidInputError(
@@ -87,22 +86,23 @@ int Analyse() {
                             FLAGS_plot + "'");
   if (!(FLAGS_range >= 0) || !std::isfinite(FLAGS_range))
     throw InvalidInputError("--range must be a finite number, not negative");
-  const PrincipalRule rule =
-      ParseName<PrincipalRule>(FLAGS_principal_rule, "--principal_rule");
   RequireWritableFolder(FLAGS_out);  // before the work, not after
   if (!(FLAGS_percentile > 0 && FLAGS_percentile <= 100))
     throw InvalidInputError("--percentile must be in (0, 100]");
+}
 
-  const Mesh mesh = ReadMesh(FLAGS_input);
-  const MeshTopology topology = BuildTopology(mesh);
-  const double one_ring = AverageOneRingRadius(mesh, topology);
-  const double radius =
-      FLAGS_radius > 0 ? FLAGS_radius : FLAGS_scale * one_ring;
-  const RegionSet regions = BuildRegions(mesh, topology, radius);
-  const CurvatureField field =
-      ComputeCurvatureField(mesh, topology, regions, rule);
+// The --plot quantity at vertex v.
+double Plotted(const CurvatureField& field, int v) {
+  return FLAGS_plot == "k1"     ? field.k1[v]
+         : FLAGS_plot == "k2"   ? field.k2[v]
+         : FLAGS_plot == "mean" ? field.mean(v)
+                                : field.gaussian(v);
+}
 
-  // Statistics over vertices that have a region (not unreferenced ones).
+// Prints the summary of the vertices that have a region (unreferenced ones
+// have none) and returns their κ1 and κ2.
+std::pair<std::vector<double>, std::vector<double>> Summarise(
+    const CurvatureField& field) {
   std::vector<double> k1, k2, mean, gaussian;
   for (int v = 0; v < field.size(); ++v) {
     if (field.area[v] == 0) continue;
@@ -111,34 +111,33 @@ int Analyse() {
     mean.push_back(field.mean(v));
     gaussian.push_back(field.gaussian(v));
   }
-  std::printf(
-      "%s: %d vertices, average one-ring radius %.6g, region radius %.6g%s\n",
-      FLAGS_input.c_str(), mesh.num_vertices(), one_ring, radius,
-      radius == 0 ? " (smallest scale)" : "");
   PrintSummary("k1", k1);
   PrintSummary("k2", k2);
   PrintSummary("H", mean);
   PrintSummary("K", gaussian);
+  return {k1, k2};
+}
 
-  std::vector<double> plotted(field.size());
-  for (int v = 0; v < field.size(); ++v) {
-    plotted[v] = FLAGS_plot == "k1"     ? field.k1[v]
-                 : FLAGS_plot == "k2"   ? field.k2[v]
-                 : FLAGS_plot == "mean" ? field.mean(v)
-                                        : field.gaussian(v);
-  }
-  const std::vector<double>& shown = FLAGS_plot == "k1"     ? k1
-                                     : FLAGS_plot == "k2"   ? k2
-                                     : FLAGS_plot == "mean" ? mean
-                                                            : gaussian;
+// --range, or the --percentile-th percentile of |plotted| over the vertices
+// with a region.
+double ColorRange(const CurvatureField& field) {
+  if (FLAGS_range > 0) return FLAGS_range;
   std::vector<double> magnitudes;
-  for (double value : shown) magnitudes.push_back(std::abs(value));
-  double half_range =
-      FLAGS_range > 0 ? FLAGS_range : Percentile(magnitudes, FLAGS_percentile);
-  if (!(half_range > 0)) half_range = 1;  // a flat mesh: every value is 0
+  for (int v = 0; v < field.size(); ++v)
+    if (field.area[v] != 0) magnitudes.push_back(std::abs(Plotted(field, v)));
+  const double range =
+      magnitudes.empty() ? 0 : Percentile(magnitudes, FLAGS_percentile);
+  return range > 0 ? range : 1;  // a flat mesh: every value is 0
+}
+
+// The coloured PLY with κ1, κ2, H, K per vertex, and the rendering.
+void AddColoredMesh(const Mesh& mesh, const CurvatureField& field,
+                    const std::string& stem, std::vector<FileContent>& files) {
+  const double half_range = ColorRange(field);
   std::printf("  colors: %s in [%.4g, %.4g]\n", FLAGS_plot.c_str(), -half_range,
               half_range);
-
+  std::vector<double> plotted(field.size());
+  for (int v = 0; v < field.size(); ++v) plotted[v] = Plotted(field, v);
   VertexAttributes attributes;
   attributes.colors = DivergingColors(plotted, half_range);
   attributes.scalars = {
@@ -147,24 +146,47 @@ int Analyse() {
     attributes.scalars[2].values.push_back(field.mean(v));
     attributes.scalars[3].values.push_back(field.gaussian(v));
   }
-
-  const std::string stem = FLAGS_out + "/" + program::FileStem(FLAGS_input);
   WriteOptions binary;
   binary.binary = true;
-  std::vector<FileContent> files;
-  files.push_back({stem + "_curvature.csv", CurvatureCsv(field)});
   files.push_back(
       {stem + "_curvature.ply",
        MeshFileContent(stem + "_curvature.ply", mesh, binary, &attributes)});
-  if (FLAGS_png) {
-    RenderOptions view;
-    view.width = FLAGS_width;
-    view.height = FLAGS_height;
-    view.azimuth_degrees = FLAGS_azimuth;
-    view.elevation_degrees = FLAGS_elevation;
-    files.push_back({stem + "_curvature.png",
-                     EncodePng(RenderMesh(mesh, attributes.colors, view))});
+  if (!FLAGS_png) return;
+  RenderOptions view;
+  view.width = FLAGS_width;
+  view.height = FLAGS_height;
+  view.azimuth_degrees = FLAGS_azimuth;
+  view.elevation_degrees = FLAGS_elevation;
+  files.push_back({stem + "_curvature.png",
+                   EncodePng(RenderMesh(mesh, attributes.colors, view))});
+}
+
+int Analyse() {
+  const std::string usage = UsageProblem();
+  if (!usage.empty()) {
+    std::fprintf(stderr, "cdsp_curvature: error: %s\n", usage.c_str());
+    return program::kExitUsage;
   }
+  CheckValues();
+  const PrincipalRule rule =
+      ParseName<PrincipalRule>(FLAGS_principal_rule, "--principal_rule");
+  const Mesh mesh = ReadMesh(FLAGS_input);
+  const MeshTopology topology = BuildTopology(mesh);
+  const double one_ring = AverageOneRingRadius(mesh, topology);
+  const double radius =
+      FLAGS_radius > 0 ? FLAGS_radius : FLAGS_scale * one_ring;
+  const CurvatureField field = ComputeCurvatureField(
+      mesh, topology, BuildRegions(mesh, topology, radius), rule);
+  std::printf(
+      "%s: %d vertices, average one-ring radius %.6g, region radius %.6g%s\n",
+      FLAGS_input.c_str(), mesh.num_vertices(), one_ring, radius,
+      radius == 0 ? " (smallest scale)" : "");
+  const auto [k1, k2] = Summarise(field);
+
+  const std::string stem = FLAGS_out + "/" + program::FileStem(FLAGS_input);
+  std::vector<FileContent> files;
+  files.push_back({stem + "_curvature.csv", CurvatureCsv(field)});
+  AddColoredMesh(mesh, field, stem, files);
   HistogramOptions histogram;
   histogram.bins = FLAGS_histogram_bins;
   histogram.log_counts = FLAGS_histogram_log;
