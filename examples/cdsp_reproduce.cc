@@ -204,101 +204,122 @@ MultiScaleTargets TerrainSingleScale(const Setup& s) {
 
 // The paper gives constants for its models; ours are scaled by 1 / size,
 // size the half-diagonal of the mesh's bounding box (a unit sphere: √3).
-std::vector<Experiment> Experiments() {
-  const std::string blob = "cgal:blobby.off", bunny = "cgal:bunny00.off",
-                    small_bunny = "generated:small_bunny";
-  const std::string hemisphere = "generated:hemisphere",
-                    fandisk = "cgal:fandisk.off";
-  const std::string terrain = "generated:mountain",
-                    small_terrain = "generated:small_mountain";
-  auto scale = [](double factor, Which which) {
-    return AtSmallestScale([=](const Setup&) {
-      EditRequest e = Op("scale", which);
-      e.values["factor"] = factor;
-      return e;
-    });
-  };
-  auto set = [](double value, Which which) {
-    return AtSmallestScale([=](const Setup& s) {
-      EditRequest e = Op("set", which);
-      e.values["value"] = value / s.size;
-      return e;
-    });
-  };
-  auto make = [](std::string name, std::string figure, std::string description,
-                 double paper, std::string mesh, std::string reduced,
-                 Fixing fixing, TargetBuilder targets) {
-    Experiment x;
-    x.name = std::move(name);
-    x.figure = std::move(figure);
-    x.description = std::move(description);
-    x.paper_sigma = paper;
-    x.mesh = std::move(mesh);
-    x.reduced_mesh = std::move(reduced);
-    x.fixing = fixing;
-    x.targets = std::move(targets);
-    return x;
-  };
+// The meshes: libcgal-demo's, or generated (docs/reproduction.md).
+const char* const kBlob = "cgal:blobby.off";
+const char* const kBunny = "cgal:bunny00.off";
+const char* const kSmallBunny = "generated:small_bunny";
+const char* const kHemisphere = "generated:hemisphere";
+const char* const kFandisk = "cgal:fandisk.off";
+const char* const kTerrain = "generated:mountain";
+const char* const kSmallTerrain = "generated:small_mountain";
+
+TargetBuilder ScaleBy(double factor, Which which) {
+  return AtSmallestScale([=](const Setup&) {
+    EditRequest e = Op("scale", which);
+    e.values["factor"] = factor;
+    return e;
+  });
+}
+
+// κ → value / size: the paper's constants, for a mesh of our size.
+TargetBuilder SetTo(double value, Which which) {
+  return AtSmallestScale([=](const Setup& s) {
+    EditRequest e = Op("set", which);
+    e.values["value"] = value / s.size;
+    return e;
+  });
+}
+
+Experiment Make(std::string name, std::string figure, std::string description,
+                double paper, std::string mesh, std::string reduced,
+                Fixing fixing, TargetBuilder targets) {
+  Experiment x;
+  x.name = std::move(name);
+  x.figure = std::move(figure);
+  x.description = std::move(description);
+  x.paper_sigma = paper;
+  x.mesh = std::move(mesh);
+  x.reduced_mesh = std::move(reduced);
+  x.fixing = fixing;
+  x.targets = std::move(targets);
+  return x;
+}
+
+// Table 1's rows: Figure 2 on the blob, Figure 5 on the bunny.
+std::vector<Experiment> Table1() {
   const std::string t1 = "Figure 2, Table 1", t5 = "Figure 5, Table 1";
-  std::vector<Experiment> list = {
-      make("fig2_k1_double", t1, "κ1 → 2κ1", 0.950, blob, blob,
-           Fixing::kLowest5Percent, scale(2, Which::kK1)),
-      make("fig2_k1_constant", t1, "κ1 → 2 (2 / size here)", 0.944, blob, blob,
-           Fixing::kLowest5Percent, set(2, Which::kK1)),
-      make("fig2_k2_zero", t1, "κ2 → 0", 0.858, blob, blob,
-           Fixing::kLowest5Percent, set(0, Which::kK2)),
-      make("fig2_both_constant", t1, "κ1,2 → 1.5 (1.5 / size here)", 0.999,
-           blob, blob, Fixing::kLowest5Percent, set(1.5, Which::kBoth)),
-      make("fig2_k2_negate", t1, "κ2 → −κ2", 0.988, blob, blob,
-           Fixing::kLowest5Percent, Simple("negate", Which::kK2)),
-      make("fig2_cross_scale", t1, "κ1,2 → κ'1,2 (4 one-ring radii)", 0.994,
-           blob, blob, Fixing::kLowest5Percent, Simple("cross_scale")),
-      make("fig4_conformal", "Figure 4", "κ × 0.5, conformal metric term",
-           kNoPaperValue, hemisphere, hemisphere, Fixing::kNone,
-           scale(0.5, Which::kBoth)),
-      make("fig4_isometric", "Figure 4", "κ × 0.5, isometric metric term",
-           kNoPaperValue, hemisphere, hemisphere, Fixing::kNone,
-           scale(0.5, Which::kBoth)),
-      make("fig5_clamp", t5, "clamp κ1,2 to [p5 κ2, p95 κ1]", 0.821, bunny,
-           small_bunny, Fixing::kLowest5Percent,
+  const Fixing low = Fixing::kLowest5Percent;
+  return {
+      Make("fig2_k1_double", t1, "κ1 → 2κ1", 0.950, kBlob, kBlob, low,
+           ScaleBy(2, Which::kK1)),
+      Make("fig2_k1_constant", t1, "κ1 → 2 (2 / size here)", 0.944, kBlob,
+           kBlob, low, SetTo(2, Which::kK1)),
+      Make("fig2_k2_zero", t1, "κ2 → 0", 0.858, kBlob, kBlob, low,
+           SetTo(0, Which::kK2)),
+      Make("fig2_both_constant", t1, "κ1,2 → 1.5 (1.5 / size here)", 0.999,
+           kBlob, kBlob, low, SetTo(1.5, Which::kBoth)),
+      Make("fig2_k2_negate", t1, "κ2 → −κ2", 0.988, kBlob, kBlob, low,
+           Simple("negate", Which::kK2)),
+      Make("fig2_cross_scale", t1, "κ1,2 → κ'1,2 (4 one-ring radii)", 0.994,
+           kBlob, kBlob, low, Simple("cross_scale")),
+      Make("fig5_clamp", t5, "clamp κ1,2 to [p5 κ2, p95 κ1]", 0.821, kBunny,
+           kSmallBunny, low,
            AtSmallestScale([](const Setup& s) {  // the README's interval
              EditRequest e = Op("clamp");
              e.values["min"] = Percentile(s.before.k2, 5);
              e.values["max"] = Percentile(s.before.k1, 95);
              return e;
            })),
-      make("fig5_cross_scale", t5, "cross-scale smoothing (4 one-ring radii)",
-           0.963, bunny, small_bunny, Fixing::kLowest5Percent,
-           Simple("cross_scale")),
-      make("fig5_enhance", t5, "feature enhancement (λ 0.5)", 0.721, bunny,
-           small_bunny, Fixing::kLowest5Percent, Simple("enhance")),
-      make("fig6_enhance", "Figure 6 (c)",
-           "feature enhancement (λ 0.5), boundary fixed", kNoPaperValue,
-           terrain, small_terrain, Fixing::kBoundary, Simple("enhance")),
-      make("fig6_multi_scale", "Figure 6 (b)",
+      Make("fig5_cross_scale", t5, "cross-scale smoothing (4 one-ring radii)",
+           0.963, kBunny, kSmallBunny, low, Simple("cross_scale")),
+      Make("fig5_enhance", t5, "feature enhancement (λ 0.5)", 0.721, kBunny,
+           kSmallBunny, low, Simple("enhance")),
+  };
+}
+
+// Figures 4, 6, 7 and 8, which the paper shows without a σ.
+std::vector<Experiment> OtherFigures() {
+  const double none = kNoPaperValue;
+  const std::string noise =
+      "bilateral filter, 10 steps, on normal noise "
+      "(--noise)";
+  return {
+      Make("fig4_conformal", "Figure 4", "κ × 0.5, conformal metric term", none,
+           kHemisphere, kHemisphere, Fixing::kNone, ScaleBy(0.5, Which::kBoth)),
+      Make("fig4_isometric", "Figure 4", "κ × 0.5, isometric metric term", none,
+           kHemisphere, kHemisphere, Fixing::kNone, ScaleBy(0.5, Which::kBoth)),
+      Make("fig6_enhance", "Figure 6 (c)",
+           "feature enhancement (λ 0.5), boundary fixed", none, kTerrain,
+           kSmallTerrain, Fixing::kBoundary, Simple("enhance")),
+      Make("fig6_multi_scale", "Figure 6 (b)",
            "original κ at the smallest scale; at 6 one-ring radii κ1,2 → their "
            "mean in the peak's disk",
-           kNoPaperValue, terrain, small_terrain, Fixing::kBoundary,
+           none, kTerrain, kSmallTerrain, Fixing::kBoundary,
            [](const Setup& s) { return TerrainMultiScale(s, 6); }),
-      make("fig6_single_scale", "Figure 6 (d)",
-           "κ1,2 → their mean in the peak's disk (smallest scale)",
-           kNoPaperValue, terrain, small_terrain, Fixing::kBoundary,
-           TerrainSingleScale),
-      make("fig7_one_sided_clamp", "Figure 7", "clamp κ1,2 to [−5 / size, ∞)",
-           kNoPaperValue, fandisk, fandisk, Fixing::kNone,
+      Make("fig6_single_scale", "Figure 6 (d)",
+           "κ1,2 → their mean in the peak's disk (smallest scale)", none,
+           kTerrain, kSmallTerrain, Fixing::kBoundary, TerrainSingleScale),
+      Make("fig7_one_sided_clamp", "Figure 7", "clamp κ1,2 to [−5 / size, ∞)",
+           none, kFandisk, kFandisk, Fixing::kNone,
            AtSmallestScale([](const Setup& s) {
              EditRequest e = Op("clamp");
              e.values["min"] = -5 / s.size;
              return e;
            })),
-      make("fig8_bilateral_fandisk", "Figure 8",
-           "bilateral filter, 10 steps, on normal noise (--noise)",
-           kNoPaperValue, fandisk, fandisk, Fixing::kNone, Simple("bilateral")),
-      make("fig8_bilateral_bunny", "Figure 8",
-           "bilateral filter, 10 steps, on normal noise (--noise)",
-           kNoPaperValue, bunny, small_bunny, Fixing::kNone,
-           Simple("bilateral")),
+      Make("fig8_bilateral_fandisk", "Figure 8", noise, none, kFandisk,
+           kFandisk, Fixing::kNone, Simple("bilateral")),
+      Make("fig8_bilateral_bunny", "Figure 8", noise, none, kBunny, kSmallBunny,
+           Fixing::kNone, Simple("bilateral")),
   };
+}
+
+// Every experiment in the order of the paper's figures, with its settings.
+std::vector<Experiment> Experiments() {
+  std::vector<Experiment> list = Table1();
+  std::vector<Experiment> others = OtherFigures();
+  // Figure 4 after Figure 2's rows, then Figure 5 and the rest, as listed.
+  list.insert(list.begin() + 6, others.begin(), others.begin() + 2);
+  list.insert(list.end(), others.begin() + 2, others.end());
   for (Experiment& x : list) {
     if (x.name == "fig4_conformal") x.metric = MetricTerm::kConformal;
     if (x.name == "fig4_isometric") x.metric = MetricTerm::kIsometric;
@@ -312,11 +333,11 @@ std::vector<Experiment> Experiments() {
       x.rule = PrincipalRule::kNormalEigenvector;
     }
     if (x.mesh ==
-        fandisk) {  // the machine part's faces and fillets at an angle
+        kFandisk) {  // the machine part's faces and fillets at an angle
       x.azimuth = 40;
       x.elevation = 25;
     }
-    if (x.mesh == terrain) x.elevation = 35;  // from above the flanks
+    if (x.mesh == kTerrain) x.elevation = 35;  // from above the flanks
     if (x.name == "fig6_multi_scale" || x.name == "fig6_single_scale")
       x.close_up = FramePeak;
   }
@@ -438,6 +459,82 @@ ReconstructionOptions ExperimentOptions(const Experiment& x) {
   return options;
 }
 
+// Figure 8: each method's error against the clean mesh (distances in mean
+// edge lengths), and their shapes as extra panels around ours.
+void CompareDenoising(const Mesh& original, const Mesh& noisy,
+                      const ReconstructionResult& result,
+                      const MeshTopology& topology, double edge_length,
+                      Outcome& o, std::vector<Mesh>& baselines,
+                      std::vector<FigurePanel>& panels) {
+  baselines = {OpenMeshLaplaceSmoothing(noisy, 10),
+               TaubinSmoothing(noisy, topology, 10)};
+  for (const auto& [method, shape] :
+       {std::pair<const char*, const Mesh*>{"noisy", &noisy},
+        {"bilateral", &result.mesh},
+        {"laplacian", &baselines[0]},
+        {"taubin", &baselines[1]}}) {
+    ShapeError error = CompareToReference(*shape, original);
+    error.rms_distance /= edge_length;
+    o.errors.emplace_back(method, error);
+  }
+  panels[0].label = "noisy";
+  panels[1].label = "bilateral";
+  panels.insert(panels.begin(), {"clean", "clean", &original, {}});
+  panels.insert(panels.begin() + 3,
+                {{"laplacian", "Laplacian", &baselines[0], {}},
+                 {"taubin", "Taubin", &baselines[1], {}}});
+}
+
+// Figure 7: κ2 before and after at the smallest scale, log counts.
+FileContent K2Histogram(const Experiment& x, const Setup& s,
+                        const Mesh& result) {
+  HistogramOptions histogram;
+  histogram.log_counts = true;
+  histogram.title = x.name + ": κ2 before and after";
+  histogram.value_label = "κ2";
+  const std::vector<double> k2_after =
+      ComputeCurvatureField(result, s.topology,
+                            BuildRegions(s.mesh, s.topology, 0), s.rule)
+          .k2;
+  return {FLAGS_out + "/" + x.name + "_k2_histogram.svg",
+          HistogramSvg({{"before", s.before.k2, "#1f77b4"},
+                        {"after", k2_after, "#d62728"}},
+                       histogram)};
+}
+
+// The strip and its pictures at the coarsest target scale (the edited one),
+// on one color range, with Figure 8's comparison when there is noise.
+void AddPictures(const Experiment& x, const Setup& s, const Mesh& original,
+                 const MultiScaleTargets& targets,
+                 const ReconstructionResult& result, double edge_length,
+                 Outcome& o, std::vector<FileContent>& files) {
+  const RegionSet regions =
+      BuildRegions(s.mesh, s.topology, targets.back().radius);
+  const CurvatureField before =
+      ComputeCurvatureField(s.mesh, s.topology, regions, s.rule);
+  const CurvatureField after =
+      ComputeCurvatureField(result.mesh, s.topology, regions, s.rule);
+  std::vector<FigurePanel> panels =
+      EditPanels(s.mesh, result.mesh, MeanCurvatures(before.k1, before.k2),
+                 TargetMeanCurvatures(targets.back(), before),
+                 MeanCurvatures(after.k1, after.k2));
+  std::vector<Mesh> baselines;
+  if (x.noise > 0)
+    CompareDenoising(original, s.mesh, result, s.topology, edge_length, o,
+                     baselines, panels);
+  FigureOptions figure;
+  figure.view.width = figure.view.height = 360;
+  figure.view.azimuth_degrees = x.azimuth;
+  figure.view.elevation_degrees = x.elevation;
+  if (x.close_up) x.close_up(s.mesh, figure.view);
+  figure.panel_size = FLAGS_strip_size;
+  figure.title = x.name + " (" + x.figure + "): " + x.description + ", σ " +
+                 Fixed3(result.report.sigma);
+  const std::vector<FileContent> pictures =
+      FigureFiles(panels, figure, FLAGS_out + "/" + x.name + "_", false);
+  files.insert(files.end(), pictures.begin(), pictures.end());
+}
+
 Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
   std::string mesh_name;
   const Mesh original =
@@ -453,12 +550,14 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
   }
   ReconstructionOptions options = ExperimentOptions(x);
   const PrincipalRule rule = options.principal_rule;
-  const double one_ring = AverageOneRingRadius(mesh, topology);
   const CurvatureField before = ComputeCurvatureField(
       mesh, topology, BuildRegions(mesh, topology, 0), rule);
-  const Setup setup{mesh,     topology,
-                    one_ring, 0.5 * statistics.bounding_box_diagonal,
-                    before,   rule};
+  const Setup setup{mesh,
+                    topology,
+                    AverageOneRingRadius(mesh, topology),
+                    0.5 * statistics.bounding_box_diagonal,
+                    before,
+                    rule};
   MultiScaleTargets targets = x.targets(setup);
   const std::vector<bool> fixed = Fixed(mesh, topology, x.fixing);
   if (!FLAGS_edit_fixed) KeepFixedCurvatures(setup, fixed, targets);
@@ -471,70 +570,12 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
       Reconstruct(mesh, targets, fixed, options);
   if (result.report.interrupted) return {};  // the caller stops
 
-  // Plots at the coarsest target scale (the edited one), one color range.
-  const double radius = targets.back().radius;
-  const CurvatureField plot_before =
-      radius > 0
-          ? ComputeCurvatureField(mesh, topology,
-                                  BuildRegions(mesh, topology, radius), rule)
-          : before;
-  const CurvatureField after = ComputeCurvatureField(
-      result.mesh, topology, BuildRegions(mesh, topology, radius), rule);
-  const std::string stem = FLAGS_out + "/" + x.name;
-  std::vector<FigurePanel> panels = EditPanels(
-      mesh, result.mesh, MeanCurvatures(plot_before.k1, plot_before.k2),
-      TargetMeanCurvatures(targets.back(), plot_before),
-      MeanCurvatures(after.k1, after.k2));
   Outcome o;
-  Mesh laplacian, taubin;
-  if (x.noise > 0) {
-    laplacian = OpenMeshLaplaceSmoothing(mesh, 10);
-    taubin = TaubinSmoothing(mesh, topology, 10);
-    for (const auto& [method, shape] :
-         {std::pair<const char*, const Mesh*>{"noisy", &mesh},
-          {"bilateral", &result.mesh},
-          {"laplacian", &laplacian},
-          {"taubin", &taubin}}) {
-      ShapeError error = CompareToReference(*shape, original);
-      error.rms_distance /= statistics.edge_length_mean;
-      o.errors.emplace_back(method, error);
-    }
-    panels[0].label = "noisy";
-    panels[1].label = "bilateral";
-    panels.insert(panels.begin(), {"clean", "clean", &original, {}});
-    panels.insert(panels.begin() + 3,
-                  {{"laplacian", "Laplacian", &laplacian, {}},
-                   {"taubin", "Taubin", &taubin, {}}});
-  }
-  FigureOptions figure_options;
-  figure_options.view.width = figure_options.view.height = 360;
-  figure_options.view.azimuth_degrees = x.azimuth;
-  figure_options.view.elevation_degrees = x.elevation;
-  if (x.close_up) x.close_up(mesh, figure_options.view);
-  figure_options.panel_size = FLAGS_strip_size;
-  figure_options.title = x.name + " (" + x.figure + "): " + x.description +
-                         ", σ " + Fixed3(result.report.sigma);
-  const std::vector<FileContent> pictures =
-      FigureFiles(panels, figure_options, stem + "_", false);
-  files.insert(files.end(), pictures.begin(), pictures.end());
-  if (x.k2_histogram) {
-    HistogramOptions histogram;
-    histogram.log_counts = true;
-    histogram.title = x.name + ": κ2 before and after";
-    histogram.value_label = "κ2";
-    const std::vector<double> k2_after =
-        radius > 0
-            ? ComputeCurvatureField(result.mesh, topology,
-                                    BuildRegions(mesh, topology, 0), rule)
-                  .k2
-            : after.k2;
-    files.push_back({stem + "_k2_histogram.svg",
-                     HistogramSvg({{"before", before.k2, "#1f77b4"},
-                                   {"after", k2_after, "#d62728"}},
-                                  histogram)});
-  }
-  files.push_back({stem + ".ply", MeshFileContent(stem + ".ply", result.mesh)});
-
+  AddPictures(x, setup, original, targets, result, statistics.edge_length_mean,
+              o, files);
+  if (x.k2_histogram) files.push_back(K2Histogram(x, setup, result.mesh));
+  const std::string ply = FLAGS_out + "/" + x.name + ".ply";
+  files.push_back({ply, MeshFileContent(ply, result.mesh)});
   o.report = result.report;
   o.area_ratio = ComputeMeshStatistics(result.mesh).total_area /
                  ComputeMeshStatistics(mesh).total_area;
@@ -565,6 +606,71 @@ nlohmann::ordered_json ExperimentJson(const Experiment& x, const Outcome& o) {
   return j;
 }
 
+// The experiments --only names (all when it is empty), each checked.
+std::vector<const Experiment*> Selected(
+    const std::vector<Experiment>& experiments) {
+  std::vector<std::string> only;
+  std::stringstream names(FLAGS_only);
+  for (std::string name; std::getline(names, name, ',');) only.push_back(name);
+  for (const std::string& name : only) {
+    bool known = false;
+    for (const Experiment& x : experiments) known = known || x.name == name;
+    if (!known)
+      throw InvalidInputError("--only: no experiment '" + name +
+                              "' (see --list)");
+  }
+  std::vector<const Experiment*> selected;
+  for (const Experiment& x : experiments)
+    if (only.empty() ||
+        std::find(only.begin(), only.end(), x.name) != only.end())
+      selected.push_back(&x);
+  for (const Experiment* x : selected) RequireMeshFiles(*x);
+  return selected;
+}
+
+// The table printed at the end: one row per experiment, then Figure 8's
+// errors against the clean mesh.
+struct Tables {
+  std::string results =
+      Row("%-22s %-14s %8s %8s %8s %8s %6s %8s %6s %9s %8s\n", "experiment",
+          "mesh", "vertices", "sigma", "bound", "paper", "LM", "rejected",
+          "guard", "min angle", "seconds");
+  std::string denoising;
+
+  template <typename... Values>
+  static std::string Row(const char* format, Values... values) {
+    char row[256];
+    std::snprintf(row, sizeof row, format, values...);
+    return row;
+  }
+
+  void Add(const Experiment& x, const Outcome& o) {
+    char paper[16] = "-";
+    if (std::isfinite(x.paper_sigma))
+      std::snprintf(paper, sizeof paper, "%.3f", x.paper_sigma);
+    const ReconstructionReport& r = o.report;
+    results +=
+        Row("%-22s %-14s %8d %8.3f %8.3f %8s %6d %8d %6d %9.2f %8.1f\n",
+            x.name.c_str(), o.mesh.c_str(), o.vertices, r.sigma, r.sigma_bound,
+            paper, r.lm_iterations, r.rejected_lm_steps, r.rejected_by_guard,
+            r.smallest_angle_degrees, r.total_seconds);
+    for (const auto& [method, error] : o.errors)
+      denoising += Row("%-22s %-10s %12.3f %14.2f %13.2f\n", x.name.c_str(),
+                       method.c_str(), error.rms_distance,
+                       error.mean_normal_degrees, error.p95_normal_degrees);
+  }
+
+  void Print() const {
+    std::printf("\n%s", results.c_str());
+    if (denoising.empty()) return;
+    std::printf(
+        "\nagainst the clean mesh (distances in mean edge lengths):\n%-22s "
+        "%-10s %12s %14s %13s\n%s",
+        "experiment", "method", "RMS distance", "normal mean °", "normal p95 °",
+        denoising.c_str());
+  }
+};
+
 int Reproduce() {
   const std::vector<Experiment> experiments = Experiments();
   if (FLAGS_list) {
@@ -583,71 +689,23 @@ int Reproduce() {
   if (FLAGS_strip_size < 16 || FLAGS_strip_size > 2048)
     throw InvalidInputError("--strip_size must be between 16 and 2048 pixels");
   RequireWritableFolder(FLAGS_out);
-  std::vector<std::string> only;
-  std::stringstream names(FLAGS_only);
-  for (std::string name; std::getline(names, name, ',');) only.push_back(name);
-  for (const std::string& name : only) {
-    bool known = false;
-    for (const Experiment& x : experiments) known = known || x.name == name;
-    if (!known)
-      throw InvalidInputError("--only: no experiment '" + name +
-                              "' (see --list)");
-  }
-  for (const Experiment& x : experiments)
-    if (only.empty() ||
-        std::find(only.begin(), only.end(), x.name) != only.end())
-      RequireMeshFiles(x);
-
   nlohmann::ordered_json summary = {{"reduced", FLAGS_reduced},
                                     {"experiments", nlohmann::json::array()}};
   std::vector<FileContent> files;
-  std::string table;
-  auto add_row = [&table](const char* format, auto... values) {
-    char row[256];
-    std::snprintf(row, sizeof row, format, values...);
-    table += row;
-  };
-  add_row("%-22s %-14s %8s %8s %8s %8s %6s %8s %6s %9s %8s\n", "experiment",
-          "mesh", "vertices", "sigma", "bound", "paper", "LM", "rejected",
-          "guard", "min angle", "seconds");
-  std::string denoising;
-  for (const Experiment& x : experiments) {
-    if (!only.empty() &&
-        std::find(only.begin(), only.end(), x.name) == only.end())
-      continue;
-    const Outcome o = Run(x, files);
+  Tables tables;
+  for (const Experiment* x : Selected(experiments)) {
+    const Outcome o = Run(*x, files);
     if (program::interrupts::Interrupted()) {
       std::fprintf(stderr, "cdsp_reproduce: stopped in %s; nothing written\n",
-                   x.name.c_str());
+                   x->name.c_str());
       return program::interrupts::ExitCode();
     }
-    char paper[16] = "-";
-    if (std::isfinite(x.paper_sigma))
-      std::snprintf(paper, sizeof paper, "%.3f", x.paper_sigma);
-    const ReconstructionReport& r = o.report;
-    add_row("%-22s %-14s %8d %8.3f %8.3f %8s %6d %8d %6d %9.2f %8.1f\n",
-            x.name.c_str(), o.mesh.c_str(), o.vertices, r.sigma, r.sigma_bound,
-            paper, r.lm_iterations, r.rejected_lm_steps, r.rejected_by_guard,
-            r.smallest_angle_degrees, r.total_seconds);
-    for (const auto& [method, error] : o.errors) {
-      char row[160];
-      std::snprintf(row, sizeof row, "%-22s %-10s %12.3f %14.2f %13.2f\n",
-                    x.name.c_str(), method.c_str(), error.rms_distance,
-                    error.mean_normal_degrees, error.p95_normal_degrees);
-      denoising += row;
-    }
-    summary["experiments"].push_back(ExperimentJson(x, o));
+    tables.Add(*x, o);
+    summary["experiments"].push_back(ExperimentJson(*x, o));
   }
   files.push_back({FLAGS_out + "/summary.json", summary.dump() + "\n"});
   program::WriteOutputs(files);
-  std::printf("\n%s", table.c_str());
-  if (!denoising.empty()) {
-    std::printf(
-        "\nagainst the clean mesh (distances in mean edge lengths):\n%-22s "
-        "%-10s %12s %14s %13s\n%s",
-        "experiment", "method", "RMS distance", "normal mean °", "normal p95 °",
-        denoising.c_str());
-  }
+  tables.Print();
   std::printf("wrote %zu files to %s\n", files.size(), FLAGS_out.c_str());
   return program::kExitOk;
 }

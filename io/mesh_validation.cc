@@ -102,70 +102,77 @@ MeshProblem MakeMeshProblem(MeshProblemKind kind, int count,
   return problem;
 }
 
-MeshValidation ValidateMesh(const Mesh& mesh) {
-  MeshValidation validation;
-  const int n = mesh.num_vertices();
+namespace {
 
+ProblemCounter NonFiniteVertices(const Mesh& mesh) {
   ProblemCounter non_finite(MeshProblemKind::kNonFiniteCoordinate);
-  for (int v = 0; v < n; ++v) {
-    if (!mesh.vertex(v).allFinite()) {
-      non_finite.Add([&] {
-        std::ostringstream s;
-        s << "vertex " << v << " at (" << mesh.vertex(v).x() << ", "
-          << mesh.vertex(v).y() << ", " << mesh.vertex(v).z() << ")";
-        return s.str();
-      });
-    }
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    if (mesh.vertex(v).allFinite()) continue;
+    non_finite.Add([&] {
+      std::ostringstream s;
+      s << "vertex " << v << " at (" << mesh.vertex(v).x() << ", "
+        << mesh.vertex(v).y() << ", " << mesh.vertex(v).z() << ")";
+      return s.str();
+    });
   }
+  return non_finite;
+}
 
-  if (mesh.faces.empty()) {
-    validation.problems.push_back(
-        MakeMeshProblem(MeshProblemKind::kNoFaces, 1, ""));
-    non_finite.AppendTo(validation);
-    return validation;
-  }
-
+ProblemCounter OutOfRangeIndices(const Mesh& mesh) {
+  const int n = mesh.num_vertices();
   ProblemCounter out_of_range(MeshProblemKind::kIndexOutOfRange);
   for (int f = 0; f < mesh.num_faces(); ++f) {
     for (int index : mesh.faces[f]) {
-      if (index < 0 || index >= n) {
-        out_of_range.Add([&] {
-          return FaceText(mesh, f) + " refers to vertex " +
-                 std::to_string(index) + " of " + std::to_string(n);
-        });
-        break;
-      }
+      if (index >= 0 && index < n) continue;
+      out_of_range.Add([&] {
+        return FaceText(mesh, f) + " refers to vertex " +
+               std::to_string(index) + " of " + std::to_string(n);
+      });
+      break;
     }
   }
-  non_finite.AppendTo(validation);
-  out_of_range.AppendTo(validation);
-  // Without valid indices there is no topology to inspect.
-  if (out_of_range.count() > 0) return validation;
+  return out_of_range;
+}
 
+bool RepeatsAnIndex(const std::array<int, 3>& t) {
+  return t[0] == t[1] || t[1] == t[2] || t[2] == t[0];
+}
+
+// Faces with a repeated index, and faces of zero area (NaN coordinates are
+// reported for their vertices instead).
+void CheckFaces(const Mesh& mesh, MeshValidation& validation) {
   ProblemCounter repeated(MeshProblemKind::kRepeatedIndex);
   ProblemCounter zero_area(MeshProblemKind::kZeroArea);
   for (int f = 0; f < mesh.num_faces(); ++f) {
     const auto& t = mesh.faces[f];
-    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) {
+    if (RepeatsAnIndex(t)) {
       repeated.Add([&] { return FaceText(mesh, f); });
       continue;
     }
     if (!mesh.vertex(t[0]).allFinite() || !mesh.vertex(t[1]).allFinite() ||
         !mesh.vertex(t[2]).allFinite())
-      continue;  // reported as a NaN coordinate
-    if (IsZeroAreaFace(mesh, f)) {
+      continue;
+    if (IsZeroAreaFace(mesh, f))
       zero_area.Add([&] { return FaceText(mesh, f); });
-    }
   }
   repeated.AppendTo(validation);
   zero_area.AppendTo(validation);
+}
 
+// Edges in more than two faces, or whose two faces run the same way; and
+// the fans: corners (face, vertex) that share an edge around a vertex
+// belong to one fan, and a manifold vertex has exactly one.
+struct EdgeChecks {
+  ProblemCounter non_manifold;
+  ProblemCounter orientation;
+  internal::DisjointSets fans;
+};
+
+EdgeChecks CheckEdges(const Mesh& mesh) {
   const EdgeIncidence incidence = BuildEdgeIncidence(mesh);
-  ProblemCounter non_manifold_edge(MeshProblemKind::kNonManifoldEdge);
-  ProblemCounter orientation(MeshProblemKind::kInconsistentOrientation);
-  // Corners (face, vertex) that share an edge around a vertex belong to one
-  // fan; a manifold vertex has exactly one fan.
-  internal::DisjointSets fans(3 * mesh.num_faces());
+  EdgeChecks checks{ProblemCounter(MeshProblemKind::kNonManifoldEdge),
+                    ProblemCounter(MeshProblemKind::kInconsistentOrientation),
+                    internal::DisjointSets(3 * mesh.num_faces())};
   auto corner_of = [&](int face, int vertex) {
     const auto& t = mesh.faces[face];
     return 3 * face + (t[0] == vertex ? 0 : t[1] == vertex ? 1 : 2);
@@ -180,25 +187,31 @@ MeshValidation ValidateMesh(const Mesh& mesh) {
         text += " " + std::to_string(incidence.use(e, k).face);
       return text;
     };
-    if (uses > 2) non_manifold_edge.Add(edge_text);
+    if (uses > 2) checks.non_manifold.Add(edge_text);
     if (uses == 2 && incidence.use(e, 0).forward == incidence.use(e, 1).forward)
-      orientation.Add(edge_text);
+      checks.orientation.Add(edge_text);
     const EdgeUse& first = incidence.use(e, 0);
     for (int k = 1; k < uses; ++k) {
       const EdgeUse& other = incidence.use(e, k);
-      fans.Union(corner_of(first.face, a), corner_of(other.face, a));
-      fans.Union(corner_of(first.face, b), corner_of(other.face, b));
+      checks.fans.Union(corner_of(first.face, a), corner_of(other.face, a));
+      checks.fans.Union(corner_of(first.face, b), corner_of(other.face, b));
     }
   }
-  non_manifold_edge.AppendTo(validation);
+  return checks;
+}
 
-  ProblemCounter non_manifold_vertex(MeshProblemKind::kNonManifoldVertex);
-  ProblemCounter unreferenced(MeshProblemKind::kUnreferencedVertex);
+// Vertices with more than one fan of faces, and vertices no face uses.
+void CheckVertices(const Mesh& mesh, internal::DisjointSets& fans,
+                   ProblemCounter& non_manifold_vertex,
+                   ProblemCounter& unreferenced) {
+  const int n = mesh.num_vertices();
   std::vector<int> fan_of(n, -1);
   std::vector<int> extra_fans(n, 0);
+  std::vector<bool> referenced(n, false);
   for (int f = 0; f < mesh.num_faces(); ++f) {
     const auto& t = mesh.faces[f];
-    if (t[0] == t[1] || t[1] == t[2] || t[2] == t[0]) continue;
+    for (int v : t) referenced[v] = true;
+    if (RepeatsAnIndex(t)) continue;
     for (int c = 0; c < 3; ++c) {
       const int root = fans.Find(3 * f + c);
       int& known = fan_of[t[c]];
@@ -211,9 +224,6 @@ MeshValidation ValidateMesh(const Mesh& mesh) {
       }
     }
   }
-  std::vector<bool> referenced(n, false);
-  for (const auto& t : mesh.faces)
-    for (int v : t) referenced[v] = true;
   for (int v = 0; v < n; ++v) {
     if (extra_fans[v] > 0) {
       non_manifold_vertex.Add([&] {
@@ -224,8 +234,32 @@ MeshValidation ValidateMesh(const Mesh& mesh) {
     if (!referenced[v])
       unreferenced.Add([&] { return "vertex " + std::to_string(v); });
   }
+}
+
+}  // namespace
+
+MeshValidation ValidateMesh(const Mesh& mesh) {
+  MeshValidation validation;
+  const ProblemCounter non_finite = NonFiniteVertices(mesh);
+  if (mesh.faces.empty()) {
+    validation.problems.push_back(
+        MakeMeshProblem(MeshProblemKind::kNoFaces, 1, ""));
+    non_finite.AppendTo(validation);
+    return validation;
+  }
+  const ProblemCounter out_of_range = OutOfRangeIndices(mesh);
+  non_finite.AppendTo(validation);
+  out_of_range.AppendTo(validation);
+  // Without valid indices there is no topology to inspect.
+  if (out_of_range.count() > 0) return validation;
+  CheckFaces(mesh, validation);
+  EdgeChecks edges = CheckEdges(mesh);
+  edges.non_manifold.AppendTo(validation);
+  ProblemCounter non_manifold_vertex(MeshProblemKind::kNonManifoldVertex);
+  ProblemCounter unreferenced(MeshProblemKind::kUnreferencedVertex);
+  CheckVertices(mesh, edges.fans, non_manifold_vertex, unreferenced);
   non_manifold_vertex.AppendTo(validation);
-  orientation.AppendTo(validation);
+  edges.orientation.AppendTo(validation);
   unreferenced.AppendTo(validation);
   return validation;
 }

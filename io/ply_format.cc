@@ -279,12 +279,13 @@ int FindProperty(const PlyElement& element, std::string_view name) {
 
 }  // namespace
 
-PolygonSoup ParsePly(const std::string& path, std::string_view data) {
-  const PlyHeader header = ParsePlyHeader(path, data);
-  PlyBodyReader reader(path, data, header.body, header.encoding, header.lines);
-  // Refuse counts the file cannot hold before allocating for them: each
-  // item takes at least its fixed-size values (binary) or two characters
-  // per value (text).
+namespace {
+
+// Refuses counts the file cannot hold before allocating for them: each item
+// takes at least its fixed-size values (binary) or two characters per value
+// (text).
+void CheckCounts(const std::string& path, const PlyHeader& header,
+                 std::string_view data) {
   std::size_t least_bytes = 0;
   for (const PlyElement& element : header.elements) {
     std::size_t item_bytes = 0;
@@ -303,7 +304,125 @@ PolygonSoup ParsePly(const std::string& path, std::string_view data) {
                                "', more than the file can hold");
     }
   }
+}
 
+// Where each property of an element goes: a coordinate, a color channel, a
+// scalar attribute, the face's index list, or nowhere (-1).
+struct PropertyTargets {
+  std::vector<int> coordinate, channel, scalar;
+  int face_list = -1;
+};
+
+// The vertex element's targets; makes room in `soup` for its values.
+PropertyTargets VertexTargets(const std::string& path,
+                              const PlyElement& element, PolygonSoup& soup) {
+  const std::size_t count = element.properties.size();
+  PropertyTargets t{std::vector<int>(count, -1), std::vector<int>(count, -1),
+                    std::vector<int>(count, -1)};
+  const char* names[3] = {"x", "y", "z"};
+  for (int k = 0; k < 3; ++k) {
+    const int p = FindProperty(element, names[k]);
+    if (p < 0 || element.properties[p].is_list) {
+      throw MeshParseError(
+          path, 0,
+          std::string("the vertex element has no '") + names[k] + "' property");
+    }
+    t.coordinate[p] = k;
+  }
+  const char* channels[3] = {"red", "green", "blue"};
+  bool has_color = true;
+  for (int k = 0; k < 3; ++k)
+    has_color &= FindProperty(element, channels[k]) >= 0;
+  for (std::size_t p = 0; p < count; ++p) {
+    const PlyProperty& property = element.properties[p];
+    if (property.is_list || t.coordinate[p] >= 0) continue;
+    for (int k = 0; k < 3 && has_color; ++k)
+      if (property.name == channels[k]) t.channel[p] = k;
+    if (t.channel[p] >= 0) continue;
+    t.scalar[p] = static_cast<int>(soup.attributes.scalars.size());
+    soup.attributes.scalars.push_back({property.name, {}});
+    soup.attributes.scalars.back().values.reserve(element.count);
+  }
+  if (has_color) soup.attributes.colors.resize(element.count);
+  soup.positions.resize(3 * element.count);
+  return t;
+}
+
+int FaceList(const std::string& path, const PlyElement& element) {
+  int list = FindProperty(element, "vertex_indices");
+  if (list < 0) list = FindProperty(element, "vertex_index");
+  if (list < 0 || !element.properties[list].is_list)
+    throw MeshParseError(path, 0,
+                         "the face element has no 'vertex_indices' list");
+  return list;
+}
+
+// One list property of item `item`; a face's index list goes to `soup`.
+void ReadList(const std::string& path, PlyBodyReader& reader,
+              const PlyElement& element, const PlyProperty& property,
+              long long item, bool face_list, PolygonSoup& soup) {
+  const double count = reader.Read(property.count_type, element.name, item);
+  // Not `count < 0 || count > 1e6`: a NaN passes that test.
+  if (!(count >= 0 && count <= 1e6) || count != std::floor(count)) {
+    throw MeshParseError(path, reader.line(),
+                         "bad list length in element '" + element.name + "' " +
+                             std::to_string(item));
+  }
+  for (int k = 0; k < static_cast<int>(count); ++k) {
+    const double value = reader.Read(property.type, element.name, item);
+    if (!face_list) continue;
+    if (!(std::abs(value) <= INT32_MAX) || value != std::floor(value)) {
+      throw MeshParseError(path, reader.line(),
+                           "face " + std::to_string(item) +
+                               " has a vertex index that is not an integer");
+    }
+    soup.face_indices.push_back(static_cast<int>(value));
+  }
+}
+
+// A value of a vertex's property `p`, where `t` says it goes.
+void StoreVertexValue(const PropertyTargets& t, const PlyProperty& property,
+                      std::size_t p, long long item, double value,
+                      PolygonSoup& soup) {
+  if (t.coordinate[p] >= 0) {
+    soup.positions[3 * item + t.coordinate[p]] = value;
+  } else if (t.channel[p] >= 0) {
+    // Float channels are in [0, 1], integer ones in [0, 255].
+    const bool unit = property.type == PlyType::kFloat32 ||
+                      property.type == PlyType::kFloat64;
+    const double scaled = unit ? value * 255.0 : value;
+    soup.attributes.colors[item][t.channel[p]] =
+        static_cast<std::uint8_t>(std::clamp(std::lround(scaled), 0L, 255L));
+  } else if (t.scalar[p] >= 0) {
+    soup.attributes.scalars[t.scalar[p]].values.push_back(value);
+  }
+}
+
+void ReadElement(const std::string& path, PlyBodyReader& reader,
+                 const PlyElement& element, const PropertyTargets& t,
+                 bool is_vertex, bool is_face, PolygonSoup& soup) {
+  for (long long item = 0; item < element.count; ++item) {
+    for (std::size_t p = 0; p < element.properties.size(); ++p) {
+      const PlyProperty& property = element.properties[p];
+      if (property.is_list) {
+        ReadList(path, reader, element, property, item,
+                 static_cast<int>(p) == t.face_list, soup);
+        continue;
+      }
+      const double value = reader.Read(property.type, element.name, item);
+      if (is_vertex) StoreVertexValue(t, property, p, item, value, soup);
+    }
+    reader.EndItem();
+    if (is_face) soup.EndFace(reader.line());
+  }
+}
+
+}  // namespace
+
+PolygonSoup ParsePly(const std::string& path, std::string_view data) {
+  const PlyHeader header = ParsePlyHeader(path, data);
+  PlyBodyReader reader(path, data, header.body, header.encoding, header.lines);
+  CheckCounts(path, header, data);
   PolygonSoup soup;
   bool have_vertices = false;
   for (const PlyElement& element : header.elements) {
@@ -314,97 +433,17 @@ PolygonSoup ParsePly(const std::string& path, std::string_view data) {
                            "triangle strips ('tristrips') are not supported; "
                            "convert them to a 'face' element");
     }
-    // Where each property of a vertex goes: a coordinate, a color channel,
-    // a scalar, or nowhere (lists).
-    std::vector<int> coordinate(element.properties.size(), -1);
-    std::vector<int> channel(element.properties.size(), -1);
-    std::vector<int> scalar(element.properties.size(), -1);
-    int face_list = -1;
+    PropertyTargets targets;
     if (is_vertex) {
       have_vertices = true;
-      const char* names[3] = {"x", "y", "z"};
-      for (int k = 0; k < 3; ++k) {
-        const int p = FindProperty(element, names[k]);
-        if (p < 0 || element.properties[p].is_list) {
-          throw MeshParseError(path, 0,
-                               std::string("the vertex element has no '") +
-                                   names[k] + "' property");
-        }
-        coordinate[p] = k;
-      }
-      const char* channels[3] = {"red", "green", "blue"};
-      bool has_color = true;
-      for (int k = 0; k < 3; ++k)
-        has_color &= FindProperty(element, channels[k]) >= 0;
-      for (std::size_t p = 0; p < element.properties.size(); ++p) {
-        const PlyProperty& property = element.properties[p];
-        if (property.is_list || coordinate[p] >= 0) continue;
-        for (int k = 0; k < 3 && has_color; ++k)
-          if (property.name == channels[k]) channel[p] = k;
-        if (channel[p] >= 0) continue;
-        scalar[p] = static_cast<int>(soup.attributes.scalars.size());
-        soup.attributes.scalars.push_back({property.name, {}});
-        soup.attributes.scalars.back().values.reserve(element.count);
-      }
-      if (has_color) soup.attributes.colors.resize(element.count);
-      soup.positions.resize(3 * element.count);
+      targets = VertexTargets(path, element, soup);
     }
     if (is_face) {
-      face_list = FindProperty(element, "vertex_indices");
-      if (face_list < 0) face_list = FindProperty(element, "vertex_index");
-      if (face_list < 0 || !element.properties[face_list].is_list) {
-        throw MeshParseError(path, 0,
-                             "the face element has no 'vertex_indices' list");
-      }
+      targets.face_list = FaceList(path, element);
       soup.face_indices.reserve(
           std::min<std::size_t>(3 * element.count, data.size()));
     }
-
-    for (long long item = 0; item < element.count; ++item) {
-      for (std::size_t p = 0; p < element.properties.size(); ++p) {
-        const PlyProperty& property = element.properties[p];
-        if (property.is_list) {
-          const double count =
-              reader.Read(property.count_type, element.name, item);
-          // Not `count < 0 || count > 1e6`: a NaN passes that test.
-          if (!(count >= 0 && count <= 1e6) || count != std::floor(count)) {
-            throw MeshParseError(path, reader.line(),
-                                 "bad list length in element '" + element.name +
-                                     "' " + std::to_string(item));
-          }
-          for (int k = 0; k < static_cast<int>(count); ++k) {
-            const double value = reader.Read(property.type, element.name, item);
-            if (static_cast<int>(p) == face_list) {
-              if (!(std::abs(value) <= INT32_MAX) ||
-                  value != std::floor(value)) {
-                throw MeshParseError(
-                    path, reader.line(),
-                    "face " + std::to_string(item) +
-                        " has a vertex index that is not an integer");
-              }
-              soup.face_indices.push_back(static_cast<int>(value));
-            }
-          }
-          continue;
-        }
-        const double value = reader.Read(property.type, element.name, item);
-        if (!is_vertex) continue;
-        if (coordinate[p] >= 0) {
-          soup.positions[3 * item + coordinate[p]] = value;
-        } else if (channel[p] >= 0) {
-          // Float channels are in [0, 1], integer ones in [0, 255].
-          const bool unit = property.type == PlyType::kFloat32 ||
-                            property.type == PlyType::kFloat64;
-          const double scaled = unit ? value * 255.0 : value;
-          soup.attributes.colors[item][channel[p]] = static_cast<std::uint8_t>(
-              std::clamp(std::lround(scaled), 0L, 255L));
-        } else if (scalar[p] >= 0) {
-          soup.attributes.scalars[scalar[p]].values.push_back(value);
-        }
-      }
-      reader.EndItem();
-      if (is_face) soup.EndFace(reader.line());
-    }
+    ReadElement(path, reader, element, targets, is_vertex, is_face, soup);
   }
   if (!have_vertices) {
     throw MeshParseError(path, 0, "the file has no 'vertex' element");

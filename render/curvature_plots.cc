@@ -98,25 +98,115 @@ std::vector<double> NiceTicks(double low, double high, int wanted) {
 
 }  // namespace
 
+namespace {
+
+std::string N(double value) { return FormatNumber(value, 4); }
+
+// The value axis: the options' range, or the data's (widened by one on
+// each side when there is no data or a single value).
+std::pair<double, double> HistogramRange(
+    const std::vector<HistogramSeries>& series, const HistogramOptions& o) {
+  if (o.low != o.high) return {o.low, o.high};
+  double low = std::numeric_limits<double>::infinity(), high = -low;
+  for (const auto& s : series) {
+    for (double v : s.values) {
+      low = std::min(low, v);
+      high = std::max(high, v);
+    }
+  }
+  if (low < high) return {low, high};
+  low = (low == low && std::isfinite(low)) ? low - 1 : -1;
+  return {low, low + 2};
+}
+
+// The plot's frame: where a value and a count land, in SVG units.
+struct HistogramFrame {
+  double width = 720, height = 420, left = 70, right = 20, top = 40;
+  double plot_w = width - left - right, plot_h = height - top - 50;
+  double low, high, axis_max;
+  bool log_counts;
+  double x(double value) const {
+    return left + plot_w * (value - low) / (high - low);
+  }
+  double y(double count) const {
+    const double h = log_counts ? std::log10(count + 1) : count;
+    return top + plot_h * (1 - h / axis_max);
+  }
+};
+
+// One series' outline, filled, and its legend entry.
+std::string SeriesSvg(const HistogramSeries& series,
+                      const std::vector<double>& counts,
+                      const HistogramFrame& f, std::size_t index) {
+  const int bins = static_cast<int>(counts.size());
+  const double range = f.high - f.low;
+  std::string path = "M" + N(f.x(f.low)) + "," + N(f.y(0));
+  for (int b = 0; b < bins; ++b) {
+    const double y = f.y(counts[b]);
+    path += " L" + N(f.x(f.low + range * b / bins)) + "," + N(y);
+    path += " L" + N(f.x(f.low + range * (b + 1) / bins)) + "," + N(y);
+  }
+  path += " L" + N(f.x(f.high)) + "," + N(f.y(0));
+  return "<path d=\"" + path + "\" fill=\"" + series.color +
+         "\" fill-opacity=\"0.25\" stroke=\"" + series.color +
+         "\" stroke-width=\"1.5\"/>\n" + "<rect x=\"" +
+         N(f.width - f.right - 120) + "\" y=\"" + N(f.top + 8 + 18 * index) +
+         "\" width=\"12\" height=\"12\" fill=\"" + series.color + "\"/>\n" +
+         "<text x=\"" + N(f.width - f.right - 102) + "\" y=\"" +
+         N(f.top + 18 + 18 * index) + "\">" + Escape(series.name) + "</text>\n";
+}
+
+// The axes with their ticks and labels, and a note on `clipped` values.
+std::string AxesSvg(const HistogramFrame& f, const HistogramOptions& o,
+                    int clipped) {
+  const double bottom = f.top + f.plot_h;
+  std::string svg = "<path d=\"M" + N(f.left) + "," + N(f.top) + " V" +
+                    N(bottom) + " H" + N(f.left + f.plot_w) +
+                    "\" fill=\"none\" stroke=\"black\"/>\n";
+  for (double value : NiceTicks(f.low, f.high, 6)) {
+    const double x = f.x(value);
+    svg += "<line x1=\"" + N(x) + "\" y1=\"" + N(bottom) + "\" x2=\"" + N(x) +
+           "\" y2=\"" + N(bottom + 5) + "\" stroke=\"black\"/>\n";
+    svg += "<text x=\"" + N(x) + "\" y=\"" + N(bottom + 19) +
+           "\" text-anchor=\"middle\">" + N(value) + "</text>\n";
+  }
+  std::vector<std::pair<double, double>> ticks;  // (count + 1 or count, label)
+  if (o.log_counts) {
+    for (int t = 0; t <= static_cast<int>(f.axis_max); ++t)
+      ticks.push_back({std::pow(10.0, t) - 1, std::pow(10.0, t)});
+  } else {
+    for (double c : NiceTicks(0, f.axis_max, 4)) ticks.push_back({c, c});
+  }
+  for (const auto& [count, label] : ticks) {
+    const double y = f.y(count);
+    svg += "<line x1=\"" + N(f.left - 5) + "\" y1=\"" + N(y) + "\" x2=\"" +
+           N(f.left) + "\" y2=\"" + N(y) + "\" stroke=\"black\"/>\n";
+    svg += "<text x=\"" + N(f.left - 8) + "\" y=\"" + N(y + 4) +
+           "\" text-anchor=\"end\">" + N(label) + "</text>\n";
+  }
+  if (clipped > 0) {
+    svg += "<text x=\"" + N(f.left + 6) + "\" y=\"" + N(f.top + 14) +
+           "\" fill=\"#555\">" + N(clipped) +
+           " values outside the axis are counted in the end bins</text>\n";
+  }
+  svg += "<text x=\"" + N(f.left + f.plot_w / 2) + "\" y=\"" +
+         N(f.height - 10) + "\" text-anchor=\"middle\">" +
+         Escape(o.value_label) + "</text>\n";
+  svg += "<text transform=\"translate(16," + N(f.top + f.plot_h / 2) +
+         ") rotate(-90)\" text-anchor=\"middle\">" +
+         std::string(o.log_counts ? "vertices (log scale, count + 1)"
+                                  : "vertices") +
+         "</text>\n";
+  return svg;
+}
+
+}  // namespace
+
 std::string HistogramSvg(const std::vector<HistogramSeries>& series,
                          const HistogramOptions& options) {
   if (options.bins < 1)
     throw InvalidInputError("a histogram needs at least one bin");
-  double low = options.low, high = options.high;
-  if (low == high) {
-    low = std::numeric_limits<double>::infinity();
-    high = -low;
-    for (const auto& s : series) {
-      for (double v : s.values) {
-        low = std::min(low, v);
-        high = std::max(high, v);
-      }
-    }
-    if (!(low < high)) {  // no data, or one value
-      low = (low == low && std::isfinite(low)) ? low - 1 : -1;
-      high = low + 2;
-    }
-  }
+  const auto [low, high] = HistogramRange(series, options);
   std::vector<std::vector<double>> counts;
   double largest = 1;
   int clipped = 0;
@@ -133,90 +223,24 @@ std::string HistogramSvg(const std::vector<HistogramSeries>& series,
     for (double c : bins) largest = std::max(largest, c);
     counts.push_back(std::move(bins));
   }
-  // Plot area.
-  const double width = 720, height = 420, left = 70, right = 20, top = 40,
-               bottom = 50;
-  const double plot_w = width - left - right, plot_h = height - top - bottom;
-  const double axis_max =
+  HistogramFrame f;
+  f.low = low;
+  f.high = high;
+  f.log_counts = options.log_counts;
+  f.axis_max =
       options.log_counts ? std::ceil(std::log10(largest + 1)) : largest;
-  auto y_of = [&](double count) {
-    const double h = options.log_counts ? std::log10(count + 1) : count;
-    return top + plot_h * (1 - h / axis_max);
-  };
-  auto x_of = [&](double value) {
-    return left + plot_w * (value - low) / (high - low);
-  };
-
   std::string svg = "<svg xmlns=\"http://www.w3.org/2000/svg\" width=\"" +
-                    FormatNumber(width, 4) + "\" height=\"" + FormatNumber(height, 4) +
+                    N(f.width) + "\" height=\"" + N(f.height) +
                     "\" font-family=\"sans-serif\" font-size=\"12\">\n";
   svg += "<rect width=\"100%\" height=\"100%\" fill=\"white\"/>\n";
   if (!options.title.empty())
-    svg += "<text x=\"" + FormatNumber(width / 2, 4) +
+    svg += "<text x=\"" + N(f.width / 2) +
            "\" y=\"22\" text-anchor=\"middle\" font-size=\"15\">" +
            Escape(options.title) + "</text>\n";
-  for (std::size_t s = 0; s < series.size(); ++s) {
-    std::string path = "M" + FormatNumber(x_of(low), 4) + "," + FormatNumber(y_of(0), 4);
-    for (int b = 0; b < options.bins; ++b) {
-      const double y = y_of(counts[s][b]);
-      path += " L" + FormatNumber(x_of(low + (high - low) * b / options.bins), 4) + "," +
-              FormatNumber(y, 4);
-      path += " L" + FormatNumber(x_of(low + (high - low) * (b + 1) / options.bins), 4) +
-              "," + FormatNumber(y, 4);
-    }
-    path += " L" + FormatNumber(x_of(high), 4) + "," + FormatNumber(y_of(0), 4);
-    svg += "<path d=\"" + path + "\" fill=\"" + series[s].color +
-           "\" fill-opacity=\"0.25\" stroke=\"" + series[s].color +
-           "\" stroke-width=\"1.5\"/>\n";
-    svg += "<rect x=\"" + FormatNumber(width - right - 120, 4) + "\" y=\"" +
-           FormatNumber(top + 8 + 18 * s, 4) + "\" width=\"12\" height=\"12\" fill=\"" +
-           series[s].color + "\"/>\n";
-    svg += "<text x=\"" + FormatNumber(width - right - 102, 4) + "\" y=\"" +
-           FormatNumber(top + 18 + 18 * s, 4) + "\">" + Escape(series[s].name) +
-           "</text>\n";
-  }
-  // Axes and ticks.
-  svg += "<path d=\"M" + FormatNumber(left, 4) + "," + FormatNumber(top, 4) + " V" +
-         FormatNumber(top + plot_h, 4) + " H" + FormatNumber(left + plot_w, 4) +
-         "\" fill=\"none\" stroke=\"black\"/>\n";
-  for (double value : NiceTicks(low, high, 6)) {
-    const double x = x_of(value);
-    svg += "<line x1=\"" + FormatNumber(x, 4) + "\" y1=\"" + FormatNumber(top + plot_h, 4) +
-           "\" x2=\"" + FormatNumber(x, 4) + "\" y2=\"" + FormatNumber(top + plot_h + 5, 4) +
-           "\" stroke=\"black\"/>\n";
-    svg += "<text x=\"" + FormatNumber(x, 4) + "\" y=\"" + FormatNumber(top + plot_h + 19, 4) +
-           "\" text-anchor=\"middle\">" + FormatNumber(value, 4) + "</text>\n";
-  }
-  const std::vector<double> count_ticks =
-      options.log_counts ? std::vector<double>() : NiceTicks(0, axis_max, 4);
-  const int log_ticks = options.log_counts ? static_cast<int>(axis_max) : -1;
-  std::vector<std::pair<double, double>> ticks;  // (count + 1 or count, label)
-  for (int t = 0; t <= log_ticks; ++t)
-    ticks.push_back({std::pow(10.0, t) - 1, std::pow(10.0, t)});
-  for (double c : count_ticks) ticks.push_back({c, c});
-  for (const auto& [count, label] : ticks) {
-    const double y = y_of(count);
-    svg += "<line x1=\"" + FormatNumber(left - 5, 4) + "\" y1=\"" + FormatNumber(y, 4) +
-           "\" x2=\"" + FormatNumber(left, 4) + "\" y2=\"" + FormatNumber(y, 4) +
-           "\" stroke=\"black\"/>\n";
-    svg += "<text x=\"" + FormatNumber(left - 8, 4) + "\" y=\"" + FormatNumber(y + 4, 4) +
-           "\" text-anchor=\"end\">" + FormatNumber(label, 4) + "</text>\n";
-  }
-  if (clipped > 0) {
-    svg += "<text x=\"" + FormatNumber(left + 6, 4) + "\" y=\"" + FormatNumber(top + 14, 4) +
-           "\" fill=\"#555\">" + FormatNumber(clipped, 4) +
-           " values outside the axis are counted in the end bins</text>\n";
-  }
-  svg += "<text x=\"" + FormatNumber(left + plot_w / 2, 4) + "\" y=\"" +
-         FormatNumber(height - 10, 4) + "\" text-anchor=\"middle\">" +
-         Escape(options.value_label) + "</text>\n";
-  svg += "<text transform=\"translate(16," + FormatNumber(top + plot_h / 2, 4) +
-         ") rotate(-90)\" text-anchor=\"middle\">" +
-         std::string(options.log_counts ? "vertices (log scale, count + 1)"
-                                        : "vertices") +
-         "</text>\n";
-  svg += "</svg>\n";
-  return svg;
+  for (std::size_t s = 0; s < series.size(); ++s)
+    svg += SeriesSvg(series[s], counts[s], f, s);
+  svg += AxesSvg(f, options, clipped);
+  return svg + "</svg>\n";
 }
 
 }  // namespace cdsp
