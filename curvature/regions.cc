@@ -13,98 +13,131 @@ namespace cdsp {
 namespace {
 
 // The regions of vertices [first, last), with offsets from 0.
+namespace {
+
+// One region after another over the same scratch marks, reset after each
+// region so that the work per region is proportional to its size.
+class RegionBuilder {
+ public:
+  RegionBuilder(const Mesh& reference, const MeshTopology& topology,
+                double radius)
+      : reference_(reference),
+        topology_(topology),
+        radius2_(radius * radius),
+        face_hits_(reference.num_faces(), 0),
+        edge_hits_(topology.num_edges(), 0),
+        is_member_(topology.num_vertices, 0),
+        is_dependency_(topology.num_vertices, 0) {}
+
+  // Appends v's region (members, faces and edges with their hits,
+  // dependencies) to `regions`.
+  void Add(int v, RegionSet& regions) {
+    CollectMembers(v);
+    CountHits();
+    EmitFacesAndEdges(regions);
+    std::sort(dependencies_.begin(), dependencies_.end());
+    for (int w : dependencies_) is_dependency_[w] = 0;
+    regions.dependencies.insert(regions.dependencies.end(),
+                                dependencies_.begin(), dependencies_.end());
+    std::sort(members_.begin(), members_.end());
+    for (int u : members_) is_member_[u] = 0;
+    if (touched_faces_.empty())
+      members_.clear();  // an unreferenced vertex has no cell
+    regions.members.insert(regions.members.end(), members_.begin(),
+                           members_.end());
+  }
+
+ private:
+  // Breadth-first through the vertices within the radius of v.
+  void CollectMembers(int v) {
+    members_.assign(1, v);
+    is_member_[v] = 1;
+    for (std::size_t head = 0; head < members_.size(); ++head) {
+      const int u = members_[head];
+      for (int k = topology_.vertex_edge_offsets[u];
+           k < topology_.vertex_edge_offsets[u + 1]; ++k) {
+        const int w = topology_.Neighbor(topology_.vertex_edges[k], u);
+        if (is_member_[w] ||
+            (reference_.vertex(w) - reference_.vertex(v)).squaredNorm() >
+                radius2_)
+          continue;
+        is_member_[w] = 1;
+        members_.push_back(w);
+      }
+    }
+  }
+
+  // How many members each face and edge around them has.
+  void CountHits() {
+    touched_faces_.clear();
+    touched_edges_.clear();
+    dependencies_.clear();
+    for (int u : members_) {
+      for (int k = topology_.vertex_face_offsets[u];
+           k < topology_.vertex_face_offsets[u + 1]; ++k) {
+        const int f = topology_.vertex_faces[k];
+        if (face_hits_[f]++ == 0) touched_faces_.push_back(f);
+      }
+      for (int k = topology_.vertex_edge_offsets[u];
+           k < topology_.vertex_edge_offsets[u + 1]; ++k) {
+        const int e = topology_.vertex_edges[k];
+        if (edge_hits_[e]++ == 0) touched_edges_.push_back(e);
+      }
+    }
+  }
+
+  // The faces (whose vertices are the dependencies) and the interior edges.
+  void EmitFacesAndEdges(RegionSet& regions) {
+    for (int f : touched_faces_) {
+      regions.faces.push_back({f, face_hits_[f]});
+      face_hits_[f] = 0;
+      for (int w : topology_.faces[f]) {
+        if (is_dependency_[w]) continue;
+        is_dependency_[w] = 1;
+        dependencies_.push_back(w);
+      }
+    }
+    for (int e : touched_edges_) {
+      if (!topology_.edges[e].is_boundary())
+        regions.edges.push_back({e, edge_hits_[e]});
+      edge_hits_[e] = 0;
+    }
+  }
+
+  const Mesh& reference_;
+  const MeshTopology& topology_;
+  const double radius2_;
+  std::vector<int> face_hits_, edge_hits_;
+  std::vector<char> is_member_, is_dependency_;
+  std::vector<int> members_, touched_faces_, touched_edges_, dependencies_;
+};
+
+// Regions of one mesh are alike in size: after a sample of `sampled`,
+// reserve for all `total` so that the arrays grow without repeated copying.
+void ReserveLikeTheSample(int sampled, int total, RegionSet& regions) {
+  const double grow = 1.1 * total / sampled;
+  for (auto* array : {&regions.edges, &regions.faces})
+    array->reserve(static_cast<std::size_t>(grow * array->size()));
+  for (auto* array : {&regions.dependencies, &regions.members})
+    array->reserve(static_cast<std::size_t>(grow * array->size()));
+}
+
+}  // namespace
+
 RegionSet BuildRegionRange(const Mesh& reference, const MeshTopology& topology,
                            double radius, int first, int last) {
-  const int n = topology.num_vertices;
   RegionSet regions;
   regions.radius = radius;
-  regions.edge_offsets.reserve(last - first + 1);
-  regions.face_offsets.reserve(last - first + 1);
-  regions.dependency_offsets.reserve(last - first + 1);
-  regions.member_offsets.reserve(last - first + 1);
-  regions.edge_offsets.push_back(0);
-  regions.face_offsets.push_back(0);
-  regions.dependency_offsets.push_back(0);
-  regions.member_offsets.push_back(0);
-
-  // Scratch marks, reset after each region so that the work per region is
-  // proportional to its size.
-  std::vector<int> face_hits(reference.num_faces(), 0);
-  std::vector<int> edge_hits(topology.num_edges(), 0);
-  std::vector<char> is_member(n, 0), is_dependency(n, 0);
-  std::vector<int> members, touched_faces, touched_edges, dependencies;
-  const double radius2 = radius * radius;
-
+  for (auto* offsets : {&regions.edge_offsets, &regions.face_offsets,
+                        &regions.dependency_offsets, &regions.member_offsets}) {
+    offsets->reserve(last - first + 1);
+    offsets->push_back(0);
+  }
+  RegionBuilder builder(reference, topology, radius);
   for (int v = first; v < last; ++v) {
-    // Regions of one mesh are alike in size: after a sample, reserve for
-    // all so that the arrays grow without repeated copying.
-    if (v - first == 256 && last - first > 512) {
-      const double grow = 1.1 * (last - first) / 256.0;
-      regions.edges.reserve(
-          static_cast<std::size_t>(grow * regions.edges.size()));
-      regions.faces.reserve(
-          static_cast<std::size_t>(grow * regions.faces.size()));
-      regions.dependencies.reserve(
-          static_cast<std::size_t>(grow * regions.dependencies.size()));
-      regions.members.reserve(
-          static_cast<std::size_t>(grow * regions.members.size()));
-    }
-    // Breadth-first through vertices within the radius.
-    members.assign(1, v);
-    is_member[v] = 1;
-    for (std::size_t head = 0; head < members.size(); ++head) {
-      const int u = members[head];
-      for (int k = topology.vertex_edge_offsets[u];
-           k < topology.vertex_edge_offsets[u + 1]; ++k) {
-        const int w = topology.Neighbor(topology.vertex_edges[k], u);
-        if (is_member[w] ||
-            (reference.vertex(w) - reference.vertex(v)).squaredNorm() > radius2)
-          continue;
-        is_member[w] = 1;
-        members.push_back(w);
-      }
-    }
-    touched_faces.clear();
-    touched_edges.clear();
-    dependencies.clear();
-    for (int u : members) {
-      for (int k = topology.vertex_face_offsets[u];
-           k < topology.vertex_face_offsets[u + 1]; ++k) {
-        const int f = topology.vertex_faces[k];
-        if (face_hits[f]++ == 0) touched_faces.push_back(f);
-      }
-      for (int k = topology.vertex_edge_offsets[u];
-           k < topology.vertex_edge_offsets[u + 1]; ++k) {
-        const int e = topology.vertex_edges[k];
-        if (edge_hits[e]++ == 0) touched_edges.push_back(e);
-      }
-    }
-    for (int f : touched_faces) {
-      regions.faces.push_back({f, face_hits[f]});
-      face_hits[f] = 0;
-      for (int w : topology.faces[f]) {
-        if (!is_dependency[w]) {
-          is_dependency[w] = 1;
-          dependencies.push_back(w);
-        }
-      }
-    }
-    for (int e : touched_edges) {
-      if (!topology.edges[e].is_boundary())
-        regions.edges.push_back({e, edge_hits[e]});
-      edge_hits[e] = 0;
-    }
-    std::sort(dependencies.begin(), dependencies.end());
-    for (int w : dependencies) is_dependency[w] = 0;
-    regions.dependencies.insert(regions.dependencies.end(),
-                                dependencies.begin(), dependencies.end());
-    std::sort(members.begin(), members.end());
-    for (int u : members) is_member[u] = 0;
-    if (touched_faces.empty())
-      members.clear();  // an unreferenced vertex has no cell
-    regions.members.insert(regions.members.end(), members.begin(),
-                           members.end());
-
+    if (v - first == 256 && last - first > 512)
+      ReserveLikeTheSample(256, last - first, regions);
+    builder.Add(v, regions);
     regions.edge_offsets.push_back(static_cast<int>(regions.edges.size()));
     regions.face_offsets.push_back(static_cast<int>(regions.faces.size()));
     regions.dependency_offsets.push_back(

@@ -13,26 +13,12 @@
 
 namespace cdsp {
 
-MeshStatistics ComputeMeshStatistics(const Mesh& mesh) {
-  MeshStatistics stats;
-  stats.vertices = mesh.num_vertices();
-  stats.faces = mesh.num_faces();
-  const EdgeIncidence incidence = BuildEdgeIncidence(mesh);
-  stats.edges = incidence.num_edges();
+namespace {
 
-  std::vector<bool> referenced(stats.vertices, false);
-  for (const auto& face : mesh.faces)
-    for (int v : face) referenced[v] = true;
-  int referenced_count = 0;
-  for (int v = 0; v < stats.vertices; ++v) referenced_count += referenced[v];
-  stats.unreferenced_vertices = stats.vertices - referenced_count;
-  const Eigen::AlignedBox3d box = UsedBoundingBox(mesh);
-  if (!box.isEmpty()) {
-    stats.bounding_box_min = box.min();
-    stats.bounding_box_max = box.max();
-    stats.bounding_box_diagonal = box.diagonal().norm();
-  }
-
+// Edges, boundary loops, components, Euler characteristic and genus.
+void MeasureTopology(const Mesh& mesh, const EdgeIncidence& incidence,
+                     const std::vector<bool>& referenced, int referenced_count,
+                     MeshStatistics& stats) {
   internal::DisjointSets components(stats.vertices);
   internal::DisjointSets boundary(stats.vertices);
   std::vector<bool> on_boundary(stats.vertices, false);
@@ -64,7 +50,11 @@ MeshStatistics ComputeMeshStatistics(const Mesh& mesh) {
   stats.genus = (2 * stats.connected_components - stats.boundary_loops -
                  stats.euler_characteristic) /
                 2;
+}
 
+// Areas, smallest angles and aspect ratios of the faces with three distinct
+// corners.
+void MeasureFaces(const Mesh& mesh, MeshStatistics& stats) {
   int measured = 0;
   double min_angle_sum = 0, aspect_sum = 0;
   stats.face_area_min = std::numeric_limits<double>::infinity();
@@ -102,6 +92,30 @@ MeshStatistics ComputeMeshStatistics(const Mesh& mesh) {
     stats.face_area_min = 0;
     stats.min_angle_degrees = 0;
   }
+}
+
+}  // namespace
+
+MeshStatistics ComputeMeshStatistics(const Mesh& mesh) {
+  MeshStatistics stats;
+  stats.vertices = mesh.num_vertices();
+  stats.faces = mesh.num_faces();
+  const EdgeIncidence incidence = BuildEdgeIncidence(mesh);
+  stats.edges = incidence.num_edges();
+  std::vector<bool> referenced(stats.vertices, false);
+  for (const auto& face : mesh.faces)
+    for (int v : face) referenced[v] = true;
+  int referenced_count = 0;
+  for (int v = 0; v < stats.vertices; ++v) referenced_count += referenced[v];
+  stats.unreferenced_vertices = stats.vertices - referenced_count;
+  const Eigen::AlignedBox3d box = UsedBoundingBox(mesh);
+  if (!box.isEmpty()) {
+    stats.bounding_box_min = box.min();
+    stats.bounding_box_max = box.max();
+    stats.bounding_box_diagonal = box.diagonal().norm();
+  }
+  MeasureTopology(mesh, incidence, referenced, referenced_count, stats);
+  MeasureFaces(mesh, stats);
   return stats;
 }
 

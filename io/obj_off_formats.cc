@@ -63,9 +63,12 @@ PolygonSoup ParseObj(const std::string& path, std::string_view text) {
   return soup;
 }
 
-PolygonSoup ParseOff(const std::string& path, std::string_view text) {
-  PolygonSoup soup;
-  TextScanner scanner(text);
+namespace {
+
+// The header line and the vertex and face counts (the edge count, if any,
+// is not used).
+std::pair<long long, long long> ReadOffHeader(const std::string& path,
+                                              TextScanner& scanner) {
   if (!scanner.NextContentLine('#')) {
     throw MeshParseError(path, 0, "the file is empty");
   }
@@ -108,11 +111,43 @@ PolygonSoup ParseOff(const std::string& path, std::string_view text) {
     throw MeshParseError(path, scanner.line_number(),
                          "expected vertex and face counts");
   }
-  const long long num_vertices = counts[0], num_faces = counts[1];
-  if (num_vertices > INT32_MAX / 3 || num_faces > INT32_MAX / 3) {
+  if (counts[0] > INT32_MAX / 3 || counts[1] > INT32_MAX / 3) {
     throw MeshParseError(path, scanner.line_number(),
                          "the counts are too large");
   }
+  return {counts[0], counts[1]};
+}
+
+// Face f's line: its vertex count, then that many indices (the rest of the
+// line may hold a face color).
+void ReadOffFace(const std::string& path, TextScanner& scanner, long long f,
+                 PolygonSoup& soup) {
+  std::string_view token;
+  long long size;
+  if (!scanner.NextToken(&token) || !ParseNumber(token, &size) || size < 0) {
+    throw MeshParseError(
+        path, scanner.line_number(),
+        "expected the vertex count of face " + std::to_string(f));
+  }
+  for (long long k = 0; k < size; ++k) {
+    long long index;
+    if (!scanner.NextToken(&token) || !ParseNumber(token, &index)) {
+      throw MeshParseError(path, scanner.line_number(),
+                           "face " + std::to_string(f) + " should list " +
+                               std::to_string(size) + " vertex indices");
+    }
+    soup.face_indices.push_back(
+        index > INT32_MAX || index < INT32_MIN ? -1 : static_cast<int>(index));
+  }
+  soup.EndFace(scanner.line_number());
+}
+
+}  // namespace
+
+PolygonSoup ParseOff(const std::string& path, std::string_view text) {
+  PolygonSoup soup;
+  TextScanner scanner(text);
+  const auto [num_vertices, num_faces] = ReadOffHeader(path, scanner);
   // Reserve no more than the text could hold, whatever the header claims.
   soup.positions.reserve(std::min<std::size_t>(3 * num_vertices, text.size()));
   for (long long v = 0; v < num_vertices; ++v) {
@@ -129,25 +164,7 @@ PolygonSoup ParseOff(const std::string& path, std::string_view text) {
                            "the file ends after " + std::to_string(f) + " of " +
                                std::to_string(num_faces) + " faces");
     }
-    long long size;
-    if (!scanner.NextToken(&token) || !ParseNumber(token, &size) || size < 0) {
-      throw MeshParseError(
-          path, scanner.line_number(),
-          "expected the vertex count of face " + std::to_string(f));
-    }
-    for (long long k = 0; k < size; ++k) {
-      long long index;
-      if (!scanner.NextToken(&token) || !ParseNumber(token, &index)) {
-        throw MeshParseError(path, scanner.line_number(),
-                             "face " + std::to_string(f) + " should list " +
-                                 std::to_string(size) + " vertex indices");
-      }
-      soup.face_indices.push_back(index > INT32_MAX || index < INT32_MIN
-                                      ? -1
-                                      : static_cast<int>(index));
-    }
-    // The rest of the line may hold a face color.
-    soup.EndFace(scanner.line_number());
+    ReadOffFace(path, scanner, f, soup);
   }
   return soup;
 }

@@ -56,21 +56,12 @@ void FrameMeshes(const std::vector<const Mesh*>& meshes,
   options.frame_radius = std::max(0.5 * box.diagonal().norm(), 1e-300);
 }
 
-RgbImage RenderMesh(const Mesh& mesh,
-                    const std::vector<std::array<std::uint8_t, 3>>& colors,
-                    const RenderOptions& options) {
-  if (static_cast<int>(colors.size()) != mesh.num_vertices()) {
-    throw InvalidInputError("render: " + std::to_string(colors.size()) +
-                            " colors for " +
-                            std::to_string(mesh.num_vertices()) + " vertices");
-  }
-  if (options.width < 1 || options.height < 1 || options.width > 16384 ||
-      options.height > 16384) {
-    throw InvalidInputError(
-        "render: the image size must be between 1 and 16384 pixels a side");
-  }
-  // View: centre the frame (by default the mesh's bounding box), turn,
-  // scale the frame's sphere to fit. A mesh without faces shows nothing.
+namespace {
+
+// The vertices in view coordinates: the frame (by default the mesh's
+// bounding box) centred, turned, and its sphere scaled to radius 1.
+std::vector<Eigen::Vector3d> ViewPoints(const Mesh& mesh,
+                                        const RenderOptions& options) {
   RenderOptions frame = options;
   if (frame.frame_radius <= 0) {
     frame.frame_center = {0, 0, 0};
@@ -79,7 +70,6 @@ RgbImage RenderMesh(const Mesh& mesh,
   }
   const Eigen::Vector3d center(frame.frame_center[0], frame.frame_center[1],
                                frame.frame_center[2]);
-  const double radius = frame.frame_radius;
   const Eigen::Matrix3d turn =
       (Eigen::AngleAxisd(options.elevation_degrees * kPi / 180,
                          Eigen::Vector3d::UnitX()) *
@@ -88,8 +78,15 @@ RgbImage RenderMesh(const Mesh& mesh,
           .toRotationMatrix();
   std::vector<Eigen::Vector3d> points(mesh.num_vertices());
   for (int v = 0; v < mesh.num_vertices(); ++v)
-    points[v] = turn * (mesh.vertex(v) - center) / radius;
-  // Area-weighted vertex normals for smooth shading.
+    points[v] = turn * (mesh.vertex(v) - center) / frame.frame_radius;
+  return points;
+}
+
+// Gouraud-shaded triangles under a two-sided headlight (30% ambient, 70%
+// diffuse), with area-weighted vertex normals, into the current context.
+void DrawShaded(const Mesh& mesh, const std::vector<Eigen::Vector3d>& points,
+                const std::vector<std::array<std::uint8_t, 3>>& colors,
+                const RenderOptions& options) {
   std::vector<Eigen::Vector3d> normals(mesh.num_vertices(),
                                        Eigen::Vector3d::Zero());
   for (const auto& f : mesh.faces) {
@@ -97,8 +94,6 @@ RgbImage RenderMesh(const Mesh& mesh,
         (points[f[1]] - points[f[0]]).cross(points[f[2]] - points[f[0]]);
     for (int v : f) normals[v] += n;
   }
-
-  OffscreenContext context(options.width, options.height);
   glViewport(0, 0, options.width, options.height);
   glClearColor(options.background[0] / 255.f, options.background[1] / 255.f,
                options.background[2] / 255.f, 1.f);
@@ -116,7 +111,6 @@ RgbImage RenderMesh(const Mesh& mesh,
   glBegin(GL_TRIANGLES);
   for (const auto& f : mesh.faces) {
     for (int v : f) {
-      // Headlight, two-sided: 30% ambient, 70% diffuse.
       const double length = normals[v].norm();
       const double diffuse = length > 0 ? std::abs(normals[v].z()) / length : 1;
       const double shade = 0.3 + 0.7 * diffuse;
@@ -127,22 +121,46 @@ RgbImage RenderMesh(const Mesh& mesh,
   }
   glEnd();
   glFinish();
+}
 
-  // OSMesa's rows run bottom to top.
+// The context's RGBA buffer as an RGB image, top row first (OSMesa's rows
+// run bottom to top).
+RgbImage ReadImage(const std::vector<std::uint8_t>& rgba, int width,
+                   int height) {
   RgbImage image;
-  image.width = options.width;
-  image.height = options.height;
-  image.pixels.resize(3 * static_cast<std::size_t>(image.width) * image.height);
-  const std::vector<std::uint8_t>& rgba = context.buffer();
-  for (int y = 0; y < image.height; ++y) {
+  image.width = width;
+  image.height = height;
+  image.pixels.resize(3 * static_cast<std::size_t>(width) * height);
+  for (int y = 0; y < height; ++y) {
     const std::uint8_t* source =
-        &rgba[4 * static_cast<std::size_t>(image.height - 1 - y) * image.width];
+        &rgba[4 * static_cast<std::size_t>(height - 1 - y) * width];
     std::uint8_t* target =
-        &image.pixels[3 * static_cast<std::size_t>(y) * image.width];
-    for (int x = 0; x < image.width; ++x)
+        &image.pixels[3 * static_cast<std::size_t>(y) * width];
+    for (int x = 0; x < width; ++x)
       for (int c = 0; c < 3; ++c) target[3 * x + c] = source[4 * x + c];
   }
   return image;
+}
+
+}  // namespace
+
+RgbImage RenderMesh(const Mesh& mesh,
+                    const std::vector<std::array<std::uint8_t, 3>>& colors,
+                    const RenderOptions& options) {
+  if (static_cast<int>(colors.size()) != mesh.num_vertices()) {
+    throw InvalidInputError("render: " + std::to_string(colors.size()) +
+                            " colors for " +
+                            std::to_string(mesh.num_vertices()) + " vertices");
+  }
+  if (options.width < 1 || options.height < 1 || options.width > 16384 ||
+      options.height > 16384) {
+    throw InvalidInputError(
+        "render: the image size must be between 1 and 16384 pixels a side");
+  }
+  const std::vector<Eigen::Vector3d> points = ViewPoints(mesh, options);
+  OffscreenContext context(options.width, options.height);
+  DrawShaded(mesh, points, colors, options);
+  return ReadImage(context.buffer(), options.width, options.height);
 }
 
 }  // namespace cdsp

@@ -403,27 +403,35 @@ struct Evolution {
 
 // One outer iteration: a solve from `evolution.current` as the reference.
 // Returns false when the metric evolution should stop.
-bool OuterIteration(int outer, const ShapeEnergy& energy,
-                    const std::vector<bool>& fixed, const FreeVertices& free,
-                    const ReconstructionOptions& options,
-                    Clock::time_point start, Evolution& evolution,
-                    ReconstructionReport& report) {
-  OuterProblem problem = BuildProblem(energy, evolution.current, fixed);
-  const EnergyBlocks& terms = problem.terms;
-  if (outer == 0) {
-    report.curvature_energy_before =
-        BlocksCost(*problem.problem, terms.curvature);
-    report.metric_energy_before = BlocksCost(*problem.problem, terms.metric);
-    report.displacement_energy_before =
-        BlocksCost(*problem.problem, terms.displacement);
-    evolution.elimination_positions =
-        PlanFactorization(problem, free, options, report);
-  }
+// Hands the solved problem to options.inspect_solve (cdsp_bench's floor).
+void Inspect(int outer, OuterProblem& problem, const FreeVertices& free,
+             const ReconstructionOptions& options, const Evolution& evolution,
+             const ceres::Solver::Summary& summary) {
+  SolveInspection inspection;
+  inspection.outer_iteration = outer;
+  inspection.problem = problem.problem.get();
+  for (std::size_t v = 0; v < free.is_free.size(); ++v)
+    if (free.is_free[v]) inspection.free_blocks.push_back(&problem.x[3 * v]);
+  if (options.ordering == FillOrdering::kNestedDissection)
+    inspection.elimination_positions = evolution.elimination_positions;
+  inspection.trust_region_radius =
+      summary.iterations.back().trust_region_radius;
+  options.inspect_solve(inspection);
+}
+
+// Ceres' solve of one outer iteration, with the errors that end the
+// reconstruction.
+ceres::Solver::Summary Solve(int outer, OuterProblem& problem,
+                             const FreeVertices& free,
+                             const ReconstructionOptions& options,
+                             Clock::time_point start, Evolution& evolution,
+                             ReconstructionReport& report) {
   ceres::Solver::Options solver = SolverOptions(options, evolution.radius);
   if (options.ordering == FillOrdering::kNestedDissection)
     solver.linear_solver_ordering =
         EliminationOrdering(problem, free, evolution.elimination_positions);
-  SolveMonitor monitor(options, outer, start, *terms.guard_refusals, report);
+  SolveMonitor monitor(options, outer, start, *problem.terms.guard_refusals,
+                       report);
   solver.callbacks.push_back(&monitor);
   ceres::Solver::Summary summary;
   ceres::Solve(solver, problem.problem.get(), &summary);
@@ -441,22 +449,17 @@ bool OuterIteration(int outer, const ShapeEnergy& energy,
   if (options.carry_trust_radius && monitor.last_accepted_radius() > 0)
     evolution.radius =
         std::min(monitor.last_accepted_radius(), options.initial_trust_radius);
-  if (options.inspect_solve) {
-    SolveInspection inspection;
-    inspection.outer_iteration = outer;
-    inspection.problem = problem.problem.get();
-    for (int v = 0; v < energy.mesh().num_vertices(); ++v)
-      if (free.is_free[v]) inspection.free_blocks.push_back(&problem.x[3 * v]);
-    if (options.ordering == FillOrdering::kNestedDissection)
-      inspection.elimination_positions = evolution.elimination_positions;
-    inspection.trust_region_radius =
-        summary.iterations.back().trust_region_radius;
-    options.inspect_solve(inspection);
-  }
+  if (options.inspect_solve)
+    Inspect(outer, problem, free, options, evolution, summary);
   for (double value : problem.x)
     if (!std::isfinite(value))
       throw SolverError("the solver produced non-finite positions");
+  return summary;
+}
 
+// σ of the solved shape (Eq. 16); the solve may have broken the mesh.
+Score ScoreOf(int outer, const ShapeEnergy& energy,
+              const OuterProblem& problem) {
   Score score;
   try {
     score = energy.Evaluate(problem.x.data());
@@ -464,11 +467,33 @@ bool OuterIteration(int outer, const ShapeEnergy& energy,
     throw SolverError(std::string("the solve made the mesh degenerate: ") +
                       e.what());
   }
-  const double sigma = score.overall.sigma();
-  if (!std::isfinite(sigma))
+  if (!std::isfinite(score.overall.sigma()))
     throw SolverError("σ is not finite after outer iteration " +
                       std::to_string(outer + 1) +
                       " (targets far beyond the mesh's curvatures?)");
+  return score;
+}
+
+bool OuterIteration(int outer, const ShapeEnergy& energy,
+                    const std::vector<bool>& fixed, const FreeVertices& free,
+                    const ReconstructionOptions& options,
+                    Clock::time_point start, Evolution& evolution,
+                    ReconstructionReport& report) {
+  OuterProblem problem = BuildProblem(energy, evolution.current, fixed);
+  const EnergyBlocks& terms = problem.terms;
+  if (outer == 0) {
+    report.curvature_energy_before =
+        BlocksCost(*problem.problem, terms.curvature);
+    report.metric_energy_before = BlocksCost(*problem.problem, terms.metric);
+    report.displacement_energy_before =
+        BlocksCost(*problem.problem, terms.displacement);
+    evolution.elimination_positions =
+        PlanFactorization(problem, free, options, report);
+  }
+  const ceres::Solver::Summary summary =
+      Solve(outer, problem, free, options, start, evolution, report);
+  const Score score = ScoreOf(outer, energy, problem);
+  const double sigma = score.overall.sigma();
   if (outer > 0 && sigma < evolution.sigma)
     return false;  // never lower σ: keep the previous shape
   const double gain = sigma - evolution.sigma;
