@@ -65,10 +65,9 @@ double FoldLimit(double input_angle, double fold_angle) {
   return std::min(std::max(fold_angle, input_angle + kPi / 18), kPi);
 }
 
-ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets,
-                         const ShapeEnergyOptions& options)
-    : mesh_(mesh), targets_(std::move(targets)), options_(options) {
-  CheckTargets(mesh_, targets_);
+namespace {
+
+void CheckOptions(const ShapeEnergyOptions& options) {
   if (!(options.curvature_weight >= 0) || !(options.metric_weight >= 0) ||
       !(options.displacement_weight >= 0) ||
       !(options.angle_barrier_weight >= 0) ||
@@ -80,6 +79,15 @@ ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets,
   if (!(options.floor_angle_degrees > 0 && options.floor_angle_degrees < 60))
     throw InvalidInputError(
         "shape energy: the floor angle must lie in (0°, 60°)");
+}
+
+}  // namespace
+
+ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets,
+                         const ShapeEnergyOptions& options)
+    : mesh_(mesh), targets_(std::move(targets)), options_(options) {
+  CheckTargets(mesh_, targets_);
+  CheckOptions(options);
   topology_ = std::make_shared<const MeshTopology>(BuildTopology(mesh_));
   // Regions and original curvatures per target scale: topology, kept fixed.
   for (const TargetField& t : targets_) {
@@ -91,26 +99,35 @@ ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets,
   cells_ =
       std::make_shared<const RegionSet>(BuildRegions(mesh_, *topology_, 0));
   areas_ = ComputeCurvatureField(mesh_, *topology_, *cells_).area;
-  const int n = mesh_.num_vertices();
-  referenced_.assign(n, false);
+  referenced_.assign(mesh_.num_vertices(), false);
   for (const auto& f : mesh_.faces)
     for (int v : f) referenced_[v] = true;
+  SetWeights();
+  SetAngleLimits();
+  SetFoldLimits();
+}
+
+void ShapeEnergy::SetWeights() {
   double total_area = 0;
   int referenced_count = 0;
-  for (int v = 0; v < n; ++v) {
+  for (int v = 0; v < mesh_.num_vertices(); ++v) {
     total_area += areas_[v];
     referenced_count += referenced_[v];
   }
-  k_curvature_ = options.curvature_weight;
-  k_metric_ = options.metric_weight / total_area;
+  k_curvature_ = options_.curvature_weight;
+  k_metric_ = options_.metric_weight / total_area;
   k_displacement_ =
-      options.displacement_weight / (referenced_count * total_area);
+      options_.displacement_weight / (referenced_count * total_area);
   k_barrier_ = mesh_.faces.empty()
                    ? 0
-                   : options.angle_barrier_weight / mesh_.faces.size();
-  // Each corner's floor: the option's, or the corner's own angle (or its
-  // supplement: sin α is what the barrier sees) when the mesh has it smaller.
-  const double floor = options.floor_angle_degrees * kPi / 180;
+                   : options_.angle_barrier_weight / mesh_.faces.size();
+}
+
+// Each corner's floor: the option's, or the corner's own angle (or its
+// supplement: sin α is what the barrier sees) when the mesh has it smaller.
+// The sliver wall: min(5°, half the mesh's thinnest corner).
+void ShapeEnergy::SetAngleLimits() {
+  const double floor = options_.floor_angle_degrees * kPi / 180;
   std::vector<std::array<double, 3>> thinnest(mesh_.faces.size());
   double mesh_thinnest = kPi;
   for (std::size_t i = 0; i < mesh_.faces.size(); ++i) {
@@ -132,7 +149,10 @@ ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets,
     floor_angles_.push_back(angles);
     sliver_angles_.push_back({wall, wall, wall});
   }
-  const double fold = options.fold_angle_degrees * kPi / 180;
+}
+
+void ShapeEnergy::SetFoldLimits() {
+  const double fold = options_.fold_angle_degrees * kPi / 180;
   face_hinges_.assign(mesh_.faces.size(), FaceHinges{});
   for (const TopologyEdge& e : topology_->edges) {
     fold_limits_.push_back(
@@ -214,23 +234,33 @@ void ShapeEnergy::AddTriangleGuards(ceres::Problem& problem, double* x,
 EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x,
                                 const Mesh& reference,
                                 bool per_face_guards) const {
-  const int n = mesh_.num_vertices();
-  if (reference.num_vertices() != n || reference.faces != mesh_.faces)
+  if (reference.num_vertices() != mesh_.num_vertices() ||
+      reference.faces != mesh_.faces)
     throw InvalidInputError(
         "shape energy: the reference shape has other vertices or faces than "
         "the mesh");
-  const JacobianMode mode = options_.jacobian;
   EnergyBlocks blocks;
+  AddCurvatureTerms(problem, x, reference, blocks);
+  AddMetricTerms(problem, x, reference, blocks);
+  AddTriangleGuards(problem, x, per_face_guards, blocks);
+  AddDisplacementTerms(problem, x, reference, blocks);
+  return blocks;
+}
+
+// Eq. 5 at every target, weighted by the reference's cell area.
+void ShapeEnergy::AddCurvatureTerms(ceres::Problem& problem, double* x,
+                                    const Mesh& reference,
+                                    EnergyBlocks& blocks) const {
   const std::vector<double> reference_areas =
       ComputeCurvatureField(reference, *topology_, *cells_).area;
   for (std::size_t s = 0; s < targets_.size(); ++s) {
     const TargetField& t = targets_[s];
     const RegionSet& regions = *regions_[s];
-    for (int v = 0; v < n; ++v) {
+    for (int v = 0; v < mesh_.num_vertices(); ++v) {
       if (t.mask[v] == 0 || regions.num_dependencies(v) == 0) continue;
       const double w = std::sqrt(k_curvature_ * reference_areas[v]);
       ceres::CostFunction* cost = Choose(
-          mode,
+          options_.jacobian,
           [&] {
             return new CurvatureCostFunction(topology_, regions_[s], v, t.k1[v],
                                              t.k2[v], t.mask[v], w,
@@ -245,6 +275,15 @@ EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x,
           cost, nullptr, CurvatureParameterBlocks(regions, v, x)));
     }
   }
+}
+
+// Eq. 7 per face (conformal: the reference's inner angles, weighted by the
+// face's area) or Eq. 6 per edge (isometric: its length, weighted by a third
+// of the adjacent faces' areas).
+void ShapeEnergy::AddMetricTerms(ceres::Problem& problem, double* x,
+                                 const Mesh& reference,
+                                 EnergyBlocks& blocks) const {
+  const JacobianMode mode = options_.jacobian;
   if (options_.metric == MetricTerm::kConformal) {
     for (const auto& f : reference.faces) {
       std::array<double, 3> angles;
@@ -262,39 +301,41 @@ EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x,
       blocks.metric.push_back(problem.AddResidualBlock(
           cost, nullptr, &x[3 * f[0]], &x[3 * f[1]], &x[3 * f[2]]));
     }
-  } else {
-    for (const TopologyEdge& e : topology_->edges) {
-      // The edge's barycentric area: a third of each adjacent face.
-      double area =
-          TriangleArea(reference.vertex(e.from), reference.vertex(e.to),
-                       reference.vertex(e.opposite0));
-      if (!e.is_boundary())
-        area += TriangleArea(reference.vertex(e.to), reference.vertex(e.from),
-                             reference.vertex(e.opposite1));
-      const double length =
-          (reference.vertex(e.to) - reference.vertex(e.from)).norm();
-      const double w = std::sqrt(k_metric_ * area / 3);
-      ceres::CostFunction* cost = Choose(
-          mode, [&] { return new IsometricCostFunction(length, w); },
-          [&] { return NumericIsometricCostFunction(length, w); });
-      blocks.metric.push_back(problem.AddResidualBlock(
-          cost, nullptr, &x[3 * e.from], &x[3 * e.to]));
-    }
+    return;
   }
-  AddTriangleGuards(problem, x, per_face_guards, blocks);
-  for (int v = 0; v < n; ++v) {
+  for (const TopologyEdge& e : topology_->edges) {
+    double area = TriangleArea(reference.vertex(e.from), reference.vertex(e.to),
+                               reference.vertex(e.opposite0));
+    if (!e.is_boundary())
+      area += TriangleArea(reference.vertex(e.to), reference.vertex(e.from),
+                           reference.vertex(e.opposite1));
+    const double length =
+        (reference.vertex(e.to) - reference.vertex(e.from)).norm();
+    const double w = std::sqrt(k_metric_ * area / 3);
+    ceres::CostFunction* cost = Choose(
+        mode, [&] { return new IsometricCostFunction(length, w); },
+        [&] { return NumericIsometricCostFunction(length, w); });
+    blocks.metric.push_back(
+        problem.AddResidualBlock(cost, nullptr, &x[3 * e.from], &x[3 * e.to]));
+  }
+}
+
+// Eq. 8: every used vertex held to its reference position.
+void ShapeEnergy::AddDisplacementTerms(ceres::Problem& problem, double* x,
+                                       const Mesh& reference,
+                                       EnergyBlocks& blocks) const {
+  for (int v = 0; v < mesh_.num_vertices(); ++v) {
     if (!referenced_[v]) continue;
     const std::array<double, 3> at = {reference.positions[3 * v],
                                       reference.positions[3 * v + 1],
                                       reference.positions[3 * v + 2]};
     const double w = std::sqrt(k_displacement_);
     ceres::CostFunction* cost = Choose(
-        mode, [&] { return new DisplacementCostFunction(at, w); },
+        options_.jacobian, [&] { return new DisplacementCostFunction(at, w); },
         [&] { return NumericDisplacementCostFunction(at, w); });
     blocks.displacement.push_back(
         problem.AddResidualBlock(cost, nullptr, &x[3 * v]));
   }
-  return blocks;
 }
 
 Score ShapeEnergy::Evaluate(const double* positions) const {

@@ -181,6 +181,18 @@ class ShapeEnergy {
   const std::vector<bool>& referenced() const { return referenced_; }
 
  private:
+  // The constructor's steps: the weights made free of size and resolution,
+  // each corner's floor and sliver angle, each edge's fold limit.
+  void SetWeights();
+  void SetAngleLimits();
+  void SetFoldLimits();
+  // AddTo's terms, each recorded in `blocks`.
+  void AddCurvatureTerms(ceres::Problem& problem, double* x,
+                         const Mesh& reference, EnergyBlocks& blocks) const;
+  void AddMetricTerms(ceres::Problem& problem, double* x, const Mesh& reference,
+                      EnergyBlocks& blocks) const;
+  void AddDisplacementTerms(ceres::Problem& problem, double* x,
+                            const Mesh& reference, EnergyBlocks& blocks) const;
   void AddTriangleGuards(ceres::Problem& problem, double* x,
                          bool per_face_guards, EnergyBlocks& blocks) const;
 
