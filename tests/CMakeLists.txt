@@ -35,13 +35,19 @@ set(suites
   vertex_ordering_test.cc
   residuals_test.cc
   shape_energy_test.cc
-  topology_regions_test.cc)
+  mesh_topology_test.cc
+  regions_test.cc
+  statistics_test.cc
+  score_test.cc
+  openmesh_conversion_test.cc
+  mesh_render_test.cc
+  format_test.cc)
 if(CDSP_BUILD_EXAMPLES)
   list(APPEND suites programs_test.cc robustness_test.cc)
 endif()
 add_executable(cdsp_tests ${suites})
 cdsp_openmesh_sources(real_meshes_test.cc mesh_statistics_test.cc curvature_real_meshes_test.cc
-  denoising_comparison_test.cc)
+  denoising_comparison_test.cc openmesh_conversion_test.cc)
 target_link_libraries(cdsp_tests PRIVATE
   cdsp::cdsp cdsp_test_support GTest::gtest_main cdsp_warnings)
 target_compile_definitions(cdsp_tests PRIVATE

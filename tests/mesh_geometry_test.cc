@@ -59,13 +59,5 @@ TEST(MeshGeometry, TheBoundingBoxHoldsOnlyUsedVertices) {
   EXPECT_EQ(box.max(), Eigen::Vector3d(1, 2, 0));
 }
 
-TEST(Format, NumbersAsPrintfWritesThem) {
-  EXPECT_EQ(FormatNumber(0.5), "0.5");
-  EXPECT_EQ(FormatNumber(1234567), "1.23457e+06");
-  EXPECT_EQ(FormatNumber(3.14159, 3), "3.14");
-  EXPECT_EQ(FormatNumber(-std::numeric_limits<double>::infinity()), "-inf");
-  EXPECT_EQ(FormatNumber(std::nan("")), "nan");
-}
-
 }  // namespace
 }  // namespace cdsp

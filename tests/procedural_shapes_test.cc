@@ -61,12 +61,15 @@ TEST(Ellipsoid, CurvaturesMatchTheClosedForms) {
   for (int v = 0; v < e.mesh.num_vertices(); ++v) {
     const Eigen::Vector3d p = e.mesh.vertex(v);
     EXPECT_NEAR(p.cwiseQuotient(Eigen::Vector3d(a, b, c)).norm(), 1, 1e-12);
-    const double h = p.cwiseQuotient(Eigen::Vector3d(a * a, b * b, c * c)).norm();
+    const double h =
+        p.cwiseQuotient(Eigen::Vector3d(a * a, b * b, c * c)).norm();
     EXPECT_NEAR(e.k1[v] * e.k2[v], 1 / (abc2 * std::pow(h, 4)),
-                1e-9 * e.k1[v] * e.k2[v]) << v;
+                1e-9 * e.k1[v] * e.k2[v])
+        << v;
     EXPECT_NEAR(e.k1[v] + e.k2[v],
                 (a * a + b * b + c * c - p.squaredNorm()) / (abc2 * h * h * h),
-                1e-9 * e.k1[v]) << v;
+                1e-9 * e.k1[v])
+        << v;
     EXPECT_GE(e.k1[v], e.k2[v]);
     EXPECT_NEAR(e.d1[v].norm(), 1, 1e-9);
     EXPECT_NEAR(e.d1[v].dot(e.d2[v]), 0, 1e-9);

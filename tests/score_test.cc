@@ -1,0 +1,63 @@
+#include "cdsp/curvature/score.h"
+
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <limits>
+
+#include "cdsp/core/errors.h"
+#include "cdsp/core/procedural_shapes.h"
+#include "cdsp/curvature/curvature_edits.h"
+
+namespace cdsp {
+namespace {
+
+TargetField Field(std::vector<double> k1, std::vector<double> k2) {
+  TargetField t;
+  t.k1 = std::move(k1);
+  t.k2 = std::move(k2);
+  t.mask.assign(t.k1.size(), kTargetK1 | kTargetK2);
+  return t;
+}
+
+TEST(Score, Equation16) {
+  TargetField t = Field({2, 2, 2}, {0, 0, 0});
+  t.mask[2] = 0;  // no target at vertex 2
+  CurvatureField original, achieved;
+  original.k1 = {1, 1, 1};
+  original.k2 = {0, 0, 0};
+  achieved.k1 = {2, 1.5, 9};
+  achieved.k2 = {0, 0.5, 9};
+  const std::vector<double> areas = {1, 3, 100};
+  const Score score = ComputeScore({t}, {original}, {achieved}, areas);
+  // Numerator: 1·0 + 3·(0.25 + 0.25); denominator: 1·1 + 3·1.
+  EXPECT_DOUBLE_EQ(score.per_scale[0].achieved_error, 1.5);
+  EXPECT_DOUBLE_EQ(score.per_scale[0].initial_error, 4);
+  EXPECT_DOUBLE_EQ(score.per_scale[0].sigma(), 1 - 1.5 / 4);
+  EXPECT_DOUBLE_EQ(score.overall.sigma(), 1 - 1.5 / 4);
+  // Met everywhere: σ = 1; unchanged: σ = 0.
+  EXPECT_EQ(ComputeScore({t}, {original}, {original}, areas).overall.sigma(),
+            0);
+  CurvatureField met = original;
+  met.k1 = {2, 2, 1};
+  EXPECT_EQ(ComputeScore({t}, {original}, {met}, areas).overall.sigma(), 1);
+  // Two scales add up.
+  TargetField coarse = t;
+  coarse.radius = 1;
+  CurvatureField original_coarse = original, achieved_coarse = achieved;
+  original_coarse.radius = achieved_coarse.radius = 1;
+  const Score both = ComputeScore({t, coarse}, {original, original_coarse},
+                                  {achieved, achieved_coarse}, areas);
+  EXPECT_DOUBLE_EQ(both.overall.achieved_error, 3);
+  EXPECT_DOUBLE_EQ(both.overall.initial_error, 8);
+  EXPECT_THROW(ComputeScore({t, coarse}, {original, original},
+                            {achieved, achieved}, areas),
+               InvalidInputError);
+  // Targets equal to the original: σ undefined.
+  const TargetField same = Field({1, 1, 1}, {0, 0, 0});
+  EXPECT_FALSE(
+      ComputeScore({same}, {original}, {original}, areas).overall.defined());
+}
+
+}  // namespace
+}  // namespace cdsp
