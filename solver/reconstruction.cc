@@ -480,13 +480,8 @@ bool OuterIteration(int outer, const ShapeEnergy& energy,
                     Clock::time_point start, Evolution& evolution,
                     ReconstructionReport& report) {
   OuterProblem problem = BuildProblem(energy, evolution.current, fixed);
-  const EnergyBlocks& terms = problem.terms;
   if (outer == 0) {
-    report.curvature_energy_before =
-        BlocksCost(*problem.problem, terms.curvature);
-    report.metric_energy_before = BlocksCost(*problem.problem, terms.metric);
-    report.displacement_energy_before =
-        BlocksCost(*problem.problem, terms.displacement);
+    report.energy_before = TermCosts(*problem.problem, problem.terms);
     evolution.elimination_positions =
         PlanFactorization(problem, free, options, report);
   }
@@ -506,10 +501,7 @@ bool OuterIteration(int outer, const ShapeEnergy& energy,
                         : std::numeric_limits<double>::quiet_NaN());
   report.sigma_per_outer_iteration.push_back(sigma);
   report.outer_iterations = outer + 1;
-  report.curvature_energy_after = BlocksCost(*problem.problem, terms.curvature);
-  report.metric_energy_after = BlocksCost(*problem.problem, terms.metric);
-  report.displacement_energy_after =
-      BlocksCost(*problem.problem, terms.displacement);
+  report.energy_after = TermCosts(*problem.problem, problem.terms);
   if (options.progress) {
     ProgressEvent event;
     event.outer = true;

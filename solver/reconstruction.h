@@ -170,11 +170,9 @@ struct ReconstructionReport {
   int residual_evaluations = 0;
   int unknowns = 0;            ///< 3 × free vertices
   long jacobian_nonzeros = 0;  ///< of the first solve's Jacobian
-  /// Energies per term (½ k Σ, as Ceres' cost) before the first and after
-  /// the last solve.
-  double curvature_energy_before = 0, curvature_energy_after = 0;
-  double metric_energy_before = 0, metric_energy_after = 0;
-  double displacement_energy_before = 0, displacement_energy_after = 0;
+  /// Energy per term of EnergyBlocks::Terms (½ k Σ, as Ceres' cost), by
+  /// name, before the first and after the last solve.
+  std::vector<std::pair<std::string, double>> energy_before, energy_after;
   /// Inner angles, original against result, in degrees.
   double angle_change_rms_degrees = 0;
   double angle_change_max_degrees = 0;

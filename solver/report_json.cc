@@ -27,12 +27,10 @@ nlohmann::ordered_json ReportToJson(const ReconstructionReport& r) {
   j["factor_nonzeros"] = r.factor_nonzeros;
   j["fixed_vertices"] = r.fixed_vertices;
   j["free_vertices"] = r.free_vertices;
-  j["curvature_energy_before"] = r.curvature_energy_before;
-  j["curvature_energy_after"] = r.curvature_energy_after;
-  j["metric_energy_before"] = r.metric_energy_before;
-  j["metric_energy_after"] = r.metric_energy_after;
-  j["displacement_energy_before"] = r.displacement_energy_before;
-  j["displacement_energy_after"] = r.displacement_energy_after;
+  for (const auto& [name, energy] : r.energy_before)
+    j["energy_before"][name] = energy;
+  for (const auto& [name, energy] : r.energy_after)
+    j["energy_after"][name] = energy;
   j["angle_change_rms_degrees"] = r.angle_change_rms_degrees;
   j["angle_change_max_degrees"] = r.angle_change_max_degrees;
   j["smallest_angle_degrees"] = r.smallest_angle_degrees;

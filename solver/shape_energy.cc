@@ -385,4 +385,12 @@ double BlocksCost(ceres::Problem& problem,
   return cost;
 }
 
+std::vector<std::pair<std::string, double>> TermCosts(
+    ceres::Problem& problem, const EnergyBlocks& blocks) {
+  std::vector<std::pair<std::string, double>> costs;
+  for (const auto& [name, ids] : blocks.Terms())
+    costs.emplace_back(name, BlocksCost(problem, *ids));
+  return costs;
+}
+
 }  // namespace cdsp

@@ -10,6 +10,8 @@
 #include <array>
 #include <atomic>
 #include <memory>
+#include <string>
+#include <utility>
 #include <vector>
 
 #include "cdsp/core/errors.h"
@@ -101,6 +103,17 @@ struct EnergyBlocks {
   /// How many evaluations the fold guards have refused so far.
   std::shared_ptr<std::atomic<int>> guard_refusals =
       std::make_shared<std::atomic<int>>(0);
+
+  /// The terms that carry energy, by name, in the order of the paper's
+  /// Eq. 9 (the guards' residuals are zero or fail): what reports list.
+  std::vector<
+      std::pair<const char*, const std::vector<ceres::ResidualBlockId>*>>
+  Terms() const {
+    return {{"curvature", &curvature},
+            {"metric", &metric},
+            {"displacement", &displacement},
+            {"angle_barrier", &barrier}};
+  }
 };
 
 /// cdsp's energy on one mesh: its topology, the regions and original
@@ -233,6 +246,10 @@ double FoldLimit(double input_angle, double fold_angle);
 /// evaluation fails (a guard's refusal, as Ceres counts it).
 double BlocksCost(ceres::Problem& problem,
                   const std::vector<ceres::ResidualBlockId>& blocks);
+
+/// BlocksCost of each of `blocks`' terms (EnergyBlocks::Terms), by name.
+std::vector<std::pair<std::string, double>> TermCosts(
+    ceres::Problem& problem, const EnergyBlocks& blocks);
 
 }  // namespace cdsp
 

@@ -504,6 +504,16 @@ TEST(Reconstruct, TheReportCountsFactorizationsAndWhyStepsWereRejected) {
   // corners above 5°.
   EXPECT_EQ(r.sliver_faces, 0);
   EXPECT_GE(r.smallest_angle_degrees, 5);
+  // Every term's energy, named; the start has only curvature energy, the
+  // solve trades some of it for the others.
+  ASSERT_EQ(r.energy_before.size(), 4u);
+  ASSERT_EQ(r.energy_after.size(), 4u);
+  EXPECT_EQ(r.energy_before[0].first, "curvature");
+  EXPECT_EQ(r.energy_after[3].first, "angle_barrier");
+  EXPECT_GT(r.energy_before[0].second, 0);
+  EXPECT_EQ(r.energy_before[1].second, 0);  // the metric at its reference
+  EXPECT_LT(r.energy_after[0].second, r.energy_before[0].second);
+  EXPECT_GT(r.energy_after[1].second, 0);
   options.strategy = StepStrategy::kDogleg;
   const ReconstructionReport dogleg =
       Reconstruct(elephant, {targets}, FixedBelowY(elephant, -0.45), options)

@@ -15,6 +15,8 @@ TEST(ReportJson, SigmaFirstEveryFieldUnderItsNameAndNanAsNull) {
   report.factorizations = 11;
   report.smallest_angle_degrees = 8.5;
   report.jacobian_nonzeros = 1234567890123L;
+  report.energy_before = {{"curvature", 4}, {"metric", 0}};
+  report.energy_after = {{"curvature", 1}, {"metric", 0.5}};
   const nlohmann::ordered_json j = ReportToJson(report);
   EXPECT_EQ(j.begin().key(), "sigma");
   EXPECT_EQ(j["sigma"], 0.75);
@@ -26,7 +28,9 @@ TEST(ReportJson, SigmaFirstEveryFieldUnderItsNameAndNanAsNull) {
   EXPECT_EQ(j["smallest_angle_degrees"], 8.5);
   EXPECT_EQ(j["jacobian_nonzeros"], 1234567890123L);
   EXPECT_EQ(j["interrupted"], false);
-  EXPECT_GE(j.size(), 40u);
+  EXPECT_EQ(j["energy_before"]["curvature"], 4);
+  EXPECT_EQ(j["energy_after"]["metric"], 0.5);
+  EXPECT_EQ(j.size(), 38u);  // one key per field of the report
 }
 
 TEST(ReportJson, OptionsByTheirNames) {
