@@ -101,6 +101,9 @@ struct Experiment {
   // The experiment's own first trust radius, whatever --initial_trust_radius
   // says (Figure 8: a noisy input's first Gauss–Newton step is unreliable).
   std::optional<double> initial_trust_radius;
+  // --reduced: outer iterations (an experiment that moves slowly needs more
+  // to show that it moves the right way).
+  int reduced_outer_iterations = 4;
   bool k2_histogram = false;  // also NAME_k2_histogram.svg (Figure 7)
   // Sets the renders' frame where the change is local (none: the whole mesh).
   std::function<void(const Mesh&, RenderOptions&)> close_up;
@@ -340,6 +343,7 @@ std::vector<Experiment> Experiments() {
     if (x.mesh == kTerrain) x.elevation = 35;  // from above the flanks
     if (x.name == "fig6_multi_scale" || x.name == "fig6_single_scale")
       x.close_up = FramePeak;
+    if (x.name == "fig6_multi_scale") x.reduced_outer_iterations = 15;
   }
   return list;
 }
@@ -452,8 +456,8 @@ ReconstructionOptions ExperimentOptions(const Experiment& x) {
   if (x.rule) options.principal_rule = *x.rule;
   if (x.initial_trust_radius)
     options.initial_trust_radius = *x.initial_trust_radius;
-  if (FLAGS_reduced) {  // about 8 accepted steps in all, as 4 short solves
-    options.max_outer_iterations = 4;
+  if (FLAGS_reduced) {  // short solves of at most 8 LM iterations each
+    options.max_outer_iterations = x.reduced_outer_iterations;
     options.max_lm_iterations = 8;
   }
   return options;
