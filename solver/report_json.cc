@@ -1,6 +1,10 @@
 #include "cdsp/solver/report_json.h"
 
+#include <string>
+#include <type_traits>
+
 #include "cdsp/core/enum_names.h"
+#include "cdsp/core/errors.h"
 
 namespace cdsp {
 
@@ -73,6 +77,88 @@ nlohmann::ordered_json OptionsToJson(const ReconstructionOptions& o) {
   j["memory_limit_mb"] = o.memory_limit_mb;
   j["ordering"] = NameOf(o.ordering);
   return j;
+}
+
+namespace {
+
+// Reads `value` into `field` when its JSON type fits the field's.
+template <typename T>
+void Read(const std::string& key, const nlohmann::json& value, T& field) {
+  const bool fits = std::is_same_v<T, bool> ? value.is_boolean()
+                    : std::is_integral_v<T> ? value.is_number_integer()
+                                            : value.is_number();
+  if (!fits)
+    throw InvalidInputError("option " + key + ": expected " +
+                            (std::is_same_v<T, bool> ? "true or false"
+                             : std::is_integral_v<T> ? "a whole number"
+                                                     : "a number") +
+                            ", not " + value.dump());
+  field = value.get<T>();
+}
+
+template <typename Enum>
+void ReadName(const std::string& key, const nlohmann::json& value,
+              Enum& field) {
+  if (!value.is_string())
+    throw InvalidInputError("option " + key + " must be " +
+                            NameChoices<Enum>() + ", not " + value.dump());
+  field = ParseName<Enum>(value.get<std::string>(), "option " + key);
+}
+
+}  // namespace
+
+ReconstructionOptions OptionsFromJson(const nlohmann::json& changes,
+                                      ReconstructionOptions o) {
+  if (!changes.is_object())
+    throw InvalidInputError("options must be an object of names and values");
+  for (const auto& [key, value] : changes.items()) {
+    if (key == "metric")
+      ReadName(key, value, o.metric);
+    else if (key == "curvature_weight")
+      Read(key, value, o.curvature_weight);
+    else if (key == "metric_weight")
+      Read(key, value, o.metric_weight);
+    else if (key == "displacement_weight")
+      Read(key, value, o.displacement_weight);
+    else if (key == "angle_barrier_weight")
+      Read(key, value, o.angle_barrier_weight);
+    else if (key == "floor_angle_degrees")
+      Read(key, value, o.floor_angle_degrees);
+    else if (key == "fold_guard")
+      Read(key, value, o.fold_guard);
+    else if (key == "fold_angle_degrees")
+      Read(key, value, o.fold_angle_degrees);
+    else if (key == "principal_rule")
+      ReadName(key, value, o.principal_rule);
+    else if (key == "jacobian")
+      ReadName(key, value, o.jacobian);
+    else if (key == "strategy")
+      ReadName(key, value, o.strategy);
+    else if (key == "max_outer_iterations")
+      Read(key, value, o.max_outer_iterations);
+    else if (key == "min_sigma_gain")
+      Read(key, value, o.min_sigma_gain);
+    else if (key == "max_lm_iterations")
+      Read(key, value, o.max_lm_iterations);
+    else if (key == "max_lm_steps")
+      Read(key, value, o.max_lm_steps);
+    else if (key == "initial_trust_radius")
+      Read(key, value, o.initial_trust_radius);
+    else if (key == "carry_trust_radius")
+      Read(key, value, o.carry_trust_radius);
+    else if (key == "epsilon")
+      Read(key, value, o.epsilon);
+    else if (key == "threads")
+      Read(key, value, o.threads);
+    else if (key == "memory_limit_mb")
+      Read(key, value, o.memory_limit_mb);
+    else if (key == "ordering")
+      ReadName(key, value, o.ordering);
+    else
+      throw InvalidInputError("no option '" + key + "' (the options are " +
+                              "those of OptionsToJson)");
+  }
+  return o;
 }
 
 }  // namespace cdsp

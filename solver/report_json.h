@@ -18,6 +18,14 @@ nlohmann::ordered_json ReportToJson(const ReconstructionReport& report);
 /// (EnumNames); the callbacks are left out.
 nlohmann::ordered_json OptionsToJson(const ReconstructionOptions& options);
 
+/// `options` with the values of `changes`, an object keyed as OptionsToJson
+/// writes (any subset): how bindings and files set options by name. Throws
+/// InvalidInputError naming the key for an unknown key or a value of the
+/// wrong type or name. The values' ranges are checked where the options are
+/// used (ShapeEnergy, Reconstruct).
+ReconstructionOptions OptionsFromJson(const nlohmann::json& changes,
+                                      ReconstructionOptions options = {});
+
 }  // namespace cdsp
 
 #endif  // CDSP_SOLVER_REPORT_JSON_H_

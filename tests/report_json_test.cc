@@ -48,5 +48,26 @@ TEST(ReportJson, OptionsByTheirNames) {
   EXPECT_FALSE(j.contains("progress"));
 }
 
+// Every option OptionsToJson writes reads back by name, and only those.
+TEST(ReportJson, OptionsFromJsonReadsWhatOptionsToJsonWrites) {
+  ReconstructionOptions changed;
+  changed.metric = MetricTerm::kIsometric;
+  changed.metric_weight = 250;
+  changed.max_lm_steps = 5;
+  changed.fold_guard = false;
+  changed.ordering = FillOrdering::kSolverDefault;
+  const nlohmann::ordered_json written = OptionsToJson(changed);
+  const ReconstructionOptions read =
+      OptionsFromJson(nlohmann::json::parse(written.dump()));
+  EXPECT_EQ(OptionsToJson(read), written);
+  EXPECT_EQ(OptionsFromJson(nlohmann::json::object()).metric_weight,
+            ReconstructionOptions().metric_weight);
+  EXPECT_THROW(OptionsFromJson({{"metric_wieght", 1}}), InvalidInputError);
+  EXPECT_THROW(OptionsFromJson({{"metric", "rigid"}}), InvalidInputError);
+  EXPECT_THROW(OptionsFromJson({{"max_lm_steps", 2.5}}), InvalidInputError);
+  EXPECT_THROW(OptionsFromJson({{"fold_guard", 1}}), InvalidInputError);
+  EXPECT_EQ(OptionsFromJson({{"metric_weight", 7}}).metric_weight, 7);
+}
+
 }  // namespace
 }  // namespace cdsp
