@@ -31,7 +31,8 @@ export LSAN_OPTIONS="suppressions=$root_dir/tests/lsan_suppressions.txt:print_su
 
 if [[ "$what" == all || "$what" == --tests ]]; then
   CC=clang CXX=clang++ cmake -S "$root_dir" -B "$root_dir/build-sanitize" \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS=$flags" -DCDSP_BUILD_BENCHMARKS=OFF
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS=$flags" -DCDSP_BUILD_BENCHMARKS=OFF \
+    -DCDSP_BUILD_PYTHON=OFF
   cmake --build "$root_dir/build-sanitize" -j "$(nproc)"
   ctest --test-dir "$root_dir/build-sanitize" --output-on-failure -j "$(nproc)"
 fi
@@ -40,7 +41,8 @@ if [[ "$what" == all || "$what" == --fuzz ]]; then
   # Coverage for the whole library, so that its code guides the fuzzers.
   CC=clang CXX=clang++ cmake -S "$root_dir" -B "$root_dir/build-fuzz" \
     -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS=$flags -fsanitize=fuzzer-no-link" \
-    -DCDSP_BUILD_TESTS=OFF -DCDSP_BUILD_EXAMPLES=OFF -DCDSP_BUILD_BENCHMARKS=OFF -DCDSP_BUILD_FUZZERS=ON
+    -DCDSP_BUILD_TESTS=OFF -DCDSP_BUILD_EXAMPLES=OFF -DCDSP_BUILD_BENCHMARKS=OFF -DCDSP_BUILD_FUZZERS=ON \
+    -DCDSP_BUILD_PYTHON=OFF
   cmake --build "$root_dir/build-fuzz" -j "$(nproc)"
   "$root_dir/build-fuzz/fuzz/run_fuzzers.sh" "$fuzz_seconds"
 fi

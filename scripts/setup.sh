@@ -15,7 +15,7 @@ packages=(
   libceres-dev libeigen3-dev libsuitesparse-dev libgoogle-glog-dev
   libgflags-dev libopenmesh-dev libgtest-dev libgmock-dev libbenchmark-dev
   libopenblas-dev libmetis-dev libosmesa6-dev libpng-dev nlohmann-json3-dev
-  libcgal-demo
+  libcgal-demo pybind11-dev python3-dev python3-numpy python3-pytest
 )
 
 if [[ "${1:-}" == "--deps" ]]; then packages+=("${@:2}"); fi

@@ -1,0 +1,449 @@
+// The Python module `cdsp`: numpy arrays in and out, a thin layer over the
+// library (docs/python.md). Every array is checked before any work; cdsp's
+// errors become Python's (ValueError, OSError, MemoryError, RuntimeError).
+#include <pybind11/functional.h>
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <cmath>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "cdsp/core/errors.h"
+#include "cdsp/core/mesh_topology.h"
+#include "cdsp/core/statistics.h"
+#include "cdsp/curvature/curvature_edits.h"
+#include "cdsp/curvature/curvature_field.h"
+#include "cdsp/curvature/edit_table.h"
+#include "cdsp/curvature/regions.h"
+#include "cdsp/io/file_access.h"
+#include "cdsp/io/io_errors.h"
+#include "cdsp/io/mesh_io.h"
+#include "cdsp/io/mesh_validation.h"
+#include "cdsp/render/curvature_plots.h"
+#include "cdsp/render/image.h"
+#include "cdsp/render/mesh_render.h"
+#include "cdsp/solver/reconstruction.h"
+#include "cdsp/solver/report_json.h"
+
+namespace py = pybind11;
+
+namespace cdsp::python {
+namespace {
+
+using Doubles = py::array_t<double, py::array::c_style>;
+
+// An (n, 3) array of `kind` ('f': real numbers, 'i': integers) as a flat
+// vector, or ValueError naming `what`.
+template <typename T>
+std::vector<T> Rows3(const py::array& array, const char* what, bool integer) {
+  const char kind = array.dtype().kind();
+  const bool ok_kind = integer ? (kind == 'i' || kind == 'u')
+                               : (kind == 'f' || kind == 'i' || kind == 'u');
+  if (!ok_kind)
+    throw py::value_error(std::string(what) + " must be an array of " +
+                          (integer ? "integers" : "real numbers") +
+                          ", not of dtype " +
+                          std::string(py::str(array.dtype())));
+  if (array.ndim() != 2 || array.shape(1) != 3)
+    throw py::value_error(std::string(what) + " must have shape (n, 3), not " +
+                          std::string(py::str(py::cast(std::vector<py::ssize_t>(
+                              array.shape(), array.shape() + array.ndim())))));
+  const auto converted =
+      py::array_t<T, py::array::c_style | py::array::forcecast>::ensure(array);
+  return std::vector<T>(converted.data(), converted.data() + converted.size());
+}
+
+// The mesh of V and F, checked: finite coordinates, indices in range, and
+// everything ValidateMesh requires.
+Mesh MeshOf(const py::array& vertices, const py::array& faces) {
+  Mesh mesh;
+  mesh.positions = Rows3<double>(vertices, "V", false);
+  for (double x : mesh.positions)
+    if (!std::isfinite(x))
+      throw py::value_error("V must hold finite coordinates only");
+  const std::vector<long long> indices = Rows3<long long>(faces, "F", true);
+  const long long n = static_cast<long long>(mesh.num_vertices());
+  for (std::size_t k = 0; k < indices.size(); k += 3) {
+    for (int c = 0; c < 3; ++c)
+      if (indices[k + c] < 0 || indices[k + c] >= n)
+        throw py::value_error(
+            "F[" + std::to_string(k / 3) + "] refers to vertex " +
+            std::to_string(indices[k + c]) + " of " + std::to_string(n));
+    mesh.faces.push_back({static_cast<int>(indices[k]),
+                          static_cast<int>(indices[k + 1]),
+                          static_cast<int>(indices[k + 2])});
+  }
+  const MeshValidation validation = ValidateMesh(mesh);
+  if (!validation.ok()) throw InvalidMeshError("mesh", validation.problems);
+  return mesh;
+}
+
+Doubles Array(const std::vector<double>& values) {
+  Doubles array(static_cast<py::ssize_t>(values.size()));
+  std::copy(values.begin(), values.end(), array.mutable_data());
+  return array;
+}
+
+Doubles Array(const std::vector<Eigen::Vector3d>& rows) {
+  Doubles array({static_cast<py::ssize_t>(rows.size()), py::ssize_t{3}});
+  for (std::size_t v = 0; v < rows.size(); ++v)
+    for (int c = 0; c < 3; ++c) array.mutable_at(v, c) = rows[v][c];
+  return array;
+}
+
+py::tuple MeshArrays(const Mesh& mesh) {
+  Doubles vertices(
+      {static_cast<py::ssize_t>(mesh.num_vertices()), py::ssize_t{3}});
+  std::copy(mesh.positions.begin(), mesh.positions.end(),
+            vertices.mutable_data());
+  py::array_t<int> faces(
+      {static_cast<py::ssize_t>(mesh.num_faces()), py::ssize_t{3}});
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    for (int c = 0; c < 3; ++c) faces.mutable_at(f, c) = mesh.faces[f][c];
+  return py::make_tuple(vertices, faces);
+}
+
+// A per-vertex array of `n` values, or ValueError naming `what`.
+std::vector<double> PerVertex(const py::array& array, py::ssize_t n,
+                              const char* what) {
+  const char kind = array.dtype().kind();
+  if (kind != 'f' && kind != 'i' && kind != 'u')
+    throw py::value_error(std::string(what) + " must hold real numbers");
+  if (array.ndim() != 1 || array.shape(0) != n)
+    throw py::value_error(std::string(what) + " must have shape (" +
+                          std::to_string(n) + ",), one value per vertex");
+  const auto converted =
+      py::array_t<double, py::array::c_style | py::array::forcecast>::ensure(
+          array);
+  return std::vector<double>(converted.data(),
+                             converted.data() + converted.size());
+}
+
+std::vector<bool> PerVertexFlags(const py::array& array, py::ssize_t n,
+                                 const char* what) {
+  if (array.dtype().kind() != 'b')
+    throw py::value_error(std::string(what) +
+                          " must be an array of booleans, one per vertex");
+  if (array.ndim() != 1 || array.shape(0) != n)
+    throw py::value_error(std::string(what) + " must have shape (" +
+                          std::to_string(n) + ",)");
+  const auto flags = py::array_t<bool, py::array::c_style>::ensure(array);
+  return std::vector<bool>(flags.data(), flags.data() + flags.size());
+}
+
+// Principal curvatures with the mesh they belong to (for edits).
+struct Curvatures {
+  Mesh mesh;
+  double radius = 0;
+  PrincipalRule rule = PrincipalRule::kTangentPlane;
+  CurvatureField field;
+};
+
+double RadiusOf(const Mesh& mesh, double scale, const py::object& radius) {
+  if (!radius.is_none()) {
+    const double r = radius.cast<double>();
+    if (!(r >= 0) || !std::isfinite(r))
+      throw py::value_error("radius must be a finite number >= 0");
+    return r;
+  }
+  if (!(scale >= 0) || !std::isfinite(scale))
+    throw py::value_error("scale must be a finite number >= 0");
+  return scale * AverageOneRingRadius(mesh, BuildTopology(mesh));
+}
+
+Curvatures PyPrincipalCurvatures(const py::array& vertices,
+                                 const py::array& faces, double scale,
+                                 const py::object& radius,
+                                 const std::string& rule) {
+  Curvatures c;
+  c.mesh = MeshOf(vertices, faces);
+  c.rule = ParseName<PrincipalRule>(rule, "rule");
+  c.radius = RadiusOf(c.mesh, scale, radius);
+  const MeshTopology topology = BuildTopology(c.mesh);
+  c.field = ComputeCurvatureField(
+      c.mesh, topology, BuildRegions(c.mesh, topology, c.radius), c.rule);
+  return c;
+}
+
+py::tuple PyEdit(const Curvatures& c, const std::string& name,
+                 const std::string& which, const py::object& region,
+                 const py::kwargs& parameters) {
+  EditRequest request;
+  request.name = name;
+  request.which = ParseName<Which>(which, "which");
+  for (const auto& [key, value] : parameters)
+    request.values[py::str(key)] = value.cast<double>();
+  if (!region.is_none())
+    request.selection = PerVertexFlags(region, c.mesh.num_vertices(), "region");
+  const MeshTopology topology = BuildTopology(c.mesh);
+  TargetField targets = TargetsFromField(c.field);
+  ApplyEdit(request,
+            {c.mesh, topology, AverageOneRingRadius(c.mesh, topology), c.rule},
+            targets);
+  return py::make_tuple(Array(targets.k1), Array(targets.k2));
+}
+
+// Python's values as JSON, for OptionsFromJson.
+nlohmann::json OptionsJson(const py::kwargs& options) {
+  nlohmann::json changes = nlohmann::json::object();
+  for (const auto& [key, value] : options) {
+    const std::string name = py::str(key);
+    if (py::isinstance<py::bool_>(value))
+      changes[name] = value.cast<bool>();
+    else if (py::isinstance<py::int_>(value))
+      changes[name] = value.cast<long long>();
+    else if (py::isinstance<py::float_>(value))
+      changes[name] = value.cast<double>();
+    else if (py::isinstance<py::str>(value))
+      changes[name] = value.cast<std::string>();
+    else
+      throw py::value_error("option " + name +
+                            " must be a bool, a number or a name");
+  }
+  return changes;
+}
+
+// Targets κ̂1, κ̂2 at `radius`; NaN where a vertex has no target.
+TargetField TargetsOf(const Mesh& mesh, const py::array& k1,
+                      const py::array& k2, double radius) {
+  TargetField t;
+  t.radius = radius;
+  t.k1 = PerVertex(k1, mesh.num_vertices(), "k1");
+  t.k2 = PerVertex(k2, mesh.num_vertices(), "k2");
+  t.mask.assign(mesh.num_vertices(), 0);
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    for (const auto& [values, bit] :
+         {std::pair{&t.k1, kTargetK1}, std::pair{&t.k2, kTargetK2}}) {
+      const double x = (*values)[v];
+      if (std::isinf(x))
+        throw py::value_error("targets must be finite or NaN (no target)");
+      if (!std::isnan(x))
+        t.mask[v] |= bit;
+      else
+        (*values)[v] = 0;
+    }
+  }
+  return t;
+}
+
+py::tuple PyReconstruct(const py::array& vertices, const py::array& faces,
+                        const py::array& k1, const py::array& k2,
+                        const py::object& fixed, double scale,
+                        const py::object& radius, const py::object& progress,
+                        const py::kwargs& option_values) {
+  const Mesh mesh = MeshOf(vertices, faces);
+  ReconstructionOptions options = OptionsFromJson(OptionsJson(option_values));
+  const TargetField targets =
+      TargetsOf(mesh, k1, k2, RadiusOf(mesh, scale, radius));
+  const std::vector<bool> fixed_vertices =
+      fixed.is_none() ? std::vector<bool>(mesh.num_vertices(), false)
+                      : PerVertexFlags(fixed, mesh.num_vertices(), "fixed");
+  // Python runs again only inside the callbacks; a KeyboardInterrupt or an
+  // exception in `progress` stops the solve at its next iteration and is
+  // raised afterwards.
+  std::exception_ptr stopped;
+  options.interrupted = [&stopped] {
+    py::gil_scoped_acquire gil;
+    if (!stopped && PyErr_CheckSignals() != 0)
+      stopped = std::make_exception_ptr(py::error_already_set());
+    return static_cast<bool>(stopped);
+  };
+  if (!progress.is_none()) {
+    options.progress = [&progress, &stopped](const ProgressEvent& e) {
+      py::gil_scoped_acquire gil;
+      if (stopped) return;
+      py::dict event;
+      event["outer"] = e.outer;
+      event["outer_iteration"] = e.outer_iteration;
+      event["lm_iteration"] = e.lm_iteration;
+      event["cost"] = e.cost;
+      event["sigma"] = e.sigma;
+      event["seconds"] = e.seconds;
+      try {
+        progress(event);
+      } catch (py::error_already_set&) {
+        stopped = std::current_exception();
+      }
+    };
+  }
+  ReconstructionResult result;
+  {
+    py::gil_scoped_release release;
+    result = cdsp::Reconstruct(mesh, {targets}, fixed_vertices, options);
+  }
+  if (stopped) std::rethrow_exception(stopped);
+  const py::object loads = py::module_::import("json").attr("loads");
+  const py::object report = loads(ReportToJson(result.report).dump());
+  return py::make_tuple(MeshArrays(result.mesh)[0], report);
+}
+
+// A shaded picture (h, w, 3) uint8: gray, or `field` on the diverging
+// colormap over ±half_range (0: its 95th percentile of magnitudes).
+py::array_t<std::uint8_t> PyRender(const py::array& vertices,
+                                   const py::array& faces,
+                                   const py::object& field, double half_range,
+                                   int width, int height, double azimuth,
+                                   double elevation) {
+  const Mesh mesh = MeshOf(vertices, faces);
+  std::vector<std::array<std::uint8_t, 3>> colors(mesh.num_vertices(),
+                                                  {200, 200, 200});
+  if (!field.is_none()) {
+    const std::vector<double> values =
+        PerVertex(field, mesh.num_vertices(), "field");
+    if (!(half_range > 0)) {
+      std::vector<double> magnitudes;
+      for (double x : values) magnitudes.push_back(std::abs(x));
+      half_range = Percentile(magnitudes, 95);
+      if (!(half_range > 0)) half_range = 1;
+    }
+    colors = DivergingColors(values, half_range);
+  }
+  RenderOptions view;
+  view.width = width;
+  view.height = height;
+  view.azimuth_degrees = azimuth;
+  view.elevation_degrees = elevation;
+  RgbImage image;
+  {
+    py::gil_scoped_release release;
+    image = RenderMesh(mesh, colors, view);
+  }
+  py::array_t<std::uint8_t> pixels(
+      {py::ssize_t{image.height}, py::ssize_t{image.width}, py::ssize_t{3}});
+  std::copy(image.pixels.begin(), image.pixels.end(), pixels.mutable_data());
+  return pixels;
+}
+
+void PyWritePng(const std::string& path, const py::array& pixels) {
+  if (pixels.dtype().kind() != 'u' || pixels.itemsize() != 1 ||
+      pixels.ndim() != 3 || pixels.shape(2) != 3)
+    throw py::value_error("a picture must be an (h, w, 3) uint8 array");
+  const auto rgb =
+      py::array_t<std::uint8_t,
+                  py::array::c_style | py::array::forcecast>::ensure(pixels);
+  RgbImage image;
+  image.height = static_cast<int>(rgb.shape(0));
+  image.width = static_cast<int>(rgb.shape(1));
+  image.pixels.assign(rgb.data(), rgb.data() + rgb.size());
+  WriteFileAtomically(path, EncodePng(image));
+}
+
+void RegisterErrors(py::module_& m) {
+  py::register_exception_translator([](std::exception_ptr error) {
+    try {
+      if (error) std::rethrow_exception(error);
+    } catch (const MeshParseError& e) {  // the bytes, not the file access
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const IoError& e) {
+      PyErr_SetString(PyExc_OSError, e.what());
+    } catch (const InvalidInputError& e) {
+      PyErr_SetString(PyExc_ValueError, e.what());
+    } catch (const InsufficientMemoryError& e) {
+      PyErr_SetString(PyExc_MemoryError, e.what());
+    } catch (const Error& e) {
+      PyErr_SetString(PyExc_RuntimeError, e.what());
+    }
+  });
+  (void)m;
+}
+
+}  // namespace
+}  // namespace cdsp::python
+
+PYBIND11_MODULE(cdsp, m) {
+  using namespace cdsp;
+  using namespace cdsp::python;
+  m.doc() =
+      "Curvature-domain shape processing: principal curvatures of triangle "
+      "meshes, their edits, and the surface that best matches edited "
+      "curvatures.";
+  RegisterErrors(m);
+
+  m.def(
+      "read_mesh",
+      [](const std::string& path) { return MeshArrays(ReadMesh(path)); },
+      py::arg("path"),
+      "Reads an OBJ, OFF, PLY or STL file and validates it. Returns (V, F): "
+      "V an (n, 3) float64 array, F an (m, 3) int32 array. OSError for a "
+      "file problem, ValueError for an invalid mesh.");
+  m.def(
+      "write_mesh",
+      [](const std::string& path, const py::array& vertices,
+         const py::array& faces, bool binary) {
+        WriteOptions options;
+        options.binary = binary;
+        WriteMesh(path, MeshOf(vertices, faces), options);
+      },
+      py::arg("path"), py::arg("V"), py::arg("F"), py::arg("binary") = false,
+      "Writes the mesh (format by extension), atomically.");
+
+  py::class_<Curvatures>(m, "Curvatures",
+                         "Principal curvatures per vertex, k1 >= k2.")
+      .def_property_readonly(
+          "k1", [](const Curvatures& c) { return Array(c.field.k1); })
+      .def_property_readonly(
+          "k2", [](const Curvatures& c) { return Array(c.field.k2); })
+      .def_property_readonly(
+          "d1", [](const Curvatures& c) { return Array(c.field.d1); })
+      .def_property_readonly(
+          "d2", [](const Curvatures& c) { return Array(c.field.d2); })
+      .def_property_readonly(
+          "normal", [](const Curvatures& c) { return Array(c.field.normal); })
+      .def_property_readonly(
+          "area", [](const Curvatures& c) { return Array(c.field.area); })
+      .def_readonly("radius", &Curvatures::radius,
+                    "The region radius they were measured at.");
+  m.def("principal_curvatures", &PyPrincipalCurvatures, py::arg("V"),
+        py::arg("F"), py::arg("scale") = 0.0, py::arg("radius") = py::none(),
+        py::arg("rule") = "tangent_plane",
+        "Principal curvatures over barycentric regions of radius `radius`, "
+        "or `scale` times the mesh's average one-ring radius (0: the "
+        "smallest scale).");
+  m.def("edit", &PyEdit, py::arg("curvatures"), py::arg("name"),
+        py::arg("which") = "both", py::arg("region") = py::none(),
+        "An edit of the library's table by name, with its parameters as "
+        "keywords (see edit_table()). Returns the targets (k1, k2).");
+  m.def(
+      "edit_table",
+      [] {
+        py::list edits;
+        for (const EditDefinition& e : EditDefinitions()) {
+          py::dict parameters;
+          for (const std::string& p : e.parameters)
+            parameters[py::str(p)] = FindEditParameter(p)->default_value;
+          edits.append(py::dict(py::arg("name") = e.name,
+                                py::arg("summary") = e.summary,
+                                py::arg("parameters") = parameters));
+        }
+        return edits;
+      },
+      "The edits: name, what each does, its parameters and their defaults.");
+  m.def("reconstruct", &PyReconstruct, py::arg("V"), py::arg("F"),
+        py::arg("k1"), py::arg("k2"), py::arg("fixed") = py::none(),
+        py::arg("scale") = 0.0, py::arg("radius") = py::none(),
+        py::arg("progress") = py::none(),
+        "The surface whose curvatures best match the targets k1, k2 (NaN: "
+        "no target), with the `fixed` vertices held. Solver options as "
+        "keywords, named as in the report's options (metric_weight=1000, "
+        "max_outer_iterations=15, ...). Returns (V2, report). The GIL is "
+        "released while solving; Ctrl-C stops at the next iteration.");
+  m.def("render", &PyRender, py::arg("V"), py::arg("F"),
+        py::arg("field") = py::none(), py::arg("half_range") = 0.0,
+        py::arg("width") = 480, py::arg("height") = 480,
+        py::arg("azimuth") = 0.0, py::arg("elevation") = 0.0,
+        "A shaded off-screen picture of the mesh, (height, width, 3) uint8: "
+        "gray, or a per-vertex field on a blue-white-red scale over "
+        "±half_range (0: the 95th percentile of |field|).");
+  m.def("write_png", &PyWritePng, py::arg("path"), py::arg("picture"),
+        "Writes an (h, w, 3) uint8 picture as PNG, atomically.");
+  m.def(
+      "default_options",
+      [] {
+        return py::module_::import("json").attr("loads")(
+            OptionsToJson(ReconstructionOptions()).dump());
+      },
+      "The solver's options and their defaults, as reconstruct takes them.");
+}

@@ -1,0 +1,228 @@
+"""The Python module against the C++ library and programs it wraps."""
+import _thread
+import csv
+import json
+import os
+import subprocess
+import threading
+
+import numpy as np
+import pytest
+
+import cdsp
+
+MESHES = os.environ.get("CDSP_CGAL_MESH_DIR", "")
+ELEPHANT = os.path.join(MESHES, "elephant.off")
+CDSP_EDIT = os.environ.get("CDSP_EDIT", "")
+CDSP_CURVATURE = os.environ.get("CDSP_CURVATURE", "")
+
+
+@pytest.fixture(scope="module")
+def elephant():
+    return cdsp.read_mesh(ELEPHANT)
+
+
+def tetrahedron():
+    V = np.array([[0, 0, 0], [1, 0, 0], [0, 1, 0], [0, 0, 1]], dtype=float)
+    F = np.array([[0, 2, 1], [0, 1, 3], [0, 3, 2], [1, 2, 3]])
+    return V, F
+
+
+def test_read_mesh_gives_float64_vertices_and_integer_faces(elephant):
+    V, F = elephant
+    assert V.shape == (2775, 3) and V.dtype == np.float64
+    assert F.shape == (5558, 3) and F.dtype.kind == "i"
+    assert F.min() == 0 and F.max() == 2774
+
+
+def test_write_mesh_round_trips_bit_for_bit(tmp_path, elephant):
+    V, F = elephant
+    for name, binary in (("e.ply", True), ("e.off", False)):
+        path = str(tmp_path / name)
+        cdsp.write_mesh(path, V, F, binary=binary)
+        V2, F2 = cdsp.read_mesh(path)
+        assert np.array_equal(V, V2) and np.array_equal(F, F2)
+
+
+@pytest.mark.skipif(not CDSP_CURVATURE, reason="needs the programs")
+def test_curvatures_equal_the_libraries_bit_for_bit(tmp_path, elephant):
+    subprocess.run([CDSP_CURVATURE, "--input=" + ELEPHANT, "--scale=2",
+                    "--out=" + str(tmp_path), "--png=false"], check=True,
+                   capture_output=True)
+    with open(tmp_path / "elephant_curvature.csv") as table:
+        rows = list(csv.DictReader(table))
+    c = cdsp.principal_curvatures(*elephant, scale=2)
+    assert np.array_equal(c.k1, [float(r["k1"]) for r in rows])
+    assert np.array_equal(c.k2, [float(r["k2"]) for r in rows])
+    assert np.array_equal(c.normal[:, 2], [float(r["nz"]) for r in rows])
+    assert np.all(c.k1 >= c.k2)
+    assert c.d1.shape == c.d2.shape == c.normal.shape == (2775, 3)
+    assert c.area.shape == (2775,) and np.all(c.area > 0)
+
+
+def test_scale_or_radius_sets_the_regions(elephant):
+    V, F = elephant
+    smallest = cdsp.principal_curvatures(V, F)
+    by_scale = cdsp.principal_curvatures(V, F, scale=2)
+    by_radius = cdsp.principal_curvatures(V, F, radius=by_scale.radius)
+    assert smallest.radius == 0 and by_scale.radius > 0
+    assert np.array_equal(by_scale.k1, by_radius.k1)
+    # Larger regions smooth the estimate.
+    assert np.std(by_scale.k1) < np.std(smallest.k1)
+    paper = cdsp.principal_curvatures(V, F, rule="smallest_eigenvalue")
+    assert not np.array_equal(paper.k1, smallest.k1)
+    with pytest.raises(ValueError, match="tangent_plane, normal_eigenvector"):
+        cdsp.principal_curvatures(V, F, rule="closest")
+
+
+@pytest.mark.skipif(not CDSP_EDIT, reason="needs the programs")
+def test_a_numpy_clamp_rebuilds_to_cdsp_edits_sigma(tmp_path, elephant):
+    V, F = elephant
+    report_path = tmp_path / "report.json"
+    subprocess.run([CDSP_EDIT, "--input=" + ELEPHANT, "--op=clamp",
+                    "--min=-10", "--max=10", "--fix_below=y:-0.45",
+                    "--output=" + str(tmp_path / "out.ply"),
+                    "--report=" + str(report_path), "--quiet"],
+                   check=True, capture_output=True)
+    expected = json.loads(report_path.read_text())
+    c = cdsp.principal_curvatures(V, F)
+    V2, report = cdsp.reconstruct(V, F, np.clip(c.k1, -10, 10),
+                                  np.clip(c.k2, -10, 10),
+                                  fixed=V[:, 1] < -0.45)
+    assert report["sigma"] == expected["sigma"]
+    assert report["lm_iterations"] == expected["lm_iterations"]
+    V3, F3 = cdsp.read_mesh(str(tmp_path / "out.ply"))
+    assert np.array_equal(V2, V3)
+    fixed = V[:, 1] < -0.45
+    assert np.array_equal(V2[fixed], V[fixed])
+
+
+def test_options_by_keyword_with_the_solvers_defaults(elephant):
+    defaults = cdsp.default_options()
+    assert defaults["metric_weight"] == 1000 and defaults["metric"] == "conformal"
+    V, F = elephant
+    c = cdsp.principal_curvatures(V, F)
+    _, report = cdsp.reconstruct(V, F, 0.9 * c.k1, 0.9 * c.k2,
+                                 max_outer_iterations=1, max_lm_iterations=2,
+                                 metric="isometric", threads=1)
+    assert report["outer_iterations"] == 1 and report["lm_iterations"] <= 2
+    with pytest.raises(ValueError, match="no option 'metric_wieght'"):
+        cdsp.reconstruct(V, F, c.k1, c.k2, metric_wieght=1)
+    with pytest.raises(ValueError, match="conformal or isometric"):
+        cdsp.reconstruct(V, F, c.k1, c.k2, metric="rigid")
+
+
+def test_nan_targets_are_no_targets(elephant):
+    V, F = elephant
+    c = cdsp.principal_curvatures(V, F)
+    k1 = np.full(len(V), np.nan)
+    k1[:10] = 2 * c.k1[:10]
+    _, report = cdsp.reconstruct(V, F, k1, np.full(len(V), np.nan),
+                                 max_outer_iterations=1, threads=1)
+    assert 0 < report["sigma"] <= 1
+
+
+def test_edits_come_from_the_library_table(elephant):
+    c = cdsp.principal_curvatures(*elephant)
+    names = [e["name"] for e in cdsp.edit_table()]
+    assert names[:3] == ["scale", "set", "negate"] and "bilateral" in names
+    k1, k2 = cdsp.edit(c, "set", value=0.5, which="k2")
+    assert np.all(np.maximum(c.k1, 0.5) == k1) and np.all(np.minimum(c.k1, 0.5) == k2)
+    region = np.zeros(len(c.k1), dtype=bool)
+    region[:5] = True
+    k1, k2 = cdsp.edit(c, "negate", region=region)
+    assert np.array_equal(k1[5:], c.k1[5:]) and np.array_equal(k1[:5], -c.k2[:5])
+    smooth1, _ = cdsp.edit(c, "bilateral", filter_iterations=2)
+    assert np.std(smooth1) < np.std(c.k1)
+    with pytest.raises(ValueError, match="the edit must be scale, set"):
+        cdsp.edit(c, "twist")
+    with pytest.raises(ValueError, match="negate takes no parameter 'factor'"):
+        cdsp.edit(c, "negate", factor=2)
+    with pytest.raises(ValueError, match="factor must be a finite number"):
+        cdsp.edit(c, "scale", factor=float("inf"))
+
+
+def test_bad_arrays_are_value_errors_before_any_work(elephant):
+    V, F = elephant
+    bad = [
+        (V[:, :2], F, "shape \\(n, 3\\)"),
+        (V.astype(str), F, "real numbers"),
+        (V, F.astype(float), "integers"),
+        (np.where(np.arange(len(V))[:, None] == 3, np.nan, V), F, "finite"),
+        (V, F + len(V), "refers to vertex"),
+        (V, -F - 1, "refers to vertex"),
+    ]
+    for vertices, faces, message in bad:
+        with pytest.raises(ValueError, match=message):
+            cdsp.principal_curvatures(vertices, faces)
+    degenerate = np.array([[0, 1, 2]]), np.zeros((3, 3))
+    with pytest.raises(ValueError, match="invalid mesh"):
+        cdsp.principal_curvatures(degenerate[1], degenerate[0])
+    c = cdsp.principal_curvatures(V, F)
+    with pytest.raises(ValueError, match="one value per vertex"):
+        cdsp.reconstruct(V, F, c.k1[:-1], c.k2)
+    with pytest.raises(ValueError, match="booleans"):
+        cdsp.reconstruct(V, F, c.k1, c.k2, fixed=np.zeros(len(V)))
+    with pytest.raises(ValueError, match="finite or NaN"):
+        cdsp.reconstruct(V, F, np.full(len(V), np.inf), c.k2)
+    with pytest.raises(ValueError, match="scale"):
+        cdsp.principal_curvatures(V, F, scale=-1)
+
+
+def test_file_and_memory_errors(tmp_path):
+    with pytest.raises(OSError, match="cannot open"):
+        cdsp.read_mesh(str(tmp_path / "absent.off"))
+    broken = tmp_path / "broken.off"
+    broken.write_text("OFF\n3 1 0\n0 0 0\n1 0 0\n")
+    with pytest.raises(ValueError, match="broken.off:4: the file ends"):
+        cdsp.read_mesh(str(broken))
+    V, F = tetrahedron()
+    with pytest.raises(OSError):
+        cdsp.write_mesh(str(tmp_path / "absent" / "t.off"), V, F)
+    V, F = cdsp.read_mesh(ELEPHANT)
+    c = cdsp.principal_curvatures(V, F)
+    with pytest.raises(MemoryError, match="limit is 1 MB"):
+        cdsp.reconstruct(V, F, c.k1, c.k2, memory_limit_mb=1)
+
+
+def test_progress_is_called_and_its_exceptions_stop_the_solve(elephant):
+    V, F = elephant
+    c = cdsp.principal_curvatures(V, F)
+    events = []
+    cdsp.reconstruct(V, F, 0.8 * c.k1, 0.8 * c.k2, max_outer_iterations=2,
+                     threads=1, progress=events.append)
+    assert [e["outer_iteration"] for e in events if e["outer"]][:1] == [0]
+    assert any(not e["outer"] for e in events)
+
+    def stop(event):
+        raise KeyError("stop here")
+
+    with pytest.raises(KeyError, match="stop here"):
+        cdsp.reconstruct(V, F, 0.8 * c.k1, 0.8 * c.k2, progress=stop)
+
+
+def test_ctrl_c_stops_a_solve_that_runs_without_the_gil(elephant):
+    V, F = elephant
+    c = cdsp.principal_curvatures(V, F)
+    # The timer's thread needs the GIL to raise the interrupt: it gets it
+    # only because the solve released it.
+    timer = threading.Timer(0.5, _thread.interrupt_main)
+    timer.start()
+    with pytest.raises(KeyboardInterrupt):
+        cdsp.reconstruct(V, F, -c.k2, -c.k1, max_outer_iterations=200,
+                         min_sigma_gain=0, threads=1)
+    timer.join()
+
+
+def test_pictures(tmp_path, elephant):
+    V, F = elephant
+    c = cdsp.principal_curvatures(V, F)
+    gray = cdsp.render(V, F, width=64, height=48)
+    colored = cdsp.render(V, F, field=0.5 * (c.k1 + c.k2), width=64, height=48)
+    assert gray.shape == (48, 64, 3) and gray.dtype == np.uint8
+    assert not np.array_equal(gray, colored)
+    path = str(tmp_path / "p.png")
+    cdsp.write_png(path, np.concatenate([gray, colored], axis=1))
+    assert open(path, "rb").read(8) == b"\x89PNG\r\n\x1a\n"
+    with pytest.raises(ValueError, match="uint8"):
+        cdsp.write_png(path, gray.astype(float))
