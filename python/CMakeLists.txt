@@ -15,8 +15,11 @@ if(NOT Python3_FOUND OR NOT pybind11_FOUND)
 endif()
 
 pybind11_add_module(cdsp_python cdsp_module.cc)
+# Its dependencies are Debian's shared libraries: no RPATH to rewrite when
+# it is installed.
 set_target_properties(cdsp_python PROPERTIES
-  OUTPUT_NAME cdsp LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+  OUTPUT_NAME cdsp LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+  BUILD_WITH_INSTALL_RPATH ON)
 target_link_libraries(cdsp_python PRIVATE
   cdsp::blas cdsp::io cdsp::render cdsp::solver cdsp_warnings)
 
@@ -34,3 +37,10 @@ if(CDSP_BUILD_TESTS)
   endif()
   set_tests_properties(python_tests PROPERTIES ENVIRONMENT "${environment}")
 endif()
+
+# cmake --install puts the module where Debian's python3 finds it for the
+# prefix: /usr/local/lib/python3.X/dist-packages for the default prefix.
+set(CDSP_PYTHON_INSTALL_DIR
+  "lib/python${Python3_VERSION_MAJOR}.${Python3_VERSION_MINOR}/dist-packages"
+  CACHE STRING "Where the Python module is installed, under the prefix")
+install(TARGETS cdsp_python LIBRARY DESTINATION ${CDSP_PYTHON_INSTALL_DIR})

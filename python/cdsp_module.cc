@@ -106,6 +106,12 @@ py::tuple MeshArrays(const Mesh& mesh) {
   return py::make_tuple(vertices, faces);
 }
 
+py::array AsArray(const py::object& object, const char* what) {
+  py::array array = py::array::ensure(object);
+  if (!array) throw py::value_error(std::string(what) + " must be an array");
+  return array;
+}
+
 // A per-vertex array of `n` values, or ValueError naming `what`.
 std::vector<double> PerVertex(const py::array& array, py::ssize_t n,
                               const char* what) {
@@ -207,12 +213,12 @@ nlohmann::json OptionsJson(const py::kwargs& options) {
 }
 
 // Targets κ̂1, κ̂2 at `radius`; NaN where a vertex has no target.
-TargetField TargetsOf(const Mesh& mesh, const py::array& k1,
-                      const py::array& k2, double radius) {
+TargetField TargetsOf(const Mesh& mesh, const py::object& k1,
+                      const py::object& k2, double radius) {
   TargetField t;
   t.radius = radius;
-  t.k1 = PerVertex(k1, mesh.num_vertices(), "k1");
-  t.k2 = PerVertex(k2, mesh.num_vertices(), "k2");
+  t.k1 = PerVertex(AsArray(k1, "k1"), mesh.num_vertices(), "k1");
+  t.k2 = PerVertex(AsArray(k2, "k2"), mesh.num_vertices(), "k2");
   t.mask.assign(mesh.num_vertices(), 0);
   for (int v = 0; v < mesh.num_vertices(); ++v) {
     for (const auto& [values, bit] :
@@ -229,15 +235,38 @@ TargetField TargetsOf(const Mesh& mesh, const py::array& k1,
   return t;
 }
 
+// The target fields: (k1, k2) at `scale` or `radius`, then every entry of
+// `more` as (k1, k2, radius).
+MultiScaleTargets AllTargets(const Mesh& mesh, const py::object& k1,
+                             const py::object& k2, double scale,
+                             const py::object& radius, const py::object& more) {
+  MultiScaleTargets targets;
+  if (k1.is_none() != k2.is_none())
+    throw py::value_error("give both k1 and k2, or neither");
+  if (!k1.is_none())
+    targets.push_back(TargetsOf(mesh, k1, k2, RadiusOf(mesh, scale, radius)));
+  if (!more.is_none()) {
+    for (const py::handle entry : more) {
+      const py::tuple t = py::reinterpret_borrow<py::object>(entry);
+      if (t.size() != 3)
+        throw py::value_error("more_scales holds (k1, k2, radius) triples");
+      targets.push_back(TargetsOf(mesh, t[0], t[1], RadiusOf(mesh, 0, t[2])));
+    }
+  }
+  if (targets.empty()) throw py::value_error("no targets: give k1 and k2");
+  return targets;
+}
+
 py::tuple PyReconstruct(const py::array& vertices, const py::array& faces,
-                        const py::array& k1, const py::array& k2,
+                        const py::object& k1, const py::object& k2,
                         const py::object& fixed, double scale,
-                        const py::object& radius, const py::object& progress,
+                        const py::object& radius, const py::object& more,
+                        const py::object& progress,
                         const py::kwargs& option_values) {
   const Mesh mesh = MeshOf(vertices, faces);
   ReconstructionOptions options = OptionsFromJson(OptionsJson(option_values));
-  const TargetField targets =
-      TargetsOf(mesh, k1, k2, RadiusOf(mesh, scale, radius));
+  const MultiScaleTargets targets =
+      AllTargets(mesh, k1, k2, scale, radius, more);
   const std::vector<bool> fixed_vertices =
       fixed.is_none() ? std::vector<bool>(mesh.num_vertices(), false)
                       : PerVertexFlags(fixed, mesh.num_vertices(), "fixed");
@@ -272,7 +301,7 @@ py::tuple PyReconstruct(const py::array& vertices, const py::array& faces,
   ReconstructionResult result;
   {
     py::gil_scoped_release release;
-    result = cdsp::Reconstruct(mesh, {targets}, fixed_vertices, options);
+    result = cdsp::Reconstruct(mesh, targets, fixed_vertices, options);
   }
   if (stopped) std::rethrow_exception(stopped);
   const py::object loads = py::module_::import("json").attr("loads");
@@ -422,11 +451,14 @@ PYBIND11_MODULE(cdsp, m) {
       },
       "The edits: name, what each does, its parameters and their defaults.");
   m.def("reconstruct", &PyReconstruct, py::arg("V"), py::arg("F"),
-        py::arg("k1"), py::arg("k2"), py::arg("fixed") = py::none(),
-        py::arg("scale") = 0.0, py::arg("radius") = py::none(),
+        py::arg("k1") = py::none(), py::arg("k2") = py::none(),
+        py::arg("fixed") = py::none(), py::arg("scale") = 0.0,
+        py::arg("radius") = py::none(), py::arg("more_scales") = py::none(),
         py::arg("progress") = py::none(),
         "The surface whose curvatures best match the targets k1, k2 (NaN: "
-        "no target), with the `fixed` vertices held. Solver options as "
+        "no target) at `scale` or `radius`, and those of `more_scales`, a "
+        "list of (k1, k2, radius), with the `fixed` vertices held. Solver "
+        "options as "
         "keywords, named as in the report's options (metric_weight=1000, "
         "max_outer_iterations=15, ...). Returns (V2, report). The GIL is "
         "released while solving; Ctrl-C stops at the next iteration.");

@@ -226,3 +226,24 @@ def test_pictures(tmp_path, elephant):
     assert open(path, "rb").read(8) == b"\x89PNG\r\n\x1a\n"
     with pytest.raises(ValueError, match="uint8"):
         cdsp.write_png(path, gray.astype(float))
+
+
+def test_targets_at_several_scales(elephant):
+    V, F = elephant
+    fine = cdsp.principal_curvatures(V, F)
+    coarse = cdsp.principal_curvatures(V, F, scale=4)
+    # The fine curvature kept, the coarse one flattened (Figure 6's
+    # multi-scale edit, everywhere).
+    _, report = cdsp.reconstruct(
+        V, F, fine.k1, fine.k2, fixed=V[:, 1] < -0.45,
+        more_scales=[(0.5 * coarse.k1, 0.5 * coarse.k2, coarse.radius)],
+        max_outer_iterations=2, threads=1)
+    assert len(report["sigma_per_scale"]) == 2
+    assert report["sigma_per_scale"][0] is None  # the targets are the original
+    assert 0 < report["sigma_per_scale"][1] <= 1
+    with pytest.raises(ValueError, match="triples"):
+        cdsp.reconstruct(V, F, more_scales=[(fine.k1, fine.k2)])
+    with pytest.raises(ValueError, match="no targets"):
+        cdsp.reconstruct(V, F)
+    with pytest.raises(ValueError, match="k1 must hold real numbers"):
+        cdsp.reconstruct(V, F, "k1", "k2")
