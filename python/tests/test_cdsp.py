@@ -247,3 +247,10 @@ def test_targets_at_several_scales(elephant):
         cdsp.reconstruct(V, F)
     with pytest.raises(ValueError, match="k1 must hold real numbers"):
         cdsp.reconstruct(V, F, "k1", "k2")
+
+
+def test_a_failed_solve_is_a_runtime_error(elephant):
+    V, F = elephant
+    huge = np.full(len(V), 1e200)
+    with pytest.raises(RuntimeError, match="not finite"):
+        cdsp.reconstruct(V, F, huge, huge, max_outer_iterations=1, threads=1)
