@@ -382,15 +382,11 @@ void RegisterErrors(py::module_& m) {
 }  // namespace
 }  // namespace cdsp::python
 
-PYBIND11_MODULE(cdsp, m) {
-  using namespace cdsp;
-  using namespace cdsp::python;
-  m.doc() =
-      "Curvature-domain shape processing: principal curvatures of triangle "
-      "meshes, their edits, and the surface that best matches edited "
-      "curvatures.";
-  RegisterErrors(m);
+namespace cdsp::python {
+namespace {
 
+// read_mesh, write_mesh.
+void DefineMeshFiles(py::module_& m) {
   m.def(
       "read_mesh",
       [](const std::string& path) { return MeshArrays(ReadMesh(path)); },
@@ -408,7 +404,10 @@ PYBIND11_MODULE(cdsp, m) {
       },
       py::arg("path"), py::arg("V"), py::arg("F"), py::arg("binary") = false,
       "Writes the mesh (format by extension), atomically.");
+}
 
+// Curvatures, principal_curvatures, edit, edit_table.
+void DefineCurvatures(py::module_& m) {
   py::class_<Curvatures>(m, "Curvatures",
                          "Principal curvatures per vertex, k1 >= k2.")
       .def_property_readonly(
@@ -450,6 +449,10 @@ PYBIND11_MODULE(cdsp, m) {
         return edits;
       },
       "The edits: name, what each does, its parameters and their defaults.");
+}
+
+// reconstruct, default_options.
+void DefineReconstruction(py::module_& m) {
   m.def("reconstruct", &PyReconstruct, py::arg("V"), py::arg("F"),
         py::arg("k1") = py::none(), py::arg("k2") = py::none(),
         py::arg("fixed") = py::none(), py::arg("scale") = 0.0,
@@ -462,6 +465,17 @@ PYBIND11_MODULE(cdsp, m) {
         "keywords, named as in the report's options (metric_weight=1000, "
         "max_outer_iterations=15, ...). Returns (V2, report). The GIL is "
         "released while solving; Ctrl-C stops at the next iteration.");
+  m.def(
+      "default_options",
+      [] {
+        return py::module_::import("json").attr("loads")(
+            OptionsToJson(ReconstructionOptions()).dump());
+      },
+      "The solver's options and their defaults, as reconstruct takes them.");
+}
+
+// render, write_png.
+void DefinePictures(py::module_& m) {
   m.def("render", &PyRender, py::arg("V"), py::arg("F"),
         py::arg("field") = py::none(), py::arg("half_range") = 0.0,
         py::arg("width") = 480, py::arg("height") = 480,
@@ -471,11 +485,19 @@ PYBIND11_MODULE(cdsp, m) {
         "±half_range (0: the 95th percentile of |field|).");
   m.def("write_png", &PyWritePng, py::arg("path"), py::arg("picture"),
         "Writes an (h, w, 3) uint8 picture as PNG, atomically.");
-  m.def(
-      "default_options",
-      [] {
-        return py::module_::import("json").attr("loads")(
-            OptionsToJson(ReconstructionOptions()).dump());
-      },
-      "The solver's options and their defaults, as reconstruct takes them.");
+}
+
+}  // namespace
+}  // namespace cdsp::python
+
+PYBIND11_MODULE(cdsp, m) {
+  m.doc() =
+      "Curvature-domain shape processing: principal curvatures of triangle "
+      "meshes, their edits, and the surface that best matches edited "
+      "curvatures.";
+  cdsp::python::RegisterErrors(m);
+  cdsp::python::DefineMeshFiles(m);
+  cdsp::python::DefineCurvatures(m);
+  cdsp::python::DefineReconstruction(m);
+  cdsp::python::DefinePictures(m);
 }

@@ -12,17 +12,11 @@
 namespace cdsp {
 namespace {
 
-TargetField Field(std::vector<double> k1, std::vector<double> k2) {
-  TargetField t;
-  t.k1 = std::move(k1);
-  t.k2 = std::move(k2);
-  t.mask.assign(t.k1.size(), kTargetK1 | kTargetK2);
-  return t;
-}
-
 TEST(Score, Equation16) {
-  TargetField t = Field({2, 2, 2}, {0, 0, 0});
-  t.mask[2] = 0;  // no target at vertex 2
+  TargetField t;
+  t.k1 = {2, 2, 2};
+  t.k2 = {0, 0, 0};
+  t.mask = {kTargetK1 | kTargetK2, kTargetK1 | kTargetK2, 0};  // none at 2
   CurvatureField original, achieved;
   original.k1 = {1, 1, 1};
   original.k2 = {0, 0, 0};
@@ -54,7 +48,10 @@ TEST(Score, Equation16) {
                             {achieved, achieved}, areas),
                InvalidInputError);
   // Targets equal to the original: σ undefined.
-  const TargetField same = Field({1, 1, 1}, {0, 0, 0});
+  TargetField same = t;
+  same.k1 = {1, 1, 1};
+  same.mask = {kTargetK1 | kTargetK2, kTargetK1 | kTargetK2,
+               kTargetK1 | kTargetK2};
   EXPECT_FALSE(
       ComputeScore({same}, {original}, {original}, areas).overall.defined());
 }
