@@ -13,7 +13,6 @@
 
 #include "cdsp/core/errors.h"
 #include "cdsp/core/mesh_topology.h"
-#include "cdsp/core/statistics.h"
 #include "cdsp/curvature/curvature_edits.h"
 #include "cdsp/curvature/curvature_field.h"
 #include "cdsp/curvature/edit_table.h"
@@ -23,6 +22,7 @@
 #include "cdsp/io/mesh_io.h"
 #include "cdsp/io/mesh_validation.h"
 #include "cdsp/render/curvature_plots.h"
+#include "cdsp/render/edit_figure.h"
 #include "cdsp/render/image.h"
 #include "cdsp/render/mesh_render.h"
 #include "cdsp/solver/reconstruction.h"
@@ -322,12 +322,7 @@ py::array_t<std::uint8_t> PyRender(const py::array& vertices,
   if (!field.is_none()) {
     const std::vector<double> values =
         PerVertex(field, mesh.num_vertices(), "field");
-    if (!(half_range > 0)) {
-      std::vector<double> magnitudes;
-      for (double x : values) magnitudes.push_back(std::abs(x));
-      half_range = Percentile(magnitudes, 95);
-      if (!(half_range > 0)) half_range = 1;
-    }
+    if (!(half_range > 0)) half_range = FieldRange(values);
     colors = DivergingColors(values, half_range);
   }
   RenderOptions view;
