@@ -25,13 +25,17 @@ what=${1:-all}
 # 16-byte aligned either way, so Eigen's usual allocator is kept.
 flags="-fsanitize=address,undefined -fno-sanitize-recover=undefined"
 flags+=" -fno-omit-frame-pointer -DEIGEN_MALLOC_ALREADY_ALIGNED=1"
+# Line tables are all a sanitizer's stack trace needs, and build much faster
+# than full debug information.
+optimize=("-DCMAKE_CXX_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG"
+          "-DCMAKE_C_FLAGS_RELWITHDEBINFO=-O2 -gline-tables-only -DNDEBUG")
 export ASAN_OPTIONS=detect_leaks=1:abort_on_error=1:strict_string_checks=1
 export UBSAN_OPTIONS=print_stacktrace=1:halt_on_error=1
 export LSAN_OPTIONS="suppressions=$root_dir/tests/lsan_suppressions.txt:print_suppressions=0"
 
 if [[ "$what" == all || "$what" == --tests ]]; then
   CC=clang CXX=clang++ cmake -S "$root_dir" -B "$root_dir/build-sanitize" \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS=$flags" -DCDSP_BUILD_BENCHMARKS=OFF \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo "${optimize[@]}" "-DCMAKE_CXX_FLAGS=$flags" -DCDSP_BUILD_BENCHMARKS=OFF \
     -DCDSP_BUILD_PYTHON=OFF
   cmake --build "$root_dir/build-sanitize" -j "$(nproc)"
   ctest --test-dir "$root_dir/build-sanitize" --output-on-failure -j "$(nproc)"
@@ -40,7 +44,7 @@ fi
 if [[ "$what" == all || "$what" == --fuzz ]]; then
   # Coverage for the whole library, so that its code guides the fuzzers.
   CC=clang CXX=clang++ cmake -S "$root_dir" -B "$root_dir/build-fuzz" \
-    -DCMAKE_BUILD_TYPE=RelWithDebInfo "-DCMAKE_CXX_FLAGS=$flags -fsanitize=fuzzer-no-link" \
+    -DCMAKE_BUILD_TYPE=RelWithDebInfo "${optimize[@]}" "-DCMAKE_CXX_FLAGS=$flags -fsanitize=fuzzer-no-link" \
     -DCDSP_BUILD_TESTS=OFF -DCDSP_BUILD_EXAMPLES=OFF -DCDSP_BUILD_BENCHMARKS=OFF -DCDSP_BUILD_FUZZERS=ON \
     -DCDSP_BUILD_PYTHON=OFF
   cmake --build "$root_dir/build-fuzz" -j "$(nproc)"

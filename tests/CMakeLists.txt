@@ -94,7 +94,9 @@ if(CDSP_BUILD_EXAMPLES)
     -DPROGRAM=$<TARGET_FILE:cdsp_reproduce>
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cdsp_reproduce_reduced
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cdsp_reproduce_reduced.cmake)
-  set_tests_properties(cdsp_reproduce_reduced PROPERTIES ENVIRONMENT "${CDSP_TEST_ENVIRONMENT}")
+  # The longest test: a high cost has ctest start it first.
+  set_tests_properties(cdsp_reproduce_reduced PROPERTIES ENVIRONMENT "${CDSP_TEST_ENVIRONMENT}"
+    COST 1000)
 endif()
 
 # A documentation page's first C++ block, compiled as the body of main (its

@@ -3,6 +3,7 @@
 
 #include <algorithm>
 #include <cstdlib>
+#include <iterator>
 #include <string>
 
 #include "cdsp/core/errors.h"
@@ -294,7 +295,10 @@ TEST(CdspEdit, EveryEditReachesItsScoreOnTheElephant) {
       {"--op=bilateral", 0.83},
       {"--op=laplacian", 0.86},
   };
-  for (const Case& c : cases) {
+  // Under AddressSanitizer every third edit: each solve there costs ten.
+  const std::size_t stride = testing::kUnderSanitizer ? 3 : 1;
+  for (std::size_t i = 0; i < std::size(cases); i += stride) {
+    const Case& c = cases[i];
     SCOPED_TRACE(c.flags);
     testing::ScratchFolder folder;
     const ProgramRun run = RunProgram(

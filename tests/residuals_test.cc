@@ -160,13 +160,14 @@ double CentralDifferenceError(const ceres::CostFunction& cost,
 // within 5% of each other (near-umbilics, near-cylindric points) are left
 // to the tests of those cases below, and so are points where finite
 // differences do not converge. Returns the worst error over `samples`
-// checked vertices; at most a tenth of the candidates may be skipped.
+// checked vertices; at most a tenth (rounded up) of the candidates may be
+// skipped.
 //
 // Ceres 2.1's Ridders extrapolation (GradientChecker's numeric reference)
 // is itself off by up to 1.5e-5 at a few vertices of a 3.5k-vertex scanned
 // bunny, where central differences at 1e-7 ρ̄ agree with the Jacobian to 1e-9.
-// There the central differences are the reference, for at most a tenth of the
-// samples.
+// There the central differences are the reference, for at most a tenth
+// (rounded up) of the samples.
 double WorstCurvatureError(Scene& scene, double scale, int samples,
                            unsigned seed,
                            PrincipalRule rule = PrincipalRule::kTangentPlane) {
@@ -202,8 +203,8 @@ double WorstCurvatureError(Scene& scene, double scale, int samples,
     ++checked;
   }
   EXPECT_EQ(checked, samples);
-  EXPECT_LE(rough, samples / 10);
-  EXPECT_LE(second_reference, samples / 10);
+  EXPECT_LE(rough, (samples + 9) / 10);
+  EXPECT_LE(second_reference, (samples + 9) / 10);
   return worst;
 }
 
@@ -220,12 +221,13 @@ TEST(CurvatureCostFunction, GradientCheckOnProceduralMeshes) {
   for (auto& [name, scene] : scenes) {
     for (double scale : {0.0, 2.0, 4.0}) {
       SCOPED_TRACE(std::string(name) + " at " + std::to_string(scale));
-      EXPECT_LE(WorstCurvatureError(scene, scale, 30, 5), 1e-6);
+      EXPECT_LE(WorstCurvatureError(scene, scale, testing::SampleBudget(30), 5),
+                1e-6);
       // The rules that drop an eigenvalue of K (Eq. 18) too.
-      EXPECT_LE(WorstCurvatureError(scene, scale, 10, 5,
+      EXPECT_LE(WorstCurvatureError(scene, scale, testing::SampleBudget(10), 5,
                                     PrincipalRule::kNormalEigenvector),
                 1e-6);
-      EXPECT_LE(WorstCurvatureError(scene, scale, 10, 5,
+      EXPECT_LE(WorstCurvatureError(scene, scale, testing::SampleBudget(10), 5,
                                     PrincipalRule::kSmallestEigenvalue),
                 1e-6);
     }
@@ -237,7 +239,8 @@ TEST(CurvatureCostFunction, GradientCheckOnRealMeshes) {
     Scene scene = MakeScene(ReadMesh(testing::CgalMesh(name)), 0.02, 6);
     for (double scale : {0.0, 2.0, 4.0}) {
       SCOPED_TRACE(std::string(name) + " at " + std::to_string(scale));
-      EXPECT_LE(WorstCurvatureError(scene, scale, 20, 7), 1e-6);
+      EXPECT_LE(WorstCurvatureError(scene, scale, testing::SampleBudget(20), 7),
+                1e-6);
     }
   }
 }

@@ -6,7 +6,9 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <string>
+#include <vector>
 
 namespace cdsp::testing {
 
@@ -36,6 +38,28 @@ class ScratchFolder {
  private:
   std::string path_;
 };
+
+/// True in a build with AddressSanitizer, where every sample of a sampled
+/// check costs about ten times as much. The release build runs every check
+/// in full; the sanitizer build needs each code path, not each sample.
+constexpr bool kUnderSanitizer =
+#if defined(__SANITIZE_ADDRESS__)
+    true;
+#elif defined(__has_feature)
+#if __has_feature(address_sanitizer)
+    true;
+#else
+    false;
+#endif
+#else
+    false;
+#endif
+
+/// `full` samples in a release build, a fifth of them (at least three, so
+/// that a rotation over three cases still sees each) under AddressSanitizer.
+inline int SampleBudget(int full) {
+  return kUnderSanitizer ? std::min(full, std::max(3, full / 5)) : full;
+}
 
 /// The bytes of a file ("" when it cannot be read).
 std::string FileBytes(const std::string& path);
