@@ -90,8 +90,15 @@ add_test(NAME package_consumer COMMAND ${CMAKE_COMMAND}
 
 # The paper's experiments, reduced, each with a σ bound.
 if(CDSP_BUILD_EXAMPLES)
+  # Under AddressSanitizer one experiment of each kind (several scales and
+  # regions have tests of their own): there each solve costs ten times as
+  # much, and the release build runs them all.
+  set(reproduce_only "")
+  if(CMAKE_CXX_FLAGS MATCHES "-fsanitize=[^ ]*address")
+    set(reproduce_only "fig2_k2_negate,fig4_isometric,fig5_cross_scale,fig6_single_scale,fig8_bilateral_bunny")
+  endif()
   add_test(NAME cdsp_reproduce_reduced COMMAND ${CMAKE_COMMAND}
-    -DPROGRAM=$<TARGET_FILE:cdsp_reproduce>
+    -DPROGRAM=$<TARGET_FILE:cdsp_reproduce> -DONLY=${reproduce_only}
     -DWORK_DIR=${CMAKE_CURRENT_BINARY_DIR}/cdsp_reproduce_reduced
     -P ${CMAKE_CURRENT_SOURCE_DIR}/cdsp_reproduce_reduced.cmake)
   # The longest test: a high cost has ctest start it first.

@@ -20,7 +20,12 @@ set(bounds
 
 file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
-execute_process(COMMAND "${PROGRAM}" --reduced "--out=${WORK_DIR}" RESULT_VARIABLE result
+# ONLY (comma-separated experiment names, optional) runs those alone.
+set(only_flag "")
+if(ONLY)
+  set(only_flag "--only=${ONLY}")
+endif()
+execute_process(COMMAND "${PROGRAM}" --reduced "--out=${WORK_DIR}" ${only_flag} RESULT_VARIABLE result
                 OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT result EQUAL 0)
   message(FATAL_ERROR "cdsp_reproduce --reduced failed (${result}):\n${out}\n${err}")
@@ -30,6 +35,10 @@ file(READ "${WORK_DIR}/summary.json" summary)
 string(JSON count LENGTH "${summary}" experiments)
 list(LENGTH bounds pairs)
 math(EXPR expected "${pairs} / 2")
+if(ONLY)
+  string(REPLACE "," ";" only_list "${ONLY}")
+  list(LENGTH only_list expected)
+endif()
 if(NOT count EQUAL expected)
   message(FATAL_ERROR "${count} experiments ran, ${expected} expected")
 endif()
