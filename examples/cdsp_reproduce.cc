@@ -720,10 +720,13 @@ int Reproduce() {
 int main(int argc, char** argv) {
   cdsp::program::UsePassiveOpenMpWaiting(argv);
   // The paper runs the metric evolution to convergence: longer than the
-  // library's default stop (docs/reproduction.md, "Solver settings").
-  gflags::SetCommandLineOptionWithMode("outer_iterations", "30",
+  // library's default stop, with the metric weight's continuation where it
+  // crawls (docs/reproduction.md, "Solver settings").
+  gflags::SetCommandLineOptionWithMode("outer_iterations", "60",
                                        gflags::SET_FLAGS_DEFAULT);
   gflags::SetCommandLineOptionWithMode("min_sigma_gain", "1e-4",
+                                       gflags::SET_FLAGS_DEFAULT);
+  gflags::SetCommandLineOptionWithMode("metric_continuation", "0.03",
                                        gflags::SET_FLAGS_DEFAULT);
   cdsp::program::ParseCommandLine(
       "Runs the paper's experiments and compares σ with its values.\n"

@@ -60,6 +60,10 @@ DEFINE_string(strategy, "levenberg_marquardt",
 DEFINE_double(min_sigma_gain, kDefaults.min_sigma_gain,
               "Stop the metric evolution when an outer iteration gains less σ "
               "than this.");
+DEFINE_double(metric_continuation, kDefaults.metric_continuation_floor,
+              "Continuation of the metric weight: where an outer iteration "
+              "gains less than 10 × --min_sigma_gain, a third of the weight, "
+              "down to --metric_weight times this (1: off).");
 DEFINE_int32(threads, kDefaults.threads, "Threads (0: all cores).");
 DEFINE_string(jacobian, "analytic", "Jacobians: analytic or numeric.");
 DEFINE_string(ordering, "nested_dissection",
@@ -106,6 +110,9 @@ ReconstructionOptions SolverOptionsFromFlags() {
   require(FLAGS_fold_angle > 0 && FLAGS_fold_angle < 180,
           "--fold_angle must lie between 0 and 180 degrees, not " +
               FormatNumber(FLAGS_fold_angle));
+  require(FLAGS_metric_continuation > 0 && FLAGS_metric_continuation <= 1,
+          "--metric_continuation must lie in (0, 1], not " +
+              FormatNumber(FLAGS_metric_continuation));
   require(FLAGS_threads >= 0, "--threads must not be negative");
   options.memory_limit_mb = FLAGS_memory_limit_mb;
   options.curvature_weight = FLAGS_curvature_weight;
@@ -121,6 +128,7 @@ ReconstructionOptions SolverOptionsFromFlags() {
   options.max_lm_steps = FLAGS_lm_steps;
   options.initial_trust_radius = FLAGS_initial_trust_radius;
   options.min_sigma_gain = FLAGS_min_sigma_gain;
+  options.metric_continuation_floor = FLAGS_metric_continuation;
   options.threads = FLAGS_threads;
   return options;
 }

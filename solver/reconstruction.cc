@@ -65,6 +65,10 @@ void CheckArguments(const Mesh& mesh, const std::vector<bool>& fixed,
     throw InvalidInputError(
         "reconstruction: iteration limits must be at least 1 (the step limit "
         "at least 0)");
+  if (!(options.metric_continuation_floor > 0 &&
+        options.metric_continuation_floor <= 1))
+    throw InvalidInputError(
+        "reconstruction: the metric continuation floor must lie in (0, 1]");
   if (!(options.initial_trust_radius > 0 &&
         std::isfinite(options.initial_trust_radius)))
     throw InvalidInputError(
@@ -84,7 +88,7 @@ struct OuterProblem {
 // residual per face: a sixth of the Jacobian's non-zeros fewer. The verdict
 // comes first, so a folded trial point costs no other evaluation.
 OuterProblem BuildProblem(const ShapeEnergy& energy, const Mesh& reference,
-                          const std::vector<bool>& fixed) {
+                          const std::vector<bool>& fixed, double metric_scale) {
   OuterProblem outer;
   outer.x = reference.positions;
   const int n = reference.num_vertices();
@@ -105,7 +109,7 @@ OuterProblem BuildProblem(const ShapeEnergy& energy, const Mesh& reference,
         outer.problem->AddResidualBlock(new FoldVerdict(outer.guard.get()),
                                         nullptr, &outer.x[3 * verdict_vertex]);
   outer.terms = energy.AddTo(*outer.problem, outer.x.data(), reference,
-                             /*per_face_guards=*/false);
+                             /*per_face_guards=*/false, metric_scale);
   outer.terms.guard_refusals = refusals;
   if (verdict != nullptr) outer.terms.guard.push_back(verdict);
   for (int v = 0; v < n; ++v)
@@ -399,6 +403,7 @@ struct Evolution {
   std::vector<double> sigma_per_scale;
   std::vector<int> elimination_positions;
   double radius = 0;
+  double metric_scale = 1;  // the continuation's (metric_continuation_floor)
 };
 
 // One outer iteration: a solve from `evolution.current` as the reference.
@@ -474,12 +479,28 @@ Score ScoreOf(int outer, const ShapeEnergy& energy,
   return score;
 }
 
+// Whether the metric evolution goes on after an outer iteration gained
+// `gain`: not below min_sigma_gain, unless the continuation can still
+// lighten the metric term, which it does below ten times that.
+bool KeepEvolving(int outer, double gain, const ReconstructionOptions& options,
+                  Evolution& evolution) {
+  if (outer == 0) return true;
+  const double lighter = evolution.metric_scale / 3;
+  if (gain < 10 * options.min_sigma_gain &&
+      lighter >= options.metric_continuation_floor * (1 - 1e-9)) {
+    evolution.metric_scale = lighter;
+    return true;
+  }
+  return gain >= options.min_sigma_gain;
+}
+
 bool OuterIteration(int outer, const ShapeEnergy& energy,
                     const std::vector<bool>& fixed, const FreeVertices& free,
                     const ReconstructionOptions& options,
                     Clock::time_point start, Evolution& evolution,
                     ReconstructionReport& report) {
-  OuterProblem problem = BuildProblem(energy, evolution.current, fixed);
+  OuterProblem problem =
+      BuildProblem(energy, evolution.current, fixed, evolution.metric_scale);
   if (outer == 0) {
     report.energy_before = TermCosts(*problem.problem, problem.terms);
     evolution.elimination_positions =
@@ -501,6 +522,7 @@ bool OuterIteration(int outer, const ShapeEnergy& energy,
                         : std::numeric_limits<double>::quiet_NaN());
   report.sigma_per_outer_iteration.push_back(sigma);
   report.outer_iterations = outer + 1;
+  report.metric_scale = evolution.metric_scale;
   report.energy_after = TermCosts(*problem.problem, problem.terms);
   if (options.progress) {
     ProgressEvent event;
@@ -511,7 +533,7 @@ bool OuterIteration(int outer, const ShapeEnergy& energy,
     event.seconds = Seconds(start);
     options.progress(event);
   }
-  return !(outer > 0 && gain < options.min_sigma_gain);
+  return KeepEvolving(outer, gain, options, evolution);
 }
 
 }  // namespace

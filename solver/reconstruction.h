@@ -84,6 +84,16 @@ struct ReconstructionOptions : ShapeEnergyOptions {
   /// `min_sigma_gain`. A solve that lowers σ is undone and ends the loop.
   int max_outer_iterations = 15;
   double min_sigma_gain = 1e-3;
+  /// Continuation of the metric weight: when an outer iteration gains less
+  /// than 10 × min_sigma_gain, the following solves' metric weight is a
+  /// third of the last one's, down to metric_weight × this floor, and the
+  /// loop ends only at a gain under min_sigma_gain once the floor is
+  /// reached. The reference moves on with the shape in every outer
+  /// iteration, so a lighter metric term lets each solve move further while
+  /// the angle barrier and the fold guard keep the triangles in shape; where
+  /// the evolution crawls (Table 1's blob, docs/solver.md) it is what keeps
+  /// it evolving. 1 (the default): no continuation.
+  double metric_continuation_floor = 1;
 
   /// Levenberg–Marquardt per outer iteration, at most `max_lm_iterations`
   /// (rejected trial steps included), with the convergence test of Eq. 14
@@ -152,6 +162,9 @@ struct ReconstructionReport {
   double initial_sigma = 0;  ///< before any solve: 0
   std::vector<double> sigma_per_outer_iteration;
   int outer_iterations = 0;
+  /// The metric weight of the last solve over metric_weight: below 1 after
+  /// continuation (metric_continuation_floor).
+  double metric_scale = 1;
   int lm_iterations = 0;  ///< successful and unsuccessful steps, all solves
   /// The unsuccessful ones, and why: the fold guard refused the step (a
   /// face would have folded over its neighbours), a term's evaluation

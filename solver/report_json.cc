@@ -17,6 +17,7 @@ nlohmann::ordered_json ReportToJson(const ReconstructionReport& r) {
   j["sigma_bound"] = r.sigma_bound;
   j["unreachable_targets"] = r.unreachable_targets;
   j["outer_iterations"] = r.outer_iterations;
+  j["metric_scale"] = r.metric_scale;
   j["lm_iterations"] = r.lm_iterations;
   j["lm_iterations_per_outer_iteration"] = r.lm_iterations_per_outer_iteration;
   j["rejected_lm_steps"] = r.rejected_lm_steps;
@@ -68,6 +69,7 @@ nlohmann::ordered_json OptionsToJson(const ReconstructionOptions& o) {
   j["strategy"] = NameOf(o.strategy);
   j["max_outer_iterations"] = o.max_outer_iterations;
   j["min_sigma_gain"] = o.min_sigma_gain;
+  j["metric_continuation_floor"] = o.metric_continuation_floor;
   j["max_lm_iterations"] = o.max_lm_iterations;
   j["max_lm_steps"] = o.max_lm_steps;
   j["initial_trust_radius"] = o.initial_trust_radius;
@@ -138,6 +140,8 @@ ReconstructionOptions OptionsFromJson(const nlohmann::json& changes,
       Read(key, value, o.max_outer_iterations);
     else if (key == "min_sigma_gain")
       Read(key, value, o.min_sigma_gain);
+    else if (key == "metric_continuation_floor")
+      Read(key, value, o.metric_continuation_floor);
     else if (key == "max_lm_iterations")
       Read(key, value, o.max_lm_iterations);
     else if (key == "max_lm_steps")

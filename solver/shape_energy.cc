@@ -232,8 +232,8 @@ void ShapeEnergy::AddTriangleGuards(ceres::Problem& problem, double* x,
 }
 
 EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x,
-                                const Mesh& reference,
-                                bool per_face_guards) const {
+                                const Mesh& reference, bool per_face_guards,
+                                double metric_scale) const {
   if (reference.num_vertices() != mesh_.num_vertices() ||
       reference.faces != mesh_.faces)
     throw InvalidInputError(
@@ -241,7 +241,7 @@ EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x,
         "the mesh");
   EnergyBlocks blocks;
   AddCurvatureTerms(problem, x, reference, blocks);
-  AddMetricTerms(problem, x, reference, blocks);
+  AddMetricTerms(problem, x, reference, metric_scale, blocks);
   AddTriangleGuards(problem, x, per_face_guards, blocks);
   AddDisplacementTerms(problem, x, reference, blocks);
   return blocks;
@@ -281,9 +281,10 @@ void ShapeEnergy::AddCurvatureTerms(ceres::Problem& problem, double* x,
 // face's area) or Eq. 6 per edge (isometric: its length, weighted by a third
 // of the adjacent faces' areas).
 void ShapeEnergy::AddMetricTerms(ceres::Problem& problem, double* x,
-                                 const Mesh& reference,
+                                 const Mesh& reference, double metric_scale,
                                  EnergyBlocks& blocks) const {
   const JacobianMode mode = options_.jacobian;
+  const double k_metric = metric_scale * k_metric_;
   if (options_.metric == MetricTerm::kConformal) {
     for (const auto& f : reference.faces) {
       std::array<double, 3> angles;
@@ -292,9 +293,9 @@ void ShapeEnergy::AddMetricTerms(ceres::Problem& problem, double* x,
                                 reference.vertex(f[(j + 1) % 3]),
                                 reference.vertex(f[(j + 2) % 3]));
       const double w =
-          std::sqrt(k_metric_ * TriangleArea(reference.vertex(f[0]),
-                                             reference.vertex(f[1]),
-                                             reference.vertex(f[2])));
+          std::sqrt(k_metric * TriangleArea(reference.vertex(f[0]),
+                                            reference.vertex(f[1]),
+                                            reference.vertex(f[2])));
       ceres::CostFunction* cost = Choose(
           mode, [&] { return new ConformalCostFunction(angles, w); },
           [&] { return NumericConformalCostFunction(angles, w); });
@@ -311,7 +312,7 @@ void ShapeEnergy::AddMetricTerms(ceres::Problem& problem, double* x,
                            reference.vertex(e.opposite1));
     const double length =
         (reference.vertex(e.to) - reference.vertex(e.from)).norm();
-    const double w = std::sqrt(k_metric_ * area / 3);
+    const double w = std::sqrt(k_metric * area / 3);
     ceres::CostFunction* cost = Choose(
         mode, [&] { return new IsometricCostFunction(length, w); },
         [&] { return NumericIsometricCostFunction(length, w); });

@@ -143,10 +143,12 @@ class ShapeEnergy {
   ///
   /// With `per_face_guards` false, AddTo adds no FoldGuard even where
   /// options().fold_guard asks for them: the caller guards the problem with
-  /// MakeFoldGuard instead.
+  /// MakeFoldGuard instead. `metric_scale` multiplies the metric term's
+  /// weight (the reconstruction's continuation).
   EnergyBlocks AddTo(ceres::Problem& problem, double* positions) const;
   EnergyBlocks AddTo(ceres::Problem& problem, double* positions,
-                     const Mesh& reference, bool per_face_guards = true) const;
+                     const Mesh& reference, bool per_face_guards = true,
+                     double metric_scale = 1) const;
 
   /// The fold guard of every face at once over `positions` (the buffer
   /// AddTo was given), with the same limits as the per-face guards: set it
@@ -203,7 +205,7 @@ class ShapeEnergy {
   void AddCurvatureTerms(ceres::Problem& problem, double* x,
                          const Mesh& reference, EnergyBlocks& blocks) const;
   void AddMetricTerms(ceres::Problem& problem, double* x, const Mesh& reference,
-                      EnergyBlocks& blocks) const;
+                      double metric_scale, EnergyBlocks& blocks) const;
   void AddDisplacementTerms(ceres::Problem& problem, double* x,
                             const Mesh& reference, EnergyBlocks& blocks) const;
   void AddTriangleGuards(ceres::Problem& problem, double* x,

@@ -655,5 +655,31 @@ TEST(Reconstruct, ReportsProgress) {
   EXPECT_GT(result.report.peak_memory_mb, 0);
 }
 
+TEST(Reconstruct, ContinuationLightensTheMetricWhereTheEvolutionCrawls) {
+  // An ellipsoid asked for twice its κ1 crawls once the metric term holds
+  // each solve near its reference (σ still rising after 30 outer
+  // iterations): continuation lightens the metric weight there and the
+  // evolution gets further in as many iterations, with no fold or sliver.
+  const Mesh ellipsoid = Ellipsoid(3, 1, 0.8, 0.6).mesh;
+  TargetField targets = MeshCurvatureTargets(ellipsoid);
+  ScaleCurvature(targets, 2, {Which::kK1});
+  std::vector<bool> fixed(ellipsoid.num_vertices(), false);
+  fixed[0] = true;
+  ReconstructionOptions options;
+  options.threads = 1;
+  options.max_outer_iterations = 30;
+  options.min_sigma_gain = 1e-4;
+  const ReconstructionResult plain =
+      Reconstruct(ellipsoid, {targets}, fixed, options);
+  options.metric_continuation_floor = 0.03;
+  const ReconstructionResult continued =
+      Reconstruct(ellipsoid, {targets}, fixed, options);
+  EXPECT_EQ(plain.report.metric_scale, 1);
+  EXPECT_LT(continued.report.metric_scale, 1);
+  EXPECT_GT(continued.report.sigma, plain.report.sigma + 0.01);
+  EXPECT_EQ(continued.report.flipped_faces, 0);
+  EXPECT_EQ(continued.report.sliver_faces, 0);
+}
+
 }  // namespace
 }  // namespace cdsp

@@ -13,6 +13,7 @@ TEST(ReportJson, SigmaFirstEveryFieldUnderItsNameAndNanAsNull) {
   report.sigma_per_scale = {std::nan(""), 0.5};
   report.rejected_by_guard = 3;
   report.factorizations = 11;
+  report.metric_scale = 1.0 / 9;
   report.smallest_angle_degrees = 8.5;
   report.jacobian_nonzeros = 1234567890123L;
   report.energy_before = {{"curvature", 4}, {"metric", 0}};
@@ -25,12 +26,13 @@ TEST(ReportJson, SigmaFirstEveryFieldUnderItsNameAndNanAsNull) {
       << j.dump();
   EXPECT_EQ(j["rejected_by_guard"], 3);
   EXPECT_EQ(j["factorizations"], 11);
+  EXPECT_EQ(j["metric_scale"], 1.0 / 9);
   EXPECT_EQ(j["smallest_angle_degrees"], 8.5);
   EXPECT_EQ(j["jacobian_nonzeros"], 1234567890123L);
   EXPECT_EQ(j["interrupted"], false);
   EXPECT_EQ(j["energy_before"]["curvature"], 4);
   EXPECT_EQ(j["energy_after"]["metric"], 0.5);
-  EXPECT_EQ(j.size(), 38u);  // one key per field of the report
+  EXPECT_EQ(j.size(), 39u);  // one key per field of the report
 }
 
 TEST(ReportJson, OptionsByTheirNames) {
