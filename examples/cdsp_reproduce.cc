@@ -101,6 +101,9 @@ struct Experiment {
   // The experiment's own first trust radius, whatever --initial_trust_radius
   // says (Figure 8: a noisy input's first Gauss–Newton step is unreliable).
   std::optional<double> initial_trust_radius;
+  // The experiment's own angle barrier weight, whatever
+  // --angle_barrier_weight says.
+  std::optional<double> angle_barrier_weight;
   // --reduced: outer iterations (an experiment that moves slowly needs more
   // to show that it moves the right way).
   int reduced_outer_iterations = 4;
@@ -327,6 +330,11 @@ std::vector<Experiment> Experiments() {
     if (x.name == "fig4_conformal") x.metric = MetricTerm::kConformal;
     if (x.name == "fig4_isometric") x.metric = MetricTerm::kIsometric;
     if (x.name == "fig7_one_sided_clamp") x.k2_histogram = true;
+    // The bunny's cross-scale smoothing asks for thinner triangles than the
+    // sliver wall allows; at the default barrier its steps ran into the
+    // wall and stopped the evolution (σ 0.818), a 10× barrier keeps them off
+    // it (docs/reproduction.md).
+    if (x.name == "fig5_cross_scale") x.angle_barrier_weight = 10000;
     if (x.name.rfind("fig8_", 0) == 0) {
       x.noise = FLAGS_noise;
       x.initial_trust_radius = 10;
@@ -456,6 +464,8 @@ ReconstructionOptions ExperimentOptions(const Experiment& x) {
   if (x.rule) options.principal_rule = *x.rule;
   if (x.initial_trust_radius)
     options.initial_trust_radius = *x.initial_trust_radius;
+  if (x.angle_barrier_weight)
+    options.angle_barrier_weight = *x.angle_barrier_weight;
   if (FLAGS_reduced) {  // short solves of at most 8 LM iterations each
     options.max_outer_iterations = x.reduced_outer_iterations;
     options.max_lm_iterations = 8;
