@@ -40,6 +40,9 @@ DEFINE_bool(fold_guard, kDefaults.fold_guard,
 DEFINE_double(fold_angle, kDefaults.fold_angle_degrees,
               "Angle between neighbouring faces' normals, in degrees, that the "
               "fold guard refuses.");
+DEFINE_double(hinge_barrier_weight, kDefaults.hinge_barrier_weight,
+              "Weight of the hinge barrier, a smooth cost on edges bent "
+              "within 30° of the fold limit (0: none).");
 DEFINE_int32(outer_iterations, kDefaults.max_outer_iterations,
              "Most metric-evolution iterations.");
 DEFINE_int32(lm_iterations, kDefaults.max_lm_iterations,
@@ -93,6 +96,7 @@ ReconstructionOptions SolverOptionsFromFlags() {
         {"--metric_weight", FLAGS_metric_weight},
         {"--displacement_weight", FLAGS_displacement_weight},
         {"--angle_barrier_weight", FLAGS_angle_barrier_weight},
+        {"--hinge_barrier_weight", FLAGS_hinge_barrier_weight},
         {"--memory_limit_mb", FLAGS_memory_limit_mb}})
     require(value >= 0 && std::isfinite(value),
             std::string(name) + " must be a finite number, not negative (not " +
@@ -123,6 +127,7 @@ ReconstructionOptions SolverOptionsFromFlags() {
   options.carry_trust_radius = FLAGS_carry_trust_radius;
   options.fold_guard = FLAGS_fold_guard;
   options.fold_angle_degrees = FLAGS_fold_angle;
+  options.hinge_barrier_weight = FLAGS_hinge_barrier_weight;
   options.max_outer_iterations = FLAGS_outer_iterations;
   options.max_lm_iterations = FLAGS_lm_iterations;
   options.max_lm_steps = FLAGS_lm_steps;

@@ -28,6 +28,11 @@ std::unique_ptr<ceres::CostFunction> NumericTwin(
       const double* parameters[] = {a, b, c};
       return cost->Evaluate(parameters, residuals, nullptr);
     }
+    bool operator()(const double* a, const double* b, const double* c,
+                    const double* d, double* residuals) const {
+      const double* parameters[] = {a, b, c, d};
+      return cost->Evaluate(parameters, residuals, nullptr);
+    }
   };
   return std::make_unique<ceres::NumericDiffCostFunction<
       Residual, ceres::CENTRAL, kResiduals, kBlocks...>>(

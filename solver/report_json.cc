@@ -64,6 +64,7 @@ nlohmann::ordered_json OptionsToJson(const ReconstructionOptions& o) {
   j["floor_angle_degrees"] = o.floor_angle_degrees;
   j["fold_guard"] = o.fold_guard;
   j["fold_angle_degrees"] = o.fold_angle_degrees;
+  j["hinge_barrier_weight"] = o.hinge_barrier_weight;
   j["principal_rule"] = NameOf(o.principal_rule);
   j["jacobian"] = NameOf(o.jacobian);
   j["strategy"] = NameOf(o.strategy);
@@ -130,6 +131,8 @@ ReconstructionOptions OptionsFromJson(const nlohmann::json& changes,
       Read(key, value, o.fold_guard);
     else if (key == "fold_angle_degrees")
       Read(key, value, o.fold_angle_degrees);
+    else if (key == "hinge_barrier_weight")
+      Read(key, value, o.hinge_barrier_weight);
     else if (key == "principal_rule")
       ReadName(key, value, o.principal_rule);
     else if (key == "jacobian")

@@ -16,6 +16,7 @@
 #include "cdsp/residuals/curvature_cost_function.h"
 #include "cdsp/residuals/displacement_cost_function.h"
 #include "cdsp/residuals/fold_guard.h"
+#include "cdsp/residuals/hinge_barrier_cost_function.h"
 #include "cdsp/residuals/isometric_cost_function.h"
 
 namespace cdsp {
@@ -71,7 +72,9 @@ void CheckOptions(const ShapeEnergyOptions& options) {
   if (!(options.curvature_weight >= 0) || !(options.metric_weight >= 0) ||
       !(options.displacement_weight >= 0) ||
       !(options.angle_barrier_weight >= 0) ||
-      !std::isfinite(options.angle_barrier_weight))
+      !std::isfinite(options.angle_barrier_weight) ||
+      !(options.hinge_barrier_weight >= 0) ||
+      !std::isfinite(options.hinge_barrier_weight))
     throw InvalidInputError("shape energy: weights must not be negative");
   if (!(options.fold_angle_degrees > 0 && options.fold_angle_degrees < 180))
     throw InvalidInputError(
@@ -121,6 +124,11 @@ void ShapeEnergy::SetWeights() {
   k_barrier_ = mesh_.faces.empty()
                    ? 0
                    : options_.angle_barrier_weight / mesh_.faces.size();
+  int interior_edges = 0;
+  for (const TopologyEdge& e : topology_->edges)
+    interior_edges += !e.is_boundary();
+  k_hinge_ =
+      interior_edges == 0 ? 0 : options_.hinge_barrier_weight / interior_edges;
 }
 
 // Each corner's floor: the option's, or the corner's own angle (or its
@@ -243,8 +251,40 @@ EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x,
   AddCurvatureTerms(problem, x, reference, blocks);
   AddMetricTerms(problem, x, reference, metric_scale, blocks);
   AddTriangleGuards(problem, x, per_face_guards, blocks);
+  AddHingeBarriers(problem, x, reference, blocks);
   AddDisplacementTerms(problem, x, reference, blocks);
   return blocks;
+}
+
+// The hinge barrier on the edges the reference bends within 60° of their
+// fold limit: the others cannot reach the barrier's onset, 30° before the
+// limit, in one solve's few steps, and leaving them out keeps the Jacobian
+// as it is on a mesh with no sharp bends. Edges whose limit is a full fold
+// (the input is folded there) have nothing to keep away from.
+void ShapeEnergy::AddHingeBarriers(ceres::Problem& problem, double* x,
+                                   const Mesh& reference,
+                                   EnergyBlocks& blocks) const {
+  if (k_hinge_ <= 0) return;
+  const double w = std::sqrt(k_hinge_);
+  const double onset = kPi / 6, watch = kPi / 3;
+  for (std::size_t i = 0; i < topology_->edges.size(); ++i) {
+    const TopologyEdge& e = topology_->edges[i];
+    if (e.is_boundary()) continue;
+    // The guard lets a single edge of a face pass its limit; such an edge
+    // gets a limit beyond its bend, as the input's sharp edges do.
+    const double bend = HingeAngle(reference, e);
+    const double limit = std::max(fold_limits_[i], FoldLimit(bend, 0));
+    if (limit >= kPi * (1 - 1e-9) || !(bend > limit - watch)) continue;
+    ceres::CostFunction* cost = Choose(
+        options_.jacobian,
+        [&] { return new HingeBarrierCostFunction(limit - onset, limit, w); },
+        [&] {
+          return NumericHingeBarrierCostFunction(limit - onset, limit, w);
+        });
+    blocks.hinge_barrier.push_back(
+        problem.AddResidualBlock(cost, nullptr, &x[3 * e.from], &x[3 * e.to],
+                                 &x[3 * e.opposite0], &x[3 * e.opposite1]));
+  }
 }
 
 // Eq. 5 at every target, weighted by the reference's cell area.

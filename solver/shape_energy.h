@@ -86,6 +86,12 @@ struct ShapeEnergyOptions {
   /// than 10° further: FoldLimit). A single sharp edge is allowed.
   bool fold_guard = true;
   double fold_angle_degrees = 150;
+  /// The hinge barrier's weight (0: none): per interior edge that the
+  /// reference has bent within 60° of its fold limit, a smooth cost from
+  /// 30° before the limit on (HingeBarrierCostFunction), weighted by
+  /// hinge_barrier_weight / E (E interior edges), so that a step nears the
+  /// fold guard's wall at a rising cost instead of being refused at it.
+  double hinge_barrier_weight = 1000;
 };
 
 /// A corner thinner than this (or than half the mesh's smallest inner
@@ -99,7 +105,7 @@ constexpr double kSliverAngleDegrees = 5;
 /// The residual blocks one ShapeEnergy::AddTo call added, per term.
 struct EnergyBlocks {
   std::vector<ceres::ResidualBlockId> curvature, metric, barrier, guard,
-      displacement;
+      displacement, hinge_barrier;
   /// How many evaluations the fold guards have refused so far.
   std::shared_ptr<std::atomic<int>> guard_refusals =
       std::make_shared<std::atomic<int>>(0);
@@ -112,7 +118,8 @@ struct EnergyBlocks {
     return {{"curvature", &curvature},
             {"metric", &metric},
             {"displacement", &displacement},
-            {"angle_barrier", &barrier}};
+            {"angle_barrier", &barrier},
+            {"hinge_barrier", &hinge_barrier}};
   }
 };
 
@@ -210,6 +217,8 @@ class ShapeEnergy {
                             const Mesh& reference, EnergyBlocks& blocks) const;
   void AddTriangleGuards(ceres::Problem& problem, double* x,
                          bool per_face_guards, EnergyBlocks& blocks) const;
+  void AddHingeBarriers(ceres::Problem& problem, double* x,
+                        const Mesh& reference, EnergyBlocks& blocks) const;
 
   Mesh mesh_;
   MultiScaleTargets targets_;
@@ -230,7 +239,8 @@ class ShapeEnergy {
     std::array<double, 3> limit{};
   };
   std::vector<FaceHinges> face_hinges_;
-  double k_curvature_ = 0, k_metric_ = 0, k_displacement_ = 0, k_barrier_ = 0;
+  double k_curvature_ = 0, k_metric_ = 0, k_displacement_ = 0, k_barrier_ = 0,
+         k_hinge_ = 0;
 };
 
 /// The angle between the normals of an interior edge's two faces, radians

@@ -238,8 +238,15 @@ TEST(Reconstruct, TargetsWhereEverythingIsFixedBoundSigma) {
 TEST(Reconstruct, ScansWithSliversKeepTheirSmallestAngleAboveTheWall) {
   // Two libcgal-demo scans whose inputs have corners far below 1°: a short
   // κ × 0.5 solve must improve σ, fold nothing, and leave no corner below
-  // min(5°, half the input's smallest angle).
-  for (const char* name : {"ChineseDragon-10kv.off", "mannequin-devil.off"}) {
+  // min(5°, half the input's smallest angle). The dragon's spikes hold
+  // edges near their fold limits: without the hinge barrier every step
+  // crossed one and was refused, and σ stayed at 0.207; with it four outer
+  // iterations reach 0.51 (and 30 reach 0.990: docs/solver.md).
+  const struct {
+    const char* name;
+    double sigma;
+  } scans[] = {{"ChineseDragon-10kv.off", 0.4}, {"mannequin-devil.off", 0.7}};
+  for (const auto& [name, bound] : scans) {
     SCOPED_TRACE(name);
     const Mesh scan = ReadMesh(testing::CgalMesh(name));
     double smallest = 180;
@@ -253,10 +260,10 @@ TEST(Reconstruct, ScansWithSliversKeepTheirSmallestAngleAboveTheWall) {
     TargetField targets = MeshCurvatureTargets(scan);
     ScaleCurvature(targets, 0.5);
     ReconstructionOptions options;
-    options.max_outer_iterations = 2;
+    options.max_outer_iterations = 4;
     const ReconstructionResult result =
         Reconstruct(scan, {targets}, NoneFixed(scan), options);
-    EXPECT_GT(result.report.sigma, 0.1);
+    EXPECT_GT(result.report.sigma, bound);
     EXPECT_EQ(result.report.flipped_faces, 0);
     EXPECT_EQ(result.report.sliver_faces, 0);
     EXPECT_GE(result.report.smallest_angle_degrees,
@@ -506,10 +513,11 @@ TEST(Reconstruct, TheReportCountsFactorizationsAndWhyStepsWereRejected) {
   EXPECT_GE(r.smallest_angle_degrees, 5);
   // Every term's energy, named; the start has only curvature energy, the
   // solve trades some of it for the others.
-  ASSERT_EQ(r.energy_before.size(), 4u);
-  ASSERT_EQ(r.energy_after.size(), 4u);
+  ASSERT_EQ(r.energy_before.size(), 5u);
+  ASSERT_EQ(r.energy_after.size(), 5u);
   EXPECT_EQ(r.energy_before[0].first, "curvature");
   EXPECT_EQ(r.energy_after[3].first, "angle_barrier");
+  EXPECT_EQ(r.energy_after[4].first, "hinge_barrier");
   EXPECT_GT(r.energy_before[0].second, 0);
   EXPECT_EQ(r.energy_before[1].second, 0);  // the metric at its reference
   EXPECT_LT(r.energy_after[0].second, r.energy_before[0].second);

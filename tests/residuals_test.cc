@@ -6,6 +6,7 @@
 
 #include <Eigen/Eigenvalues>
 #include <Eigen/Geometry>
+#include <array>
 #include <memory>
 #include <random>
 
@@ -21,6 +22,7 @@
 #include "cdsp/residuals/curvature_cost_function.h"
 #include "cdsp/residuals/displacement_cost_function.h"
 #include "cdsp/residuals/fold_guard.h"
+#include "cdsp/residuals/hinge_barrier_cost_function.h"
 #include "cdsp/residuals/isometric_cost_function.h"
 #include "tests/test_support.h"
 
@@ -580,6 +582,71 @@ TEST(AngleBarrier, GradientCheckBelowAndAboveTheFloor) {
     EXPECT_LE(CheckGradient(barrier, {a, b, c}), 1e-6) << trial;
   }
   EXPECT_GT(active, 10);  // the check covered the barrier's rising part
+}
+
+// An edge from (0,0,0) to (1,0,0) with its two faces bent by `bend`
+// radians: face 0 in the xy-plane, face 1 turned about the x-axis.
+std::array<std::array<double, 3>, 4> BentHinge(double bend) {
+  return {{{0, 0, 0},
+           {1, 0, 0},
+           {0.4, 1, 0},
+           {0.6, -std::cos(bend), -std::sin(bend)}}};
+}
+
+TEST(HingeBarrier, ZeroBelowTheOnsetRisingWithoutBoundToTheLimit) {
+  const double degrees = kPi / 180;
+  const HingeBarrierCostFunction barrier(120 * degrees, 150 * degrees, 2);
+  double r = -1;
+  for (double bend : {0.0, 60.0, 119.0}) {
+    auto hinge = BentHinge(bend * degrees);
+    const double* blocks[] = {hinge[0].data(), hinge[1].data(), hinge[2].data(),
+                              hinge[3].data()};
+    ASSERT_TRUE(barrier.Evaluate(blocks, &r, nullptr)) << bend;
+    EXPECT_EQ(r, 0) << bend;
+  }
+  double last = 0;
+  for (double bend : {130.0, 140.0, 145.0, 149.0, 149.9}) {
+    auto hinge = BentHinge(bend * degrees);
+    const double* blocks[] = {hinge[0].data(), hinge[1].data(), hinge[2].data(),
+                              hinge[3].data()};
+    ASSERT_TRUE(barrier.Evaluate(blocks, &r, nullptr)) << bend;
+    const double t = (std::cos(bend * degrees) - std::cos(150 * degrees)) /
+                     (std::cos(120 * degrees) - std::cos(150 * degrees));
+    EXPECT_NEAR(r, 2 * (1 - t) * (1 - t) / t, 1e-9 * (1 + r)) << bend;
+    EXPECT_GT(r, last) << bend;
+    last = r;
+  }
+  EXPECT_GT(last, 100);
+  // At and past the limit the evaluation fails, like the fold guard's.
+  auto hinge = BentHinge(155 * degrees);
+  const double* past[] = {hinge[0].data(), hinge[1].data(), hinge[2].data(),
+                          hinge[3].data()};
+  EXPECT_FALSE(barrier.Evaluate(past, &r, nullptr));
+}
+
+TEST(HingeBarrier, GradientCheckAgainstNumericDifferences) {
+  std::mt19937 random(9);
+  std::uniform_real_distribution<double> bend(100, 149), jitter(-0.2, 0.2);
+  const double degrees = kPi / 180;
+  const HingeBarrierCostFunction barrier(110 * degrees, 150 * degrees, 0.7);
+  const auto numeric =
+      NumericHingeBarrierCostFunction(110 * degrees, 150 * degrees, 0.7);
+  int active = 0;
+  for (int trial = 0; trial < 40; ++trial) {
+    auto hinge = BentHinge(bend(random) * degrees);
+    for (auto& p : hinge)
+      for (double& x : p) x += jitter(random);
+    std::vector<double*> blocks;
+    for (auto& p : hinge) blocks.push_back(p.data());
+    double r;
+    if (!barrier.Evaluate(blocks.data(), &r, nullptr)) continue;
+    active += r > 0;
+    EXPECT_LE(CheckGradient(barrier, blocks), 1e-6) << trial;
+    double numeric_r;
+    ASSERT_TRUE(numeric->Evaluate(blocks.data(), &numeric_r, nullptr));
+    EXPECT_EQ(numeric_r, r);
+  }
+  EXPECT_GT(active, 15);  // the check covered the barrier's rising part
 }
 
 TEST(AngleBarrier, ZeroAboveTheFloorRisingWithoutBoundBelow) {
