@@ -185,7 +185,8 @@ void CheckMemory(const CouplingGraph& graph, long jacobian_nonzeros,
 
 // The elimination position of each free vertex (nested dissection of the
 // coupling graph), after the memory check its factor's size allows. The
-// residuals' structure is the same in every outer iteration.
+// residuals' structure is the same in every outer iteration but for the
+// hinge barriers, whose vertices the curvature terms mostly couple already.
 std::vector<int> PlanFactorization(const OuterProblem& outer,
                                    const FreeVertices& free,
                                    const ReconstructionOptions& options,
