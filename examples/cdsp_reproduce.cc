@@ -104,6 +104,7 @@ struct Experiment {
   // The experiment's own angle barrier weight, whatever
   // --angle_barrier_weight says.
   std::optional<double> angle_barrier_weight;
+  std::optional<double> hinge_barrier_weight;  // the same for the hinges
   // --reduced: outer iterations (an experiment that moves slowly needs more
   // to show that it moves the right way).
   int reduced_outer_iterations = 4;
@@ -342,6 +343,9 @@ std::vector<Experiment> Experiments() {
       // noisy scans it removes more of the noise than the tangent-plane
       // rule (docs/reproduction.md, Figure 8).
       x.rule = PrincipalRule::kNormalEigenvector;
+      // Without the hinge barrier: on the noisy fandisk it holds the noise's
+      // sharp bends and leaves a mean normal error of 6.66° against 6.39°.
+      x.hinge_barrier_weight = 0;
     }
     if (x.mesh ==
         kFandisk) {  // the machine part's faces and fillets at an angle
@@ -466,6 +470,8 @@ ReconstructionOptions ExperimentOptions(const Experiment& x) {
     options.initial_trust_radius = *x.initial_trust_radius;
   if (x.angle_barrier_weight)
     options.angle_barrier_weight = *x.angle_barrier_weight;
+  if (x.hinge_barrier_weight)
+    options.hinge_barrier_weight = *x.hinge_barrier_weight;
   if (FLAGS_reduced) {  // short solves of at most 8 LM iterations each
     options.max_outer_iterations = x.reduced_outer_iterations;
     options.max_lm_iterations = 8;
