@@ -82,7 +82,7 @@ struct ReconstructionOptions : ShapeEnergyOptions {
   /// lengths, positions and areas are reset to the new shape and the solve
   /// repeats, up to this many solves, stopping early when σ gains less than
   /// `min_sigma_gain`. A solve that lowers σ is undone and ends the loop.
-  int max_outer_iterations = 15;
+  int max_outer_iterations = 30;
   double min_sigma_gain = 1e-3;
   /// Continuation of the metric weight: when an outer iteration gains less
   /// than 10 × min_sigma_gain, the following solves' metric weight is a
