@@ -2,6 +2,7 @@
 
 #include <cmath>
 
+#include "cdsp/residuals/barrier.h"
 #include "cdsp/residuals/corner_residuals.h"
 #include "cdsp/residuals/numeric_twin.h"
 
@@ -25,11 +26,10 @@ bool AngleBarrierCostFunction::Evaluate(double const* const* parameters,
       [this](int j, double angle, double* residual, double* slope) {
         if (!(std::sin(angle) > wall_sines_[j])) return false;
         const double t = std::sin(angle) / floor_sines_[j];
-        *residual = t < 1 ? weight_ * (1 - t) * (1 - t) / t : 0;
-        // dr/dα = w ψ'(t) dt/dα, ψ'(t) = (t² − 1) / t², dt/dα = cos α / sin θ.
-        *slope = t < 1 ? weight_ * (t * t - 1) / (t * t) * std::cos(angle) /
-                             floor_sines_[j]
-                       : 0;
+        *residual = internal::BarrierValue(weight_, t);
+        // dr/dα = w ψ'(t) dt/dα, dt/dα = cos α / sin θ.
+        *slope = internal::BarrierSlope(weight_, t) * std::cos(angle) /
+                 floor_sines_[j];
         return true;
       });
 }

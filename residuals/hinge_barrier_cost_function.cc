@@ -3,6 +3,7 @@
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "cdsp/residuals/barrier.h"
 #include "cdsp/residuals/numeric_twin.h"
 
 namespace cdsp {
@@ -47,10 +48,10 @@ bool HingeBarrierCostFunction::Evaluate(double const* const* parameters,
   const double cosine = n0.dot(n1) / (norm0 * norm1);
   const double t = (cosine - cos_limit_) / cos_range_;
   if (!(t > 0)) return false;
-  residuals[0] = t < 1 ? weight_ * (1 - t) * (1 - t) / t : 0;
+  residuals[0] = internal::BarrierValue(weight_, t);
   if (jacobians == nullptr) return true;
-  // dr/dcos θ = w ψ'(t) / (cos θ_onset − cos θ_limit), ψ'(t) = 1 − 1 / t².
-  const double slope = t < 1 ? weight_ * (1 - 1 / (t * t)) / cos_range_ : 0;
+  // dr/dcos θ = w ψ'(t) / (cos θ_onset − cos θ_limit).
+  const double slope = internal::BarrierSlope(weight_, t) / cos_range_;
   Vector d[4], e[4];
   ToCorners(slope * CosineGradient(n0, n1 / norm1, norm0), from, to, opposite0,
             &d[0], &d[1], &d[2]);
