@@ -38,6 +38,7 @@
 #include "cdsp/curvature/regions.h"
 #include "cdsp/io/file_access.h"
 #include "cdsp/io/mesh_io.h"
+#include "cdsp/io/mesh_statistics.h"
 #include "cdsp/openmesh/openmesh_conversion.h"
 #include "cdsp/render/curvature_plots.h"
 #include "cdsp/solver/reconstruction.h"
@@ -166,6 +167,23 @@ std::vector<Case> AllCases() {
   clamp_case("bunny00", cgal + "/bunny00.off");
   clamp_case("armadillo", cgal + "/armadillo.off");
   clamp_case("refined_elephant", cgal + "/refined_elephant.off");
+  // Scans with slivers in the input: κ × 0.5, which a good mesh meets with
+  // σ 0.97–1.00, with the defaults (docs/solver.md, "Triangles").
+  const auto halved_case = [&](const std::string& name,
+                               const std::string& file) {
+    cases.push_back({name, file + ", κ × 0.5 (a scan with slivers)",
+                     [path = cgal + "/" + file] {
+                       CaseInput p;
+                       p.mesh = ReadMesh(path);
+                       TargetField t = SmallestScaleTargets(p.mesh);
+                       ScaleCurvature(t, 0.5);
+                       p.targets = {std::move(t)};
+                       p.fixed.assign(p.mesh.num_vertices(), false);
+                       return p;
+                     }});
+  };
+  halved_case("dragon_halved", "ChineseDragon-10kv.off");
+  halved_case("mannequin_halved", "mannequin-devil.off");
   cases.push_back(
       {"refined_elephant_sqrt3",
        "refined_elephant after one √3 subdivision (133k vertices), clamp to "
@@ -321,6 +339,8 @@ json RunCase(const Case& c) {
   row["max_lm_steps"] = options.max_lm_steps;
   row["max_outer_iterations"] = options.max_outer_iterations;
   row["vertices"] = p.mesh.num_vertices();
+  row["input_smallest_angle_degrees"] =
+      ComputeMeshStatistics(p.mesh).min_angle_degrees;
   row["setup_seconds"] = setup_seconds;
   row["lm_iteration_seconds"] =
       r.minimizer_seconds / std::max(1, r.lm_iterations);
