@@ -124,6 +124,17 @@ CaseInput PercentileClamp(Mesh mesh) {
   return p;
 }
 
+// Both curvatures scaled by `factor`, nothing fixed.
+CaseInput ScaledCurvatures(Mesh mesh, double factor) {
+  CaseInput p;
+  TargetField t = SmallestScaleTargets(mesh);
+  ScaleCurvature(t, factor);
+  p.fixed.assign(mesh.num_vertices(), false);
+  p.targets = {std::move(t)};
+  p.mesh = std::move(mesh);
+  return p;
+}
+
 std::vector<Case> AllCases() {
   const std::string cgal = CDSP_CGAL_MESH_DIR;
   std::vector<Case> cases;
@@ -143,19 +154,12 @@ std::vector<Case> AllCases() {
        }});
   for (int level = 4; level <= 7; ++level) {
     const int vertices = 10 * (1 << (2 * level)) + 2;
-    cases.push_back({"icosphere_" + std::to_string(vertices),
-                     "unit icosphere, " + std::to_string(level) +
-                         " subdivisions, κ → 0.8 κ",
-                     [level] {
-                       CaseInput p;
-                       p.mesh = Icosphere(level, 1).mesh;
-                       TargetField t = SmallestScaleTargets(p.mesh);
-                       ScaleCurvature(t, 0.8);
-                       p.targets = {std::move(t)};
-                       p.fixed.assign(p.mesh.num_vertices(), false);
-                       return p;
-                     },
-                     true});
+    cases.push_back(
+        {"icosphere_" + std::to_string(vertices),
+         "unit icosphere, " + std::to_string(level) +
+             " subdivisions, κ → 0.8 κ",
+         [level] { return ScaledCurvatures(Icosphere(level, 1).mesh, 0.8); },
+         true});
   }
   const auto clamp_case = [&](const std::string& name,
                               const std::string& path) {
@@ -173,13 +177,7 @@ std::vector<Case> AllCases() {
                                const std::string& file) {
     cases.push_back({name, file + ", κ × 0.5 (a scan with slivers)",
                      [path = cgal + "/" + file] {
-                       CaseInput p;
-                       p.mesh = ReadMesh(path);
-                       TargetField t = SmallestScaleTargets(p.mesh);
-                       ScaleCurvature(t, 0.5);
-                       p.targets = {std::move(t)};
-                       p.fixed.assign(p.mesh.num_vertices(), false);
-                       return p;
+                       return ScaledCurvatures(ReadMesh(path), 0.5);
                      }});
   };
   halved_case("dragon_halved", "ChineseDragon-10kv.off");
