@@ -22,8 +22,9 @@ namespace cdsp {
 ///
 /// The faces are (from, to, opposite0) and (to, from, opposite1), the
 /// orientation of TopologyEdge. Parameter blocks: from, to, opposite0,
-/// opposite1 (3 doubles each). Jacobian: 1 × 3 per block, from the
-/// derivative of cos θ = n̂0 · n̂1 through the faces' normals. Returns false
+/// opposite1 (3 doubles each). Jacobian: 1 × 3 per block, with θ = |β|,
+/// β the signed dihedral angle, and ∂β from DihedralAngleGradient
+/// (core/discrete_geometry.h). Returns false
 /// for a face of zero area and at or beyond the limit (t ≤ 0).
 class HingeBarrierCostFunction
     : public ceres::SizedCostFunction<1, 3, 3, 3, 3> {
