@@ -57,6 +57,9 @@ DEFINE_double(initial_trust_radius, kDefaults.initial_trust_radius,
 DEFINE_bool(carry_trust_radius, kDefaults.carry_trust_radius,
             "Start each solve after the first at the trust radius the previous "
             "one ended with.");
+DEFINE_bool(single_solve, kDefaults.single_solve,
+            "Run the metric evolution inside one Ceres solve, resetting the "
+            "reference every --lm_steps accepted steps.");
 DEFINE_string(strategy, "levenberg_marquardt",
               "Trust-region strategy: levenberg_marquardt or dogleg (re-uses a "
               "factorization after a rejected step).");
@@ -125,6 +128,7 @@ ReconstructionOptions SolverOptionsFromFlags() {
   options.angle_barrier_weight = FLAGS_angle_barrier_weight;
   options.floor_angle_degrees = FLAGS_floor_angle;
   options.carry_trust_radius = FLAGS_carry_trust_radius;
+  options.single_solve = FLAGS_single_solve;
   options.fold_guard = FLAGS_fold_guard;
   options.fold_angle_degrees = FLAGS_fold_angle;
   options.hinge_barrier_weight = FLAGS_hinge_barrier_weight;

@@ -37,9 +37,13 @@ bool AngleBarrierCostFunction::Evaluate(double const* const* parameters,
 std::unique_ptr<ceres::CostFunction> NumericAngleBarrierCostFunction(
     const std::array<double, 3>& floor_angles, double weight,
     const std::array<double, 3>& wall_angles) {
-  return internal::NumericTwin<3, 3, 3, 3>(
-      std::make_shared<AngleBarrierCostFunction>(floor_angles, weight,
-                                                 wall_angles));
+  return NumericTwinOf(std::make_shared<AngleBarrierCostFunction>(
+      floor_angles, weight, wall_angles));
+}
+
+std::unique_ptr<ceres::CostFunction> NumericTwinOf(
+    std::shared_ptr<const AngleBarrierCostFunction> analytic) {
+  return internal::NumericTwin<3, 3, 3, 3>(std::move(analytic));
 }
 
 }  // namespace cdsp

@@ -52,6 +52,9 @@ class AngleBarrierCostFunction : public ceres::SizedCostFunction<3, 3, 3, 3> {
 std::unique_ptr<ceres::CostFunction> NumericAngleBarrierCostFunction(
     const std::array<double, 3>& floor_angles, double weight,
     const std::array<double, 3>& wall_angles = {0, 0, 0});
+/// The numeric twin of `analytic` itself.
+std::unique_ptr<ceres::CostFunction> NumericTwinOf(
+    std::shared_ptr<const AngleBarrierCostFunction> analytic);
 
 }  // namespace cdsp
 

@@ -19,8 +19,13 @@ bool ConformalCostFunction::Evaluate(double const* const* parameters,
 
 std::unique_ptr<ceres::CostFunction> NumericConformalCostFunction(
     const std::array<double, 3>& reference_angles, double weight) {
-  return internal::NumericTwin<3, 3, 3, 3>(
+  return NumericTwinOf(
       std::make_shared<ConformalCostFunction>(reference_angles, weight));
+}
+
+std::unique_ptr<ceres::CostFunction> NumericTwinOf(
+    std::shared_ptr<const ConformalCostFunction> analytic) {
+  return internal::NumericTwin<3, 3, 3, 3>(std::move(analytic));
 }
 
 }  // namespace cdsp

@@ -26,6 +26,13 @@ class ConformalCostFunction : public ceres::SizedCostFunction<3, 3, 3, 3> {
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
 
+  /// Moves the term to another reference (the metric evolution's reset).
+  void SetReference(const std::array<double, 3>& reference_angles,
+                    double weight) {
+    reference_angles_ = reference_angles;
+    weight_ = weight;
+  }
+
  private:
   std::array<double, 3> reference_angles_;
   double weight_;
@@ -34,6 +41,9 @@ class ConformalCostFunction : public ceres::SizedCostFunction<3, 3, 3, 3> {
 /// The same residual with Ceres' central-difference Jacobian.
 std::unique_ptr<ceres::CostFunction> NumericConformalCostFunction(
     const std::array<double, 3>& reference_angles, double weight);
+/// The numeric twin of `analytic` itself: it follows its SetReference.
+std::unique_ptr<ceres::CostFunction> NumericTwinOf(
+    std::shared_ptr<const ConformalCostFunction> analytic);
 
 }  // namespace cdsp
 

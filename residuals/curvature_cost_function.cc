@@ -162,9 +162,13 @@ std::unique_ptr<ceres::CostFunction> NumericCurvatureCostFunction(
     std::shared_ptr<const MeshTopology> topology,
     std::shared_ptr<const RegionSet> regions, int vertex, double target_k1,
     double target_k2, std::uint8_t mask, double weight, PrincipalRule rule) {
-  auto analytic = std::make_shared<const CurvatureCostFunction>(
+  return NumericTwinOf(std::make_shared<const CurvatureCostFunction>(
       std::move(topology), std::move(regions), vertex, target_k1, target_k2,
-      mask, weight, rule);
+      mask, weight, rule));
+}
+
+std::unique_ptr<ceres::CostFunction> NumericTwinOf(
+    std::shared_ptr<const CurvatureCostFunction> analytic) {
   auto numeric = std::make_unique<
       ceres::DynamicNumericDiffCostFunction<CurvatureResidual, ceres::CENTRAL>>(
       new CurvatureResidual(analytic));

@@ -66,6 +66,10 @@ class CurvatureCostFunction : public ceres::CostFunction {
   const std::vector<int>& vertices() const { return vertices_; }
   int vertex() const { return vertex_; }
 
+  /// Reweights the term (the metric evolution's reset: w follows the
+  /// reference's area).
+  void SetWeight(double weight) { weight_ = weight; }
+
   /// Below this relative gap, two eigenvalues of K are treated as equal.
   /// Eq. 18 needs the eigenvalue's own eigenvector; for a pair closer than
   /// 1e-6 of the tensor's scale that eigenvector is set by which way the
@@ -106,6 +110,9 @@ std::unique_ptr<ceres::CostFunction> NumericCurvatureCostFunction(
     std::shared_ptr<const RegionSet> regions, int vertex, double target_k1,
     double target_k2, std::uint8_t mask, double weight,
     PrincipalRule rule = PrincipalRule::kTangentPlane);
+/// The numeric twin of `analytic` itself: it follows its SetWeight.
+std::unique_ptr<ceres::CostFunction> NumericTwinOf(
+    std::shared_ptr<const CurvatureCostFunction> analytic);
 
 /// The parameter blocks of a curvature term in a flat position buffer
 /// (3 doubles per vertex): pass them to ceres::Problem::AddResidualBlock.

@@ -23,8 +23,13 @@ bool DisplacementCostFunction::Evaluate(double const* const* parameters,
 
 std::unique_ptr<ceres::CostFunction> NumericDisplacementCostFunction(
     const std::array<double, 3>& reference, double weight) {
-  return internal::NumericTwin<3, 3>(
+  return NumericTwinOf(
       std::make_shared<DisplacementCostFunction>(reference, weight));
+}
+
+std::unique_ptr<ceres::CostFunction> NumericTwinOf(
+    std::shared_ptr<const DisplacementCostFunction> analytic) {
+  return internal::NumericTwin<3, 3>(std::move(analytic));
 }
 
 }  // namespace cdsp

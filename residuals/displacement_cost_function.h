@@ -21,6 +21,11 @@ class DisplacementCostFunction : public ceres::SizedCostFunction<3, 3> {
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
 
+  /// Moves the term to another reference (the metric evolution's reset).
+  void SetReference(const std::array<double, 3>& reference) {
+    reference_ = reference;
+  }
+
  private:
   std::array<double, 3> reference_;
   double weight_;
@@ -29,6 +34,9 @@ class DisplacementCostFunction : public ceres::SizedCostFunction<3, 3> {
 /// The same residual with Ceres' central-difference Jacobian.
 std::unique_ptr<ceres::CostFunction> NumericDisplacementCostFunction(
     const std::array<double, 3>& reference, double weight);
+/// The numeric twin of `analytic` itself: it follows its SetReference.
+std::unique_ptr<ceres::CostFunction> NumericTwinOf(
+    std::shared_ptr<const DisplacementCostFunction> analytic);
 
 }  // namespace cdsp
 

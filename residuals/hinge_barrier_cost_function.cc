@@ -42,9 +42,13 @@ bool HingeBarrierCostFunction::Evaluate(double const* const* parameters,
 
 std::unique_ptr<ceres::CostFunction> NumericHingeBarrierCostFunction(
     double onset_angle, double limit_angle, double weight) {
-  return internal::NumericTwin<1, 3, 3, 3, 3>(
-      std::make_shared<HingeBarrierCostFunction>(onset_angle, limit_angle,
-                                                 weight));
+  return NumericTwinOf(std::make_shared<HingeBarrierCostFunction>(
+      onset_angle, limit_angle, weight));
+}
+
+std::unique_ptr<ceres::CostFunction> NumericTwinOf(
+    std::shared_ptr<const HingeBarrierCostFunction> analytic) {
+  return internal::NumericTwin<1, 3, 3, 3, 3>(std::move(analytic));
 }
 
 }  // namespace cdsp

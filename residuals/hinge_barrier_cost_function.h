@@ -42,6 +42,9 @@ class HingeBarrierCostFunction
 /// The same residual with Ceres' central-difference Jacobian.
 std::unique_ptr<ceres::CostFunction> NumericHingeBarrierCostFunction(
     double onset_angle, double limit_angle, double weight);
+/// The numeric twin of `analytic` itself.
+std::unique_ptr<ceres::CostFunction> NumericTwinOf(
+    std::shared_ptr<const HingeBarrierCostFunction> analytic);
 
 }  // namespace cdsp
 

@@ -25,8 +25,13 @@ bool IsometricCostFunction::Evaluate(double const* const* parameters,
 
 std::unique_ptr<ceres::CostFunction> NumericIsometricCostFunction(
     double reference_length, double weight) {
-  return internal::NumericTwin<1, 3, 3>(
+  return NumericTwinOf(
       std::make_shared<IsometricCostFunction>(reference_length, weight));
+}
+
+std::unique_ptr<ceres::CostFunction> NumericTwinOf(
+    std::shared_ptr<const IsometricCostFunction> analytic) {
+  return internal::NumericTwin<1, 3, 3>(std::move(analytic));
 }
 
 }  // namespace cdsp

@@ -22,6 +22,12 @@ class IsometricCostFunction : public ceres::SizedCostFunction<1, 3, 3> {
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
 
+  /// Moves the term to another reference (the metric evolution's reset).
+  void SetReference(double reference_length, double weight) {
+    reference_length_ = reference_length;
+    weight_ = weight;
+  }
+
  private:
   double reference_length_;
   double weight_;
@@ -30,6 +36,9 @@ class IsometricCostFunction : public ceres::SizedCostFunction<1, 3, 3> {
 /// The same residual with Ceres' central-difference Jacobian.
 std::unique_ptr<ceres::CostFunction> NumericIsometricCostFunction(
     double reference_length, double weight);
+/// The numeric twin of `analytic` itself: it follows its SetReference.
+std::unique_ptr<ceres::CostFunction> NumericTwinOf(
+    std::shared_ptr<const IsometricCostFunction> analytic);
 
 }  // namespace cdsp
 

@@ -7,6 +7,7 @@
 #include <chrono>
 #include <cmath>
 #include <cstdio>
+#include <functional>
 #include <limits>
 #include <memory>
 #include <thread>
@@ -69,6 +70,10 @@ void CheckArguments(const Mesh& mesh, const std::vector<bool>& fixed,
         options.metric_continuation_floor <= 1))
     throw InvalidInputError(
         "reconstruction: the metric continuation floor must lie in (0, 1]");
+  if (options.single_solve && options.max_lm_steps < 1)
+    throw InvalidInputError(
+        "reconstruction: a single solve resets the reference after a number "
+        "of accepted steps, which must be at least 1");
   if (!(options.initial_trust_radius > 0 &&
         std::isfinite(options.initial_trust_radius)))
     throw InvalidInputError(
@@ -76,42 +81,143 @@ void CheckArguments(const Mesh& mesh, const std::vector<bool>& fixed,
         "number");
 }
 
-// One outer iteration's problem over its own copy of the positions.
+// A constant cost C on one parameter block, with a zero Jacobian: it keeps
+// the energy continuous where a reset moves the reference inside a solve.
+class ConstantCost : public ceres::SizedCostFunction<1, 3> {
+ public:
+  bool Evaluate(double const* const* /*parameters*/, double* residuals,
+                double** jacobians) const override {
+    residuals[0] = std::sqrt(2 * cost_);
+    if (jacobians != nullptr && jacobians[0] != nullptr)
+      std::fill(jacobians[0], jacobians[0] + 3, 0.0);
+    return true;
+  }
+  /// Adds `change` to C, which cannot fall below 0 (½ r² ≥ 0); returns
+  /// the part that could not be taken.
+  double Add(double change) {
+    const double next = cost_ + change;
+    cost_ = std::max(next, 0.0);
+    return cost_ - next;
+  }
+
+ private:
+  double cost_ = 0;
+};
+
+// What ends an outer iteration inside a single solve: whether the
+// evolution goes on, and with which metric weight.
+struct ResetDecision {
+  bool go_on = false;
+  double metric_scale = 1;
+};
+
+// The metric evolution inside one solve (ReconstructionOptions::
+// single_solve): Ceres evaluates the Jacobian at each accepted point
+// without a new evaluation point, and there, every `steps` accepted steps,
+// the outer iteration ends and the reference moves to the point. The
+// constant cost takes up the energy's change, so that the cost Ceres holds
+// for the point stays true. Chains the fold guard's callback.
+class ReferenceResets : public ceres::EvaluationCallback {
+ public:
+  ReferenceResets(const ShapeEnergy& energy, double* x, int steps,
+                  ceres::EvaluationCallback* guard)
+      : energy_(energy), x_(x), steps_(steps), guard_(guard) {}
+
+  void Attach(EnergyBlocks terms, ConstantCost* offset) {
+    terms_ = std::move(terms);
+    offset_ = offset;
+  }
+  void set_end_outer(std::function<ResetDecision()> end_outer) {
+    end_outer_ = std::move(end_outer);
+  }
+
+  void PrepareForEvaluation(bool jacobians, bool new_point) override {
+    if (guard_ != nullptr) guard_->PrepareForEvaluation(jacobians, new_point);
+    if (!jacobians || new_point || finished_ || !end_outer_) return;
+    if (++accepted_ < steps_) return;
+    accepted_ = 0;
+    const ResetDecision decision = end_outer_();
+    if (!decision.go_on) {
+      finished_ = true;
+      return;
+    }
+    Mesh reference = energy_.mesh();
+    reference.positions.assign(x_, x_ + reference.positions.size());
+    const double before = energy_.ReferenceCost(terms_, x_);
+    if (!energy_.SetReference(terms_, reference, decision.metric_scale)) {
+      finished_ = restart_ = true;
+      return;
+    }
+    offset_->Add(before - energy_.ReferenceCost(terms_, x_));
+  }
+
+  /// The evolution ended inside the solve (or needs a new problem).
+  bool finished() const { return finished_; }
+  bool restart() const { return restart_; }
+  /// Accepted steps since the last outer iteration ended.
+  int accepted_since_reset() const { return accepted_; }
+
+ private:
+  const ShapeEnergy& energy_;
+  double* x_;
+  int steps_;
+  ceres::EvaluationCallback* guard_;
+  EnergyBlocks terms_;
+  ConstantCost* offset_ = nullptr;
+  std::function<ResetDecision()> end_outer_;
+  int accepted_ = 0;
+  bool finished_ = false, restart_ = false;
+};
+
+// One outer iteration's problem (or, with single_solve, a whole
+// evolution's) over its own copy of the positions.
 struct OuterProblem {
   std::vector<double> x;
-  std::unique_ptr<MeshFoldGuard> guard;     // the problem's evaluation callback
-  std::unique_ptr<ceres::Problem> problem;  // destroyed before guard and x
+  std::unique_ptr<MeshFoldGuard> guard;
+  std::unique_ptr<ReferenceResets> resets;  // with single_solve
+  std::unique_ptr<ceres::Problem> problem;  // destroyed before the above
   EnergyBlocks terms;
 };
 
 // The fold guard as one evaluation callback and one verdict row, not a
 // residual per face: a sixth of the Jacobian's non-zeros fewer. The verdict
-// comes first, so a folded trial point costs no other evaluation.
+// comes first, so a folded trial point costs no other evaluation. With
+// single_solve, the reference resets are the problem's callback, and the
+// constant cost sits on the same free vertex.
 OuterProblem BuildProblem(const ShapeEnergy& energy, const Mesh& reference,
-                          const std::vector<bool>& fixed, double metric_scale) {
+                          const std::vector<bool>& fixed, double metric_scale,
+                          const ReconstructionOptions& options) {
   OuterProblem outer;
   outer.x = reference.positions;
   const int n = reference.num_vertices();
-  int verdict_vertex = 0;
-  while (verdict_vertex < n &&
-         !(energy.referenced()[verdict_vertex] && !fixed[verdict_vertex]))
-    ++verdict_vertex;
+  int anchor = 0;  // the first free vertex
+  while (anchor < n && !(energy.referenced()[anchor] && !fixed[anchor]))
+    ++anchor;
   auto refusals = std::make_shared<std::atomic<int>>(0);
   ceres::Problem::Options problem_options;
-  if (energy.options().fold_guard && verdict_vertex < n) {
+  if (energy.options().fold_guard && anchor < n) {
     outer.guard = energy.MakeFoldGuard(outer.x.data(), refusals);
     problem_options.evaluation_callback = outer.guard.get();
+  }
+  if (options.single_solve && anchor < n) {
+    outer.resets = std::make_unique<ReferenceResets>(
+        energy, outer.x.data(), options.max_lm_steps, outer.guard.get());
+    problem_options.evaluation_callback = outer.resets.get();
   }
   outer.problem = std::make_unique<ceres::Problem>(problem_options);
   ceres::ResidualBlockId verdict = nullptr;
   if (outer.guard)
-    verdict =
-        outer.problem->AddResidualBlock(new FoldVerdict(outer.guard.get()),
-                                        nullptr, &outer.x[3 * verdict_vertex]);
+    verdict = outer.problem->AddResidualBlock(
+        new FoldVerdict(outer.guard.get()), nullptr, &outer.x[3 * anchor]);
   outer.terms = energy.AddTo(*outer.problem, outer.x.data(), reference,
                              /*per_face_guards=*/false, metric_scale);
   outer.terms.guard_refusals = refusals;
   if (verdict != nullptr) outer.terms.guard.push_back(verdict);
+  if (outer.resets) {
+    auto* offset = new ConstantCost;
+    outer.problem->AddResidualBlock(offset, nullptr, &outer.x[3 * anchor]);
+    outer.resets->Attach(outer.terms, offset);
+  }
   for (int v = 0; v < n; ++v)
     if (energy.referenced()[v] && fixed[v])
       outer.problem->SetParameterBlockConstant(&outer.x[3 * v]);
@@ -241,6 +347,14 @@ ceres::Solver::Options SolverOptions(const ReconstructionOptions& options,
       0;  // SolveMonitor tests it, relative to the initial cost
   solver.parameter_tolerance = options.epsilon;
   solver.logging_type = ceres::SILENT;
+  if (options.single_solve) {
+    // One solve holds every outer iteration; the constant cost grows with
+    // the resets, so Ceres' relative cost test would end it early: the
+    // outer iterations' σ test ends it instead.
+    solver.max_num_iterations =
+        options.max_lm_iterations * options.max_outer_iterations;
+    solver.function_tolerance = 0;
+  }
   return solver;
 }
 
@@ -248,14 +362,17 @@ ceres::Solver::Options SolverOptions(const ReconstructionOptions& options,
 // rejected, and ends the solve when interrupted or after the step limit.
 class SolveMonitor : public ceres::IterationCallback {
  public:
-  SolveMonitor(const ReconstructionOptions& options, int outer,
+  // `outer` is read at each iteration: a single solve moves it on.
+  SolveMonitor(const ReconstructionOptions& options, const int& outer,
                Clock::time_point start, const std::atomic<int>& guard_refusals,
-               ReconstructionReport& report)
+               ReconstructionReport& report,
+               const ReferenceResets* resets = nullptr)
       : options_(options),
         outer_(outer),
         start_(start),
         guard_refusals_(guard_refusals),
         report_(report),
+        resets_(resets),
         refusals_seen_(guard_refusals.load()) {}
 
   ceres::CallbackReturnType operator()(
@@ -270,6 +387,8 @@ class SolveMonitor : public ceres::IterationCallback {
         ++report_.rejected_cost_increase;
     }
     refusals_seen_ = refusals;
+    last_iteration_ = summary.iteration;
+    last_cost_ = summary.cost;
     if (options_.progress) {
       ProgressEvent event;
       event.outer_iteration = outer_;
@@ -288,9 +407,12 @@ class SolveMonitor : public ceres::IterationCallback {
       if (summary.gradient_max_norm <= gradient_tolerance_)
         return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     }
+    if (resets_ != nullptr && resets_->finished())
+      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     if (summary.iteration > 0 && summary.step_is_successful) {
       last_accepted_radius_ = summary.trust_region_radius;
-      if (options_.max_lm_steps > 0 && ++accepted_ >= options_.max_lm_steps)
+      if (resets_ == nullptr && options_.max_lm_steps > 0 &&
+          ++accepted_ >= options_.max_lm_steps)
         return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
     }
     if (options_.interrupted && options_.interrupted())
@@ -300,14 +422,20 @@ class SolveMonitor : public ceres::IterationCallback {
 
   /// The radius after the last accepted step; 0 when none was accepted.
   double last_accepted_radius() const { return last_accepted_radius_; }
+  /// The last iteration seen (0: the solve's start) and its cost.
+  int last_iteration() const { return last_iteration_; }
+  double last_cost() const { return last_cost_; }
 
  private:
   const ReconstructionOptions& options_;
-  int outer_;
+  const int& outer_;
   Clock::time_point start_;
   const std::atomic<int>& guard_refusals_;
   ReconstructionReport& report_;
+  const ReferenceResets* resets_;
   int refusals_seen_;
+  int last_iteration_ = 0;
+  double last_cost_ = 0;
   int accepted_ = 0;
   double last_accepted_radius_ = 0;
   double gradient_tolerance_ = 0;
@@ -318,7 +446,8 @@ void AddSolveStatistics(const ceres::Solver::Summary& summary,
                         ReconstructionReport& report) {
   const int lm_iterations = static_cast<int>(summary.iterations.size()) - 1;
   report.lm_iterations += lm_iterations;
-  report.lm_iterations_per_outer_iteration.push_back(lm_iterations);
+  if (!options.single_solve)  // the resets record their own
+    report.lm_iterations_per_outer_iteration.push_back(lm_iterations);
   report.rejected_lm_steps += summary.num_unsuccessful_steps;
   report.factorizations +=
       options.strategy == StepStrategy::kDogleg
@@ -430,14 +559,12 @@ void Inspect(int outer, OuterProblem& problem, const FreeVertices& free,
 ceres::Solver::Summary Solve(int outer, OuterProblem& problem,
                              const FreeVertices& free,
                              const ReconstructionOptions& options,
-                             Clock::time_point start, Evolution& evolution,
+                             SolveMonitor& monitor, Evolution& evolution,
                              ReconstructionReport& report) {
   ceres::Solver::Options solver = SolverOptions(options, evolution.radius);
   if (options.ordering == FillOrdering::kNestedDissection)
     solver.linear_solver_ordering =
         EliminationOrdering(problem, free, evolution.elimination_positions);
-  SolveMonitor monitor(options, outer, start, *problem.terms.guard_refusals,
-                       report);
   solver.callbacks.push_back(&monitor);
   ceres::Solver::Summary summary;
   ceres::Solve(solver, problem.problem.get(), &summary);
@@ -495,26 +622,19 @@ bool KeepEvolving(int outer, double gain, const ReconstructionOptions& options,
   return gain >= options.min_sigma_gain;
 }
 
-bool OuterIteration(int outer, const ShapeEnergy& energy,
-                    const std::vector<bool>& fixed, const FreeVertices& free,
-                    const ReconstructionOptions& options,
-                    Clock::time_point start, Evolution& evolution,
-                    ReconstructionReport& report) {
-  OuterProblem problem =
-      BuildProblem(energy, evolution.current, fixed, evolution.metric_scale);
-  if (outer == 0) {
-    report.energy_before = TermCosts(*problem.problem, problem.terms);
-    evolution.elimination_positions =
-        PlanFactorization(problem, free, options, report);
-  }
-  const ceres::Solver::Summary summary =
-      Solve(outer, problem, free, options, start, evolution, report);
-  const Score score = ScoreOf(outer, energy, problem);
+// Ends outer iteration `outer` at the shape `x`, which scores `score`:
+// keeps it unless σ fell, reports it, and says whether the evolution goes
+// on.
+bool EndOuterIteration(int outer, const Score& score,
+                       const std::vector<double>& x, double cost,
+                       const ReconstructionOptions& options,
+                       Clock::time_point start, Evolution& evolution,
+                       ReconstructionReport& report) {
   const double sigma = score.overall.sigma();
   if (outer > 0 && sigma < evolution.sigma)
     return false;  // never lower σ: keep the previous shape
   const double gain = sigma - evolution.sigma;
-  evolution.current.positions = problem.x;
+  evolution.current.positions = x;
   evolution.sigma = sigma;
   evolution.sigma_per_scale.clear();
   for (const auto& scale : score.per_scale)
@@ -524,17 +644,85 @@ bool OuterIteration(int outer, const ShapeEnergy& energy,
   report.sigma_per_outer_iteration.push_back(sigma);
   report.outer_iterations = outer + 1;
   report.metric_scale = evolution.metric_scale;
-  report.energy_after = TermCosts(*problem.problem, problem.terms);
   if (options.progress) {
     ProgressEvent event;
     event.outer = true;
     event.outer_iteration = outer;
-    event.cost = summary.final_cost;
+    event.cost = cost;
     event.sigma = sigma;
     event.seconds = Seconds(start);
     options.progress(event);
   }
   return KeepEvolving(outer, gain, options, evolution);
+}
+
+// The first problem's bookkeeping: the energy before, the factorization's
+// plan and the memory check.
+void FirstProblem(OuterProblem& problem, const FreeVertices& free,
+                  const ReconstructionOptions& options, Evolution& evolution,
+                  ReconstructionReport& report) {
+  report.energy_before = TermCosts(*problem.problem, problem.terms);
+  evolution.elimination_positions =
+      PlanFactorization(problem, free, options, report);
+}
+
+bool OuterIteration(int outer, const ShapeEnergy& energy,
+                    const std::vector<bool>& fixed, const FreeVertices& free,
+                    const ReconstructionOptions& options,
+                    Clock::time_point start, Evolution& evolution,
+                    ReconstructionReport& report) {
+  OuterProblem problem = BuildProblem(energy, evolution.current, fixed,
+                                      evolution.metric_scale, options);
+  if (outer == 0) FirstProblem(problem, free, options, evolution, report);
+  SolveMonitor monitor(options, outer, start, *problem.terms.guard_refusals,
+                       report);
+  const ceres::Solver::Summary summary =
+      Solve(outer, problem, free, options, monitor, evolution, report);
+  const bool go_on =
+      EndOuterIteration(outer, ScoreOf(outer, energy, problem), problem.x,
+                        summary.final_cost, options, start, evolution, report);
+  report.energy_after = TermCosts(*problem.problem, problem.terms);
+  return go_on;
+}
+
+// Outer iterations from `outer` on in one solve (single_solve); moves
+// `outer` past the last one. Returns true when the evolution needs a new
+// problem to go on (other hinge barriers).
+bool EvolveInOneSolve(int& outer, const ShapeEnergy& energy,
+                      const std::vector<bool>& fixed, const FreeVertices& free,
+                      const ReconstructionOptions& options,
+                      Clock::time_point start, Evolution& evolution,
+                      ReconstructionReport& report) {
+  OuterProblem problem = BuildProblem(energy, evolution.current, fixed,
+                                      evolution.metric_scale, options);
+  if (outer == 0) FirstProblem(problem, free, options, evolution, report);
+  SolveMonitor monitor(options, outer, start, *problem.terms.guard_refusals,
+                       report, problem.resets.get());
+  int iteration_at_reset = 0;
+  auto end_outer = [&](int iteration) {
+    report.lm_iterations_per_outer_iteration.push_back(iteration -
+                                                       iteration_at_reset);
+    iteration_at_reset = iteration;
+    const bool go_on = EndOuterIteration(
+        outer, ScoreOf(outer, energy, problem), problem.x, monitor.last_cost(),
+        options, start, evolution, report);
+    ++outer;
+    return go_on && outer < options.max_outer_iterations &&
+           !(options.interrupted && options.interrupted());
+  };
+  // The reset comes inside the accepted step's iteration, before the
+  // monitor sees it.
+  problem.resets->set_end_outer([&] {
+    return ResetDecision{end_outer(monitor.last_iteration() + 1),
+                         evolution.metric_scale};
+  });
+  Solve(outer, problem, free, options, monitor, evolution, report);
+  // Steps after the last reset end one more outer iteration.
+  if (!problem.resets->finished() &&
+      problem.resets->accepted_since_reset() > 0)
+    end_outer(monitor.last_iteration());
+  report.energy_after = TermCosts(*problem.problem, problem.terms);
+  return problem.resets->restart();
 }
 
 }  // namespace
@@ -561,11 +749,19 @@ ReconstructionResult Reconstruct(const Mesh& mesh,
   auto interrupted = [&options] {
     return options.interrupted && options.interrupted();
   };
-  for (int outer = 0; outer < options.max_outer_iterations && !interrupted();
-       ++outer)
-    if (!OuterIteration(outer, energy, fixed, free, options, start, evolution,
-                        report))
-      break;
+  if (options.single_solve) {
+    int outer = 0;
+    while (outer < options.max_outer_iterations && !interrupted() &&
+           EvolveInOneSolve(outer, energy, fixed, free, options, start,
+                            evolution, report)) {
+    }
+  } else {
+    for (int outer = 0;
+         outer < options.max_outer_iterations && !interrupted(); ++outer)
+      if (!OuterIteration(outer, energy, fixed, free, options, start,
+                          evolution, report))
+        break;
+  }
   report.interrupted = interrupted();
 
   CountBadFaces(energy, evolution.current, &report.flipped_faces,

@@ -129,6 +129,17 @@ struct ReconstructionOptions : ShapeEnergyOptions {
   /// over: the metric evolution's solves are alike, and a radius that had
   /// to shrink need not be found again by rejected steps.
   bool carry_trust_radius = true;
+  /// Runs the whole metric evolution as one Ceres solve: after every
+  /// `max_lm_steps` accepted steps (which must then be positive) the
+  /// problem's evaluation callback scores the shape, and if the evolution
+  /// goes on, moves the energy's reference to it (ShapeEnergy::
+  /// SetReference) before Ceres evaluates its Jacobian there; a constant
+  /// residual keeps the energy continuous across the move, so that Ceres'
+  /// step test and trust radius carry on. Same outer iterations, same
+  /// stopping rules, without building, preprocessing and analysing a new
+  /// problem each time (docs/solver.md, "One solve"). A move that would
+  /// need other hinge barriers starts a new solve.
+  bool single_solve = false;
   StepStrategy strategy = StepStrategy::kLevenbergMarquardt;
   double epsilon = 1e-6;
   int threads = 0;  ///< 0: all cores

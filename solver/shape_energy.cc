@@ -41,14 +41,77 @@ void CheckTargets(const Mesh& mesh, const MultiScaleTargets& targets) {
   }
 }
 
-// Takes a cost function of either kind: the analytic one, or its numeric twin.
-template <typename Analytic, typename Numeric>
-ceres::CostFunction* Choose(JacobianMode mode, Analytic analytic,
-                            Numeric numeric) {
-  return mode == JacobianMode::kAnalytic ? analytic() : numeric().release();
+// The analytic cost function, or its numeric twin over the very same
+// object; `kept` (optional) gets the analytic one, whose reference
+// SetReference moves.
+template <typename Analytic>
+ceres::CostFunction* Choose(JacobianMode mode,
+                            std::unique_ptr<Analytic> analytic,
+                            Analytic** kept = nullptr) {
+  if (kept != nullptr) *kept = analytic.get();
+  if (mode == JacobianMode::kAnalytic) return analytic.release();
+  return NumericTwinOf(std::shared_ptr<const Analytic>(std::move(analytic)))
+      .release();
+}
+
+std::array<double, 3> PositionOf(const Mesh& mesh, int v) {
+  return {mesh.positions[3 * v], mesh.positions[3 * v + 1],
+          mesh.positions[3 * v + 2]};
+}
+
+// Eq. 7's reference of face f: its inner angles and w = sqrt(k A_f).
+std::pair<std::array<double, 3>, double> ConformalReference(
+    const Mesh& reference, const std::array<int, 3>& f, double k_metric) {
+  std::array<double, 3> angles;
+  for (int j = 0; j < 3; ++j)
+    angles[j] = CornerAngle(reference.vertex(f[j]),
+                            reference.vertex(f[(j + 1) % 3]),
+                            reference.vertex(f[(j + 2) % 3]));
+  const double area = TriangleArea(reference.vertex(f[0]),
+                                   reference.vertex(f[1]),
+                                   reference.vertex(f[2]));
+  return {angles, std::sqrt(k_metric * area)};
+}
+
+// Eq. 6's reference of edge e: its length and w = sqrt(k A_e), A_e a third
+// of the adjacent faces' areas.
+std::pair<double, double> IsometricReference(const Mesh& reference,
+                                             const TopologyEdge& e,
+                                             double k_metric) {
+  double area = TriangleArea(reference.vertex(e.from), reference.vertex(e.to),
+                             reference.vertex(e.opposite0));
+  if (!e.is_boundary())
+    area += TriangleArea(reference.vertex(e.to), reference.vertex(e.from),
+                         reference.vertex(e.opposite1));
+  const double length =
+      (reference.vertex(e.to) - reference.vertex(e.from)).norm();
+  return {length, std::sqrt(k_metric * area / 3)};
+}
+
+// ½ |r|² of one cost function at the buffer's positions of `vertices`.
+double CostAt(const ceres::CostFunction& cost, const double* x,
+              const std::vector<int>& vertices) {
+  std::vector<const double*> parameters;
+  for (int v : vertices) parameters.push_back(x + 3 * v);
+  std::vector<double> residuals(cost.num_residuals());
+  if (!cost.Evaluate(parameters.data(), residuals.data(), nullptr))
+    return std::numeric_limits<double>::infinity();
+  double sum = 0;
+  for (double r : residuals) sum += r * r;
+  return sum / 2;
 }
 
 }  // namespace
+
+// The cost functions whose reference SetReference rewrites, as AddTo made
+// them, and the edges (with their limits) that got a hinge barrier.
+struct ReferenceTerms {
+  std::vector<CurvatureCostFunction*> curvature;
+  std::vector<ConformalCostFunction*> conformal;  ///< per face
+  std::vector<IsometricCostFunction*> isometric;  ///< per edge
+  std::vector<std::pair<int, DisplacementCostFunction*>> displacement;
+  std::vector<std::pair<int, double>> hinges;
+};
 
 double HingeAngle(const Mesh& mesh, const TopologyEdge& e) {
   const Eigen::Vector3d n0 =
@@ -202,16 +265,9 @@ void ShapeEnergy::AddTriangleGuards(ceres::Problem& problem, double* x,
     const double w = std::sqrt(k_barrier_);
     for (std::size_t f = 0; f < mesh_.faces.size(); ++f) {
       const auto& face = mesh_.faces[f];
-      ceres::CostFunction* cost = Choose(
-          mode,
-          [&] {
-            return new AngleBarrierCostFunction(floor_angles_[f], w,
-                                                sliver_angles_[f]);
-          },
-          [&] {
-            return NumericAngleBarrierCostFunction(floor_angles_[f], w,
-                                                   sliver_angles_[f]);
-          });
+      ceres::CostFunction* cost =
+          Choose(mode, std::make_unique<AngleBarrierCostFunction>(
+                           floor_angles_[f], w, sliver_angles_[f]));
       blocks.barrier.push_back(problem.AddResidualBlock(
           cost, nullptr, &x[3 * face[0]], &x[3 * face[1]], &x[3 * face[2]]));
     }
@@ -248,6 +304,7 @@ EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x,
         "shape energy: the reference shape has other vertices or faces than "
         "the mesh");
   EnergyBlocks blocks;
+  blocks.reference_terms = std::make_shared<ReferenceTerms>();
   AddCurvatureTerms(problem, x, reference, blocks);
   AddMetricTerms(problem, x, reference, metric_scale, blocks);
   AddTriangleGuards(problem, x, per_face_guards, blocks);
@@ -256,17 +313,17 @@ EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x,
   return blocks;
 }
 
-// The hinge barrier on the edges the reference bends within 60° of their
-// fold limit: the others cannot reach the barrier's onset, 30° before the
-// limit, in one solve's few steps, and leaving them out keeps the Jacobian
-// as it is on a mesh with no sharp bends. Edges whose limit is a full fold
-// (the input is folded there) have nothing to keep away from.
-void ShapeEnergy::AddHingeBarriers(ceres::Problem& problem, double* x,
-                                   const Mesh& reference,
-                                   EnergyBlocks& blocks) const {
-  if (k_hinge_ <= 0) return;
-  const double w = std::sqrt(k_hinge_);
-  const double onset = kPi / 6, watch = kPi / 3;
+// The edges that get a hinge barrier, with their limits: those the
+// reference bends within 60° of their fold limit. The others cannot reach
+// the barrier's onset, 30° before the limit, in one solve's few steps, and
+// leaving them out keeps the Jacobian as it is on a mesh with no sharp
+// bends. Edges whose limit is a full fold (the input is folded there) have
+// nothing to keep away from.
+std::vector<std::pair<int, double>> ShapeEnergy::HingeEdges(
+    const Mesh& reference) const {
+  std::vector<std::pair<int, double>> hinges;
+  if (k_hinge_ <= 0) return hinges;
+  const double watch = kPi / 3;
   for (std::size_t i = 0; i < topology_->edges.size(); ++i) {
     const TopologyEdge& e = topology_->edges[i];
     if (e.is_boundary()) continue;
@@ -275,12 +332,22 @@ void ShapeEnergy::AddHingeBarriers(ceres::Problem& problem, double* x,
     const double bend = HingeAngle(reference, e);
     const double limit = std::max(fold_limits_[i], FoldLimit(bend, 0));
     if (limit >= kPi * (1 - 1e-9) || !(bend > limit - watch)) continue;
-    ceres::CostFunction* cost = Choose(
-        options_.jacobian,
-        [&] { return new HingeBarrierCostFunction(limit - onset, limit, w); },
-        [&] {
-          return NumericHingeBarrierCostFunction(limit - onset, limit, w);
-        });
+    hinges.emplace_back(static_cast<int>(i), limit);
+  }
+  return hinges;
+}
+
+void ShapeEnergy::AddHingeBarriers(ceres::Problem& problem, double* x,
+                                   const Mesh& reference,
+                                   EnergyBlocks& blocks) const {
+  const double w = std::sqrt(k_hinge_);
+  const double onset = kPi / 6;
+  blocks.reference_terms->hinges = HingeEdges(reference);
+  for (const auto& [edge, limit] : blocks.reference_terms->hinges) {
+    const TopologyEdge& e = topology_->edges[edge];
+    ceres::CostFunction* cost =
+        Choose(options_.jacobian, std::make_unique<HingeBarrierCostFunction>(
+                                      limit - onset, limit, w));
     blocks.hinge_barrier.push_back(
         problem.AddResidualBlock(cost, nullptr, &x[3 * e.from], &x[3 * e.to],
                                  &x[3 * e.opposite0], &x[3 * e.opposite1]));
@@ -299,18 +366,14 @@ void ShapeEnergy::AddCurvatureTerms(ceres::Problem& problem, double* x,
     for (int v = 0; v < mesh_.num_vertices(); ++v) {
       if (t.mask[v] == 0 || regions.num_dependencies(v) == 0) continue;
       const double w = std::sqrt(k_curvature_ * reference_areas[v]);
+      CurvatureCostFunction* kept = nullptr;
       ceres::CostFunction* cost = Choose(
           options_.jacobian,
-          [&] {
-            return new CurvatureCostFunction(topology_, regions_[s], v, t.k1[v],
-                                             t.k2[v], t.mask[v], w,
-                                             options_.principal_rule);
-          },
-          [&] {
-            return NumericCurvatureCostFunction(topology_, regions_[s], v,
-                                                t.k1[v], t.k2[v], t.mask[v], w,
-                                                options_.principal_rule);
-          });
+          std::make_unique<CurvatureCostFunction>(topology_, regions_[s], v,
+                                                  t.k1[v], t.k2[v], t.mask[v],
+                                                  w, options_.principal_rule),
+          &kept);
+      blocks.reference_terms->curvature.push_back(kept);
       blocks.curvature.push_back(problem.AddResidualBlock(
           cost, nullptr, CurvatureParameterBlocks(regions, v, x)));
     }
@@ -325,37 +388,25 @@ void ShapeEnergy::AddMetricTerms(ceres::Problem& problem, double* x,
                                  EnergyBlocks& blocks) const {
   const JacobianMode mode = options_.jacobian;
   const double k_metric = metric_scale * k_metric_;
+  ReferenceTerms& kept = *blocks.reference_terms;
   if (options_.metric == MetricTerm::kConformal) {
     for (const auto& f : reference.faces) {
-      std::array<double, 3> angles;
-      for (int j = 0; j < 3; ++j)
-        angles[j] = CornerAngle(reference.vertex(f[j]),
-                                reference.vertex(f[(j + 1) % 3]),
-                                reference.vertex(f[(j + 2) % 3]));
-      const double w =
-          std::sqrt(k_metric * TriangleArea(reference.vertex(f[0]),
-                                            reference.vertex(f[1]),
-                                            reference.vertex(f[2])));
-      ceres::CostFunction* cost = Choose(
-          mode, [&] { return new ConformalCostFunction(angles, w); },
-          [&] { return NumericConformalCostFunction(angles, w); });
+      const auto [angles, w] = ConformalReference(reference, f, k_metric);
+      kept.conformal.push_back(nullptr);
+      ceres::CostFunction* cost =
+          Choose(mode, std::make_unique<ConformalCostFunction>(angles, w),
+                 &kept.conformal.back());
       blocks.metric.push_back(problem.AddResidualBlock(
           cost, nullptr, &x[3 * f[0]], &x[3 * f[1]], &x[3 * f[2]]));
     }
     return;
   }
   for (const TopologyEdge& e : topology_->edges) {
-    double area = TriangleArea(reference.vertex(e.from), reference.vertex(e.to),
-                               reference.vertex(e.opposite0));
-    if (!e.is_boundary())
-      area += TriangleArea(reference.vertex(e.to), reference.vertex(e.from),
-                           reference.vertex(e.opposite1));
-    const double length =
-        (reference.vertex(e.to) - reference.vertex(e.from)).norm();
-    const double w = std::sqrt(k_metric * area / 3);
-    ceres::CostFunction* cost = Choose(
-        mode, [&] { return new IsometricCostFunction(length, w); },
-        [&] { return NumericIsometricCostFunction(length, w); });
+    const auto [length, w] = IsometricReference(reference, e, k_metric);
+    kept.isometric.push_back(nullptr);
+    ceres::CostFunction* cost =
+        Choose(mode, std::make_unique<IsometricCostFunction>(length, w),
+               &kept.isometric.back());
     blocks.metric.push_back(
         problem.AddResidualBlock(cost, nullptr, &x[3 * e.from], &x[3 * e.to]));
   }
@@ -367,16 +418,71 @@ void ShapeEnergy::AddDisplacementTerms(ceres::Problem& problem, double* x,
                                        EnergyBlocks& blocks) const {
   for (int v = 0; v < mesh_.num_vertices(); ++v) {
     if (!referenced_[v]) continue;
-    const std::array<double, 3> at = {reference.positions[3 * v],
-                                      reference.positions[3 * v + 1],
-                                      reference.positions[3 * v + 2]};
     const double w = std::sqrt(k_displacement_);
+    DisplacementCostFunction* kept = nullptr;
     ceres::CostFunction* cost = Choose(
-        options_.jacobian, [&] { return new DisplacementCostFunction(at, w); },
-        [&] { return NumericDisplacementCostFunction(at, w); });
+        options_.jacobian,
+        std::make_unique<DisplacementCostFunction>(PositionOf(reference, v), w),
+        &kept);
+    blocks.reference_terms->displacement.emplace_back(v, kept);
     blocks.displacement.push_back(
         problem.AddResidualBlock(cost, nullptr, &x[3 * v]));
   }
+}
+
+bool ShapeEnergy::SetReference(const EnergyBlocks& blocks,
+                               const Mesh& reference,
+                               double metric_scale) const {
+  if (blocks.reference_terms == nullptr)
+    throw InvalidInputError(
+        "shape energy: SetReference needs the blocks AddTo returned");
+  if (reference.num_vertices() != mesh_.num_vertices() ||
+      reference.faces != mesh_.faces)
+    throw InvalidInputError(
+        "shape energy: the reference shape has other vertices or faces than "
+        "the mesh");
+  const ReferenceTerms& kept = *blocks.reference_terms;
+  if (HingeEdges(reference) != kept.hinges) return false;
+  const std::vector<double> areas =
+      ComputeCurvatureField(reference, *topology_, *cells_).area;
+  for (CurvatureCostFunction* cost : kept.curvature)
+    cost->SetWeight(std::sqrt(k_curvature_ * areas[cost->vertex()]));
+  const double k_metric = metric_scale * k_metric_;
+  for (std::size_t f = 0; f < kept.conformal.size(); ++f) {
+    const auto [angles, w] =
+        ConformalReference(reference, mesh_.faces[f], k_metric);
+    kept.conformal[f]->SetReference(angles, w);
+  }
+  for (std::size_t i = 0; i < kept.isometric.size(); ++i) {
+    const auto [length, w] =
+        IsometricReference(reference, topology_->edges[i], k_metric);
+    kept.isometric[i]->SetReference(length, w);
+  }
+  for (const auto& [v, cost] : kept.displacement)
+    cost->SetReference(PositionOf(reference, v));
+  return true;
+}
+
+double ShapeEnergy::ReferenceCost(const EnergyBlocks& blocks,
+                                  const double* positions) const {
+  if (blocks.reference_terms == nullptr)
+    throw InvalidInputError(
+        "shape energy: ReferenceCost needs the blocks AddTo returned");
+  const ReferenceTerms& kept = *blocks.reference_terms;
+  double cost = 0;
+  for (const CurvatureCostFunction* term : kept.curvature)
+    cost += CostAt(*term, positions, term->vertices());
+  for (std::size_t f = 0; f < kept.conformal.size(); ++f) {
+    const auto& face = mesh_.faces[f];
+    cost += CostAt(*kept.conformal[f], positions, {face[0], face[1], face[2]});
+  }
+  for (std::size_t i = 0; i < kept.isometric.size(); ++i) {
+    const TopologyEdge& e = topology_->edges[i];
+    cost += CostAt(*kept.isometric[i], positions, {e.from, e.to});
+  }
+  for (const auto& [v, term] : kept.displacement)
+    cost += CostAt(*term, positions, {v});
+  return cost;
 }
 
 Score ShapeEnergy::Evaluate(const double* positions) const {

@@ -102,6 +102,8 @@ struct ShapeEnergyOptions {
 /// (docs/solver.md).
 constexpr double kSliverAngleDegrees = 5;
 
+struct ReferenceTerms;  // what ShapeEnergy::SetReference rewrites
+
 /// The residual blocks one ShapeEnergy::AddTo call added, per term.
 struct EnergyBlocks {
   std::vector<ceres::ResidualBlockId> curvature, metric, barrier, guard,
@@ -109,6 +111,9 @@ struct EnergyBlocks {
   /// How many evaluations the fold guards have refused so far.
   std::shared_ptr<std::atomic<int>> guard_refusals =
       std::make_shared<std::atomic<int>>(0);
+  /// The cost functions that depend on the reference shape (for
+  /// ShapeEnergy::SetReference and ReferenceCost).
+  std::shared_ptr<ReferenceTerms> reference_terms;
 
   /// The terms that carry energy, by name, in the order of the paper's
   /// Eq. 9 (the guards' residuals are zero or fail): what reports list.
@@ -167,6 +172,24 @@ class ShapeEnergy {
       const double* positions,
       std::shared_ptr<std::atomic<int>> refusals = nullptr) const;
 
+  /// Moves the reference of the terms AddTo added (`blocks`, still in
+  /// their problem) to `reference`, as if AddTo had been given it: the
+  /// curvature terms' area weights, the metric term's angles or lengths and
+  /// weights (times `metric_scale`), the displacement term's positions. The
+  /// problem's structure is unchanged, so a solve can go on, or a new one
+  /// start, without rebuilding it; call it between solves or from the
+  /// problem's evaluation callback. Returns false, changing nothing, when
+  /// `reference` would need other hinge barriers than `blocks` have: then
+  /// build a new problem.
+  bool SetReference(const EnergyBlocks& blocks, const Mesh& reference,
+                    double metric_scale = 1) const;
+
+  /// The cost (½ Σ of squared residuals) of the terms SetReference moves,
+  /// at `positions` (the buffer AddTo was given, or one like it), evaluated
+  /// outside any solve; infinity where a term cannot be evaluated.
+  double ReferenceCost(const EnergyBlocks& blocks,
+                       const double* positions) const;
+
   /// σ (Eq. 16) of the shape at `positions` (3 doubles per vertex), per
   /// target scale and overall. Throws DegenerateGeometryError when that
   /// shape's curvatures are undefined (a collapsed face).
@@ -217,6 +240,7 @@ class ShapeEnergy {
                             const Mesh& reference, EnergyBlocks& blocks) const;
   void AddTriangleGuards(ceres::Problem& problem, double* x,
                          bool per_face_guards, EnergyBlocks& blocks) const;
+  std::vector<std::pair<int, double>> HingeEdges(const Mesh& reference) const;
   void AddHingeBarriers(ceres::Problem& problem, double* x,
                         const Mesh& reference, EnergyBlocks& blocks) const;
 

@@ -663,6 +663,52 @@ TEST(Reconstruct, ReportsProgress) {
   EXPECT_GT(result.report.peak_memory_mb, 0);
 }
 
+TEST(Reconstruct, OneSolveRunsTheSameEvolutionAsASolvePerOuterIteration) {
+  // The single solve moves the reference where the outer loop would build
+  // a new problem: the same outer iterations to within a step, the same σ
+  // to within what one step changes, and Ceres' preprocessing once. Were
+  // the energy not continuous across a reset, Ceres would judge the next
+  // step against a stale cost and the two would part.
+  const Mesh ellipsoid = Ellipsoid(3, 1, 0.8, 0.6).mesh;
+  TargetField targets = MeshCurvatureTargets(ellipsoid);
+  ScaleCurvature(targets, 2, {Which::kK1});
+  std::vector<bool> fixed(ellipsoid.num_vertices(), false);
+  fixed[0] = true;
+  ReconstructionOptions options;
+  options.threads = 1;
+  options.max_outer_iterations = 12;
+  const ReconstructionResult apart =
+      Reconstruct(ellipsoid, {targets}, fixed, options);
+  options.single_solve = true;
+  std::vector<double> costs;  // of the accepted iterates, in order
+  int outer_events = 0;
+  options.progress = [&](const ProgressEvent& e) {
+    if (e.outer)
+      ++outer_events;
+    else if (costs.empty() || e.cost <= costs.back())
+      costs.push_back(e.cost);
+  };
+  const ReconstructionResult together =
+      Reconstruct(ellipsoid, {targets}, fixed, options);
+  EXPECT_GT(apart.report.outer_iterations, 3);
+  EXPECT_NEAR(together.report.outer_iterations,
+              apart.report.outer_iterations, 1);
+  EXPECT_EQ(outer_events, together.report.outer_iterations);
+  EXPECT_EQ(together.report.lm_iterations_per_outer_iteration.size(),
+            static_cast<std::size_t>(together.report.outer_iterations));
+  EXPECT_NEAR(together.report.sigma, apart.report.sigma, 5e-3);
+  EXPECT_GT(together.report.sigma, 0.9);
+  EXPECT_EQ(together.report.flipped_faces, 0);
+  EXPECT_EQ(together.report.sliver_faces, 0);
+  // Ceres saw one energy that only fell: every accepted step lowered it.
+  EXPECT_GE(costs.size(),
+            static_cast<std::size_t>(together.report.lm_iterations -
+                                     together.report.rejected_lm_steps));
+  options.max_lm_steps = 0;  // a reset needs a step count
+  EXPECT_THROW(Reconstruct(ellipsoid, {targets}, fixed, options),
+               InvalidInputError);
+}
+
 TEST(Reconstruct, ContinuationLightensTheMetricWhereTheEvolutionCrawls) {
   // An ellipsoid asked for twice its κ1 crawls once the metric term holds
   // each solve near its reference (σ still rising after 30 outer

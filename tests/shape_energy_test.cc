@@ -294,6 +294,107 @@ TEST(ShapeEnergy, TheFoldLimitNeverRefusesTheInputsOwnAngle) {
     EXPECT_GE(FoldLimit(angle * pi / 180, fold), angle * pi / 180) << angle;
 }
 
+// The torus moved smoothly: stretched along x and twisted a little.
+Mesh Deformed(const Mesh& mesh, double stretch, double twist) {
+  Mesh moved = mesh;
+  for (int v = 0; v < mesh.num_vertices(); ++v) {
+    const Eigen::Vector3d p = mesh.vertex(v);
+    const double a = twist * p.z();
+    moved.positions[3 * v] = stretch * (std::cos(a) * p.x() - std::sin(a) * p.y());
+    moved.positions[3 * v + 1] = std::sin(a) * p.x() + std::cos(a) * p.y();
+  }
+  return moved;
+}
+
+// Ceres' cost and gradient of the whole problem at its positions.
+std::pair<double, std::vector<double>> CostAndGradient(
+    ceres::Problem& problem) {
+  double cost = 0;
+  std::vector<double> gradient;
+  problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr,
+                   &gradient, nullptr);
+  return {cost, gradient};
+}
+
+TEST(ShapeEnergy, SetReferenceGivesTheEnergyOfAProblemBuiltOnThatReference) {
+  // Moving the reference of a built problem must give, term for term, the
+  // problem AddTo builds on the new reference: same cost, same gradient.
+  const Mesh torus = Torus(3, 1, 16, 8).mesh;
+  TargetField targets = MeshCurvatureTargets(torus);
+  ClampCurvature(targets, -0.2, 0.8);
+  const Mesh reference = Deformed(torus, 1.2, 0.3);
+  const Mesh at = Deformed(torus, 1.1, -0.2);
+  for (const MetricTerm metric :
+       {MetricTerm::kConformal, MetricTerm::kIsometric}) {
+    for (const JacobianMode mode :
+         {JacobianMode::kAnalytic, JacobianMode::kNumeric}) {
+      ShapeEnergyOptions options;
+      options.metric = metric;
+      options.jacobian = mode;
+      const ShapeEnergy energy(torus, {targets}, options);
+      std::vector<double> moved_x = at.positions, built_x = at.positions;
+      ceres::Problem moved, built;
+      const EnergyBlocks moved_blocks =
+          energy.AddTo(moved, moved_x.data(), torus, true, 1);
+      energy.AddTo(built, built_x.data(), reference, true, 0.5);
+      const auto [before, unused] = CostAndGradient(moved);
+      ASSERT_TRUE(energy.SetReference(moved_blocks, reference, 0.5));
+      const auto [moved_cost, moved_gradient] = CostAndGradient(moved);
+      const auto [built_cost, built_gradient] = CostAndGradient(built);
+      EXPECT_GT(std::abs(before - built_cost), 1e-3 * built_cost);
+      EXPECT_NEAR(moved_cost, built_cost, 1e-12 * built_cost);
+      ASSERT_EQ(moved_gradient.size(), built_gradient.size());
+      double largest = 0, difference = 0;
+      for (std::size_t i = 0; i < built_gradient.size(); ++i) {
+        largest = std::max(largest, std::abs(built_gradient[i]));
+        difference = std::max(
+            difference, std::abs(moved_gradient[i] - built_gradient[i]));
+      }
+      EXPECT_LT(difference, 1e-9 * largest);
+      // ReferenceCost is the cost of the terms the reference sets.
+      std::vector<ceres::ResidualBlockId> referenced;
+      for (const auto* term : {&moved_blocks.curvature, &moved_blocks.metric,
+                               &moved_blocks.displacement})
+        referenced.insert(referenced.end(), term->begin(), term->end());
+      EXPECT_NEAR(energy.ReferenceCost(moved_blocks, moved_x.data()),
+                  BlocksCost(moved, referenced), 1e-12 * built_cost);
+    }
+  }
+}
+
+TEST(ShapeEnergy, SetReferenceRefusesAReferenceThatNeedsOtherHingeBarriers) {
+  // A flat sheet has no edge near its fold limit; folded by 120° along
+  // x = 0, the edges of the fold are within 60° of it and would get hinge
+  // barriers: that needs a new problem, and nothing may change.
+  const Mesh sheet =
+      HeightField(GaussianBump(0, 1), 1, 8).mesh;  // flat: height 0
+  const ShapeEnergy energy(sheet, {MeshCurvatureTargets(sheet)});
+  Mesh folded = sheet;
+  const double turn = 2 * kPi / 3;
+  for (int v = 0; v < sheet.num_vertices(); ++v) {
+    const double x = sheet.vertex(v).x();
+    if (x <= 1e-12) continue;
+    folded.positions[3 * v] = x * std::cos(turn);
+    folded.positions[3 * v + 2] = x * std::sin(turn);
+  }
+  std::vector<double> x = folded.positions;
+  ceres::Problem problem;
+  const EnergyBlocks blocks = energy.AddTo(problem, x.data());
+  EXPECT_TRUE(blocks.hinge_barrier.empty());
+  const auto [before, unused] = CostAndGradient(problem);
+  EXPECT_FALSE(energy.SetReference(blocks, folded));
+  EXPECT_EQ(CostAndGradient(problem).first, before);
+  std::vector<double> y = folded.positions;
+  ceres::Problem on_folded;
+  EXPECT_FALSE(energy.AddTo(on_folded, y.data(), folded).hinge_barrier.empty());
+  Mesh shifted = sheet;
+  for (double& value : shifted.positions) value += 0.01;
+  EXPECT_TRUE(energy.SetReference(blocks, shifted));
+  const Mesh other = Icosphere(1, 1).mesh;
+  EXPECT_THROW(energy.SetReference(blocks, other), InvalidInputError);
+  EXPECT_THROW(energy.SetReference(EnergyBlocks{}, sheet), InvalidInputError);
+}
+
 TEST(ShapeEnergy, RefusesWhatDoesNotFit) {
   const Mesh sphere = Icosphere(1, 1).mesh;
   const Mesh other = Icosphere(2, 1).mesh;
