@@ -15,6 +15,15 @@ double FaceArea(const Mesh& mesh, int f) {
   return 0.5 * FaceAreaVector(mesh, f).norm();
 }
 
+std::vector<double> BarycentricAreas(const Mesh& mesh) {
+  std::vector<double> areas(mesh.num_vertices(), 0);
+  for (int f = 0; f < static_cast<int>(mesh.faces.size()); ++f) {
+    const double third = FaceArea(mesh, f) / 3;
+    for (int v : mesh.faces[f]) areas[v] += third;
+  }
+  return areas;
+}
+
 bool IsZeroAreaFace(const Mesh& mesh, int f) {
   const auto& t = mesh.faces[f];
   const Eigen::Vector3d a = mesh.vertex(t[0]), b = mesh.vertex(t[1]),

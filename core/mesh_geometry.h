@@ -6,6 +6,7 @@
 // (The differentiable per-element quantities are in discrete_geometry.h.)
 
 #include <Eigen/Geometry>
+#include <vector>
 
 #include "cdsp/core/mesh.h"
 
@@ -26,6 +27,10 @@ Eigen::Vector3d FaceAreaVector(const Mesh& mesh, int f);
 
 /// The area of face f.
 double FaceArea(const Mesh& mesh, int f);
+
+/// Each vertex's barycentric cell area: a third of its faces' areas (the
+/// curvature regions of radius 0; 0 for unreferenced vertices).
+std::vector<double> BarycentricAreas(const Mesh& mesh);
 
 /// Whether face f has zero area (kZeroAreaRatio), or NaN coordinates.
 bool IsZeroAreaFace(const Mesh& mesh, int f);

@@ -107,7 +107,7 @@ struct Experiment {
   std::optional<double> hinge_barrier_weight;  // the same for the hinges
   // --reduced: outer iterations (an experiment that moves slowly needs more
   // to show that it moves the right way).
-  int reduced_outer_iterations = 4;
+  int reduced_outer_iterations = 8;
   bool k2_histogram = false;  // also NAME_k2_histogram.svg (Figure 7)
   // Sets the renders' frame where the change is local (none: the whole mesh).
   std::function<void(const Mesh&, RenderOptions&)> close_up;
@@ -355,7 +355,7 @@ std::vector<Experiment> Experiments() {
     if (x.mesh == kTerrain) x.elevation = 35;  // from above the flanks
     if (x.name == "fig6_multi_scale" || x.name == "fig6_single_scale")
       x.close_up = FramePeak;
-    if (x.name == "fig6_multi_scale") x.reduced_outer_iterations = 15;
+    if (x.name == "fig6_multi_scale") x.reduced_outer_iterations = 30;
   }
   return list;
 }
@@ -738,7 +738,7 @@ int main(int argc, char** argv) {
   // The paper runs the metric evolution to convergence: longer than the
   // library's default stop, with the metric weight's continuation where it
   // crawls (docs/reproduction.md, "Solver settings").
-  gflags::SetCommandLineOptionWithMode("outer_iterations", "60",
+  gflags::SetCommandLineOptionWithMode("outer_iterations", "120",
                                        gflags::SET_FLAGS_DEFAULT);
   gflags::SetCommandLineOptionWithMode("min_sigma_gain", "1e-4",
                                        gflags::SET_FLAGS_DEFAULT);

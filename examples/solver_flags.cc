@@ -50,7 +50,8 @@ DEFINE_int32(lm_iterations, kDefaults.max_lm_iterations,
              "rejected steps included.");
 DEFINE_int32(lm_steps, kDefaults.max_lm_steps,
              "End each outer iteration after this many accepted "
-             "Levenberg-Marquardt steps (0: at convergence).");
+             "Levenberg-Marquardt steps (0: at convergence, with "
+             "--nosingle_solve).");
 DEFINE_double(initial_trust_radius, kDefaults.initial_trust_radius,
               "Trust-region radius at the start of each solve (smaller: a more "
               "cautious first step).");

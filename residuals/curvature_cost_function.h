@@ -69,6 +69,7 @@ class CurvatureCostFunction : public ceres::CostFunction {
   /// Reweights the term (the metric evolution's reset: w follows the
   /// reference's area).
   void SetWeight(double weight) { weight_ = weight; }
+  double weight() const { return weight_; }
 
   /// Below this relative gap, two eigenvalues of K are treated as equal.
   /// Eq. 18 needs the eigenvalue's own eigenvector; for a pair closer than

@@ -11,9 +11,15 @@ namespace cdsp {
 HingeBarrierCostFunction::HingeBarrierCostFunction(double onset_angle,
                                                    double limit_angle,
                                                    double weight)
-    : cos_limit_(std::cos(limit_angle)),
-      cos_range_(std::cos(onset_angle) - std::cos(limit_angle)),
-      weight_(weight) {}
+    : weight_(weight) {
+  SetRange(onset_angle, limit_angle);
+}
+
+void HingeBarrierCostFunction::SetRange(double onset_angle,
+                                        double limit_angle) {
+  cos_limit_ = std::cos(limit_angle);
+  cos_range_ = std::cos(onset_angle) - std::cos(limit_angle);
+}
 
 // θ = |β|, β the hinge's signed dihedral angle, so cos θ = cos β.
 bool HingeBarrierCostFunction::Evaluate(double const* const* parameters,

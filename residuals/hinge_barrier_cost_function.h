@@ -35,6 +35,9 @@ class HingeBarrierCostFunction
   bool Evaluate(double const* const* parameters, double* residuals,
                 double** jacobians) const override;
 
+  /// Moves the barrier's angles (the metric evolution's reset).
+  void SetRange(double onset_angle, double limit_angle);
+
  private:
   double cos_limit_, cos_range_, weight_;
 };

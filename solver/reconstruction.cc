@@ -72,8 +72,9 @@ void CheckArguments(const Mesh& mesh, const std::vector<bool>& fixed,
         "reconstruction: the metric continuation floor must lie in (0, 1]");
   if (options.single_solve && options.max_lm_steps < 1)
     throw InvalidInputError(
-        "reconstruction: a single solve resets the reference after a number "
-        "of accepted steps, which must be at least 1");
+        "reconstruction: with single_solve the step limit must be at least 1 "
+        "(0, each outer iteration solved to convergence, needs single_solve "
+        "off)");
   if (!(options.initial_trust_radius > 0 &&
         std::isfinite(options.initial_trust_radius)))
     throw InvalidInputError(
@@ -92,12 +93,13 @@ class ConstantCost : public ceres::SizedCostFunction<1, 3> {
       std::fill(jacobians[0], jacobians[0] + 3, 0.0);
     return true;
   }
-  /// Adds `change` to C, which cannot fall below 0 (½ r² ≥ 0); returns
-  /// the part that could not be taken.
-  double Add(double change) {
-    const double next = cost_ + change;
-    cost_ = std::max(next, 0.0);
-    return cost_ - next;
+  double cost() const { return cost_; }
+  /// Adds `change` to C unless that would take it below 0 (½ r² ≥ 0);
+  /// returns whether it did.
+  bool Add(double change) {
+    if (!(cost_ + change >= 0)) return false;
+    cost_ += change;
+    return true;
   }
 
  private:
@@ -116,7 +118,11 @@ struct ResetDecision {
 // without a new evaluation point, and there, every `steps` accepted steps,
 // the outer iteration ends and the reference moves to the point. The
 // constant cost takes up the energy's change, so that the cost Ceres holds
-// for the point stays true. Chains the fold guard's callback.
+// for the point stays true. The move can raise the energy (the curvature
+// terms' weights follow the reference's areas), so the constant starts at
+// the solve's initial energy; should a rise ever exceed what it holds, the
+// solve ends there and a new problem goes on. Chains the fold guard's
+// callback.
 class ReferenceResets : public ceres::EvaluationCallback {
  public:
   ReferenceResets(const ShapeEnergy& energy, double* x, int steps,
@@ -136,6 +142,7 @@ class ReferenceResets : public ceres::EvaluationCallback {
     if (!jacobians || new_point || finished_ || !end_outer_) return;
     if (++accepted_ < steps_) return;
     accepted_ = 0;
+    offset_before_reset_ = offset_->cost();
     const ResetDecision decision = end_outer_();
     if (!decision.go_on) {
       finished_ = true;
@@ -143,12 +150,11 @@ class ReferenceResets : public ceres::EvaluationCallback {
     }
     Mesh reference = energy_.mesh();
     reference.positions.assign(x_, x_ + reference.positions.size());
-    const double before = energy_.ReferenceCost(terms_, x_);
-    if (!energy_.SetReference(terms_, reference, decision.metric_scale)) {
+    double change = 0;
+    if (!energy_.SetReference(terms_, reference, decision.metric_scale,
+                              &change) ||
+        !offset_->Add(-change))
       finished_ = restart_ = true;
-      return;
-    }
-    offset_->Add(before - energy_.ReferenceCost(terms_, x_));
   }
 
   /// The evolution ended inside the solve (or needs a new problem).
@@ -156,6 +162,10 @@ class ReferenceResets : public ceres::EvaluationCallback {
   bool restart() const { return restart_; }
   /// Accepted steps since the last outer iteration ended.
   int accepted_since_reset() const { return accepted_; }
+  /// The constant cost Ceres' costs include, now and before the last reset.
+  double offset() const { return offset_ != nullptr ? offset_->cost() : 0; }
+  double offset_before_reset() const { return offset_before_reset_; }
+  void set_offset(double cost) { offset_->Add(cost - offset_->cost()); }
 
  private:
   const ShapeEnergy& energy_;
@@ -166,6 +176,7 @@ class ReferenceResets : public ceres::EvaluationCallback {
   ConstantCost* offset_ = nullptr;
   std::function<ResetDecision()> end_outer_;
   int accepted_ = 0;
+  double offset_before_reset_ = 0;
   bool finished_ = false, restart_ = false;
 };
 
@@ -388,21 +399,34 @@ class SolveMonitor : public ceres::IterationCallback {
     }
     refusals_seen_ = refusals;
     last_iteration_ = summary.iteration;
-    last_cost_ = summary.cost;
+    last_cost_ = summary.cost - (resets_ != nullptr ? resets_->offset() : 0);
+    if (summary.iteration == 0 || summary.step_is_successful)
+      last_accepted_cost_ = last_cost_;
     if (options_.progress) {
+      // A reset inside this iteration ended the outer iteration it names;
+      // its cost is the last reference's energy at the point.
+      const double cost = has_deferred_
+                              ? summary.cost - resets_->offset_before_reset()
+                              : last_cost_;
       ProgressEvent event;
-      event.outer_iteration = outer_;
+      event.outer_iteration =
+          has_deferred_ ? deferred_.outer_iteration : outer_;
       event.lm_iteration = summary.iteration;
-      event.cost = summary.cost;
+      event.cost = cost;
       event.step_norm = summary.step_norm;
       event.seconds = Seconds(start_);
       options_.progress(event);
+      if (has_deferred_) {
+        deferred_.cost = cost;
+        options_.progress(deferred_);
+      }
     }
+    has_deferred_ = false;
     // Eq. 14's gradient test, relative to the solve's initial cost, which
     // only iteration 0 knows (evaluating it beforehand cost a full pass).
     if (summary.iteration == 0)
       gradient_tolerance_ =
-          options_.epsilon * options_.epsilon * (1 + summary.cost);
+          options_.epsilon * options_.epsilon * (1 + last_cost_);
     if (summary.iteration == 0 || summary.step_is_successful) {
       if (summary.gradient_max_norm <= gradient_tolerance_)
         return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
@@ -422,9 +446,16 @@ class SolveMonitor : public ceres::IterationCallback {
 
   /// The radius after the last accepted step; 0 when none was accepted.
   double last_accepted_radius() const { return last_accepted_radius_; }
-  /// The last iteration seen (0: the solve's start) and its cost.
+  /// The last iteration seen (0: the solve's start), and the cost of the
+  /// last accepted one.
   int last_iteration() const { return last_iteration_; }
-  double last_cost() const { return last_cost_; }
+  double last_accepted_cost() const { return last_accepted_cost_; }
+  /// An outer iteration's event, to report after the iteration in which
+  /// the reset ended it.
+  void Defer(const ProgressEvent& event) {
+    deferred_ = event;
+    has_deferred_ = true;
+  }
 
  private:
   const ReconstructionOptions& options_;
@@ -435,7 +466,9 @@ class SolveMonitor : public ceres::IterationCallback {
   const ReferenceResets* resets_;
   int refusals_seen_;
   int last_iteration_ = 0;
-  double last_cost_ = 0;
+  double last_cost_ = 0, last_accepted_cost_ = 0;
+  ProgressEvent deferred_;
+  bool has_deferred_ = false;
   int accepted_ = 0;
   double last_accepted_radius_ = 0;
   double gradient_tolerance_ = 0;
@@ -534,6 +567,7 @@ struct Evolution {
   std::vector<int> elimination_positions;
   double radius = 0;
   double metric_scale = 1;  // the continuation's (metric_continuation_floor)
+  int slow_outer_iterations = 0;  // in a row, gaining under min_sigma_gain
 };
 
 // One outer iteration: a solve from `evolution.current` as the reference.
@@ -554,6 +588,12 @@ void Inspect(int outer, OuterProblem& problem, const FreeVertices& free,
   options.inspect_solve(inspection);
 }
 
+SolverError NotFiniteAtStart(int outer) {
+  return SolverError("the energy is not finite at the start of outer iteration " +
+                     std::to_string(outer + 1) +
+                     " (targets far beyond the mesh's curvatures?)");
+}
+
 // Ceres' solve of one outer iteration, with the errors that end the
 // reconstruction.
 ceres::Solver::Summary Solve(int outer, OuterProblem& problem,
@@ -571,10 +611,7 @@ ceres::Solver::Summary Solve(int outer, OuterProblem& problem,
   // The start is the last shape, valid by construction: only an energy
   // that overflows fails there.
   if (summary.iterations.empty() || !std::isfinite(summary.initial_cost))
-    throw SolverError(
-        "the energy is not finite at the start of outer iteration " +
-        std::to_string(outer + 1) +
-        " (targets far beyond the mesh's curvatures?)");
+    throw NotFiniteAtStart(outer);
   if (!summary.IsSolutionUsable())
     throw SolverError("the solver failed in outer iteration " +
                       std::to_string(outer + 1) + ": " + summary.message);
@@ -608,8 +645,10 @@ Score ScoreOf(int outer, const ShapeEnergy& energy,
 }
 
 // Whether the metric evolution goes on after an outer iteration gained
-// `gain`: not below min_sigma_gain, unless the continuation can still
-// lighten the metric term, which it does below ten times that.
+// `gain`: not after two in a row below min_sigma_gain (a single short step
+// after rejected ones can gain little where the next gains again), unless
+// the continuation can still lighten the metric term, which it does below
+// ten times that.
 bool KeepEvolving(int outer, double gain, const ReconstructionOptions& options,
                   Evolution& evolution) {
   if (outer == 0) return true;
@@ -617,9 +656,12 @@ bool KeepEvolving(int outer, double gain, const ReconstructionOptions& options,
   if (gain < 10 * options.min_sigma_gain &&
       lighter >= options.metric_continuation_floor * (1 - 1e-9)) {
     evolution.metric_scale = lighter;
+    evolution.slow_outer_iterations = 0;
     return true;
   }
-  return gain >= options.min_sigma_gain;
+  evolution.slow_outer_iterations =
+      gain < options.min_sigma_gain ? evolution.slow_outer_iterations + 1 : 0;
+  return evolution.slow_outer_iterations < 2;
 }
 
 // Ends outer iteration `outer` at the shape `x`, which scores `score`:
@@ -629,7 +671,8 @@ bool EndOuterIteration(int outer, const Score& score,
                        const std::vector<double>& x, double cost,
                        const ReconstructionOptions& options,
                        Clock::time_point start, Evolution& evolution,
-                       ReconstructionReport& report) {
+                       ReconstructionReport& report,
+                       SolveMonitor* defer_to = nullptr) {
   const double sigma = score.overall.sigma();
   if (outer > 0 && sigma < evolution.sigma)
     return false;  // never lower σ: keep the previous shape
@@ -651,7 +694,10 @@ bool EndOuterIteration(int outer, const Score& score,
     event.cost = cost;
     event.sigma = sigma;
     event.seconds = Seconds(start);
-    options.progress(event);
+    if (defer_to != nullptr)
+      defer_to->Defer(event);
+    else
+      options.progress(event);
   }
   return KeepEvolving(outer, gain, options, evolution);
 }
@@ -685,6 +731,13 @@ bool OuterIteration(int outer, const ShapeEnergy& energy,
   return go_on;
 }
 
+double TotalCost(ceres::Problem& problem) {
+  double cost = 0;
+  problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr,
+                   nullptr);
+  return cost;
+}
+
 // Outer iterations from `outer` on in one solve (single_solve); moves
 // `outer` past the last one. Returns true when the evolution needs a new
 // problem to go on (other hinge barriers).
@@ -698,14 +751,20 @@ bool EvolveInOneSolve(int& outer, const ShapeEnergy& energy,
   if (outer == 0) FirstProblem(problem, free, options, evolution, report);
   SolveMonitor monitor(options, outer, start, *problem.terms.guard_refusals,
                        report, problem.resets.get());
+  // The start is the last shape, valid by construction: only an energy
+  // that overflows fails there.
+  const double start_cost = TotalCost(*problem.problem);
+  if (!std::isfinite(start_cost)) throw NotFiniteAtStart(outer);
+  problem.resets->set_offset(start_cost);
   int iteration_at_reset = 0;
-  auto end_outer = [&](int iteration) {
+  auto end_outer = [&](int iteration, bool inside) {
     report.lm_iterations_per_outer_iteration.push_back(iteration -
                                                        iteration_at_reset);
     iteration_at_reset = iteration;
     const bool go_on = EndOuterIteration(
-        outer, ScoreOf(outer, energy, problem), problem.x, monitor.last_cost(),
-        options, start, evolution, report);
+        outer, ScoreOf(outer, energy, problem), problem.x,
+        monitor.last_accepted_cost(), options, start, evolution, report,
+        inside ? &monitor : nullptr);
     ++outer;
     return go_on && outer < options.max_outer_iterations &&
            !(options.interrupted && options.interrupted());
@@ -713,14 +772,14 @@ bool EvolveInOneSolve(int& outer, const ShapeEnergy& energy,
   // The reset comes inside the accepted step's iteration, before the
   // monitor sees it.
   problem.resets->set_end_outer([&] {
-    return ResetDecision{end_outer(monitor.last_iteration() + 1),
+    return ResetDecision{end_outer(monitor.last_iteration() + 1, true),
                          evolution.metric_scale};
   });
   Solve(outer, problem, free, options, monitor, evolution, report);
   // Steps after the last reset end one more outer iteration.
   if (!problem.resets->finished() &&
       problem.resets->accepted_since_reset() > 0)
-    end_outer(monitor.last_iteration());
+    end_outer(monitor.last_iteration(), false);
   report.energy_after = TermCosts(*problem.problem, problem.terms);
   return problem.resets->restart();
 }

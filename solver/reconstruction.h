@@ -78,11 +78,13 @@ struct ProgressEvent {
 /// How the reconstruction runs: the energy's terms and weights
 /// (ShapeEnergyOptions, shape_energy.h), and how it is minimized.
 struct ReconstructionOptions : ShapeEnergyOptions {
-  /// Metric evolution (§4): after each solve the reference angles,
-  /// lengths, positions and areas are reset to the new shape and the solve
-  /// repeats, up to this many solves, stopping early when σ gains less than
-  /// `min_sigma_gain`. A solve that lowers σ is undone and ends the loop.
-  int max_outer_iterations = 30;
+  /// Metric evolution (§4): after each outer iteration (a solve, or with
+  /// single_solve its share of one) the reference angles, lengths,
+  /// positions and areas are reset to the new shape, up to this many outer
+  /// iterations, stopping early after two in a row in which σ gains less
+  /// than `min_sigma_gain`. An outer iteration that lowers σ is undone and
+  /// ends the loop.
+  int max_outer_iterations = 60;
   double min_sigma_gain = 1e-3;
   /// Continuation of the metric weight: when an outer iteration gains less
   /// than 10 × min_sigma_gain, the following solves' metric weight is a
@@ -106,15 +108,16 @@ struct ReconstructionOptions : ShapeEnergyOptions {
   /// reached radius 1.77, σ 0.983, in 3 LM iterations; with ε², radius
   /// 1.995, σ 0.9998, in 10).
   int max_lm_iterations = 50;
-  /// When positive, each solve also ends after this many accepted steps and
-  /// the metric evolution carries on from there; 0: each solve runs to
-  /// convergence. A solve's first accepted steps bring most of its σ, and
-  /// the reference then moves on with the shape: with the angle barrier
-  /// holding the triangles, 2 steps per solve reach a σ as high as or higher
-  /// than converged solves on the README's bunny and on five of Table 1's
-  /// six blob rows, with a fifth to a half of the factorizations
-  /// (docs/solver.md, "Levers").
-  int max_lm_steps = 2;
+  /// When positive, each outer iteration also ends after this many
+  /// accepted steps and the metric evolution carries on from there; 0: each
+  /// solve runs to convergence (not with single_solve). A solve's first
+  /// accepted steps bring most of its σ, and the reference then moves on
+  /// with the shape: with the angle barrier holding the triangles, short
+  /// outer iterations reach a σ as high as or higher than converged solves
+  /// on the README's bunny and on Table 1, with a fifth to a half of the
+  /// factorizations (docs/solver.md, "Levers"). One step, in one solve, is
+  /// the default.
+  int max_lm_steps = 1;
   /// The trust region's radius at the start of each solve (Ceres'
   /// initial_trust_region_radius; the radius bounds the step in Ceres'
   /// Jacobi-scaled coordinates, and LM grows it at most 3× per accepted
@@ -139,7 +142,7 @@ struct ReconstructionOptions : ShapeEnergyOptions {
   /// stopping rules, without building, preprocessing and analysing a new
   /// problem each time (docs/solver.md, "One solve"). A move that would
   /// need other hinge barriers starts a new solve.
-  bool single_solve = false;
+  bool single_solve = true;
   StepStrategy strategy = StepStrategy::kLevenbergMarquardt;
   double epsilon = 1e-6;
   int threads = 0;  ///< 0: all cores

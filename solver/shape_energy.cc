@@ -88,12 +88,21 @@ std::pair<double, double> IsometricReference(const Mesh& reference,
   return {length, std::sqrt(k_metric * area / 3)};
 }
 
+// The hinge barrier's onset, before the edge's limit; the bends that need
+// one (within kHingeWatch of the limit), and those a new problem gives one,
+// so that a few outer iterations' bending finds it there.
+constexpr double kHingeOnset = kPi / 6;
+constexpr double kHingeWatch = kPi / 3;
+constexpr double kHingeBuildWatch = kPi / 2;
+
 // ½ |r|² of one cost function at the buffer's positions of `vertices`.
 double CostAt(const ceres::CostFunction& cost, const double* x,
               const std::vector<int>& vertices) {
-  std::vector<const double*> parameters;
+  thread_local std::vector<const double*> parameters;
+  thread_local std::vector<double> residuals;
+  parameters.clear();
   for (int v : vertices) parameters.push_back(x + 3 * v);
-  std::vector<double> residuals(cost.num_residuals());
+  residuals.resize(cost.num_residuals());
   if (!cost.Evaluate(parameters.data(), residuals.data(), nullptr))
     return std::numeric_limits<double>::infinity();
   double sum = 0;
@@ -110,7 +119,8 @@ struct ReferenceTerms {
   std::vector<ConformalCostFunction*> conformal;  ///< per face
   std::vector<IsometricCostFunction*> isometric;  ///< per edge
   std::vector<std::pair<int, DisplacementCostFunction*>> displacement;
-  std::vector<std::pair<int, double>> hinges;
+  /// By edge index, ascending.
+  std::vector<std::pair<int, HingeBarrierCostFunction*>> hinges;
 };
 
 double HingeAngle(const Mesh& mesh, const TopologyEdge& e) {
@@ -313,41 +323,50 @@ EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x,
   return blocks;
 }
 
-// The edges that get a hinge barrier, with their limits: those the
-// reference bends within 60° of their fold limit. The others cannot reach
-// the barrier's onset, 30° before the limit, in one solve's few steps, and
-// leaving them out keeps the Jacobian as it is on a mesh with no sharp
-// bends. Edges whose limit is a full fold (the input is folded there) have
-// nothing to keep away from.
-std::vector<std::pair<int, double>> ShapeEnergy::HingeEdges(
-    const Mesh& reference) const {
-  std::vector<std::pair<int, double>> hinges;
+// The edges the reference bends within `watch` of their fold limit. A
+// problem gives a hinge barrier to those within 90°; the others cannot
+// reach the barrier's onset, 30° before the limit, in a few outer
+// iterations' steps, and leaving them out keeps the Jacobian as it is on a
+// mesh with no sharp bends. A reference that bends an edge within 60° of
+// its limit needs a barrier there (SetReference). Edges whose limit is a
+// full fold (the input is folded there) have nothing to keep away from.
+std::vector<int> ShapeEnergy::HingeEdges(const Mesh& reference,
+                                         double watch) const {
+  std::vector<int> hinges;
   if (k_hinge_ <= 0) return hinges;
-  const double watch = kPi / 3;
   for (std::size_t i = 0; i < topology_->edges.size(); ++i) {
     const TopologyEdge& e = topology_->edges[i];
     if (e.is_boundary()) continue;
-    // The guard lets a single edge of a face pass its limit; such an edge
-    // gets a limit beyond its bend, as the input's sharp edges do.
-    const double bend = HingeAngle(reference, e);
-    const double limit = std::max(fold_limits_[i], FoldLimit(bend, 0));
-    if (limit >= kPi * (1 - 1e-9) || !(bend > limit - watch)) continue;
-    hinges.emplace_back(static_cast<int>(i), limit);
+    const double limit = HingeLimit(reference, static_cast<int>(i));
+    if (limit >= kPi * (1 - 1e-9) ||
+        !(HingeAngle(reference, e) > limit - watch))
+      continue;
+    hinges.push_back(static_cast<int>(i));
   }
   return hinges;
+}
+
+// The guard lets a single edge of a face pass its limit; such an edge gets
+// a limit beyond its bend in the reference, as the input's sharp edges do.
+double ShapeEnergy::HingeLimit(const Mesh& reference, int edge) const {
+  return std::max(fold_limits_[edge],
+                  FoldLimit(HingeAngle(reference, topology_->edges[edge]), 0));
 }
 
 void ShapeEnergy::AddHingeBarriers(ceres::Problem& problem, double* x,
                                    const Mesh& reference,
                                    EnergyBlocks& blocks) const {
   const double w = std::sqrt(k_hinge_);
-  const double onset = kPi / 6;
-  blocks.reference_terms->hinges = HingeEdges(reference);
-  for (const auto& [edge, limit] : blocks.reference_terms->hinges) {
+  for (const int edge : HingeEdges(reference, kHingeBuildWatch)) {
     const TopologyEdge& e = topology_->edges[edge];
+    const double limit = HingeLimit(reference, edge);
+    HingeBarrierCostFunction* kept = nullptr;
     ceres::CostFunction* cost =
-        Choose(options_.jacobian, std::make_unique<HingeBarrierCostFunction>(
-                                      limit - onset, limit, w));
+        Choose(options_.jacobian,
+               std::make_unique<HingeBarrierCostFunction>(
+                   limit - kHingeOnset, limit, w),
+               &kept);
+    blocks.reference_terms->hinges.emplace_back(edge, kept);
     blocks.hinge_barrier.push_back(
         problem.AddResidualBlock(cost, nullptr, &x[3 * e.from], &x[3 * e.to],
                                  &x[3 * e.opposite0], &x[3 * e.opposite1]));
@@ -359,7 +378,7 @@ void ShapeEnergy::AddCurvatureTerms(ceres::Problem& problem, double* x,
                                     const Mesh& reference,
                                     EnergyBlocks& blocks) const {
   const std::vector<double> reference_areas =
-      ComputeCurvatureField(reference, *topology_, *cells_).area;
+      BarycentricAreas(reference);
   for (std::size_t s = 0; s < targets_.size(); ++s) {
     const TargetField& t = targets_[s];
     const RegionSet& regions = *regions_[s];
@@ -431,8 +450,8 @@ void ShapeEnergy::AddDisplacementTerms(ceres::Problem& problem, double* x,
 }
 
 bool ShapeEnergy::SetReference(const EnergyBlocks& blocks,
-                               const Mesh& reference,
-                               double metric_scale) const {
+                               const Mesh& reference, double metric_scale,
+                               double* cost_change) const {
   if (blocks.reference_terms == nullptr)
     throw InvalidInputError(
         "shape energy: SetReference needs the blocks AddTo returned");
@@ -442,47 +461,57 @@ bool ShapeEnergy::SetReference(const EnergyBlocks& blocks,
         "shape energy: the reference shape has other vertices or faces than "
         "the mesh");
   const ReferenceTerms& kept = *blocks.reference_terms;
-  if (HingeEdges(reference) != kept.hinges) return false;
+  // An edge the reference bends towards its limit needs a barrier the
+  // problem may not have; those it has stay (costing nothing while their
+  // bend is below the onset) and follow the reference's limits.
+  std::vector<int> have;
+  for (const auto& hinge : kept.hinges) have.push_back(hinge.first);
+  const std::vector<int> need = HingeEdges(reference, kHingeWatch);
+  if (!std::includes(have.begin(), have.end(), need.begin(), need.end()))
+    return false;
+  for (const auto& [edge, cost] : kept.hinges) {
+    const double limit = HingeLimit(reference, edge);
+    cost->SetRange(limit - kHingeOnset, limit);
+  }
+  // The change at the reference's own positions: the curvature terms
+  // scale with their weights; the metric and displacement terms vanish
+  // there after the move.
+  const double* at = reference.positions.data();
+  double change = 0;
   const std::vector<double> areas =
-      ComputeCurvatureField(reference, *topology_, *cells_).area;
-  for (CurvatureCostFunction* cost : kept.curvature)
-    cost->SetWeight(std::sqrt(k_curvature_ * areas[cost->vertex()]));
+      BarycentricAreas(reference);
+  for (CurvatureCostFunction* cost : kept.curvature) {
+    const double old_weight = cost->weight();
+    const double weight = std::sqrt(k_curvature_ * areas[cost->vertex()]);
+    const double before =
+        cost_change != nullptr ? CostAt(*cost, at, cost->vertices()) : 0;
+    cost->SetWeight(weight);
+    if (cost_change == nullptr) continue;
+    change += old_weight > 0
+                  ? before * ((weight / old_weight) * (weight / old_weight) - 1)
+                  : CostAt(*cost, at, cost->vertices());
+  }
   const double k_metric = metric_scale * k_metric_;
   for (std::size_t f = 0; f < kept.conformal.size(); ++f) {
-    const auto [angles, w] =
-        ConformalReference(reference, mesh_.faces[f], k_metric);
+    const auto& face = mesh_.faces[f];
+    if (cost_change != nullptr)
+      change -= CostAt(*kept.conformal[f], at, {face[0], face[1], face[2]});
+    const auto [angles, w] = ConformalReference(reference, face, k_metric);
     kept.conformal[f]->SetReference(angles, w);
   }
   for (std::size_t i = 0; i < kept.isometric.size(); ++i) {
-    const auto [length, w] =
-        IsometricReference(reference, topology_->edges[i], k_metric);
+    const TopologyEdge& e = topology_->edges[i];
+    if (cost_change != nullptr)
+      change -= CostAt(*kept.isometric[i], at, {e.from, e.to});
+    const auto [length, w] = IsometricReference(reference, e, k_metric);
     kept.isometric[i]->SetReference(length, w);
   }
-  for (const auto& [v, cost] : kept.displacement)
+  for (const auto& [v, cost] : kept.displacement) {
+    if (cost_change != nullptr) change -= CostAt(*cost, at, {v});
     cost->SetReference(PositionOf(reference, v));
+  }
+  if (cost_change != nullptr) *cost_change = change;
   return true;
-}
-
-double ShapeEnergy::ReferenceCost(const EnergyBlocks& blocks,
-                                  const double* positions) const {
-  if (blocks.reference_terms == nullptr)
-    throw InvalidInputError(
-        "shape energy: ReferenceCost needs the blocks AddTo returned");
-  const ReferenceTerms& kept = *blocks.reference_terms;
-  double cost = 0;
-  for (const CurvatureCostFunction* term : kept.curvature)
-    cost += CostAt(*term, positions, term->vertices());
-  for (std::size_t f = 0; f < kept.conformal.size(); ++f) {
-    const auto& face = mesh_.faces[f];
-    cost += CostAt(*kept.conformal[f], positions, {face[0], face[1], face[2]});
-  }
-  for (std::size_t i = 0; i < kept.isometric.size(); ++i) {
-    const TopologyEdge& e = topology_->edges[i];
-    cost += CostAt(*kept.isometric[i], positions, {e.from, e.to});
-  }
-  for (const auto& [v, term] : kept.displacement)
-    cost += CostAt(*term, positions, {v});
-  return cost;
 }
 
 Score ShapeEnergy::Evaluate(const double* positions) const {

@@ -87,7 +87,7 @@ struct ShapeEnergyOptions {
   bool fold_guard = true;
   double fold_angle_degrees = 150;
   /// The hinge barrier's weight (0: none): per interior edge that the
-  /// reference has bent within 60° of its fold limit, a smooth cost from
+  /// reference has bent within 90° of its fold limit, a smooth cost from
   /// 30° before the limit on (HingeBarrierCostFunction), weighted by
   /// hinge_barrier_weight / E (E interior edges), so that a step nears the
   /// fold guard's wall at a rising cost instead of being refused at it.
@@ -112,7 +112,7 @@ struct EnergyBlocks {
   std::shared_ptr<std::atomic<int>> guard_refusals =
       std::make_shared<std::atomic<int>>(0);
   /// The cost functions that depend on the reference shape (for
-  /// ShapeEnergy::SetReference and ReferenceCost).
+  /// ShapeEnergy::SetReference).
   std::shared_ptr<ReferenceTerms> reference_terms;
 
   /// The terms that carry energy, by name, in the order of the paper's
@@ -178,17 +178,17 @@ class ShapeEnergy {
   /// weights (times `metric_scale`), the displacement term's positions. The
   /// problem's structure is unchanged, so a solve can go on, or a new one
   /// start, without rebuilding it; call it between solves or from the
-  /// problem's evaluation callback. Returns false, changing nothing, when
-  /// `reference` would need other hinge barriers than `blocks` have: then
-  /// build a new problem.
+  /// problem's evaluation callback. The hinge barriers `blocks` have stay
+  /// and take the reference's limits. Returns false, changing nothing, when
+  /// `reference` bends an edge towards its limit that has none: then build
+  /// a new problem.
+  /// `cost_change` (optional) receives how the moved terms' cost (½ Σ of
+  /// squared residuals) changed at the reference's own positions: where a
+  /// solve moves its reference to its current point, the jump in the
+  /// energy it minimizes.
   bool SetReference(const EnergyBlocks& blocks, const Mesh& reference,
-                    double metric_scale = 1) const;
-
-  /// The cost (½ Σ of squared residuals) of the terms SetReference moves,
-  /// at `positions` (the buffer AddTo was given, or one like it), evaluated
-  /// outside any solve; infinity where a term cannot be evaluated.
-  double ReferenceCost(const EnergyBlocks& blocks,
-                       const double* positions) const;
+                    double metric_scale = 1,
+                    double* cost_change = nullptr) const;
 
   /// σ (Eq. 16) of the shape at `positions` (3 doubles per vertex), per
   /// target scale and overall. Throws DegenerateGeometryError when that
@@ -240,7 +240,8 @@ class ShapeEnergy {
                             const Mesh& reference, EnergyBlocks& blocks) const;
   void AddTriangleGuards(ceres::Problem& problem, double* x,
                          bool per_face_guards, EnergyBlocks& blocks) const;
-  std::vector<std::pair<int, double>> HingeEdges(const Mesh& reference) const;
+  std::vector<int> HingeEdges(const Mesh& reference, double watch) const;
+  double HingeLimit(const Mesh& reference, int edge) const;
   void AddHingeBarriers(ceres::Problem& problem, double* x,
                         const Mesh& reference, EnergyBlocks& blocks) const;
 

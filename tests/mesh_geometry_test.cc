@@ -26,6 +26,21 @@ TEST(MeshGeometry, FaceAreaVectorAndArea) {
   EXPECT_LT(area, 4 * kPi);
 }
 
+TEST(MeshGeometry, BarycentricAreasShareEachFaceInThirds) {
+  // The unit square as two triangles (0, 1, 2) and (0, 2, 3), each of area
+  // ½: corners 0 and 2 are in both, 1 and 3 in one; vertex 4 in none.
+  Mesh square;
+  square.positions = {0, 0, 0, 1, 0, 0, 1, 1, 0, 0, 1, 0, 5, 5, 5};
+  square.faces = {{0, 1, 2}, {0, 2, 3}};
+  const std::vector<double> areas = BarycentricAreas(square);
+  ASSERT_EQ(areas.size(), 5u);
+  EXPECT_DOUBLE_EQ(areas[0], 1.0 / 3);
+  EXPECT_DOUBLE_EQ(areas[1], 1.0 / 6);
+  EXPECT_DOUBLE_EQ(areas[2], 1.0 / 3);
+  EXPECT_DOUBLE_EQ(areas[3], 1.0 / 6);
+  EXPECT_EQ(areas[4], 0);
+}
+
 TEST(MeshGeometry, ZeroAreaIsRelativeToTheFacesSize) {
   Mesh mesh;
   // Collinear up to rounding, at two very different sizes; and a needle

@@ -100,6 +100,7 @@ TEST(ShapeEnergy, TheSameTermsAsTheReconstruction) {
   TargetField targets = MeshCurvatureTargets(torus);
   ClampCurvature(targets, -0.2, 0.8);
   ReconstructionOptions reconstruction;
+  reconstruction.single_solve = false;  // no reference resets, no constant
   reconstruction.threads = 1;
   reconstruction.max_outer_iterations = 1;
   reconstruction.max_lm_iterations = 1;
@@ -351,13 +352,15 @@ TEST(ShapeEnergy, SetReferenceGivesTheEnergyOfAProblemBuiltOnThatReference) {
             difference, std::abs(moved_gradient[i] - built_gradient[i]));
       }
       EXPECT_LT(difference, 1e-9 * largest);
-      // ReferenceCost is the cost of the terms the reference sets.
-      std::vector<ceres::ResidualBlockId> referenced;
-      for (const auto* term : {&moved_blocks.curvature, &moved_blocks.metric,
-                               &moved_blocks.displacement})
-        referenced.insert(referenced.end(), term->begin(), term->end());
-      EXPECT_NEAR(energy.ReferenceCost(moved_blocks, moved_x.data()),
-                  BlocksCost(moved, referenced), 1e-12 * built_cost);
+      // Moved to the point it is at, the energy jumps by what SetReference
+      // reports: what a solve's constant cost must take up.
+      Mesh here = torus;
+      here.positions = moved_x;
+      double change = 0;
+      ASSERT_TRUE(energy.SetReference(moved_blocks, here, 0.5, &change));
+      const double at_here = CostAndGradient(moved).first;
+      EXPECT_GT(std::abs(change), 1e-3 * built_cost);
+      EXPECT_NEAR(at_here - moved_cost, change, 1e-10 * built_cost);
     }
   }
 }
