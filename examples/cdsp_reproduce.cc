@@ -105,6 +105,8 @@ struct Experiment {
   // --angle_barrier_weight says.
   std::optional<double> angle_barrier_weight;
   std::optional<double> hinge_barrier_weight;  // the same for the hinges
+  std::optional<double> min_sigma_gain;        // and for --min_sigma_gain
+  std::optional<double> max_trust_radius;      // and --max_trust_radius
   // --reduced: outer iterations (an experiment that moves slowly needs more
   // to show that it moves the right way).
   int reduced_outer_iterations = 8;
@@ -339,6 +341,10 @@ std::vector<Experiment> Experiments() {
     if (x.name.rfind("fig8_", 0) == 0) {
       x.noise = FLAGS_noise;
       x.initial_trust_radius = 10;
+      // and never a larger one: in one solve the radius would otherwise
+      // grow over the evolution (fandisk: a mean normal error of 8.80°
+      // against 6.55° with the ceiling at 10).
+      x.max_trust_radius = 10;
       // Denoising reads the curvatures by the normal-eigenvector rule: on
       // noisy scans it removes more of the noise than the tangent-plane
       // rule (docs/reproduction.md, Figure 8).
@@ -346,6 +352,11 @@ std::vector<Experiment> Experiments() {
       // Without the hinge barrier: on the noisy fandisk it holds the noise's
       // sharp bends and leaves a mean normal error of 6.66° against 6.39°.
       x.hinge_barrier_weight = 0;
+      // The library's σ-gain stop, not this program's longer one: further
+      // on, the evolution fits the filtered (still noisy) targets closer
+      // and moves away from the clean shape (fandisk: a mean normal error
+      // of 5.62° at 1e-3 against 6.55° at 1e-4).
+      x.min_sigma_gain = ReconstructionOptions{}.min_sigma_gain;
     }
     if (x.mesh ==
         kFandisk) {  // the machine part's faces and fillets at an angle
@@ -472,6 +483,8 @@ ReconstructionOptions ExperimentOptions(const Experiment& x) {
     options.angle_barrier_weight = *x.angle_barrier_weight;
   if (x.hinge_barrier_weight)
     options.hinge_barrier_weight = *x.hinge_barrier_weight;
+  if (x.min_sigma_gain) options.min_sigma_gain = *x.min_sigma_gain;
+  if (x.max_trust_radius) options.max_trust_radius = *x.max_trust_radius;
   if (FLAGS_reduced) {  // short solves of at most 8 LM iterations each
     options.max_outer_iterations = x.reduced_outer_iterations;
     options.max_lm_iterations = 8;

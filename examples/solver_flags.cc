@@ -58,6 +58,9 @@ DEFINE_double(initial_trust_radius, kDefaults.initial_trust_radius,
 DEFINE_bool(carry_trust_radius, kDefaults.carry_trust_radius,
             "Start each solve after the first at the trust radius the previous "
             "one ended with.");
+DEFINE_double(max_trust_radius, kDefaults.max_trust_radius,
+              "The largest the trust-region radius may grow (on a noisy "
+              "input: the initial radius).");
 DEFINE_bool(single_solve, kDefaults.single_solve,
             "Run the metric evolution inside one Ceres solve, resetting the "
             "reference every --lm_steps accepted steps.");
@@ -129,6 +132,7 @@ ReconstructionOptions SolverOptionsFromFlags() {
   options.angle_barrier_weight = FLAGS_angle_barrier_weight;
   options.floor_angle_degrees = FLAGS_floor_angle;
   options.carry_trust_radius = FLAGS_carry_trust_radius;
+  options.max_trust_radius = FLAGS_max_trust_radius;
   options.single_solve = FLAGS_single_solve;
   options.fold_guard = FLAGS_fold_guard;
   options.fold_angle_degrees = FLAGS_fold_angle;

@@ -1,5 +1,7 @@
 cdsp_add_module(solver
   SOURCES
-    process_memory.cc reconstruction.cc report_json.cc shape_energy.cc vertex_ordering.cc
-  HEADERS process_memory.h reconstruction.h report_json.h shape_energy.h vertex_ordering.h
+    process_memory.cc reconstruction.cc reference_resets.cc report_json.cc shape_energy.cc
+    vertex_ordering.cc
+  HEADERS process_memory.h reconstruction.h reference_resets.h report_json.h shape_energy.h
+    vertex_ordering.h
   DEPENDS cdsp::residuals cdsp::curvature CHOLMOD::CHOLMOD nlohmann_json::nlohmann_json)

@@ -16,6 +16,7 @@
 #include "cdsp/core/mesh_geometry.h"
 #include "cdsp/core/mesh_topology.h"
 #include "cdsp/solver/process_memory.h"
+#include "cdsp/solver/reference_resets.h"
 #include "cdsp/solver/vertex_ordering.h"
 
 namespace cdsp {
@@ -80,105 +81,12 @@ void CheckArguments(const Mesh& mesh, const std::vector<bool>& fixed,
     throw InvalidInputError(
         "reconstruction: the initial trust radius must be a positive finite "
         "number");
+  if (!(options.max_trust_radius >= options.initial_trust_radius &&
+        std::isfinite(options.max_trust_radius)))
+    throw InvalidInputError(
+        "reconstruction: the largest trust radius must be finite and at "
+        "least the initial one");
 }
-
-// A constant cost C on one parameter block, with a zero Jacobian: it keeps
-// the energy continuous where a reset moves the reference inside a solve.
-class ConstantCost : public ceres::SizedCostFunction<1, 3> {
- public:
-  bool Evaluate(double const* const* /*parameters*/, double* residuals,
-                double** jacobians) const override {
-    residuals[0] = std::sqrt(2 * cost_);
-    if (jacobians != nullptr && jacobians[0] != nullptr)
-      std::fill(jacobians[0], jacobians[0] + 3, 0.0);
-    return true;
-  }
-  double cost() const { return cost_; }
-  /// Adds `change` to C unless that would take it below 0 (½ r² ≥ 0);
-  /// returns whether it did.
-  bool Add(double change) {
-    if (!(cost_ + change >= 0)) return false;
-    cost_ += change;
-    return true;
-  }
-
- private:
-  double cost_ = 0;
-};
-
-// What ends an outer iteration inside a single solve: whether the
-// evolution goes on, and with which metric weight.
-struct ResetDecision {
-  bool go_on = false;
-  double metric_scale = 1;
-};
-
-// The metric evolution inside one solve (ReconstructionOptions::
-// single_solve): Ceres evaluates the Jacobian at each accepted point
-// without a new evaluation point, and there, every `steps` accepted steps,
-// the outer iteration ends and the reference moves to the point. The
-// constant cost takes up the energy's change, so that the cost Ceres holds
-// for the point stays true. The move can raise the energy (the curvature
-// terms' weights follow the reference's areas), so the constant starts at
-// the solve's initial energy; should a rise ever exceed what it holds, the
-// solve ends there and a new problem goes on. Chains the fold guard's
-// callback.
-class ReferenceResets : public ceres::EvaluationCallback {
- public:
-  ReferenceResets(const ShapeEnergy& energy, double* x, int steps,
-                  ceres::EvaluationCallback* guard)
-      : energy_(energy), x_(x), steps_(steps), guard_(guard) {}
-
-  void Attach(EnergyBlocks terms, ConstantCost* offset) {
-    terms_ = std::move(terms);
-    offset_ = offset;
-  }
-  void set_end_outer(std::function<ResetDecision()> end_outer) {
-    end_outer_ = std::move(end_outer);
-  }
-
-  void PrepareForEvaluation(bool jacobians, bool new_point) override {
-    if (guard_ != nullptr) guard_->PrepareForEvaluation(jacobians, new_point);
-    if (!jacobians || new_point || finished_ || !end_outer_) return;
-    if (++accepted_ < steps_) return;
-    accepted_ = 0;
-    offset_before_reset_ = offset_->cost();
-    const ResetDecision decision = end_outer_();
-    if (!decision.go_on) {
-      finished_ = true;
-      return;
-    }
-    Mesh reference = energy_.mesh();
-    reference.positions.assign(x_, x_ + reference.positions.size());
-    double change = 0;
-    if (!energy_.SetReference(terms_, reference, decision.metric_scale,
-                              &change) ||
-        !offset_->Add(-change))
-      finished_ = restart_ = true;
-  }
-
-  /// The evolution ended inside the solve (or needs a new problem).
-  bool finished() const { return finished_; }
-  bool restart() const { return restart_; }
-  /// Accepted steps since the last outer iteration ended.
-  int accepted_since_reset() const { return accepted_; }
-  /// The constant cost Ceres' costs include, now and before the last reset.
-  double offset() const { return offset_ != nullptr ? offset_->cost() : 0; }
-  double offset_before_reset() const { return offset_before_reset_; }
-  void set_offset(double cost) { offset_->Add(cost - offset_->cost()); }
-
- private:
-  const ShapeEnergy& energy_;
-  double* x_;
-  int steps_;
-  ceres::EvaluationCallback* guard_;
-  EnergyBlocks terms_;
-  ConstantCost* offset_ = nullptr;
-  std::function<ResetDecision()> end_outer_;
-  int accepted_ = 0;
-  double offset_before_reset_ = 0;
-  bool finished_ = false, restart_ = false;
-};
 
 // One outer iteration's problem (or, with single_solve, a whole
 // evolution's) over its own copy of the positions.
@@ -349,6 +257,7 @@ ceres::Solver::Options SolverOptions(const ReconstructionOptions& options,
                                           : ceres::LEVENBERG_MARQUARDT;
   solver.max_num_iterations = options.max_lm_iterations;
   solver.initial_trust_region_radius = radius;
+  solver.max_trust_region_radius = options.max_trust_radius;
   solver.num_threads =
       options.threads > 0
           ? options.threads
@@ -755,7 +664,7 @@ bool EvolveInOneSolve(int& outer, const ShapeEnergy& energy,
   // that overflows fails there.
   const double start_cost = TotalCost(*problem.problem);
   if (!std::isfinite(start_cost)) throw NotFiniteAtStart(outer);
-  problem.resets->set_offset(start_cost);
+  problem.resets->StartAt(start_cost);
   int iteration_at_reset = 0;
   auto end_outer = [&](int iteration, bool inside) {
     report.lm_iterations_per_outer_iteration.push_back(iteration -

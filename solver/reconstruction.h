@@ -132,6 +132,14 @@ struct ReconstructionOptions : ShapeEnergyOptions {
   /// over: the metric evolution's solves are alike, and a radius that had
   /// to shrink need not be found again by rejected steps.
   bool carry_trust_radius = true;
+  /// The largest the trust radius may grow (Ceres' max_trust_region_radius;
+  /// the default is Ceres' own). In one solve (single_solve) the radius
+  /// carries over the whole evolution and, on a large move, grows far past
+  /// the first: a sphere asked for κ × 0.8 gains σ 0.137 in its first step
+  /// at 1e4 and 0.64 at 1e5. On a noisy input set it to the initial radius
+  /// (cdsp_reproduce's Figure 8 does), as the first step's caution should
+  /// then hold for every step.
+  double max_trust_radius = 1e16;
   /// Runs the whole metric evolution as one Ceres solve: after every
   /// `max_lm_steps` accepted steps (which must then be positive) the
   /// problem's evaluation callback scores the shape, and if the evolution

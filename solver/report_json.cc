@@ -76,6 +76,7 @@ nlohmann::ordered_json OptionsToJson(const ReconstructionOptions& o) {
   j["initial_trust_radius"] = o.initial_trust_radius;
   j["carry_trust_radius"] = o.carry_trust_radius;
   j["single_solve"] = o.single_solve;
+  j["max_trust_radius"] = o.max_trust_radius;
   j["epsilon"] = o.epsilon;
   j["threads"] = o.threads;
   j["memory_limit_mb"] = o.memory_limit_mb;
@@ -156,6 +157,8 @@ ReconstructionOptions OptionsFromJson(const nlohmann::json& changes,
       Read(key, value, o.carry_trust_radius);
     else if (key == "single_solve")
       Read(key, value, o.single_solve);
+    else if (key == "max_trust_radius")
+      Read(key, value, o.max_trust_radius);
     else if (key == "epsilon")
       Read(key, value, o.epsilon);
     else if (key == "threads")

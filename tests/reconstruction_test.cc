@@ -373,6 +373,16 @@ TEST(Reconstruct, TheFirstTrustRadiusBoundsTheFirstStep) {
   EXPECT_GT(small_after, 0);
   EXPECT_LE(small_after, 3 * 0.01 * (1 + 1e-12));
   EXPECT_GT(large_after, 1e4);
+  // A ceiling holds the radius there.
+  ReconstructionOptions capped;
+  capped.max_outer_iterations = 3;
+  capped.initial_trust_radius = capped.max_trust_radius = 1e4;
+  double capped_after = 0;
+  capped.inspect_solve = [&](const SolveInspection& inspection) {
+    capped_after = inspection.trust_region_radius;
+  };
+  Reconstruct(sphere, {targets}, NoneFixed(sphere), capped);
+  EXPECT_EQ(capped_after, 1e4);
   EXPECT_GT(small, 0);
   EXPECT_LT(small, 0.5 * large);
   ReconstructionOptions bad;
@@ -381,6 +391,10 @@ TEST(Reconstruct, TheFirstTrustRadiusBoundsTheFirstStep) {
     EXPECT_THROW(Reconstruct(sphere, {targets}, NoneFixed(sphere), bad),
                  InvalidInputError);
   }
+  bad.initial_trust_radius = 10;
+  bad.max_trust_radius = 1;
+  EXPECT_THROW(Reconstruct(sphere, {targets}, NoneFixed(sphere), bad),
+               InvalidInputError);
 }
 
 TEST(Reconstruct, TheFillOrderingChangesSpeedNotResult) {

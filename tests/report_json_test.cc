@@ -58,6 +58,8 @@ TEST(ReportJson, OptionsFromJsonReadsWhatOptionsToJsonWrites) {
   changed.max_lm_steps = 5;
   changed.fold_guard = false;
   changed.ordering = FillOrdering::kSolverDefault;
+  changed.single_solve = false;
+  changed.max_trust_radius = 100;
   const nlohmann::ordered_json written = OptionsToJson(changed);
   const ReconstructionOptions read =
       OptionsFromJson(nlohmann::json::parse(written.dump()));
