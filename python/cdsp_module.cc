@@ -458,7 +458,7 @@ void DefineReconstruction(py::module_& m) {
         "list of (k1, k2, radius), with the `fixed` vertices held. Solver "
         "options as "
         "keywords, named as in the report's options (metric_weight=1000, "
-        "max_outer_iterations=30, ...). Returns (V2, report). The GIL is "
+        "max_outer_iterations=60, ...). Returns (V2, report). The GIL is "
         "released while solving; Ctrl-C stops at the next iteration.");
   m.def(
       "default_options",

@@ -611,14 +611,21 @@ bool EndOuterIteration(int outer, const Score& score,
   return KeepEvolving(outer, gain, options, evolution);
 }
 
-// The first problem's bookkeeping: the energy before, the factorization's
-// plan and the memory check.
-void FirstProblem(OuterProblem& problem, const FreeVertices& free,
-                  const ReconstructionOptions& options, Evolution& evolution,
-                  ReconstructionReport& report) {
-  report.energy_before = TermCosts(*problem.problem, problem.terms);
-  evolution.elimination_positions =
-      PlanFactorization(problem, free, options, report);
+// The problem on the current shape; for the first, its bookkeeping too:
+// the energy before, the factorization's plan and the memory check.
+OuterProblem StartProblem(int outer, const ShapeEnergy& energy,
+                          const std::vector<bool>& fixed,
+                          const FreeVertices& free,
+                          const ReconstructionOptions& options,
+                          Evolution& evolution, ReconstructionReport& report) {
+  OuterProblem problem = BuildProblem(energy, evolution.current, fixed,
+                                      evolution.metric_scale, options);
+  if (outer == 0) {
+    report.energy_before = TermCosts(*problem.problem, problem.terms);
+    evolution.elimination_positions =
+        PlanFactorization(problem, free, options, report);
+  }
+  return problem;
 }
 
 bool OuterIteration(int outer, const ShapeEnergy& energy,
@@ -626,9 +633,8 @@ bool OuterIteration(int outer, const ShapeEnergy& energy,
                     const ReconstructionOptions& options,
                     Clock::time_point start, Evolution& evolution,
                     ReconstructionReport& report) {
-  OuterProblem problem = BuildProblem(energy, evolution.current, fixed,
-                                      evolution.metric_scale, options);
-  if (outer == 0) FirstProblem(problem, free, options, evolution, report);
+  OuterProblem problem =
+      StartProblem(outer, energy, fixed, free, options, evolution, report);
   SolveMonitor monitor(options, outer, start, *problem.terms.guard_refusals,
                        report);
   const ceres::Solver::Summary summary =
@@ -655,9 +661,8 @@ bool EvolveInOneSolve(int& outer, const ShapeEnergy& energy,
                       const ReconstructionOptions& options,
                       Clock::time_point start, Evolution& evolution,
                       ReconstructionReport& report) {
-  OuterProblem problem = BuildProblem(energy, evolution.current, fixed,
-                                      evolution.metric_scale, options);
-  if (outer == 0) FirstProblem(problem, free, options, evolution, report);
+  OuterProblem problem =
+      StartProblem(outer, energy, fixed, free, options, evolution, report);
   SolveMonitor monitor(options, outer, start, *problem.terms.guard_refusals,
                        report, problem.resets.get());
   // The start is the last shape, valid by construction: only an energy

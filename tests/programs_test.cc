@@ -286,14 +286,14 @@ TEST(CdspEdit, EveryEditReachesItsScoreOnTheElephant) {
   };
   const Case cases[] = {
       {"--op=scale --which=k1 --factor=2", 0.90},
-      {"--op=set --which=k1 --value=40", 0.68},
-      {"--op=set --which=k2 --value=0", 0.85},
-      {"--op=negate --which=k2", 0.71},
+      {"--op=set --which=k1 --value=40", 0.67},
+      {"--op=set --which=k2 --value=0", 0.87},
+      {"--op=negate --which=k2", 0.77},
       {"--op=clamp --min=-38 --max=100", 0.93},
       {"--op=enhance --lambda=0.5", 0.91},
       {"--op=cross_scale --coarse_scale=4", 0.89},
-      {"--op=bilateral", 0.84},
-      {"--op=laplacian", 0.87},
+      {"--op=bilateral", 0.87},
+      {"--op=laplacian", 0.89},
   };
   // Under AddressSanitizer every third edit: each solve there costs ten.
   const std::size_t stride = testing::kUnderSanitizer ? 3 : 1;

@@ -38,6 +38,13 @@ double TotalArea(const Mesh& mesh) {
   return ComputeMeshStatistics(mesh).total_area;
 }
 
+// Twice the mesh's κ1, κ2 kept: an edit the metric evolution crawls on.
+TargetField TwiceK1(const Mesh& mesh) {
+  TargetField targets = MeshCurvatureTargets(mesh);
+  ScaleCurvature(targets, 2, {Which::kK1});
+  return targets;
+}
+
 TEST(Reconstruct, SphereWithConstantCurvatureTakesItsRadius) {
   // κ → 1/2 on a unit sphere: a sphere of radius 2. The estimator's own
   // bias on this mesh (≈1% at the valence-5 vertices) bounds how exactly.
@@ -706,10 +713,9 @@ TEST(Reconstruct, OneSolveRunsTheSameEvolutionAsASolvePerOuterIteration) {
   // the energy not continuous across a reset, Ceres would judge the next
   // step against a stale cost and the two would part.
   const Mesh ellipsoid = Ellipsoid(3, 1, 0.8, 0.6).mesh;
-  TargetField targets = MeshCurvatureTargets(ellipsoid);
-  ScaleCurvature(targets, 2, {Which::kK1});
+  const TargetField targets = TwiceK1(ellipsoid);
   std::vector<bool> fixed(ellipsoid.num_vertices(), false);
-  fixed[0] = true;
+  fixed[0] = true;  // its place, as the displacement term has it anyway
   ReconstructionOptions options;
   options.threads = 1;
   options.max_outer_iterations = 12;
@@ -751,10 +757,9 @@ TEST(Reconstruct, ContinuationLightensTheMetricWhereTheEvolutionCrawls) {
   // evolution gets further in as many iterations (measured 0.995 against
   // 0.974), with no fold or sliver.
   const Mesh ellipsoid = Ellipsoid(3, 1, 0.8, 0.6).mesh;
-  TargetField targets = MeshCurvatureTargets(ellipsoid);
-  ScaleCurvature(targets, 2, {Which::kK1});
+  const TargetField targets = TwiceK1(ellipsoid);
   std::vector<bool> fixed(ellipsoid.num_vertices(), false);
-  fixed[0] = true;
+  fixed[0] = true;  // its place, as the displacement term has it anyway
   ReconstructionOptions options;
   options.threads = 1;
   options.max_outer_iterations = 60;
