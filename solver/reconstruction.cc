@@ -690,6 +690,7 @@ bool EvolveInOneSolve(int& outer, const ShapeEnergy& energy,
                          evolution.metric_scale};
   });
   Solve(outer, problem, free, options, monitor, evolution, report);
+  problem.resets->RethrowAnyError();
   // Steps after the last reset end one more outer iteration.
   if (!problem.resets->finished() &&
       problem.resets->accepted_since_reset() > 0)

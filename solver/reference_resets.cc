@@ -38,7 +38,12 @@ void ReferenceResets::PrepareForEvaluation(bool jacobians, bool new_point) {
   if (++accepted_ < steps_) return;
   accepted_ = 0;
   offset_before_reset_ = offset_->cost();
-  const ResetDecision decision = end_outer_();
+  ResetDecision decision;
+  try {  // not through Ceres: the solve ends, and the caller rethrows
+    decision = end_outer_();
+  } catch (...) {
+    error_ = std::current_exception();
+  }
   if (!decision.go_on) {
     finished_ = true;
     return;
@@ -50,6 +55,10 @@ void ReferenceResets::PrepareForEvaluation(bool jacobians, bool new_point) {
                             &change) ||
       !offset_->Add(-change))
     finished_ = restart_ = true;
+}
+
+void ReferenceResets::RethrowAnyError() const {
+  if (error_) std::rethrow_exception(error_);
 }
 
 }  // namespace cdsp

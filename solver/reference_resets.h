@@ -8,6 +8,7 @@
 
 #include <ceres/ceres.h>
 
+#include <exception>
 #include <functional>
 
 #include "cdsp/solver/shape_energy.h"
@@ -64,6 +65,8 @@ class ReferenceResets : public ceres::EvaluationCallback {
 
   /// The evolution ended inside the solve (or needs a new problem).
   bool finished() const { return finished_; }
+  /// What `end_outer` threw, which ended the solve, if anything.
+  void RethrowAnyError() const;
   bool restart() const { return restart_; }
   /// Accepted steps since the last outer iteration ended.
   int accepted_since_reset() const { return accepted_; }
@@ -82,6 +85,7 @@ class ReferenceResets : public ceres::EvaluationCallback {
   int accepted_ = 0;
   double offset_before_reset_ = 0;
   bool finished_ = false, restart_ = false;
+  std::exception_ptr error_;
 };
 
 }  // namespace cdsp
