@@ -1,5 +1,6 @@
 #include "cdsp/curvature/curvature_edits.h"
 
+#include <Eigen/Eigenvalues>
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
@@ -226,35 +227,119 @@ std::pair<double, double> BilateralWidths(const TargetField& targets,
   return {spatial, median > 0 ? median : 1};
 }
 
+// Eq. 15's weight φc(|v_i − v_j|) φs(Δκ) of neighbour j for vertex i, from
+// the squared curvature difference.
+class BilateralWeight {
+ public:
+  BilateralWeight(const TargetField& targets, const Mesh& mesh,
+                  const RegionSet& neighbourhoods,
+                  const BilateralOptions& options)
+      : mesh_(mesh) {
+    if (neighbourhoods.num_regions() != targets.size()) {
+      throw InvalidInputError(
+          "bilateral filter: the neighbourhoods do not belong to this mesh");
+    }
+    const auto [spatial_sigma, range_sigma] =
+        BilateralWidths(targets, neighbourhoods, options);
+    spatial_ = 1 / (2 * spatial_sigma * spatial_sigma);
+    range_ = 1 / (2 * range_sigma * range_sigma);
+  }
+
+  double operator()(int i, int j, double difference2) const {
+    const double distance2 = (mesh_.vertex(i) - mesh_.vertex(j)).squaredNorm();
+    return std::exp(-spatial_ * distance2 - range_ * difference2);
+  }
+
+ private:
+  const Mesh& mesh_;
+  double spatial_ = 0, range_ = 0;
+};
+
+bool BothSet(const TargetField& targets, int v) {
+  return targets.mask[v] == (kTargetK1 | kTargetK2);
+}
+
+// κ̂1 d1 d1ᵀ + κ̂2 d2 d2ᵀ.
+Eigen::Matrix3d CurvatureTensorOf(double k1, double k2,
+                                  const Eigen::Vector3d& d1,
+                                  const Eigen::Vector3d& d2) {
+  return k1 * d1 * d1.transpose() + k2 * d2 * d2.transpose();
+}
+
+// The eigenvalues (larger first) of `tensor` in the plane of d1, d2.
+std::pair<double, double> TangentEigenvalues(const Eigen::Matrix3d& tensor,
+                                             const Eigen::Vector3d& d1,
+                                             const Eigen::Vector3d& d2) {
+  Eigen::Matrix<double, 3, 2> plane;
+  plane << d1, d2;
+  const Eigen::Matrix2d t = plane.transpose() * tensor * plane;
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix2d> solver;
+  solver.computeDirect(0.5 * (t + t.transpose()), Eigen::EigenvaluesOnly);
+  return {solver.eigenvalues()(1), solver.eigenvalues()(0)};
+}
+
 }  // namespace
 
 void BilateralFilter(TargetField& targets, const Mesh& mesh,
                      const RegionSet& neighbourhoods,
                      const BilateralOptions& options, const EditScope& scope) {
-  if (neighbourhoods.num_regions() != targets.size()) {
-    throw InvalidInputError(
-        "bilateral filter: the neighbourhoods do not belong to this mesh");
-  }
-  const auto [spatial_sigma, range_sigma] =
-      BilateralWidths(targets, neighbourhoods, options);
-  const double spatial = 1 / (2 * spatial_sigma * spatial_sigma);
-  const double range = 1 / (2 * range_sigma * range_sigma);
+  const BilateralWeight weight(targets, mesh, neighbourhoods, options);
   Smooth(targets, scope, options.iterations,
          [&](int i, const std::vector<double>& k) {
            double weighted = 0, total = 0;
            for (int m = neighbourhoods.member_offsets[i];
                 m < neighbourhoods.member_offsets[i + 1]; ++m) {
              const int j = neighbourhoods.members[m];
-             const double distance2 =
-                 (mesh.vertex(i) - mesh.vertex(j)).squaredNorm();
-             const double difference = k[i] - k[j];
-             const double weight = std::exp(-spatial * distance2 -
-                                            range * difference * difference);
-             weighted += weight * k[j];
-             total += weight;
+             const double w = weight(i, j, (k[i] - k[j]) * (k[i] - k[j]));
+             weighted += w * k[j];
+             total += w;
            }
            return total > 0 ? weighted / total : k[i];
          });
+}
+
+void TensorBilateralFilter(TargetField& targets, const CurvatureField& frames,
+                           const Mesh& mesh, const RegionSet& neighbourhoods,
+                           const BilateralOptions& options,
+                           const EditScope& scope) {
+  const BilateralWeight weight(targets, mesh, neighbourhoods, options);
+  if (frames.size() != targets.size())
+    throw InvalidInputError(
+        "bilateral filter: the curvature field does not belong to this mesh");
+  CheckSelection(targets, scope);
+  if (options.iterations < 0)
+    throw InvalidInputError("smoothing: iterations must be >= 0");
+  std::vector<Eigen::Matrix3d> tensors(targets.size());
+  for (int v = 0; v < targets.size(); ++v)
+    tensors[v] = CurvatureTensorOf(targets.k1[v], targets.k2[v], frames.d1[v],
+                                   frames.d2[v]);
+  for (int step = 0; step < options.iterations; ++step) {
+    const TargetField before = targets;  // the step's range differences
+    std::vector<Eigen::Matrix3d> next = tensors;
+    for (int i = 0; i < targets.size(); ++i) {
+      if (!Selected(scope, i) || !BothSet(targets, i)) continue;
+      Eigen::Matrix3d weighted = Eigen::Matrix3d::Zero();
+      double total = 0;
+      for (int m = neighbourhoods.member_offsets[i];
+           m < neighbourhoods.member_offsets[i + 1]; ++m) {
+        const int j = neighbourhoods.members[m];
+        if (!BothSet(targets, j)) continue;
+        const double a = before.k1[i] - before.k1[j],
+                     b = before.k2[i] - before.k2[j];
+        const double w = weight(i, j, a * a + b * b);
+        weighted += w * tensors[j];
+        total += w;
+      }
+      if (!(total > 0)) continue;
+      next[i] = weighted / total;
+      const auto [k1, k2] =
+          TangentEigenvalues(next[i], frames.d1[i], frames.d2[i]);
+      if (scope.which != Which::kK2) targets.k1[i] = k1;
+      if (scope.which != Which::kK1) targets.k2[i] = k2;
+    }
+    tensors.swap(next);
+  }
+  KeepOrdered(targets);
 }
 
 void LaplacianSmoothing(TargetField& targets, const MeshTopology& topology,

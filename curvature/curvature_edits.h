@@ -112,6 +112,22 @@ void BilateralFilter(TargetField& targets, const Mesh& mesh,
                      const BilateralOptions& options = {},
                      const EditScope& scope = {});
 
+/// The bilateral filter of the curvature tensors: Eq. 15's weights, its
+/// range term taken for κ1 and κ2 together (φs(|Δκ1|) φs(|Δκ2|)), average
+/// the tensors κ̂1 d1 d1ᵀ + κ̂2 d2 d2ᵀ of the neighbours (d1, d2 from
+/// `frames`, the field the targets were read from), and the new κ̂1 ≥ κ̂2
+/// are the averaged tensor's eigenvalues in the plane of the vertex's own
+/// d1, d2. Filtering κ1 and κ2 one by one keeps the bias noise gives them:
+/// any disturbance widens κ1 − κ2, so κ1 rises and κ2 falls on average. The
+/// tensor is linear in the disturbance, and its average is not biased.
+/// Only vertices with both targets set take part; `scope.which` says which
+/// of the two each selected vertex takes from the average. Throws as
+/// BilateralFilter does, and for frames of another mesh.
+void TensorBilateralFilter(TargetField& targets, const CurvatureField& frames,
+                           const Mesh& mesh, const RegionSet& neighbourhoods,
+                           const BilateralOptions& options = {},
+                           const EditScope& scope = {});
+
 /// Plain Laplacian smoothing of curvatures, the bilateral filter's
 /// baseline: each step replaces κ̂_i by the mean over its one-ring
 /// neighbours, `iterations` times.

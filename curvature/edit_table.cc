@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <utility>
 
 #include "cdsp/core/errors.h"
 #include "cdsp/core/format.h"
@@ -50,16 +51,30 @@ void CrossScale(const EditRequest& r, const EditContext& c, TargetField& t,
                scope);
 }
 
-// The neighbourhoods reach 2 σ, where the spatial Gaussian is down to e⁻².
-void Bilateral(const EditRequest& r, const EditContext& c, TargetField& t,
-               const EditScope& scope) {
+// The bilateral edits' options and neighbourhoods, which reach 2 σ, where
+// the spatial Gaussian is down to e⁻².
+std::pair<BilateralOptions, RegionSet> BilateralSetup(const EditRequest& r,
+                                                      const EditContext& c) {
   BilateralOptions options;
   options.spatial_sigma = r.value("spatial_sigma") * c.one_ring;
   options.range_sigma = r.value("range_sigma");  // 0: the median |H|
   options.iterations = static_cast<int>(r.value("filter_iterations"));
-  const RegionSet neighbourhoods =
-      BuildRegions(c.mesh, c.topology, 2 * options.spatial_sigma);
+  return {options, BuildRegions(c.mesh, c.topology, 2 * options.spatial_sigma)};
+}
+
+void Bilateral(const EditRequest& r, const EditContext& c, TargetField& t,
+               const EditScope& scope) {
+  const auto [options, neighbourhoods] = BilateralSetup(r, c);
   BilateralFilter(t, c.mesh, neighbourhoods, options, scope);
+}
+
+// The tensors' directions are those of the field at the targets' scale.
+void TensorBilateral(const EditRequest& r, const EditContext& c, TargetField& t,
+                     const EditScope& scope) {
+  const auto [options, neighbourhoods] = BilateralSetup(r, c);
+  const CurvatureField frames = ComputeCurvatureField(
+      c.mesh, c.topology, BuildRegions(c.mesh, c.topology, t.radius), c.rule);
+  TensorBilateralFilter(t, frames, c.mesh, neighbourhoods, options, scope);
 }
 
 void Laplacian(const EditRequest& r, const EditContext& c, TargetField& t,
@@ -163,6 +178,11 @@ const std::vector<EditDefinition>& EditDefinitions() {
        "bilateral filter of κ1 and κ2 (paper Eq. 15)",
        {"spatial_sigma", "range_sigma", "filter_iterations"},
        Bilateral},
+      {"tensor_bilateral",
+       "bilateral filter of the curvature tensors (Eq. 15's weights; no bias "
+       "from noise)",
+       {"spatial_sigma", "range_sigma", "filter_iterations"},
+       TensorBilateral},
       {"laplacian",
        "each κ → the mean of its one-ring neighbours'",
        {"filter_iterations"},

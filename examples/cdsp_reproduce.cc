@@ -58,6 +58,9 @@ DEFINE_bool(
 DEFINE_double(
     noise, 0.1,
     "Figure 8: the noise's standard deviation, in mean edge lengths.");
+DEFINE_uint64(noise_seed, 1,
+              "Figure 8: the noise's seed (each gives its own draw, the same "
+              "on every platform).");
 DEFINE_int32(strip_size, 320,
              "Side of each picture in NAME_strip.png (every render and plot in "
              "a row), in pixels.");
@@ -239,6 +242,20 @@ TargetBuilder SetTo(double value, Which which) {
   });
 }
 
+// Figure 8's filter: the bilateral filter of the curvature tensors, of
+// spatial width `spatial` one-ring radii and range width `range` times the
+// noisy curvatures' median |H|.
+TargetBuilder Denoise(double spatial, double range) {
+  return AtSmallestScale([=](const Setup& s) {
+    EditRequest e = Op("tensor_bilateral");
+    std::vector<double> mean = MeanCurvatures(s.before.k1, s.before.k2);
+    for (double& h : mean) h = std::abs(h);
+    e.values["spatial_sigma"] = spatial;
+    e.values["range_sigma"] = range * Percentile(mean, 50);
+    return e;
+  });
+}
+
 Experiment Make(std::string name, std::string figure, std::string description,
                 double paper, std::string mesh, std::string reduced,
                 Fixing fixing, TargetBuilder targets) {
@@ -290,7 +307,7 @@ std::vector<Experiment> Table1() {
 std::vector<Experiment> OtherFigures() {
   const double none = kNoPaperValue;
   const std::string noise =
-      "bilateral filter, 10 steps, on normal noise "
+      "bilateral filter of the curvature tensors, 10 steps, on normal noise "
       "(--noise)";
   return {
       Make("fig4_conformal", "Figure 4", "κ × 0.5, conformal metric term", none,
@@ -315,10 +332,13 @@ std::vector<Experiment> OtherFigures() {
              e.values["min"] = -5 / s.size;
              return e;
            })),
+      // The machine part's creases stand far above its noise and want the
+      // narrow range that keeps them; the scan's features are no larger than
+      // its noise and want wider kernels (docs/reproduction.md, Figure 8).
       Make("fig8_bilateral_fandisk", "Figure 8", noise, none, kFandisk,
-           kFandisk, Fixing::kNone, Simple("bilateral")),
+           kFandisk, Fixing::kNone, Denoise(2, 1)),
       Make("fig8_bilateral_bunny", "Figure 8", noise, none, kBunny, kSmallBunny,
-           Fixing::kNone, Simple("bilateral")),
+           Fixing::kNone, Denoise(3, 3)),
   };
 }
 
@@ -578,8 +598,9 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
   if (x.noise > 0) {
     const CurvatureField clean = ComputeCurvatureField(
         original, topology, BuildRegions(original, topology, 0));
-    mesh = AddNormalNoise(original, clean.normal,
-                          x.noise * statistics.edge_length_mean, 1);
+    mesh =
+        AddNormalNoise(original, clean.normal,
+                       x.noise * statistics.edge_length_mean, FLAGS_noise_seed);
   }
   ReconstructionOptions options = ExperimentOptions(x);
   const PrincipalRule rule = options.principal_rule;

@@ -4,9 +4,14 @@
 
 #include <cmath>
 #include <limits>
+#include <random>
+#include <utility>
 
 #include "cdsp/core/errors.h"
+#include "cdsp/core/mesh_topology.h"
 #include "cdsp/core/procedural_shapes.h"
+#include "cdsp/curvature/curvature_field.h"
+#include "cdsp/curvature/regions.h"
 #include "cdsp/curvature/score.h"
 
 namespace cdsp {
@@ -89,18 +94,37 @@ TEST(CurvatureEdits, CrossScaleTakesTheCoarseField) {
   EXPECT_NE(t.k2, fine.k2);
 }
 
-TEST(CurvatureEdits, BilateralFilterFollowsEquation15) {
-  // A strip of vertices 0..5 on a line, all neighbours of each other.
-  Mesh mesh;
-  for (int i = 0; i < 6; ++i)
-    mesh.positions.insert(mesh.positions.end(), {double(i), 0, 0});
-  RegionSet all;
-  all.member_offsets = {0};
-  for (int i = 0; i < 6; ++i) {
-    for (int j = 0; j < 6; ++j) all.members.push_back(j);
-    all.member_offsets.push_back(all.members.size());
+// Vertices 0..n-1 on the x axis, one apart, all neighbours of each other.
+struct LineOfVertices {
+  explicit LineOfVertices(int n) {
+    all.member_offsets = {0};
+    for (int i = 0; i < n; ++i) {
+      mesh.positions.insert(mesh.positions.end(), {double(i), 0, 0});
+      for (int j = 0; j < n; ++j) all.members.push_back(j);
+      all.member_offsets.push_back(all.members.size());
+    }
+    all.edge_offsets.assign(n + 1, 0);  // only the members matter here
   }
-  all.edge_offsets.assign(7, 0);  // only the members matter here
+  Mesh mesh;
+  RegionSet all;
+};
+
+// A field of n vertices whose directions are x, y and whose normal is z.
+CurvatureField AlignedFrames(int n) {
+  CurvatureField frames;
+  frames.k1.assign(n, 0);
+  frames.k2.assign(n, 0);
+  frames.d1.assign(n, Eigen::Vector3d::UnitX());
+  frames.d2.assign(n, Eigen::Vector3d::UnitY());
+  frames.normal.assign(n, Eigen::Vector3d::UnitZ());
+  frames.area.assign(n, 1);
+  return frames;
+}
+
+TEST(CurvatureEdits, BilateralFilterFollowsEquation15) {
+  LineOfVertices line(6);
+  const Mesh& mesh = line.mesh;
+  RegionSet& all = line.all;
   // A step: κ = 0 on the left half, 1 on the right.
   const TargetField step = Field({0, 0, 0, 1, 1, 1}, {0, 0, 0, 1, 1, 1});
   BilateralOptions options{1.0, 0.1, 1};
@@ -133,6 +157,93 @@ TEST(CurvatureEdits, BilateralFilterFollowsEquation15) {
   EXPECT_THROW(BilateralFilter(t, mesh, all, {-1, 1, 1}), InvalidInputError);
   EXPECT_THROW(BilateralFilter(t, mesh, all, {1, std::nan(""), 1}),
                InvalidInputError);
+}
+
+TEST(CurvatureEdits, TensorBilateralFilterAveragesTensors) {
+  // Two vertices bent the same amount (κ 2, 0) in crossed directions: their
+  // tensors average to an umbilic (1, 1), while their principal curvatures
+  // alone would average to (2, 0) again.
+  LineOfVertices line(2);
+  CurvatureField frames = AlignedFrames(2);
+  std::swap(frames.d1[1], frames.d2[1]);
+  frames.normal[1] = -frames.normal[1];  // (d1, d2, normal) right-handed
+  const TargetField crossed = Field({2, 2}, {0, 0});
+  const BilateralOptions wide{1e9, 1e9, 1};
+  TargetField t = crossed;
+  TensorBilateralFilter(t, frames, line.mesh, line.all, wide);
+  for (int v = 0; v < 2; ++v) {
+    EXPECT_NEAR(t.k1[v], 1, 1e-12);
+    EXPECT_NEAR(t.k2[v], 1, 1e-12);
+  }
+  t = crossed;
+  BilateralFilter(t, line.mesh, line.all, wide);
+  EXPECT_EQ(t.k1, crossed.k1);
+  EXPECT_EQ(t.k2, crossed.k2);
+  // `which` says which curvature takes the average.
+  t = crossed;
+  TensorBilateralFilter(t, frames, line.mesh, line.all, wide, {Which::kK2});
+  EXPECT_EQ(t.k1, crossed.k1);
+  EXPECT_NEAR(t.k2[0], 1, 1e-12);
+  EXPECT_THROW(TensorBilateralFilter(t, AlignedFrames(3), line.mesh, line.all),
+               InvalidInputError);
+}
+
+TEST(CurvatureEdits, TensorBilateralFilterWeighsBothCurvaturesAtOnce) {
+  // With every frame alike the tensors' average is that of the curvatures,
+  // under Eq. 15's range term for both: a umbilic step (κ1 = κ2 = 0 or 1)
+  // is filtered as the scalar filter with the range width over √2 does.
+  LineOfVertices line(6);
+  const TargetField step = Field({0, 0, 0, 1, 1, 1}, {0, 0, 0, 1, 1, 1});
+  TargetField tensor = step, scalar = step;
+  TensorBilateralFilter(tensor, AlignedFrames(6), line.mesh, line.all,
+                        {1.0, 0.8, 3});
+  BilateralFilter(scalar, line.mesh, line.all, {1.0, 0.8 / std::sqrt(2.0), 3});
+  for (int v = 0; v < 6; ++v) {
+    EXPECT_NEAR(tensor.k1[v], scalar.k1[v], 1e-12) << v;
+    EXPECT_NEAR(tensor.k2[v], scalar.k2[v], 1e-12) << v;
+  }
+  EXPECT_GT(tensor.k1[2], 0.05);  // the range kernel lets the step blur
+}
+
+// The mean of κ1 − κ2 over the targets.
+double MeanGap(const TargetField& t) {
+  double gap = 0;
+  for (int v = 0; v < t.size(); ++v) gap += t.k1[v] - t.k2[v];
+  return gap / t.size();
+}
+
+TEST(CurvatureEdits, TensorBilateralFilterRemovesTheBiasOfNoise) {
+  // A unit sphere (κ1 = κ2 = 1) with noise along its normals: any
+  // disturbance widens κ1 − κ2, and averaging κ1 and κ2 one by one keeps
+  // that; the average of the tensors does not.
+  ShapeWithCurvature sphere = Icosphere(4, 1);
+  const MeshTopology topology = BuildTopology(sphere.mesh);
+  const double one_ring = AverageOneRingRadius(sphere.mesh, topology);
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> uniform(-1, 1);
+  for (int v = 0; v < sphere.mesh.num_vertices(); ++v) {
+    const double r = 1 + 0.15 * one_ring * uniform(random);
+    for (int c = 0; c < 3; ++c) sphere.mesh.positions[3 * v + c] *= r;
+  }
+  const CurvatureField noisy = ComputeCurvatureField(
+      sphere.mesh, topology, BuildRegions(sphere.mesh, topology, 0));
+  const RegionSet neighbourhoods =
+      BuildRegions(sphere.mesh, topology, 4 * one_ring);
+  const BilateralOptions smooth{2 * one_ring, 1e9, 10};
+  TargetField scalar = TargetsFromField(noisy), tensor = scalar;
+  BilateralFilter(scalar, sphere.mesh, neighbourhoods, smooth);
+  TensorBilateralFilter(tensor, noisy, sphere.mesh, neighbourhoods, smooth);
+  EXPECT_GT(MeanGap(TargetsFromField(noisy)), 1);  // the noise's bias
+  EXPECT_GT(MeanGap(scalar), 0.5 * MeanGap(TargetsFromField(noisy)));
+  EXPECT_LT(MeanGap(tensor), 0.05 * MeanGap(scalar));
+  double scalar_error = 0, tensor_error = 0;
+  for (int v = 0; v < tensor.size(); ++v) {
+    scalar_error +=
+        std::pow(scalar.k1[v] - 1, 2) + std::pow(scalar.k2[v] - 1, 2);
+    tensor_error +=
+        std::pow(tensor.k1[v] - 1, 2) + std::pow(tensor.k2[v] - 1, 2);
+  }
+  EXPECT_LT(tensor_error, 0.05 * scalar_error);
 }
 
 TEST(CurvatureEdits, LaplacianAveragesTheOneRing) {

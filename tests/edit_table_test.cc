@@ -100,6 +100,13 @@ TEST(EditTable, ByNameEqualsTheEditFunctions) {
                          BuildRegions(s.shape.mesh, s.topology, 4 * s.one_ring),
                          {2 * s.one_ring, 0.3, 10});
        }},
+      {Request("tensor_bilateral", {{"range_sigma", 0.3}}),
+       [](TargetField& t, const Sphere& s) {
+         TensorBilateralFilter(
+             t, s.field, s.shape.mesh,
+             BuildRegions(s.shape.mesh, s.topology, 4 * s.one_ring),
+             {2 * s.one_ring, 0.3, 10});
+       }},
   };
   for (const Case& c : cases) {
     TargetField by_name = start, direct = start;
@@ -130,7 +137,7 @@ TEST(EditTable, RefusalsNameTheEditAndTheParameter) {
   const double inf = std::numeric_limits<double>::infinity();
   EXPECT_EQ(MessageOf(Request("twist")),
             "the edit must be scale, set, negate, clamp, enhance, cross_scale, "
-            "bilateral or laplacian, not 'twist'");
+            "bilateral, tensor_bilateral or laplacian, not 'twist'");
   EXPECT_EQ(MessageOf(Request("negate", {{"factor", 2}})),
             "negate takes no parameter 'factor' (it takes none)");
   EXPECT_EQ(MessageOf(Request("clamp", {{"lambda", 2}})),

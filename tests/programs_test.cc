@@ -293,6 +293,7 @@ TEST(CdspEdit, EveryEditReachesItsScoreOnTheElephant) {
       {"--op=enhance --lambda=0.5", 0.91},
       {"--op=cross_scale --coarse_scale=4", 0.89},
       {"--op=bilateral", 0.87},
+      {"--op=tensor_bilateral", 0.89},
       {"--op=laplacian", 0.89},
   };
   // Under AddressSanitizer every third edit: each solve there costs ten.
