@@ -134,6 +134,11 @@ def test_edits_come_from_the_library_table(elephant):
     assert np.array_equal(k1[5:], c.k1[5:]) and np.array_equal(k1[:5], -c.k2[:5])
     smooth1, _ = cdsp.edit(c, "bilateral", filter_iterations=2)
     assert np.std(smooth1) < np.std(c.k1)
+    # The tensors' average narrows κ1 − κ2 where κ1, κ2 alone cannot.
+    wide = dict(filter_iterations=2, range_sigma=1e9)
+    t1, t2 = cdsp.edit(c, "tensor_bilateral", **wide)
+    s1, s2 = cdsp.edit(c, "bilateral", **wide)
+    assert np.all(t1 >= t2) and np.mean(t1 - t2) < np.mean(s1 - s2)
     with pytest.raises(ValueError, match="the edit must be scale, set"):
         cdsp.edit(c, "twist")
     with pytest.raises(ValueError, match="negate takes no parameter 'factor'"):
