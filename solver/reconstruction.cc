@@ -498,9 +498,10 @@ void Inspect(int outer, OuterProblem& problem, const FreeVertices& free,
 }
 
 SolverError NotFiniteAtStart(int outer) {
-  return SolverError("the energy is not finite at the start of outer iteration " +
-                     std::to_string(outer + 1) +
-                     " (targets far beyond the mesh's curvatures?)");
+  return SolverError(
+      "the energy is not finite at the start of outer iteration " +
+      std::to_string(outer + 1) +
+      " (targets far beyond the mesh's curvatures?)");
 }
 
 // Ceres' solve of one outer iteration, with the errors that end the
@@ -573,15 +574,24 @@ bool KeepEvolving(int outer, double gain, const ReconstructionOptions& options,
   return evolution.slow_outer_iterations < 2;
 }
 
+// What every outer iteration reads.
+struct EvolutionInputs {
+  const ShapeEnergy& energy;
+  const std::vector<bool>& fixed;
+  const FreeVertices& free;
+  const ReconstructionOptions& options;
+  Clock::time_point start;
+};
+
 // Ends outer iteration `outer` at the shape `x`, which scores `score`:
 // keeps it unless σ fell, reports it, and says whether the evolution goes
 // on.
 bool EndOuterIteration(int outer, const Score& score,
                        const std::vector<double>& x, double cost,
-                       const ReconstructionOptions& options,
-                       Clock::time_point start, Evolution& evolution,
+                       const EvolutionInputs& in, Evolution& evolution,
                        ReconstructionReport& report,
                        SolveMonitor* defer_to = nullptr) {
+  const ReconstructionOptions& options = in.options;
   const double sigma = score.overall.sigma();
   if (outer > 0 && sigma < evolution.sigma)
     return false;  // never lower σ: keep the previous shape
@@ -602,7 +612,7 @@ bool EndOuterIteration(int outer, const Score& score,
     event.outer_iteration = outer;
     event.cost = cost;
     event.sigma = sigma;
-    event.seconds = Seconds(start);
+    event.seconds = Seconds(in.start);
     if (defer_to != nullptr)
       defer_to->Defer(event);
     else
@@ -613,35 +623,28 @@ bool EndOuterIteration(int outer, const Score& score,
 
 // The problem on the current shape; for the first, its bookkeeping too:
 // the energy before, the factorization's plan and the memory check.
-OuterProblem StartProblem(int outer, const ShapeEnergy& energy,
-                          const std::vector<bool>& fixed,
-                          const FreeVertices& free,
-                          const ReconstructionOptions& options,
+OuterProblem StartProblem(int outer, const EvolutionInputs& in,
                           Evolution& evolution, ReconstructionReport& report) {
-  OuterProblem problem = BuildProblem(energy, evolution.current, fixed,
-                                      evolution.metric_scale, options);
+  OuterProblem problem = BuildProblem(in.energy, evolution.current, in.fixed,
+                                      evolution.metric_scale, in.options);
   if (outer == 0) {
     report.energy_before = TermCosts(*problem.problem, problem.terms);
     evolution.elimination_positions =
-        PlanFactorization(problem, free, options, report);
+        PlanFactorization(problem, in.free, in.options, report);
   }
   return problem;
 }
 
-bool OuterIteration(int outer, const ShapeEnergy& energy,
-                    const std::vector<bool>& fixed, const FreeVertices& free,
-                    const ReconstructionOptions& options,
-                    Clock::time_point start, Evolution& evolution,
+bool OuterIteration(int outer, const EvolutionInputs& in, Evolution& evolution,
                     ReconstructionReport& report) {
-  OuterProblem problem =
-      StartProblem(outer, energy, fixed, free, options, evolution, report);
-  SolveMonitor monitor(options, outer, start, *problem.terms.guard_refusals,
-                       report);
+  OuterProblem problem = StartProblem(outer, in, evolution, report);
+  SolveMonitor monitor(in.options, outer, in.start,
+                       *problem.terms.guard_refusals, report);
   const ceres::Solver::Summary summary =
-      Solve(outer, problem, free, options, monitor, evolution, report);
+      Solve(outer, problem, in.free, in.options, monitor, evolution, report);
   const bool go_on =
-      EndOuterIteration(outer, ScoreOf(outer, energy, problem), problem.x,
-                        summary.final_cost, options, start, evolution, report);
+      EndOuterIteration(outer, ScoreOf(outer, in.energy, problem), problem.x,
+                        summary.final_cost, in, evolution, report);
   report.energy_after = TermCosts(*problem.problem, problem.terms);
   return go_on;
 }
@@ -656,14 +659,11 @@ double TotalCost(ceres::Problem& problem) {
 // Outer iterations from `outer` on in one solve (single_solve); moves
 // `outer` past the last one. Returns true when the evolution needs a new
 // problem to go on (other hinge barriers).
-bool EvolveInOneSolve(int& outer, const ShapeEnergy& energy,
-                      const std::vector<bool>& fixed, const FreeVertices& free,
-                      const ReconstructionOptions& options,
-                      Clock::time_point start, Evolution& evolution,
-                      ReconstructionReport& report) {
-  OuterProblem problem =
-      StartProblem(outer, energy, fixed, free, options, evolution, report);
-  SolveMonitor monitor(options, outer, start, *problem.terms.guard_refusals,
+bool EvolveInOneSolve(int& outer, const EvolutionInputs& in,
+                      Evolution& evolution, ReconstructionReport& report) {
+  const ReconstructionOptions& options = in.options;
+  OuterProblem problem = StartProblem(outer, in, evolution, report);
+  SolveMonitor monitor(options, outer, in.start, *problem.terms.guard_refusals,
                        report, problem.resets.get());
   // The start is the last shape, valid by construction: only an energy
   // that overflows fails there.
@@ -675,10 +675,10 @@ bool EvolveInOneSolve(int& outer, const ShapeEnergy& energy,
     report.lm_iterations_per_outer_iteration.push_back(iteration -
                                                        iteration_at_reset);
     iteration_at_reset = iteration;
-    const bool go_on = EndOuterIteration(
-        outer, ScoreOf(outer, energy, problem), problem.x,
-        monitor.last_accepted_cost(), options, start, evolution, report,
-        inside ? &monitor : nullptr);
+    const bool go_on =
+        EndOuterIteration(outer, ScoreOf(outer, in.energy, problem), problem.x,
+                          monitor.last_accepted_cost(), in, evolution, report,
+                          inside ? &monitor : nullptr);
     ++outer;
     return go_on && outer < options.max_outer_iterations &&
            !(options.interrupted && options.interrupted());
@@ -689,11 +689,10 @@ bool EvolveInOneSolve(int& outer, const ShapeEnergy& energy,
     return ResetDecision{end_outer(monitor.last_iteration() + 1, true),
                          evolution.metric_scale};
   });
-  Solve(outer, problem, free, options, monitor, evolution, report);
+  Solve(outer, problem, in.free, options, monitor, evolution, report);
   problem.resets->RethrowAnyError();
   // Steps after the last reset end one more outer iteration.
-  if (!problem.resets->finished() &&
-      problem.resets->accepted_since_reset() > 0)
+  if (!problem.resets->finished() && problem.resets->accepted_since_reset() > 0)
     end_outer(monitor.last_iteration(), false);
   report.energy_after = TermCosts(*problem.problem, problem.terms);
   return problem.resets->restart();
@@ -723,18 +722,16 @@ ReconstructionResult Reconstruct(const Mesh& mesh,
   auto interrupted = [&options] {
     return options.interrupted && options.interrupted();
   };
+  const EvolutionInputs in{energy, fixed, free, options, start};
   if (options.single_solve) {
     int outer = 0;
     while (outer < options.max_outer_iterations && !interrupted() &&
-           EvolveInOneSolve(outer, energy, fixed, free, options, start,
-                            evolution, report)) {
+           EvolveInOneSolve(outer, in, evolution, report)) {
     }
   } else {
-    for (int outer = 0;
-         outer < options.max_outer_iterations && !interrupted(); ++outer)
-      if (!OuterIteration(outer, energy, fixed, free, options, start,
-                          evolution, report))
-        break;
+    for (int outer = 0; outer < options.max_outer_iterations && !interrupted();
+         ++outer)
+      if (!OuterIteration(outer, in, evolution, report)) break;
   }
   report.interrupted = interrupted();
 
