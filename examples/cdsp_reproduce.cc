@@ -772,7 +772,7 @@ int main(int argc, char** argv) {
   // The paper runs the metric evolution to convergence: longer than the
   // library's default stop, with the metric weight's continuation where it
   // crawls (docs/reproduction.md, "Solver settings").
-  gflags::SetCommandLineOptionWithMode("outer_iterations", "120",
+  gflags::SetCommandLineOptionWithMode("outer_iterations", "400",
                                        gflags::SET_FLAGS_DEFAULT);
   gflags::SetCommandLineOptionWithMode("min_sigma_gain", "1e-4",
                                        gflags::SET_FLAGS_DEFAULT);
