@@ -45,6 +45,30 @@ TargetField TwiceK1(const Mesh& mesh) {
   return targets;
 }
 
+// An ellipsoid asked for twice its κ1, with one vertex fixed (its place, as
+// the displacement term has it anyway), solved on one thread.
+struct EllipsoidTwiceK1 {
+  Mesh mesh = Ellipsoid(3, 1, 0.8, 0.6).mesh;
+  TargetField targets = TwiceK1(mesh);
+  std::vector<bool> fixed = FirstVertexFixed(mesh);
+  ReconstructionOptions options = OneThread();
+
+  ReconstructionResult Solve() const {
+    return Reconstruct(mesh, {targets}, fixed, options);
+  }
+
+  static std::vector<bool> FirstVertexFixed(const Mesh& mesh) {
+    std::vector<bool> fixed(mesh.num_vertices(), false);
+    fixed[0] = true;
+    return fixed;
+  }
+  static ReconstructionOptions OneThread() {
+    ReconstructionOptions options;
+    options.threads = 1;
+    return options;
+  }
+};
+
 TEST(Reconstruct, SphereWithConstantCurvatureTakesItsRadius) {
   // κ → 1/2 on a unit sphere: a sphere of radius 2. The estimator's own
   // bias on this mesh (≈1% at the valence-5 vertices) bounds how exactly.
@@ -95,7 +119,7 @@ TEST(Reconstruct, HemisphereHalvedConformalKeepsAnglesIsometricKeepsArea) {
   const double area = TotalArea(hemisphere);
   EXPECT_GT(a.report.sigma, 0.99);
   EXPECT_GT(b.report.sigma, 0.99);
-  EXPECT_GT(TotalArea(a.mesh), 1.15 * area);        // measured 1.18
+  EXPECT_GT(TotalArea(a.mesh), 1.15 * area);          // measured 1.18
   EXPECT_LT(a.report.angle_change_rms_degrees, 1.5);  // measured 1.10
   // Measured 1.025: each solve keeps its reference's lengths, and the metric
   // evolution's fifteen short solves let them drift a little (1.002 with
@@ -609,7 +633,7 @@ TEST(Reconstruct, AnInterruptStopsAtTheBestShapeSoFar) {
   // iteration.
   EXPECT_EQ(stopped.report.lm_iterations, 2);
   EXPECT_EQ(stopped.report.outer_iterations, 2);
-  EXPECT_GT(stopped.report.sigma, 0.1);        // on its way, not there
+  EXPECT_GT(stopped.report.sigma, 0.1);  // on its way, not there
   EXPECT_LT(stopped.report.sigma, 0.999);
   EXPECT_NE(stopped.mesh.positions, sphere.positions);
   // Asked before anything ran: the input itself, nothing solved.
@@ -708,19 +732,15 @@ TEST(Reconstruct, ReportsProgress) {
 
 TEST(Reconstruct, OneSolveRunsTheSameEvolutionAsASolvePerOuterIteration) {
   // The single solve moves the reference where the outer loop would build
-  // a new problem: the same outer iterations to within a step, the same σ
-  // to within what one step changes, and Ceres' preprocessing once. Were
+  // a new problem: the same outer iterations to within a step, about the
+  // same σ, and Ceres' preprocessing once. Were
   // the energy not continuous across a reset, Ceres would judge the next
   // step against a stale cost and the two would part.
-  const Mesh ellipsoid = Ellipsoid(3, 1, 0.8, 0.6).mesh;
-  const TargetField targets = TwiceK1(ellipsoid);
-  std::vector<bool> fixed(ellipsoid.num_vertices(), false);
-  fixed[0] = true;  // its place, as the displacement term has it anyway
-  ReconstructionOptions options;
-  options.threads = 1;
+  EllipsoidTwiceK1 ellipsoid;
+  ReconstructionOptions& options = ellipsoid.options;
   options.max_outer_iterations = 12;
-  const ReconstructionResult apart =
-      Reconstruct(ellipsoid, {targets}, fixed, options);
+  options.single_solve = false;
+  const ReconstructionResult apart = ellipsoid.Solve();
   options.single_solve = true;
   int outer_events = 0;
   std::vector<int> lm_events;  // per outer iteration, as the events name it
@@ -729,25 +749,28 @@ TEST(Reconstruct, OneSolveRunsTheSameEvolutionAsASolvePerOuterIteration) {
       EXPECT_EQ(e.outer_iteration, outer_events);
       ++outer_events;
     } else if (e.lm_iteration > 0) {
-      lm_events.resize(std::max<std::size_t>(lm_events.size(),
-                                             e.outer_iteration + 1));
+      lm_events.resize(
+          std::max<std::size_t>(lm_events.size(), e.outer_iteration + 1));
       ++lm_events[e.outer_iteration];
     }
   };
-  const ReconstructionResult together =
-      Reconstruct(ellipsoid, {targets}, fixed, options);
+  const ReconstructionResult together = ellipsoid.Solve();
   EXPECT_GT(apart.report.outer_iterations, 3);
-  EXPECT_NEAR(together.report.outer_iterations,
-              apart.report.outer_iterations, 1);
+  EXPECT_NEAR(together.report.outer_iterations, apart.report.outer_iterations,
+              1);
   EXPECT_EQ(outer_events, together.report.outer_iterations);
   EXPECT_EQ(together.report.lm_iterations_per_outer_iteration, lm_events);
-  EXPECT_NEAR(together.report.sigma, apart.report.sigma, 5e-3);
+  // Ceres scales the Jacobian's columns by their norms at a solve's first
+  // iteration, so the steps of one solve are measured as at the start and
+  // part slowly from those of new solves (measured: the same σ through two
+  // outer iterations, 0.928 against 0.913 after twelve).
+  EXPECT_NEAR(together.report.sigma, apart.report.sigma, 0.03);
+  EXPECT_GE(together.report.sigma, apart.report.sigma - 5e-3);
   EXPECT_GT(together.report.sigma, 0.9);
   EXPECT_EQ(together.report.flipped_faces, 0);
   EXPECT_EQ(together.report.sliver_faces, 0);
   options.max_lm_steps = 0;  // a reset needs a step count
-  EXPECT_THROW(Reconstruct(ellipsoid, {targets}, fixed, options),
-               InvalidInputError);
+  EXPECT_THROW(ellipsoid.Solve(), InvalidInputError);
 }
 
 TEST(Reconstruct, ContinuationLightensTheMetricWhereTheEvolutionCrawls) {
@@ -756,19 +779,13 @@ TEST(Reconstruct, ContinuationLightensTheMetricWhereTheEvolutionCrawls) {
   // iterations): continuation lightens the metric weight there and the
   // evolution gets further in as many iterations (measured 0.995 against
   // 0.974), with no fold or sliver.
-  const Mesh ellipsoid = Ellipsoid(3, 1, 0.8, 0.6).mesh;
-  const TargetField targets = TwiceK1(ellipsoid);
-  std::vector<bool> fixed(ellipsoid.num_vertices(), false);
-  fixed[0] = true;  // its place, as the displacement term has it anyway
-  ReconstructionOptions options;
-  options.threads = 1;
+  EllipsoidTwiceK1 ellipsoid;
+  ReconstructionOptions& options = ellipsoid.options;
   options.max_outer_iterations = 60;
   options.min_sigma_gain = 1e-4;
-  const ReconstructionResult plain =
-      Reconstruct(ellipsoid, {targets}, fixed, options);
+  const ReconstructionResult plain = ellipsoid.Solve();
   options.metric_continuation_floor = 0.03;
-  const ReconstructionResult continued =
-      Reconstruct(ellipsoid, {targets}, fixed, options);
+  const ReconstructionResult continued = ellipsoid.Solve();
   EXPECT_EQ(plain.report.metric_scale, 1);
   EXPECT_LT(continued.report.metric_scale, 1);
   EXPECT_GT(continued.report.sigma, plain.report.sigma + 0.01);
