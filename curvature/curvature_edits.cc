@@ -28,11 +28,14 @@ void CheckSelection(const TargetField& targets, const EditScope& scope) {
   }
 }
 
+bool BothSet(const TargetField& targets, int v) {
+  return targets.mask[v] == (kTargetK1 | kTargetK2);
+}
+
 // κ̂1 ≥ κ̂2 wherever both are targets.
 void KeepOrdered(TargetField& targets) {
   for (int v = 0; v < targets.size(); ++v) {
-    if (targets.mask[v] == (kTargetK1 | kTargetK2) &&
-        targets.k1[v] < targets.k2[v])
+    if (BothSet(targets, v) && targets.k1[v] < targets.k2[v])
       std::swap(targets.k1[v], targets.k2[v]);
   }
 }
@@ -87,6 +90,14 @@ void RequireFinite(double value, const char* what) {
 }
 
 }  // namespace
+
+double MedianAbsMeanCurvature(const TargetField& targets) {
+  std::vector<double> magnitudes;
+  for (int v = 0; v < targets.size(); ++v)
+    if (BothSet(targets, v))
+      magnitudes.push_back(std::abs(0.5 * (targets.k1[v] + targets.k2[v])));
+  return magnitudes.empty() ? 0 : Percentile(magnitudes, 50);
+}
 
 TargetField TargetsFromField(const CurvatureField& field,
                              const std::vector<bool>* selection) {
@@ -169,8 +180,7 @@ void EnhanceFeatures(TargetField& targets, double lambda,
   RequireFinite(lambda, "enhance: the gain");
   CheckSelection(targets, scope);
   for (int v = 0; v < targets.size(); ++v) {
-    if (!Selected(scope, v) || targets.mask[v] != (kTargetK1 | kTargetK2))
-      continue;
+    if (!Selected(scope, v) || !BothSet(targets, v)) continue;
     const bool first_larger =
         std::abs(targets.k1[v]) >= std::abs(targets.k2[v]);
     double& a = first_larger ? targets.k1[v] : targets.k2[v];
@@ -218,11 +228,7 @@ std::pair<double, double> BilateralWidths(const TargetField& targets,
         "bilateral filter: the spatial width defaults to half the "
         "neighbourhoods' radius, which is 0");
   if (options.range_sigma > 0) return {spatial, options.range_sigma};
-  std::vector<double> magnitudes;
-  for (int v = 0; v < targets.size(); ++v)
-    if (targets.mask[v] == (kTargetK1 | kTargetK2))
-      magnitudes.push_back(std::abs(0.5 * (targets.k1[v] + targets.k2[v])));
-  const double median = magnitudes.empty() ? 0 : Percentile(magnitudes, 50);
+  const double median = MedianAbsMeanCurvature(targets);
   // A flat input has no curvature scale; any width then leaves it flat.
   return {spatial, median > 0 ? median : 1};
 }
@@ -254,10 +260,6 @@ class BilateralWeight {
   const Mesh& mesh_;
   double spatial_ = 0, range_ = 0;
 };
-
-bool BothSet(const TargetField& targets, int v) {
-  return targets.mask[v] == (kTargetK1 | kTargetK2);
-}
 
 // κ̂1 d1 d1ᵀ + κ̂2 d2 d2ᵀ.
 Eigen::Matrix3d CurvatureTensorOf(double k1, double k2,

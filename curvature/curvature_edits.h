@@ -90,6 +90,10 @@ void EnhanceFeatures(TargetField& targets, double lambda,
 void SetFromField(TargetField& targets, const CurvatureField& coarse,
                   const EditScope& scope = {});
 
+/// The median of |H| = |κ̂1 + κ̂2| / 2 over the vertices with both targets
+/// set (0 if none): the bilateral filters' default range width.
+double MedianAbsMeanCurvature(const TargetField& targets);
+
 /// The bilateral filter of curvatures (paper Eq. 15, with κ_j in the
 /// numerator where the paper misprints κ_i):
 ///   κ̂_i = Σ_j φc(|v_i − v_j|) φs(|κ_i − κ_j|) κ_j / Σ_j φc(…) φs(…),

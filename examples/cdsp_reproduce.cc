@@ -248,10 +248,9 @@ TargetBuilder SetTo(double value, Which which) {
 TargetBuilder Denoise(double spatial, double range) {
   return AtSmallestScale([=](const Setup& s) {
     EditRequest e = Op("tensor_bilateral");
-    std::vector<double> mean = MeanCurvatures(s.before.k1, s.before.k2);
-    for (double& h : mean) h = std::abs(h);
     e.values["spatial_sigma"] = spatial;
-    e.values["range_sigma"] = range * Percentile(mean, 50);
+    e.values["range_sigma"] =
+        range * MedianAbsMeanCurvature(TargetsFromField(s.before));
     return e;
   });
 }
