@@ -1,8 +1,8 @@
 cdsp_add_module(core
   SOURCES
     discrete_geometry.cc edge_incidence.cc format.cc mesh_geometry.cc mesh_topology.cc
-    procedural_shapes.cc statistics.cc
+    procedural_shapes.cc shape_sanity.cc statistics.cc
   HEADERS
     discrete_geometry.h disjoint_sets.h edge_incidence.h enum_names.h errors.h format.h mesh.h
-    mesh_geometry.h mesh_topology.h procedural_shapes.h statistics.h
+    mesh_geometry.h mesh_topology.h procedural_shapes.h shape_sanity.h statistics.h
   DEPENDS Eigen3::Eigen)

@@ -26,6 +26,7 @@
 
 #include "cdsp/core/errors.h"
 #include "cdsp/core/mesh_topology.h"
+#include "cdsp/core/shape_sanity.h"
 #include "cdsp/curvature/curvature_edits.h"
 #include "cdsp/curvature/curvature_field.h"
 #include "cdsp/curvature/edit_table.h"
@@ -268,6 +269,19 @@ std::vector<bool> FixedVertices(const Mesh& mesh,
 
 // The paper's Figure 5 (render/edit_figure.h) for the first scale's
 // targets, measured at that scale.
+// The shape sanity's flagged vertices, marked on the result's panels
+// ("after", "achieved") and counted in their labels.
+void MarkFlaggedVertices(const ReconstructionReport& r,
+                         std::vector<FigurePanel>& panels) {
+  if (r.flagged_vertices.empty()) return;
+  for (FigurePanel& panel : panels)
+    if (panel.name == "after" || panel.name == "achieved") {
+      panel.marked = r.flagged_vertices;
+      panel.label +=
+          " (" + std::to_string(r.flagged_vertices.size()) + " flagged)";
+    }
+}
+
 void AddPlots(const Mesh& mesh, const ReconstructionResult& result,
               const TargetField& targets, const std::string& op,
               const ReconstructionOptions& options,
@@ -287,11 +301,14 @@ void AddPlots(const Mesh& mesh, const ReconstructionResult& result,
       ComputeCurvatureField(mesh, topology, regions, options.principal_rule);
   const CurvatureField after = ComputeCurvatureField(
       result.mesh, topology, regions, options.principal_rule);
-  const std::vector<FileContent> pictures = FigureFiles(
+  std::vector<FigurePanel> panels =
       EditPanels(mesh, result.mesh, MeanCurvatures(before.k1, before.k2),
                  TargetMeanCurvatures(targets, before),
-                 MeanCurvatures(after.k1, after.k2)),
-      figure, FLAGS_plots + "/" + program::FileStem(FLAGS_input) + "_", true);
+                 MeanCurvatures(after.k1, after.k2));
+  MarkFlaggedVertices(result.report, panels);
+  const std::vector<FileContent> pictures = FigureFiles(
+      panels, figure, FLAGS_plots + "/" + program::FileStem(FLAGS_input) + "_",
+      true);
   files.insert(files.end(), pictures.begin(), pictures.end());
 }
 
@@ -422,7 +439,29 @@ std::string ReportFile(const ReconstructionReport& r,
   return j.dump() + "\n";
 }
 
-void PrintResult(const ReconstructionReport& r) {
+// Where the result is not a shape a person would keep although σ may be
+// high: the shape sanity's counts and the worst vertex of each measure.
+void PrintShapeWarning(const ReconstructionReport& r, const Mesh& mesh) {
+  if (r.stretched_edges == 0 && r.rough_vertices == 0) return;
+  auto where = [&mesh](int v) {
+    if (v < 0) return std::string("-");
+    const Eigen::Vector3d p = mesh.vertex(v);
+    char text[128];
+    std::snprintf(text, sizeof text, "vertex %d at (%.4g, %.4g, %.4g)", v,
+                  p.x(), p.y(), p.z());
+    return std::string(text);
+  };
+  std::printf(
+      "warning: the result may have spikes or flung vertices: %d edges "
+      "stretched over %g times their surroundings (largest %.3g, %s) and %d "
+      "vertices displaced over %g edge lengths from their surroundings "
+      "(largest %.3g, %s); --plots marks them\n",
+      r.stretched_edges, kStretchContrastLimit, r.max_stretch_contrast,
+      where(r.worst_stretch_vertex).c_str(), r.rough_vertices, kRoughnessLimit,
+      r.max_displacement_roughness, where(r.worst_roughness_vertex).c_str());
+}
+
+void PrintResult(const ReconstructionReport& r, const Mesh& mesh) {
   std::printf(
       "sigma %.4f, %d outer and %d LM iterations (%d rejected), %.1f s; wrote "
       "%s\n",
@@ -439,6 +478,7 @@ void PrintResult(const ReconstructionReport& r) {
         "degrees): slivers the angle barrier did not prevent; see "
         "--angle_barrier_weight\n",
         r.sliver_faces, r.smallest_angle_degrees);
+  PrintShapeWarning(r, mesh);
 }
 
 int Edit() {
@@ -477,7 +517,7 @@ int Edit() {
     files.push_back(
         {FLAGS_report, ReportFile(result.report, options, mesh, op, one_ring)});
   program::WriteOutputs(files);
-  PrintResult(result.report);
+  PrintResult(result.report, mesh);
   return program::kExitOk;
 }
 

@@ -531,10 +531,10 @@ void CompareDenoising(const Mesh& original, const Mesh& noisy,
   }
   panels[0].label = "noisy";
   panels[1].label = "bilateral";
-  panels.insert(panels.begin(), {"clean", "clean", &original, {}});
+  panels.insert(panels.begin(), {"clean", "clean", &original, {}, {}});
   panels.insert(panels.begin() + 3,
-                {{"laplacian", "Laplacian", &baselines[0], {}},
-                 {"taubin", "Taubin", &baselines[1], {}}});
+                {{"laplacian", "Laplacian", &baselines[0], {}, {}},
+                 {"taubin", "Taubin", &baselines[1], {}, {}}});
 }
 
 // Figure 7: κ2 before and after at the smallest scale, log counts.

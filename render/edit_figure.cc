@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdio>
+#include <string>
 #include <utility>
 
 #include "cdsp/core/errors.h"
@@ -20,10 +21,12 @@ const std::array<std::uint8_t, 3> kGray = {200, 200, 200};
 
 std::vector<std::array<std::uint8_t, 3>> PanelColors(const FigurePanel& panel,
                                                      double half_range) {
-  if (panel.field.empty())
-    return std::vector<std::array<std::uint8_t, 3>>(panel.mesh->num_vertices(),
-                                                    kGray);
-  return DivergingColors(panel.field, half_range);
+  std::vector<std::array<std::uint8_t, 3>> colors =
+      panel.field.empty() ? std::vector<std::array<std::uint8_t, 3>>(
+                                panel.mesh->num_vertices(), kGray)
+                          : DivergingColors(panel.field, half_range);
+  for (int v : panel.marked) colors[v] = kMarkColor;
+  return colors;
 }
 
 void Paste(const RgbImage& tile, int left, int top, RgbImage& image) {
@@ -91,6 +94,11 @@ Figure RenderFigure(const std::vector<FigurePanel>& panels,
         static_cast<int>(panel.field.size()) != panel.mesh->num_vertices())
       throw InvalidInputError("figure: panel '" + panel.name +
                               "' has a field of the wrong size");
+    for (int v : panel.marked)
+      if (v < 0 || v >= panel.mesh->num_vertices())
+        throw InvalidInputError("figure: panel '" + panel.name +
+                                "' marks vertex " + std::to_string(v) +
+                                ", which it does not have");
     meshes.push_back(panel.mesh);
     if (panel.field.empty()) continue;
     if (first_colored < 0) first_colored = i;
@@ -138,11 +146,12 @@ std::vector<FigurePanel> EditPanels(const Mesh& before, const Mesh& after,
                                     std::vector<double> target,
                                     std::vector<double> achieved) {
   std::vector<FigurePanel> panels;
-  panels.push_back({"before", "before", &before, {}});
-  panels.push_back({"after", "after", &after, {}});
-  panels.push_back({"original", "original H", &before, std::move(original)});
-  panels.push_back({"target", "target H", &before, std::move(target)});
-  panels.push_back({"achieved", "achieved H", &after, std::move(achieved)});
+  panels.push_back({"before", "before", &before, {}, {}});
+  panels.push_back({"after", "after", &after, {}, {}});
+  panels.push_back(
+      {"original", "original H", &before, std::move(original), {}});
+  panels.push_back({"target", "target H", &before, std::move(target), {}});
+  panels.push_back({"achieved", "achieved H", &after, std::move(achieved), {}});
   return panels;
 }
 

@@ -20,7 +20,14 @@ struct FigurePanel {
   std::string label;  ///< written above the picture in the strip
   const Mesh* mesh = nullptr;
   std::vector<double> field;  ///< one value per vertex; empty: gray
+  /// Vertices drawn in kMarkColor over the gray or the field (the shape
+  /// sanity's flagged vertices, core/shape_sanity.h).
+  std::vector<int> marked;
 };
+
+/// The color of FigurePanel::marked vertices: a saturated green that the
+/// gray shading and the blue-to-red diverging scale never take.
+inline constexpr std::array<std::uint8_t, 3> kMarkColor = {0, 200, 60};
 
 struct FigureOptions {
   /// The camera and the size of each full picture. With frame_radius 0 the

@@ -15,6 +15,7 @@
 #include "cdsp/core/discrete_geometry.h"
 #include "cdsp/core/mesh_geometry.h"
 #include "cdsp/core/mesh_topology.h"
+#include "cdsp/core/shape_sanity.h"
 #include "cdsp/solver/process_memory.h"
 #include "cdsp/solver/reference_resets.h"
 #include "cdsp/solver/vertex_ordering.h"
@@ -466,6 +467,21 @@ void MeasureShape(const ShapeEnergy& energy, const Mesh& result,
   }
   report.max_displacement_relative =
       largest / UsedBoundingBox(mesh).diagonal().norm();
+  const ShapeSanity sanity =
+      MeasureShapeSanity(mesh, result, energy.topology());
+  report.max_stretch_contrast = sanity.max_stretch_contrast;
+  report.stretched_edges = sanity.stretched_edges;
+  if (sanity.worst_edge >= 0) {
+    const TopologyEdge& e = energy.topology().edges[sanity.worst_edge];
+    report.worst_stretch_vertex =
+        sanity.vertex_roughness[e.from] >= sanity.vertex_roughness[e.to]
+            ? e.from
+            : e.to;
+  }
+  report.max_displacement_roughness = sanity.max_roughness;
+  report.rough_vertices = sanity.rough_vertices;
+  report.worst_roughness_vertex = sanity.worst_vertex;
+  report.flagged_vertices = sanity.flagged_vertices;
 }
 
 // The metric evolution's state between solves.

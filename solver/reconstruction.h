@@ -224,6 +224,20 @@ struct ReconstructionReport {
   int unreachable_targets = 0;
   /// Largest vertex displacement divided by the bounding-box diagonal.
   double max_displacement_relative = 0;
+  /// Shape sanity of the result against the input (core/shape_sanity.h):
+  /// both measures stay near 1 for smooth deformations and rise where a
+  /// vertex is flung out or a spike grows, which σ does not see. The
+  /// largest stretch contrast and the edges above kStretchContrastLimit
+  /// (3), the largest displacement roughness and the vertices above
+  /// kRoughnessLimit (5), the vertex where each is largest (−1: none), and
+  /// every flagged vertex (ascending).
+  double max_stretch_contrast = 1;
+  int stretched_edges = 0;
+  int worst_stretch_vertex = -1;
+  double max_displacement_roughness = 0;
+  int rough_vertices = 0;
+  int worst_roughness_vertex = -1;
+  std::vector<int> flagged_vertices;
   /// Faces folded over: whose normal is further from more than half of its
   /// edge neighbours' than the fold guard allows (ShapeEnergyOptions::
   /// fold_angle_degrees, FoldLimit); and faces of (numerically) zero area.

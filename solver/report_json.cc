@@ -41,6 +41,13 @@ nlohmann::ordered_json ReportToJson(const ReconstructionReport& r) {
   j["smallest_angle_degrees"] = r.smallest_angle_degrees;
   j["sliver_faces"] = r.sliver_faces;
   j["max_displacement_relative"] = r.max_displacement_relative;
+  j["max_stretch_contrast"] = r.max_stretch_contrast;
+  j["stretched_edges"] = r.stretched_edges;
+  j["worst_stretch_vertex"] = r.worst_stretch_vertex;
+  j["max_displacement_roughness"] = r.max_displacement_roughness;
+  j["rough_vertices"] = r.rough_vertices;
+  j["worst_roughness_vertex"] = r.worst_roughness_vertex;
+  j["flagged_vertices"] = r.flagged_vertices;
   j["flipped_faces"] = r.flipped_faces;
   j["degenerate_faces"] = r.degenerate_faces;
   j["jacobian_seconds"] = r.jacobian_seconds;

@@ -113,12 +113,12 @@ TEST(EditFigure, RefusesBadPanelsAndSizes) {
   const Mesh sphere = Icosphere(1, 1).mesh;
   FigureOptions options;
   options.view.width = options.view.height = 32;
-  EXPECT_THROW(RenderFigure({{"x", "x", nullptr, {}}}, options),
+  EXPECT_THROW(RenderFigure({{"x", "x", nullptr, {}, {}}}, options),
                InvalidInputError);
-  EXPECT_THROW(RenderFigure({{"x", "x", &sphere, {1, 2}}}, options),
+  EXPECT_THROW(RenderFigure({{"x", "x", &sphere, {1, 2}, {}}}, options),
                InvalidInputError);
   options.panel_size = 8;
-  EXPECT_THROW(RenderFigure({{"x", "x", &sphere, {}}}, options),
+  EXPECT_THROW(RenderFigure({{"x", "x", &sphere, {}, {}}}, options),
                InvalidInputError);
 }
 
