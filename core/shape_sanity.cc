@@ -12,13 +12,34 @@ double EdgeLength(const Mesh& mesh, const TopologyEdge& e) {
   return (mesh.vertex(e.to) - mesh.vertex(e.from)).norm();
 }
 
-// log(r_e) per edge; NaN where the input edge has zero length.
+// The mean input length of each vertex's edges (0 for unreferenced ones).
+std::vector<double> MeanEdgeLengths(const Mesh& input,
+                                    const MeshTopology& topology) {
+  std::vector<double> mean(topology.num_vertices, 0);
+  for (int v = 0; v < topology.num_vertices; ++v) {
+    const int first = topology.vertex_edge_offsets[v];
+    const int last = topology.vertex_edge_offsets[v + 1];
+    for (int k = first; k < last; ++k)
+      mean[v] += EdgeLength(input, topology.edges[topology.vertex_edges[k]]);
+    if (last > first) mean[v] /= last - first;
+  }
+  return mean;
+}
+
+// log(r_e) per edge, against the larger of the edge's input length and half
+// its endpoints' mean edge length: a sliver's short edge that opens up to
+// an ordinary length makes a better triangle, not a spike. NaN where that
+// length is zero.
 std::vector<double> LogStretch(const Mesh& input, const Mesh& result,
-                               const MeshTopology& topology) {
+                               const MeshTopology& topology,
+                               const std::vector<double>& mean_lengths) {
   std::vector<double> log_r(topology.edges.size());
   for (std::size_t i = 0; i < topology.edges.size(); ++i) {
-    const double before = EdgeLength(input, topology.edges[i]);
-    const double after = EdgeLength(result, topology.edges[i]);
+    const TopologyEdge& e = topology.edges[i];
+    const double before =
+        std::max(EdgeLength(input, e),
+                 0.25 * (mean_lengths[e.from] + mean_lengths[e.to]));
+    const double after = EdgeLength(result, e);
     log_r[i] = before > 0 ? std::log(after / before) : std::nan("");
   }
   return log_r;
@@ -60,8 +81,11 @@ std::vector<double> LogOneRingStretch(const MeshTopology& topology,
 }
 
 void MeasureContrast(const Mesh& input, const Mesh& result,
-                     const MeshTopology& topology, ShapeSanity& sanity) {
-  const std::vector<double> log_r = LogStretch(input, result, topology);
+                     const MeshTopology& topology,
+                     const std::vector<double>& mean_lengths,
+                     ShapeSanity& sanity) {
+  const std::vector<double> log_r =
+      LogStretch(input, result, topology, mean_lengths);
   const std::vector<double> log_m = LogOneRingStretch(topology, log_r);
   for (int e = 0; e < topology.num_edges(); ++e) {
     if (std::isnan(log_r[e])) continue;
@@ -100,16 +124,14 @@ void ThreeRing(const MeshTopology& topology, int v, std::vector<int>& mark,
 }
 
 void MeasureRoughness(const Mesh& input, const Mesh& result,
-                      const MeshTopology& topology, ShapeSanity& sanity) {
+                      const MeshTopology& topology,
+                      const std::vector<double>& mean_lengths,
+                      ShapeSanity& sanity) {
   std::vector<int> mark(topology.num_vertices, 0), ring;
   for (int v = 0; v < topology.num_vertices; ++v) {
-    const int first = topology.vertex_edge_offsets[v];
-    const int last = topology.vertex_edge_offsets[v + 1];
-    if (first == last) continue;  // unreferenced
-    double length = 0;
-    for (int k = first; k < last; ++k)
-      length += EdgeLength(input, topology.edges[topology.vertex_edges[k]]);
-    length /= last - first;
+    if (topology.vertex_edge_offsets[v] == topology.vertex_edge_offsets[v + 1])
+      continue;  // unreferenced
+    const double length = mean_lengths[v];
     ThreeRing(topology, v, mark, ring);
     Eigen::Vector3d mean = Eigen::Vector3d::Zero();
     for (int u : ring) mean += result.vertex(u) - input.vertex(u);
@@ -133,8 +155,9 @@ ShapeSanity MeasureShapeSanity(const Mesh& input, const Mesh& result,
   ShapeSanity sanity;
   sanity.vertex_contrast.assign(topology.num_vertices, 0);
   sanity.vertex_roughness.assign(topology.num_vertices, 0);
-  MeasureContrast(input, result, topology, sanity);
-  MeasureRoughness(input, result, topology, sanity);
+  const std::vector<double> mean_lengths = MeanEdgeLengths(input, topology);
+  MeasureContrast(input, result, topology, mean_lengths, sanity);
+  MeasureRoughness(input, result, topology, mean_lengths, sanity);
   for (int v = 0; v < topology.num_vertices; ++v)
     if (sanity.vertex_contrast[v] > kStretchContrastLimit ||
         sanity.vertex_roughness[v] > kRoughnessLimit)

@@ -25,10 +25,13 @@ inline constexpr double kRoughnessLimit = 5;
 
 /// The two measures, for the report.
 ///
-/// Stretch contrast of an edge e = (i, j): r_e = |e| in the result / |e| in
-/// the input; m_v = the geometric mean of r over the edges of v's faces
-/// (its spokes and the rim of its one-ring); contrast_e = r_e / min(m_i,
-/// m_j). 1 where the mesh stretches evenly, whatever the stretch.
+/// Stretch contrast of an edge e = (i, j): r_e = |e| in the result / L_e,
+/// L_e the larger of |e| in the input and half the mean input length of the
+/// endpoints' edges (a sliver's short edge that opens up to an ordinary
+/// length makes a better triangle, not a spike); m_v = the geometric mean
+/// of r over the edges of v's faces (its spokes and the rim of its
+/// one-ring); contrast_e = r_e / min(m_i, m_j). 1 where the mesh stretches
+/// evenly, whatever the stretch.
 ///
 /// Displacement roughness of a vertex v: |d_v − mean of d over the other
 /// vertices within three edges of v| / the mean input length of v's edges,

@@ -17,6 +17,10 @@ const cdsp::ReconstructionOptions kDefaults;
 
 DEFINE_string(metric, "conformal",
               "Metric term: conformal (angles) or isometric (lengths).");
+DEFINE_string(curvature_areas, cdsp::NameOf(kDefaults.curvature_areas),
+              "Areas that weigh the curvature residuals: input (the input's "
+              "cells, as sigma weighs them) or reference (the evolving "
+              "shape's, as in the paper).");
 DEFINE_string(
     principal_rule, "tangent_plane",
     "How the principal curvatures are read from the tensor, for the targets "
@@ -43,6 +47,10 @@ DEFINE_double(fold_angle, kDefaults.fold_angle_degrees,
 DEFINE_double(hinge_barrier_weight, kDefaults.hinge_barrier_weight,
               "Weight of the hinge barrier, a smooth cost on edges bent "
               "within 30° of the fold limit (0: none).");
+DEFINE_double(stretch_weight, kDefaults.stretch_weight,
+              "Weight of the stretch contrast term, which keeps each edge's "
+              "stretch against the input in line with its neighbours' "
+              "(0: none; docs/solver.md, \"Spikes\").");
 DEFINE_int32(outer_iterations, kDefaults.max_outer_iterations,
              "Most metric-evolution iterations.");
 DEFINE_int32(lm_iterations, kDefaults.max_lm_iterations,
@@ -89,6 +97,8 @@ namespace cdsp::program {
 ReconstructionOptions SolverOptionsFromFlags() {
   ReconstructionOptions options;
   options.metric = ParseName<MetricTerm>(FLAGS_metric, "--metric");
+  options.curvature_areas =
+      ParseName<CurvatureAreas>(FLAGS_curvature_areas, "--curvature_areas");
   options.principal_rule =
       ParseName<PrincipalRule>(FLAGS_principal_rule, "--principal_rule");
   options.jacobian = ParseName<JacobianMode>(FLAGS_jacobian, "--jacobian");
@@ -104,6 +114,7 @@ ReconstructionOptions SolverOptionsFromFlags() {
         {"--displacement_weight", FLAGS_displacement_weight},
         {"--angle_barrier_weight", FLAGS_angle_barrier_weight},
         {"--hinge_barrier_weight", FLAGS_hinge_barrier_weight},
+        {"--stretch_weight", FLAGS_stretch_weight},
         {"--memory_limit_mb", FLAGS_memory_limit_mb}})
     require(value >= 0 && std::isfinite(value),
             std::string(name) + " must be a finite number, not negative (not " +
@@ -137,6 +148,7 @@ ReconstructionOptions SolverOptionsFromFlags() {
   options.fold_guard = FLAGS_fold_guard;
   options.fold_angle_degrees = FLAGS_fold_angle;
   options.hinge_barrier_weight = FLAGS_hinge_barrier_weight;
+  options.stretch_weight = FLAGS_stretch_weight;
   options.max_outer_iterations = FLAGS_outer_iterations;
   options.max_lm_iterations = FLAGS_lm_iterations;
   options.max_lm_steps = FLAGS_lm_steps;

@@ -64,6 +64,7 @@ nlohmann::ordered_json ReportToJson(const ReconstructionReport& r) {
 nlohmann::ordered_json OptionsToJson(const ReconstructionOptions& o) {
   nlohmann::ordered_json j;
   j["metric"] = NameOf(o.metric);
+  j["curvature_areas"] = NameOf(o.curvature_areas);
   j["curvature_weight"] = o.curvature_weight;
   j["metric_weight"] = o.metric_weight;
   j["displacement_weight"] = o.displacement_weight;
@@ -72,6 +73,7 @@ nlohmann::ordered_json OptionsToJson(const ReconstructionOptions& o) {
   j["fold_guard"] = o.fold_guard;
   j["fold_angle_degrees"] = o.fold_angle_degrees;
   j["hinge_barrier_weight"] = o.hinge_barrier_weight;
+  j["stretch_weight"] = o.stretch_weight;
   j["principal_rule"] = NameOf(o.principal_rule);
   j["jacobian"] = NameOf(o.jacobian);
   j["strategy"] = NameOf(o.strategy);
@@ -126,6 +128,8 @@ ReconstructionOptions OptionsFromJson(const nlohmann::json& changes,
   for (const auto& [key, value] : changes.items()) {
     if (key == "metric")
       ReadName(key, value, o.metric);
+    else if (key == "curvature_areas")
+      ReadName(key, value, o.curvature_areas);
     else if (key == "curvature_weight")
       Read(key, value, o.curvature_weight);
     else if (key == "metric_weight")
@@ -142,6 +146,8 @@ ReconstructionOptions OptionsFromJson(const nlohmann::json& changes,
       Read(key, value, o.fold_angle_degrees);
     else if (key == "hinge_barrier_weight")
       Read(key, value, o.hinge_barrier_weight);
+    else if (key == "stretch_weight")
+      Read(key, value, o.stretch_weight);
     else if (key == "principal_rule")
       ReadName(key, value, o.principal_rule);
     else if (key == "jacobian")

@@ -18,6 +18,7 @@
 #include "cdsp/residuals/fold_guard.h"
 #include "cdsp/residuals/hinge_barrier_cost_function.h"
 #include "cdsp/residuals/isometric_cost_function.h"
+#include "cdsp/residuals/stretch_contrast_cost_function.h"
 
 namespace cdsp {
 namespace {
@@ -64,12 +65,11 @@ std::pair<std::array<double, 3>, double> ConformalReference(
     const Mesh& reference, const std::array<int, 3>& f, double k_metric) {
   std::array<double, 3> angles;
   for (int j = 0; j < 3; ++j)
-    angles[j] = CornerAngle(reference.vertex(f[j]),
-                            reference.vertex(f[(j + 1) % 3]),
-                            reference.vertex(f[(j + 2) % 3]));
-  const double area = TriangleArea(reference.vertex(f[0]),
-                                   reference.vertex(f[1]),
-                                   reference.vertex(f[2]));
+    angles[j] =
+        CornerAngle(reference.vertex(f[j]), reference.vertex(f[(j + 1) % 3]),
+                    reference.vertex(f[(j + 2) % 3]));
+  const double area = TriangleArea(
+      reference.vertex(f[0]), reference.vertex(f[1]), reference.vertex(f[2]));
   return {angles, std::sqrt(k_metric * area)};
 }
 
@@ -147,7 +147,8 @@ void CheckOptions(const ShapeEnergyOptions& options) {
       !(options.angle_barrier_weight >= 0) ||
       !std::isfinite(options.angle_barrier_weight) ||
       !(options.hinge_barrier_weight >= 0) ||
-      !std::isfinite(options.hinge_barrier_weight))
+      !std::isfinite(options.hinge_barrier_weight) ||
+      !(options.stretch_weight >= 0) || !std::isfinite(options.stretch_weight))
     throw InvalidInputError("shape energy: weights must not be negative");
   if (!(options.fold_angle_degrees > 0 && options.fold_angle_degrees < 180))
     throw InvalidInputError(
@@ -202,6 +203,9 @@ void ShapeEnergy::SetWeights() {
     interior_edges += !e.is_boundary();
   k_hinge_ =
       interior_edges == 0 ? 0 : options_.hinge_barrier_weight / interior_edges;
+  k_stretch_ = topology_->edges.empty()
+                   ? 0
+                   : options_.stretch_weight / topology_->edges.size();
 }
 
 // Each corner's floor: the option's, or the corner's own angle (or its
@@ -320,6 +324,7 @@ EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x,
   AddTriangleGuards(problem, x, per_face_guards, blocks);
   AddHingeBarriers(problem, x, reference, blocks);
   AddDisplacementTerms(problem, x, reference, blocks);
+  AddStretchTerms(problem, x, blocks);
   return blocks;
 }
 
@@ -363,8 +368,8 @@ void ShapeEnergy::AddHingeBarriers(ceres::Problem& problem, double* x,
     HingeBarrierCostFunction* kept = nullptr;
     ceres::CostFunction* cost =
         Choose(options_.jacobian,
-               std::make_unique<HingeBarrierCostFunction>(
-                   limit - kHingeOnset, limit, w),
+               std::make_unique<HingeBarrierCostFunction>(limit - kHingeOnset,
+                                                          limit, w),
                &kept);
     blocks.reference_terms->hinges.emplace_back(edge, kept);
     blocks.hinge_barrier.push_back(
@@ -373,12 +378,50 @@ void ShapeEnergy::AddHingeBarriers(ceres::Problem& problem, double* x,
   }
 }
 
+std::vector<double> ShapeEnergy::CurvatureAreasOf(const Mesh& reference) const {
+  return options_.curvature_areas == CurvatureAreas::kInput
+             ? areas_
+             : BarycentricAreas(reference);
+}
+
+// Every edge's stretch contrast against the mesh itself, whatever the
+// reference. Edges with a zero-length input edge among theirs get none.
+void ShapeEnergy::AddStretchTerms(ceres::Problem& problem, double* x,
+                                  EnergyBlocks& blocks) const {
+  if (k_stretch_ <= 0) return;
+  const double w = std::sqrt(k_stretch_);
+  auto length = [this](int p, int q) {
+    return (mesh_.vertex(q) - mesh_.vertex(p)).norm();
+  };
+  for (const TopologyEdge& e : topology_->edges) {
+    const int a = e.from, b = e.to, c = e.opposite0, d = e.opposite1;
+    ceres::CostFunction* cost = nullptr;
+    if (e.is_boundary()) {
+      const std::array<double, 3> lengths{length(a, b), length(a, c),
+                                          length(b, c)};
+      if (!(*std::min_element(lengths.begin(), lengths.end()) > 0)) continue;
+      cost =
+          Choose(options_.jacobian,
+                 std::make_unique<StretchContrastCostFunction<1>>(lengths, w));
+      blocks.stretch.push_back(problem.AddResidualBlock(
+          cost, nullptr, &x[3 * a], &x[3 * b], &x[3 * c]));
+      continue;
+    }
+    const std::array<double, 5> lengths{
+        length(a, b), length(a, c), length(b, c), length(a, d), length(b, d)};
+    if (!(*std::min_element(lengths.begin(), lengths.end()) > 0)) continue;
+    cost = Choose(options_.jacobian,
+                  std::make_unique<StretchContrastCostFunction<2>>(lengths, w));
+    blocks.stretch.push_back(problem.AddResidualBlock(
+        cost, nullptr, &x[3 * a], &x[3 * b], &x[3 * c], &x[3 * d]));
+  }
+}
+
 // Eq. 5 at every target, weighted by the reference's cell area.
 void ShapeEnergy::AddCurvatureTerms(ceres::Problem& problem, double* x,
                                     const Mesh& reference,
                                     EnergyBlocks& blocks) const {
-  const std::vector<double> reference_areas =
-      BarycentricAreas(reference);
+  const std::vector<double> reference_areas = CurvatureAreasOf(reference);
   for (std::size_t s = 0; s < targets_.size(); ++s) {
     const TargetField& t = targets_[s];
     const RegionSet& regions = *regions_[s];
@@ -386,12 +429,12 @@ void ShapeEnergy::AddCurvatureTerms(ceres::Problem& problem, double* x,
       if (t.mask[v] == 0 || regions.num_dependencies(v) == 0) continue;
       const double w = std::sqrt(k_curvature_ * reference_areas[v]);
       CurvatureCostFunction* kept = nullptr;
-      ceres::CostFunction* cost = Choose(
-          options_.jacobian,
-          std::make_unique<CurvatureCostFunction>(topology_, regions_[s], v,
-                                                  t.k1[v], t.k2[v], t.mask[v],
-                                                  w, options_.principal_rule),
-          &kept);
+      ceres::CostFunction* cost =
+          Choose(options_.jacobian,
+                 std::make_unique<CurvatureCostFunction>(
+                     topology_, regions_[s], v, t.k1[v], t.k2[v], t.mask[v], w,
+                     options_.principal_rule),
+                 &kept);
       blocks.reference_terms->curvature.push_back(kept);
       blocks.curvature.push_back(problem.AddResidualBlock(
           cost, nullptr, CurvatureParameterBlocks(regions, v, x)));
@@ -478,8 +521,7 @@ bool ShapeEnergy::SetReference(const EnergyBlocks& blocks,
   // there after the move.
   const double* at = reference.positions.data();
   double change = 0;
-  const std::vector<double> areas =
-      BarycentricAreas(reference);
+  const std::vector<double> areas = CurvatureAreasOf(reference);
   for (CurvatureCostFunction* cost : kept.curvature) {
     const double old_weight = cost->weight();
     const double weight = std::sqrt(k_curvature_ * areas[cost->vertex()]);

@@ -31,6 +31,19 @@ enum class MetricTerm {
   kIsometric,  ///< edge lengths (Eq. 6): lengths and areas kept too
 };
 
+/// Which areas weigh each vertex's curvature residual (Eq. 5's A_i).
+enum class CurvatureAreas {
+  /// The input's barycentric cells, all through the metric evolution: the
+  /// weights σ (Eq. 16) uses, so the energy measures what σ scores.
+  kInput,
+  /// The reference's cells, moving on with the shape in every outer
+  /// iteration (the paper's evolution). A vertex whose cells grow then
+  /// weighs more in the next outer iteration, and a vertex flung out
+  /// gains weight while its curvature falls: on meshes with slivers that
+  /// feedback grows spikes (docs/solver.md, "Spikes").
+  kReference,
+};
+
 /// Hand-derived Jacobians (the paper's appendix) or central differences of
 /// the same residuals (for checks and comparisons).
 enum class JacobianMode { kAnalytic, kNumeric };
@@ -40,6 +53,12 @@ struct EnumNames<MetricTerm> {
   static constexpr std::pair<MetricTerm, const char*> kTable[] = {
       {MetricTerm::kConformal, "conformal"},
       {MetricTerm::kIsometric, "isometric"}};
+};
+template <>
+struct EnumNames<CurvatureAreas> {
+  static constexpr std::pair<CurvatureAreas, const char*> kTable[] = {
+      {CurvatureAreas::kInput, "input"},
+      {CurvatureAreas::kReference, "reference"}};
 };
 template <>
 struct EnumNames<JacobianMode> {
@@ -67,6 +86,7 @@ struct ShapeEnergyOptions {
   double metric_weight = 1000;
   double displacement_weight = 1;
   MetricTerm metric = MetricTerm::kConformal;
+  CurvatureAreas curvature_areas = CurvatureAreas::kReference;
   JacobianMode jacobian = JacobianMode::kAnalytic;
   /// How κ' (and the original curvatures of σ) are read from the tensor;
   /// compute the targets by the same rule.
@@ -92,6 +112,14 @@ struct ShapeEnergyOptions {
   /// hinge_barrier_weight / E (E interior edges), so that a step nears the
   /// fold guard's wall at a rising cost instead of being refused at it.
   double hinge_barrier_weight = 1000;
+  /// The stretch contrast term's weight (0: none): per edge, the log of its
+  /// stretch against the input less the mean log stretch of its faces'
+  /// other edges (StretchContrastCostFunction), weighted by
+  /// stretch_weight / E (E edges). Unlike the metric term it keeps the
+  /// input's lengths through the metric evolution, so a vertex flung out
+  /// over many outer iterations pays for all of them; a smooth deformation,
+  /// however large, costs next to nothing (docs/solver.md, "Spikes").
+  double stretch_weight = 0;
 };
 
 /// A corner thinner than this (or than half the mesh's smallest inner
@@ -107,7 +135,7 @@ struct ReferenceTerms;  // what ShapeEnergy::SetReference rewrites
 /// The residual blocks one ShapeEnergy::AddTo call added, per term.
 struct EnergyBlocks {
   std::vector<ceres::ResidualBlockId> curvature, metric, barrier, guard,
-      displacement, hinge_barrier;
+      displacement, hinge_barrier, stretch;
   /// How many evaluations the fold guards have refused so far.
   std::shared_ptr<std::atomic<int>> guard_refusals =
       std::make_shared<std::atomic<int>>(0);
@@ -120,11 +148,9 @@ struct EnergyBlocks {
   std::vector<
       std::pair<const char*, const std::vector<ceres::ResidualBlockId>*>>
   Terms() const {
-    return {{"curvature", &curvature},
-            {"metric", &metric},
-            {"displacement", &displacement},
-            {"angle_barrier", &barrier},
-            {"hinge_barrier", &hinge_barrier}};
+    return {{"curvature", &curvature},         {"metric", &metric},
+            {"displacement", &displacement},   {"angle_barrier", &barrier},
+            {"hinge_barrier", &hinge_barrier}, {"stretch", &stretch}};
   }
 };
 
@@ -244,6 +270,10 @@ class ShapeEnergy {
   double HingeLimit(const Mesh& reference, int edge) const;
   void AddHingeBarriers(ceres::Problem& problem, double* x,
                         const Mesh& reference, EnergyBlocks& blocks) const;
+  void AddStretchTerms(ceres::Problem& problem, double* x,
+                       EnergyBlocks& blocks) const;
+  // The curvature terms' cell areas with `reference` as the reference.
+  std::vector<double> CurvatureAreasOf(const Mesh& reference) const;
 
   Mesh mesh_;
   MultiScaleTargets targets_;
@@ -265,7 +295,7 @@ class ShapeEnergy {
   };
   std::vector<FaceHinges> face_hinges_;
   double k_curvature_ = 0, k_metric_ = 0, k_displacement_ = 0, k_barrier_ = 0,
-         k_hinge_ = 0;
+         k_hinge_ = 0, k_stretch_ = 0;
 };
 
 /// The angle between the normals of an interior edge's two faces, radians

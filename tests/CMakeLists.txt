@@ -39,6 +39,7 @@ set(suites
   regions_test.cc
   statistics_test.cc
   score_test.cc
+  shape_sanity_test.cc
   openmesh_conversion_test.cc
   mesh_render_test.cc
   format_test.cc)

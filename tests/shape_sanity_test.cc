@@ -1,0 +1,103 @@
+// Shape sanity: near 1 (contrast) and near 0 (roughness) for smooth
+// deformations however large, high where one vertex is flung out.
+#include "cdsp/core/shape_sanity.h"
+
+#include <gtest/gtest.h>
+
+#include <Eigen/Geometry>
+#include <algorithm>
+
+#include "cdsp/core/mesh_topology.h"
+#include "cdsp/core/procedural_shapes.h"
+
+namespace cdsp {
+namespace {
+
+TEST(ShapeSanity, AnUnchangedMeshIsPerfect) {
+  const Mesh mesh = Icosphere(3, 1).mesh;
+  const ShapeSanity s = MeasureShapeSanity(mesh, mesh, BuildTopology(mesh));
+  EXPECT_DOUBLE_EQ(s.max_stretch_contrast, 1);
+  EXPECT_EQ(s.max_roughness, 0);
+  EXPECT_EQ(s.stretched_edges, 0);
+  EXPECT_EQ(s.rough_vertices, 0);
+  EXPECT_TRUE(s.flagged_vertices.empty());
+  EXPECT_EQ(s.vertex_contrast.size(), mesh.positions.size() / 3);
+}
+
+TEST(ShapeSanity, LargeSmoothDeformationsStayNearOne) {
+  const Mesh sphere = Icosphere(3, 1).mesh;
+  const MeshTopology topology = BuildTopology(sphere);
+  // Rescaled by 5, turned by 70° and moved: contrast exactly 1.
+  Mesh moved = sphere;
+  const Eigen::Matrix3d turn =
+      Eigen::AngleAxisd(1.2, Eigen::Vector3d(1, 2, 3).normalized())
+          .toRotationMatrix();
+  for (int v = 0; v < moved.num_vertices(); ++v)
+    moved.vertex(v) = 5 * turn * sphere.vertex(v) + Eigen::Vector3d(4, 0, 1);
+  ShapeSanity s = MeasureShapeSanity(sphere, moved, topology);
+  EXPECT_NEAR(s.max_stretch_contrast, 1, 1e-12);
+  EXPECT_LT(s.max_roughness, 3);
+  EXPECT_TRUE(s.flagged_vertices.empty());
+  // Blown up to an ellipsoid three times as long: stretched unevenly, but
+  // smoothly.
+  const Mesh ellipsoid = Ellipsoid(3, 3, 1, 1).mesh;
+  s = MeasureShapeSanity(sphere, ellipsoid, topology);
+  EXPECT_GT(s.max_stretch_contrast, 1.05);
+  EXPECT_LT(s.max_stretch_contrast, 2);
+  EXPECT_LT(s.max_roughness, 3);
+  EXPECT_EQ(s.stretched_edges + s.rough_vertices, 0);
+}
+
+TEST(ShapeSanity, AFlungVertexIsFoundAndScoredByHowFarItFlew) {
+  const Mesh sphere = Icosphere(4, 1).mesh;
+  const MeshTopology topology = BuildTopology(sphere);
+  const int v = 123;
+  double length = 0;
+  const int first = topology.vertex_edge_offsets[v];
+  const int last = topology.vertex_edge_offsets[v + 1];
+  for (int k = first; k < last; ++k) {
+    const TopologyEdge& e = topology.edges[topology.vertex_edges[k]];
+    length += (sphere.vertex(e.to) - sphere.vertex(e.from)).norm();
+  }
+  length /= last - first;
+  Mesh spiked = sphere;
+  spiked.vertex(v) *= 1 + 12 * length;  // 12 edge lengths out
+  const ShapeSanity s = MeasureShapeSanity(sphere, spiked, topology);
+  EXPECT_EQ(s.worst_vertex, v);
+  EXPECT_GT(s.max_roughness, 11);
+  EXPECT_LT(s.max_roughness, 12.5);
+  const TopologyEdge& worst = topology.edges[s.worst_edge];
+  EXPECT_TRUE(worst.from == v || worst.to == v);
+  EXPECT_GT(s.max_stretch_contrast, kStretchContrastLimit);
+  EXPECT_EQ(s.stretched_edges, last - first);  // its spokes, no others
+  EXPECT_EQ(s.rough_vertices, 1);
+  EXPECT_TRUE(std::binary_search(s.flagged_vertices.begin(),
+                                 s.flagged_vertices.end(), v));
+  // The spokes' other ends are flagged by their stretched edge; nothing else.
+  EXPECT_EQ(static_cast<int>(s.flagged_vertices.size()), 1 + last - first);
+}
+
+TEST(ShapeSanity, ASliverThatOpensUpIsNotASpike) {
+  // A flat grid whose input has vertex v pushed to 1 % of an edge from its
+  // neighbour u; the result puts it back on the grid: its short edge grows
+  // 100-fold, and the triangles get better.
+  const Mesh grid = HeightField(GaussianBump(0, 1), 1, 10).mesh;
+  const MeshTopology topology = BuildTopology(grid);
+  const int v = 5 * 11 + 5, u = v + 1;  // (0, 0) and (0.2, 0)
+  Mesh sliver = grid;
+  sliver.vertex(v) = grid.vertex(u) + 0.01 * (grid.vertex(v) - grid.vertex(u));
+  ShapeSanity s = MeasureShapeSanity(sliver, grid, topology);
+  EXPECT_LT(s.max_stretch_contrast, kStretchContrastLimit);
+  EXPECT_LT(s.max_roughness, kRoughnessLimit);
+  EXPECT_TRUE(s.flagged_vertices.empty());
+  // Flung up out of the plane by ten edge lengths instead, it is flagged.
+  Mesh flung = sliver;
+  flung.vertex(v).z() += 2;
+  s = MeasureShapeSanity(sliver, flung, topology);
+  EXPECT_GT(s.max_stretch_contrast, 3 * kStretchContrastLimit);
+  EXPECT_GT(s.max_roughness, kRoughnessLimit);
+  EXPECT_EQ(s.worst_vertex, v);
+}
+
+}  // namespace
+}  // namespace cdsp
