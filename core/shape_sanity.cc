@@ -1,6 +1,7 @@
 #include "cdsp/core/shape_sanity.h"
 
 #include <Eigen/Core>
+#include <Eigen/QR>
 #include <algorithm>
 #include <array>
 #include <cmath>
@@ -12,7 +13,8 @@ double EdgeLength(const Mesh& mesh, const TopologyEdge& e) {
   return (mesh.vertex(e.to) - mesh.vertex(e.from)).norm();
 }
 
-// The mean input length of each vertex's edges (0 for unreferenced ones).
+}  // namespace
+
 std::vector<double> MeanEdgeLengths(const Mesh& input,
                                     const MeshTopology& topology) {
   std::vector<double> mean(topology.num_vertices, 0);
@@ -26,24 +28,14 @@ std::vector<double> MeanEdgeLengths(const Mesh& input,
   return mean;
 }
 
-// log(r_e) per edge, against the larger of the edge's input length and half
-// its endpoints' mean edge length: a sliver's short edge that opens up to
-// an ordinary length makes a better triangle, not a spike. NaN where that
-// length is zero.
-std::vector<double> LogStretch(const Mesh& input, const Mesh& result,
-                               const MeshTopology& topology,
-                               const std::vector<double>& mean_lengths) {
-  std::vector<double> log_r(topology.edges.size());
-  for (std::size_t i = 0; i < topology.edges.size(); ++i) {
-    const TopologyEdge& e = topology.edges[i];
-    const double before =
-        std::max(EdgeLength(input, e),
-                 0.25 * (mean_lengths[e.from] + mean_lengths[e.to]));
-    const double after = EdgeLength(result, e);
-    log_r[i] = before > 0 ? std::log(after / before) : std::nan("");
-  }
-  return log_r;
+double StretchReferenceLength(const Mesh& input,
+                              const std::vector<double>& mean_lengths, int p,
+                              int q) {
+  return std::max((input.vertex(q) - input.vertex(p)).norm(),
+                  0.25 * (mean_lengths[p] + mean_lengths[q]));
 }
+
+namespace {
 
 // The three edges of each face, from the edges' face records.
 std::vector<std::array<int, 3>> FaceEdges(const MeshTopology& topology) {
@@ -56,42 +48,79 @@ std::vector<std::array<int, 3>> FaceEdges(const MeshTopology& topology) {
   return face_edges;
 }
 
-// log(m_v): the mean log stretch over the edges of v's faces, each once.
-std::vector<double> LogOneRingStretch(const MeshTopology& topology,
-                                      const std::vector<double>& log_r) {
+}  // namespace
+
+StretchContrastMeter::StretchContrastMeter(const Mesh& input,
+                                           const MeshTopology& topology) {
+  const std::vector<double> mean_lengths = MeanEdgeLengths(input, topology);
+  for (const TopologyEdge& e : topology.edges) {
+    ends_.push_back({e.from, e.to});
+    lengths_.push_back(
+        StretchReferenceLength(input, mean_lengths, e.from, e.to));
+  }
+  // Each vertex's spokes, then its one-ring's rim.
   const std::vector<std::array<int, 3>> face_edges = FaceEdges(topology);
-  std::vector<double> log_m(topology.num_vertices, 0);
+  ring_offsets_.push_back(0);
   for (int v = 0; v < topology.num_vertices; ++v) {
-    double sum = 0;
-    int count = 0;
-    auto add = [&](int e) {
-      if (e >= 0 && !std::isnan(log_r[e])) sum += log_r[e], ++count;
-    };
     for (int k = topology.vertex_edge_offsets[v];
          k < topology.vertex_edge_offsets[v + 1]; ++k)
-      add(topology.vertex_edges[k]);
+      ring_edges_.push_back(topology.vertex_edges[k]);
     for (int k = topology.vertex_face_offsets[v];
          k < topology.vertex_face_offsets[v + 1]; ++k)
       for (int e : face_edges[topology.vertex_faces[k]])
         if (e >= 0 && topology.edges[e].from != v && topology.edges[e].to != v)
-          add(e);  // the rim
-    log_m[v] = count > 0 ? sum / count : 0;
+          ring_edges_.push_back(e);
+    ring_offsets_.push_back(static_cast<int>(ring_edges_.size()));
   }
-  return log_m;
 }
 
-void MeasureContrast(const Mesh& input, const Mesh& result,
-                     const MeshTopology& topology,
-                     const std::vector<double>& mean_lengths,
+void StretchContrastMeter::Measure(const double* positions,
+                                   std::vector<double>& contrasts) const {
+  const int edges = static_cast<int>(ends_.size());
+  std::vector<double> log_r(edges);
+  for (int e = 0; e < edges; ++e) {
+    const Eigen::Map<const Eigen::Vector3d> a(positions + 3 * ends_[e][0]);
+    const Eigen::Map<const Eigen::Vector3d> b(positions + 3 * ends_[e][1]);
+    log_r[e] =
+        lengths_[e] > 0 ? std::log((b - a).norm() / lengths_[e]) : std::nan("");
+  }
+  const int vertices = static_cast<int>(ring_offsets_.size()) - 1;
+  std::vector<double> log_m(vertices, 0);
+  for (int v = 0; v < vertices; ++v) {
+    double sum = 0;
+    int count = 0;
+    for (int k = ring_offsets_[v]; k < ring_offsets_[v + 1]; ++k)
+      if (!std::isnan(log_r[ring_edges_[k]]))
+        sum += log_r[ring_edges_[k]], ++count;
+    log_m[v] = count > 0 ? sum / count : 0;
+  }
+  contrasts.assign(edges, std::nan(""));
+  for (int e = 0; e < edges; ++e)
+    if (!std::isnan(log_r[e]))
+      contrasts[e] =
+          std::exp(log_r[e] - std::min(log_m[ends_[e][0]], log_m[ends_[e][1]]));
+}
+
+double StretchContrastMeter::Max(const double* positions) const {
+  std::vector<double> contrasts;
+  Measure(positions, contrasts);
+  double largest = 1;
+  for (double c : contrasts)
+    if (c > largest) largest = c;  // NaN compares false
+  return largest;
+}
+
+namespace {
+
+void MeasureContrast(const StretchContrastMeter& meter,
+                     const MeshTopology& topology, const double* positions,
                      ShapeSanity& sanity) {
-  const std::vector<double> log_r =
-      LogStretch(input, result, topology, mean_lengths);
-  const std::vector<double> log_m = LogOneRingStretch(topology, log_r);
+  std::vector<double> contrasts;
+  meter.Measure(positions, contrasts);
   for (int e = 0; e < topology.num_edges(); ++e) {
-    if (std::isnan(log_r[e])) continue;
+    const double contrast = contrasts[e];
+    if (std::isnan(contrast)) continue;
     const TopologyEdge& edge = topology.edges[e];
-    const double contrast =
-        std::exp(log_r[e] - std::min(log_m[edge.from], log_m[edge.to]));
     for (int v : {edge.from, edge.to})
       sanity.vertex_contrast[v] = std::max(sanity.vertex_contrast[v], contrast);
     sanity.stretched_edges += contrast > kStretchContrastLimit;
@@ -123,22 +152,70 @@ void ThreeRing(const MeshTopology& topology, int v, std::vector<int>& mark,
   ring.erase(ring.begin());
 }
 
-void MeasureRoughness(const Mesh& input, const Mesh& result,
-                      const MeshTopology& topology,
-                      const std::vector<double>& mean_lengths,
-                      ShapeSanity& sanity) {
+// The weights c_u of the least-squares affine fit of values over the
+// `ring` vertices, evaluated at vertex v: fit(v) = Σ c_u d_u. Directions the
+// ring does not span (a flat ring's normal) get no slope. With P the ring's
+// centred offsets from v, P̄ their mean, the fit at v is mean(d) − P̄ P⁺ d,
+// P⁺ the pseudo-inverse (P⁺ 1 = 0 as P's columns sum to zero).
+std::vector<double> AffineFitWeights(const Mesh& input,
+                                     const std::vector<int>& ring, int v) {
+  const int n = static_cast<int>(ring.size());
+  Eigen::MatrixXd offsets(n, 3);
+  for (int k = 0; k < n; ++k)
+    offsets.row(k) = (input.vertex(ring[k]) - input.vertex(v)).transpose();
+  const Eigen::RowVector3d offset_mean = offsets.colwise().mean();
+  offsets.rowwise() -= offset_mean;
+  Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd> solver(offsets);
+  solver.setThreshold(1e-6);
+  const Eigen::RowVectorXd slope_part =
+      offset_mean * solver.pseudoInverse();  // 1 × n
+  std::vector<double> weights(n);
+  for (int k = 0; k < n; ++k) weights[k] = 1.0 / n - slope_part[k];
+  return weights;
+}
+
+}  // namespace
+
+ShapeSanityMeter::ShapeSanityMeter(const Mesh& input,
+                                   const MeshTopology& topology)
+    : input_(input),
+      topology_(topology),
+      stretch_(input, topology),
+      mean_lengths_(MeanEdgeLengths(input, topology)) {
   std::vector<int> mark(topology.num_vertices, 0), ring;
+  fit_offsets_.push_back(0);
   for (int v = 0; v < topology.num_vertices; ++v) {
-    if (topology.vertex_edge_offsets[v] == topology.vertex_edge_offsets[v + 1])
-      continue;  // unreferenced
-    const double length = mean_lengths[v];
-    ThreeRing(topology, v, mark, ring);
-    Eigen::Vector3d mean = Eigen::Vector3d::Zero();
-    for (int u : ring) mean += result.vertex(u) - input.vertex(u);
-    mean /= static_cast<double>(ring.size());
-    const double roughness =
-        length > 0 ? (result.vertex(v) - input.vertex(v) - mean).norm() / length
-                   : 0;
+    if (topology.vertex_edge_offsets[v] < topology.vertex_edge_offsets[v + 1]) {
+      ThreeRing(topology, v, mark, ring);
+      const std::vector<double> weights = AffineFitWeights(input, ring, v);
+      fit_vertices_.insert(fit_vertices_.end(), ring.begin(), ring.end());
+      fit_weights_.insert(fit_weights_.end(), weights.begin(), weights.end());
+    }
+    fit_offsets_.push_back(static_cast<int>(fit_vertices_.size()));
+  }
+}
+
+double ShapeSanityMeter::Roughness(const double* positions, int v) const {
+  const int first = fit_offsets_[v], last = fit_offsets_[v + 1];
+  if (first == last || !(mean_lengths_[v] > 0)) return 0;
+  auto move = [&](int u) {
+    return Eigen::Map<const Eigen::Vector3d>(positions + 3 * u) -
+           input_.vertex(u);
+  };
+  Eigen::Vector3d fit = Eigen::Vector3d::Zero();
+  for (int k = first; k < last; ++k)
+    fit += fit_weights_[k] * move(fit_vertices_[k]);
+  return (move(v) - fit).norm() / mean_lengths_[v];
+}
+
+ShapeSanity ShapeSanityMeter::Measure(const double* positions) const {
+  ShapeSanity sanity;
+  const int n = topology_.num_vertices;
+  sanity.vertex_contrast.assign(n, 0);
+  sanity.vertex_roughness.assign(n, 0);
+  MeasureContrast(stretch_, topology_, positions, sanity);
+  for (int v = 0; v < n; ++v) {
+    const double roughness = Roughness(positions, v);
     sanity.vertex_roughness[v] = roughness;
     sanity.rough_vertices += roughness > kRoughnessLimit;
     if (roughness > sanity.max_roughness) {
@@ -146,23 +223,23 @@ void MeasureRoughness(const Mesh& input, const Mesh& result,
       sanity.worst_vertex = v;
     }
   }
-}
-
-}  // namespace
-
-ShapeSanity MeasureShapeSanity(const Mesh& input, const Mesh& result,
-                               const MeshTopology& topology) {
-  ShapeSanity sanity;
-  sanity.vertex_contrast.assign(topology.num_vertices, 0);
-  sanity.vertex_roughness.assign(topology.num_vertices, 0);
-  const std::vector<double> mean_lengths = MeanEdgeLengths(input, topology);
-  MeasureContrast(input, result, topology, mean_lengths, sanity);
-  MeasureRoughness(input, result, topology, mean_lengths, sanity);
-  for (int v = 0; v < topology.num_vertices; ++v)
+  for (int v = 0; v < n; ++v)
     if (sanity.vertex_contrast[v] > kStretchContrastLimit ||
         sanity.vertex_roughness[v] > kRoughnessLimit)
       sanity.flagged_vertices.push_back(v);
   return sanity;
+}
+
+double ShapeSanityMeter::Worst(const double* positions) const {
+  double worst = stretch_.Max(positions);
+  for (int v = 0; v < topology_.num_vertices; ++v)
+    worst = std::max(worst, Roughness(positions, v));
+  return worst;
+}
+
+ShapeSanity MeasureShapeSanity(const Mesh& input, const Mesh& result,
+                               const MeshTopology& topology) {
+  return ShapeSanityMeter(input, topology).Measure(result.positions.data());
 }
 
 }  // namespace cdsp

@@ -8,6 +8,7 @@
 // grows. σ cannot see either: a flung vertex's huge cells make its
 // curvature small, which is what many edits ask for.
 
+#include <array>
 #include <vector>
 
 #include "cdsp/core/mesh.h"
@@ -33,10 +34,12 @@ inline constexpr double kRoughnessLimit = 5;
 /// one-ring); contrast_e = r_e / min(m_i, m_j). 1 where the mesh stretches
 /// evenly, whatever the stretch.
 ///
-/// Displacement roughness of a vertex v: |d_v − mean of d over the other
-/// vertices within three edges of v| / the mean input length of v's edges,
-/// d = result − input. Small where the displacement is smooth at the scale
-/// of three rings; a vertex flung out by k edge lengths scores about k.
+/// Displacement roughness of a vertex v: |d_v − a(x_v)| / the mean input
+/// length of v's edges, d = result − input and a the least-squares affine
+/// fit of d over the other vertices within three edges of v. 0 for any
+/// affine deformation (a rescaling, a turn, a shear), small where the
+/// displacement is smooth at the scale of three rings; a vertex flung out
+/// by k edge lengths scores about k.
 struct ShapeSanity {
   double max_stretch_contrast = 1;
   int worst_edge = -1;       ///< index into MeshTopology::edges; −1: none
@@ -50,6 +53,60 @@ struct ShapeSanity {
   /// The vertices of stretched edges and the rough vertices, ascending:
   /// what plots and reports mark.
   std::vector<int> flagged_vertices;
+};
+
+/// The mean input length of each vertex's edges (0 for unreferenced ones).
+std::vector<double> MeanEdgeLengths(const Mesh& input,
+                                    const MeshTopology& topology);
+
+/// L_e of the stretch measures for the edge (p, q): the larger of its input
+/// length and half the mean of its endpoints' MeanEdgeLengths (a sliver's
+/// short edge that opens up to an ordinary length is no stretch).
+double StretchReferenceLength(const Mesh& input,
+                              const std::vector<double>& mean_lengths, int p,
+                              int q);
+
+/// The stretch contrast of every edge of a shape against one input, for
+/// repeated use (a solver's guard measures every trial point).
+class StretchContrastMeter {
+ public:
+  StretchContrastMeter(const Mesh& input, const MeshTopology& topology);
+  /// Each edge's contrast at `positions` (3 doubles per vertex, the input's
+  /// vertices), in MeshTopology::edges' order; NaN where L_e is zero.
+  void Measure(const double* positions, std::vector<double>& contrasts) const;
+  /// The largest contrast at `positions` (1 when no edge has one).
+  double Max(const double* positions) const;
+
+ private:
+  std::vector<std::array<int, 2>> ends_;
+  std::vector<double> lengths_;  ///< L_e
+  /// The edges of each vertex's faces: ring_edges_[ring_offsets_[v] ..].
+  std::vector<int> ring_offsets_, ring_edges_;
+};
+
+/// Both measures of shapes against one input, for repeated use (the
+/// reconstruction measures every outer iteration): the affine fits'
+/// weights depend on the input only and are computed once. `input` and
+/// `topology` must outlive the meter.
+class ShapeSanityMeter {
+ public:
+  ShapeSanityMeter(const Mesh& input, const MeshTopology& topology);
+  /// The measures at `positions` (3 doubles per vertex of the input).
+  ShapeSanity Measure(const double* positions) const;
+  /// The larger of the largest stretch contrast and the largest roughness.
+  double Worst(const double* positions) const;
+
+ private:
+  double Roughness(const double* positions, int v) const;
+
+  const Mesh& input_;
+  const MeshTopology& topology_;
+  StretchContrastMeter stretch_;
+  std::vector<double> mean_lengths_;
+  /// Vertex v's fit: Σ fit_weights_[k] d(fit_vertices_[k]) over
+  /// k in [fit_offsets_[v], fit_offsets_[v + 1]).
+  std::vector<int> fit_offsets_, fit_vertices_;
+  std::vector<double> fit_weights_;
 };
 
 /// Measures `result` against `input` (same vertices and faces; `topology`

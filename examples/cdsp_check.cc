@@ -1,15 +1,20 @@
 // cdsp_check: what a user needs to know about a mesh before editing it.
 //
-//   cdsp_check --input=MESH [--triangulate]
+//   cdsp_check --input=MESH [--triangulate] [--original=MESH]
 //
 // Prints counts, topology (boundary loops, components, genus), edge-length
 // and triangle-quality figures, and every validation problem. Exits 0 only
-// for a mesh that cdsp can process.
+// for a mesh that cdsp can process. With --original (the mesh a result was
+// rebuilt from: same vertices and faces) it also prints the result's shape
+// sanity against it (core/shape_sanity.h), as reports give it.
 #include <gflags/gflags.h>
 
 #include <cstdio>
 #include <string>
 
+#include "cdsp/core/errors.h"
+#include "cdsp/core/mesh_topology.h"
+#include "cdsp/core/shape_sanity.h"
 #include "cdsp/io/io_errors.h"
 #include "cdsp/io/mesh_io.h"
 #include "cdsp/io/mesh_statistics.h"
@@ -19,6 +24,9 @@
 DEFINE_string(input, "", "Mesh to check (.obj, .off, .ply, .stl).");
 DEFINE_bool(triangulate, false,
             "Split polygons into triangle fans instead of refusing them.");
+DEFINE_string(original, "",
+              "The mesh --input was rebuilt from (same vertices and faces): "
+              "also print the shape sanity of --input against it.");
 
 namespace cdsp {
 namespace {
@@ -46,6 +54,28 @@ void PrintStatistics(const MeshStatistics& s) {
               s.min_angle_degrees, s.mean_min_angle_degrees);
   std::printf("  aspect ratio    max %.4g, mean %.4g (1 = equilateral)\n",
               s.aspect_ratio_max, s.aspect_ratio_mean);
+}
+
+// Stretch contrast and displacement roughness of `mesh` against --original.
+void PrintShapeSanity(const Mesh& mesh) {
+  const Mesh original = ReadMesh(FLAGS_original);
+  if (original.num_vertices() != mesh.num_vertices() ||
+      original.faces != mesh.faces)
+    throw InvalidInputError(FLAGS_original + ": other vertices or faces than " +
+                            FLAGS_input +
+                            "; --original must be the mesh it was rebuilt "
+                            "from");
+  const MeshTopology topology = BuildTopology(original);
+  const ShapeSanity s = MeasureShapeSanity(original, mesh, topology);
+  const TopologyEdge* worst =
+      s.worst_edge < 0 ? nullptr : &topology.edges[s.worst_edge];
+  std::printf("  against %s:\n", FLAGS_original.c_str());
+  std::printf("  stretch contrast max %.4g (edge %d-%d), %d edges over %g\n",
+              s.max_stretch_contrast, worst ? worst->from : -1,
+              worst ? worst->to : -1, s.stretched_edges, kStretchContrastLimit);
+  std::printf("  roughness        max %.4g (vertex %d), %d vertices over %g\n",
+              s.max_roughness, s.worst_vertex, s.rough_vertices,
+              kRoughnessLimit);
 }
 
 int Check() {
@@ -78,6 +108,7 @@ int Check() {
     std::printf("invalid: %d kind%s of error\n", errors, errors > 1 ? "s" : "");
     return program::kExitInvalidInput;
   }
+  if (!FLAGS_original.empty()) PrintShapeSanity(mesh);
   std::printf("valid\n");
   return program::kExitOk;
 }
@@ -88,7 +119,7 @@ int Check() {
 int main(int argc, char** argv) {
   cdsp::program::ParseCommandLine(
       "Reports the counts, topology, quality and validation problems of a "
-      "mesh.\nUsage: cdsp_check --input=MESH [--triangulate]",
+      "mesh.\nUsage: cdsp_check --input=MESH [--triangulate] [--original=MESH]",
       &argc, &argv);
   return cdsp::program::RunProgram("cdsp_check", [] {
     try {

@@ -269,19 +269,6 @@ std::vector<bool> FixedVertices(const Mesh& mesh,
 
 // The paper's Figure 5 (render/edit_figure.h) for the first scale's
 // targets, measured at that scale.
-// The shape sanity's flagged vertices, marked on the result's panels
-// ("after", "achieved") and counted in their labels.
-void MarkFlaggedVertices(const ReconstructionReport& r,
-                         std::vector<FigurePanel>& panels) {
-  if (r.flagged_vertices.empty()) return;
-  for (FigurePanel& panel : panels)
-    if (panel.name == "after" || panel.name == "achieved") {
-      panel.marked = r.flagged_vertices;
-      panel.label +=
-          " (" + std::to_string(r.flagged_vertices.size()) + " flagged)";
-    }
-}
-
 void AddPlots(const Mesh& mesh, const ReconstructionResult& result,
               const TargetField& targets, const std::string& op,
               const ReconstructionOptions& options,
@@ -305,7 +292,7 @@ void AddPlots(const Mesh& mesh, const ReconstructionResult& result,
       EditPanels(mesh, result.mesh, MeanCurvatures(before.k1, before.k2),
                  TargetMeanCurvatures(targets, before),
                  MeanCurvatures(after.k1, after.k2));
-  MarkFlaggedVertices(result.report, panels);
+  MarkResultVertices(result.report.flagged_vertices, panels);
   const std::vector<FileContent> pictures = FigureFiles(
       panels, figure, FLAGS_plots + "/" + program::FileStem(FLAGS_input) + "_",
       true);

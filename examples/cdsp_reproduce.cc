@@ -570,6 +570,7 @@ void AddPictures(const Experiment& x, const Setup& s, const Mesh& original,
       EditPanels(s.mesh, result.mesh, MeanCurvatures(before.k1, before.k2),
                  TargetMeanCurvatures(targets.back(), before),
                  MeanCurvatures(after.k1, after.k2));
+  MarkResultVertices(result.report.flagged_vertices, panels);
   std::vector<Mesh> baselines;
   if (x.noise > 0)
     CompareDenoising(original, s.mesh, result, s.topology, edge_length, o,
@@ -685,9 +686,9 @@ std::vector<const Experiment*> Selected(
 // errors against the clean mesh.
 struct Tables {
   std::string results =
-      Row("%-22s %-14s %8s %8s %8s %8s %6s %8s %6s %9s %8s\n", "experiment",
-          "mesh", "vertices", "sigma", "bound", "paper", "LM", "rejected",
-          "guard", "min angle", "seconds");
+      Row("%-22s %-14s %8s %8s %8s %8s %6s %8s %6s %9s %8s %9s %8s\n",
+          "experiment", "mesh", "vertices", "sigma", "bound", "paper", "LM",
+          "rejected", "guard", "min angle", "contrast", "roughness", "seconds");
   std::string denoising;
 
   template <typename... Values>
@@ -703,10 +704,12 @@ struct Tables {
       std::snprintf(paper, sizeof paper, "%.3f", x.paper_sigma);
     const ReconstructionReport& r = o.report;
     results +=
-        Row("%-22s %-14s %8d %8.3f %8.3f %8s %6d %8d %6d %9.2f %8.1f\n",
+        Row("%-22s %-14s %8d %8.3f %8.3f %8s %6d %8d %6d %9.2f %8.1f %9.1f "
+            "%8.1f\n",
             x.name.c_str(), o.mesh.c_str(), o.vertices, r.sigma, r.sigma_bound,
             paper, r.lm_iterations, r.rejected_lm_steps, r.rejected_by_guard,
-            r.smallest_angle_degrees, r.total_seconds);
+            r.smallest_angle_degrees, r.max_stretch_contrast,
+            r.max_displacement_roughness, r.total_seconds);
     for (const auto& [method, error] : o.errors)
       denoising += Row("%-22s %-10s %12.3f %14.2f %13.2f\n", x.name.c_str(),
                        method.c_str(), error.rms_distance,

@@ -51,6 +51,17 @@ DEFINE_double(stretch_weight, kDefaults.stretch_weight,
               "Weight of the stretch contrast term, which keeps each edge's "
               "stretch against the input in line with its neighbours' "
               "(0: none; docs/solver.md, \"Spikes\").");
+DEFINE_double(stretch_limit, kDefaults.stretch_limit,
+              "Refuse every trial step after which an edge is stretched more "
+              "than this many times its surroundings, against the input (0: "
+              "no limit; docs/solver.md, \"Spikes\").");
+DEFINE_double(spike_barrier_weight, kDefaults.spike_barrier_weight,
+              "Weight of the spike barrier, a smooth cost on vertices whose "
+              "spokes stretch more than --spike_limit / 2 times their rim "
+              "against the input (0: none).");
+DEFINE_double(spike_limit, kDefaults.spike_limit,
+              "How many times its rim a vertex's spokes may stretch, against "
+              "the input: the spike barrier refuses steps past it.");
 DEFINE_int32(outer_iterations, kDefaults.max_outer_iterations,
              "Most metric-evolution iterations.");
 DEFINE_int32(lm_iterations, kDefaults.max_lm_iterations,
@@ -78,6 +89,10 @@ DEFINE_string(strategy, "levenberg_marquardt",
 DEFINE_double(min_sigma_gain, kDefaults.min_sigma_gain,
               "Stop the metric evolution when an outer iteration gains less σ "
               "than this.");
+DEFINE_double(shape_bound, kDefaults.shape_bound,
+              "End the metric evolution, undoing the last outer iteration, "
+              "when the shape's stretch contrast or displacement roughness "
+              "against the input passes this (0: never).");
 DEFINE_double(metric_continuation, kDefaults.metric_continuation_floor,
               "Continuation of the metric weight: where an outer iteration "
               "gains less than 10 × --min_sigma_gain, a third of the weight, "
@@ -149,12 +164,16 @@ ReconstructionOptions SolverOptionsFromFlags() {
   options.fold_angle_degrees = FLAGS_fold_angle;
   options.hinge_barrier_weight = FLAGS_hinge_barrier_weight;
   options.stretch_weight = FLAGS_stretch_weight;
+  options.stretch_limit = FLAGS_stretch_limit;
+  options.spike_barrier_weight = FLAGS_spike_barrier_weight;
+  options.spike_limit = FLAGS_spike_limit;
   options.max_outer_iterations = FLAGS_outer_iterations;
   options.max_lm_iterations = FLAGS_lm_iterations;
   options.max_lm_steps = FLAGS_lm_steps;
   options.initial_trust_radius = FLAGS_initial_trust_radius;
   options.min_sigma_gain = FLAGS_min_sigma_gain;
   options.metric_continuation_floor = FLAGS_metric_continuation;
+  options.shape_bound = FLAGS_shape_bound;
   options.threads = FLAGS_threads;
   return options;
 }

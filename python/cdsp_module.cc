@@ -13,6 +13,7 @@
 
 #include "cdsp/core/errors.h"
 #include "cdsp/core/mesh_topology.h"
+#include "cdsp/core/shape_sanity.h"
 #include "cdsp/curvature/curvature_edits.h"
 #include "cdsp/curvature/curvature_field.h"
 #include "cdsp/curvature/edit_table.h"
@@ -446,6 +447,32 @@ void DefineCurvatures(py::module_& m) {
       "The edits: name, what each does, its parameters and their defaults.");
 }
 
+// The shape sanity of V2 against V (same faces F), as reports give it.
+py::dict PyShapeSanity(const py::array& vertices, const py::array& result,
+                       const py::array& faces) {
+  const Mesh input = MeshOf(vertices, faces);
+  const Mesh after = MeshOf(result, faces);
+  if (after.num_vertices() != input.num_vertices())
+    throw InvalidInputError(
+        "shape_sanity: V2 has " + std::to_string(after.num_vertices()) +
+        " vertices, V has " + std::to_string(input.num_vertices()));
+  const ShapeSanity s = MeasureShapeSanity(input, after, BuildTopology(input));
+  py::dict d;
+  d["max_stretch_contrast"] = s.max_stretch_contrast;
+  d["stretched_edges"] = s.stretched_edges;
+  d["max_displacement_roughness"] = s.max_roughness;
+  d["rough_vertices"] = s.rough_vertices;
+  d["worst_roughness_vertex"] = s.worst_vertex;
+  d["flagged_vertices"] = s.flagged_vertices;
+  d["vertex_contrast"] =
+      py::array_t<double>(static_cast<py::ssize_t>(s.vertex_contrast.size()),
+                          s.vertex_contrast.data());
+  d["vertex_roughness"] =
+      py::array_t<double>(static_cast<py::ssize_t>(s.vertex_roughness.size()),
+                          s.vertex_roughness.data());
+  return d;
+}
+
 // reconstruct, default_options.
 void DefineReconstruction(py::module_& m) {
   m.def("reconstruct", &PyReconstruct, py::arg("V"), py::arg("F"),
@@ -460,6 +487,12 @@ void DefineReconstruction(py::module_& m) {
         "keywords, named as in the report's options (metric_weight=1000, "
         "max_outer_iterations=60, ...). Returns (V2, report). The GIL is "
         "released while solving; Ctrl-C stops at the next iteration.");
+  m.def("shape_sanity", &PyShapeSanity, py::arg("V"), py::arg("V2"),
+        py::arg("F"),
+        "The shape sanity of V2 against V (same faces F), as reports give "
+        "it: the largest stretch contrast and displacement roughness, the "
+        "counts above 3 and 5, the flagged vertices, and both measures per "
+        "vertex (docs/solver.md, \"Spikes\").");
   m.def(
       "default_options",
       [] {

@@ -155,6 +155,16 @@ std::vector<FigurePanel> EditPanels(const Mesh& before, const Mesh& after,
   return panels;
 }
 
+void MarkResultVertices(const std::vector<int>& vertices,
+                        std::vector<FigurePanel>& panels) {
+  if (vertices.empty()) return;
+  for (FigurePanel& panel : panels)
+    if (panel.name == "after" || panel.name == "achieved") {
+      panel.marked = vertices;
+      panel.label += " (" + std::to_string(vertices.size()) + " flagged)";
+    }
+}
+
 std::vector<double> TargetMeanCurvatures(const TargetField& targets,
                                          const CurvatureField& original) {
   std::vector<double> h(targets.size());

@@ -67,6 +67,12 @@ std::vector<FigurePanel> EditPanels(const Mesh& before, const Mesh& after,
                                     std::vector<double> target,
                                     std::vector<double> achieved);
 
+/// Marks `vertices` (the shape sanity's flagged vertices) on the result's
+/// panels of EditPanels ("after", "achieved") and adds their count to the
+/// labels; nothing when there are none.
+void MarkResultVertices(const std::vector<int>& vertices,
+                        std::vector<FigurePanel>& panels);
+
 /// The mean curvature the targets ask for, H = (κ̂1 + κ̂2) / 2, and the
 /// original's H where a vertex has no target.
 std::vector<double> TargetMeanCurvatures(const TargetField& targets,

@@ -72,6 +72,11 @@ void CheckArguments(const Mesh& mesh, const std::vector<bool>& fixed,
         options.metric_continuation_floor <= 1))
     throw InvalidInputError(
         "reconstruction: the metric continuation floor must lie in (0, 1]");
+  if (!(options.shape_bound == 0 || options.shape_bound > 1) ||
+      !std::isfinite(options.shape_bound))
+    throw InvalidInputError(
+        "reconstruction: the shape bound must be 0 (none) or a finite number "
+        "above 1");
   if (options.single_solve && options.max_lm_steps < 1)
     throw InvalidInputError(
         "reconstruction: with single_solve the step limit must be at least 1 "
@@ -115,7 +120,8 @@ OuterProblem BuildProblem(const ShapeEnergy& energy, const Mesh& reference,
     ++anchor;
   auto refusals = std::make_shared<std::atomic<int>>(0);
   ceres::Problem::Options problem_options;
-  if (energy.options().fold_guard && anchor < n) {
+  if ((energy.options().fold_guard || energy.options().stretch_limit > 0) &&
+      anchor < n) {
     outer.guard = energy.MakeFoldGuard(outer.x.data(), refusals);
     problem_options.evaluation_callback = outer.guard.get();
   }
@@ -433,7 +439,8 @@ void CountBadFaces(const ShapeEnergy& energy, const Mesh& after, int* folded,
 
 // Angles, slivers and displacement of the result against the input.
 void MeasureShape(const ShapeEnergy& energy, const Mesh& result,
-                  const FreeVertices& free, ReconstructionReport& report) {
+                  const FreeVertices& free, const ShapeSanityMeter& meter,
+                  ReconstructionReport& report) {
   const Mesh& mesh = energy.mesh();
   double angle_sum = 0;
   report.smallest_angle_degrees = mesh.faces.empty() ? 0 : 180;
@@ -467,8 +474,7 @@ void MeasureShape(const ShapeEnergy& energy, const Mesh& result,
   }
   report.max_displacement_relative =
       largest / UsedBoundingBox(mesh).diagonal().norm();
-  const ShapeSanity sanity =
-      MeasureShapeSanity(mesh, result, energy.topology());
+  const ShapeSanity sanity = meter.Measure(result.positions.data());
   report.max_stretch_contrast = sanity.max_stretch_contrast;
   report.stretched_edges = sanity.stretched_edges;
   if (sanity.worst_edge >= 0) {
@@ -597,6 +603,7 @@ struct EvolutionInputs {
   const FreeVertices& free;
   const ReconstructionOptions& options;
   Clock::time_point start;
+  const ShapeSanityMeter* sanity;  // with a shape bound, else null
 };
 
 // Ends outer iteration `outer` at the shape `x`, which scores `score`:
@@ -611,6 +618,11 @@ bool EndOuterIteration(int outer, const Score& score,
   const double sigma = score.overall.sigma();
   if (outer > 0 && sigma < evolution.sigma)
     return false;  // never lower σ: keep the previous shape
+  if (in.sanity != nullptr &&
+      in.sanity->Worst(x.data()) > options.shape_bound) {
+    report.stopped_at_shape_bound = true;
+    return false;  // nor grow a spike: keep the previous shape
+  }
   const double gain = sigma - evolution.sigma;
   evolution.current.positions = x;
   evolution.sigma = sigma;
@@ -738,7 +750,10 @@ ReconstructionResult Reconstruct(const Mesh& mesh,
   auto interrupted = [&options] {
     return options.interrupted && options.interrupted();
   };
-  const EvolutionInputs in{energy, fixed, free, options, start};
+  const ShapeSanityMeter sanity(mesh, energy.topology());
+  const EvolutionInputs in{energy, fixed,
+                           free,   options,
+                           start,  options.shape_bound > 0 ? &sanity : nullptr};
   if (options.single_solve) {
     int outer = 0;
     while (outer < options.max_outer_iterations && !interrupted() &&
@@ -760,7 +775,7 @@ ReconstructionResult Reconstruct(const Mesh& mesh,
   }
   report.sigma = evolution.sigma;
   report.sigma_per_scale = evolution.sigma_per_scale;
-  MeasureShape(energy, evolution.current, free, report);
+  MeasureShape(energy, evolution.current, free, sanity, report);
   report.total_seconds = Seconds(start);
   report.peak_memory_mb = PeakMemoryMb();
   return {std::move(evolution.current), report};

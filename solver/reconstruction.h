@@ -96,6 +96,13 @@ struct ReconstructionOptions : ShapeEnergyOptions {
   /// the evolution crawls (Table 1's blob, docs/solver.md) it is what keeps
   /// it evolving. 1 (the default): no continuation.
   double metric_continuation_floor = 1;
+  /// The shape bound (0: none): an outer iteration after which the shape's
+  /// largest stretch contrast or displacement roughness against the input
+  /// (core/shape_sanity.h) exceeds this is undone and ends the loop, as one
+  /// that lowers σ does: the result never holds a spike or a flung vertex
+  /// past the bound, whatever σ the next outer iteration would have had
+  /// (docs/solver.md, "Spikes").
+  double shape_bound = 0;
 
   /// Levenberg–Marquardt per outer iteration, at most `max_lm_iterations`
   /// (rejected trial steps included), with the convergence test of Eq. 14
@@ -261,6 +268,9 @@ struct ReconstructionReport {
   /// `options.interrupted` stopped the reconstruction early: the result is
   /// the best shape reached until then, not a converged one.
   bool interrupted = false;
+  /// The loop ended because the next outer iteration broke
+  /// ReconstructionOptions::shape_bound (and was undone).
+  bool stopped_at_shape_bound = false;
 };
 
 struct ReconstructionResult {

@@ -58,6 +58,7 @@ nlohmann::ordered_json ReportToJson(const ReconstructionReport& r) {
   j["peak_memory_mb"] = r.peak_memory_mb;
   j["estimated_memory_mb"] = r.estimated_memory_mb;
   j["interrupted"] = r.interrupted;
+  j["stopped_at_shape_bound"] = r.stopped_at_shape_bound;
   return j;
 }
 
@@ -74,12 +75,16 @@ nlohmann::ordered_json OptionsToJson(const ReconstructionOptions& o) {
   j["fold_angle_degrees"] = o.fold_angle_degrees;
   j["hinge_barrier_weight"] = o.hinge_barrier_weight;
   j["stretch_weight"] = o.stretch_weight;
+  j["stretch_limit"] = o.stretch_limit;
+  j["spike_barrier_weight"] = o.spike_barrier_weight;
+  j["spike_limit"] = o.spike_limit;
   j["principal_rule"] = NameOf(o.principal_rule);
   j["jacobian"] = NameOf(o.jacobian);
   j["strategy"] = NameOf(o.strategy);
   j["max_outer_iterations"] = o.max_outer_iterations;
   j["min_sigma_gain"] = o.min_sigma_gain;
   j["metric_continuation_floor"] = o.metric_continuation_floor;
+  j["shape_bound"] = o.shape_bound;
   j["max_lm_iterations"] = o.max_lm_iterations;
   j["max_lm_steps"] = o.max_lm_steps;
   j["initial_trust_radius"] = o.initial_trust_radius;
@@ -148,6 +153,12 @@ ReconstructionOptions OptionsFromJson(const nlohmann::json& changes,
       Read(key, value, o.hinge_barrier_weight);
     else if (key == "stretch_weight")
       Read(key, value, o.stretch_weight);
+    else if (key == "stretch_limit")
+      Read(key, value, o.stretch_limit);
+    else if (key == "spike_barrier_weight")
+      Read(key, value, o.spike_barrier_weight);
+    else if (key == "spike_limit")
+      Read(key, value, o.spike_limit);
     else if (key == "principal_rule")
       ReadName(key, value, o.principal_rule);
     else if (key == "jacobian")
@@ -160,6 +171,8 @@ ReconstructionOptions OptionsFromJson(const nlohmann::json& changes,
       Read(key, value, o.min_sigma_gain);
     else if (key == "metric_continuation_floor")
       Read(key, value, o.metric_continuation_floor);
+    else if (key == "shape_bound")
+      Read(key, value, o.shape_bound);
     else if (key == "max_lm_iterations")
       Read(key, value, o.max_lm_iterations);
     else if (key == "max_lm_steps")

@@ -11,6 +11,7 @@
 
 #include "cdsp/core/discrete_geometry.h"
 #include "cdsp/core/mesh_geometry.h"
+#include "cdsp/core/shape_sanity.h"
 #include "cdsp/residuals/angle_barrier_cost_function.h"
 #include "cdsp/residuals/conformal_cost_function.h"
 #include "cdsp/residuals/curvature_cost_function.h"
@@ -18,6 +19,7 @@
 #include "cdsp/residuals/fold_guard.h"
 #include "cdsp/residuals/hinge_barrier_cost_function.h"
 #include "cdsp/residuals/isometric_cost_function.h"
+#include "cdsp/residuals/spike_barrier_cost_function.h"
 #include "cdsp/residuals/stretch_contrast_cost_function.h"
 
 namespace cdsp {
@@ -150,6 +152,17 @@ void CheckOptions(const ShapeEnergyOptions& options) {
       !std::isfinite(options.hinge_barrier_weight) ||
       !(options.stretch_weight >= 0) || !std::isfinite(options.stretch_weight))
     throw InvalidInputError("shape energy: weights must not be negative");
+  if (!(options.spike_barrier_weight >= 0) ||
+      !std::isfinite(options.spike_barrier_weight) ||
+      !(options.spike_limit > 2) || !std::isfinite(options.spike_limit))
+    throw InvalidInputError(
+        "shape energy: the spike barrier's weight must be finite and not "
+        "negative, its limit finite and above 2");
+  if (!(options.stretch_limit == 0 || options.stretch_limit > 1) ||
+      !std::isfinite(options.stretch_limit))
+    throw InvalidInputError(
+        "shape energy: the stretch limit must be 0 (none) or a finite number "
+        "above 1");
   if (!(options.fold_angle_degrees > 0 && options.fold_angle_degrees < 180))
     throw InvalidInputError(
         "shape energy: the fold angle must lie in (0°, 180°)");
@@ -182,6 +195,9 @@ ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets,
   SetWeights();
   SetAngleLimits();
   SetFoldLimits();
+  if (options_.stretch_limit > 0)
+    stretch_meter_ =
+        std::make_shared<const StretchContrastMeter>(mesh_, *topology_);
 }
 
 void ShapeEnergy::SetWeights() {
@@ -203,6 +219,9 @@ void ShapeEnergy::SetWeights() {
     interior_edges += !e.is_boundary();
   k_hinge_ =
       interior_edges == 0 ? 0 : options_.hinge_barrier_weight / interior_edges;
+  k_spike_ = referenced_count == 0
+                 ? 0
+                 : options_.spike_barrier_weight / referenced_count;
   k_stretch_ = topology_->edges.empty()
                    ? 0
                    : options_.stretch_weight / topology_->edges.size();
@@ -258,10 +277,16 @@ void ShapeEnergy::SetFoldLimits() {
 
 std::unique_ptr<MeshFoldGuard> ShapeEnergy::MakeFoldGuard(
     const double* positions, std::shared_ptr<std::atomic<int>> refusals) const {
-  std::vector<MeshFoldGuard::Face> faces(mesh_.faces.size());
-  for (std::size_t f = 0; f < faces.size(); ++f)
-    faces[f] = {mesh_.faces[f], face_hinges_[f].apex, face_hinges_[f].limit};
-  return std::make_unique<MeshFoldGuard>(faces, positions, std::move(refusals));
+  std::vector<MeshFoldGuard::Face> faces;
+  if (options_.fold_guard)
+    for (std::size_t f = 0; f < mesh_.faces.size(); ++f)
+      faces.push_back(
+          {mesh_.faces[f], face_hinges_[f].apex, face_hinges_[f].limit});
+  auto guard =
+      std::make_unique<MeshFoldGuard>(faces, positions, std::move(refusals));
+  if (stretch_meter_)
+    guard->GuardStretch(stretch_meter_, options_.stretch_limit);
+  return guard;
 }
 
 EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem,
@@ -325,6 +350,7 @@ EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x,
   AddHingeBarriers(problem, x, reference, blocks);
   AddDisplacementTerms(problem, x, reference, blocks);
   AddStretchTerms(problem, x, blocks);
+  AddSpikeBarriers(problem, x, blocks);
   return blocks;
 }
 
@@ -382,6 +408,41 @@ std::vector<double> ShapeEnergy::CurvatureAreasOf(const Mesh& reference) const {
   return options_.curvature_areas == CurvatureAreas::kInput
              ? areas_
              : BarycentricAreas(reference);
+}
+
+// Every vertex's spike barrier, against the mesh itself whatever the
+// reference: its spokes' stretch against its rim's.
+void ShapeEnergy::AddSpikeBarriers(ceres::Problem& problem, double* x,
+                                   EnergyBlocks& blocks) const {
+  if (k_spike_ <= 0) return;
+  const double w = std::sqrt(k_spike_);
+  const std::vector<double> mean_lengths = MeanEdgeLengths(mesh_, *topology_);
+  auto length = [&](int p, int q) {
+    return StretchReferenceLength(mesh_, mean_lengths, p, q);
+  };
+  const MeshTopology& t = *topology_;
+  for (int v = 0; v < t.num_vertices; ++v) {
+    std::vector<int> ring;
+    for (int k = t.vertex_edge_offsets[v]; k < t.vertex_edge_offsets[v + 1];
+         ++k)
+      ring.push_back(t.Neighbor(t.vertex_edges[k], v));
+    std::vector<std::pair<int, int>> rim;
+    for (int k = t.vertex_face_offsets[v]; k < t.vertex_face_offsets[v + 1];
+         ++k) {
+      const auto& f = t.faces[t.vertex_faces[k]];
+      const int j = f[0] == v ? 0 : f[1] == v ? 1 : 2;
+      rim.emplace_back(f[(j + 1) % 3], f[(j + 2) % 3]);
+    }
+    if (ring.empty() || rim.empty()) continue;
+    std::unique_ptr<SpikeBarrierCostFunction> barrier =
+        MakeSpikeBarrier(v, ring, rim, length, options_.spike_limit / 2,
+                         options_.spike_limit, w);
+    if (!barrier) continue;
+    std::vector<double*> parameters{&x[3 * v]};
+    for (int u : ring) parameters.push_back(&x[3 * u]);
+    blocks.spike_barrier.push_back(problem.AddResidualBlock(
+        Choose(options_.jacobian, std::move(barrier)), nullptr, parameters));
+  }
 }
 
 // Every edge's stretch contrast against the mesh itself, whatever the

@@ -13,7 +13,9 @@
 #include "cdsp/core/discrete_geometry.h"
 #include "cdsp/core/errors.h"
 #include "cdsp/core/mesh_geometry.h"
+#include "cdsp/core/mesh_topology.h"
 #include "cdsp/core/procedural_shapes.h"
+#include "cdsp/core/shape_sanity.h"
 #include "cdsp/curvature/curvature_field.h"
 #include "cdsp/io/mesh_io.h"
 #include "cdsp/io/mesh_statistics.h"
@@ -791,6 +793,39 @@ TEST(Reconstruct, ContinuationLightensTheMetricWhereTheEvolutionCrawls) {
   EXPECT_GT(continued.report.sigma, plain.report.sigma + 0.01);
   EXPECT_EQ(continued.report.flipped_faces, 0);
   EXPECT_EQ(continued.report.sliver_faces, 0);
+}
+
+TEST(Reconstruct, TheShapeBoundEndsTheEvolutionBeforeItIsPassed) {
+  // The ellipsoid asked for twice its κ1 deforms smoothly; with small
+  // steps (a trust radius of 1) its stretch contrast and roughness against
+  // the input grow a little with every outer iteration (1.0007 after one,
+  // 1.025 after 19). A bound halfway there ends the evolution about
+  // halfway: the result stays within it, and the report says why the loop
+  // ended.
+  EllipsoidTwiceK1 ellipsoid;
+  ellipsoid.options.max_outer_iterations = 20;
+  ellipsoid.options.min_sigma_gain = 1e-5;
+  ellipsoid.options.initial_trust_radius = 1;
+  ellipsoid.options.max_trust_radius = 1;
+  const ReconstructionResult free = ellipsoid.Solve();
+  const MeshTopology topology = BuildTopology(ellipsoid.mesh);
+  const ShapeSanityMeter meter(ellipsoid.mesh, topology);
+  const double worst = meter.Worst(free.mesh.positions.data());
+  ASSERT_GT(worst, 1.02);
+  EXPECT_FALSE(free.report.stopped_at_shape_bound);
+  EXPECT_EQ(free.report.max_stretch_contrast,
+            std::max(1.0, MeasureShapeSanity(ellipsoid.mesh, free.mesh,
+                                             topology)
+                              .max_stretch_contrast));
+
+  ellipsoid.options.shape_bound = 1 + (worst - 1) / 2;
+  const ReconstructionResult bounded = ellipsoid.Solve();
+  EXPECT_TRUE(bounded.report.stopped_at_shape_bound);
+  EXPECT_LE(meter.Worst(bounded.mesh.positions.data()),
+            ellipsoid.options.shape_bound);
+  EXPECT_LT(bounded.report.outer_iterations, free.report.outer_iterations);
+  EXPECT_LT(bounded.report.sigma, free.report.sigma);
+  EXPECT_GT(bounded.report.sigma, 0);
 }
 
 }  // namespace

@@ -36,15 +36,23 @@ TEST(ShapeSanity, LargeSmoothDeformationsStayNearOne) {
     moved.vertex(v) = 5 * turn * sphere.vertex(v) + Eigen::Vector3d(4, 0, 1);
   ShapeSanity s = MeasureShapeSanity(sphere, moved, topology);
   EXPECT_NEAR(s.max_stretch_contrast, 1, 1e-12);
-  EXPECT_LT(s.max_roughness, 3);
+  EXPECT_LT(s.max_roughness, 1e-9);  // affine: nothing left over
   EXPECT_TRUE(s.flagged_vertices.empty());
   // Blown up to an ellipsoid three times as long: stretched unevenly, but
-  // smoothly.
+  // smoothly (and affinely).
   const Mesh ellipsoid = Ellipsoid(3, 3, 1, 1).mesh;
   s = MeasureShapeSanity(sphere, ellipsoid, topology);
   EXPECT_GT(s.max_stretch_contrast, 1.05);
   EXPECT_LT(s.max_stretch_contrast, 2);
-  EXPECT_LT(s.max_roughness, 3);
+  EXPECT_LT(s.max_roughness, 1e-9);
+  // Bent: z += x², a smooth deformation that is not affine.
+  Mesh bent = sphere;
+  for (int v = 0; v < bent.num_vertices(); ++v)
+    bent.vertex(v).z() += bent.vertex(v).x() * bent.vertex(v).x();
+  s = MeasureShapeSanity(sphere, bent, topology);
+  EXPECT_GT(s.max_roughness, 1e-3);
+  EXPECT_LT(s.max_roughness, 1);
+  EXPECT_EQ(s.stretched_edges + s.rough_vertices, 0);
   EXPECT_EQ(s.stretched_edges + s.rough_vertices, 0);
 }
 

@@ -259,3 +259,75 @@ def test_a_failed_solve_is_a_runtime_error(elephant):
     huge = np.full(len(V), 1e200)
     with pytest.raises(RuntimeError, match="not finite"):
         cdsp.reconstruct(V, F, huge, huge, max_outer_iterations=1, threads=1)
+
+
+def numpy_shape_sanity(V, V2, F):
+    """Stretch contrast and displacement roughness (docs/solver.md,
+    "Spikes"), written again with numpy from their definitions."""
+    edges = np.unique(np.sort(np.concatenate(
+        [F[:, [0, 1]], F[:, [1, 2]], F[:, [2, 0]]]), axis=1), axis=0)
+    index = {tuple(e): k for k, e in enumerate(edges)}
+    length = np.linalg.norm(V[edges[:, 1]] - V[edges[:, 0]], axis=1)
+    n = len(V)
+    spokes = [[] for _ in range(n)]
+    for k, (a, b) in enumerate(edges):
+        spokes[a].append(k)
+        spokes[b].append(k)
+    mean = np.array([length[s].mean() for s in spokes])
+    floor = np.maximum(length, 0.25 * (mean[edges[:, 0]] + mean[edges[:, 1]]))
+    log_r = np.log(np.linalg.norm(V2[edges[:, 1]] - V2[edges[:, 0]], axis=1)
+                   / floor)
+    ring_edges = [set(s) for s in spokes]
+    for f in F:
+        for j in range(3):
+            rim = tuple(sorted((f[(j + 1) % 3], f[(j + 2) % 3])))
+            ring_edges[f[j]].add(index[rim])
+    log_m = np.array([log_r[list(r)].mean() for r in ring_edges])
+    contrast = np.exp(log_r - np.minimum(log_m[edges[:, 0]],
+                                         log_m[edges[:, 1]]))
+    neighbours = [set() for _ in range(n)]
+    for a, b in edges:
+        neighbours[a].add(b)
+        neighbours[b].add(a)
+    d = V2 - V
+    roughness = np.zeros(n)
+    for v in range(n):
+        ring, frontier = {v}, {v}
+        for _ in range(3):
+            frontier = set().union(*(neighbours[u] for u in frontier)) - ring
+            ring |= frontier
+        ring = sorted(ring - {v})
+        X = np.hstack([np.ones((len(ring), 1)), V[ring] - V[v]])
+        coefficients = np.linalg.lstsq(X, d[ring], rcond=None)[0]
+        roughness[v] = np.linalg.norm(d[v] - coefficients[0]) / mean[v]
+    return contrast.max(), roughness.max()
+
+
+def test_shape_sanity_in_the_report_and_again_in_numpy(elephant):
+    V, F = elephant
+    c = cdsp.principal_curvatures(V, F)
+    V2, report = cdsp.reconstruct(V, F, 2 * c.k1, c.k2,
+                                  max_outer_iterations=4)
+    sanity = cdsp.shape_sanity(V, V2, F)
+    assert sanity["max_stretch_contrast"] == report["max_stretch_contrast"]
+    assert (sanity["max_displacement_roughness"]
+            == report["max_displacement_roughness"])
+    assert sanity["flagged_vertices"] == report["flagged_vertices"]
+    # A vertex flung out by 12 of its edge lengths is found by both.
+    flung = V2.copy()
+    v = int(np.argmax(V[:, 1]))
+    neighbours = sorted(set(F[(F == v).any(axis=1)].ravel()) - {v})
+    h = np.linalg.norm(V[neighbours] - V[v], axis=1).mean()
+    flung[v] += 12 * h * np.array([0, 1, 0])
+    for shape in (V2, flung):
+        sanity = cdsp.shape_sanity(V, shape, F)
+        contrast, roughness = numpy_shape_sanity(V, shape, F)
+        assert sanity["max_stretch_contrast"] == pytest.approx(contrast,
+                                                               rel=1e-9)
+        assert sanity["max_displacement_roughness"] == pytest.approx(
+            roughness, rel=1e-6)
+    assert sanity["max_displacement_roughness"] > 8
+    assert sanity["max_stretch_contrast"] > 3
+    assert v in sanity["flagged_vertices"]
+    with pytest.raises(ValueError):
+        cdsp.shape_sanity(V, V2[:-1], F)
