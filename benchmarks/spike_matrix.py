@@ -6,7 +6,7 @@ sanity (stretch contrast, displacement roughness), smallest angle and cost.
     benchmarks/spike_matrix.py --out=DIR [--jobs=2] [--meshes=camel,...]
         [--edits=clamp,...] [--programs=DIR] [-- EXTRA cdsp_edit FLAGS]
 
-The meshes come from Debian's libcgal-demo (unpacked by the build into
+cdsp_check must sit beside cdsp_edit. The meshes come from Debian's libcgal-demo (unpacked by the build into
 build/data/cgal/meshes): camel (thin legs and ears, slivers down to 0.23°),
 man (a 17k-vertex scanned figure with slivers down to 0.03°), head (an open
 mesh with three boundary loops), part (a CAD part) and knot1 (a good mesh,
@@ -49,6 +49,22 @@ def percentiles(programs, mesh, out):
     return k2, k1
 
 
+def smallest_input_angle(programs, mesh):
+    """The mesh's smallest inner angle in degrees, as cdsp_check prints it."""
+    text = subprocess.run(
+        [os.path.join(programs, "cdsp_check"), "--input=" + mesh],
+        check=True, capture_output=True, text=True).stdout
+    return float(re.search(r"min angle\s+(\S+) deg", text).group(1))
+
+
+def within_bounds(r):
+    """The targets of docs/solver.md, "Spikes", for one result."""
+    return (r["max_stretch_contrast"] <= BOUND and
+            r["max_displacement_roughness"] <= BOUND and
+            r["smallest_angle_degrees"] >=
+            min(5, r["input_smallest_angle_degrees"] / 2))
+
+
 def run(programs, mesh_path, run_dir, flags, extra):
     os.makedirs(run_dir, exist_ok=True)
     report = os.path.join(run_dir, "report.json")
@@ -66,12 +82,16 @@ def run(programs, mesh_path, run_dir, flags, extra):
             "max_displacement_roughness", "rough_vertices",
             "smallest_angle_degrees", "factorizations", "outer_iterations",
             "max_displacement_relative", "total_seconds"]
-    return {k: r[k] for k in keys}
+    result = {k: r[k] for k in keys}
+    result["input_smallest_angle_degrees"] = smallest_input_angle(
+        programs, mesh_path)
+    return result
 
 
 def table(rows):
     lines = ["| mesh | edit | σ | max contrast (> 3) | max roughness (> 5) "
-             "| smallest angle | factorizations | largest move | s |",
+             "| smallest angle (input's) | factorizations | largest move "
+             "| s |",
              "|---|---|---|---|---|---|---|---|---|"]
     for row in rows:
         r = row["result"]
@@ -83,17 +103,20 @@ def table(rows):
             f"| {row['mesh']} | {row['edit']} | {r['sigma']:.3f} | "
             f"{r['max_stretch_contrast']:.1f} ({r['stretched_edges']}) | "
             f"{r['max_displacement_roughness']:.1f} ({r['rough_vertices']}) | "
-            f"{r['smallest_angle_degrees']:.1f}° | {r['factorizations']} | "
+            f"{r['smallest_angle_degrees']:.3g}° "
+            f"({r['input_smallest_angle_degrees']:.3g}°) | "
+            f"{r['factorizations']} | "
             f"{100 * r['max_displacement_relative']:.1f} % | "
             f"{r['total_seconds']:.0f} |")
     good = [row["result"] for row in rows if "error" not in row["result"]]
     if good:
-        within = sum(r["max_stretch_contrast"] <= BOUND and
-                     r["max_displacement_roughness"] <= BOUND for r in good)
+        within = sum(within_bounds(r) for r in good)
         lines.append("")
         lines.append(
             f"median σ {statistics.median(r['sigma'] for r in good):.3f}; "
-            f"{within} of {len(rows)} within both bounds ({BOUND}); "
+            f"{within} of {len(rows)} within the bounds (contrast and "
+            f"roughness ≤ {BOUND}, smallest angle ≥ min(5°, half the "
+            f"input's)); "
             f"{sum(r['factorizations'] for r in good)} factorizations")
     return "\n".join(lines)
 
@@ -104,7 +127,8 @@ def main():
     parser.add_argument("--build", default=os.path.join(ROOT, "build"))
     parser.add_argument(
         "--programs", default=None,
-        help="folder with cdsp_edit and cdsp_curvature (default: the build's "
+        help="folder with cdsp_edit, cdsp_curvature and cdsp_check (default: "
+        "the build's "
         "examples/; a copy keeps a long run safe from rebuilds)")
     parser.add_argument("--jobs", type=int, default=2)
     parser.add_argument("--meshes", default=",".join(MESHES))

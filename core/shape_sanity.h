@@ -24,6 +24,11 @@ inline constexpr double kStretchContrastLimit = 3;
 /// (ShapeSanity::rough_vertices).
 inline constexpr double kRoughnessLimit = 5;
 
+/// Either measure above this marks a spike or a flung vertex a person
+/// would see (the spike matrix's bound, docs/solver.md "Spikes"), and is
+/// the reconstruction's default shape bound.
+inline constexpr double kSpikeLevel = 10;
+
 /// The two measures, for the report.
 ///
 /// Stretch contrast of an edge e = (i, j): r_e = |e| in the result / L_e,

@@ -426,9 +426,10 @@ std::string ReportFile(const ReconstructionReport& r,
   return j.dump() + "\n";
 }
 
-// Where the result is not a shape a person would keep although σ may be
-// high: the shape sanity's counts and the worst vertex of each measure.
-void PrintShapeWarning(const ReconstructionReport& r, const Mesh& mesh) {
+// What the shape sanity found: a warning where a measure passes the spike
+// level (σ may be high all the same), a note where only some edges or
+// vertices pass the counts' thresholds.
+void PrintShapeSanity(const ReconstructionReport& r, const Mesh& mesh) {
   if (r.stretched_edges == 0 && r.rough_vertices == 0) return;
   auto where = [&mesh](int v) {
     if (v < 0) return std::string("-");
@@ -438,14 +439,19 @@ void PrintShapeWarning(const ReconstructionReport& r, const Mesh& mesh) {
                   p.x(), p.y(), p.z());
     return std::string(text);
   };
+  const bool spikes = r.max_stretch_contrast > kSpikeLevel ||
+                      r.max_displacement_roughness > kSpikeLevel;
   std::printf(
-      "warning: the result may have spikes or flung vertices: %d edges "
-      "stretched over %g times their surroundings (largest %.3g, %s) and %d "
-      "vertices displaced over %g edge lengths from their surroundings "
-      "(largest %.3g, %s); --plots marks them\n",
+      "%s: %d edges stretched over %g times their surroundings (largest "
+      "%.3g, %s) and %d vertices displaced over %g edge lengths from "
+      "theirs (largest %.3g, %s)%s%g; --plots marks them\n",
+      spikes ? "warning: the result has spikes or flung vertices"
+             : "note: shape sanity",
       r.stretched_edges, kStretchContrastLimit, r.max_stretch_contrast,
       where(r.worst_stretch_vertex).c_str(), r.rough_vertices, kRoughnessLimit,
-      r.max_displacement_roughness, where(r.worst_roughness_vertex).c_str());
+      r.max_displacement_roughness, where(r.worst_roughness_vertex).c_str(),
+      spikes ? ", past the spike level of " : ", below the spike level of ",
+      kSpikeLevel);
 }
 
 void PrintResult(const ReconstructionReport& r, const Mesh& mesh) {
@@ -465,7 +471,13 @@ void PrintResult(const ReconstructionReport& r, const Mesh& mesh) {
         "degrees): slivers the angle barrier did not prevent; see "
         "--angle_barrier_weight\n",
         r.sliver_faces, r.smallest_angle_degrees);
-  PrintShapeWarning(r, mesh);
+  if (r.stopped_at_shape_bound)
+    std::printf(
+        "note: the evolution stopped after %d outer iterations because the "
+        "next one passed the shape bound (a spike or a flung vertex; "
+        "--shape_bound, docs/solver.md \"Spikes\")\n",
+        r.outer_iterations);
+  PrintShapeSanity(r, mesh);
 }
 
 int Edit() {

@@ -47,21 +47,6 @@ DEFINE_double(fold_angle, kDefaults.fold_angle_degrees,
 DEFINE_double(hinge_barrier_weight, kDefaults.hinge_barrier_weight,
               "Weight of the hinge barrier, a smooth cost on edges bent "
               "within 30° of the fold limit (0: none).");
-DEFINE_double(stretch_weight, kDefaults.stretch_weight,
-              "Weight of the stretch contrast term, which keeps each edge's "
-              "stretch against the input in line with its neighbours' "
-              "(0: none; docs/solver.md, \"Spikes\").");
-DEFINE_double(stretch_limit, kDefaults.stretch_limit,
-              "Refuse every trial step after which an edge is stretched more "
-              "than this many times its surroundings, against the input (0: "
-              "no limit; docs/solver.md, \"Spikes\").");
-DEFINE_double(spike_barrier_weight, kDefaults.spike_barrier_weight,
-              "Weight of the spike barrier, a smooth cost on vertices whose "
-              "spokes stretch more than --spike_limit / 2 times their rim "
-              "against the input (0: none).");
-DEFINE_double(spike_limit, kDefaults.spike_limit,
-              "How many times its rim a vertex's spokes may stretch, against "
-              "the input: the spike barrier refuses steps past it.");
 DEFINE_int32(outer_iterations, kDefaults.max_outer_iterations,
              "Most metric-evolution iterations.");
 DEFINE_int32(lm_iterations, kDefaults.max_lm_iterations,
@@ -129,7 +114,6 @@ ReconstructionOptions SolverOptionsFromFlags() {
         {"--displacement_weight", FLAGS_displacement_weight},
         {"--angle_barrier_weight", FLAGS_angle_barrier_weight},
         {"--hinge_barrier_weight", FLAGS_hinge_barrier_weight},
-        {"--stretch_weight", FLAGS_stretch_weight},
         {"--memory_limit_mb", FLAGS_memory_limit_mb}})
     require(value >= 0 && std::isfinite(value),
             std::string(name) + " must be a finite number, not negative (not " +
@@ -163,10 +147,6 @@ ReconstructionOptions SolverOptionsFromFlags() {
   options.fold_guard = FLAGS_fold_guard;
   options.fold_angle_degrees = FLAGS_fold_angle;
   options.hinge_barrier_weight = FLAGS_hinge_barrier_weight;
-  options.stretch_weight = FLAGS_stretch_weight;
-  options.stretch_limit = FLAGS_stretch_limit;
-  options.spike_barrier_weight = FLAGS_spike_barrier_weight;
-  options.spike_limit = FLAGS_spike_limit;
   options.max_outer_iterations = FLAGS_outer_iterations;
   options.max_lm_iterations = FLAGS_lm_iterations;
   options.max_lm_steps = FLAGS_lm_steps;

@@ -86,10 +86,6 @@ void MeshFoldGuard::PrepareForEvaluation(bool /*evaluate_jacobians*/,
       return;
     }
   }
-  if (stretch_meter_ && stretch_meter_->Max(positions_) > stretch_limit_) {
-    folded_ = true;
-    if (refusals_) ++*refusals_;
-  }
 }
 
 FoldVerdict::FoldVerdict(const MeshFoldGuard* guard) : guard_(guard) {}

@@ -9,8 +9,6 @@
 #include <memory>
 #include <vector>
 
-#include "cdsp/core/shape_sanity.h"
-
 namespace cdsp {
 
 /// Keeps a face from folding over its neighbours: a residual that is always
@@ -78,20 +76,9 @@ class MeshFoldGuard : public ceres::EvaluationCallback {
   /// `refusals` when given, whichever residual fails first.
   MeshFoldGuard(const std::vector<Face>& faces, const double* positions,
                 std::shared_ptr<std::atomic<int>> refusals = nullptr);
-
-  /// Also refuses every point where an edge's stretch contrast against the
-  /// input (`meter`, core/shape_sanity.h) exceeds `limit`: a vertex flung
-  /// out stretches its edges far beyond their neighbours' (the stretch
-  /// guard, ShapeEnergyOptions::stretch_limit).
-  void GuardStretch(std::shared_ptr<const StretchContrastMeter> meter,
-                    double limit) {
-    stretch_meter_ = std::move(meter);
-    stretch_limit_ = limit;
-  }
   void PrepareForEvaluation(bool evaluate_jacobians,
                             bool new_evaluation_point) override;
-  /// Whether a face folded (or an edge stretched past the stretch limit) at
-  /// the point last prepared.
+  /// Whether a face folded at the point last prepared.
   bool folded() const { return folded_; }
 
  private:
@@ -100,8 +87,6 @@ class MeshFoldGuard : public ceres::EvaluationCallback {
     std::array<double, 3> cos_limits;
   };
   std::vector<PreparedFace> faces_;
-  std::shared_ptr<const StretchContrastMeter> stretch_meter_;
-  double stretch_limit_ = 0;
   const double* positions_;
   std::shared_ptr<std::atomic<int>> refusals_;
   bool folded_ = false;

@@ -120,8 +120,7 @@ OuterProblem BuildProblem(const ShapeEnergy& energy, const Mesh& reference,
     ++anchor;
   auto refusals = std::make_shared<std::atomic<int>>(0);
   ceres::Problem::Options problem_options;
-  if ((energy.options().fold_guard || energy.options().stretch_limit > 0) &&
-      anchor < n) {
+  if (energy.options().fold_guard && anchor < n) {
     outer.guard = energy.MakeFoldGuard(outer.x.data(), refusals);
     problem_options.evaluation_callback = outer.guard.get();
   }
@@ -437,7 +436,8 @@ void CountBadFaces(const ShapeEnergy& energy, const Mesh& after, int* folded,
   }
 }
 
-// Angles, slivers and displacement of the result against the input.
+// Angles, slivers, displacement and shape sanity of the result against the
+// input.
 void MeasureShape(const ShapeEnergy& energy, const Mesh& result,
                   const FreeVertices& free, const ShapeSanityMeter& meter,
                   ReconstructionReport& report) {

@@ -7,6 +7,7 @@
 
 #include "cdsp/core/errors.h"
 #include "cdsp/core/mesh.h"
+#include "cdsp/core/shape_sanity.h"
 #include "cdsp/curvature/curvature_edits.h"
 #include "cdsp/solver/shape_energy.h"
 
@@ -102,7 +103,7 @@ struct ReconstructionOptions : ShapeEnergyOptions {
   /// that lowers σ does: the result never holds a spike or a flung vertex
   /// past the bound, whatever σ the next outer iteration would have had
   /// (docs/solver.md, "Spikes").
-  double shape_bound = 0;
+  double shape_bound = kSpikeLevel;
 
   /// Levenberg–Marquardt per outer iteration, at most `max_lm_iterations`
   /// (rejected trial steps included), with the convergence test of Eq. 14

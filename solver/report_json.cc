@@ -74,10 +74,6 @@ nlohmann::ordered_json OptionsToJson(const ReconstructionOptions& o) {
   j["fold_guard"] = o.fold_guard;
   j["fold_angle_degrees"] = o.fold_angle_degrees;
   j["hinge_barrier_weight"] = o.hinge_barrier_weight;
-  j["stretch_weight"] = o.stretch_weight;
-  j["stretch_limit"] = o.stretch_limit;
-  j["spike_barrier_weight"] = o.spike_barrier_weight;
-  j["spike_limit"] = o.spike_limit;
   j["principal_rule"] = NameOf(o.principal_rule);
   j["jacobian"] = NameOf(o.jacobian);
   j["strategy"] = NameOf(o.strategy);
@@ -151,14 +147,6 @@ ReconstructionOptions OptionsFromJson(const nlohmann::json& changes,
       Read(key, value, o.fold_angle_degrees);
     else if (key == "hinge_barrier_weight")
       Read(key, value, o.hinge_barrier_weight);
-    else if (key == "stretch_weight")
-      Read(key, value, o.stretch_weight);
-    else if (key == "stretch_limit")
-      Read(key, value, o.stretch_limit);
-    else if (key == "spike_barrier_weight")
-      Read(key, value, o.spike_barrier_weight);
-    else if (key == "spike_limit")
-      Read(key, value, o.spike_limit);
     else if (key == "principal_rule")
       ReadName(key, value, o.principal_rule);
     else if (key == "jacobian")

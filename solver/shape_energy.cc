@@ -19,8 +19,6 @@
 #include "cdsp/residuals/fold_guard.h"
 #include "cdsp/residuals/hinge_barrier_cost_function.h"
 #include "cdsp/residuals/isometric_cost_function.h"
-#include "cdsp/residuals/spike_barrier_cost_function.h"
-#include "cdsp/residuals/stretch_contrast_cost_function.h"
 
 namespace cdsp {
 namespace {
@@ -149,20 +147,8 @@ void CheckOptions(const ShapeEnergyOptions& options) {
       !(options.angle_barrier_weight >= 0) ||
       !std::isfinite(options.angle_barrier_weight) ||
       !(options.hinge_barrier_weight >= 0) ||
-      !std::isfinite(options.hinge_barrier_weight) ||
-      !(options.stretch_weight >= 0) || !std::isfinite(options.stretch_weight))
+      !std::isfinite(options.hinge_barrier_weight))
     throw InvalidInputError("shape energy: weights must not be negative");
-  if (!(options.spike_barrier_weight >= 0) ||
-      !std::isfinite(options.spike_barrier_weight) ||
-      !(options.spike_limit > 2) || !std::isfinite(options.spike_limit))
-    throw InvalidInputError(
-        "shape energy: the spike barrier's weight must be finite and not "
-        "negative, its limit finite and above 2");
-  if (!(options.stretch_limit == 0 || options.stretch_limit > 1) ||
-      !std::isfinite(options.stretch_limit))
-    throw InvalidInputError(
-        "shape energy: the stretch limit must be 0 (none) or a finite number "
-        "above 1");
   if (!(options.fold_angle_degrees > 0 && options.fold_angle_degrees < 180))
     throw InvalidInputError(
         "shape energy: the fold angle must lie in (0°, 180°)");
@@ -195,9 +181,6 @@ ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets,
   SetWeights();
   SetAngleLimits();
   SetFoldLimits();
-  if (options_.stretch_limit > 0)
-    stretch_meter_ =
-        std::make_shared<const StretchContrastMeter>(mesh_, *topology_);
 }
 
 void ShapeEnergy::SetWeights() {
@@ -219,12 +202,6 @@ void ShapeEnergy::SetWeights() {
     interior_edges += !e.is_boundary();
   k_hinge_ =
       interior_edges == 0 ? 0 : options_.hinge_barrier_weight / interior_edges;
-  k_spike_ = referenced_count == 0
-                 ? 0
-                 : options_.spike_barrier_weight / referenced_count;
-  k_stretch_ = topology_->edges.empty()
-                   ? 0
-                   : options_.stretch_weight / topology_->edges.size();
 }
 
 // Each corner's floor: the option's, or the corner's own angle (or its
@@ -277,16 +254,10 @@ void ShapeEnergy::SetFoldLimits() {
 
 std::unique_ptr<MeshFoldGuard> ShapeEnergy::MakeFoldGuard(
     const double* positions, std::shared_ptr<std::atomic<int>> refusals) const {
-  std::vector<MeshFoldGuard::Face> faces;
-  if (options_.fold_guard)
-    for (std::size_t f = 0; f < mesh_.faces.size(); ++f)
-      faces.push_back(
-          {mesh_.faces[f], face_hinges_[f].apex, face_hinges_[f].limit});
-  auto guard =
-      std::make_unique<MeshFoldGuard>(faces, positions, std::move(refusals));
-  if (stretch_meter_)
-    guard->GuardStretch(stretch_meter_, options_.stretch_limit);
-  return guard;
+  std::vector<MeshFoldGuard::Face> faces(mesh_.faces.size());
+  for (std::size_t f = 0; f < faces.size(); ++f)
+    faces[f] = {mesh_.faces[f], face_hinges_[f].apex, face_hinges_[f].limit};
+  return std::make_unique<MeshFoldGuard>(faces, positions, std::move(refusals));
 }
 
 EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem,
@@ -349,8 +320,6 @@ EnergyBlocks ShapeEnergy::AddTo(ceres::Problem& problem, double* x,
   AddTriangleGuards(problem, x, per_face_guards, blocks);
   AddHingeBarriers(problem, x, reference, blocks);
   AddDisplacementTerms(problem, x, reference, blocks);
-  AddStretchTerms(problem, x, blocks);
-  AddSpikeBarriers(problem, x, blocks);
   return blocks;
 }
 
@@ -408,74 +377,6 @@ std::vector<double> ShapeEnergy::CurvatureAreasOf(const Mesh& reference) const {
   return options_.curvature_areas == CurvatureAreas::kInput
              ? areas_
              : BarycentricAreas(reference);
-}
-
-// Every vertex's spike barrier, against the mesh itself whatever the
-// reference: its spokes' stretch against its rim's.
-void ShapeEnergy::AddSpikeBarriers(ceres::Problem& problem, double* x,
-                                   EnergyBlocks& blocks) const {
-  if (k_spike_ <= 0) return;
-  const double w = std::sqrt(k_spike_);
-  const std::vector<double> mean_lengths = MeanEdgeLengths(mesh_, *topology_);
-  auto length = [&](int p, int q) {
-    return StretchReferenceLength(mesh_, mean_lengths, p, q);
-  };
-  const MeshTopology& t = *topology_;
-  for (int v = 0; v < t.num_vertices; ++v) {
-    std::vector<int> ring;
-    for (int k = t.vertex_edge_offsets[v]; k < t.vertex_edge_offsets[v + 1];
-         ++k)
-      ring.push_back(t.Neighbor(t.vertex_edges[k], v));
-    std::vector<std::pair<int, int>> rim;
-    for (int k = t.vertex_face_offsets[v]; k < t.vertex_face_offsets[v + 1];
-         ++k) {
-      const auto& f = t.faces[t.vertex_faces[k]];
-      const int j = f[0] == v ? 0 : f[1] == v ? 1 : 2;
-      rim.emplace_back(f[(j + 1) % 3], f[(j + 2) % 3]);
-    }
-    if (ring.empty() || rim.empty()) continue;
-    std::unique_ptr<SpikeBarrierCostFunction> barrier =
-        MakeSpikeBarrier(v, ring, rim, length, options_.spike_limit / 2,
-                         options_.spike_limit, w);
-    if (!barrier) continue;
-    std::vector<double*> parameters{&x[3 * v]};
-    for (int u : ring) parameters.push_back(&x[3 * u]);
-    blocks.spike_barrier.push_back(problem.AddResidualBlock(
-        Choose(options_.jacobian, std::move(barrier)), nullptr, parameters));
-  }
-}
-
-// Every edge's stretch contrast against the mesh itself, whatever the
-// reference. Edges with a zero-length input edge among theirs get none.
-void ShapeEnergy::AddStretchTerms(ceres::Problem& problem, double* x,
-                                  EnergyBlocks& blocks) const {
-  if (k_stretch_ <= 0) return;
-  const double w = std::sqrt(k_stretch_);
-  auto length = [this](int p, int q) {
-    return (mesh_.vertex(q) - mesh_.vertex(p)).norm();
-  };
-  for (const TopologyEdge& e : topology_->edges) {
-    const int a = e.from, b = e.to, c = e.opposite0, d = e.opposite1;
-    ceres::CostFunction* cost = nullptr;
-    if (e.is_boundary()) {
-      const std::array<double, 3> lengths{length(a, b), length(a, c),
-                                          length(b, c)};
-      if (!(*std::min_element(lengths.begin(), lengths.end()) > 0)) continue;
-      cost =
-          Choose(options_.jacobian,
-                 std::make_unique<StretchContrastCostFunction<1>>(lengths, w));
-      blocks.stretch.push_back(problem.AddResidualBlock(
-          cost, nullptr, &x[3 * a], &x[3 * b], &x[3 * c]));
-      continue;
-    }
-    const std::array<double, 5> lengths{
-        length(a, b), length(a, c), length(b, c), length(a, d), length(b, d)};
-    if (!(*std::min_element(lengths.begin(), lengths.end()) > 0)) continue;
-    cost = Choose(options_.jacobian,
-                  std::make_unique<StretchContrastCostFunction<2>>(lengths, w));
-    blocks.stretch.push_back(problem.AddResidualBlock(
-        cost, nullptr, &x[3 * a], &x[3 * b], &x[3 * c], &x[3 * d]));
-  }
 }
 
 // Eq. 5 at every target, weighted by the reference's cell area.

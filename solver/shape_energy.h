@@ -112,29 +112,6 @@ struct ShapeEnergyOptions {
   /// hinge_barrier_weight / E (E interior edges), so that a step nears the
   /// fold guard's wall at a rising cost instead of being refused at it.
   double hinge_barrier_weight = 1000;
-  /// The stretch contrast term's weight (0: none): per edge, the log of its
-  /// stretch against the input less the mean log stretch of its faces'
-  /// other edges (StretchContrastCostFunction), weighted by
-  /// stretch_weight / E (E edges). Unlike the metric term it keeps the
-  /// input's lengths through the metric evolution, so a vertex flung out
-  /// over many outer iterations pays for all of them; a smooth deformation,
-  /// however large, costs next to nothing (docs/solver.md, "Spikes").
-  double stretch_weight = 0;
-  /// The stretch guard (0: none): Ceres rejects every step after which an
-  /// edge's stretch contrast against the input (core/shape_sanity.h: its
-  /// stretch over the smaller of its endpoints' one-ring stretches) exceeds
-  /// this. A flung vertex stretches its edges alone; a smooth deformation,
-  /// however large, stretches neighbouring edges alike. Part of the fold
-  /// guard's evaluation callback (MakeFoldGuard).
-  double stretch_limit = 0;
-  /// The spike barrier's weight (0: none) and limit λ: per vertex, a smooth
-  /// cost on how much more its spokes stretch than its rim against the
-  /// input (SpikeBarrierCostFunction), from λ / 2 on, refused at λ,
-  /// weighted by spike_barrier_weight / n (n referenced vertices). A vertex
-  /// flung out by D edge lengths stretches its spokes D times its rim; a
-  /// smooth deformation, however large or uneven, stretches both alike.
-  double spike_barrier_weight = 0;
-  double spike_limit = 8;
 };
 
 /// A corner thinner than this (or than half the mesh's smallest inner
@@ -150,7 +127,7 @@ struct ReferenceTerms;  // what ShapeEnergy::SetReference rewrites
 /// The residual blocks one ShapeEnergy::AddTo call added, per term.
 struct EnergyBlocks {
   std::vector<ceres::ResidualBlockId> curvature, metric, barrier, guard,
-      displacement, hinge_barrier, stretch, spike_barrier;
+      displacement, hinge_barrier;
   /// How many evaluations the fold guards have refused so far.
   std::shared_ptr<std::atomic<int>> guard_refusals =
       std::make_shared<std::atomic<int>>(0);
@@ -163,10 +140,11 @@ struct EnergyBlocks {
   std::vector<
       std::pair<const char*, const std::vector<ceres::ResidualBlockId>*>>
   Terms() const {
-    return {{"curvature", &curvature},         {"metric", &metric},
-            {"displacement", &displacement},   {"angle_barrier", &barrier},
-            {"hinge_barrier", &hinge_barrier}, {"stretch", &stretch},
-            {"spike_barrier", &spike_barrier}};
+    return {{"curvature", &curvature},
+            {"metric", &metric},
+            {"displacement", &displacement},
+            {"angle_barrier", &barrier},
+            {"hinge_barrier", &hinge_barrier}};
   }
 };
 
@@ -286,10 +264,6 @@ class ShapeEnergy {
   double HingeLimit(const Mesh& reference, int edge) const;
   void AddHingeBarriers(ceres::Problem& problem, double* x,
                         const Mesh& reference, EnergyBlocks& blocks) const;
-  void AddStretchTerms(ceres::Problem& problem, double* x,
-                       EnergyBlocks& blocks) const;
-  void AddSpikeBarriers(ceres::Problem& problem, double* x,
-                        EnergyBlocks& blocks) const;
   // The curvature terms' cell areas with `reference` as the reference.
   std::vector<double> CurvatureAreasOf(const Mesh& reference) const;
 
@@ -302,7 +276,6 @@ class ShapeEnergy {
   std::shared_ptr<const RegionSet> cells_;                 ///< radius 0
   std::vector<double> areas_;
   std::vector<bool> referenced_;
-  std::shared_ptr<const StretchContrastMeter> stretch_meter_;  ///< or null
   std::vector<std::array<double, 3>> floor_angles_;   ///< per face, radians
   std::vector<std::array<double, 3>> sliver_angles_;  ///< per face, radians
   std::vector<double> fold_limits_;                   ///< per edge, radians
@@ -314,7 +287,7 @@ class ShapeEnergy {
   };
   std::vector<FaceHinges> face_hinges_;
   double k_curvature_ = 0, k_metric_ = 0, k_displacement_ = 0, k_barrier_ = 0,
-         k_hinge_ = 0, k_stretch_ = 0, k_spike_ = 0;
+         k_hinge_ = 0;
 };
 
 /// The angle between the normals of an interior edge's two faces, radians

@@ -18,6 +18,10 @@ TEST(ReportJson, SigmaFirstEveryFieldUnderItsNameAndNanAsNull) {
   report.jacobian_nonzeros = 1234567890123L;
   report.energy_before = {{"curvature", 4}, {"metric", 0}};
   report.energy_after = {{"curvature", 1}, {"metric", 0.5}};
+  report.max_stretch_contrast = 4.5;
+  report.worst_roughness_vertex = 17;
+  report.flagged_vertices = {3, 17};
+  report.stopped_at_shape_bound = true;
   const nlohmann::ordered_json j = ReportToJson(report);
   EXPECT_EQ(j.begin().key(), "sigma");
   EXPECT_EQ(j["sigma"], 0.75);
@@ -32,7 +36,11 @@ TEST(ReportJson, SigmaFirstEveryFieldUnderItsNameAndNanAsNull) {
   EXPECT_EQ(j["interrupted"], false);
   EXPECT_EQ(j["energy_before"]["curvature"], 4);
   EXPECT_EQ(j["energy_after"]["metric"], 0.5);
-  EXPECT_EQ(j.size(), 39u);  // one key per field of the report
+  EXPECT_EQ(j["max_stretch_contrast"], 4.5);
+  EXPECT_EQ(j["worst_roughness_vertex"], 17);
+  EXPECT_EQ(j["flagged_vertices"], nlohmann::json::array({3, 17}));
+  EXPECT_EQ(j["stopped_at_shape_bound"], true);
+  EXPECT_EQ(j.size(), 47u);  // one key per field of the report
 }
 
 TEST(ReportJson, OptionsByTheirNames) {

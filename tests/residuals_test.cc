@@ -24,7 +24,6 @@
 #include "cdsp/residuals/fold_guard.h"
 #include "cdsp/residuals/hinge_barrier_cost_function.h"
 #include "cdsp/residuals/isometric_cost_function.h"
-#include "cdsp/residuals/stretch_contrast_cost_function.h"
 #include "tests/test_support.h"
 
 namespace cdsp {
@@ -648,85 +647,6 @@ TEST(HingeBarrier, GradientCheckAgainstNumericDifferences) {
     EXPECT_EQ(numeric_r, r);
   }
   EXPECT_GT(active, 15);  // the check covered the barrier's rising part
-}
-
-// The input hinge of StretchContrast's tests and its five lengths: |ab|,
-// then |ac|, |bc|, |ad|, |bd|.
-std::array<double, 5> HingeLengths(
-    const std::array<std::array<double, 3>, 4>& p) {
-  auto length = [&p](int i, int j) {
-    return (Eigen::Vector3d(p[j].data()) - Eigen::Vector3d(p[i].data())).norm();
-  };
-  return {length(0, 1), length(0, 2), length(1, 2), length(0, 3),
-          length(1, 3)};
-}
-
-TEST(StretchContrast, ZeroUnderRescalingBendingAndRotation) {
-  const auto input = BentHinge(0.3);
-  const StretchContrastCostFunction<2> term(HingeLengths(input), 1.5);
-  auto evaluate = [&term](std::array<std::array<double, 3>, 4> p) {
-    const double* blocks[] = {p[0].data(), p[1].data(), p[2].data(),
-                              p[3].data()};
-    double r = 0;
-    EXPECT_TRUE(term.Evaluate(blocks, &r, nullptr));
-    return r;
-  };
-  EXPECT_NEAR(evaluate(input), 0, 1e-15);
-  auto scaled = input;
-  for (auto& p : scaled)
-    for (double& x : p) x = 7 * x + 2;
-  EXPECT_NEAR(evaluate(scaled), 0, 1e-14);
-  // Bending about the shared edge keeps every length.
-  EXPECT_NEAR(evaluate(BentHinge(2.1)), 0, 1e-14);
-  // Stretching the edge alone by 3 costs w (log 3 − the mean of its
-  // neighbours' log stretch): pull b out along the edge.
-  auto pulled = input;
-  pulled[1][0] = 3;
-  const auto before = HingeLengths(input), after = HingeLengths(pulled);
-  double expected = std::log(3.0);
-  for (int k = 1; k < 5; ++k) expected -= std::log(after[k] / before[k]) / 4;
-  EXPECT_NEAR(evaluate(pulled), 1.5 * expected, 1e-12);
-  EXPECT_GT(evaluate(pulled), 0.5);
-  // Flinging the apex c out stretches edges ac, bc against ab: negative.
-  auto flung = input;
-  flung[2][2] = 20;
-  EXPECT_LT(evaluate(flung), -0.5);
-}
-
-TEST(StretchContrast, GradientCheckAgainstNumericDifferences) {
-  std::mt19937 random(4);
-  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
-  const auto input = BentHinge(0.5);
-  const auto lengths = HingeLengths(input);
-  const auto inner = std::make_shared<StretchContrastCostFunction<2>>(lengths,
-                                                                      0.8);
-  const auto boundary = std::make_shared<StretchContrastCostFunction<1>>(
-      std::array<double, 3>{lengths[0], lengths[1], lengths[2]}, 0.8);
-  const auto numeric_inner = NumericTwinOf(inner);
-  const auto numeric_boundary = NumericTwinOf(boundary);
-  for (int trial = 0; trial < 30; ++trial) {
-    auto hinge = input;
-    for (auto& p : hinge)
-      for (double& x : p) x = 2 * x + jitter(random);
-    std::vector<double*> blocks;
-    for (auto& p : hinge) blocks.push_back(p.data());
-    EXPECT_LE(CheckGradient(*inner, blocks), 1e-7) << trial;
-    blocks.pop_back();
-    EXPECT_LE(CheckGradient(*boundary, blocks), 1e-7) << trial;
-    double r = 0, numeric_r = 1;
-    ASSERT_TRUE(boundary->Evaluate(blocks.data(), &r, nullptr));
-    ASSERT_TRUE(numeric_boundary->Evaluate(blocks.data(), &numeric_r, nullptr));
-    EXPECT_EQ(numeric_r, r);
-    EXPECT_NE(r, 0);
-  }
-  // A collapsed edge has no stretch to compare.
-  auto collapsed = input;
-  collapsed[1] = collapsed[0];
-  const double* blocks[] = {collapsed[0].data(), collapsed[1].data(),
-                            collapsed[2].data(), collapsed[3].data()};
-  double r;
-  EXPECT_FALSE(inner->Evaluate(blocks, &r, nullptr));
-  EXPECT_FALSE(numeric_inner->Evaluate(blocks, &r, nullptr));
 }
 
 TEST(AngleBarrier, ZeroAboveTheFloorRisingWithoutBoundBelow) {
