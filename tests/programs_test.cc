@@ -71,6 +71,28 @@ TEST(CdspCheck, ValidMeshWithHolesAndIsolatedVertices) {
   EXPECT_EQ(FileBytes(path), before);
 }
 
+TEST(CdspCheck, OriginalGivesTheShapeSanityOfAResult) {
+  // The elephant with one vertex flung 20 of its edge lengths out: the
+  // shape sanity names it; against a mesh of other faces it is refused.
+  const std::string input = testing::CgalMesh("elephant.off");
+  Mesh flung = ReadMesh(input);
+  const int v = 100;
+  flung.vertex(v) *= 1.0 + 20 * 0.01;  // the elephant's edges: about 0.01
+  const testing::ScratchFolder folder;
+  const std::string result = folder.File("flung.off");
+  WriteMesh(result, flung);
+  ProgramRun run = RunProgram(CDSP_CHECK, "--input=" + Quote(result) +
+                                              " --original=" + Quote(input));
+  EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
+  EXPECT_TRUE(Contains(run.out, "roughness        max ")) << run.out;
+  EXPECT_TRUE(Contains(run.out, "(vertex 100), 1 vertices over 5")) << run.out;
+  run = RunProgram(CDSP_CHECK, "--input=" + Quote(result) + " --original=" +
+                                   Quote(testing::CgalMesh("knot1.off")));
+  EXPECT_EQ(run.exit_code, 2) << run.out << run.err;
+  EXPECT_TRUE(Contains(run.err, "--original must be the mesh it was rebuilt"))
+      << run.err;
+}
+
 TEST(CdspCheck, NonManifoldMeshFails) {
   const ProgramRun run = RunProgram(
       CDSP_CHECK,
