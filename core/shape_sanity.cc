@@ -13,8 +13,7 @@ double EdgeLength(const Mesh& mesh, const TopologyEdge& e) {
   return (mesh.vertex(e.to) - mesh.vertex(e.from)).norm();
 }
 
-}  // namespace
-
+// The mean input length of each vertex's edges (0 for unreferenced ones).
 std::vector<double> MeanEdgeLengths(const Mesh& input,
                                     const MeshTopology& topology) {
   std::vector<double> mean(topology.num_vertices, 0);
@@ -28,15 +27,6 @@ std::vector<double> MeanEdgeLengths(const Mesh& input,
   return mean;
 }
 
-double StretchReferenceLength(const Mesh& input,
-                              const std::vector<double>& mean_lengths, int p,
-                              int q) {
-  return std::max((input.vertex(q) - input.vertex(p)).norm(),
-                  0.25 * (mean_lengths[p] + mean_lengths[q]));
-}
-
-namespace {
-
 // The three edges of each face, from the edges' face records.
 std::vector<std::array<int, 3>> FaceEdges(const MeshTopology& topology) {
   std::vector<std::array<int, 3>> face_edges(topology.faces.size(),
@@ -48,75 +38,8 @@ std::vector<std::array<int, 3>> FaceEdges(const MeshTopology& topology) {
   return face_edges;
 }
 
-}  // namespace
-
-StretchContrastMeter::StretchContrastMeter(const Mesh& input,
-                                           const MeshTopology& topology) {
-  const std::vector<double> mean_lengths = MeanEdgeLengths(input, topology);
-  for (const TopologyEdge& e : topology.edges) {
-    ends_.push_back({e.from, e.to});
-    lengths_.push_back(
-        StretchReferenceLength(input, mean_lengths, e.from, e.to));
-  }
-  // Each vertex's spokes, then its one-ring's rim.
-  const std::vector<std::array<int, 3>> face_edges = FaceEdges(topology);
-  ring_offsets_.push_back(0);
-  for (int v = 0; v < topology.num_vertices; ++v) {
-    for (int k = topology.vertex_edge_offsets[v];
-         k < topology.vertex_edge_offsets[v + 1]; ++k)
-      ring_edges_.push_back(topology.vertex_edges[k]);
-    for (int k = topology.vertex_face_offsets[v];
-         k < topology.vertex_face_offsets[v + 1]; ++k)
-      for (int e : face_edges[topology.vertex_faces[k]])
-        if (e >= 0 && topology.edges[e].from != v && topology.edges[e].to != v)
-          ring_edges_.push_back(e);
-    ring_offsets_.push_back(static_cast<int>(ring_edges_.size()));
-  }
-}
-
-void StretchContrastMeter::Measure(const double* positions,
-                                   std::vector<double>& contrasts) const {
-  const int edges = static_cast<int>(ends_.size());
-  std::vector<double> log_r(edges);
-  for (int e = 0; e < edges; ++e) {
-    const Eigen::Map<const Eigen::Vector3d> a(positions + 3 * ends_[e][0]);
-    const Eigen::Map<const Eigen::Vector3d> b(positions + 3 * ends_[e][1]);
-    log_r[e] =
-        lengths_[e] > 0 ? std::log((b - a).norm() / lengths_[e]) : std::nan("");
-  }
-  const int vertices = static_cast<int>(ring_offsets_.size()) - 1;
-  std::vector<double> log_m(vertices, 0);
-  for (int v = 0; v < vertices; ++v) {
-    double sum = 0;
-    int count = 0;
-    for (int k = ring_offsets_[v]; k < ring_offsets_[v + 1]; ++k)
-      if (!std::isnan(log_r[ring_edges_[k]]))
-        sum += log_r[ring_edges_[k]], ++count;
-    log_m[v] = count > 0 ? sum / count : 0;
-  }
-  contrasts.assign(edges, std::nan(""));
-  for (int e = 0; e < edges; ++e)
-    if (!std::isnan(log_r[e]))
-      contrasts[e] =
-          std::exp(log_r[e] - std::min(log_m[ends_[e][0]], log_m[ends_[e][1]]));
-}
-
-double StretchContrastMeter::Max(const double* positions) const {
-  std::vector<double> contrasts;
-  Measure(positions, contrasts);
-  double largest = 1;
-  for (double c : contrasts)
-    if (c > largest) largest = c;  // NaN compares false
-  return largest;
-}
-
-namespace {
-
-void MeasureContrast(const StretchContrastMeter& meter,
-                     const MeshTopology& topology, const double* positions,
-                     ShapeSanity& sanity) {
-  std::vector<double> contrasts;
-  meter.Measure(positions, contrasts);
+void MeasureContrast(const std::vector<double>& contrasts,
+                     const MeshTopology& topology, ShapeSanity& sanity) {
   for (int e = 0; e < topology.num_edges(); ++e) {
     const double contrast = contrasts[e];
     if (std::isnan(contrast)) continue;
@@ -180,11 +103,27 @@ ShapeSanityMeter::ShapeSanityMeter(const Mesh& input,
                                    const MeshTopology& topology)
     : input_(input),
       topology_(topology),
-      stretch_(input, topology),
       mean_lengths_(MeanEdgeLengths(input, topology)) {
+  // L_e: the input length, or half the endpoints' mean where that is longer.
+  for (const TopologyEdge& e : topology.edges)
+    lengths_.push_back(
+        std::max(EdgeLength(input, e),
+                 0.25 * (mean_lengths_[e.from] + mean_lengths_[e.to])));
+  const std::vector<std::array<int, 3>> face_edges = FaceEdges(topology);
   std::vector<int> mark(topology.num_vertices, 0), ring;
+  ring_offsets_.push_back(0);
   fit_offsets_.push_back(0);
   for (int v = 0; v < topology.num_vertices; ++v) {
+    // The edges of v's faces: its spokes, then its one-ring's rim.
+    for (int k = topology.vertex_edge_offsets[v];
+         k < topology.vertex_edge_offsets[v + 1]; ++k)
+      ring_edges_.push_back(topology.vertex_edges[k]);
+    for (int k = topology.vertex_face_offsets[v];
+         k < topology.vertex_face_offsets[v + 1]; ++k)
+      for (int e : face_edges[topology.vertex_faces[k]])
+        if (e >= 0 && topology.edges[e].from != v && topology.edges[e].to != v)
+          ring_edges_.push_back(e);
+    ring_offsets_.push_back(static_cast<int>(ring_edges_.size()));
     if (topology.vertex_edge_offsets[v] < topology.vertex_edge_offsets[v + 1]) {
       ThreeRing(topology, v, mark, ring);
       const std::vector<double> weights = AffineFitWeights(input, ring, v);
@@ -193,6 +132,36 @@ ShapeSanityMeter::ShapeSanityMeter(const Mesh& input,
     }
     fit_offsets_.push_back(static_cast<int>(fit_vertices_.size()));
   }
+}
+
+std::vector<double> ShapeSanityMeter::Contrasts(const double* positions) const {
+  const int edges = topology_.num_edges();
+  std::vector<double> log_r(edges);
+  for (int e = 0; e < edges; ++e) {
+    const TopologyEdge& edge = topology_.edges[e];
+    const Eigen::Map<const Eigen::Vector3d> a(positions + 3 * edge.from);
+    const Eigen::Map<const Eigen::Vector3d> b(positions + 3 * edge.to);
+    log_r[e] =
+        lengths_[e] > 0 ? std::log((b - a).norm() / lengths_[e]) : std::nan("");
+  }
+  // log m_v: the mean log stretch over the edges of v's faces.
+  std::vector<double> log_m(topology_.num_vertices, 0);
+  for (int v = 0; v < topology_.num_vertices; ++v) {
+    double sum = 0;
+    int count = 0;
+    for (int k = ring_offsets_[v]; k < ring_offsets_[v + 1]; ++k)
+      if (!std::isnan(log_r[ring_edges_[k]]))
+        sum += log_r[ring_edges_[k]], ++count;
+    log_m[v] = count > 0 ? sum / count : 0;
+  }
+  std::vector<double> contrasts(edges, std::nan(""));
+  for (int e = 0; e < edges; ++e) {
+    const TopologyEdge& edge = topology_.edges[e];
+    if (!std::isnan(log_r[e]))
+      contrasts[e] =
+          std::exp(log_r[e] - std::min(log_m[edge.from], log_m[edge.to]));
+  }
+  return contrasts;
 }
 
 double ShapeSanityMeter::Roughness(const double* positions, int v) const {
@@ -213,7 +182,7 @@ ShapeSanity ShapeSanityMeter::Measure(const double* positions) const {
   const int n = topology_.num_vertices;
   sanity.vertex_contrast.assign(n, 0);
   sanity.vertex_roughness.assign(n, 0);
-  MeasureContrast(stretch_, topology_, positions, sanity);
+  MeasureContrast(Contrasts(positions), topology_, sanity);
   for (int v = 0; v < n; ++v) {
     const double roughness = Roughness(positions, v);
     sanity.vertex_roughness[v] = roughness;
@@ -231,7 +200,9 @@ ShapeSanity ShapeSanityMeter::Measure(const double* positions) const {
 }
 
 double ShapeSanityMeter::Worst(const double* positions) const {
-  double worst = stretch_.Max(positions);
+  double worst = 1;
+  for (double c : Contrasts(positions))
+    if (c > worst) worst = c;  // NaN compares false
   for (int v = 0; v < topology_.num_vertices; ++v)
     worst = std::max(worst, Roughness(positions, v));
   return worst;

@@ -8,7 +8,6 @@
 // grows. σ cannot see either: a flung vertex's huge cells make its
 // curvature small, which is what many edits ask for.
 
-#include <array>
 #include <vector>
 
 #include "cdsp/core/mesh.h"
@@ -60,35 +59,6 @@ struct ShapeSanity {
   std::vector<int> flagged_vertices;
 };
 
-/// The mean input length of each vertex's edges (0 for unreferenced ones).
-std::vector<double> MeanEdgeLengths(const Mesh& input,
-                                    const MeshTopology& topology);
-
-/// L_e of the stretch measures for the edge (p, q): the larger of its input
-/// length and half the mean of its endpoints' MeanEdgeLengths (a sliver's
-/// short edge that opens up to an ordinary length is no stretch).
-double StretchReferenceLength(const Mesh& input,
-                              const std::vector<double>& mean_lengths, int p,
-                              int q);
-
-/// The stretch contrast of every edge of a shape against one input, for
-/// repeated use (a solver's guard measures every trial point).
-class StretchContrastMeter {
- public:
-  StretchContrastMeter(const Mesh& input, const MeshTopology& topology);
-  /// Each edge's contrast at `positions` (3 doubles per vertex, the input's
-  /// vertices), in MeshTopology::edges' order; NaN where L_e is zero.
-  void Measure(const double* positions, std::vector<double>& contrasts) const;
-  /// The largest contrast at `positions` (1 when no edge has one).
-  double Max(const double* positions) const;
-
- private:
-  std::vector<std::array<int, 2>> ends_;
-  std::vector<double> lengths_;  ///< L_e
-  /// The edges of each vertex's faces: ring_edges_[ring_offsets_[v] ..].
-  std::vector<int> ring_offsets_, ring_edges_;
-};
-
 /// Both measures of shapes against one input, for repeated use (the
 /// reconstruction measures every outer iteration): the affine fits'
 /// weights depend on the input only and are computed once. `input` and
@@ -102,12 +72,17 @@ class ShapeSanityMeter {
   double Worst(const double* positions) const;
 
  private:
+  /// Each edge's contrast, in MeshTopology::edges' order; NaN where L_e is
+  /// zero.
+  std::vector<double> Contrasts(const double* positions) const;
   double Roughness(const double* positions, int v) const;
 
   const Mesh& input_;
   const MeshTopology& topology_;
-  StretchContrastMeter stretch_;
-  std::vector<double> mean_lengths_;
+  std::vector<double> mean_lengths_;  ///< per vertex, of its input edges
+  std::vector<double> lengths_;       ///< L_e per edge
+  /// The edges of each vertex's faces: ring_edges_[ring_offsets_[v] ..].
+  std::vector<int> ring_offsets_, ring_edges_;
   /// Vertex v's fit: Σ fit_weights_[k] d(fit_vertices_[k]) over
   /// k in [fit_offsets_[v], fit_offsets_[v + 1]).
   std::vector<int> fit_offsets_, fit_vertices_;

@@ -11,7 +11,6 @@
 
 #include "cdsp/core/discrete_geometry.h"
 #include "cdsp/core/mesh_geometry.h"
-#include "cdsp/core/shape_sanity.h"
 #include "cdsp/residuals/angle_barrier_cost_function.h"
 #include "cdsp/residuals/conformal_cost_function.h"
 #include "cdsp/residuals/curvature_cost_function.h"
@@ -65,11 +64,12 @@ std::pair<std::array<double, 3>, double> ConformalReference(
     const Mesh& reference, const std::array<int, 3>& f, double k_metric) {
   std::array<double, 3> angles;
   for (int j = 0; j < 3; ++j)
-    angles[j] =
-        CornerAngle(reference.vertex(f[j]), reference.vertex(f[(j + 1) % 3]),
-                    reference.vertex(f[(j + 2) % 3]));
-  const double area = TriangleArea(
-      reference.vertex(f[0]), reference.vertex(f[1]), reference.vertex(f[2]));
+    angles[j] = CornerAngle(reference.vertex(f[j]),
+                            reference.vertex(f[(j + 1) % 3]),
+                            reference.vertex(f[(j + 2) % 3]));
+  const double area = TriangleArea(reference.vertex(f[0]),
+                                   reference.vertex(f[1]),
+                                   reference.vertex(f[2]));
   return {angles, std::sqrt(k_metric * area)};
 }
 
@@ -363,8 +363,8 @@ void ShapeEnergy::AddHingeBarriers(ceres::Problem& problem, double* x,
     HingeBarrierCostFunction* kept = nullptr;
     ceres::CostFunction* cost =
         Choose(options_.jacobian,
-               std::make_unique<HingeBarrierCostFunction>(limit - kHingeOnset,
-                                                          limit, w),
+               std::make_unique<HingeBarrierCostFunction>(
+                   limit - kHingeOnset, limit, w),
                &kept);
     blocks.reference_terms->hinges.emplace_back(edge, kept);
     blocks.hinge_barrier.push_back(
@@ -391,12 +391,12 @@ void ShapeEnergy::AddCurvatureTerms(ceres::Problem& problem, double* x,
       if (t.mask[v] == 0 || regions.num_dependencies(v) == 0) continue;
       const double w = std::sqrt(k_curvature_ * reference_areas[v]);
       CurvatureCostFunction* kept = nullptr;
-      ceres::CostFunction* cost =
-          Choose(options_.jacobian,
-                 std::make_unique<CurvatureCostFunction>(
-                     topology_, regions_[s], v, t.k1[v], t.k2[v], t.mask[v], w,
-                     options_.principal_rule),
-                 &kept);
+      ceres::CostFunction* cost = Choose(
+          options_.jacobian,
+          std::make_unique<CurvatureCostFunction>(topology_, regions_[s], v,
+                                                  t.k1[v], t.k2[v], t.mask[v],
+                                                  w, options_.principal_rule),
+          &kept);
       blocks.reference_terms->curvature.push_back(kept);
       blocks.curvature.push_back(problem.AddResidualBlock(
           cost, nullptr, CurvatureParameterBlocks(regions, v, x)));
