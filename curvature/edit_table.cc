@@ -46,7 +46,7 @@ void CrossScale(const EditRequest& r, const EditContext& c, TargetField& t,
   if (!(radius > t.radius))
     throw InvalidInputError(
         "cross_scale: the coarse scale must exceed the targets' scale");
-  const RegionSet coarse = BuildRegions(c.mesh, c.topology, radius);
+  const RegionSet coarse = BuildRegions(c.mesh, c.topology, radius, c.reach);
   SetFromField(t, ComputeCurvatureField(c.mesh, c.topology, coarse, c.rule),
                scope);
 }
@@ -59,7 +59,8 @@ std::pair<BilateralOptions, RegionSet> BilateralSetup(const EditRequest& r,
   options.spatial_sigma = r.value("spatial_sigma") * c.one_ring;
   options.range_sigma = r.value("range_sigma");  // 0: the median |H|
   options.iterations = static_cast<int>(r.value("filter_iterations"));
-  return {options, BuildRegions(c.mesh, c.topology, 2 * options.spatial_sigma)};
+  return {options, BuildRegions(c.mesh, c.topology, 2 * options.spatial_sigma,
+                                c.reach)};
 }
 
 void Bilateral(const EditRequest& r, const EditContext& c, TargetField& t,
@@ -73,7 +74,8 @@ void TensorBilateral(const EditRequest& r, const EditContext& c, TargetField& t,
                      const EditScope& scope) {
   const auto [options, neighbourhoods] = BilateralSetup(r, c);
   const CurvatureField frames = ComputeCurvatureField(
-      c.mesh, c.topology, BuildRegions(c.mesh, c.topology, t.radius), c.rule);
+      c.mesh, c.topology, BuildRegions(c.mesh, c.topology, t.radius, c.reach),
+      c.rule);
   TensorBilateralFilter(t, frames, c.mesh, neighbourhoods, options, scope);
 }
 

@@ -43,6 +43,8 @@ struct EditContext {
   double one_ring;  ///< AverageOneRingRadius: the unit of the edits' lengths
   PrincipalRule rule = PrincipalRule::kTangentPlane;  ///< for the fields
                                                       ///< an edit measures
+  /// How far the coarse regions and the filters' neighbourhoods reach.
+  RegionReach reach = RegionReach::kEuclidean;
 };
 
 /// One edit to apply: its name, the curvature it changes, where, and the

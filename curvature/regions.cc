@@ -3,8 +3,11 @@
 #include <algorithm>
 #include <cmath>
 #include <exception>
+#include <functional>
+#include <limits>
 #include <mutex>
 #include <thread>
+#include <utility>
 
 #include "cdsp/core/errors.h"
 
@@ -12,18 +15,17 @@ namespace cdsp {
 
 namespace {
 
-// The regions of vertices [first, last), with offsets from 0.
-namespace {
-
 // One region after another over the same scratch marks, reset after each
 // region so that the work per region is proportional to its size.
 class RegionBuilder {
  public:
   RegionBuilder(const Mesh& reference, const MeshTopology& topology,
-                double radius)
+                double radius, RegionReach reach)
       : reference_(reference),
         topology_(topology),
+        radius_(radius),
         radius2_(radius * radius),
+        reach_(reach),
         face_hits_(reference.num_faces(), 0),
         edge_hits_(topology.num_edges(), 0),
         is_member_(topology.num_vertices, 0),
@@ -32,7 +34,10 @@ class RegionBuilder {
   // Appends v's region (members, faces and edges with their hits,
   // dependencies) to `regions`.
   void Add(int v, RegionSet& regions) {
-    CollectMembers(v);
+    if (reach_ == RegionReach::kGeodesic)
+      CollectMembersAlongTheSurface(v);
+    else
+      CollectMembers(v);
     CountHits();
     EmitFacesAndEdges(regions);
     std::sort(dependencies_.begin(), dependencies_.end());
@@ -66,6 +71,78 @@ class RegionBuilder {
       }
     }
   }
+
+  // Dijkstra's order from v, each vertex's distance the shorter of the
+  // path along an edge from a settled neighbour and fast marching's update
+  // across a face from two settled corners; members: within the radius.
+  void CollectMembersAlongTheSurface(int v) {
+    members_.assign(1, v);
+    is_member_[v] = 1;
+    if (distance_.empty())
+      distance_.assign(topology_.num_vertices,
+                       std::numeric_limits<double>::infinity());
+    if (settled_.empty()) settled_.assign(topology_.num_vertices, 0);
+    distance_[v] = 0;
+    using Entry = std::pair<double, int>;
+    std::vector<Entry> heap{{0.0, v}};
+    const auto later = std::greater<Entry>();
+    while (!heap.empty()) {
+      std::pop_heap(heap.begin(), heap.end(), later);
+      const int u = heap.back().second;
+      heap.pop_back();
+      if (settled_[u]) continue;
+      settled_[u] = 1;
+      for (int k = topology_.vertex_face_offsets[u];
+           k < topology_.vertex_face_offsets[u + 1]; ++k) {
+        const auto& face = topology_.faces[topology_.vertex_faces[k]];
+        for (int corner = 0; corner < 3; ++corner) {
+          const int x = face[corner];
+          if (x == u || settled_[x]) continue;
+          const int y = face[(corner + 1) % 3] == u ? face[(corner + 2) % 3]
+                                                    : face[(corner + 1) % 3];
+          double d = distance_[u] + (vertex(x) - vertex(u)).norm();
+          if (settled_[y]) d = std::min(d, ThroughFace(u, y, x));
+          if (!(d <= radius_) || !(d < distance_[x])) continue;
+          if (!is_member_[x]) {
+            is_member_[x] = 1;
+            members_.push_back(x);
+          }
+          distance_[x] = d;
+          heap.push_back({d, x});
+          std::push_heap(heap.begin(), heap.end(), later);
+        }
+      }
+    }
+    for (int u : members_) {
+      distance_[u] = std::numeric_limits<double>::infinity();
+      settled_[u] = 0;
+    }
+  }
+
+  // The distance to x of the source that is distance_[a] from a and
+  // distance_[b] from b, unfolded into the plane of the face (a, b, x) on
+  // the far side of ab; infinity when the straight path from that source
+  // to x does not cross the edge ab (the edge paths then hold).
+  double ThroughFace(int a, int b, int x) const {
+    const Eigen::Vector3d ab = vertex(b) - vertex(a), ax = vertex(x) - vertex(a);
+    const double length = ab.norm();
+    const double da = distance_[a], db = distance_[b];
+    if (!(length > 0)) return std::numeric_limits<double>::infinity();
+    const double x_along = ax.dot(ab) / length;
+    const double x_across = (ax - x_along / length * ab).norm();
+    const double s_along = (da * da - db * db + length * length) / (2 * length);
+    const double s_across2 = da * da - s_along * s_along;
+    if (!(s_across2 >= 0) || !(x_across > 0))
+      return std::numeric_limits<double>::infinity();
+    const double s_across = -std::sqrt(s_across2);
+    const double t = -s_across / (x_across - s_across);
+    const double crossing = s_along + t * (x_along - s_along);
+    if (crossing < 0 || crossing > length)
+      return std::numeric_limits<double>::infinity();
+    return std::hypot(x_along - s_along, x_across - s_across);
+  }
+
+  Eigen::Vector3d vertex(int v) const { return reference_.vertex(v); }
 
   // How many members each face and edge around them has.
   void CountHits() {
@@ -106,9 +183,11 @@ class RegionBuilder {
 
   const Mesh& reference_;
   const MeshTopology& topology_;
-  const double radius2_;
+  const double radius_, radius2_;
+  const RegionReach reach_;
   std::vector<int> face_hits_, edge_hits_;
-  std::vector<char> is_member_, is_dependency_;
+  std::vector<char> is_member_, is_dependency_, settled_;
+  std::vector<double> distance_;  // along the surface, +∞ outside a region
   std::vector<int> members_, touched_faces_, touched_edges_, dependencies_;
 };
 
@@ -122,18 +201,18 @@ void ReserveLikeTheSample(int sampled, int total, RegionSet& regions) {
     array->reserve(static_cast<std::size_t>(grow * array->size()));
 }
 
-}  // namespace
-
 RegionSet BuildRegionRange(const Mesh& reference, const MeshTopology& topology,
-                           double radius, int first, int last) {
+                           double radius, RegionReach reach, int first,
+                           int last) {
   RegionSet regions;
   regions.radius = radius;
+  regions.reach = reach;
   for (auto* offsets : {&regions.edge_offsets, &regions.face_offsets,
                         &regions.dependency_offsets, &regions.member_offsets}) {
     offsets->reserve(last - first + 1);
     offsets->push_back(0);
   }
-  RegionBuilder builder(reference, topology, radius);
+  RegionBuilder builder(reference, topology, radius, reach);
   for (int v = first; v < last; ++v) {
     if (v - first == 256 && last - first > 512)
       ReserveLikeTheSample(256, last - first, regions);
@@ -167,7 +246,7 @@ void AppendRegions(const RegionSet& part, RegionSet& whole) {
 }  // namespace
 
 RegionSet BuildRegions(const Mesh& reference, const MeshTopology& topology,
-                       double radius) {
+                       double radius, RegionReach reach) {
   // Regions are independent: build ranges of vertices on all cores and
   // join them in order, so the result does not depend on the thread count.
   const int n = topology.num_vertices;
@@ -190,7 +269,7 @@ RegionSet BuildRegions(const Mesh& reference, const MeshTopology& topology,
     workers.emplace_back([&, t] {
       try {
         parts[t] = BuildRegionRange(
-            reference, topology, radius,
+            reference, topology, radius, reach,
             static_cast<int>(static_cast<long long>(n) * t / threads),
             static_cast<int>(static_cast<long long>(n) * (t + 1) / threads));
       } catch (...) {
@@ -204,6 +283,7 @@ RegionSet BuildRegions(const Mesh& reference, const MeshTopology& topology,
   if (threads == 1) return std::move(parts[0]);
   RegionSet regions;
   regions.radius = radius;
+  regions.reach = reach;
   std::size_t edges = 0, faces = 0, dependencies = 0, members = 0;
   for (const RegionSet& part : parts) {
     edges += part.edges.size();

@@ -4,10 +4,29 @@
 #include <cstdint>
 #include <vector>
 
+#include "cdsp/core/enum_names.h"
 #include "cdsp/core/mesh.h"
 #include "cdsp/core/mesh_topology.h"
 
 namespace cdsp {
+
+/// How a region's radius is measured from its vertex.
+enum class RegionReach {
+  /// In space (the paper's): members lie within the radius of v and are
+  /// reached from v through members.
+  kEuclidean,
+  /// Along the surface: members lie within the radius of v by the shortest
+  /// path over the faces (fast marching's triangle update on the edge
+  /// graph), so a region never crosses a gap between two parts that are
+  /// close in space but far apart on the surface.
+  kGeodesic,
+};
+template <>
+struct EnumNames<RegionReach> {
+  static constexpr std::pair<RegionReach, const char*> kTable[] = {
+      {RegionReach::kEuclidean, "euclidean"},
+      {RegionReach::kGeodesic, "geodesic"}};
+};
 
 /// A face or edge of a region with the part of it that lies inside: a face
 /// counts with fraction hits/3 (1/3, 2/3 or 1), an edge with hits/2 (1/2 or
@@ -35,6 +54,7 @@ class RegionElement {
 /// reference shape and kept while vertices move.
 struct RegionSet {
   double radius = 0;
+  RegionReach reach = RegionReach::kEuclidean;
   /// Interior edges inside B(v) (boundary edges have β = 0 and are left
   /// out): edges[edge_offsets[v] .. edge_offsets[v+1]), in discovery order.
   std::vector<int> edge_offsets;
@@ -62,9 +82,11 @@ struct RegionSet {
 };
 
 /// Regions of every vertex of `reference` within `radius` (0: the smallest
-/// scale). Unreferenced vertices get empty regions.
+/// scale; the same for either reach), measured as `reach` says.
+/// Unreferenced vertices get empty regions.
 RegionSet BuildRegions(const Mesh& reference, const MeshTopology& topology,
-                       double radius);
+                       double radius,
+                       RegionReach reach = RegionReach::kEuclidean);
 
 /// The mesh's average one-ring radius ρ̄, the unit of relative scales: the
 /// mean, over vertices with neighbours, of each vertex's mean distance to

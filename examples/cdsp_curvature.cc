@@ -42,6 +42,9 @@ DEFINE_string(principal_rule, "tangent_plane",
               "How the principal curvatures are read from the tensor: "
               "tangent_plane, normal_eigenvector or "
               "smallest_eigenvalue (the paper's).");
+DEFINE_string(region_reach, "euclidean",
+              "How far the regions reach: euclidean (within the radius in "
+              "space, the paper's) or geodesic (along the surface).");
 DEFINE_string(plot, "mean", "What the colors show: k1, k2, mean or gaussian.");
 DEFINE_double(range, 0,
               "Half-width of the symmetric color range; 0: the --percentile-th "
@@ -170,13 +173,15 @@ int Analyse() {
   CheckValues();
   const PrincipalRule rule =
       ParseName<PrincipalRule>(FLAGS_principal_rule, "--principal_rule");
+  const RegionReach reach =
+      ParseName<RegionReach>(FLAGS_region_reach, "--region_reach");
   const Mesh mesh = ReadMesh(FLAGS_input);
   const MeshTopology topology = BuildTopology(mesh);
   const double one_ring = AverageOneRingRadius(mesh, topology);
   const double radius =
       FLAGS_radius > 0 ? FLAGS_radius : FLAGS_scale * one_ring;
   const CurvatureField field = ComputeCurvatureField(
-      mesh, topology, BuildRegions(mesh, topology, radius), rule);
+      mesh, topology, BuildRegions(mesh, topology, radius, reach), rule);
   std::printf(
       "%s: %d vertices, average one-ring radius %.6g, region radius %.6g%s\n",
       FLAGS_input.c_str(), mesh.num_vertices(), one_ring, radius,

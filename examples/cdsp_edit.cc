@@ -211,7 +211,8 @@ MultiScaleTargets TargetsFromSpec(const std::string& path,
         throw InvalidInputError(where + ": scale must not be negative");
       const CurvatureField field = ComputeCurvatureField(
           a.mesh, a.topology,
-          BuildRegions(a.mesh, a.topology, scale * a.one_ring), a.rule);
+          BuildRegions(a.mesh, a.topology, scale * a.one_ring, a.reach),
+          a.rule);
       std::vector<bool> region;
       if (entry.contains("region"))
         region = SpecRegion(entry.at("region"), a.mesh, where + ".region");
@@ -274,7 +275,8 @@ void AddPlots(const Mesh& mesh, const ReconstructionResult& result,
               const ReconstructionOptions& options,
               std::vector<FileContent>& files) {
   const MeshTopology topology = BuildTopology(mesh);
-  const RegionSet regions = BuildRegions(mesh, topology, targets.radius);
+  const RegionSet regions =
+      BuildRegions(mesh, topology, targets.radius, options.region_reach);
   FigureOptions figure;
   figure.view.azimuth_degrees = FLAGS_plot_azimuth;
   figure.view.elevation_degrees = FLAGS_plot_elevation;
@@ -371,7 +373,8 @@ MultiScaleTargets BuildTargets(const EditContext& c, std::string* op) {
   edit.selection = EditRegion(c.mesh);
   TargetField targets = TargetsFromField(ComputeCurvatureField(
       c.mesh, c.topology,
-      BuildRegions(c.mesh, c.topology, FLAGS_scale * c.one_ring), c.rule));
+      BuildRegions(c.mesh, c.topology, FLAGS_scale * c.one_ring, c.reach),
+      c.rule));
   ApplyEdit(edit, c, targets);
   *op = edit.name;
   return {std::move(targets)};
@@ -494,7 +497,9 @@ int Edit() {
   const double one_ring = AverageOneRingRadius(mesh, topology);
   std::string op;
   const MultiScaleTargets targets =
-      BuildTargets({mesh, topology, one_ring, options.principal_rule}, &op);
+      BuildTargets({mesh, topology, one_ring, options.principal_rule,
+                    options.region_reach},
+                   &op);
   const std::vector<bool> fixed = FixedVertices(mesh, topology);
   if (!FLAGS_quiet) {
     std::printf("%s: %d vertices (%d fixed), op %s, scale %g (radius %.4g)\n",

@@ -87,6 +87,7 @@ struct Setup {
   double size;                   // half the bounding-box diagonal
   const CurvatureField& before;  // at the smallest scale
   PrincipalRule rule;            // for every field the targets need
+  RegionReach reach;             // for every region above the smallest scale
 };
 using TargetBuilder = std::function<MultiScaleTargets(const Setup&)>;
 
@@ -128,7 +129,8 @@ struct Experiment {
 TargetBuilder AtSmallestScale(std::function<EditRequest(const Setup&)> edit) {
   return [edit](const Setup& s) {
     TargetField targets = TargetsFromField(s.before);
-    ApplyEdit(edit(s), {s.mesh, s.topology, s.one_ring, s.rule}, targets);
+    ApplyEdit(edit(s), {s.mesh, s.topology, s.one_ring, s.rule, s.reach},
+              targets);
     return MultiScaleTargets{targets};
   };
 }
@@ -197,7 +199,8 @@ double MeanCurvatureOver(const CurvatureField& field,
 MultiScaleTargets TerrainMultiScale(const Setup& s, double coarse_scale) {
   const CurvatureField coarse = ComputeCurvatureField(
       s.mesh, s.topology,
-      BuildRegions(s.mesh, s.topology, coarse_scale * s.one_ring), s.rule);
+      BuildRegions(s.mesh, s.topology, coarse_scale * s.one_ring, s.reach),
+      s.rule);
   const std::vector<bool> disk = PeakDiskOf(s.mesh).inside;
   TargetField wide = TargetsFromField(coarse, &disk);
   SetCurvature(wide, MeanCurvatureOver(coarse, disk));
@@ -464,9 +467,9 @@ void KeepFixedCurvatures(const Setup& s, const std::vector<bool>& fixed,
     const CurvatureField original =
         t.radius == s.before.radius
             ? s.before
-            : ComputeCurvatureField(s.mesh, s.topology,
-                                    BuildRegions(s.mesh, s.topology, t.radius),
-                                    s.rule);
+            : ComputeCurvatureField(
+                  s.mesh, s.topology,
+                  BuildRegions(s.mesh, s.topology, t.radius, s.reach), s.rule);
     for (int v = 0; v < s.mesh.num_vertices(); ++v) {
       if (!fixed[v]) continue;
       t.k1[v] = original.k1[v];
@@ -561,7 +564,7 @@ void AddPictures(const Experiment& x, const Setup& s, const Mesh& original,
                  const ReconstructionResult& result, double edge_length,
                  Outcome& o, std::vector<FileContent>& files) {
   const RegionSet regions =
-      BuildRegions(s.mesh, s.topology, targets.back().radius);
+      BuildRegions(s.mesh, s.topology, targets.back().radius, s.reach);
   const CurvatureField before =
       ComputeCurvatureField(s.mesh, s.topology, regions, s.rule);
   const CurvatureField after =
@@ -611,7 +614,8 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
                     AverageOneRingRadius(mesh, topology),
                     0.5 * statistics.bounding_box_diagonal,
                     before,
-                    rule};
+                    rule,
+                    options.region_reach};
   MultiScaleTargets targets = x.targets(setup);
   const std::vector<bool> fixed = Fixed(mesh, topology, x.fixing);
   if (!FLAGS_edit_fixed) KeepFixedCurvatures(setup, fixed, targets);

@@ -26,6 +26,10 @@ DEFINE_string(
     "How the principal curvatures are read from the tensor, for the targets "
     "and the fit: tangent_plane "
     "(continuous), normal_eigenvector or smallest_eigenvalue (the paper's).");
+DEFINE_string(region_reach, cdsp::NameOf(kDefaults.region_reach),
+              "How far regions at scales above 0 and the filters' "
+              "neighbourhoods reach: euclidean (within the radius in space, "
+              "the paper's) or geodesic (along the surface).");
 DEFINE_double(curvature_weight, kDefaults.curvature_weight,
               "Weight of the curvature term.");
 DEFINE_double(metric_weight, kDefaults.metric_weight,
@@ -101,6 +105,8 @@ ReconstructionOptions SolverOptionsFromFlags() {
       ParseName<CurvatureAreas>(FLAGS_curvature_areas, "--curvature_areas");
   options.principal_rule =
       ParseName<PrincipalRule>(FLAGS_principal_rule, "--principal_rule");
+  options.region_reach =
+      ParseName<RegionReach>(FLAGS_region_reach, "--region_reach");
   options.jacobian = ParseName<JacobianMode>(FLAGS_jacobian, "--jacobian");
   options.ordering = ParseName<FillOrdering>(FLAGS_ordering, "--ordering");
   options.strategy = ParseName<StepStrategy>(FLAGS_strategy, "--strategy");

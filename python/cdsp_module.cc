@@ -146,6 +146,7 @@ struct Curvatures {
   Mesh mesh;
   double radius = 0;
   PrincipalRule rule = PrincipalRule::kTangentPlane;
+  RegionReach reach = RegionReach::kEuclidean;
   CurvatureField field;
 };
 
@@ -164,14 +165,17 @@ double RadiusOf(const Mesh& mesh, double scale, const py::object& radius) {
 Curvatures PyPrincipalCurvatures(const py::array& vertices,
                                  const py::array& faces, double scale,
                                  const py::object& radius,
-                                 const std::string& rule) {
+                                 const std::string& rule,
+                                 const std::string& reach) {
   Curvatures c;
   c.mesh = MeshOf(vertices, faces);
   c.rule = ParseName<PrincipalRule>(rule, "rule");
+  c.reach = ParseName<RegionReach>(reach, "reach");
   c.radius = RadiusOf(c.mesh, scale, radius);
   const MeshTopology topology = BuildTopology(c.mesh);
   c.field = ComputeCurvatureField(
-      c.mesh, topology, BuildRegions(c.mesh, topology, c.radius), c.rule);
+      c.mesh, topology, BuildRegions(c.mesh, topology, c.radius, c.reach),
+      c.rule);
   return c;
 }
 
@@ -188,7 +192,8 @@ py::tuple PyEdit(const Curvatures& c, const std::string& name,
   const MeshTopology topology = BuildTopology(c.mesh);
   TargetField targets = TargetsFromField(c.field);
   ApplyEdit(request,
-            {c.mesh, topology, AverageOneRingRadius(c.mesh, topology), c.rule},
+            {c.mesh, topology, AverageOneRingRadius(c.mesh, topology), c.rule,
+             c.reach},
             targets);
   return py::make_tuple(Array(targets.k1), Array(targets.k2));
 }
@@ -422,10 +427,13 @@ void DefineCurvatures(py::module_& m) {
                     "The region radius they were measured at.");
   m.def("principal_curvatures", &PyPrincipalCurvatures, py::arg("V"),
         py::arg("F"), py::arg("scale") = 0.0, py::arg("radius") = py::none(),
-        py::arg("rule") = "tangent_plane",
+        py::arg("rule") = "tangent_plane", py::arg("reach") = "euclidean",
         "Principal curvatures over barycentric regions of radius `radius`, "
         "or `scale` times the mesh's average one-ring radius (0: the "
-        "smallest scale).");
+        "smallest scale), reaching that far in space ('euclidean') or along "
+        "the surface ('geodesic'); edits of these curvatures build their "
+        "coarse regions and neighbourhoods the same way (pass the same "
+        "region_reach to reconstruct).");
   m.def("edit", &PyEdit, py::arg("curvatures"), py::arg("name"),
         py::arg("which") = "both", py::arg("region") = py::none(),
         "An edit of the library's table by name, with its parameters as "

@@ -75,6 +75,7 @@ nlohmann::ordered_json OptionsToJson(const ReconstructionOptions& o) {
   j["fold_angle_degrees"] = o.fold_angle_degrees;
   j["hinge_barrier_weight"] = o.hinge_barrier_weight;
   j["principal_rule"] = NameOf(o.principal_rule);
+  j["region_reach"] = NameOf(o.region_reach);
   j["jacobian"] = NameOf(o.jacobian);
   j["strategy"] = NameOf(o.strategy);
   j["max_outer_iterations"] = o.max_outer_iterations;
@@ -149,6 +150,8 @@ ReconstructionOptions OptionsFromJson(const nlohmann::json& changes,
       Read(key, value, o.hinge_barrier_weight);
     else if (key == "principal_rule")
       ReadName(key, value, o.principal_rule);
+    else if (key == "region_reach")
+      ReadName(key, value, o.region_reach);
     else if (key == "jacobian")
       ReadName(key, value, o.jacobian);
     else if (key == "strategy")

@@ -168,7 +168,7 @@ ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets,
   // Regions and original curvatures per target scale: topology, kept fixed.
   for (const TargetField& t : targets_) {
     regions_.push_back(std::make_shared<const RegionSet>(
-        BuildRegions(mesh_, *topology_, t.radius)));
+        BuildRegions(mesh_, *topology_, t.radius, options_.region_reach)));
     original_.push_back(ComputeCurvatureField(
         mesh_, *topology_, *regions_.back(), options_.principal_rule));
   }

@@ -91,6 +91,9 @@ struct ShapeEnergyOptions {
   /// How κ' (and the original curvatures of σ) are read from the tensor;
   /// compute the targets by the same rule.
   PrincipalRule principal_rule = PrincipalRule::kTangentPlane;
+  /// How far the regions of targets at scales above 0 reach (in space or
+  /// along the surface); build the targets' regions the same way.
+  RegionReach region_reach = RegionReach::kEuclidean;
   /// The angle barrier's weight (0: no barrier) and floor: a corner costs
   /// nothing while its angle stays within [θ, 180° − θ], θ the smaller of
   /// `floor_angle_degrees` and the corner's angle in the mesh (a sliver of

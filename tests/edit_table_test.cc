@@ -132,6 +132,32 @@ TEST(EditTable, WhichAndSelectionReachTheEdit) {
   }
 }
 
+TEST(EditTable, TheContextsReachBuildsTheCoarseRegions) {
+  // A torus whose tube (radius 0.3) is thinner than cross_scale's coarse
+  // regions (0.7). κ2 = cos v / (3 + 0.3 cos v) around the tube: 0.30 on the
+  // outer equator. In space a region there wraps the whole tube, where κ2
+  // averages out; along the surface it keeps to the outer side (±134°,
+  // where the mean of cos v is 0.32).
+  const int around = 96, tube = 24;
+  const Mesh torus = Torus(3, 0.3, around, tube).mesh;
+  const MeshTopology topology = BuildTopology(torus);
+  const double one_ring = AverageOneRingRadius(torus, topology);
+  const EditRequest request =
+      Request("cross_scale", {{"coarse_scale", 0.7 / one_ring}});
+  double outer_k2[2] = {0, 0};  // the mean over the outer equator
+  for (const RegionReach reach :
+       {RegionReach::kEuclidean, RegionReach::kGeodesic}) {
+    TargetField t = MeshCurvatureTargets(torus);
+    ApplyEdit(request,
+              {torus, topology, one_ring, PrincipalRule::kTangentPlane, reach},
+              t);
+    for (int i = 0; i < around; ++i)
+      outer_k2[reach == RegionReach::kGeodesic] += t.k2[i * tube] / around;
+  }
+  EXPECT_LT(std::abs(outer_k2[0]), 0.06);  // measured 0.046
+  EXPECT_GT(outer_k2[1], 0.09);            // measured 0.113
+}
+
 TEST(EditTable, RefusalsNameTheEditAndTheParameter) {
   const double nan = std::nan("");
   const double inf = std::numeric_limits<double>::infinity();

@@ -6,6 +6,7 @@
 #include <cmath>
 #include <limits>
 #include <set>
+#include <vector>
 
 #include "cdsp/core/errors.h"
 #include "cdsp/core/mesh_topology.h"
@@ -83,6 +84,103 @@ TEST(Regions, LargerScalesAreUnionsOfCellsWithinTheRadius) {
           int(std::binary_search(members.begin(), members.end(), e.from)) +
               int(std::binary_search(members.begin(), members.end(), e.to)));
     }
+  }
+}
+
+// The members of v's region, sorted.
+std::vector<int> MembersOf(const RegionSet& regions, int v) {
+  return {regions.members.begin() + regions.member_offsets[v],
+          regions.members.begin() + regions.member_offsets[v + 1]};
+}
+
+bool Contains(const std::vector<int>& sorted, int v) {
+  return std::binary_search(sorted.begin(), sorted.end(), v);
+}
+
+TEST(Regions, GeodesicRegionsHoldTheVerticesWithinTheRadiusOnTheSphere) {
+  // On the unit sphere the distance along the surface is the angle.
+  const Mesh mesh = Icosphere(4, 1).mesh;
+  const MeshTopology topology = BuildTopology(mesh);
+  const double radius = 0.4;
+  const RegionSet geodesic =
+      BuildRegions(mesh, topology, radius, RegionReach::kGeodesic);
+  const RegionSet euclidean = BuildRegions(mesh, topology, radius);
+  EXPECT_EQ(geodesic.reach, RegionReach::kGeodesic);
+  int near_the_rim = 0;
+  for (int v = 0; v < mesh.num_vertices(); v += 13) {
+    const std::vector<int> members = MembersOf(geodesic, v);
+    const std::vector<int> in_space = MembersOf(euclidean, v);
+    for (int w = 0; w < mesh.num_vertices(); ++w) {
+      const double angle = std::acos(
+          std::clamp(mesh.vertex(v).normalized().dot(mesh.vertex(w).normalized()),
+                     -1.0, 1.0));
+      SCOPED_TRACE(testing::Message() << v << " " << w << " at " << angle);
+      // A path over the faces is no shorter than the chord, and within a
+      // few percent of the arc.
+      if (Contains(members, w)) {
+        EXPECT_TRUE(Contains(in_space, w));
+        EXPECT_LE(angle, radius * 1.01);
+      } else if (angle <= 0.97 * radius) {
+        ADD_FAILURE() << "a vertex well within the radius is missing";
+      }
+      // The chord is shorter than the arc: the vertices the arc leaves out.
+      near_the_rim += Contains(in_space, w) && !Contains(members, w);
+    }
+  }
+  EXPECT_GT(near_the_rim, 0);
+}
+
+TEST(Regions, GeodesicRegionsMatchTheEuclideanOnesOnAPlane) {
+  // Fast marching is exact on a plane wherever the straight path crosses
+  // the faces it unfolds; the edge paths it falls back on are longer.
+  const Mesh plane = HeightField(GaussianBump(0, 1), 10, 20).mesh;
+  const MeshTopology topology = BuildTopology(plane);
+  const double radius = 4.5;
+  const RegionSet geodesic =
+      BuildRegions(plane, topology, radius, RegionReach::kGeodesic);
+  const RegionSet euclidean = BuildRegions(plane, topology, radius);
+  std::size_t geodesic_members = 0;
+  for (int v = 0; v < plane.num_vertices(); ++v) {
+    const std::vector<int> members = MembersOf(geodesic, v);
+    const std::vector<int> in_space = MembersOf(euclidean, v);
+    geodesic_members += members.size();
+    for (int w : members) EXPECT_TRUE(Contains(in_space, w));
+    for (int w : in_space)
+      if ((plane.vertex(w) - plane.vertex(v)).norm() <= 0.98 * radius)
+        EXPECT_TRUE(Contains(members, w)) << v << " " << w;
+  }
+  EXPECT_GT(geodesic_members,
+            static_cast<std::size_t>(0.98 * euclidean.members.size()));
+}
+
+TEST(Regions, GeodesicRegionsStayOnTheirSideOfAThinTube) {
+  // A torus whose tube (radius 0.3) is thinner than the regions (0.7): in
+  // space, the region of a vertex on the outer equator reaches across the
+  // tube to the inner side; along the surface that side is π · 0.3 ≈ 0.94
+  // away.
+  const int around = 96, tube = 24;
+  const Mesh torus = Torus(3, 0.3, around, tube).mesh;
+  const MeshTopology topology = BuildTopology(torus);
+  const RegionSet geodesic =
+      BuildRegions(torus, topology, 0.7, RegionReach::kGeodesic);
+  const RegionSet euclidean = BuildRegions(torus, topology, 0.7);
+  const Eigen::Vector3d outer(3.3, 0, 0), inner(2.7, 0, 0);
+  int v = -1, opposite = -1;
+  for (int w = 0; w < torus.num_vertices(); ++w) {
+    if ((torus.vertex(w) - outer).norm() < 1e-9) v = w;
+    if ((torus.vertex(w) - inner).norm() < 1e-9) opposite = w;
+  }
+  ASSERT_GE(v, 0);
+  ASSERT_GE(opposite, 0);
+  EXPECT_TRUE(Contains(MembersOf(euclidean, v), opposite));
+  const std::vector<int> members = MembersOf(geodesic, v);
+  EXPECT_FALSE(Contains(members, opposite));
+  for (int w : members) {
+    // The minor angle of w (around the tube), from the outer equator.
+    const Eigen::Vector3d p = torus.vertex(w);
+    const double minor =
+        std::atan2(p.z(), std::hypot(p.x(), p.y()) - 3.0);
+    EXPECT_LE(0.3 * std::abs(minor), 0.7 * 1.01) << w;
   }
 }
 

@@ -60,6 +60,23 @@ def test_curvatures_equal_the_libraries_bit_for_bit(tmp_path, elephant):
     assert c.area.shape == (2775,) and np.all(c.area > 0)
 
 
+def test_regions_reach_along_the_surface_as_the_program_does(tmp_path,
+                                                           elephant):
+    subprocess.run([CDSP_CURVATURE, "--input=" + ELEPHANT, "--scale=4",
+                    "--region_reach=geodesic", "--out=" + str(tmp_path),
+                    "--png=false"], check=True, capture_output=True)
+    with open(tmp_path / "elephant_curvature.csv") as table:
+        rows = list(csv.DictReader(table))
+    V, F = elephant
+    geodesic = cdsp.principal_curvatures(V, F, scale=4, reach="geodesic")
+    assert np.array_equal(geodesic.k1, [float(r["k1"]) for r in rows])
+    in_space = cdsp.principal_curvatures(V, F, scale=4)
+    # The ears and the trunk are thinner than the regions: the two differ.
+    assert not np.array_equal(geodesic.k1, in_space.k1)
+    with pytest.raises(ValueError, match="euclidean or geodesic"):
+        cdsp.principal_curvatures(V, F, scale=4, reach="manhattan")
+
+
 def test_scale_or_radius_sets_the_regions(elephant):
     V, F = elephant
     smallest = cdsp.principal_curvatures(V, F)
