@@ -474,15 +474,19 @@ bool ShapeEnergy::SetReference(const EnergyBlocks& blocks,
   const std::vector<int> need = HingeEdges(reference, kHingeWatch);
   if (!std::includes(have.begin(), have.end(), need.begin(), need.end()))
     return false;
-  for (const auto& [edge, cost] : kept.hinges) {
-    const double limit = HingeLimit(reference, edge);
-    cost->SetRange(limit - kHingeOnset, limit);
-  }
-  // The change at the reference's own positions: the curvature terms
-  // scale with their weights; the metric and displacement terms vanish
-  // there after the move.
+  // The change at the reference's own positions: the hinge barriers' as
+  // their ranges move, the curvature terms' as their weights scale; the
+  // metric and displacement terms vanish there after the move.
   const double* at = reference.positions.data();
   double change = 0;
+  for (const auto& [edge, cost] : kept.hinges) {
+    const TopologyEdge& e = topology_->edges[edge];
+    const std::vector<int> corners = {e.from, e.to, e.opposite0, e.opposite1};
+    if (cost_change != nullptr) change -= CostAt(*cost, at, corners);
+    const double limit = HingeLimit(reference, edge);
+    cost->SetRange(limit - kHingeOnset, limit);
+    if (cost_change != nullptr) change += CostAt(*cost, at, corners);
+  }
   const std::vector<double> areas = CurvatureAreasOf(reference);
   for (CurvatureCostFunction* cost : kept.curvature) {
     const double old_weight = cost->weight();

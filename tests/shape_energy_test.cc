@@ -365,6 +365,41 @@ TEST(ShapeEnergy, SetReferenceGivesTheEnergyOfAProblemBuiltOnThatReference) {
   }
 }
 
+// A flat sheet over [−1, 1]² folded along x = 0 by `degrees`.
+Mesh FoldedSheet(double degrees) {
+  Mesh sheet = HeightField(GaussianBump(0, 1), 1, 8).mesh;  // flat
+  const double turn = degrees * kPi / 180;
+  for (int v = 0; v < sheet.num_vertices(); ++v) {
+    const double x = sheet.vertex(v).x();
+    if (x <= 1e-12) continue;
+    sheet.positions[3 * v] = x * std::cos(turn);
+    sheet.positions[3 * v + 2] = x * std::sin(turn);
+  }
+  return sheet;
+}
+
+TEST(ShapeEnergy, SetReferenceCountsTheHingeBarriersInTheCostChange) {
+  // Folded by 125°, the sheet's fold limit is 150° and its barrier starts at
+  // 120°: it pushes already. A reference folded by 145° moves the limit to
+  // 155° (10° past its bend), so the barrier's cost at that shape changes,
+  // and the change SetReference reports must hold it.
+  const Mesh input = FoldedSheet(125);
+  const Mesh further = FoldedSheet(145);
+  const ShapeEnergy energy(input, {MeshCurvatureTargets(input)});
+  std::vector<double> x = further.positions;
+  ceres::Problem problem;
+  const EnergyBlocks blocks = energy.AddTo(problem, x.data());
+  ASSERT_FALSE(blocks.hinge_barrier.empty());
+  const double hinges_before = BlocksCost(problem, blocks.hinge_barrier);
+  const double before = CostAndGradient(problem).first;
+  double change = 0;
+  ASSERT_TRUE(energy.SetReference(blocks, further, 1, &change));
+  const double hinges_after = BlocksCost(problem, blocks.hinge_barrier);
+  EXPECT_GT(hinges_before - hinges_after, 1e-3 * hinges_before);
+  EXPECT_NEAR(CostAndGradient(problem).first - before, change,
+              1e-10 * before);
+}
+
 TEST(ShapeEnergy, SetReferenceRefusesAReferenceThatNeedsOtherHingeBarriers) {
   // A flat sheet has no edge near its fold limit; folded by 120° along
   // x = 0, the edges of the fold are within 60° of it and would get hinge
