@@ -1,17 +1,19 @@
 #!/usr/bin/env python3
-"""The spike matrix: cdsp_edit with its defaults on five meshes the solver's
+"""The spike matrix: cdsp_edit with its defaults on six meshes the solver's
 tests do not use, times six edits, and each result's σ beside its shape
-sanity (stretch contrast, displacement roughness), smallest angle and cost.
+sanity (stretch contrast, displacement roughness), smallest angle, how far
+it moved (as it is, and past the best similarity) and cost.
 
     benchmarks/spike_matrix.py --out=DIR [--jobs=2] [--meshes=camel,...]
         [--edits=clamp,...] [--programs=DIR] [-- EXTRA cdsp_edit FLAGS]
 
-cdsp_check must sit beside cdsp_edit. The meshes come from Debian's libcgal-demo (unpacked by the build into
+cdsp_check and cdsp_curvature must sit beside cdsp_edit. The meshes come
+from Debian's libcgal-demo (unpacked by the build into
 build/data/cgal/meshes): camel (thin legs and ears, slivers down to 0.23°),
 man (a 17k-vertex scanned figure with slivers down to 0.03°), head (an open
-mesh with three boundary loops), part (a CAD part) and knot1 (a good mesh,
-a thin tube). Every run writes DIR/MESH_EDIT/ (mesh, report, plots with the
-flagged vertices marked); the table goes to standard output and to
+mesh with three boundary loops), part (a CAD part), knot1 (a good mesh, a
+thin tube) and elephant (thin ears and trunk). Every run writes
+DIR/MESH_EDIT/ (mesh, report, plots with the flagged vertices marked); the table goes to standard output and to
 DIR/matrix.json. The targets: every max contrast and max roughness ≤ 10,
 median σ ≥ 0.93 (docs/solver.md, "Spikes").
 """
@@ -26,7 +28,7 @@ import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-MESHES = ["camel", "man", "head", "part", "knot1"]
+MESHES = ["camel", "man", "head", "part", "knot1", "elephant"]
 EDITS = {
     "clamp": None,  # [p5 κ2, p95 κ1] of the mesh, filled in per mesh
     "scale": ["--op=scale", "--factor=0.5"],
@@ -81,7 +83,8 @@ def run(programs, mesh_path, run_dir, flags, extra):
     keys = ["sigma", "max_stretch_contrast", "stretched_edges",
             "max_displacement_roughness", "rough_vertices",
             "smallest_angle_degrees", "factorizations", "outer_iterations",
-            "max_displacement_relative", "total_seconds"]
+            "max_displacement_relative", "max_shape_change_relative",
+            "similarity_scale", "total_seconds"]
     result = {k: r[k] for k in keys}
     result["input_smallest_angle_degrees"] = smallest_input_angle(
         programs, mesh_path)
@@ -91,13 +94,13 @@ def run(programs, mesh_path, run_dir, flags, extra):
 def table(rows):
     lines = ["| mesh | edit | σ | max contrast (> 3) | max roughness (> 5) "
              "| smallest angle (input's) | factorizations | largest move "
-             "| s |",
-             "|---|---|---|---|---|---|---|---|---|"]
+             "| past a similarity (its scale) | s |",
+             "|---|---|---|---|---|---|---|---|---|---|"]
     for row in rows:
         r = row["result"]
         if "error" in r:
             lines.append(f"| {row['mesh']} | {row['edit']} | failed: "
-                         f"{r['error'][:80]} |||||||")
+                         f"{r['error'][:80]} ||||||||")
             continue
         lines.append(
             f"| {row['mesh']} | {row['edit']} | {r['sigma']:.3f} | "
@@ -107,6 +110,8 @@ def table(rows):
             f"({r['input_smallest_angle_degrees']:.3g}°) | "
             f"{r['factorizations']} | "
             f"{100 * r['max_displacement_relative']:.1f} % | "
+            f"{100 * r['max_shape_change_relative']:.1f} % "
+            f"({r['similarity_scale']:.2f}) | "
             f"{r['total_seconds']:.0f} |")
     good = [row["result"] for row in rows if "error" not in row["result"]]
     if good:

@@ -1,10 +1,13 @@
 #include "cdsp/core/shape_sanity.h"
 
 #include <Eigen/Core>
+#include <Eigen/Geometry>
 #include <Eigen/QR>
 #include <algorithm>
 #include <array>
 #include <cmath>
+
+#include "cdsp/core/mesh_geometry.h"
 
 namespace cdsp {
 namespace {
@@ -206,6 +209,31 @@ double ShapeSanityMeter::Worst(const double* positions) const {
   for (int v = 0; v < topology_.num_vertices; ++v)
     worst = std::max(worst, Roughness(positions, v));
   return worst;
+}
+
+ShapeChange MeasureShapeChange(const Mesh& input, const double* positions) {
+  std::vector<char> used(input.num_vertices(), 0);
+  for (const auto& face : input.faces)
+    for (int v : face) used[v] = 1;
+  const int count = static_cast<int>(std::count(used.begin(), used.end(), 1));
+  ShapeChange change;
+  if (count < 3) return change;
+  Eigen::Matrix3Xd from(3, count), to(3, count);
+  for (int v = 0, k = 0; v < input.num_vertices(); ++v) {
+    if (!used[v]) continue;
+    from.col(k) = input.vertex(v);
+    to.col(k++) = Eigen::Vector3d::Map(positions + 3 * v);
+  }
+  const Eigen::Matrix4d similarity = Eigen::umeyama(from, to, true);
+  change.scale = similarity.block<3, 1>(0, 0).norm();
+  const double diagonal = UsedBoundingBox(input).diagonal().norm();
+  if (!(change.scale > 0) || !(diagonal > 0)) return change;
+  const Eigen::Matrix3Xd placed =
+      (similarity.block<3, 3>(0, 0) * from).colwise() +
+      similarity.block<3, 1>(0, 3);
+  change.max_relative =
+      (placed - to).colwise().norm().maxCoeff() / change.scale / diagonal;
+  return change;
 }
 
 ShapeSanity MeasureShapeSanity(const Mesh& input, const Mesh& result,

@@ -89,6 +89,20 @@ class ShapeSanityMeter {
   std::vector<double> fit_weights_;
 };
 
+/// How far a result lies from a similar copy of its input (rescaled,
+/// turned, moved): an edit that scales every curvature by c rescales the
+/// shape by 1/c, and the displacement alone would call that a large change.
+struct ShapeChange {
+  /// The scale of the similarity that best maps the input's used vertices
+  /// onto the result's (least squares).
+  double scale = 1;
+  /// The largest distance of a used vertex from its place after that
+  /// similarity, measured at the input's size, over the input's
+  /// bounding-box diagonal.
+  double max_relative = 0;
+};
+ShapeChange MeasureShapeChange(const Mesh& input, const double* positions);
+
 /// Measures `result` against `input` (same vertices and faces; `topology`
 /// is theirs). Edges of zero input length are skipped.
 ShapeSanity MeasureShapeSanity(const Mesh& input, const Mesh& result,

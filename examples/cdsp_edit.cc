@@ -463,6 +463,11 @@ void PrintResult(const ReconstructionReport& r, const Mesh& mesh) {
       "%s\n",
       r.sigma, r.outer_iterations, r.lm_iterations, r.rejected_lm_steps,
       r.total_seconds, FLAGS_output.c_str());
+  std::printf(
+      "moved at most %.1f %% of the diagonal; rescaled by %.3g and placed "
+      "best, at most %.1f %%\n",
+      100 * r.max_displacement_relative, r.similarity_scale,
+      100 * r.max_shape_change_relative);
   if (r.unreachable_targets > 0)
     std::printf(
         "note: %d targets lie where every vertex that moves the curvature is "

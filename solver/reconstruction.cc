@@ -474,6 +474,9 @@ void MeasureShape(const ShapeEnergy& energy, const Mesh& result,
   }
   report.max_displacement_relative =
       largest / UsedBoundingBox(mesh).diagonal().norm();
+  const ShapeChange change = MeasureShapeChange(mesh, result.positions.data());
+  report.max_shape_change_relative = change.max_relative;
+  report.similarity_scale = change.scale;
   const ShapeSanity sanity = meter.Measure(result.positions.data());
   report.max_stretch_contrast = sanity.max_stretch_contrast;
   report.stretched_edges = sanity.stretched_edges;

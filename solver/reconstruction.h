@@ -232,6 +232,12 @@ struct ReconstructionReport {
   int unreachable_targets = 0;
   /// Largest vertex displacement divided by the bounding-box diagonal.
   double max_displacement_relative = 0;
+  /// The same after the similarity that best maps the input onto the
+  /// result, at the input's size, and that similarity's scale
+  /// (MeasureShapeChange): a result that is its input rescaled has a large
+  /// displacement but no shape change.
+  double max_shape_change_relative = 0;
+  double similarity_scale = 1;
   /// Shape sanity of the result against the input (core/shape_sanity.h):
   /// both measures stay near 1 for smooth deformations and rise where a
   /// vertex is flung out or a spike grows, which σ does not see. The

@@ -41,6 +41,8 @@ nlohmann::ordered_json ReportToJson(const ReconstructionReport& r) {
   j["smallest_angle_degrees"] = r.smallest_angle_degrees;
   j["sliver_faces"] = r.sliver_faces;
   j["max_displacement_relative"] = r.max_displacement_relative;
+  j["max_shape_change_relative"] = r.max_shape_change_relative;
+  j["similarity_scale"] = r.similarity_scale;
   j["max_stretch_contrast"] = r.max_stretch_contrast;
   j["stretched_edges"] = r.stretched_edges;
   j["worst_stretch_vertex"] = r.worst_stretch_vertex;

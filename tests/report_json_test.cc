@@ -22,6 +22,7 @@ TEST(ReportJson, SigmaFirstEveryFieldUnderItsNameAndNanAsNull) {
   report.worst_roughness_vertex = 17;
   report.flagged_vertices = {3, 17};
   report.stopped_at_shape_bound = true;
+  report.similarity_scale = 2.5;
   const nlohmann::ordered_json j = ReportToJson(report);
   EXPECT_EQ(j.begin().key(), "sigma");
   EXPECT_EQ(j["sigma"], 0.75);
@@ -40,7 +41,8 @@ TEST(ReportJson, SigmaFirstEveryFieldUnderItsNameAndNanAsNull) {
   EXPECT_EQ(j["worst_roughness_vertex"], 17);
   EXPECT_EQ(j["flagged_vertices"].get<std::vector<int>>(), (std::vector<int>{3, 17}));
   EXPECT_EQ(j["stopped_at_shape_bound"], true);
-  EXPECT_EQ(j.size(), 47u);  // one key per field of the report
+  EXPECT_EQ(j["similarity_scale"], 2.5);
+  EXPECT_EQ(j.size(), 49u);  // one key per field of the report
 }
 
 TEST(ReportJson, OptionsByTheirNames) {

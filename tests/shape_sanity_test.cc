@@ -7,6 +7,7 @@
 #include <Eigen/Geometry>
 #include <algorithm>
 
+#include "cdsp/core/mesh_geometry.h"
 #include "cdsp/core/mesh_topology.h"
 #include "cdsp/core/procedural_shapes.h"
 
@@ -54,6 +55,36 @@ TEST(ShapeSanity, LargeSmoothDeformationsStayNearOne) {
   EXPECT_LT(s.max_roughness, 1);
   EXPECT_EQ(s.stretched_edges + s.rough_vertices, 0);
   EXPECT_EQ(s.stretched_edges + s.rough_vertices, 0);
+}
+
+TEST(ShapeSanity, ShapeChangeLooksPastASimilarity) {
+  const Mesh sphere = Icosphere(3, 1).mesh;
+  const Eigen::Matrix3d turn =
+      Eigen::AngleAxisd(1.2, Eigen::Vector3d(1, 2, 3).normalized())
+          .toRotationMatrix();
+  // Rescaled by 2.5, turned and moved: no change of shape.
+  Mesh moved = sphere;
+  for (int v = 0; v < moved.num_vertices(); ++v)
+    moved.vertex(v) = 2.5 * turn * sphere.vertex(v) + Eigen::Vector3d(4, 0, 1);
+  ShapeChange change = MeasureShapeChange(sphere, moved.positions.data());
+  EXPECT_NEAR(change.scale, 2.5, 1e-12);
+  EXPECT_LT(change.max_relative, 1e-12);
+  // The same with the north pole pulled out by 0.2 (at the input's size):
+  // the largest change is that pole's, less the little the best fit shifts.
+  int pole = 0;
+  for (int v = 0; v < sphere.num_vertices(); ++v)
+    if (sphere.vertex(v).z() > sphere.vertex(pole).z()) pole = v;
+  moved.vertex(pole) += 2.5 * turn * Eigen::Vector3d(0, 0, 0.2);
+  change = MeasureShapeChange(sphere, moved.positions.data());
+  const double diagonal = UsedBoundingBox(sphere).diagonal().norm();
+  EXPECT_NEAR(change.scale, 2.5, 0.01);
+  EXPECT_NEAR(change.max_relative * diagonal, 0.2, 0.02);
+  // A mirror image is no similarity: its change is large.
+  Mesh mirrored = sphere;
+  for (int v = 0; v < mirrored.num_vertices(); ++v)
+    mirrored.vertex(v).x() = -mirrored.vertex(v).x() + 0.3 * mirrored.vertex(v).y();
+  EXPECT_GT(MeasureShapeChange(sphere, mirrored.positions.data()).max_relative,
+            0.05);
 }
 
 TEST(ShapeSanity, AFlungVertexIsFoundAndScoredByHowFarItFlew) {
