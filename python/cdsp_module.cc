@@ -472,6 +472,9 @@ py::dict PyShapeSanity(const py::array& vertices, const py::array& result,
   d["rough_vertices"] = s.rough_vertices;
   d["worst_roughness_vertex"] = s.worst_vertex;
   d["flagged_vertices"] = s.flagged_vertices;
+  const ShapeChange change = MeasureShapeChange(input, after.positions.data());
+  d["max_shape_change_relative"] = change.max_relative;
+  d["similarity_scale"] = change.scale;
   d["vertex_contrast"] =
       py::array_t<double>(static_cast<py::ssize_t>(s.vertex_contrast.size()),
                           s.vertex_contrast.data());
@@ -499,8 +502,9 @@ void DefineReconstruction(py::module_& m) {
         py::arg("F"),
         "The shape sanity of V2 against V (same faces F), as reports give "
         "it: the largest stretch contrast and displacement roughness, the "
-        "counts above 3 and 5, the flagged vertices, and both measures per "
-        "vertex (docs/solver.md, \"Spikes\").");
+        "counts above 3 and 5, the flagged vertices, the shape change past "
+        "the best similarity and its scale, and both measures per vertex "
+        "(docs/solver.md, \"Spikes\").");
   m.def(
       "default_options",
       [] {

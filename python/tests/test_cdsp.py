@@ -278,6 +278,22 @@ def test_a_failed_solve_is_a_runtime_error(elephant):
         cdsp.reconstruct(V, F, huge, huge, max_outer_iterations=1, threads=1)
 
 
+def numpy_shape_change(V, V2, F):
+    """The best similarity V -> V2 (Umeyama's least squares) over the used
+    vertices: its scale, and the largest distance left, at V's size, over
+    V's bounding-box diagonal."""
+    used = np.unique(F)
+    a, b = V[used], V2[used]
+    ma, mb = a.mean(axis=0), b.mean(axis=0)
+    u, s, vt = np.linalg.svd((b - mb).T @ (a - ma) / len(a))
+    d = np.diag([1, 1, np.sign(np.linalg.det(u @ vt))])
+    turn = u @ d @ vt
+    scale = np.trace(np.diag(s) @ d) / ((a - ma) ** 2).sum(axis=1).mean()
+    placed = scale * (a - ma) @ turn.T + mb
+    diagonal = np.linalg.norm(a.max(axis=0) - a.min(axis=0))
+    return scale, np.linalg.norm(placed - b, axis=1).max() / scale / diagonal
+
+
 def numpy_shape_sanity(V, V2, F):
     """Stretch contrast and displacement roughness (docs/solver.md,
     "Spikes"), written again with numpy from their definitions."""
@@ -330,6 +346,18 @@ def test_shape_sanity_in_the_report_and_again_in_numpy(elephant):
     assert (sanity["max_displacement_roughness"]
             == report["max_displacement_roughness"])
     assert sanity["flagged_vertices"] == report["flagged_vertices"]
+    assert sanity["similarity_scale"] == report["similarity_scale"]
+    assert (sanity["max_shape_change_relative"]
+            == report["max_shape_change_relative"])
+    scale, change = numpy_shape_change(V, V2, F)
+    assert sanity["similarity_scale"] == pytest.approx(scale, rel=1e-9)
+    assert sanity["max_shape_change_relative"] == pytest.approx(change,
+                                                                rel=1e-9)
+    # Halved and moved: a similarity, no change of shape.
+    sanity = cdsp.shape_sanity(V, 0.5 * V2 + [1, 2, 3], F)
+    assert sanity["similarity_scale"] == pytest.approx(0.5 * scale, rel=1e-9)
+    assert sanity["max_shape_change_relative"] == pytest.approx(change,
+                                                                rel=1e-6)
     # A vertex flung out by 12 of its edge lengths is found by both.
     flung = V2.copy()
     v = int(np.argmax(V[:, 1]))
