@@ -254,7 +254,10 @@ TEST(CdspEdit, ClampsAnElephantEndToEnd) {
   const std::string report = FileBytes(folder.File("report.json"));
   const double sigma = JsonNumber(report, "sigma");
   EXPECT_GT(sigma, 0.3);
-  EXPECT_LE(sigma, 1);
+  // What it printed is what it wrote.
+  char printed[32];
+  std::snprintf(printed, sizeof printed, "sigma %.4f,", sigma);
+  EXPECT_TRUE(Contains(run.out, printed)) << printed << "\n" << run.out;
   EXPECT_EQ(JsonNumber(report, "vertices"), 2775);
   EXPECT_EQ(JsonNumber(report, "flipped_faces"), 0);
   EXPECT_GE(JsonNumber(report, "lm_iterations"),

@@ -2,6 +2,9 @@
 // with what OpenMesh's own reader makes of them.
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cmath>
+
 #include <OpenMesh/Core/IO/MeshIO.hh>
 
 #include "cdsp/io/io_errors.h"
@@ -40,7 +43,21 @@ TEST_P(RealMesh, ReadsValidWithTheDocumentedTopology) {
   EXPECT_EQ(stats.boundary_loops, e.boundary_loops);
   EXPECT_EQ(stats.connected_components, 1);
   EXPECT_EQ(stats.genus, e.genus);
-  EXPECT_GT(stats.min_angle_degrees, 0);
+  // The smallest inner angle again, by the law of cosines.
+  double smallest = 180;
+  for (const auto& f : mesh.faces) {
+    for (int k = 0; k < 3; ++k) {
+      const double a = (mesh.vertex(f[(k + 1) % 3]) - mesh.vertex(f[k])).norm();
+      const double b = (mesh.vertex(f[(k + 2) % 3]) - mesh.vertex(f[k])).norm();
+      const double c =
+          (mesh.vertex(f[(k + 2) % 3]) - mesh.vertex(f[(k + 1) % 3])).norm();
+      smallest = std::min(
+          smallest, std::acos(std::clamp((a * a + b * b - c * c) / (2 * a * b),
+                                         -1.0, 1.0)) *
+                        180 / M_PI);
+    }
+  }
+  EXPECT_NEAR(stats.min_angle_degrees, smallest, 1e-6);
 }
 
 TEST_P(RealMesh, AgreesWithOpenMeshOnValidMeshes) {

@@ -95,7 +95,11 @@ TEST(Reconstruct, SphereWithConstantCurvatureTakesItsRadius) {
                                                 sphere.vertex(f[(j + 2) % 3])) *
                                         180 / M_PI);
   EXPECT_NEAR(result.report.smallest_angle_degrees, smallest, 0.2);
-  EXPECT_LE(result.report.rejected_lm_steps, result.report.lm_iterations);
+  // Every rejected step has one reason.
+  EXPECT_EQ(result.report.rejected_lm_steps,
+            result.report.rejected_by_guard +
+                result.report.rejected_non_finite +
+                result.report.rejected_cost_increase);
 }
 
 TEST(Reconstruct, HemisphereHalvedConformalKeepsAnglesIsometricKeepsArea) {
@@ -727,7 +731,11 @@ TEST(Reconstruct, ReportsProgress) {
   ReconstructionOptions options;
   const ReconstructionResult result =
       Reconstruct(sphere, {targets}, NoneFixed(sphere), options);
-  EXPECT_LE(result.report.rejected_lm_steps, result.report.lm_iterations);
+  // Every rejected step has one reason.
+  EXPECT_EQ(result.report.rejected_lm_steps,
+            result.report.rejected_by_guard +
+                result.report.rejected_non_finite +
+                result.report.rejected_cost_increase);
   EXPECT_GT(result.report.linear_solver_seconds, 0);
   EXPECT_GT(result.report.peak_memory_mb, 0);
 }

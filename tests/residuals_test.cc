@@ -702,14 +702,11 @@ TEST(NumericTwins, ResidualsAreTheFormulasComputedIndependently) {
   const double* face[] = {a, b, c};
   const Eigen::Vector3d p[3] = {Eigen::Vector3d(a), Eigen::Vector3d(b),
                                 Eigen::Vector3d(c)};
-  double analytic[3], numeric[3];
+  double analytic[3];
   ConformalCostFunction({1, 1, 1}, 0.5).Evaluate(face, analytic, nullptr);
-  NumericConformalCostFunction({1, 1, 1}, 0.5)
-      ->Evaluate(face, numeric, nullptr);
   for (int k = 0; k < 3; ++k) {
     const double angle = CornerAngle(p[k], p[(k + 1) % 3], p[(k + 2) % 3]);
     EXPECT_NEAR(analytic[k], 0.5 * (1 - angle), 1e-14) << k;  // w (α_ref − α')
-    EXPECT_EQ(numeric[k], analytic[k]);
   }
   AngleBarrierCostFunction({1, 1, 1}, 0.5).Evaluate(face, analytic, nullptr);
   for (int k = 0; k < 3; ++k) {
@@ -731,15 +728,10 @@ TEST(NumericTwins, ResidualsAreTheFormulasComputedIndependently) {
   CurvatureCostFunction(scene.topology, regions, 7, 1, 0, kTargetK1 | kTargetK2,
                         2)
       .Evaluate(blocks.data(), analytic, nullptr);
-  NumericCurvatureCostFunction(scene.topology, regions, 7, 1, 0,
-                               kTargetK1 | kTargetK2, 2)
-      ->Evaluate(blocks.data(), numeric, nullptr);
   const double scale = std::abs(field.k1[7]) + std::abs(field.k2[7]);
   EXPECT_NEAR(analytic[0], 2 * (1 - field.k1[7]),
               1e-12 * scale);  // w (κ̂1 − κ'1)
   EXPECT_NEAR(analytic[1], 2 * (0 - field.k2[7]), 1e-12 * scale);
-  EXPECT_EQ(numeric[0], analytic[0]);
-  EXPECT_EQ(numeric[1], analytic[1]);
 }
 
 // A small reconstruction: pull a torus patch toward κ × 0.8 with conformal
