@@ -42,7 +42,9 @@ set(suites
   shape_sanity_test.cc
   openmesh_conversion_test.cc
   mesh_render_test.cc
-  format_test.cc)
+  format_test.cc
+  text_scanner_test.cc
+  disjoint_sets_test.cc)
 if(CDSP_BUILD_EXAMPLES)
   list(APPEND suites programs_test.cc robustness_test.cc)
 endif()
