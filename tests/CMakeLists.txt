@@ -44,7 +44,8 @@ set(suites
   mesh_render_test.cc
   format_test.cc
   text_scanner_test.cc
-  disjoint_sets_test.cc)
+  disjoint_sets_test.cc
+  reference_resets_test.cc)
 if(CDSP_BUILD_EXAMPLES)
   list(APPEND suites programs_test.cc robustness_test.cc)
 endif()
