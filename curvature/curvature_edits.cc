@@ -147,6 +147,13 @@ std::vector<bool> SelectVertices(int num_vertices,
   return selection;
 }
 
+std::vector<bool> RequireSomeVertex(std::vector<bool> selection,
+                                    const std::string& what) {
+  if (std::find(selection.begin(), selection.end(), true) == selection.end())
+    throw InvalidInputError(what + " contains no vertex of the mesh");
+  return selection;
+}
+
 void ScaleCurvature(TargetField& targets, double factor,
                     const EditScope& scope) {
   RequireFinite(factor, "scale: the factor");

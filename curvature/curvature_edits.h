@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <string>
 #include <vector>
 
 #include "cdsp/core/enum_names.h"
@@ -64,6 +65,11 @@ std::vector<bool> SelectBall(const Mesh& mesh, const Eigen::Vector3d& center,
 /// The vertices `ids`. Throws InvalidInputError for an id that does not
 /// exist.
 std::vector<bool> SelectVertices(int num_vertices, const std::vector<int>& ids);
+/// `selection`, unless it selects no vertex: a region that holds nothing is
+/// a mistake, not an edit of nothing. Throws InvalidInputError "WHAT
+/// contains no vertex of the mesh".
+std::vector<bool> RequireSomeVertex(std::vector<bool> selection,
+                                    const std::string& what);
 
 // The edits. Each changes `targets` in place and afterwards keeps κ̂1 ≥ κ̂2
 // where both are set (swapping the pair where an edit crossed them: the

@@ -38,6 +38,7 @@
 #include "cdsp/render/edit_figure.h"
 #include "cdsp/render/image.h"
 #include "cdsp/render/mesh_render.h"
+#include "cdsp/solver/edit_spec.h"
 #include "cdsp/solver/reconstruction.h"
 #include "cdsp/solver/report_json.h"
 #include "examples/edit_flags.h"
@@ -130,113 +131,10 @@ bool SameFile(const std::string& a, const std::string& b) {
   return resolve(a) == resolve(b);
 }
 
-// A region that selects nothing is a mistake, not an edit of nothing.
-std::vector<bool> RequireSomeVertex(std::vector<bool> selection,
-                                    const std::string& what) {
-  if (std::find(selection.begin(), selection.end(), true) == selection.end())
-    throw InvalidInputError(what + " contains no vertex of the mesh");
-  return selection;
-}
-
-// A region of a spec: {"center": [x, y, z], "radius": r} or {"vertices":
-// [ids]}.
-std::vector<bool> SpecRegion(const nlohmann::json& region, const Mesh& mesh,
-                             const std::string& where) {
-  for (const auto& [key, value] : region.items()) {
-    if (key != "center" && key != "radius" && key != "vertices")
-      throw InvalidInputError(where + ": unknown key '" + key + "'");
-  }
-  if (region.contains("vertices")) {
-    if (region.contains("center"))
-      throw InvalidInputError(where + ": give center and radius, or vertices");
-    try {
-      return RequireSomeVertex(
-          SelectVertices(mesh.num_vertices(),
-                         region.at("vertices").get<std::vector<int>>()),
-          where);
-    } catch (const InvalidInputError& error) {
-      throw InvalidInputError(where + ": " + error.what());
-    }
-  }
-  const auto center = region.at("center").get<std::vector<double>>();
-  const double radius = region.at("radius").get<double>();
-  if (center.size() != 3 || !(radius > 0))
-    throw InvalidInputError(where + ": center needs 3 numbers and radius > 0");
-  return RequireSomeVertex(
-      SelectBall(mesh, {center[0], center[1], center[2]}, radius), where);
-}
-
-// An edit of a spec: "op", "which", "region" and the edit's parameters
-// (null for an absent clamp bound).
-EditRequest SpecEdit(const nlohmann::json& item, const Mesh& mesh,
-                     const std::string& where) {
-  EditRequest e;
-  for (const auto& [key, value] : item.items()) {
-    const EditParameter* parameter = FindEditParameter(key);
-    if (key == "op") {
-      e.name = value.get<std::string>();
-    } else if (key == "which") {
-      e.which = ParseName<Which>(value.get<std::string>(), where + ".which");
-    } else if (key == "region") {
-      e.selection = SpecRegion(value, mesh, where + ".region");
-    } else if (parameter == nullptr) {
-      throw InvalidInputError(where + ": unknown key '" + key + "'");
-    } else if (value.is_null() && parameter->kind == EditValueKind::kBound) {
-      e.values[key] = parameter->default_value;
-    } else {
-      e.values[key] = value.get<double>();
-    }
-  }
-  return e;
-}
-
-// The targets a spec file describes (docs/solver.md).
-MultiScaleTargets TargetsFromSpec(const std::string& path,
-                                  const EditContext& a) {
-  const std::string text = ReadFileContent(path);
-  try {
-    const nlohmann::json spec = nlohmann::json::parse(text);
-    for (const auto& [key, value] : spec.items())
-      if (key != "scales")
-        throw InvalidInputError(path + ": unknown key '" + key + "'");
-    MultiScaleTargets targets;
-    int s = 0;
-    for (const nlohmann::json& entry : spec.at("scales")) {
-      const std::string where = path + ": scales[" + std::to_string(s++) + "]";
-      for (const auto& [key, value] : entry.items())
-        if (key != "scale" && key != "region" && key != "edits")
-          throw InvalidInputError(where + ": unknown key '" + key + "'");
-      const double scale = entry.value("scale", 0.0);
-      if (!(scale >= 0))
-        throw InvalidInputError(where + ": scale must not be negative");
-      const CurvatureField field = ComputeCurvatureField(
-          a.mesh, a.topology,
-          BuildRegions(a.mesh, a.topology, scale * a.one_ring, a.reach),
-          a.rule);
-      std::vector<bool> region;
-      if (entry.contains("region"))
-        region = SpecRegion(entry.at("region"), a.mesh, where + ".region");
-      TargetField t =
-          TargetsFromField(field, region.empty() ? nullptr : &region);
-      int k = 0;
-      for (const nlohmann::json& item :
-           entry.value("edits", nlohmann::json::array())) {
-        const std::string edit_where =
-            where + ".edits[" + std::to_string(k++) + "]";
-        const EditRequest e = SpecEdit(item, a.mesh, edit_where);
-        try {
-          ApplyEdit(e, a, t);
-        } catch (const InvalidInputError& error) {
-          throw InvalidInputError(edit_where + ": " + error.what());
-        }
-      }
-      targets.push_back(std::move(t));
-    }
-    if (targets.empty()) throw InvalidInputError(path + ": no scales");
-    return targets;
-  } catch (const nlohmann::json::exception& e) {
-    throw InvalidInputError(path + ": " + e.what());
-  }
+// The targets a spec file describes (solver/edit_spec.h).
+MultiScaleTargets TargetsFromSpecFile(const std::string& path,
+                                      const EditContext& context) {
+  return TargetsFromSpec(ReadFileContent(path), context, path);
 }
 
 std::vector<bool> FixedVertices(const Mesh& mesh,
@@ -367,7 +265,7 @@ std::vector<bool> EditRegion(const Mesh& mesh) {
 MultiScaleTargets BuildTargets(const EditContext& c, std::string* op) {
   if (!FLAGS_spec.empty()) {
     *op = "spec";
-    return TargetsFromSpec(FLAGS_spec, c);
+    return TargetsFromSpecFile(FLAGS_spec, c);
   }
   EditRequest edit = program::EditFromFlags(FLAGS_op, FLAGS_which);
   edit.selection = EditRegion(c.mesh);

@@ -4,7 +4,8 @@
 # otherwise, with the tests, each is built as a replay program that ctest
 # runs over past findings (fuzz/regressions/), the robustness inputs and
 # the generated seeds. docs/robustness.md says what each target checks.
-set(cdsp_fuzz_targets fuzz_read_obj fuzz_read_off fuzz_read_ply fuzz_read_stl fuzz_curvature fuzz_solve)
+set(cdsp_fuzz_targets fuzz_read_obj fuzz_read_off fuzz_read_ply fuzz_read_stl fuzz_curvature fuzz_solve
+  fuzz_spec)
 
 # Writes small seed meshes in every format and encoding.
 add_executable(cdsp_fuzz_seeds fuzz_seeds.cc)

@@ -51,6 +51,18 @@ int main(int argc, char** argv) {
         folder + "/quads.off",
         "OFF\n6 2 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n2 0 0\n2 1 0\n"
         "4 0 1 2 3\n4 1 4 5 2\n");
+    // Edit specs, for fuzz_spec (its mesh is its own).
+    cdsp::WriteFileAtomically(
+        folder + "/spec_scales.json",
+        R"({"scales": [{"scale": 0, "edits": [{"op": "clamp", "min": -1,)"
+        R"( "max": null, "region": {"center": [0, 0, 1], "radius": 0.5}}]},)"
+        R"( {"scale": 2, "region": {"vertices": [0, 1, 2]}, "edits":)"
+        R"( [{"op": "scale", "which": "k2", "factor": 0.5}]}]})");
+    cdsp::WriteFileAtomically(
+        folder + "/spec_filters.json",
+        R"({"scales": [{"edits": [{"op": "bilateral", "spatial_sigma": 1,)"
+        R"( "filter_iterations": 2}, {"op": "cross_scale"},)"
+        R"( {"op": "enhance", "lambda": 0.5}]}]})");
   } catch (const cdsp::Error& e) {
     std::fprintf(stderr, "cdsp_fuzz_seeds: error: %s\n", e.what());
     return 3;

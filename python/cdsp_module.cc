@@ -26,6 +26,7 @@
 #include "cdsp/render/edit_figure.h"
 #include "cdsp/render/image.h"
 #include "cdsp/render/mesh_render.h"
+#include "cdsp/solver/edit_spec.h"
 #include "cdsp/solver/reconstruction.h"
 #include "cdsp/solver/report_json.h"
 
@@ -196,6 +197,33 @@ py::tuple PyEdit(const Curvatures& c, const std::string& name,
              c.reach},
             targets);
   return py::make_tuple(Array(targets.k1), Array(targets.k2));
+}
+
+// The targets of an edit spec (solver/edit_spec.h) as (k1, k2, radius)
+// triples, NaN where a vertex has no target: reconstruct's first scale and
+// its more_scales.
+py::list PyTargetsFromSpec(const py::array& vertices, const py::array& faces,
+                           const std::string& spec, const std::string& rule,
+                           const std::string& reach,
+                           const std::string& source) {
+  const Mesh mesh = MeshOf(vertices, faces);
+  const MeshTopology topology = BuildTopology(mesh);
+  const MultiScaleTargets targets = TargetsFromSpec(
+      spec,
+      {mesh, topology, AverageOneRingRadius(mesh, topology),
+       ParseName<PrincipalRule>(rule, "rule"),
+       ParseName<RegionReach>(reach, "reach")},
+      source);
+  py::list scales;
+  for (const TargetField& t : targets) {
+    std::vector<double> k1 = t.k1, k2 = t.k2;
+    for (int v = 0; v < t.size(); ++v) {
+      if (!(t.mask[v] & kTargetK1)) k1[v] = std::nan("");
+      if (!(t.mask[v] & kTargetK2)) k2[v] = std::nan("");
+    }
+    scales.append(py::make_tuple(Array(k1), Array(k2), t.radius));
+  }
+  return scales;
 }
 
 // Python's values as JSON, for OptionsFromJson.
@@ -434,6 +462,14 @@ void DefineCurvatures(py::module_& m) {
         "the surface ('geodesic'); edits of these curvatures build their "
         "coarse regions and neighbourhoods the same way (pass the same "
         "region_reach to reconstruct).");
+  m.def("targets_from_spec", &PyTargetsFromSpec, py::arg("V"), py::arg("F"),
+        py::arg("spec"), py::arg("rule") = "tangent_plane",
+        py::arg("reach") = "euclidean", py::arg("source") = "spec",
+        "The targets of an edit spec (the JSON text cdsp_edit --spec reads: "
+        "docs/solver.md) as a list of (k1, k2, radius), one per scale, NaN "
+        "where a vertex has no target: pass the first as reconstruct's k1, "
+        "k2 and radius and the others as more_scales. Errors name `source`, "
+        "the entry and the key.");
   m.def("edit", &PyEdit, py::arg("curvatures"), py::arg("name"),
         py::arg("which") = "both", py::arg("region") = py::none(),
         "An edit of the library's table by name, with its parameters as "

@@ -1,7 +1,9 @@
 cdsp_add_module(solver
   SOURCES
-    process_memory.cc reconstruction.cc reference_resets.cc report_json.cc shape_energy.cc
+    edit_spec.cc process_memory.cc reconstruction.cc reference_resets.cc report_json.cc
+    shape_energy.cc
     vertex_ordering.cc
-  HEADERS process_memory.h reconstruction.h reference_resets.h report_json.h shape_energy.h
+  HEADERS edit_spec.h process_memory.h reconstruction.h reference_resets.h report_json.h
+    shape_energy.h
     vertex_ordering.h
   DEPENDS cdsp::residuals cdsp::curvature CHOLMOD::CHOLMOD nlohmann_json::nlohmann_json)

@@ -83,8 +83,9 @@ TEST(CeresEvaluationCallback, AnAcceptedPointGetsItsJacobiansWithoutANewPoint) {
     const std::size_t count = recorder.calls_at_iteration[k] - first;
     ASSERT_EQ(count, recorder.successful[k] ? 2u : 1u);
     EXPECT_EQ(recorder.calls[first], std::make_pair(false, true));
-    if (recorder.successful[k])
+    if (recorder.successful[k]) {
       EXPECT_EQ(recorder.calls[first + 1], std::make_pair(true, false));
+    }
     (recorder.successful[k] ? taken : refused)++;
   }
   EXPECT_GT(taken, 5);

@@ -114,6 +114,46 @@ def test_a_numpy_clamp_rebuilds_to_cdsp_edits_sigma(tmp_path, elephant):
     assert np.array_equal(V2[fixed], V[fixed])
 
 
+SPEC = """{"scales": [
+    {"scale": 0, "edits": [{"op": "clamp", "min": -10, "max": 10,
+                            "region": {"center": [0, 0.3, 0], "radius": 0.3}}]},
+    {"scale": 3, "region": {"center": [0, 0.3, 0], "radius": 0.2},
+     "edits": [{"op": "scale", "which": "k2", "factor": 0.5}]}]}"""
+
+
+@pytest.mark.skipif(not CDSP_EDIT, reason="needs the programs")
+def test_a_spec_gives_cdsp_edits_targets_and_sigma(tmp_path, elephant):
+    spec = tmp_path / "spec.json"
+    spec.write_text(SPEC)
+    report_path = tmp_path / "report.json"
+    subprocess.run([CDSP_EDIT, "--input=" + ELEPHANT, "--spec=" + str(spec),
+                    "--fix_below=y:-0.45", "--outer_iterations=3",
+                    "--output=" + str(tmp_path / "out.ply"),
+                    "--report=" + str(report_path), "--quiet"],
+                   check=True, capture_output=True)
+    expected = json.loads(report_path.read_text())
+    V, F = elephant
+    scales = cdsp.targets_from_spec(V, F, SPEC)
+    assert len(scales) == 2
+    (k1, k2, radius), coarse = scales
+    assert radius == 0 and coarse[2] > 0
+    # The coarse scale has targets in its region only.
+    assert 0 < np.count_nonzero(~np.isnan(coarse[0])) < len(V)
+    assert np.array_equal(np.isnan(coarse[0]), np.isnan(coarse[1]))
+    V2, report = cdsp.reconstruct(V, F, k1, k2, radius=radius,
+                                  more_scales=[coarse],
+                                  fixed=V[:, 1] < -0.45,
+                                  max_outer_iterations=3)
+    assert report["sigma"] == expected["sigma"]
+    assert report["sigma_per_scale"] == expected["sigma_per_scale"]
+    V3, _ = cdsp.read_mesh(str(tmp_path / "out.ply"))
+    assert np.array_equal(V2, V3)
+    with pytest.raises(ValueError, match=r"mine.json: scales\[1\]: unknown "
+                                         "key 'scael'"):
+        cdsp.targets_from_spec(V, F, '{"scales": [{}, {"scael": 2}]}',
+                               source="mine.json")
+
+
 def test_options_by_keyword_with_the_solvers_defaults(elephant):
     defaults = cdsp.default_options()
     assert defaults["metric_weight"] == 1000 and defaults["metric"] == "conformal"
