@@ -11,10 +11,12 @@ target_compile_options(cdsp_warnings INTERFACE
 # with its headers under include/cdsp/NAME. Its headers are included as
 # "cdsp/NAME/header.h" both here and once installed: the build tree's
 # include/cdsp/NAME is a link to the module's folder.
+# INTERNAL_HEADERS are the module's own (its sources and the tests include
+# them), not installed: a public header never includes one.
 function(cdsp_add_module name)
-  cmake_parse_arguments(ARG "" "" "SOURCES;HEADERS;DEPENDS" ${ARGN})
+  cmake_parse_arguments(ARG "" "" "SOURCES;HEADERS;INTERNAL_HEADERS;DEPENDS" ${ARGN})
   set(target cdsp_${name}_library)
-  add_library(${target} ${ARG_SOURCES} ${ARG_HEADERS})
+  add_library(${target} ${ARG_SOURCES} ${ARG_HEADERS} ${ARG_INTERNAL_HEADERS})
   add_library(cdsp::${name} ALIAS ${target})
   set_target_properties(${target} PROPERTIES EXPORT_NAME ${name} OUTPUT_NAME cdsp_${name})
   set(include_root ${PROJECT_BINARY_DIR}/include)
