@@ -55,7 +55,8 @@ cdsp_openmesh_sources(real_meshes_test.cc mesh_statistics_test.cc curvature_real
 target_link_libraries(cdsp_tests PRIVATE
   cdsp::cdsp cdsp_test_support GTest::gtest_main cdsp_warnings)
 target_compile_definitions(cdsp_tests PRIVATE
-  CDSP_CURVATURE_DOC="${PROJECT_SOURCE_DIR}/docs/curvature.md")
+  CDSP_CURVATURE_DOC="${PROJECT_SOURCE_DIR}/docs/curvature.md"
+  CDSP_README="${PROJECT_SOURCE_DIR}/README.md")
 if(CDSP_BUILD_EXAMPLES)
   target_link_libraries(cdsp_tests PRIVATE cdsp_program_support)
   target_compile_definitions(cdsp_tests PRIVATE

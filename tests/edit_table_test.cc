@@ -7,6 +7,8 @@
 #include <fstream>
 #include <limits>
 #include <sstream>
+#include <string>
+#include <vector>
 
 #include "cdsp/core/errors.h"
 #include "cdsp/core/procedural_shapes.h"
@@ -158,12 +160,24 @@ TEST(EditTable, TheContextsReachBuildsTheCoarseRegions) {
   EXPECT_GT(outer_k2[1], 0.09);            // measured 0.113
 }
 
+// The table's edit names, in its order, joined by `separator` (and `last`
+// before the last one).
+std::string EditNames(const std::string& separator, const std::string& last) {
+  std::string names;
+  const std::vector<EditDefinition>& edits = EditDefinitions();
+  for (std::size_t i = 0; i < edits.size(); ++i) {
+    if (i > 0) names += i + 1 == edits.size() ? last : separator;
+    names += edits[i].name;
+  }
+  return names;
+}
+
 TEST(EditTable, RefusalsNameTheEditAndTheParameter) {
   const double nan = std::nan("");
   const double inf = std::numeric_limits<double>::infinity();
   EXPECT_EQ(MessageOf(Request("twist")),
-            "the edit must be scale, set, negate, clamp, enhance, cross_scale, "
-            "bilateral, tensor_bilateral or laplacian, not 'twist'");
+            "the edit must be " + EditNames(", ", " or ") + ", not 'twist'");
+  EXPECT_GE(EditDefinitions().size(), 9u);
   EXPECT_EQ(MessageOf(Request("negate", {{"factor", 2}})),
             "negate takes no parameter 'factor' (it takes none)");
   EXPECT_EQ(MessageOf(Request("clamp", {{"lambda", 2}})),
@@ -189,6 +203,16 @@ TEST(EditTable, RefusalsNameTheEditAndTheParameter) {
   EXPECT_THROW(ApplyEdit(Request("cross_scale"), s.context(), coarse),
                InvalidInputError);
   EXPECT_THROW(ParseName<Which>("k3", "--which"), InvalidInputError);
+}
+
+TEST(EditTable, TheReadmeNamesEveryEdit) {
+  std::ifstream file(CDSP_README);
+  ASSERT_TRUE(file) << CDSP_README;
+  std::stringstream text;
+  text << file.rdbuf();
+  const std::string listed = "`--op=" + EditNames("|", "|") + "`";
+  EXPECT_NE(text.str().find(listed), std::string::npos)
+      << "README.md should list the edits as " << listed;
 }
 
 TEST(EditTable, TheDocsShowTheTable) {
