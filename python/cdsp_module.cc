@@ -29,6 +29,7 @@
 #include "cdsp/solver/edit_spec.h"
 #include "cdsp/solver/reconstruction.h"
 #include "cdsp/solver/report_json.h"
+#include "cdsp/solver/solver_errors.h"
 
 namespace py = pybind11;
 

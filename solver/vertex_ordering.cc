@@ -7,6 +7,7 @@
 #include <string>
 
 #include "cdsp/core/errors.h"
+#include "cdsp/solver/solver_errors.h"
 
 namespace cdsp {
 

@@ -10,6 +10,7 @@
 #include "cdsp/io/io_errors.h"
 #include "cdsp/io/mesh_io.h"
 #include "cdsp/render/image.h"
+#include "cdsp/solver/solver_errors.h"
 #include "examples/program_support.h"
 #include "tests/test_support.h"
 
