@@ -193,18 +193,31 @@ double MeanCurvatureOver(const CurvatureField& field,
   return area > 0 ? sum / area : 0;
 }
 
-// Figure 6 (b): the original curvatures at the smallest scale, and at
-// `coarse_scale` one-ring radii both curvatures set, in the peak's disk,
-// to their mean there (the flanks' curvature spread evenly).
-MultiScaleTargets TerrainMultiScale(const Setup& s, double coarse_scale) {
+// Figure 6 (b): at `coarse_scale` one-ring radii both curvatures set, in
+// the peak's disk, to their mean there (the flanks' curvature spread
+// evenly); at the smallest scale the original curvatures or, with
+// `keep_detail`, in the disk the original's detail over the new coarse
+// curvature: κ − κ_coarse + that mean (the literal reading asks the fine
+// scale for the old mountain's own curvature too, which the coarse targets
+// forbid).
+MultiScaleTargets TerrainMultiScale(const Setup& s, double coarse_scale,
+                                    bool keep_detail) {
   const CurvatureField coarse = ComputeCurvatureField(
       s.mesh, s.topology,
       BuildRegions(s.mesh, s.topology, coarse_scale * s.one_ring, s.reach),
       s.rule);
   const std::vector<bool> disk = PeakDiskOf(s.mesh).inside;
+  const double mean = MeanCurvatureOver(coarse, disk);
   TargetField wide = TargetsFromField(coarse, &disk);
-  SetCurvature(wide, MeanCurvatureOver(coarse, disk));
-  return {TargetsFromField(s.before), wide};
+  SetCurvature(wide, mean);
+  TargetField fine = TargetsFromField(s.before);
+  for (int v = 0; keep_detail && v < fine.size(); ++v) {
+    if (!disk[v]) continue;
+    fine.k1[v] += mean - coarse.k1[v];
+    fine.k2[v] += mean - coarse.k2[v];
+    if (fine.k1[v] < fine.k2[v]) std::swap(fine.k1[v], fine.k2[v]);
+  }
+  return {fine, wide};
 }
 
 // Figure 6 (d): both curvatures in the peak's disk set to their mean there,
@@ -323,7 +336,12 @@ std::vector<Experiment> OtherFigures() {
            "original κ at the smallest scale; at 6 one-ring radii κ1,2 → their "
            "mean in the peak's disk",
            none, kTerrain, kSmallTerrain, Fixing::kBoundary,
-           [](const Setup& s) { return TerrainMultiScale(s, 6); }),
+           [](const Setup& s) { return TerrainMultiScale(s, 6, false); }),
+      Make("fig6_multi_scale_detail", "Figure 6 (b)",
+           "the original's detail κ − κ' over the coarse edit at the smallest "
+           "scale; at 6 one-ring radii κ1,2 → their mean in the peak's disk",
+           none, kTerrain, kSmallTerrain, Fixing::kBoundary,
+           [](const Setup& s) { return TerrainMultiScale(s, 6, true); }),
       Make("fig6_single_scale", "Figure 6 (d)",
            "κ1,2 → their mean in the peak's disk (smallest scale)", none,
            kTerrain, kSmallTerrain, Fixing::kBoundary, TerrainSingleScale),
@@ -386,9 +404,11 @@ std::vector<Experiment> Experiments() {
       x.elevation = 25;
     }
     if (x.mesh == kTerrain) x.elevation = 35;  // from above the flanks
-    if (x.name == "fig6_multi_scale" || x.name == "fig6_single_scale")
+    if (x.name.rfind("fig6_multi_scale", 0) == 0 ||
+        x.name == "fig6_single_scale")
       x.close_up = FramePeak;
-    if (x.name == "fig6_multi_scale") x.reduced_outer_iterations = 30;
+    if (x.name.rfind("fig6_multi_scale", 0) == 0)
+      x.reduced_outer_iterations = 30;
   }
   return list;
 }

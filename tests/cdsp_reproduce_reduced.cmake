@@ -6,15 +6,16 @@
 # the clean mesh's than the noise left them; and that every render exists.
 # The bounds sit about 0.1 under what the reduced run reaches, so a change
 # that costs an experiment that much σ fails here; docs/reproduction.md has
-# the full run's values. fig6_multi_scale moves slowly (0.07 after the four
-# outer iterations the others get), so it runs fifteen and reaches 0.116;
-# its bound sits 0.025 under that.
+# the full run's values. The multi-scale terrain edits move slowly, so they
+# run thirty outer iterations (eight for the others) and reach 0.147 and
+# 0.624; fig6_multi_scale's bound sits 0.06 under its value.
 set(bounds
   fig2_k1_double 0.73  fig2_k1_constant 0.77  fig2_k2_zero 0.60
   fig2_both_constant 0.81  fig2_k2_negate 0.60  fig2_cross_scale 0.80
   fig4_conformal 0.74  fig4_isometric 0.49
   fig5_clamp 0.87  fig5_cross_scale 0.70  fig5_enhance 0.82
-  fig6_enhance 0.60  fig6_multi_scale 0.09  fig6_single_scale 0.83
+  fig6_enhance 0.60  fig6_multi_scale 0.09  fig6_multi_scale_detail 0.52
+  fig6_single_scale 0.83
   fig7_one_sided_clamp 0.86
   fig8_bilateral_fandisk 0.78  fig8_bilateral_bunny 0.75)
 
