@@ -28,6 +28,7 @@
 #include <utility>
 #include <vector>
 
+#include "cdsp/core/denoising.h"
 #include "cdsp/core/mesh_topology.h"
 #include "cdsp/core/procedural_shapes.h"
 #include "cdsp/curvature/curvature_field.h"
@@ -37,8 +38,8 @@
 #include "cdsp/io/io_errors.h"
 #include "cdsp/io/mesh_io.h"
 #include "cdsp/io/mesh_statistics.h"
-#include "cdsp/openmesh/denoising_comparison.h"
 #include "cdsp/openmesh/openmesh_conversion.h"
+#include "cdsp/openmesh/openmesh_smoothing.h"
 #include "cdsp/render/curvature_plots.h"
 #include "cdsp/render/edit_figure.h"
 #include "cdsp/render/image.h"

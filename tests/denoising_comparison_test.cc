@@ -1,7 +1,8 @@
 // The denoising comparison's pieces (Figure 8 of the paper): noise, the two
 // position-domain smoothers and the error measures, on shapes whose answer
 // is known.
-#include "cdsp/openmesh/denoising_comparison.h"
+#include "cdsp/core/denoising.h"
+#include "cdsp/openmesh/openmesh_smoothing.h"
 
 #include <gtest/gtest.h>
 

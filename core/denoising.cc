@@ -1,14 +1,12 @@
-#include "cdsp/openmesh/denoising_comparison.h"
+#include "cdsp/core/denoising.h"
 
 #include <Eigen/Geometry>
-#include <OpenMesh/Tools/Smoother/JacobiLaplaceSmootherT.hh>
 #include <cmath>
 #include <random>
 
 #include "cdsp/core/errors.h"
 #include "cdsp/core/mesh_geometry.h"
 #include "cdsp/core/statistics.h"
-#include "cdsp/openmesh/openmesh_conversion.h"
 
 namespace cdsp {
 namespace {
@@ -64,16 +62,6 @@ Mesh TaubinSmoothing(const Mesh& mesh, const MeshTopology& topology, int steps,
     UmbrellaStep(topology, mu, smooth);
   }
   return smooth;
-}
-
-Mesh OpenMeshLaplaceSmoothing(const Mesh& mesh, int steps) {
-  OpenMeshTriangleMesh openmesh = ToOpenMesh(mesh);
-  using Smoother =
-      OpenMesh::Smoother::JacobiLaplaceSmootherT<OpenMeshTriangleMesh>;
-  Smoother smoother(openmesh);
-  smoother.initialize(Smoother::Tangential_and_Normal, Smoother::C0);
-  smoother.smooth(steps);
-  return FromOpenMesh(openmesh);
 }
 
 ShapeError CompareToReference(const Mesh& mesh, const Mesh& reference) {

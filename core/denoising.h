@@ -1,9 +1,10 @@
-#ifndef CDSP_OPENMESH_DENOISING_COMPARISON_H_
-#define CDSP_OPENMESH_DENOISING_COMPARISON_H_
+#ifndef CDSP_CORE_DENOISING_H_
+#define CDSP_CORE_DENOISING_H_
 
-// The pieces of a denoising comparison (the paper's Figure 8): noise along
-// the normals, the two position-domain smoothers a user already has, and
-// the errors of a result against the clean mesh.
+// The pieces of a denoising comparison (the paper's Figure 8) that need
+// nothing but the mesh: noise along the normals, Taubin's smoothing, and
+// the errors of a result against the clean mesh. OpenMesh's Laplacian
+// smoother is in openmesh/openmesh_smoothing.h.
 
 #include <Eigen/Core>
 #include <cstdint>
@@ -27,10 +28,6 @@ Mesh AddNormalNoise(const Mesh& mesh,
 Mesh TaubinSmoothing(const Mesh& mesh, const MeshTopology& topology, int steps,
                      double lambda = 0.5, double mu = -0.53);
 
-/// OpenMesh's isotropic Laplacian smoother (JacobiLaplaceSmootherT, uniform
-/// weights, tangential and normal, C0), `steps` iterations.
-Mesh OpenMeshLaplaceSmoothing(const Mesh& mesh, int steps);
-
 /// A result against the clean mesh with the same vertices and faces.
 struct ShapeError {
   double rms_distance = 0;         ///< of corresponding vertices
@@ -41,4 +38,4 @@ ShapeError CompareToReference(const Mesh& mesh, const Mesh& reference);
 
 }  // namespace cdsp
 
-#endif  // CDSP_OPENMESH_DENOISING_COMPARISON_H_
+#endif  // CDSP_CORE_DENOISING_H_
