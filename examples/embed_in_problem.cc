@@ -76,14 +76,14 @@ int Run(const char* input, const char* output) {
   std::printf(
       "%d vertices, %zu curvature + %zu metric + %zu displacement blocks and 1 "
       "of our own\n",
-      n, blocks.curvature.size(), blocks.metric.size(),
-      blocks.displacement.size());
+      n, blocks.Of("curvature").size(), blocks.Of("metric").size(),
+      blocks.Of("displacement").size());
   std::printf(
       "%s after %d iterations: curvature cost %.4g, pulled vertex %.4g from "
       "its goal (was %.4g)\n",
       summary.IsSolutionUsable() ? "solved" : "failed",
       static_cast<int>(summary.iterations.size()) - 1,
-      cdsp::BlocksCost(problem, blocks.curvature), distance,
+      cdsp::BlocksCost(problem, blocks.Of("curvature")), distance,
       (mesh.vertex(top) - goal).norm());
   std::printf("sigma %.4f\n",
               energy.Evaluate(positions.data()).overall.sigma());

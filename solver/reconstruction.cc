@@ -130,14 +130,12 @@ OuterProblem BuildProblem(const ShapeEnergy& energy, const Mesh& reference,
     problem_options.evaluation_callback = outer.resets.get();
   }
   outer.problem = std::make_unique<ceres::Problem>(problem_options);
-  ceres::ResidualBlockId verdict = nullptr;
   if (outer.guard)
-    verdict = outer.problem->AddResidualBlock(
+    outer.problem->AddResidualBlock(
         new FoldVerdict(outer.guard.get()), nullptr, &outer.x[3 * anchor]);
   outer.terms = energy.AddTo(*outer.problem, outer.x.data(), reference,
                              /*per_face_guards=*/false, metric_scale);
   outer.terms.guard_refusals = refusals;
-  if (verdict != nullptr) outer.terms.guard.push_back(verdict);
   if (outer.resets) {
     auto* offset = new ConstantCost;
     outer.problem->AddResidualBlock(offset, nullptr, &outer.x[3 * anchor]);

@@ -22,6 +22,7 @@
 #include "cdsp/curvature/regions.h"
 #include "cdsp/curvature/score.h"
 #include "cdsp/residuals/fold_guard.h"
+#include "cdsp/solver/energy_terms.h"
 
 namespace cdsp {
 
@@ -125,30 +126,27 @@ struct ShapeEnergyOptions {
 /// (docs/solver.md).
 constexpr double kSliverAngleDegrees = 5;
 
-struct ReferenceTerms;  // what ShapeEnergy::SetReference rewrites
-
-/// The residual blocks one ShapeEnergy::AddTo call added, per term.
+/// The residual blocks one ShapeEnergy::AddTo call added, term by term
+/// (EnergyTermList's order), with what moving them to a new reference
+/// takes.
 struct EnergyBlocks {
-  std::vector<ceres::ResidualBlockId> curvature, metric, barrier, guard,
-      displacement, hinge_barrier;
+  struct Term {
+    const EnergyTerm* term = nullptr;
+    std::shared_ptr<TermBlocks> blocks;
+  };
+  std::vector<Term> terms;
   /// How many evaluations the fold guards have refused so far.
   std::shared_ptr<std::atomic<int>> guard_refusals =
       std::make_shared<std::atomic<int>>(0);
-  /// The cost functions that depend on the reference shape (for
-  /// ShapeEnergy::SetReference).
-  std::shared_ptr<ReferenceTerms> reference_terms;
 
-  /// The terms that carry energy, by name, in the order of the paper's
-  /// Eq. 9 (the guards' residuals are zero or fail): what reports list.
+  /// The blocks of the term called `name` (EnergyTerm::name); throws
+  /// InvalidInputError for a name no term has.
+  const std::vector<ceres::ResidualBlockId>& Of(const std::string& name) const;
+  /// The terms that carry energy, by name, in EnergyTermList's order (the
+  /// guards' residuals are zero or fail): what reports list.
   std::vector<
       std::pair<const char*, const std::vector<ceres::ResidualBlockId>*>>
-  Terms() const {
-    return {{"curvature", &curvature},
-            {"metric", &metric},
-            {"displacement", &displacement},
-            {"angle_barrier", &barrier},
-            {"hinge_barrier", &hinge_barrier}};
-  }
+  Terms() const;
 };
 
 /// cdsp's energy on one mesh: its topology, the regions and original
@@ -247,28 +245,33 @@ class ShapeEnergy {
   const std::vector<double>& fold_limits() const { return fold_limits_; }
   /// The vertices that belong to a face.
   const std::vector<bool>& referenced() const { return referenced_; }
+  /// Per face, per corner j: the apex of the face across edge (j, j + 1)
+  /// (−1 on the boundary) and that edge's fold limit.
+  struct FaceHinges {
+    std::array<int, 3> apex{-1, -1, -1};
+    std::array<double, 3> limit{};
+  };
+  const std::vector<FaceHinges>& face_hinges() const { return face_hinges_; }
+  std::shared_ptr<const MeshTopology> shared_topology() const {
+    return topology_;
+  }
+  /// The regions of each target scale, in the order of targets().
+  const std::vector<std::shared_ptr<const RegionSet>>& target_regions() const {
+    return regions_;
+  }
+  /// The energy's terms (EnergyTermList) and each one's weight k.
+  const std::vector<std::shared_ptr<const EnergyTerm>>& terms() const {
+    return terms_;
+  }
+  const std::vector<double>& term_weights() const { return term_weights_; }
 
  private:
-  // The constructor's steps: the weights made free of size and resolution,
-  // each corner's floor and sliver angle, each edge's fold limit.
-  void SetWeights();
+  // Throws unless `reference` has the mesh's vertices and faces.
+  void CheckReference(const Mesh& reference) const;
+  // The constructor's steps: each corner's floor and sliver angle, each
+  // edge's fold limit.
   void SetAngleLimits();
   void SetFoldLimits();
-  // AddTo's terms, each recorded in `blocks`.
-  void AddCurvatureTerms(ceres::Problem& problem, double* x,
-                         const Mesh& reference, EnergyBlocks& blocks) const;
-  void AddMetricTerms(ceres::Problem& problem, double* x, const Mesh& reference,
-                      double metric_scale, EnergyBlocks& blocks) const;
-  void AddDisplacementTerms(ceres::Problem& problem, double* x,
-                            const Mesh& reference, EnergyBlocks& blocks) const;
-  void AddTriangleGuards(ceres::Problem& problem, double* x,
-                         bool per_face_guards, EnergyBlocks& blocks) const;
-  std::vector<int> HingeEdges(const Mesh& reference, double watch) const;
-  double HingeLimit(const Mesh& reference, int edge) const;
-  void AddHingeBarriers(ceres::Problem& problem, double* x,
-                        const Mesh& reference, EnergyBlocks& blocks) const;
-  // The curvature terms' cell areas with `reference` as the reference.
-  std::vector<double> CurvatureAreasOf(const Mesh& reference) const;
 
   Mesh mesh_;
   MultiScaleTargets targets_;
@@ -282,15 +285,10 @@ class ShapeEnergy {
   std::vector<std::array<double, 3>> floor_angles_;   ///< per face, radians
   std::vector<std::array<double, 3>> sliver_angles_;  ///< per face, radians
   std::vector<double> fold_limits_;                   ///< per edge, radians
-  /// Per face, per corner j: the apex of the face across edge (j, j + 1)
-  /// (−1 on the boundary) and that edge's fold limit.
-  struct FaceHinges {
-    std::array<int, 3> apex{-1, -1, -1};
-    std::array<double, 3> limit{};
-  };
   std::vector<FaceHinges> face_hinges_;
-  double k_curvature_ = 0, k_metric_ = 0, k_displacement_ = 0, k_barrier_ = 0,
-         k_hinge_ = 0;
+  /// EnergyTermList's terms and their weights k (EnergyTerm::Weight).
+  std::vector<std::shared_ptr<const EnergyTerm>> terms_;
+  std::vector<double> term_weights_;
 };
 
 /// The angle between the normals of an interior edge's two faces, radians

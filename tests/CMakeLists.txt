@@ -8,7 +8,7 @@ include(GoogleTest)
 
 add_library(cdsp_test_support STATIC test_support.cc test_support.h)
 target_include_directories(cdsp_test_support PUBLIC ${PROJECT_SOURCE_DIR})
-target_link_libraries(cdsp_test_support PUBLIC GTest::gtest PRIVATE cdsp_warnings)
+target_link_libraries(cdsp_test_support PUBLIC GTest::gtest Ceres::ceres PRIVATE cdsp_warnings)
 target_compile_definitions(cdsp_test_support PRIVATE
   CDSP_FIXTURE_MESH_DIR="${CDSP_FIXTURE_MESH_DIR}"
   CDSP_CGAL_MESH_DIR="${CDSP_CGAL_MESH_DIR}")

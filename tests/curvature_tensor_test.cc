@@ -414,16 +414,20 @@ TEST(CurvatureTensorDerivative, ProceduralShapes) {
   for (double scale : {0.0, 2.0, 4.0}) {
     Mesh sphere = Icosphere(3, 1).mesh;
     const double rho_s = Perturbed(sphere, 0.05, 1);
-    ExpectDerivativeMatches(sphere, scale * rho_s, testing::SampleBudget(40), "icosphere");
+    ExpectDerivativeMatches(sphere, scale * rho_s, testing::SampleBudget(40),
+                            "icosphere");
     Mesh torus = Torus(3, 1, 40, 16).mesh;
     const double rho_t = Perturbed(torus, 0.05, 2);
-    ExpectDerivativeMatches(torus, scale * rho_t, testing::SampleBudget(40), "torus");
+    ExpectDerivativeMatches(torus, scale * rho_t, testing::SampleBudget(40),
+                            "torus");
     Mesh cylinder = OpenCylinder(1, 2, 24, 8).mesh;
     const double rho_c = Perturbed(cylinder, 0.05, 3);
-    ExpectDerivativeMatches(cylinder, scale * rho_c, testing::SampleBudget(40), "cylinder");
+    ExpectDerivativeMatches(cylinder, scale * rho_c, testing::SampleBudget(40),
+                            "cylinder");
     Mesh bump = HeightField(GaussianBump(0.5, 0.5), 1.5, 24).mesh;
     const double rho_b = Perturbed(bump, 0.05, 4);
-    ExpectDerivativeMatches(bump, scale * rho_b, testing::SampleBudget(40), "height field");
+    ExpectDerivativeMatches(bump, scale * rho_b, testing::SampleBudget(40),
+                            "height field");
   }
 }
 
@@ -432,7 +436,8 @@ TEST(CurvatureTensorDerivative, RealMeshes) {
     Mesh mesh = ReadMesh(testing::CgalMesh(name));
     const double rho = Perturbed(mesh, 0.02, 7);
     for (double scale : {0.0, 2.0, 4.0})
-      ExpectDerivativeMatches(mesh, scale * rho, testing::SampleBudget(30), name);
+      ExpectDerivativeMatches(mesh, scale * rho, testing::SampleBudget(30),
+                              name);
   }
 }
 

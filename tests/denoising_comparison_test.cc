@@ -1,16 +1,15 @@
 // The denoising comparison's pieces (Figure 8 of the paper): noise, the two
 // position-domain smoothers and the error measures, on shapes whose answer
 // is known.
-#include "cdsp/core/denoising.h"
-#include "cdsp/openmesh/openmesh_smoothing.h"
-
 #include <gtest/gtest.h>
 
 #include <Eigen/Geometry>
 #include <cmath>
 
+#include "cdsp/core/denoising.h"
 #include "cdsp/core/errors.h"
 #include "cdsp/core/procedural_shapes.h"
+#include "cdsp/openmesh/openmesh_smoothing.h"
 
 namespace cdsp::program {
 namespace {

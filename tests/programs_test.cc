@@ -82,8 +82,8 @@ TEST(CdspCheck, OriginalGivesTheShapeSanityOfAResult) {
   const testing::ScratchFolder folder;
   const std::string result = folder.File("flung.off");
   WriteMesh(result, flung);
-  ProgramRun run = RunProgram(CDSP_CHECK, "--input=" + Quote(result) +
-                                              " --original=" + Quote(input));
+  ProgramRun run = RunProgram(
+      CDSP_CHECK, "--input=" + Quote(result) + " --original=" + Quote(input));
   EXPECT_EQ(run.exit_code, 0) << run.out << run.err;
   EXPECT_TRUE(Contains(run.out, "roughness        max ")) << run.out;
   EXPECT_TRUE(Contains(run.out, "(vertex 100), 1 vertices over 5")) << run.out;

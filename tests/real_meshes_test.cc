@@ -2,10 +2,9 @@
 // with what OpenMesh's own reader makes of them.
 #include <gtest/gtest.h>
 
+#include <OpenMesh/Core/IO/MeshIO.hh>
 #include <algorithm>
 #include <cmath>
-
-#include <OpenMesh/Core/IO/MeshIO.hh>
 
 #include "cdsp/io/io_errors.h"
 #include "cdsp/io/mesh_io.h"

@@ -568,13 +568,20 @@ TEST(Reconstruct, TheReportCountsFactorizationsAndWhyStepsWereRejected) {
   // corners above 5°.
   EXPECT_EQ(r.sliver_faces, 0);
   EXPECT_GE(r.smallest_angle_degrees, 5);
-  // Every term's energy, named; the start has only curvature energy, the
-  // solve trades some of it for the others.
-  ASSERT_EQ(r.energy_before.size(), 5u);
-  ASSERT_EQ(r.energy_after.size(), 5u);
+  // Every term's energy, named as the term list names the terms that carry
+  // energy; the start has only curvature energy, the solve trades some of
+  // it for the others.
+  std::vector<std::string> names;
+  for (const auto& term : EnergyTermList())
+    if (term->carries_energy()) names.push_back(term->name());
+  ASSERT_EQ(r.energy_before.size(), names.size());
+  ASSERT_EQ(r.energy_after.size(), names.size());
+  for (std::size_t i = 0; i < names.size(); ++i) {
+    EXPECT_EQ(r.energy_before[i].first, names[i]);
+    EXPECT_EQ(r.energy_after[i].first, names[i]);
+  }
   EXPECT_EQ(r.energy_before[0].first, "curvature");
-  EXPECT_EQ(r.energy_after[3].first, "angle_barrier");
-  EXPECT_EQ(r.energy_after[4].first, "hinge_barrier");
+  EXPECT_EQ(r.energy_before[1].first, "metric");
   EXPECT_GT(r.energy_before[0].second, 0);
   EXPECT_EQ(r.energy_before[1].second, 0);  // the metric at its reference
   EXPECT_LT(r.energy_after[0].second, r.energy_before[0].second);
@@ -822,10 +829,10 @@ TEST(Reconstruct, TheShapeBoundEndsTheEvolutionBeforeItIsPassed) {
   const double worst = meter.Worst(free.mesh.positions.data());
   ASSERT_GT(worst, 1.02);
   EXPECT_FALSE(free.report.stopped_at_shape_bound);
-  EXPECT_EQ(free.report.max_stretch_contrast,
-            std::max(1.0, MeasureShapeSanity(ellipsoid.mesh, free.mesh,
-                                             topology)
-                              .max_stretch_contrast));
+  EXPECT_EQ(
+      free.report.max_stretch_contrast,
+      std::max(1.0, MeasureShapeSanity(ellipsoid.mesh, free.mesh, topology)
+                        .max_stretch_contrast));
 
   ellipsoid.options.shape_bound = 1 + (worst - 1) / 2;
   const ReconstructionResult bounded = ellipsoid.Solve();

@@ -128,8 +128,8 @@ struct ResetScene {
   }
   double Cost() {
     double cost = 0;
-    problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr,
-                     nullptr, nullptr);
+    problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, nullptr,
+                     nullptr);
     return cost;
   }
   // Moves every vertex as an accepted step would.

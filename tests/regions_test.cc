@@ -111,9 +111,9 @@ TEST(Regions, GeodesicRegionsHoldTheVerticesWithinTheRadiusOnTheSphere) {
     const std::vector<int> members = MembersOf(geodesic, v);
     const std::vector<int> in_space = MembersOf(euclidean, v);
     for (int w = 0; w < mesh.num_vertices(); ++w) {
-      const double angle = std::acos(
-          std::clamp(mesh.vertex(v).normalized().dot(mesh.vertex(w).normalized()),
-                     -1.0, 1.0));
+      const double angle = std::acos(std::clamp(
+          mesh.vertex(v).normalized().dot(mesh.vertex(w).normalized()), -1.0,
+          1.0));
       SCOPED_TRACE(testing::Message() << v << " " << w << " at " << angle);
       // A path over the faces is no shorter than the chord, and within a
       // few percent of the arc.
@@ -145,9 +145,11 @@ TEST(Regions, GeodesicRegionsMatchTheEuclideanOnesOnAPlane) {
     const std::vector<int> in_space = MembersOf(euclidean, v);
     geodesic_members += members.size();
     for (int w : members) EXPECT_TRUE(Contains(in_space, w));
-    for (int w : in_space)
-      if ((plane.vertex(w) - plane.vertex(v)).norm() <= 0.98 * radius)
+    for (int w : in_space) {
+      if ((plane.vertex(w) - plane.vertex(v)).norm() <= 0.98 * radius) {
         EXPECT_TRUE(Contains(members, w)) << v << " " << w;
+      }
+    }
   }
   EXPECT_GT(geodesic_members,
             static_cast<std::size_t>(0.98 * euclidean.members.size()));
@@ -178,8 +180,7 @@ TEST(Regions, GeodesicRegionsStayOnTheirSideOfAThinTube) {
   for (int w : members) {
     // The minor angle of w (around the tube), from the outer equator.
     const Eigen::Vector3d p = torus.vertex(w);
-    const double minor =
-        std::atan2(p.z(), std::hypot(p.x(), p.y()) - 3.0);
+    const double minor = std::atan2(p.z(), std::hypot(p.x(), p.y()) - 3.0);
     EXPECT_LE(0.3 * std::abs(minor), 0.7 * 1.01) << w;
   }
 }

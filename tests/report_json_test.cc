@@ -39,7 +39,8 @@ TEST(ReportJson, SigmaFirstEveryFieldUnderItsNameAndNanAsNull) {
   EXPECT_EQ(j["energy_after"]["metric"], 0.5);
   EXPECT_EQ(j["max_stretch_contrast"], 4.5);
   EXPECT_EQ(j["worst_roughness_vertex"], 17);
-  EXPECT_EQ(j["flagged_vertices"].get<std::vector<int>>(), (std::vector<int>{3, 17}));
+  EXPECT_EQ(j["flagged_vertices"].get<std::vector<int>>(),
+            (std::vector<int>{3, 17}));
   EXPECT_EQ(j["stopped_at_shape_bound"], true);
   EXPECT_EQ(j["similarity_scale"], 2.5);
   EXPECT_EQ(j.size(), 49u);  // one key per field of the report

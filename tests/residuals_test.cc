@@ -29,38 +29,6 @@
 namespace cdsp {
 namespace {
 
-// GradientChecker's analytic and numeric (Ridders' extrapolation)
-// Jacobians of `cost` at `parameters`, compared entry by entry relative to
-// the largest entry: Ceres' own per-entry relative error is meaningless for
-// entries that are zero up to rounding (1e-12 against −1e-12 counts as 2).
-double CheckGradient(const ceres::CostFunction& cost,
-                     const std::vector<double*>& parameters) {
-  ceres::NumericDiffOptions options;
-  // Ridders starts from 1% of a coordinate's value by default. On a mesh
-  // whose edges are a few percent of its coordinates and whose curvature
-  // derivatives reach 1e4 (a 3.5k-vertex scanned bunny), steps that large, and
-  // even 1e-4, give extrapolations off by up to 10% here, while plain central
-  // differences at 1e-5 to 1e-9 agree with each other and with the
-  // Jacobian to 1e-8. From 1e-6 Ridders converges.
-  options.ridders_relative_initial_step_size = 1e-6;
-  const ceres::GradientChecker checker(
-      &cost, static_cast<const std::vector<const ceres::Manifold*>*>(nullptr),
-      options);
-  ceres::GradientChecker::ProbeResults results;
-  checker.Probe(parameters.data(), 1e-6, &results);
-  EXPECT_TRUE(results.return_value) << results.error_log;
-  double largest = 0, error = 0;
-  for (std::size_t k = 0; k < results.jacobians.size(); ++k) {
-    largest =
-        std::max(largest, results.numeric_jacobians[k].cwiseAbs().maxCoeff());
-    error =
-        std::max(error, (results.jacobians[k] - results.numeric_jacobians[k])
-                            .cwiseAbs()
-                            .maxCoeff());
-  }
-  return largest > 0 ? error / largest : error;
-}
-
 struct Scene {
   Mesh mesh;
   std::shared_ptr<const MeshTopology> topology;
@@ -196,7 +164,7 @@ double WorstCurvatureError(Scene& scene, double scale, int samples,
       ++rough;
       continue;
     }
-    double error = CheckGradient(cost, blocks);
+    double error = testing::JacobianError(cost, blocks);
     if (error > 1e-6) {
       ++second_reference;
       error = CentralDifferenceError(cost, blocks, 1e-7 * scene.one_ring);
@@ -480,11 +448,11 @@ TEST(MetricCostFunctions, GradientCheck) {
     for (double* p : {a, b, c})
       for (int k = 0; k < 3; ++k) p[k] = uniform(random);
     const ConformalCostFunction conformal({1.0, 0.9, 1.2}, 0.8);
-    EXPECT_LE(CheckGradient(conformal, {a, b, c}), 1e-6) << trial;
+    EXPECT_LE(testing::JacobianError(conformal, {a, b, c}), 1e-6) << trial;
     const IsometricCostFunction isometric(0.7, 1.3);
-    EXPECT_LE(CheckGradient(isometric, {a, b}), 1e-6) << trial;
+    EXPECT_LE(testing::JacobianError(isometric, {a, b}), 1e-6) << trial;
     const DisplacementCostFunction displacement({0.1, 0.2, 0.3}, 2.0);
-    EXPECT_LE(CheckGradient(displacement, {a}), 1e-6) << trial;
+    EXPECT_LE(testing::JacobianError(displacement, {a}), 1e-6) << trial;
   }
 }
 
@@ -579,7 +547,7 @@ TEST(AngleBarrier, GradientCheckBelowAndAboveTheFloor) {
     double r[3];
     ASSERT_TRUE(barrier.Evaluate(face, r, nullptr));
     active += r[0] > 0 || r[1] > 0 || r[2] > 0;
-    EXPECT_LE(CheckGradient(barrier, {a, b, c}), 1e-6) << trial;
+    EXPECT_LE(testing::JacobianError(barrier, {a, b, c}), 1e-6) << trial;
   }
   EXPECT_GT(active, 10);  // the check covered the barrier's rising part
 }
@@ -641,7 +609,7 @@ TEST(HingeBarrier, GradientCheckAgainstNumericDifferences) {
     double r;
     if (!barrier.Evaluate(blocks.data(), &r, nullptr)) continue;
     active += r > 0;
-    EXPECT_LE(CheckGradient(barrier, blocks), 1e-6) << trial;
+    EXPECT_LE(testing::JacobianError(barrier, blocks), 1e-6) << trial;
     double numeric_r;
     ASSERT_TRUE(numeric->Evaluate(blocks.data(), &numeric_r, nullptr));
     EXPECT_EQ(numeric_r, r);

@@ -13,6 +13,7 @@
 #include "cdsp/core/mesh_geometry.h"
 #include "cdsp/core/procedural_shapes.h"
 #include "cdsp/solver/reconstruction.h"
+#include "tests/test_support.h"
 
 namespace cdsp {
 namespace {
@@ -34,20 +35,21 @@ TEST(ShapeEnergy, BlocksCoverTheTermsOverTheirVertices) {
   ceres::Problem problem;
   const EnergyBlocks blocks = energy.AddTo(problem, x.data());
   const int n = sphere.num_vertices(), f = sphere.num_faces();
-  EXPECT_EQ(blocks.curvature.size(), static_cast<std::size_t>(n));
-  EXPECT_EQ(blocks.metric.size(),
+  EXPECT_EQ(blocks.Of("curvature").size(), static_cast<std::size_t>(n));
+  EXPECT_EQ(blocks.Of("metric").size(),
             static_cast<std::size_t>(f));  // conformal: one per face
-  EXPECT_EQ(blocks.barrier.size(), static_cast<std::size_t>(f));
-  EXPECT_EQ(blocks.guard.size(), static_cast<std::size_t>(f));
-  EXPECT_EQ(blocks.displacement.size(), static_cast<std::size_t>(n));
+  EXPECT_EQ(blocks.Of("angle_barrier").size(), static_cast<std::size_t>(f));
+  EXPECT_EQ(blocks.Of("fold_guard").size(), static_cast<std::size_t>(f));
+  EXPECT_EQ(blocks.Of("displacement").size(), static_cast<std::size_t>(n));
   EXPECT_EQ(problem.NumResidualBlocks(), 2 * n + 3 * f);
   // Face terms depend on their face's three corners, in order.
-  for (const auto* term : {&blocks.metric, &blocks.barrier, &blocks.guard}) {
+  for (const auto* term : {&blocks.Of("metric"), &blocks.Of("angle_barrier"),
+                           &blocks.Of("fold_guard")}) {
     for (int i = 0; i < f; ++i) {
       std::vector<double*> parameters;
       problem.GetParameterBlocksForResidualBlock((*term)[i], &parameters);
       ASSERT_EQ(parameters.size(),
-                term == &blocks.guard
+                term == &blocks.Of("fold_guard")
                     ? 6u
                     : 3u);  // the guard: and the neighbours' apexes
       for (int k = 0; k < 3; ++k)
@@ -55,12 +57,12 @@ TEST(ShapeEnergy, BlocksCoverTheTermsOverTheirVertices) {
     }
   }
   // An icosphere's angles are all above the 15° floor: the barrier is zero.
-  EXPECT_EQ(BlocksCost(problem, blocks.barrier), 0);
+  EXPECT_EQ(BlocksCost(problem, blocks.Of("angle_barrier")), 0);
   // At the mesh itself with its own curvatures every term is zero, and σ
   // has nothing to achieve.
-  EXPECT_NEAR(BlocksCost(problem, blocks.curvature), 0, 1e-20);
-  EXPECT_NEAR(BlocksCost(problem, blocks.metric), 0, 1e-20);
-  EXPECT_EQ(BlocksCost(problem, blocks.displacement), 0);
+  EXPECT_NEAR(BlocksCost(problem, blocks.Of("curvature")), 0, 1e-20);
+  EXPECT_NEAR(BlocksCost(problem, blocks.Of("metric")), 0, 1e-20);
+  EXPECT_EQ(BlocksCost(problem, blocks.Of("displacement")), 0);
   EXPECT_EQ(energy.Evaluate(x.data()).overall.sigma(), 1);
 }
 
@@ -75,7 +77,8 @@ TEST(ShapeEnergy, MixedWithTheCallersResidualAndSolverSettings) {
   ceres::Problem problem;
   const EnergyBlocks blocks = energy.AddTo(problem, x.data());
   EXPECT_EQ(energy.Evaluate(x.data()).overall.sigma(), 0);
-  const double curvature_cost_before = BlocksCost(problem, blocks.curvature);
+  const double curvature_cost_before =
+      BlocksCost(problem, blocks.Of("curvature"));
   const Eigen::Vector3d goal = 2 * sphere.vertex(0);
   problem.AddResidualBlock(new ceres::AutoDiffCostFunction<Pull, 3, 3>(
                                new Pull{{goal.x(), goal.y(), goal.z()}}),
@@ -89,7 +92,7 @@ TEST(ShapeEnergy, MixedWithTheCallersResidualAndSolverSettings) {
   ASSERT_TRUE(summary.IsSolutionUsable()) << summary.FullReport();
   EXPECT_LT((Eigen::Map<const Eigen::Vector3d>(&x[0]) - goal).norm(), 0.05);
   EXPECT_GT(energy.Evaluate(x.data()).overall.sigma(), 0.95);
-  EXPECT_LT(BlocksCost(problem, blocks.curvature),
+  EXPECT_LT(BlocksCost(problem, blocks.Of("curvature")),
             0.01 * curvature_cost_before);
 }
 
@@ -167,12 +170,12 @@ TEST(ShapeEnergy, TheBarrierKeepsTheInputsOwnSlivers) {
   std::vector<double> x = input.positions;
   ceres::Problem problem;
   const EnergyBlocks blocks = energy.AddTo(problem, x.data());
-  EXPECT_EQ(BlocksCost(problem, blocks.barrier), 0);
+  EXPECT_EQ(BlocksCost(problem, blocks.Of("angle_barrier")), 0);
   const Mesh thinner = squeezed(0.91);
   std::copy(thinner.positions.begin(), thinner.positions.end(),
             x.begin());  // the problem's buffer
-  EXPECT_GT(BlocksCost(problem, blocks.barrier), 0);
-  EXPECT_TRUE(std::isfinite(BlocksCost(problem, blocks.barrier)));
+  EXPECT_GT(BlocksCost(problem, blocks.Of("angle_barrier")), 0);
+  EXPECT_TRUE(std::isfinite(BlocksCost(problem, blocks.Of("angle_barrier"))));
   // Below half the mesh's smallest angle a corner is refused: the cost is
   // infinite. The wall is the same for every corner.
   for (const auto& corners : energy.sliver_angles())
@@ -181,13 +184,14 @@ TEST(ShapeEnergy, TheBarrierKeepsTheInputsOwnSlivers) {
   const Mesh sliver = squeezed(0.99);
   ASSERT_LT(smallest_angle(sliver), smallest / 2);
   std::copy(sliver.positions.begin(), sliver.positions.end(), x.begin());
-  EXPECT_EQ(BlocksCost(problem, blocks.barrier),
+  EXPECT_EQ(BlocksCost(problem, blocks.Of("angle_barrier")),
             std::numeric_limits<double>::infinity());
   // Without the floors of its own, the same input would pay for them.
   const ShapeEnergy fresh(grid, {MeshCurvatureTargets(grid)});
   ceres::Problem other;
   std::vector<double> y = input.positions;
-  EXPECT_GT(BlocksCost(other, fresh.AddTo(other, y.data()).barrier), 0);
+  EXPECT_GT(BlocksCost(other, fresh.AddTo(other, y.data()).Of("angle_barrier")),
+            0);
 }
 
 TEST(ShapeEnergy, TheGuardRefusesAFoldNotATurn) {
@@ -235,7 +239,7 @@ TEST(ShapeEnergy, TheMeshWideGuardRefusesWhatThePerFaceGuardsRefuse) {
   ceres::Problem mesh_wide(with_callback);
   const EnergyBlocks mesh_blocks =
       energy.AddTo(mesh_wide, y.data(), sphere, false);
-  EXPECT_TRUE(mesh_blocks.guard.empty());
+  EXPECT_TRUE(mesh_blocks.Of("fold_guard").empty());
   const ceres::ResidualBlockId verdict = mesh_wide.AddResidualBlock(
       new FoldVerdict(guard.get()), nullptr, y.data());
   std::mt19937 random(5);
@@ -246,7 +250,8 @@ TEST(ShapeEnergy, TheMeshWideGuardRefusesWhatThePerFaceGuardsRefuse) {
       x[i] = y[i] = sphere.positions[i] + shake(random);
     // The guards alone: a shake this size also makes slivers the barrier
     // refuses.
-    const bool face_ok = std::isfinite(BlocksCost(per_face, face_blocks.guard));
+    const bool face_ok =
+        std::isfinite(BlocksCost(per_face, face_blocks.Of("fold_guard")));
     const bool mesh_ok = std::isfinite(BlocksCost(mesh_wide, {verdict}));
     EXPECT_EQ(face_ok, mesh_ok) << "trial " << trial;
     (face_ok ? passed : refused) += 1;
@@ -301,7 +306,8 @@ Mesh Deformed(const Mesh& mesh, double stretch, double twist) {
   for (int v = 0; v < mesh.num_vertices(); ++v) {
     const Eigen::Vector3d p = mesh.vertex(v);
     const double a = twist * p.z();
-    moved.positions[3 * v] = stretch * (std::cos(a) * p.x() - std::sin(a) * p.y());
+    moved.positions[3 * v] =
+        stretch * (std::cos(a) * p.x() - std::sin(a) * p.y());
     moved.positions[3 * v + 1] = std::sin(a) * p.x() + std::cos(a) * p.y();
   }
   return moved;
@@ -312,8 +318,8 @@ std::pair<double, std::vector<double>> CostAndGradient(
     ceres::Problem& problem) {
   double cost = 0;
   std::vector<double> gradient;
-  problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr,
-                   &gradient, nullptr);
+  problem.Evaluate(ceres::Problem::EvaluateOptions(), &cost, nullptr, &gradient,
+                   nullptr);
   return {cost, gradient};
 }
 
@@ -348,8 +354,8 @@ TEST(ShapeEnergy, SetReferenceGivesTheEnergyOfAProblemBuiltOnThatReference) {
       double largest = 0, difference = 0;
       for (std::size_t i = 0; i < built_gradient.size(); ++i) {
         largest = std::max(largest, std::abs(built_gradient[i]));
-        difference = std::max(
-            difference, std::abs(moved_gradient[i] - built_gradient[i]));
+        difference = std::max(difference,
+                              std::abs(moved_gradient[i] - built_gradient[i]));
       }
       EXPECT_LT(difference, 1e-9 * largest);
       // Moved to the point it is at, the energy jumps by what SetReference
@@ -389,15 +395,51 @@ TEST(ShapeEnergy, SetReferenceCountsTheHingeBarriersInTheCostChange) {
   std::vector<double> x = further.positions;
   ceres::Problem problem;
   const EnergyBlocks blocks = energy.AddTo(problem, x.data());
-  ASSERT_FALSE(blocks.hinge_barrier.empty());
-  const double hinges_before = BlocksCost(problem, blocks.hinge_barrier);
+  ASSERT_FALSE(blocks.Of("hinge_barrier").empty());
+  const double hinges_before = BlocksCost(problem, blocks.Of("hinge_barrier"));
   const double before = CostAndGradient(problem).first;
   double change = 0;
   ASSERT_TRUE(energy.SetReference(blocks, further, 1, &change));
-  const double hinges_after = BlocksCost(problem, blocks.hinge_barrier);
+  const double hinges_after = BlocksCost(problem, blocks.Of("hinge_barrier"));
   EXPECT_GT(hinges_before - hinges_after, 1e-3 * hinges_before);
-  EXPECT_NEAR(CostAndGradient(problem).first - before, change,
-              1e-10 * before);
+  EXPECT_NEAR(CostAndGradient(problem).first - before, change, 1e-10 * before);
+}
+
+TEST(ShapeEnergy, EveryTermsJacobiansMatchNumericDifferentiation) {
+  // Every term of the list, as ShapeEnergy builds it, on a fold whose hinge
+  // barriers push and whose targets are unmet, at a shape off the
+  // reference, with floors at the sheet's own 45° corners so that the
+  // stretch makes the angle barrier push: each block's Jacobian against
+  // numeric differentiation, and every term that carries energy has blocks
+  // that cost here.
+  const Mesh input = FoldedSheet(125);
+  TargetField targets = MeshCurvatureTargets(input);
+  ClampCurvature(targets, -0.2, 0.2);
+  ShapeEnergyOptions options;
+  options.floor_angle_degrees = 55;
+  const ShapeEnergy energy(input, {targets}, options);
+  const Mesh at = FoldedSheet(140);
+  std::vector<double> x = Deformed(at, 1.05, 0.1).positions;
+  ceres::Problem problem;
+  const EnergyBlocks blocks = energy.AddTo(problem, x.data());
+  ASSERT_EQ(blocks.terms.size(), EnergyTermList().size());
+  for (const EnergyBlocks::Term& term : blocks.terms) {
+    SCOPED_TRACE(term.term->name());
+    if (!term.term->carries_energy()) continue;
+    const auto& ids = term.blocks->ids;
+    ASSERT_FALSE(ids.empty());
+    EXPECT_GT(BlocksCost(problem, ids), 0);
+    const std::size_t stride = std::max<std::size_t>(1, ids.size() / 40);
+    for (std::size_t i = 0; i < ids.size(); i += stride) {
+      std::vector<double*> parameters;
+      problem.GetParameterBlocksForResidualBlock(ids[i], &parameters);
+      EXPECT_LE(
+          testing::JacobianError(
+              *problem.GetCostFunctionForResidualBlock(ids[i]), parameters),
+          1e-6)
+          << "block " << i;
+    }
+  }
 }
 
 TEST(ShapeEnergy, SetReferenceRefusesAReferenceThatNeedsOtherHingeBarriers) {
@@ -418,13 +460,14 @@ TEST(ShapeEnergy, SetReferenceRefusesAReferenceThatNeedsOtherHingeBarriers) {
   std::vector<double> x = folded.positions;
   ceres::Problem problem;
   const EnergyBlocks blocks = energy.AddTo(problem, x.data());
-  EXPECT_TRUE(blocks.hinge_barrier.empty());
+  EXPECT_TRUE(blocks.Of("hinge_barrier").empty());
   const auto [before, unused] = CostAndGradient(problem);
   EXPECT_FALSE(energy.SetReference(blocks, folded));
   EXPECT_EQ(CostAndGradient(problem).first, before);
   std::vector<double> y = folded.positions;
   ceres::Problem on_folded;
-  EXPECT_FALSE(energy.AddTo(on_folded, y.data(), folded).hinge_barrier.empty());
+  EXPECT_FALSE(
+      energy.AddTo(on_folded, y.data(), folded).Of("hinge_barrier").empty());
   Mesh shifted = sheet;
   for (double& value : shifted.positions) value += 0.01;
   EXPECT_TRUE(energy.SetReference(blocks, shifted));

@@ -82,7 +82,8 @@ TEST(ShapeSanity, ShapeChangeLooksPastASimilarity) {
   // A mirror image is no similarity: its change is large.
   Mesh mirrored = sphere;
   for (int v = 0; v < mirrored.num_vertices(); ++v)
-    mirrored.vertex(v).x() = -mirrored.vertex(v).x() + 0.3 * mirrored.vertex(v).y();
+    mirrored.vertex(v).x() =
+        -mirrored.vertex(v).x() + 0.3 * mirrored.vertex(v).y();
   EXPECT_GT(MeasureShapeChange(sphere, mirrored.positions.data()).max_relative,
             0.05);
 }

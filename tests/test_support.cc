@@ -1,5 +1,6 @@
 #include "tests/test_support.h"
 
+#include <ceres/gradient_checker.h>
 #include <dirent.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
@@ -128,6 +129,37 @@ ProgramRun RunProgram(const std::string& program, const std::string& arguments,
   const int status = std::system(command.c_str());
   return {WIFEXITED(status) ? WEXITSTATUS(status) : -1,
           FileBytes(capture.File("out")), FileBytes(capture.File("err"))};
+}
+
+// Compared entry by entry relative to the largest entry: Ceres' own per-entry
+// relative error is meaningless for entries that are zero up to rounding (1e-12
+// against −1e-12 counts as 2).
+double JacobianError(const ceres::CostFunction& cost,
+                     const std::vector<double*>& parameters) {
+  ceres::NumericDiffOptions options;
+  // Ridders starts from 1% of a coordinate's value by default. On a mesh
+  // whose edges are a few percent of its coordinates and whose curvature
+  // derivatives reach 1e4 (a 3.5k-vertex scanned bunny), steps that large, and
+  // even 1e-4, give extrapolations off by up to 10% here, while plain central
+  // differences at 1e-5 to 1e-9 agree with each other and with the
+  // Jacobian to 1e-8. From 1e-6 Ridders converges.
+  options.ridders_relative_initial_step_size = 1e-6;
+  const ceres::GradientChecker checker(
+      &cost, static_cast<const std::vector<const ceres::Manifold*>*>(nullptr),
+      options);
+  ceres::GradientChecker::ProbeResults results;
+  checker.Probe(parameters.data(), 1e-6, &results);
+  EXPECT_TRUE(results.return_value) << results.error_log;
+  double largest = 0, error = 0;
+  for (std::size_t k = 0; k < results.jacobians.size(); ++k) {
+    largest =
+        std::max(largest, results.numeric_jacobians[k].cwiseAbs().maxCoeff());
+    error =
+        std::max(error, (results.jacobians[k] - results.numeric_jacobians[k])
+                            .cwiseAbs()
+                            .maxCoeff());
+  }
+  return largest > 0 ? error / largest : error;
 }
 
 }  // namespace cdsp::testing

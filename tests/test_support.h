@@ -4,6 +4,7 @@
 // Shared by the test suites: where the real meshes are, scratch folders,
 // small file helpers, and running the programs.
 
+#include <ceres/cost_function.h>
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -60,6 +61,13 @@ constexpr bool kUnderSanitizer =
 inline int SampleBudget(int full) {
   return kUnderSanitizer ? std::min(full, std::max(3, full / 5)) : full;
 }
+
+/// The largest difference between `cost`'s Jacobian and Ceres' numeric
+/// one (GradientChecker, Ridders' extrapolation) at `parameters`, relative
+/// to the numeric Jacobian's largest entry; records a failure when the cost
+/// cannot be evaluated there.
+double JacobianError(const ceres::CostFunction& cost,
+                     const std::vector<double*>& parameters);
 
 /// The bytes of a file ("" when it cannot be read).
 std::string FileBytes(const std::string& path);

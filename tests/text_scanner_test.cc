@@ -31,7 +31,8 @@ TEST(TextScanner, LinesTokensCommentsAndLineNumbers) {
   EXPECT_EQ(first, "4");
   EXPECT_EQ(scanner.rest(), "\t2  0 ");  // the '\r' is not part of the line
   EXPECT_EQ(Tokens(scanner), (std::vector<std::string>{"2", "0"}));
-  EXPECT_EQ(scanner.position(), std::string_view("OFF\r\n# comment\n\n  4\t2  0 \r\n").size());
+  EXPECT_EQ(scanner.position(),
+            std::string_view("OFF\r\n# comment\n\n  4\t2  0 \r\n").size());
   ASSERT_TRUE(scanner.NextContentLine(0));
   EXPECT_EQ(Tokens(scanner), (std::vector<std::string>{"v", "1", "2"}));
   EXPECT_FALSE(scanner.NextContentLine('#'));
