@@ -331,8 +331,8 @@ json RunCase(const Case& c) {
   const ReconstructionReport& r = result.report;
   json row;
   row["case"] = c.name;
-  row["jacobian"] = FLAGS_jacobian;
-  row["ordering"] = FLAGS_ordering;
+  row["jacobian"] = NameOf(options.jacobian);
+  row["ordering"] = NameOf(options.ordering);
   row["max_lm_iterations"] = options.max_lm_iterations;
   row["max_lm_steps"] = options.max_lm_steps;
   row["max_outer_iterations"] = options.max_outer_iterations;

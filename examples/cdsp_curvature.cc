@@ -28,6 +28,7 @@
 #include "cdsp/render/curvature_plots.h"
 #include "cdsp/render/image.h"
 #include "cdsp/render/mesh_render.h"
+#include "cdsp/solver/option_table.h"
 #include "examples/program_support.h"
 
 DEFINE_string(input, "", "Mesh to analyse (.obj, .off, .ply, .stl).");
@@ -38,13 +39,14 @@ DEFINE_double(
     "scale is 4).");
 DEFINE_double(radius, 0, "Region radius in mesh units (instead of --scale).");
 DEFINE_string(out, ".", "Folder for the output files (must exist).");
-DEFINE_string(principal_rule, "tangent_plane",
-              "How the principal curvatures are read from the tensor: "
-              "tangent_plane, normal_eigenvector or "
-              "smallest_eigenvalue (the paper's).");
-DEFINE_string(region_reach, "euclidean",
-              "How far the regions reach: euclidean (within the radius in "
-              "space, the paper's) or geodesic (along the surface).");
+// The reconstruction's own options, with the option table's defaults and
+// help.
+DEFINE_string(principal_rule,
+              cdsp::NameOf(cdsp::ShapeEnergyOptions{}.principal_rule),
+              cdsp::FindOption("principal_rule")->help.c_str());
+DEFINE_string(region_reach,
+              cdsp::NameOf(cdsp::ShapeEnergyOptions{}.region_reach),
+              cdsp::FindOption("region_reach")->help.c_str());
 DEFINE_string(plot, "mean", "What the colors show: k1, k2, mean or gaussian.");
 DEFINE_double(range, 0,
               "Half-width of the symmetric color range; 0: the --percentile-th "

@@ -399,10 +399,9 @@ int Edit() {
   const MeshTopology topology = BuildTopology(mesh);
   const double one_ring = AverageOneRingRadius(mesh, topology);
   std::string op;
-  const MultiScaleTargets targets =
-      BuildTargets({mesh, topology, one_ring, options.principal_rule,
-                    options.region_reach},
-                   &op);
+  const MultiScaleTargets targets = BuildTargets(
+      {mesh, topology, one_ring, options.principal_rule, options.region_reach},
+      &op);
   const std::vector<bool> fixed = FixedVertices(mesh, topology);
   if (!FLAGS_quiet) {
     std::printf("%s: %d vertices (%d fixed), op %s, scale %g (radius %.4g)\n",

@@ -28,6 +28,7 @@
 #include "cdsp/render/mesh_render.h"
 #include "cdsp/solver/edit_spec.h"
 #include "cdsp/solver/reconstruction.h"
+#include "cdsp/solver/option_table.h"
 #include "cdsp/solver/report_json.h"
 #include "cdsp/solver/solver_errors.h"
 
@@ -521,7 +522,7 @@ py::dict PyShapeSanity(const py::array& vertices, const py::array& result,
   return d;
 }
 
-// reconstruct, default_options.
+// reconstruct, default_options, options.
 void DefineReconstruction(py::module_& m) {
   m.def("reconstruct", &PyReconstruct, py::arg("V"), py::arg("F"),
         py::arg("k1") = py::none(), py::arg("k2") = py::none(),
@@ -549,6 +550,22 @@ void DefineReconstruction(py::module_& m) {
             OptionsToJson(ReconstructionOptions()).dump());
       },
       "The solver's options and their defaults, as reconstruct takes them.");
+  m.def(
+      "options",
+      [] {
+        const nlohmann::ordered_json defaults =
+            OptionsToJson(ReconstructionOptions());
+        const py::object loads = py::module_::import("json").attr("loads");
+        py::list rows;
+        for (const OptionDefinition& o : OptionDefinitions())
+          rows.append(py::dict(
+              py::arg("name") = o.name,
+              py::arg("default") = loads(defaults[o.name].dump()),
+              py::arg("accepts") = o.accepted, py::arg("help") = o.help));
+        return rows;
+      },
+      "The option table: each option's name (the keyword of reconstruct), "
+      "default, the values it accepts and what it does.");
 }
 
 // render, write_png.

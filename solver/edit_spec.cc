@@ -1,9 +1,7 @@
 #include "cdsp/solver/edit_spec.h"
 
-#include <nlohmann/json.hpp>
-
 #include <cmath>
-
+#include <nlohmann/json.hpp>
 #include <utility>
 #include <vector>
 
@@ -90,7 +88,8 @@ TargetField SpecScale(const nlohmann::json& entry, const EditContext& c,
   int k = 0;
   for (const nlohmann::json& item :
        entry.value("edits", nlohmann::json::array())) {
-    const std::string edit_where = where + ".edits[" + std::to_string(k++) + "]";
+    const std::string edit_where =
+        where + ".edits[" + std::to_string(k++) + "]";
     const EditRequest e = SpecEdit(item, c.mesh, edit_where);
     try {
       ApplyEdit(e, c, t);

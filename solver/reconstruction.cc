@@ -16,6 +16,7 @@
 #include "cdsp/core/mesh_geometry.h"
 #include "cdsp/core/mesh_topology.h"
 #include "cdsp/core/shape_sanity.h"
+#include "cdsp/solver/option_table.h"
 #include "cdsp/solver/process_memory.h"
 #include "cdsp/solver/reference_resets.h"
 #include "cdsp/solver/vertex_ordering.h"
@@ -63,30 +64,12 @@ void CheckArguments(const Mesh& mesh, const std::vector<bool>& fixed,
                             " fixed flags for " +
                             std::to_string(mesh.num_vertices()) + " vertices");
   }
-  if (options.max_outer_iterations < 1 || options.max_lm_iterations < 1 ||
-      options.max_lm_steps < 0)
-    throw InvalidInputError(
-        "reconstruction: iteration limits must be at least 1 (the step limit "
-        "at least 0)");
-  if (!(options.metric_continuation_floor > 0 &&
-        options.metric_continuation_floor <= 1))
-    throw InvalidInputError(
-        "reconstruction: the metric continuation floor must lie in (0, 1]");
-  if (!(options.shape_bound == 0 || options.shape_bound > 1) ||
-      !std::isfinite(options.shape_bound))
-    throw InvalidInputError(
-        "reconstruction: the shape bound must be 0 (none) or a finite number "
-        "above 1");
+  CheckOptions(options);
   if (options.single_solve && options.max_lm_steps < 1)
     throw InvalidInputError(
         "reconstruction: with single_solve the step limit must be at least 1 "
         "(0, each outer iteration solved to convergence, needs single_solve "
         "off)");
-  if (!(options.initial_trust_radius > 0 &&
-        std::isfinite(options.initial_trust_radius)))
-    throw InvalidInputError(
-        "reconstruction: the initial trust radius must be a positive finite "
-        "number");
   if (!(options.max_trust_radius >= options.initial_trust_radius &&
         std::isfinite(options.max_trust_radius)))
     throw InvalidInputError(
@@ -131,8 +114,8 @@ OuterProblem BuildProblem(const ShapeEnergy& energy, const Mesh& reference,
   }
   outer.problem = std::make_unique<ceres::Problem>(problem_options);
   if (outer.guard)
-    outer.problem->AddResidualBlock(
-        new FoldVerdict(outer.guard.get()), nullptr, &outer.x[3 * anchor]);
+    outer.problem->AddResidualBlock(new FoldVerdict(outer.guard.get()), nullptr,
+                                    &outer.x[3 * anchor]);
   outer.terms = energy.AddTo(*outer.problem, outer.x.data(), reference,
                              /*per_face_guards=*/false, metric_scale);
   outer.terms.guard_refusals = refusals;

@@ -1,10 +1,9 @@
 #include "cdsp/solver/report_json.h"
 
 #include <string>
-#include <type_traits>
 
-#include "cdsp/core/enum_names.h"
 #include "cdsp/core/errors.h"
+#include "cdsp/solver/option_table.h"
 
 namespace cdsp {
 
@@ -66,129 +65,21 @@ nlohmann::ordered_json ReportToJson(const ReconstructionReport& r) {
 
 nlohmann::ordered_json OptionsToJson(const ReconstructionOptions& o) {
   nlohmann::ordered_json j;
-  j["metric"] = NameOf(o.metric);
-  j["curvature_areas"] = NameOf(o.curvature_areas);
-  j["curvature_weight"] = o.curvature_weight;
-  j["metric_weight"] = o.metric_weight;
-  j["displacement_weight"] = o.displacement_weight;
-  j["angle_barrier_weight"] = o.angle_barrier_weight;
-  j["floor_angle_degrees"] = o.floor_angle_degrees;
-  j["fold_guard"] = o.fold_guard;
-  j["fold_angle_degrees"] = o.fold_angle_degrees;
-  j["hinge_barrier_weight"] = o.hinge_barrier_weight;
-  j["principal_rule"] = NameOf(o.principal_rule);
-  j["region_reach"] = NameOf(o.region_reach);
-  j["jacobian"] = NameOf(o.jacobian);
-  j["strategy"] = NameOf(o.strategy);
-  j["max_outer_iterations"] = o.max_outer_iterations;
-  j["min_sigma_gain"] = o.min_sigma_gain;
-  j["metric_continuation_floor"] = o.metric_continuation_floor;
-  j["shape_bound"] = o.shape_bound;
-  j["max_lm_iterations"] = o.max_lm_iterations;
-  j["max_lm_steps"] = o.max_lm_steps;
-  j["initial_trust_radius"] = o.initial_trust_radius;
-  j["carry_trust_radius"] = o.carry_trust_radius;
-  j["single_solve"] = o.single_solve;
-  j["max_trust_radius"] = o.max_trust_radius;
-  j["epsilon"] = o.epsilon;
-  j["threads"] = o.threads;
-  j["memory_limit_mb"] = o.memory_limit_mb;
-  j["ordering"] = NameOf(o.ordering);
+  for (const OptionDefinition& option : OptionDefinitions())
+    j[option.name] = option.get(o);
   return j;
 }
-
-namespace {
-
-// Reads `value` into `field` when its JSON type fits the field's.
-template <typename T>
-void Read(const std::string& key, const nlohmann::json& value, T& field) {
-  const bool fits = std::is_same_v<T, bool> ? value.is_boolean()
-                    : std::is_integral_v<T> ? value.is_number_integer()
-                                            : value.is_number();
-  if (!fits)
-    throw InvalidInputError("option " + key + ": expected " +
-                            (std::is_same_v<T, bool> ? "true or false"
-                             : std::is_integral_v<T> ? "a whole number"
-                                                     : "a number") +
-                            ", not " + value.dump());
-  field = value.get<T>();
-}
-
-template <typename Enum>
-void ReadName(const std::string& key, const nlohmann::json& value,
-              Enum& field) {
-  if (!value.is_string())
-    throw InvalidInputError("option " + key + " must be " +
-                            NameChoices<Enum>() + ", not " + value.dump());
-  field = ParseName<Enum>(value.get<std::string>(), "option " + key);
-}
-
-}  // namespace
 
 ReconstructionOptions OptionsFromJson(const nlohmann::json& changes,
                                       ReconstructionOptions o) {
   if (!changes.is_object())
     throw InvalidInputError("options must be an object of names and values");
   for (const auto& [key, value] : changes.items()) {
-    if (key == "metric")
-      ReadName(key, value, o.metric);
-    else if (key == "curvature_areas")
-      ReadName(key, value, o.curvature_areas);
-    else if (key == "curvature_weight")
-      Read(key, value, o.curvature_weight);
-    else if (key == "metric_weight")
-      Read(key, value, o.metric_weight);
-    else if (key == "displacement_weight")
-      Read(key, value, o.displacement_weight);
-    else if (key == "angle_barrier_weight")
-      Read(key, value, o.angle_barrier_weight);
-    else if (key == "floor_angle_degrees")
-      Read(key, value, o.floor_angle_degrees);
-    else if (key == "fold_guard")
-      Read(key, value, o.fold_guard);
-    else if (key == "fold_angle_degrees")
-      Read(key, value, o.fold_angle_degrees);
-    else if (key == "hinge_barrier_weight")
-      Read(key, value, o.hinge_barrier_weight);
-    else if (key == "principal_rule")
-      ReadName(key, value, o.principal_rule);
-    else if (key == "region_reach")
-      ReadName(key, value, o.region_reach);
-    else if (key == "jacobian")
-      ReadName(key, value, o.jacobian);
-    else if (key == "strategy")
-      ReadName(key, value, o.strategy);
-    else if (key == "max_outer_iterations")
-      Read(key, value, o.max_outer_iterations);
-    else if (key == "min_sigma_gain")
-      Read(key, value, o.min_sigma_gain);
-    else if (key == "metric_continuation_floor")
-      Read(key, value, o.metric_continuation_floor);
-    else if (key == "shape_bound")
-      Read(key, value, o.shape_bound);
-    else if (key == "max_lm_iterations")
-      Read(key, value, o.max_lm_iterations);
-    else if (key == "max_lm_steps")
-      Read(key, value, o.max_lm_steps);
-    else if (key == "initial_trust_radius")
-      Read(key, value, o.initial_trust_radius);
-    else if (key == "carry_trust_radius")
-      Read(key, value, o.carry_trust_radius);
-    else if (key == "single_solve")
-      Read(key, value, o.single_solve);
-    else if (key == "max_trust_radius")
-      Read(key, value, o.max_trust_radius);
-    else if (key == "epsilon")
-      Read(key, value, o.epsilon);
-    else if (key == "threads")
-      Read(key, value, o.threads);
-    else if (key == "memory_limit_mb")
-      Read(key, value, o.memory_limit_mb);
-    else if (key == "ordering")
-      ReadName(key, value, o.ordering);
-    else
+    const OptionDefinition* option = FindOption(key);
+    if (option == nullptr || option->name != key)
       throw InvalidInputError("no option '" + key + "' (the options are " +
                               "those of OptionsToJson)");
+    option->set(o, CheckedValue(*option, value, "option " + key));
   }
   return o;
 }

@@ -14,15 +14,14 @@ namespace cdsp {
 /// (a σ that is 0/0) is written out (dump) as null.
 nlohmann::ordered_json ReportToJson(const ReconstructionReport& report);
 
-/// Every option of `options` under its field's name, enums by their names
-/// (EnumNames); the callbacks are left out.
+/// Every option of `options` under its name in the option table
+/// (option_table.h), choices by their names; the callbacks are left out.
 nlohmann::ordered_json OptionsToJson(const ReconstructionOptions& options);
 
 /// `options` with the values of `changes`, an object keyed as OptionsToJson
 /// writes (any subset): how bindings and files set options by name. Throws
-/// InvalidInputError naming the key for an unknown key or a value of the
-/// wrong type or name. The values' ranges are checked where the options are
-/// used (ShapeEnergy, Reconstruct).
+/// InvalidInputError naming the key for an unknown key, or a value of the
+/// wrong type or outside what the option accepts (option_table.h).
 ReconstructionOptions OptionsFromJson(const nlohmann::json& changes,
                                       ReconstructionOptions options = {});
 

@@ -12,6 +12,7 @@
 #include "cdsp/core/discrete_geometry.h"
 #include "cdsp/core/mesh_geometry.h"
 #include "cdsp/residuals/fold_guard.h"
+#include "cdsp/solver/option_table.h"
 
 namespace cdsp {
 namespace {
@@ -53,31 +54,11 @@ double FoldLimit(double input_angle, double fold_angle) {
   return std::min(std::max(fold_angle, input_angle + kPi / 18), kPi);
 }
 
-namespace {
-
-void CheckOptions(const ShapeEnergyOptions& options) {
-  if (!(options.curvature_weight >= 0) || !(options.metric_weight >= 0) ||
-      !(options.displacement_weight >= 0) ||
-      !(options.angle_barrier_weight >= 0) ||
-      !std::isfinite(options.angle_barrier_weight) ||
-      !(options.hinge_barrier_weight >= 0) ||
-      !std::isfinite(options.hinge_barrier_weight))
-    throw InvalidInputError("shape energy: weights must not be negative");
-  if (!(options.fold_angle_degrees > 0 && options.fold_angle_degrees < 180))
-    throw InvalidInputError(
-        "shape energy: the fold angle must lie in (0°, 180°)");
-  if (!(options.floor_angle_degrees > 0 && options.floor_angle_degrees < 60))
-    throw InvalidInputError(
-        "shape energy: the floor angle must lie in (0°, 60°)");
-}
-
-}  // namespace
-
 ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets,
                          const ShapeEnergyOptions& options)
     : mesh_(mesh), targets_(std::move(targets)), options_(options) {
   CheckTargets(mesh_, targets_);
-  CheckOptions(options);
+  CheckEnergyOptions(options);
   topology_ = std::make_shared<const MeshTopology>(BuildTopology(mesh_));
   // Regions and original curvatures per target scale: topology, kept fixed.
   for (const TargetField& t : targets_) {

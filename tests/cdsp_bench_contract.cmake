@@ -4,8 +4,8 @@ file(REMOVE_RECURSE "${WORK_DIR}")
 file(MAKE_DIRECTORY "${WORK_DIR}")
 set(json_file "${WORK_DIR}/bench.json")
 execute_process(
-  COMMAND "${CDSP_BENCH}" --case=icosphere_2562,icosphere_10242 --numeric=all --outer_iterations=6
-          --lm_iterations=1 --json=${json_file}
+  COMMAND "${CDSP_BENCH}" --case=icosphere_2562,icosphere_10242 --numeric=all --max_outer_iterations=6
+          --max_lm_iterations=1 --json=${json_file}
           --plot=${WORK_DIR}/plot.svg
   RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT status EQUAL 0)

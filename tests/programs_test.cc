@@ -2,6 +2,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdlib>
 #include <iterator>
 #include <string>
@@ -10,6 +11,7 @@
 #include "cdsp/io/io_errors.h"
 #include "cdsp/io/mesh_io.h"
 #include "cdsp/render/image.h"
+#include "cdsp/solver/option_table.h"
 #include "cdsp/solver/solver_errors.h"
 #include "examples/program_support.h"
 #include "tests/test_support.h"
@@ -243,8 +245,8 @@ TEST(CdspEdit, ClampsAnElephantEndToEnd) {
                      " --report=" + Quote(folder.File("report.json")) +
                      " --plots=" + Quote(folder.path()) +
                      " --op=clamp --min=-38 --max=100 --fix_below=y:-0.45 "
-                     "--outer_iterations=2"
-                     " --lm_iterations=10 --threads=1");
+                     "--max_outer_iterations=2"
+                     " --max_lm_iterations=10 --threads=1");
   ASSERT_EQ(run.exit_code, 0) << run.out << run.err;
   EXPECT_TRUE(Contains(run.out, "sigma ")) << run.out;
   EXPECT_EQ(FileBytes(input), before);
@@ -286,6 +288,42 @@ TEST(CdspEdit, ClampsAnElephantEndToEnd) {
       DecodePng(FileBytes(folder.File("elephant_after.png")));
   EXPECT_EQ(before_render.width, after_render.width);
   EXPECT_NE(before_render.pixels, after_render.pixels);
+}
+
+// The option table's rows are the solving programs' flags, with their
+// earlier names; an earlier name sets the option as its own does.
+TEST(CdspEdit, EveryOptionIsAFlagAndTheEarlierNamesStillWork) {
+  // gflags wraps the help: compare with runs of white space as one space.
+  auto words = [](const std::string& text) {
+    std::string joined;
+    for (char c : text) {
+      const bool space = std::isspace(static_cast<unsigned char>(c));
+      if (!space || (!joined.empty() && joined.back() != ' '))
+        joined += space ? ' ' : c;
+    }
+    return joined;
+  };
+  const std::string help =
+      words(RunProgram(CDSP_EDIT, "--helpmatch=solver_flags").out);
+  for (const OptionDefinition& o : OptionDefinitions()) {
+    EXPECT_TRUE(Contains(help, "-" + o.name + " (" + words(o.help)))
+        << o.name << "\n"
+        << help;
+    for (const std::string& alias : o.aliases)
+      EXPECT_TRUE(Contains(help, "-" + alias + " (")) << alias;
+  }
+  testing::ScratchFolder folder;
+  const ProgramRun run = RunProgram(
+      CDSP_EDIT, "--input=" + Quote(testing::CgalMesh("elephant.off")) +
+                     " --output=" + Quote(folder.File("out.off")) +
+                     " --report=" + Quote(folder.File("report.json")) +
+                     " --op=scale --factor=0.9 --outer_iterations=1"
+                     " --floor_angle=20 --quiet");
+  ASSERT_EQ(run.exit_code, 0) << run.err;
+  const std::string report = FileBytes(folder.File("report.json"));
+  EXPECT_EQ(JsonNumber(report, "max_outer_iterations"), 1);
+  EXPECT_EQ(JsonNumber(report, "floor_angle_degrees"), 20);
+  EXPECT_EQ(JsonNumber(report, "outer_iterations"), 1);
 }
 
 TEST(CdspEdit, SoftMetricDoesNotFoldFaces) {
@@ -350,7 +388,7 @@ TEST(CdspEdit, SpecFileWithTwoScalesAndARegion) {
                      " --output=" + Quote(folder.File("out.off")) +
                      " --report=" + Quote(folder.File("r.json")) +
                      " --spec=" + Quote(spec) +
-                     " --fix_below=y:-0.45 --outer_iterations=2 --quiet");
+                     " --fix_below=y:-0.45 --max_outer_iterations=2 --quiet");
   ASSERT_EQ(run.exit_code, 0) << run.err;
   const std::string report = FileBytes(folder.File("r.json"));
   // The kept fine scale has no σ (its targets are the original); the

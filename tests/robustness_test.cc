@@ -255,7 +255,7 @@ std::vector<std::string> LongSolve(const std::vector<std::string>& extra) {
                                         "--max=5",
                                         "--verbose",
                                         "--threads=1",
-                                        "--outer_iterations=20",
+                                        "--max_outer_iterations=20",
                                         "--min_sigma_gain=0"};
   arguments.insert(arguments.end(), extra.begin(), extra.end());
   return arguments;

@@ -3,6 +3,7 @@ import _thread
 import csv
 import json
 import os
+import re
 import subprocess
 import threading
 
@@ -127,7 +128,7 @@ def test_a_spec_gives_cdsp_edits_targets_and_sigma(tmp_path, elephant):
     spec.write_text(SPEC)
     report_path = tmp_path / "report.json"
     subprocess.run([CDSP_EDIT, "--input=" + ELEPHANT, "--spec=" + str(spec),
-                    "--fix_below=y:-0.45", "--outer_iterations=3",
+                    "--fix_below=y:-0.45", "--max_outer_iterations=3",
                     "--output=" + str(tmp_path / "out.ply"),
                     "--report=" + str(report_path), "--quiet"],
                    check=True, capture_output=True)
@@ -167,6 +168,22 @@ def test_options_by_keyword_with_the_solvers_defaults(elephant):
         cdsp.reconstruct(V, F, c.k1, c.k2, metric_wieght=1)
     with pytest.raises(ValueError, match="conformal or isometric"):
         cdsp.reconstruct(V, F, c.k1, c.k2, metric="rigid")
+
+
+def test_the_option_table_checks_every_keyword(elephant):
+    rows = cdsp.options()
+    defaults = cdsp.default_options()
+    assert [row["name"] for row in rows] == list(defaults)
+    assert all(row["default"] == defaults[row["name"]] for row in rows)
+    V, F = elephant
+    c = cdsp.principal_curvatures(V, F)
+    # What the programs refuse, the keywords refuse, before any solve.
+    for name, bad in (("threads", -1), ("memory_limit_mb", -5.0),
+                      ("floor_angle_degrees", 70.0), ("epsilon", 0.0)):
+        row = next(r for r in rows if r["name"] == name)
+        message = "option " + name + " must be " + row["accepts"]
+        with pytest.raises(ValueError, match=re.escape(message)):
+            cdsp.reconstruct(V, F, c.k1, c.k2, **{name: bad})
 
 
 def test_nan_targets_are_no_targets(elephant):
