@@ -39,6 +39,9 @@ target_link_libraries(cdsp INTERFACE
   cdsp::core cdsp::curvature cdsp::io cdsp::render cdsp::openmesh cdsp::residuals cdsp::solver)
 install(TARGETS cdsp EXPORT cdspTargets)
 
+if(CDSP_BUILD_EXAMPLES OR CDSP_BUILD_BENCHMARKS)
+  add_subdirectory(cli)
+endif()
 if(CDSP_BUILD_EXAMPLES)
   add_subdirectory(examples)
 endif()

@@ -33,6 +33,7 @@
 
 #include "cdsp/core/mesh_topology.h"
 #include "cdsp/core/procedural_shapes.h"
+#include "cdsp/core/vertex_selection.h"
 #include "cdsp/curvature/curvature_edits.h"
 #include "cdsp/curvature/curvature_field.h"
 #include "cdsp/curvature/regions.h"
@@ -43,7 +44,7 @@
 #include "cdsp/render/curvature_plots.h"
 #include "cdsp/solver/reconstruction.h"
 #include "cdsp/solver/report_json.h"
-#include "examples/solver_flags.h"
+#include "cli/solver_flags.h"
 
 DEFINE_string(case, "suite",
               "What to run: demo (the README's command), scaling (icospheres), "
@@ -147,9 +148,9 @@ std::vector<Case> AllCases() {
          TargetField t = SmallestScaleTargets(p.mesh);
          ClampCurvature(t, -54, 88);
          p.targets = {std::move(t)};
-         p.fixed.resize(p.mesh.num_vertices());
-         for (int v = 0; v < p.mesh.num_vertices(); ++v)
-           p.fixed[v] = p.mesh.vertex(v).y() < -0.48;
+         VertexSelection base;  // cdsp_edit's --fix_below=y:-0.48
+         ParseBelow("y:-0.48", "the demo's base", base);
+         p.fixed = SelectVertices(p.mesh, BuildTopology(p.mesh), base);
          return p;
        }});
   for (int level = 4; level <= 7; ++level) {

@@ -125,28 +125,6 @@ TargetField MeshCurvatureTargets(const Mesh& mesh, double radius) {
       mesh, topology, BuildRegions(mesh, topology, radius)));
 }
 
-std::vector<bool> SelectBall(const Mesh& mesh, const Eigen::Vector3d& center,
-                             double radius) {
-  std::vector<bool> selection(mesh.num_vertices());
-  for (int v = 0; v < mesh.num_vertices(); ++v)
-    selection[v] = (mesh.vertex(v) - center).norm() <= radius;
-  return selection;
-}
-
-std::vector<bool> SelectVertices(int num_vertices,
-                                 const std::vector<int>& ids) {
-  std::vector<bool> selection(num_vertices, false);
-  for (int id : ids) {
-    if (id < 0 || id >= num_vertices) {
-      throw InvalidInputError("vertex " + std::to_string(id) +
-                              " does not exist (the mesh has " +
-                              std::to_string(num_vertices) + " vertices)");
-    }
-    selection[id] = true;
-  }
-  return selection;
-}
-
 std::vector<bool> RequireSomeVertex(std::vector<bool> selection,
                                     const std::string& what) {
   if (std::find(selection.begin(), selection.end(), true) == selection.end())

@@ -8,6 +8,7 @@
 
 #include "cdsp/core/enum_names.h"
 #include "cdsp/core/mesh.h"
+#include "cdsp/core/vertex_selection.h"
 #include "cdsp/curvature/curvature_field.h"
 #include "cdsp/curvature/regions.h"
 
@@ -59,12 +60,6 @@ struct EditScope {
   const std::vector<bool>* selection = nullptr;
 };
 
-/// Vertices within `radius` of `center` (a ball region).
-std::vector<bool> SelectBall(const Mesh& mesh, const Eigen::Vector3d& center,
-                             double radius);
-/// The vertices `ids`. Throws InvalidInputError for an id that does not
-/// exist.
-std::vector<bool> SelectVertices(int num_vertices, const std::vector<int>& ids);
 /// `selection`, unless it selects no vertex: a region that holds nothing is
 /// a mistake, not an edit of nothing. Throws InvalidInputError "WHAT
 /// contains no vertex of the mesh".

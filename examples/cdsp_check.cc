@@ -19,7 +19,7 @@
 #include "cdsp/io/mesh_io.h"
 #include "cdsp/io/mesh_statistics.h"
 #include "cdsp/io/mesh_validation.h"
-#include "examples/program_support.h"
+#include "cli/program_support.h"
 
 DEFINE_string(input, "", "Mesh to check (.obj, .off, .ply, .stl).");
 DEFINE_bool(triangulate, false,

@@ -29,7 +29,7 @@
 #include "cdsp/render/image.h"
 #include "cdsp/render/mesh_render.h"
 #include "cdsp/solver/option_table.h"
-#include "examples/program_support.h"
+#include "cli/program_support.h"
 
 DEFINE_string(input, "", "Mesh to analyse (.obj, .off, .ply, .stl).");
 DEFINE_double(

@@ -27,6 +27,7 @@
 #include "cdsp/core/errors.h"
 #include "cdsp/core/mesh_topology.h"
 #include "cdsp/core/shape_sanity.h"
+#include "cdsp/core/vertex_selection.h"
 #include "cdsp/curvature/curvature_edits.h"
 #include "cdsp/curvature/curvature_field.h"
 #include "cdsp/curvature/edit_table.h"
@@ -41,9 +42,9 @@
 #include "cdsp/solver/edit_spec.h"
 #include "cdsp/solver/reconstruction.h"
 #include "cdsp/solver/report_json.h"
-#include "examples/edit_flags.h"
-#include "examples/program_support.h"
-#include "examples/solver_flags.h"
+#include "cli/edit_flags.h"
+#include "cli/program_support.h"
+#include "cli/solver_flags.h"
 
 DEFINE_string(input, "", "Mesh to edit (.obj, .off, .ply, .stl).");
 DEFINE_string(
@@ -80,6 +81,9 @@ DEFINE_string(region_vertices, "",
 DEFINE_string(
     fix_below, "",
     "Fix vertices with a coordinate below a value, as AXIS:VALUE (x, y or z).");
+DEFINE_double(fix_lowest, 0,
+              "Fix the lowest PERCENT % of the vertices along y (those at or "
+              "below that percentile, as cdsp_reproduce fixes a base).");
 DEFINE_bool(fix_boundary, false, "Fix every boundary vertex.");
 DEFINE_string(fix_vertices, "", "Fix these vertices (a file of vertex ids).");
 DEFINE_string(save_interrupted, "",
@@ -139,31 +143,14 @@ MultiScaleTargets TargetsFromSpecFile(const std::string& path,
 
 std::vector<bool> FixedVertices(const Mesh& mesh,
                                 const MeshTopology& topology) {
-  std::vector<bool> fixed(mesh.num_vertices(), false);
-  if (!FLAGS_fix_below.empty()) {
-    const std::size_t colon = FLAGS_fix_below.find(':');
-    const std::string axis = FLAGS_fix_below.substr(0, colon);
-    char* end = nullptr;
-    const double value =
-        colon == std::string::npos
-            ? 0
-            : std::strtod(FLAGS_fix_below.c_str() + colon + 1, &end);
-    const int c = axis == "x" ? 0 : axis == "y" ? 1 : axis == "z" ? 2 : -1;
-    if (c < 0 || colon == std::string::npos || end == nullptr || *end != '\0' ||
-        end == FLAGS_fix_below.c_str() + colon + 1)
-      throw InvalidInputError(
-          "--fix_below must be AXIS:VALUE with AXIS x, y or z, not '" +
-          FLAGS_fix_below + "'");
-    for (int v = 0; v < mesh.num_vertices(); ++v)
-      if (mesh.positions[3 * v + c] < value) fixed[v] = true;
-  }
-  if (FLAGS_fix_boundary)
-    for (int v = 0; v < mesh.num_vertices(); ++v)
-      if (topology.boundary_vertex[v]) fixed[v] = true;
+  VertexSelection selection;
+  if (!FLAGS_fix_below.empty())
+    ParseBelow(FLAGS_fix_below, "--fix_below", selection);
+  selection.boundary = FLAGS_fix_boundary;
+  selection.lowest_percent = FLAGS_fix_lowest;
   if (!FLAGS_fix_vertices.empty())
-    for (int v : ReadVertexIds(FLAGS_fix_vertices, mesh.num_vertices()))
-      fixed[v] = true;
-  return fixed;
+    selection.vertices = ReadVertexIds(FLAGS_fix_vertices, mesh.num_vertices());
+  return SelectVertices(mesh, topology, selection);
 }
 
 // The paper's Figure 5 (render/edit_figure.h) for the first scale's
@@ -322,6 +309,7 @@ std::string ReportFile(const ReconstructionReport& r,
     edit["region_vertices"] = FLAGS_region_vertices;
   }
   j["fixed"] = {{"below", FLAGS_fix_below},
+                {"lowest_percent", FLAGS_fix_lowest},
                 {"boundary", FLAGS_fix_boundary},
                 {"vertices_file", FLAGS_fix_vertices}};
   return j.dump() + "\n";
@@ -418,7 +406,7 @@ int Edit() {
   std::vector<FileContent> files;
   files.push_back({FLAGS_output, MeshFileContent(FLAGS_output, result.mesh)});
   if (!FLAGS_plots.empty())
-    AddPlots(mesh, result, targets[0], op, options, files);
+    AddPlots(mesh, result, result.targets[0], op, options, files);
   if (!FLAGS_report.empty())
     files.push_back(
         {FLAGS_report, ReportFile(result.report, options, mesh, op, one_ring)});

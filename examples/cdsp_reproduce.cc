@@ -31,6 +31,7 @@
 #include "cdsp/core/denoising.h"
 #include "cdsp/core/mesh_topology.h"
 #include "cdsp/core/procedural_shapes.h"
+#include "cdsp/core/vertex_selection.h"
 #include "cdsp/curvature/curvature_field.h"
 #include "cdsp/curvature/edit_table.h"
 #include "cdsp/curvature/regions.h"
@@ -46,8 +47,8 @@
 #include "cdsp/render/mesh_render.h"
 #include "cdsp/solver/reconstruction.h"
 #include "cdsp/solver/report_json.h"
-#include "examples/program_support.h"
-#include "examples/solver_flags.h"
+#include "cli/program_support.h"
+#include "cli/solver_flags.h"
 
 DEFINE_string(out, "", "Folder for the results (must exist).");
 DEFINE_string(
@@ -68,11 +69,6 @@ DEFINE_int32(strip_size, 320,
 DEFINE_bool(list, false, "List the experiments and exit.");
 DEFINE_string(cgal_meshes, CDSP_CGAL_MESH_DIR,
               "Folder of the libcgal-demo meshes.");
-DEFINE_bool(edit_fixed, false,
-            "Edit the fixed vertices' targets too (by default they keep their "
-            "curvatures: no solve can change "
-            "them, and sigma then has a bound below 1).");
-
 namespace cdsp {
 namespace {
 
@@ -464,39 +460,10 @@ Mesh MeshFromSpec(const std::string& spec, std::string* name) {
 
 std::vector<bool> Fixed(const Mesh& mesh, const MeshTopology& topology,
                         Fixing fixing) {
-  std::vector<bool> fixed(mesh.num_vertices(), false);
-  if (fixing == Fixing::kBoundary) {
-    for (int v = 0; v < mesh.num_vertices(); ++v)
-      fixed[v] = topology.boundary_vertex[v];
-  } else if (fixing == Fixing::kLowest5Percent) {
-    std::vector<double> heights;
-    for (int v = 0; v < mesh.num_vertices(); ++v)
-      heights.push_back(mesh.positions[3 * v + 1]);
-    const double below = Percentile(heights, 5);
-    for (int v = 0; v < mesh.num_vertices(); ++v)
-      fixed[v] = mesh.positions[3 * v + 1] <= below;
-  }
-  return fixed;
-}
-
-// The fixed vertices keep their curvatures as targets: the edit asks
-// nothing of vertices that cannot move (docs/reproduction.md, "Fixed
-// vertices"). At the smallest scale that is the setup's own field.
-void KeepFixedCurvatures(const Setup& s, const std::vector<bool>& fixed,
-                         MultiScaleTargets& targets) {
-  for (TargetField& t : targets) {
-    const CurvatureField original =
-        t.radius == s.before.radius
-            ? s.before
-            : ComputeCurvatureField(
-                  s.mesh, s.topology,
-                  BuildRegions(s.mesh, s.topology, t.radius, s.reach), s.rule);
-    for (int v = 0; v < s.mesh.num_vertices(); ++v) {
-      if (!fixed[v]) continue;
-      t.k1[v] = original.k1[v];
-      t.k2[v] = original.k2[v];
-    }
-  }
+  VertexSelection selection;
+  selection.boundary = fixing == Fixing::kBoundary;
+  if (fixing == Fixing::kLowest5Percent) selection.lowest_percent = 5;
+  return SelectVertices(mesh, topology, selection);
 }
 
 std::string Fixed3(double value) {
@@ -637,9 +604,8 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
                     before,
                     rule,
                     options.region_reach};
-  MultiScaleTargets targets = x.targets(setup);
+  const MultiScaleTargets targets = x.targets(setup);
   const std::vector<bool> fixed = Fixed(mesh, topology, x.fixing);
-  if (!FLAGS_edit_fixed) KeepFixedCurvatures(setup, fixed, targets);
 
   options.interrupted = [] { return program::interrupts::Interrupted(); };
   options.progress = program::PrintProgress;
@@ -650,8 +616,8 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
   if (result.report.interrupted) return {};  // the caller stops
 
   Outcome o;
-  AddPictures(x, setup, original, targets, result, statistics.edge_length_mean,
-              o, files);
+  AddPictures(x, setup, original, result.targets, result,
+              statistics.edge_length_mean, o, files);
   if (x.k2_histogram) files.push_back(K2Histogram(x, setup, result.mesh));
   const std::string ply = FLAGS_out + "/" + x.name + ".ply";
   files.push_back({ply, MeshFileContent(ply, result.mesh)});
@@ -799,11 +765,11 @@ int main(int argc, char** argv) {
   // The paper runs the metric evolution to convergence: longer than the
   // library's default stop, with the metric weight's continuation where it
   // crawls (docs/reproduction.md, "Solver settings").
-  gflags::SetCommandLineOptionWithMode("outer_iterations", "400",
+  gflags::SetCommandLineOptionWithMode("max_outer_iterations", "400",
                                        gflags::SET_FLAGS_DEFAULT);
   gflags::SetCommandLineOptionWithMode("min_sigma_gain", "1e-4",
                                        gflags::SET_FLAGS_DEFAULT);
-  gflags::SetCommandLineOptionWithMode("metric_continuation", "0.03",
+  gflags::SetCommandLineOptionWithMode("metric_continuation_floor", "0.03",
                                        gflags::SET_FLAGS_DEFAULT);
   cdsp::program::ParseCommandLine(
       "Runs the paper's experiments and compares σ with its values.\n"

@@ -14,6 +14,7 @@
 #include "cdsp/core/errors.h"
 #include "cdsp/core/mesh_topology.h"
 #include "cdsp/core/shape_sanity.h"
+#include "cdsp/core/vertex_selection.h"
 #include "cdsp/curvature/curvature_edits.h"
 #include "cdsp/curvature/curvature_field.h"
 #include "cdsp/curvature/edit_table.h"
@@ -27,8 +28,8 @@
 #include "cdsp/render/image.h"
 #include "cdsp/render/mesh_render.h"
 #include "cdsp/solver/edit_spec.h"
-#include "cdsp/solver/reconstruction.h"
 #include "cdsp/solver/option_table.h"
+#include "cdsp/solver/reconstruction.h"
 #include "cdsp/solver/report_json.h"
 #include "cdsp/solver/solver_errors.h"
 
@@ -210,12 +211,12 @@ py::list PyTargetsFromSpec(const py::array& vertices, const py::array& faces,
                            const std::string& source) {
   const Mesh mesh = MeshOf(vertices, faces);
   const MeshTopology topology = BuildTopology(mesh);
-  const MultiScaleTargets targets = TargetsFromSpec(
-      spec,
-      {mesh, topology, AverageOneRingRadius(mesh, topology),
-       ParseName<PrincipalRule>(rule, "rule"),
-       ParseName<RegionReach>(reach, "reach")},
-      source);
+  const MultiScaleTargets targets =
+      TargetsFromSpec(spec,
+                      {mesh, topology, AverageOneRingRadius(mesh, topology),
+                       ParseName<PrincipalRule>(rule, "rule"),
+                       ParseName<RegionReach>(reach, "reach")},
+                      source);
   py::list scales;
   for (const TargetField& t : targets) {
     std::vector<double> k1 = t.k1, k2 = t.k2;
@@ -522,8 +523,35 @@ py::dict PyShapeSanity(const py::array& vertices, const py::array& result,
   return d;
 }
 
+// The vertices a VertexSelection picks, as a bool array.
+py::array_t<bool> PySelectVertices(const py::array& vertices,
+                                   const py::array& faces,
+                                   const py::object& below,
+                                   double lowest_percent, bool boundary,
+                                   const py::object& ids) {
+  const Mesh mesh = MeshOf(vertices, faces);
+  VertexSelection selection;
+  if (!below.is_none())
+    ParseBelow(below.cast<std::string>(), "below", selection);
+  selection.lowest_percent = lowest_percent;
+  selection.boundary = boundary;
+  if (!ids.is_none()) selection.vertices = ids.cast<std::vector<int>>();
+  const std::vector<bool> selected =
+      SelectVertices(mesh, BuildTopology(mesh), selection);
+  py::array_t<bool> array(static_cast<py::ssize_t>(selected.size()));
+  std::copy(selected.begin(), selected.end(), array.mutable_data());
+  return array;
+}
+
 // reconstruct, default_options, options.
 void DefineReconstruction(py::module_& m) {
+  m.def("select_vertices", &PySelectVertices, py::arg("V"), py::arg("F"),
+        py::arg("below") = py::none(), py::arg("lowest_percent") = 0.0,
+        py::arg("boundary") = false, py::arg("vertices") = py::none(),
+        "The vertices the programs fix, as a bool array: below a plane "
+        "('AXIS:VALUE', as cdsp_edit --fix_below), the lowest percent along "
+        "y (at or below that percentile, as --fix_lowest), the boundary, and "
+        "listed ids; the parts add up.");
   m.def("reconstruct", &PyReconstruct, py::arg("V"), py::arg("F"),
         py::arg("k1") = py::none(), py::arg("k2") = py::none(),
         py::arg("fixed") = py::none(), py::arg("scale") = 0.0,

@@ -131,6 +131,10 @@ std::vector<OptionDefinition> MakeTable() {
              "neighbourhoods reach: euclidean (within the radius in space, the "
              "paper's) or geodesic (along the surface)."),
       Choice("jacobian", &E::jacobian, "Jacobians: analytic or numeric."),
+      Choice("fixed_targets", &R::fixed_targets,
+             "The fixed vertices' targets: original (their own curvatures: "
+             "the edit asks nothing of what is held) or edited (as the edit "
+             "gives them; sigma's bound is then below 1)."),
       Choice("strategy", &R::strategy,
              "Trust-region strategy: levenberg_marquardt or dogleg (re-uses a "
              "factorization after a rejected step)."),

@@ -712,12 +712,43 @@ bool EvolveInOneSolve(int& outer, const EvolutionInputs& in,
 
 }  // namespace
 
-ReconstructionResult Reconstruct(const Mesh& mesh,
+MultiScaleTargets FixedTargetsOf(const Mesh& mesh,
                                  const MultiScaleTargets& targets,
+                                 const std::vector<bool>& fixed,
+                                 const ReconstructionOptions& options) {
+  if (options.fixed_targets == FixedTargets::kEdited ||
+      std::none_of(fixed.begin(), fixed.end(), [](bool f) { return f; }))
+    return targets;
+  if (static_cast<int>(fixed.size()) != mesh.num_vertices())
+    throw InvalidInputError("fixed targets: " + std::to_string(fixed.size()) +
+                            " fixed flags for " +
+                            std::to_string(mesh.num_vertices()) + " vertices");
+  const MeshTopology topology = BuildTopology(mesh);
+  MultiScaleTargets kept = targets;
+  for (TargetField& t : kept) {
+    const CurvatureField original = ComputeCurvatureField(
+        mesh, topology,
+        BuildRegions(mesh, topology, t.radius, options.region_reach),
+        options.principal_rule);
+    if (t.size() != mesh.num_vertices() ||
+        static_cast<int>(t.k2.size()) != mesh.num_vertices())
+      continue;  // ShapeEnergy refuses them
+    for (int v = 0; v < mesh.num_vertices(); ++v) {
+      if (!fixed[v]) continue;
+      t.k1[v] = original.k1[v];
+      t.k2[v] = original.k2[v];
+    }
+  }
+  return kept;
+}
+
+ReconstructionResult Reconstruct(const Mesh& mesh,
+                                 const MultiScaleTargets& given,
                                  const std::vector<bool>& fixed,
                                  const ReconstructionOptions& options) {
   const Clock::time_point start = Clock::now();
   CheckArguments(mesh, fixed, options);
+  const MultiScaleTargets targets = FixedTargetsOf(mesh, given, fixed, options);
   const ShapeEnergy energy(mesh, targets, options);
   const FreeVertices free = FindFreeVertices(energy.referenced(), fixed);
   if (free.count == 0)
@@ -762,7 +793,7 @@ ReconstructionResult Reconstruct(const Mesh& mesh,
   MeasureShape(energy, evolution.current, free, sanity, report);
   report.total_seconds = Seconds(start);
   report.peak_memory_mb = PeakMemoryMb();
-  return {std::move(evolution.current), report};
+  return {std::move(evolution.current), report, targets};
 }
 
 }  // namespace cdsp

@@ -39,6 +39,25 @@ enum class StepStrategy {
   kDogleg,
 };
 
+/// What the targets of fixed vertices are. A fixed vertex whose curvature
+/// region holds no free vertex cannot change its curvature; one at the edge
+/// of the fixed set can, only through its free neighbours.
+enum class FixedTargets {
+  /// Every fixed vertex keeps its own (the mesh's) curvatures as targets, at
+  /// every scale: the edit asks nothing of what is held (the paper's
+  /// experiments), and σ measures the edit where the shape can move.
+  kOriginal,
+  /// The targets as given: an edit of a fixed vertex counts in σ, which
+  /// then has a bound below 1 where no free vertex can meet it
+  /// (ReconstructionReport::sigma_bound).
+  kEdited,
+};
+
+template <>
+struct EnumNames<FixedTargets> {
+  static constexpr std::pair<FixedTargets, const char*> kTable[] = {
+      {FixedTargets::kOriginal, "original"}, {FixedTargets::kEdited, "edited"}};
+};
 template <>
 struct EnumNames<FillOrdering> {
   static constexpr std::pair<FillOrdering, const char*> kTable[] = {
@@ -80,6 +99,9 @@ struct ProgressEvent {
 /// How the reconstruction runs: the energy's terms and weights
 /// (ShapeEnergyOptions, shape_energy.h), and how it is minimized.
 struct ReconstructionOptions : ShapeEnergyOptions {
+  /// The targets of the fixed vertices (FixedTargets; every program and
+  /// the Python module use this one default).
+  FixedTargets fixed_targets = FixedTargets::kOriginal;
   /// Metric evolution (§4): after each outer iteration (a solve, or with
   /// single_solve its share of one) the reference angles, lengths,
   /// positions and areas are reset to the new shape, up to this many outer
@@ -284,7 +306,19 @@ struct ReconstructionReport {
 struct ReconstructionResult {
   Mesh mesh;  ///< same vertices and faces as the input, new positions
   ReconstructionReport report;
+  /// The targets the solve met and σ scores: the given ones, with the
+  /// fixed vertices' as `fixed_targets` says (FixedTargetsOf).
+  MultiScaleTargets targets;
 };
+
+/// `targets` with the fixed vertices' targets as `options.fixed_targets`
+/// says: with kOriginal, each fixed vertex's κ1 and κ2 at each target's
+/// scale are the mesh's own (measured by options' principal rule and
+/// region reach); with kEdited, `targets` unchanged.
+MultiScaleTargets FixedTargetsOf(const Mesh& mesh,
+                                 const MultiScaleTargets& targets,
+                                 const std::vector<bool>& fixed,
+                                 const ReconstructionOptions& options);
 
 /// Rebuilds the surface whose curvatures best match `targets` (paper §4):
 /// Levenberg–Marquardt with sparse normal Cholesky (CHOLMOD) on one

@@ -34,6 +34,7 @@ set(suites
   report_json_test.cc
   option_table_test.cc
   vertex_ordering_test.cc
+  vertex_selection_test.cc
   residuals_test.cc
   shape_energy_test.cc
   mesh_topology_test.cc

@@ -7,7 +7,7 @@
 #include <ceres/ceres.h>
 #include <gtest/gtest.h>
 
-#include "examples/symbol_probe.h"
+#include "cli/symbol_probe.h"
 
 namespace cdsp {
 namespace {

@@ -72,8 +72,9 @@ TEST(OptionTable, EveryCheckRefusesByName) {
     ReconstructionOptions options;
     o.set(options, bad);
     EXPECT_THROW(CheckOptions(options), InvalidInputError);
-    if (o.energy)
+    if (o.energy) {
       EXPECT_THROW(ShapeEnergy(mesh, {targets}, options), InvalidInputError);
+    }
   }
 }
 

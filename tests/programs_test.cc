@@ -13,7 +13,7 @@
 #include "cdsp/render/image.h"
 #include "cdsp/solver/option_table.h"
 #include "cdsp/solver/solver_errors.h"
-#include "examples/program_support.h"
+#include "cli/program_support.h"
 #include "tests/test_support.h"
 
 namespace cdsp {

@@ -258,6 +258,7 @@ TEST(Reconstruct, TargetsWhereEverythingIsFixedBoundSigma) {
   ASSERT_GT(unreachable, 20);
   ReconstructionOptions options;
   options.max_outer_iterations = 3;
+  options.fixed_targets = FixedTargets::kEdited;  // the fixed ones edited too
   const ReconstructionResult result =
       Reconstruct(elephant, {targets}, fixed, options);
   EXPECT_NEAR(result.report.sigma_bound, 1 - unmet / total, 1e-9);
@@ -271,6 +272,54 @@ TEST(Reconstruct, TargetsWhereEverythingIsFixedBoundSigma) {
                 .overall.sigma(),
             1);
   EXPECT_EQ(none, 0);
+}
+
+TEST(Reconstruct, FixedVerticesKeepTheirOwnCurvaturesAsTargetsByDefault) {
+  // κ × 0.7 at two scales with the elephant's feet fixed: by default each
+  // fixed vertex's targets are its own curvatures at that scale, so every
+  // target can be met; as edited, those under the feet cannot.
+  const Mesh elephant = ReadMesh(testing::CgalMesh("elephant.off"));
+  const MeshTopology topology = BuildTopology(elephant);
+  double low = 1e300;
+  for (int v = 0; v < elephant.num_vertices(); ++v)
+    low = std::min(low, elephant.vertex(v).y());
+  const std::vector<bool> fixed = FixedBelowY(elephant, low + 0.12);
+  MultiScaleTargets given;
+  std::vector<CurvatureField> original;
+  for (const double radius : {0.0, 0.04}) {
+    original.push_back(ComputeCurvatureField(
+        elephant, topology, BuildRegions(elephant, topology, radius)));
+    TargetField t = TargetsFromField(original.back());
+    ScaleCurvature(t, 0.7);
+    given.push_back(t);
+  }
+  ReconstructionOptions options;
+  options.max_outer_iterations = 2;
+  const ReconstructionResult kept =
+      Reconstruct(elephant, given, fixed, options);
+  ASSERT_EQ(kept.targets.size(), 2u);
+  int fixed_count = 0;
+  for (std::size_t s = 0; s < 2; ++s) {
+    for (int v = 0; v < elephant.num_vertices(); ++v) {
+      const TargetField& t = kept.targets[s];
+      fixed_count += fixed[v];
+      EXPECT_EQ(t.k1[v], fixed[v] ? original[s].k1[v] : given[s].k1[v]) << v;
+      EXPECT_EQ(t.k2[v], fixed[v] ? original[s].k2[v] : given[s].k2[v]) << v;
+    }
+  }
+  ASSERT_GT(fixed_count, 40);
+  EXPECT_EQ(kept.report.unreachable_targets, 0);
+  EXPECT_EQ(kept.report.sigma_bound, 1);
+  options.fixed_targets = FixedTargets::kEdited;
+  const ReconstructionResult edited =
+      Reconstruct(elephant, given, fixed, options);
+  EXPECT_EQ(edited.targets[1].k1, given[1].k1);
+  EXPECT_GT(edited.report.unreachable_targets, 20);
+  EXPECT_GT(kept.report.sigma, edited.report.sigma);
+  // The targets a caller can see before solving are those the solve met.
+  options.fixed_targets = FixedTargets::kOriginal;
+  EXPECT_EQ(FixedTargetsOf(elephant, given, fixed, options)[0].k2,
+            kept.targets[0].k2);
 }
 
 TEST(Reconstruct, ScansWithSliversKeepTheirSmallestAngleAboveTheWall) {
@@ -551,6 +600,9 @@ TEST(Reconstruct, TheReportCountsFactorizationsAndWhyStepsWereRejected) {
   options.max_outer_iterations = 1;
   options.max_lm_steps = 0;  // one solve to convergence
   options.threads = 1;
+  // The feet's targets negated too: the free vertices next to them are
+  // pulled both ways, a run with rejected steps of both kinds.
+  options.fixed_targets = FixedTargets::kEdited;
   const ReconstructionReport r =
       Reconstruct(elephant, {targets}, FixedBelowY(elephant, -0.45), options)
           .report;

@@ -433,3 +433,17 @@ def test_shape_sanity_in_the_report_and_again_in_numpy(elephant):
     assert v in sanity["flagged_vertices"]
     with pytest.raises(ValueError):
         cdsp.shape_sanity(V, V2[:-1], F)
+
+
+def test_select_vertices_is_the_programs_selection(elephant):
+    V, F = elephant
+    below = cdsp.select_vertices(V, F, below="y:-0.45")
+    assert below.dtype == np.bool_ and np.array_equal(below, V[:, 1] < -0.45)
+    lowest = cdsp.select_vertices(V, F, lowest_percent=5)
+    assert np.array_equal(lowest, V[:, 1] <= np.percentile(V[:, 1], 5))
+    both = cdsp.select_vertices(V, F, below="y:-0.45", vertices=[7])
+    assert both[7] and np.array_equal(np.delete(both, 7),
+                                      np.delete(below, 7))
+    with pytest.raises(ValueError, match="below must be AXIS:VALUE"):
+        cdsp.select_vertices(V, F, below="up:1")
+

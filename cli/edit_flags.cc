@@ -1,4 +1,4 @@
-#include "examples/edit_flags.h"
+#include "cli/edit_flags.h"
 
 #include <gflags/gflags.h>
 

@@ -1,4 +1,4 @@
-#include "examples/solver_flags.h"
+#include "cli/solver_flags.h"
 
 #include <gflags/gflags.h>
 
@@ -94,11 +94,13 @@ namespace cdsp::program {
 
 ReconstructionOptions SolverOptionsFromFlags() {
   ReconstructionOptions options;
-  // Each option's own flag, then an alias given instead (registered after
-  // it).
+  // Each option's own flag, then an alias registered after it, where that
+  // was given or had its default changed (SetCommandLineOptionWithMode).
+  const ReconstructionOptions defaults;
   for (const OptionFlag& f : Flags()) {
     if (f.name != f.option->name &&
-        google::GetCommandLineFlagInfoOrDie(f.name.c_str()).is_default)
+        google::GetCommandLineFlagInfoOrDie(f.name.c_str()).is_default &&
+        FlagValue(f) == f.option->get(defaults))
       continue;
     f.option->set(options,
                   CheckedValue(*f.option, FlagValue(f), "--" + f.name));

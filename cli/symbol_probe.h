@@ -1,5 +1,5 @@
-#ifndef CDSP_EXAMPLES_SYMBOL_PROBE_H_
-#define CDSP_EXAMPLES_SYMBOL_PROBE_H_
+#ifndef CDSP_CLI_SYMBOL_PROBE_H_
+#define CDSP_CLI_SYMBOL_PROBE_H_
 
 #include <string>
 
@@ -13,4 +13,4 @@ std::string LibraryServingSymbol(const char* symbol);
 
 }  // namespace cdsp::program
 
-#endif  // CDSP_EXAMPLES_SYMBOL_PROBE_H_
+#endif  // CDSP_CLI_SYMBOL_PROBE_H_

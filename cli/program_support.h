@@ -1,5 +1,5 @@
-#ifndef CDSP_EXAMPLES_PROGRAM_SUPPORT_H_
-#define CDSP_EXAMPLES_PROGRAM_SUPPORT_H_
+#ifndef CDSP_CLI_PROGRAM_SUPPORT_H_
+#define CDSP_CLI_PROGRAM_SUPPORT_H_
 
 #include <functional>
 #include <string>
@@ -7,7 +7,7 @@
 
 #include "cdsp/curvature/curvature_tensor.h"
 #include "cdsp/io/file_access.h"
-#include "examples/symbol_probe.h"
+#include "cli/symbol_probe.h"
 
 namespace cdsp::program {
 
@@ -87,4 +87,4 @@ int RunProgram(const char* program, const std::function<int()>& body);
 
 }  // namespace cdsp::program
 
-#endif  // CDSP_EXAMPLES_PROGRAM_SUPPORT_H_
+#endif  // CDSP_CLI_PROGRAM_SUPPORT_H_

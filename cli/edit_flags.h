@@ -1,5 +1,5 @@
-#ifndef CDSP_EXAMPLES_EDIT_FLAGS_H_
-#define CDSP_EXAMPLES_EDIT_FLAGS_H_
+#ifndef CDSP_CLI_EDIT_FLAGS_H_
+#define CDSP_CLI_EDIT_FLAGS_H_
 
 // The edit table's parameters as command-line flags: one flag per
 // parameter, with the table's name, default and help.
@@ -28,4 +28,4 @@ double EditFlagValue(const std::string& name);
 
 }  // namespace cdsp::program
 
-#endif  // CDSP_EXAMPLES_EDIT_FLAGS_H_
+#endif  // CDSP_CLI_EDIT_FLAGS_H_

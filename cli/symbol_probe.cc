@@ -1,4 +1,4 @@
-#include "examples/symbol_probe.h"
+#include "cli/symbol_probe.h"
 
 #include <dlfcn.h>
 

@@ -1,5 +1,5 @@
-#ifndef CDSP_EXAMPLES_SOLVER_FLAGS_H_
-#define CDSP_EXAMPLES_SOLVER_FLAGS_H_
+#ifndef CDSP_CLI_SOLVER_FLAGS_H_
+#define CDSP_CLI_SOLVER_FLAGS_H_
 
 #include "cdsp/solver/reconstruction.h"
 
@@ -20,4 +20,4 @@ void PrintProgress(const ProgressEvent& event);
 
 }  // namespace cdsp::program
 
-#endif  // CDSP_EXAMPLES_SOLVER_FLAGS_H_
+#endif  // CDSP_CLI_SOLVER_FLAGS_H_

@@ -1,4 +1,4 @@
-#include "examples/program_support.h"
+#include "cli/program_support.h"
 
 #include <gflags/gflags.h>
 #include <signal.h>
