@@ -69,6 +69,10 @@ std::pair<double, int> AreaAndVertices(const ShapeEnergy& energy) {
 // input's: CurvatureAreas); k = curvature_weight.
 class CurvatureTerm : public EnergyTerm {
  public:
+  WeightOption weight_option() const override {
+    return {"curvature_weight", &ShapeEnergyOptions::curvature_weight,
+            "Weight of the curvature term."};
+  }
   const char* name() const override { return "curvature"; }
   double Weight(const ShapeEnergy& energy) const override {
     return energy.options().curvature_weight;
@@ -169,6 +173,10 @@ std::pair<double, double> IsometricReference(const Mesh& reference,
 // third of the adjacent faces' areas); k = metric_weight / S.
 class MetricEnergyTerm : public EnergyTerm {
  public:
+  WeightOption weight_option() const override {
+    return {"metric_weight", &ShapeEnergyOptions::metric_weight,
+            "Weight of the metric term (relative to the mesh's area)."};
+  }
   const char* name() const override { return "metric"; }
   double Weight(const ShapeEnergy& energy) const override {
     return energy.options().metric_weight / AreaAndVertices(energy).first;
@@ -244,6 +252,11 @@ void MetricEnergyTerm::Blocks::MoveTo(const TermSetting& s,
 // area does not make it cheap.
 class AngleBarrierTerm : public EnergyTerm {
  public:
+  WeightOption weight_option() const override {
+    return {"angle_barrier_weight", &ShapeEnergyOptions::angle_barrier_weight,
+            "Weight of the angle barrier that keeps triangles away from "
+            "slivers (0: none)."};
+  }
   const char* name() const override { return "angle_barrier"; }
   double Weight(const ShapeEnergy& energy) const override {
     const std::size_t faces = energy.mesh().faces.size();
@@ -350,6 +363,11 @@ std::vector<int> HingeEdges(const TermSetting& s, double watch) {
 // k = hinge_barrier_weight / E, E the interior edges.
 class HingeBarrierTerm : public EnergyTerm {
  public:
+  WeightOption weight_option() const override {
+    return {"hinge_barrier_weight", &ShapeEnergyOptions::hinge_barrier_weight,
+            "Weight of the hinge barrier, a smooth cost on edges bent within "
+            "30° of the fold limit (0: none)."};
+  }
   const char* name() const override { return "hinge_barrier"; }
   double Weight(const ShapeEnergy& energy) const override;
   std::unique_ptr<TermBlocks> AddTo(const TermSetting& s,
@@ -425,6 +443,10 @@ void HingeBarrierTerm::Blocks::MoveTo(const TermSetting& s,
 // k = displacement_weight / (n S).
 class DisplacementTerm : public EnergyTerm {
  public:
+  WeightOption weight_option() const override {
+    return {"displacement_weight", &ShapeEnergyOptions::displacement_weight,
+            "Weight of the displacement term (relative to area and size)."};
+  }
   const char* name() const override { return "displacement"; }
   double Weight(const ShapeEnergy& energy) const override {
     const auto [total_area, referenced] = AreaAndVertices(energy);

@@ -17,6 +17,7 @@
 namespace cdsp {
 
 class ShapeEnergy;
+struct ShapeEnergyOptions;
 
 /// What a term's blocks are built or moved against.
 struct TermSetting {
@@ -58,6 +59,14 @@ class TermBlocks {
 /// One term of the energy.
 class EnergyTerm {
  public:
+  /// The option that weighs a term: a member of ShapeEnergyOptions, its
+  /// name in the option table (flag, JSON key, Python keyword) and help.
+  struct WeightOption {
+    const char* name = nullptr;  ///< null: the term has no weight
+    double ShapeEnergyOptions::*member = nullptr;
+    const char* help = "";
+  };
+
   virtual ~EnergyTerm() = default;
 
   /// The name reports and EnergyBlocks use.
@@ -65,9 +74,11 @@ class EnergyTerm {
   /// false for terms whose residuals are zero or fail (the fold guard):
   /// reports leave them out.
   virtual bool carries_energy() const { return true; }
+  /// Its weight's option; the option table lists it among the energy's.
+  virtual WeightOption weight_option() const { return {}; }
   /// The term's k in E = ½ Σ k E_term: its option's weight made free of
-  /// the mesh's size and resolution (ShapeEnergyOptions); 0 leaves the term
-  /// out.
+  /// the mesh's size and resolution (ShapeEnergyOptions); the barriers add
+  /// no blocks at 0.
   virtual double Weight(const ShapeEnergy& energy) const = 0;
   /// Adds the term's residual blocks over `x` (3 doubles per vertex).
   virtual std::unique_ptr<TermBlocks> AddTo(const TermSetting& setting,

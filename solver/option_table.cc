@@ -8,6 +8,7 @@
 #include "cdsp/core/enum_names.h"
 #include "cdsp/core/errors.h"
 #include "cdsp/core/format.h"
+#include "cdsp/solver/energy_terms.h"
 
 namespace cdsp {
 namespace {
@@ -88,24 +89,16 @@ OptionDefinition Choice(const char* name, Enum Owner::*member,
 using E = ShapeEnergyOptions;
 using R = ReconstructionOptions;
 
-// The energy's options (ShapeEnergyOptions), then the solver's.
+// The energy's options (ShapeEnergyOptions), each term's weight among them
+// (EnergyTerm::weight_option), then the solver's.
 std::vector<OptionDefinition> MakeTable() {
-  return {
+  std::vector<OptionDefinition> table = {
       Choice("metric", &E::metric,
              "Metric term: conformal (angles) or isometric (lengths)."),
       Choice("curvature_areas", &E::curvature_areas,
              "Areas that weigh the curvature residuals: input (the input's "
              "cells, as sigma weighs them) or reference (the evolving shape's, "
              "as in the paper)."),
-      Value("curvature_weight", &E::curvature_weight, kNonNegative,
-            "Weight of the curvature term."),
-      Value("metric_weight", &E::metric_weight, kNonNegative,
-            "Weight of the metric term (relative to the mesh's area)."),
-      Value("displacement_weight", &E::displacement_weight, kNonNegative,
-            "Weight of the displacement term (relative to area and size)."),
-      Value("angle_barrier_weight", &E::angle_barrier_weight, kNonNegative,
-            "Weight of the angle barrier that keeps triangles away from "
-            "slivers (0: none)."),
       Value("floor_angle_degrees", &E::floor_angle_degrees,
             {"a number in (0, 60)", [](double x) { return x > 0 && x < 60; }},
             "Inner angle, in degrees, below which the angle barrier starts to "
@@ -119,9 +112,6 @@ std::vector<OptionDefinition> MakeTable() {
             "Angle between neighbouring faces' normals, in degrees, that the "
             "fold guard refuses.",
             {"fold_angle"}),
-      Value("hinge_barrier_weight", &E::hinge_barrier_weight, kNonNegative,
-            "Weight of the hinge barrier, a smooth cost on edges bent within "
-            "30° of the fold limit (0: none)."),
       Choice("principal_rule", &E::principal_rule,
              "How the principal curvatures are read from the tensor, for the "
              "targets and the fit: tangent_plane (continuous), "
@@ -187,6 +177,15 @@ std::vector<OptionDefinition> MakeTable() {
              "nested_dissection (METIS) or solver_default (Ceres' minimum "
              "degree)."),
   };
+  // After the metric and the curvature areas, in the terms' order.
+  std::vector<OptionDefinition> weights;
+  for (const auto& term : EnergyTermList()) {
+    const EnergyTerm::WeightOption w = term->weight_option();
+    if (w.name != nullptr)
+      weights.push_back(Value(w.name, w.member, kNonNegative, w.help));
+  }
+  table.insert(table.begin() + 2, weights.begin(), weights.end());
+  return table;
 }
 
 std::string Shown(const nlohmann::json& value) {

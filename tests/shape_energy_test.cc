@@ -417,6 +417,10 @@ TEST(ShapeEnergy, EveryTermsJacobiansMatchNumericDifferentiation) {
   ClampCurvature(targets, -0.2, 0.2);
   ShapeEnergyOptions options;
   options.floor_angle_degrees = 55;
+  for (const auto& term : EnergyTermList()) {  // a term off by default too
+    const EnergyTerm::WeightOption w = term->weight_option();
+    if (w.name != nullptr && options.*w.member == 0) options.*w.member = 1;
+  }
   const ShapeEnergy energy(input, {targets}, options);
   const Mesh at = FoldedSheet(140);
   std::vector<double> x = Deformed(at, 1.05, 0.1).positions;
