@@ -132,6 +132,12 @@ std::vector<bool> RequireSomeVertex(std::vector<bool> selection,
   return selection;
 }
 
+void MapCurvature(TargetField& targets,
+                  const std::function<double(double)>& change,
+                  const EditScope& scope) {
+  ForEachTarget(targets, scope, change);
+}
+
 void ScaleCurvature(TargetField& targets, double factor,
                     const EditScope& scope) {
   RequireFinite(factor, "scale: the factor");

@@ -3,6 +3,7 @@
 
 #include <Eigen/Core>
 #include <cstdint>
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -70,6 +71,12 @@ std::vector<bool> RequireSomeVertex(std::vector<bool> selection,
 // where both are set (swapping the pair where an edit crossed them: the
 // surface's κ1 is its larger curvature by definition).
 
+/// κ̂ → change(κ̂) at every target the scope selects: how an edit that
+/// acts on each value alone is written (the edit table's entries can use it
+/// directly).
+void MapCurvature(TargetField& targets,
+                  const std::function<double(double)>& change,
+                  const EditScope& scope = {});
 /// κ̂ → a κ̂.
 void ScaleCurvature(TargetField& targets, double factor,
                     const EditScope& scope = {});

@@ -48,6 +48,16 @@ TEST(CurvatureEdits, NegatingKeepsThePairOrdered) {
   EXPECT_EQ(t.k2, (std::vector<double>{3, -1}));
 }
 
+TEST(CurvatureEdits, MapCurvatureChangesTheSelectedTargetsAndKeepsTheOrder) {
+  // κ̂1 → κ̂1 − 3 on the first two vertices: (2, 1) crosses to (1, −1),
+  // (4, 0) to (1, 0); the third stays.
+  TargetField t = Field({2, 4, 5}, {1, 0, 1});
+  const std::vector<bool> first_two = {true, true, false};
+  MapCurvature(t, [](double k) { return k - 3; }, {Which::kK1, &first_two});
+  EXPECT_EQ(t.k1, (std::vector<double>{1, 1, 5}));
+  EXPECT_EQ(t.k2, (std::vector<double>{-1, 0, 1}));
+}
+
 TEST(CurvatureEdits, OnlySetTargetsChange) {
   TargetField t = Field({3, 3}, {1, 1});
   t.mask[1] = kTargetK2;
