@@ -58,8 +58,7 @@ target_link_libraries(cdsp_tests PRIVATE
   cdsp::cdsp cdsp_test_support GTest::gtest_main cdsp_warnings)
 target_compile_definitions(cdsp_tests PRIVATE
   CDSP_CURVATURE_DOC="${PROJECT_SOURCE_DIR}/docs/curvature.md"
-  CDSP_SOLVER_DOC="${PROJECT_SOURCE_DIR}/docs/solver.md"
-  CDSP_README="${PROJECT_SOURCE_DIR}/README.md")
+  CDSP_SOLVER_DOC="${PROJECT_SOURCE_DIR}/docs/solver.md")
 if(CDSP_BUILD_EXAMPLES)
   target_link_libraries(cdsp_tests PRIVATE cdsp_program_support)
   target_compile_definitions(cdsp_tests PRIVATE

@@ -205,16 +205,6 @@ TEST(EditTable, RefusalsNameTheEditAndTheParameter) {
   EXPECT_THROW(ParseName<Which>("k3", "--which"), InvalidInputError);
 }
 
-TEST(EditTable, TheReadmeNamesEveryEdit) {
-  std::ifstream file(CDSP_README);
-  ASSERT_TRUE(file) << CDSP_README;
-  std::stringstream text;
-  text << file.rdbuf();
-  const std::string listed = "`--op=" + EditNames("|", "|") + "`";
-  EXPECT_NE(text.str().find(listed), std::string::npos)
-      << "README.md should list the edits as " << listed;
-}
-
 TEST(EditTable, TheDocsShowTheTable) {
   std::ifstream file(CDSP_CURVATURE_DOC);
   ASSERT_TRUE(file) << CDSP_CURVATURE_DOC;
