@@ -19,6 +19,14 @@
 
 namespace cdsp {
 
+double EnergyTerm::Weight(const ShapeEnergy& energy) const {
+  const WeightOption option = weight_option();
+  const double divisor = Divisor(energy);
+  return option.name == nullptr || !(divisor > 0)
+             ? 0
+             : energy.options().*option.member / divisor;
+}
+
 bool TermBlocks::CanMoveTo(const TermSetting&) const { return true; }
 void TermBlocks::MoveTo(const TermSetting&, double*) {}
 
@@ -74,9 +82,6 @@ class CurvatureTerm : public EnergyTerm {
             "Weight of the curvature term."};
   }
   const char* name() const override { return "curvature"; }
-  double Weight(const ShapeEnergy& energy) const override {
-    return energy.options().curvature_weight;
-  }
   std::unique_ptr<TermBlocks> AddTo(const TermSetting& s,
                                     ceres::Problem& problem,
                                     double* x) const override;
@@ -178,8 +183,8 @@ class MetricEnergyTerm : public EnergyTerm {
             "Weight of the metric term (relative to the mesh's area)."};
   }
   const char* name() const override { return "metric"; }
-  double Weight(const ShapeEnergy& energy) const override {
-    return energy.options().metric_weight / AreaAndVertices(energy).first;
+  double Divisor(const ShapeEnergy& energy) const override {
+    return AreaAndVertices(energy).first;
   }
   std::unique_ptr<TermBlocks> AddTo(const TermSetting& s,
                                     ceres::Problem& problem,
@@ -258,9 +263,8 @@ class AngleBarrierTerm : public EnergyTerm {
             "slivers (0: none)."};
   }
   const char* name() const override { return "angle_barrier"; }
-  double Weight(const ShapeEnergy& energy) const override {
-    const std::size_t faces = energy.mesh().faces.size();
-    return faces == 0 ? 0 : energy.options().angle_barrier_weight / faces;
+  double Divisor(const ShapeEnergy& energy) const override {
+    return static_cast<double>(energy.mesh().faces.size());
   }
   std::unique_ptr<TermBlocks> AddTo(const TermSetting& s,
                                     ceres::Problem& problem,
@@ -288,7 +292,6 @@ class FoldGuardTerm : public EnergyTerm {
  public:
   const char* name() const override { return "fold_guard"; }
   bool carries_energy() const override { return false; }
-  double Weight(const ShapeEnergy&) const override { return 0; }
   std::unique_ptr<TermBlocks> AddTo(const TermSetting& s,
                                     ceres::Problem& problem,
                                     double* x) const override;
@@ -369,7 +372,7 @@ class HingeBarrierTerm : public EnergyTerm {
             "30° of the fold limit (0: none)."};
   }
   const char* name() const override { return "hinge_barrier"; }
-  double Weight(const ShapeEnergy& energy) const override;
+  double Divisor(const ShapeEnergy& energy) const override;
   std::unique_ptr<TermBlocks> AddTo(const TermSetting& s,
                                     ceres::Problem& problem,
                                     double* x) const override;
@@ -384,13 +387,11 @@ class HingeBarrierTerm : public EnergyTerm {
   };
 };
 
-double HingeBarrierTerm::Weight(const ShapeEnergy& energy) const {
+double HingeBarrierTerm::Divisor(const ShapeEnergy& energy) const {
   int interior_edges = 0;
   for (const TopologyEdge& e : energy.topology().edges)
     interior_edges += !e.is_boundary();
-  return interior_edges == 0
-             ? 0
-             : energy.options().hinge_barrier_weight / interior_edges;
+  return interior_edges;
 }
 
 std::unique_ptr<TermBlocks> HingeBarrierTerm::AddTo(const TermSetting& s,
@@ -448,9 +449,9 @@ class DisplacementTerm : public EnergyTerm {
             "Weight of the displacement term (relative to area and size)."};
   }
   const char* name() const override { return "displacement"; }
-  double Weight(const ShapeEnergy& energy) const override {
+  double Divisor(const ShapeEnergy& energy) const override {
     const auto [total_area, referenced] = AreaAndVertices(energy);
-    return energy.options().displacement_weight / (referenced * total_area);
+    return referenced * total_area;
   }
   std::unique_ptr<TermBlocks> AddTo(const TermSetting& s,
                                     ceres::Problem& problem,

@@ -76,10 +76,12 @@ class EnergyTerm {
   virtual bool carries_energy() const { return true; }
   /// Its weight's option; the option table lists it among the energy's.
   virtual WeightOption weight_option() const { return {}; }
-  /// The term's k in E = ½ Σ k E_term: its option's weight made free of
-  /// the mesh's size and resolution (ShapeEnergyOptions); the barriers add
-  /// no blocks at 0.
-  virtual double Weight(const ShapeEnergy& energy) const = 0;
+  /// The term's k in E = ½ Σ k E_term: its option's weight over Divisor,
+  /// which makes it free of the mesh's size and resolution (0 without a
+  /// weight option or a positive divisor); the barriers add no blocks at 0.
+  double Weight(const ShapeEnergy& energy) const;
+  /// What the weight is divided by: 1, or the mesh's area, its faces, …
+  virtual double Divisor(const ShapeEnergy&) const { return 1; }
   /// Adds the term's residual blocks over `x` (3 doubles per vertex).
   virtual std::unique_ptr<TermBlocks> AddTo(const TermSetting& setting,
                                             ceres::Problem& problem,
