@@ -326,6 +326,35 @@ TEST(CdspEdit, EveryOptionIsAFlagAndTheEarlierNamesStillWork) {
   EXPECT_EQ(JsonNumber(report, "outer_iterations"), 1);
 }
 
+// One edit and one fixed set give one result, whichever program runs it:
+// cdsp_reproduce's reduced Figure 2 (κ1 → 2κ1 on the blob, its lowest 5 %
+// fixed, 8 outer iterations of at most 8 LM iterations) and cdsp_edit with
+// the same edit, selection and options reach the same σ and positions.
+TEST(CdspEdit, GivesCdspReproducesResultForTheSameEditAndFixedSet) {
+  testing::ScratchFolder folder;
+  const ProgramRun reproduce =
+      RunProgram(CDSP_REPRODUCE, "--out=" + Quote(folder.path()) +
+                                     " --reduced --only=fig2_k1_double");
+  ASSERT_EQ(reproduce.exit_code, 0) << reproduce.err;
+  const ProgramRun edit = RunProgram(
+      CDSP_EDIT,
+      "--input=" + Quote(testing::CgalMesh("blobby.off")) +
+          " --output=" + Quote(folder.File("edit.ply")) +
+          " --report=" + Quote(folder.File("edit.json")) +
+          " --op=scale --factor=2 --which=k1 --fix_lowest=5"
+          " --max_outer_iterations=8 --max_lm_iterations=8"
+          " --min_sigma_gain=1e-4 --metric_continuation_floor=0.03 --quiet");
+  ASSERT_EQ(edit.exit_code, 0) << edit.err;
+  const std::string summary = FileBytes(folder.File("summary.json"));
+  const std::string report = FileBytes(folder.File("edit.json"));
+  EXPECT_EQ(JsonNumber(summary, "sigma"), JsonNumber(report, "sigma"));
+  EXPECT_EQ(JsonNumber(summary, "fixed_vertices"),
+            JsonNumber(report, "fixed_vertices"));
+  EXPECT_GT(JsonNumber(report, "fixed_vertices"), 0);
+  EXPECT_EQ(ReadMesh(folder.File("fig2_k1_double.ply")).positions,
+            ReadMesh(folder.File("edit.ply")).positions);
+}
+
 TEST(CdspEdit, SoftMetricDoesNotFoldFaces) {
   // With a metric weight of 100 this clamp folded 8 faces before the
   // orientation guard; now no accepted step folds one.
