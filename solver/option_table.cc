@@ -89,10 +89,9 @@ OptionDefinition Choice(const char* name, Enum Owner::*member,
 using E = ShapeEnergyOptions;
 using R = ReconstructionOptions;
 
-// The energy's options (ShapeEnergyOptions), each term's weight among them
-// (EnergyTerm::weight_option), then the solver's.
-std::vector<OptionDefinition> MakeTable() {
-  std::vector<OptionDefinition> table = {
+// The energy's options (ShapeEnergyOptions) but the terms' weights.
+std::vector<OptionDefinition> EnergyRows() {
+  return {
       Choice("metric", &E::metric,
              "Metric term: conformal (angles) or isometric (lengths)."),
       Choice("curvature_areas", &E::curvature_areas,
@@ -121,6 +120,12 @@ std::vector<OptionDefinition> MakeTable() {
              "neighbourhoods reach: euclidean (within the radius in space, the "
              "paper's) or geodesic (along the surface)."),
       Choice("jacobian", &E::jacobian, "Jacobians: analytic or numeric."),
+  };
+}
+
+// ReconstructionOptions' own.
+std::vector<OptionDefinition> SolverRows() {
+  return {
       Choice("fixed_targets", &R::fixed_targets,
              "The fixed vertices' targets: original (their own curvatures: "
              "the edit asks nothing of what is held) or edited (as the edit "
@@ -177,7 +182,13 @@ std::vector<OptionDefinition> MakeTable() {
              "nested_dissection (METIS) or solver_default (Ceres' minimum "
              "degree)."),
   };
-  // After the metric and the curvature areas, in the terms' order.
+}
+
+// The energy's options, each term's weight (EnergyTerm::weight_option)
+// after the metric and the curvature areas in the terms' order, then the
+// solver's.
+std::vector<OptionDefinition> MakeTable() {
+  std::vector<OptionDefinition> table = EnergyRows();
   std::vector<OptionDefinition> weights;
   for (const auto& term : EnergyTermList()) {
     const EnergyTerm::WeightOption w = term->weight_option();
@@ -185,6 +196,7 @@ std::vector<OptionDefinition> MakeTable() {
       weights.push_back(Value(w.name, w.member, kNonNegative, w.help));
   }
   table.insert(table.begin() + 2, weights.begin(), weights.end());
+  for (OptionDefinition& row : SolverRows()) table.push_back(std::move(row));
   return table;
 }
 
