@@ -559,11 +559,12 @@ void DefineReconstruction(py::module_& m) {
         py::arg("progress") = py::none(),
         "The surface whose curvatures best match the targets k1, k2 (NaN: "
         "no target) at `scale` or `radius`, and those of `more_scales`, a "
-        "list of (k1, k2, radius), with the `fixed` vertices held. Solver "
-        "options as "
-        "keywords, named as in the report's options (metric_weight=1000, "
-        "max_outer_iterations=60, ...). Returns (V2, report). The GIL is "
-        "released while solving; Ctrl-C stops at the next iteration.");
+        "list of (k1, k2, radius), with the `fixed` vertices held (their "
+        "targets are their own curvatures unless fixed_targets='edited'). "
+        "Solver options as keywords, named as in the report's options and "
+        "options() (metric_weight=1000, max_outer_iterations=60, ...). "
+        "Returns (V2, report). The GIL is released while solving; Ctrl-C "
+        "stops at the next iteration.");
   m.def("shape_sanity", &PyShapeSanity, py::arg("V"), py::arg("V2"),
         py::arg("F"),
         "The shape sanity of V2 against V (same faces F), as reports give "
