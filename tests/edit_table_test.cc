@@ -4,9 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
-#include <fstream>
 #include <limits>
-#include <sstream>
 #include <string>
 #include <vector>
 
@@ -14,6 +12,7 @@
 #include "cdsp/core/procedural_shapes.h"
 #include "cdsp/curvature/curvature_field.h"
 #include "cdsp/curvature/regions.h"
+#include "tests/test_support.h"
 
 namespace cdsp {
 namespace {
@@ -206,17 +205,7 @@ TEST(EditTable, RefusalsNameTheEditAndTheParameter) {
 }
 
 TEST(EditTable, TheDocsShowTheTable) {
-  std::ifstream file(CDSP_CURVATURE_DOC);
-  ASSERT_TRUE(file) << CDSP_CURVATURE_DOC;
-  std::stringstream text;
-  text << file.rdbuf();
-  const std::string doc = text.str();
-  const std::string begin = "<!-- edit table -->\n",
-                    end = "<!-- end of edit table -->";
-  const std::size_t from = doc.find(begin), to = doc.find(end);
-  ASSERT_NE(from, std::string::npos);
-  ASSERT_NE(to, std::string::npos);
-  EXPECT_EQ(doc.substr(from + begin.size(), to - from - begin.size()),
+  EXPECT_EQ(testing::MarkedSection(CDSP_CURVATURE_DOC, "edit table"),
             EditTableMarkdown());
 }
 

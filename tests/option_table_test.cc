@@ -6,13 +6,12 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <fstream>
 #include <set>
-#include <sstream>
 
 #include "cdsp/core/errors.h"
 #include "cdsp/core/procedural_shapes.h"
 #include "cdsp/solver/report_json.h"
+#include "tests/test_support.h"
 
 namespace cdsp {
 namespace {
@@ -89,17 +88,7 @@ TEST(OptionTable, JsonWritesEveryOptionInTheTablesOrder) {
 }
 
 TEST(OptionTable, TheDocsShowTheTable) {
-  std::ifstream file(CDSP_SOLVER_DOC);
-  ASSERT_TRUE(file) << CDSP_SOLVER_DOC;
-  std::stringstream text;
-  text << file.rdbuf();
-  const std::string doc = text.str();
-  const std::string begin = "<!-- option table -->\n",
-                    end = "<!-- end of option table -->";
-  const std::size_t from = doc.find(begin), to = doc.find(end);
-  ASSERT_NE(from, std::string::npos);
-  ASSERT_NE(to, std::string::npos);
-  EXPECT_EQ(doc.substr(from + begin.size(), to - from - begin.size()),
+  EXPECT_EQ(testing::MarkedSection(CDSP_SOLVER_DOC, "option table"),
             OptionTableMarkdown())
       << "The table:\n"
       << OptionTableMarkdown() << "(end)";

@@ -100,6 +100,19 @@ std::vector<std::string> ScratchFolder::EntriesOf(const std::string& folder) {
   return names;
 }
 
+std::string MarkedSection(const std::string& path, const std::string& name) {
+  const std::string doc = FileBytes(path);
+  const std::string begin = "<!-- " + name + " -->\n",
+                    end = "<!-- end of " + name + " -->";
+  const std::size_t from = doc.find(begin), to = doc.find(end);
+  if (doc.empty() || from == std::string::npos || to == std::string::npos ||
+      to < from) {
+    ADD_FAILURE() << path << " holds no section '" << name << "'";
+    return "";
+  }
+  return doc.substr(from + begin.size(), to - from - begin.size());
+}
+
 std::string FileBytes(const std::string& path) {
   std::ifstream in(path, std::ios::binary);
   std::ostringstream bytes;

@@ -69,6 +69,11 @@ inline int SampleBudget(int full) {
 double JacobianError(const ceres::CostFunction& cost,
                      const std::vector<double*>& parameters);
 
+/// The text of `path` between the lines "<!-- NAME -->" and
+/// "<!-- end of NAME -->" (a generated table the docs hold); records a
+/// failure and returns "" when the file or a marker is missing.
+std::string MarkedSection(const std::string& path, const std::string& name);
+
 /// The bytes of a file ("" when it cannot be read).
 std::string FileBytes(const std::string& path);
 bool FileExists(const std::string& path);
