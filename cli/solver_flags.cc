@@ -109,6 +109,9 @@ ReconstructionOptions SolverOptionsFromFlags() {
 }
 
 void PrintProgress(const ProgressEvent& e) {
+  if (e.levels > 1 && (e.outer || FLAGS_verbose))
+    std::printf("level %d/%d (%d vertices) ", e.level + 1, e.levels,
+                e.level_vertices);
   if (e.outer) {
     std::printf("outer %d: sigma %.4f, cost %.6g, %.1f s\n",
                 e.outer_iteration + 1, e.sigma, e.cost, e.seconds);

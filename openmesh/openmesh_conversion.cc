@@ -83,7 +83,40 @@ Mesh Sqrt3Subdivide(const Mesh& mesh, int steps) {
   return FromOpenMesh(refined);
 }
 
-Mesh Decimate(const Mesh& mesh, int vertices) {
+namespace {
+
+// Records each collapse (the removed vertex and the one it merges into)
+// without a say in which collapses happen: a binary module that allows all.
+template <class MeshT>
+class ModCollapseRecordT : public OpenMesh::Decimater::ModBaseT<MeshT> {
+ public:
+  DECIMATING_MODULE(ModCollapseRecordT, MeshT, CollapseRecord);
+  ModCollapseRecordT(MeshT& mesh) : Base(mesh, true) {}
+  void set_record(std::vector<int>* merged_into) { merged_into_ = merged_into; }
+  void preprocess_collapse(const CollapseInfo& collapse) override {
+    (*merged_into_)[collapse.v0.idx()] = collapse.v1.idx();
+  }
+
+ private:
+  std::vector<int>* merged_into_ = nullptr;
+};
+
+// Follows each vertex's collapses to the vertex that stayed (merged_into
+// −1), shortening the chains as it goes.
+int Survivor(std::vector<int>& merged_into, int v) {
+  int root = v;
+  while (merged_into[root] >= 0) root = merged_into[root];
+  while (merged_into[v] >= 0) {
+    const int next = merged_into[v];
+    merged_into[v] = root;
+    v = next;
+  }
+  return root;
+}
+
+}  // namespace
+
+DecimatedMesh DecimateKeeping(const Mesh& mesh, int vertices) {
   if (vertices < 4)
     throw InvalidInputError("decimate: the target must be at least 4 vertices");
   OpenMeshTriangleMesh simplified = ToOpenMesh(mesh);
@@ -92,22 +125,47 @@ Mesh Decimate(const Mesh& mesh, int vertices) {
   simplified.request_face_status();
   simplified.request_face_normals();
   simplified.update_face_normals();
+  // The garbage collection reorders vertices; the property keeps who is who.
+  OpenMesh::VPropHandleT<int> input_index;
+  simplified.add_property(input_index);
+  for (const auto v : simplified.all_vertices())
+    simplified.property(input_index, v) = v.idx();
+  std::vector<int> merged_into(mesh.num_vertices(), -1);
   using Decimater = OpenMesh::Decimater::DecimaterT<OpenMeshTriangleMesh>;
   Decimater decimater(simplified);
   OpenMesh::Decimater::ModQuadricT<OpenMeshTriangleMesh>::Handle quadric;
   OpenMesh::Decimater::ModNormalFlippingT<OpenMeshTriangleMesh>::Handle
       flipping;
   OpenMesh::Decimater::ModAspectRatioT<OpenMeshTriangleMesh>::Handle aspect;
+  ModCollapseRecordT<OpenMeshTriangleMesh>::Handle record;
   decimater.add(quadric);
   decimater.add(flipping);
   decimater.add(aspect);
+  decimater.add(record);
   decimater.module(quadric).unset_max_err();
   decimater.module(flipping).set_max_normal_deviation(60);
   decimater.module(aspect).set_aspect_ratio(5);
+  decimater.module(record).set_record(&merged_into);
   decimater.initialize();
   decimater.decimate_to(static_cast<std::size_t>(vertices));
   simplified.garbage_collection();
-  return FromOpenMesh(simplified);
+
+  DecimatedMesh result;
+  result.mesh = FromOpenMesh(simplified);
+  result.kept.resize(simplified.n_vertices());
+  std::vector<int> coarse_index(mesh.num_vertices(), -1);
+  for (const auto v : simplified.all_vertices()) {
+    result.kept[v.idx()] = simplified.property(input_index, v);
+    coarse_index[result.kept[v.idx()]] = v.idx();
+  }
+  result.cluster.resize(mesh.num_vertices());
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    result.cluster[v] = coarse_index[Survivor(merged_into, v)];
+  return result;
+}
+
+Mesh Decimate(const Mesh& mesh, int vertices) {
+  return DecimateKeeping(mesh, vertices).mesh;
 }
 
 }  // namespace cdsp

@@ -2,6 +2,7 @@
 #define CDSP_OPENMESH_OPENMESH_CONVERSION_H_
 
 #include <OpenMesh/Core/Mesh/TriMesh_ArrayKernelT.hh>
+#include <vector>
 
 #include "cdsp/core/mesh.h"
 
@@ -34,13 +35,29 @@ Mesh FromOpenMesh(const OpenMeshTriangleMesh& mesh);
 /// scale tests). Throws as ToOpenMesh does.
 Mesh Sqrt3Subdivide(const Mesh& mesh, int steps);
 
+/// A mesh simplified by halfedge collapses, with where each vertex went:
+/// every vertex of `mesh` is one of the input's, at the same position.
+struct DecimatedMesh {
+  Mesh mesh;
+  /// Per vertex of `mesh`: its index in the input.
+  std::vector<int> kept;
+  /// Per input vertex: the vertex of `mesh` it was collapsed into, through
+  /// however many collapses (itself, for a kept vertex). The input's
+  /// vertices that share one are its cluster.
+  std::vector<int> cluster;
+};
+
 /// `mesh` simplified to `vertices` vertices by OpenMesh's decimater: edge
 /// collapses ordered by the quadric error (Garland and Heckbert 1997),
 /// none that flips a face normal by more than 60° or makes a triangle's
 /// aspect ratio exceed 5 (where such a collapse is the only one left, the
-/// decimation stops early). The smaller mesh of a real model, for tests
-/// and quick runs. Throws as ToOpenMesh does, and InvalidInputError for a
-/// target below 4 vertices.
+/// decimation stops early). Each collapse removes one vertex and keeps the
+/// other where it is. Throws as ToOpenMesh does, and InvalidInputError for
+/// a target below 4 vertices.
+DecimatedMesh DecimateKeeping(const Mesh& mesh, int vertices);
+
+/// DecimateKeeping's mesh alone: the smaller mesh of a real model, for
+/// tests and quick runs.
 Mesh Decimate(const Mesh& mesh, int vertices);
 
 }  // namespace cdsp

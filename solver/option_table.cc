@@ -130,6 +130,17 @@ std::vector<OptionDefinition> SolverRows() {
              "The fixed vertices' targets: original (their own curvatures: "
              "the edit asks nothing of what is held) or edited (as the edit "
              "gives them; sigma's bound is then below 1)."),
+      Value("levels", &R::levels, kCount,
+            "Meshes the solve runs on, coarse to fine (1: the input alone; "
+            "0: as many as bring the coarsest to coarsest_vertices, at most "
+            "8 times fewer vertices per level)."),
+      Value("coarsest_vertices", &R::coarsest_vertices,
+            {"a whole number ≥ 100", [](double x) { return x >= 100; }},
+            "Vertices of the coarsest level of a solve on several levels."),
+      Value("level_sigma_gain", &R::level_sigma_gain,
+            {"a number in (0, 1)", [](double x) { return x > 0 && x < 1; }},
+            "On several levels, end each level above the coarsest at its "
+            "first outer iteration that gains less sigma than this."),
       Choice("strategy", &R::strategy,
              "Trust-region strategy: levenberg_marquardt or dogleg (re-uses a "
              "factorization after a rejected step)."),
@@ -177,6 +188,12 @@ std::vector<OptionDefinition> SolverRows() {
       Value("memory_limit_mb", &R::memory_limit_mb, kNonNegative,
             "Refuse a solve estimated to need more memory than this, in MB "
             "(0: what the machine has available)."),
+      Choice("linear_solver", &R::linear_solver,
+             "The steps' linear solver: sparse_cholesky (CHOLMOD, exact "
+             "steps) or cgnr (conjugate gradients, inexact steps, no "
+             "factor's memory)."),
+      Value("max_cg_iterations", &R::max_cg_iterations, kAtLeastOne,
+            "Most conjugate-gradient iterations per step (with cgnr)."),
       Choice("ordering", &R::ordering,
              "Elimination order of the sparse Cholesky factorization: "
              "nested_dissection (METIS) or solver_default (Ceres' minimum "

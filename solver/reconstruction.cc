@@ -16,6 +16,7 @@
 #include "cdsp/core/mesh_geometry.h"
 #include "cdsp/core/mesh_topology.h"
 #include "cdsp/core/shape_sanity.h"
+#include "cdsp/solver/multilevel.h"
 #include "cdsp/solver/option_table.h"
 #include "cdsp/solver/process_memory.h"
 #include "cdsp/solver/reference_resets.h"
@@ -166,12 +167,17 @@ Coupling CouplingOf(const OuterProblem& outer, const FreeVertices& free) {
 // (values, padded), and what Ceres keeps per parameter and residual.
 // Refuses when it exceeds `limit_mb` (0: the memory available now, plus
 // what the process already holds).
+// With conjugate gradients there is neither JᵀJ nor a factor, only the
+// preconditioner's 3 × 3 diagonal blocks (`factor_nonzeros` 0).
 void CheckMemory(const CouplingGraph& graph, long jacobian_nonzeros,
                  double factor_nonzeros, double limit_mb,
                  ReconstructionReport& report) {
   const double free = graph.num_vertices();
-  const double normal_nonzeros = 9 * graph.neighbours.size() / 2.0 + 6 * free;
-  const double scalar_factor = 9 * (factor_nonzeros - free) + 6 * free;
+  const bool factor = factor_nonzeros > 0;
+  const double normal_nonzeros =
+      factor ? 9 * graph.neighbours.size() / 2.0 + 6 * free : 0;
+  const double scalar_factor =
+      factor ? 9 * (factor_nonzeros - free) + 6 * free : 9 * free;
   const double bytes = 12.0 * jacobian_nonzeros + 12 * normal_nonzeros +
                        kFactorBytesPerNonzero * scalar_factor +
                        kBytesPerFreeVertex * free;
@@ -209,8 +215,9 @@ std::vector<int> PlanFactorization(const OuterProblem& outer,
   const CouplingGraph graph =
       BuildCouplingGraph(free.count, coupling.offsets, coupling.vertices);
   double factor_nonzeros = 0;
-  std::vector<int> positions =
-      NestedDissectionPositions(graph, &factor_nonzeros);
+  std::vector<int> positions;
+  if (options.linear_solver == LinearSolver::kSparseCholesky)
+    positions = NestedDissectionPositions(graph, &factor_nonzeros);
   CheckMemory(graph, coupling.jacobian_nonzeros, factor_nonzeros,
               options.memory_limit_mb, report);
   return positions;
@@ -239,6 +246,13 @@ ceres::Solver::Options SolverOptions(const ReconstructionOptions& options,
   ceres::Solver::Options solver;
   solver.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   solver.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
+  if (options.linear_solver == LinearSolver::kConjugateGradients) {
+    // Inexact steps: CG on the normal equations, ended at Ceres' forcing
+    // sequence (eta), preconditioned by JᵀJ's 3 × 3 diagonal blocks.
+    solver.linear_solver_type = ceres::CGNR;
+    solver.preconditioner_type = ceres::JACOBI;
+    solver.max_linear_solver_iterations = options.max_cg_iterations;
+  }
   solver.trust_region_strategy_type = options.strategy == StepStrategy::kDogleg
                                           ? ceres::DOGLEG
                                           : ceres::LEVENBERG_MARQUARDT;
@@ -379,7 +393,8 @@ void AddSolveStatistics(const ceres::Solver::Summary& summary,
     report.lm_iterations_per_outer_iteration.push_back(lm_iterations);
   report.rejected_lm_steps += summary.num_unsuccessful_steps;
   report.factorizations +=
-      options.strategy == StepStrategy::kDogleg
+      options.linear_solver == LinearSolver::kConjugateGradients ? 0
+      : options.strategy == StepStrategy::kDogleg
           ? summary.num_successful_steps + (lm_iterations > 0 ? 1 : 0)
           : lm_iterations;
   report.jacobian_evaluations += summary.num_jacobian_evaluations;
@@ -483,6 +498,12 @@ struct Evolution {
   double radius = 0;
   double metric_scale = 1;  // the continuation's (metric_continuation_floor)
   int slow_outer_iterations = 0;  // in a row, gaining under min_sigma_gain
+  // Started at a given shape (a coarser level's): its σ is the one to beat
+  // from the first outer iteration on.
+  bool from_start = false;
+  // A level of a solve on several levels ends at its first outer iteration
+  // gaining less than this (0: the one-level rule).
+  double level_gain = 0;
 };
 
 // One outer iteration: a solve from `evolution.current` as the reference.
@@ -518,7 +539,8 @@ ceres::Solver::Summary Solve(int outer, OuterProblem& problem,
                              SolveMonitor& monitor, Evolution& evolution,
                              ReconstructionReport& report) {
   ceres::Solver::Options solver = SolverOptions(options, evolution.radius);
-  if (options.ordering == FillOrdering::kNestedDissection)
+  if (options.ordering == FillOrdering::kNestedDissection &&
+      options.linear_solver == LinearSolver::kSparseCholesky)
     solver.linear_solver_ordering =
         EliminationOrdering(problem, free, evolution.elimination_positions);
   solver.callbacks.push_back(&monitor);
@@ -567,6 +589,7 @@ Score ScoreOf(int outer, const ShapeEnergy& energy,
 // ten times that.
 bool KeepEvolving(int outer, double gain, const ReconstructionOptions& options,
                   Evolution& evolution) {
+  if (evolution.level_gain > 0) return gain >= evolution.level_gain;
   if (outer == 0) return true;
   const double lighter = evolution.metric_scale / 3;
   if (gain < 10 * options.min_sigma_gain &&
@@ -600,7 +623,7 @@ bool EndOuterIteration(int outer, const Score& score,
                        SolveMonitor* defer_to = nullptr) {
   const ReconstructionOptions& options = in.options;
   const double sigma = score.overall.sigma();
-  if (outer > 0 && sigma < evolution.sigma)
+  if ((outer > 0 || evolution.from_start) && sigma < evolution.sigma)
     return false;  // never lower σ: keep the previous shape
   if (in.sanity != nullptr &&
       in.sanity->Worst(x.data()) > options.shape_bound) {
@@ -742,14 +765,18 @@ MultiScaleTargets FixedTargetsOf(const Mesh& mesh,
   return kept;
 }
 
-ReconstructionResult Reconstruct(const Mesh& mesh,
-                                 const MultiScaleTargets& given,
-                                 const std::vector<bool>& fixed,
-                                 const ReconstructionOptions& options) {
-  const Clock::time_point start = Clock::now();
-  CheckArguments(mesh, fixed, options);
-  const MultiScaleTargets targets = FixedTargetsOf(mesh, given, fixed, options);
-  const ShapeEnergy energy(mesh, targets, options);
+namespace {
+
+// The metric evolution on one mesh (`energy`'s), from its own shape or
+// from `start` (3 doubles per vertex, the fixed ones where they are).
+ReconstructionResult SolveLevel(const ShapeEnergy& energy,
+                                const std::vector<bool>& fixed,
+                                const std::vector<double>* start,
+                                const ReconstructionOptions& options,
+                                Clock::time_point started,
+                                double level_gain = 0,
+                                double* trust_radius = nullptr) {
+  const Mesh& mesh = energy.mesh();
   const FreeVertices free = FindFreeVertices(energy.referenced(), fixed);
   if (free.count == 0)
     throw InvalidInputError(
@@ -760,15 +787,32 @@ ReconstructionResult Reconstruct(const Mesh& mesh,
       energy.BestScore(fixed, &report.unreachable_targets).overall.sigma();
   Evolution evolution;
   evolution.current = mesh;
-  evolution.sigma_per_scale.assign(targets.size(), 0);
+  evolution.sigma_per_scale.assign(energy.targets().size(), 0);
+  // A start that meets the targets worse than the mesh itself (σ < 0) is
+  // no start.
+  const Score score =
+      start != nullptr ? energy.Evaluate(start->data()) : Score();
+  if (start != nullptr && score.overall.sigma() >= 0) {
+    evolution.current.positions = *start;
+    evolution.from_start = true;
+    evolution.sigma = report.initial_sigma = score.overall.sigma();
+    evolution.sigma_per_scale.clear();
+    for (const auto& scale : score.per_scale)
+      evolution.sigma_per_scale.push_back(
+          scale.defined() ? scale.sigma()
+                          : std::numeric_limits<double>::quiet_NaN());
+  }
   evolution.radius = options.initial_trust_radius;
+  if (trust_radius != nullptr && *trust_radius > 0)
+    evolution.radius = std::min(*trust_radius, evolution.radius);
+  evolution.level_gain = level_gain;
   auto interrupted = [&options] {
     return options.interrupted && options.interrupted();
   };
   const ShapeSanityMeter sanity(mesh, energy.topology());
-  const EvolutionInputs in{energy, fixed,
-                           free,   options,
-                           start,  options.shape_bound > 0 ? &sanity : nullptr};
+  const EvolutionInputs in{energy,  fixed,   free,
+                           options, started, options.shape_bound > 0 ? &sanity
+                                                                     : nullptr};
   if (options.single_solve) {
     int outer = 0;
     while (outer < options.max_outer_iterations && !interrupted() &&
@@ -790,10 +834,185 @@ ReconstructionResult Reconstruct(const Mesh& mesh,
   }
   report.sigma = evolution.sigma;
   report.sigma_per_scale = evolution.sigma_per_scale;
+  if (trust_radius != nullptr) *trust_radius = evolution.radius;
   MeasureShape(energy, evolution.current, free, sanity, report);
-  report.total_seconds = Seconds(start);
+  report.total_seconds = Seconds(started);
   report.peak_memory_mb = PeakMemoryMb();
-  return {std::move(evolution.current), report, targets};
+  return {std::move(evolution.current), report, energy.targets()};
+}
+
+// The options of level `level` of `levels` (`vertices` vertices): its
+// progress events say which level they are from.
+ReconstructionOptions LevelOptions(const ReconstructionOptions& options,
+                                   int level, int levels, int vertices) {
+  ReconstructionOptions level_options = options;
+  if (options.progress)
+    level_options.progress = [&options, level, levels,
+                              vertices](const ProgressEvent& event) {
+      ProgressEvent told = event;
+      told.level = level;
+      told.levels = levels;
+      told.level_vertices = vertices;
+      options.progress(told);
+    };
+  return level_options;
+}
+
+// A coarse level's energy: its mesh, and targets that ask of each coarse
+// vertex what `fine`'s ask of its cluster (CoarseTargets).
+std::unique_ptr<ShapeEnergy> CoarseEnergy(const ShapeEnergy& fine,
+                                          const Mesh& coarse,
+                                          const std::vector<int>& cluster,
+                                          const ReconstructionOptions& options) {
+  const MeshTopology topology = BuildTopology(coarse);
+  std::vector<CurvatureField> original;
+  for (const TargetField& t : fine.targets())
+    original.push_back(ComputeCurvatureField(
+        coarse, topology,
+        BuildRegions(coarse, topology, t.radius, options.region_reach),
+        options.principal_rule));
+  return std::make_unique<ShapeEnergy>(
+      coarse,
+      CoarseTargets(fine.targets(), fine.originals(), fine.areas(), cluster,
+                    original),
+      options);
+}
+
+// The work a level did, added to the report of the whole solve.
+void AddWork(const ReconstructionReport& level, ReconstructionReport& total) {
+  total.lm_iterations += level.lm_iterations;
+  total.rejected_lm_steps += level.rejected_lm_steps;
+  total.rejected_by_guard += level.rejected_by_guard;
+  total.rejected_non_finite += level.rejected_non_finite;
+  total.rejected_cost_increase += level.rejected_cost_increase;
+  total.factorizations += level.factorizations;
+  total.jacobian_evaluations += level.jacobian_evaluations;
+  total.residual_evaluations += level.residual_evaluations;
+  total.jacobian_seconds += level.jacobian_seconds;
+  total.residual_seconds += level.residual_seconds;
+  total.linear_solver_seconds += level.linear_solver_seconds;
+  total.minimizer_seconds += level.minimizer_seconds;
+}
+
+LevelReport LevelOf(const ReconstructionReport& r, int vertices,
+                    Clock::time_point level_start) {
+  LevelReport level;
+  level.vertices = vertices;
+  level.outer_iterations = r.outer_iterations;
+  level.lm_iterations = r.lm_iterations;
+  level.factorizations = r.factorizations;
+  level.start_sigma = r.initial_sigma;
+  level.sigma = r.sigma;
+  level.seconds = Seconds(level_start);
+  level.estimated_memory_mb = r.estimated_memory_mb;
+  return level;
+}
+
+// The hierarchy below the input: the coarse levels (finest first), each
+// coarse vertex's input vertex, each input vertex's coarse vertex, and the
+// fixed vertices of each level.
+struct Hierarchy {
+  std::vector<DecimatedMesh> levels;
+  std::vector<std::vector<int>> input_vertex, cluster;
+  std::vector<std::vector<bool>> fixed;
+};
+
+Hierarchy BuildHierarchy(const Mesh& mesh, const std::vector<bool>& fixed,
+                         int count, const ReconstructionOptions& options) {
+  Hierarchy h;
+  try {
+    h.levels = BuildLevels(
+        mesh, LevelSizes(mesh.num_vertices(), options.coarsest_vertices, count));
+  } catch (const InvalidInputError& e) {
+    throw InvalidInputError(
+        std::string("reconstruction: the mesh cannot be decimated for a "
+                    "solve on several levels (levels=1 solves it alone): ") +
+        e.what());
+  }
+  for (std::size_t i = 0; i < h.levels.size(); ++i) {
+    const DecimatedMesh& level = h.levels[i];
+    std::vector<int> input_vertex = level.kept, cluster(mesh.num_vertices());
+    std::vector<bool> level_fixed(level.kept.size());
+    for (std::size_t c = 0; c < level.kept.size(); ++c) {
+      if (i > 0) input_vertex[c] = h.input_vertex[i - 1][level.kept[c]];
+      level_fixed[c] = fixed[input_vertex[c]];
+    }
+    for (int v = 0; v < mesh.num_vertices(); ++v)
+      cluster[v] = i == 0 ? level.cluster[v]
+                          : level.cluster[h.cluster[i - 1][v]];
+    h.input_vertex.push_back(std::move(input_vertex));
+    h.cluster.push_back(std::move(cluster));
+    h.fixed.push_back(std::move(level_fixed));
+  }
+  return h;
+}
+
+// The coarse-to-fine solve (ReconstructionOptions::levels): each coarse
+// level from the coarsest up, each starting where the coarser one's
+// solution, carried to it, puts it; then the input from the finest coarse
+// level's. Interrupted, the levels left are only carried down.
+ReconstructionResult SolveOnLevels(const ShapeEnergy& fine,
+                                   const std::vector<bool>& fixed, int count,
+                                   const ReconstructionOptions& options,
+                                   Clock::time_point started) {
+  const Mesh& mesh = fine.mesh();
+  const Hierarchy h = BuildHierarchy(mesh, fixed, count, options);
+  count = static_cast<int>(h.levels.size()) + 1;
+  ReconstructionReport work;
+  std::vector<LevelReport> reports;
+  std::vector<double> positions;  // where the next level starts
+  // Each level starts at the trust radius the coarser one ended with (with
+  // carry_trust_radius): the levels' problems are alike.
+  double radius = 0;
+  for (int i = count - 2; i >= 0; --i) {
+    const Clock::time_point level_start = Clock::now();
+    const Mesh& coarse = h.levels[i].mesh;
+    std::vector<double> solved = positions.empty() ? coarse.positions : positions;
+    if (!(options.interrupted && options.interrupted())) {
+      const std::unique_ptr<ShapeEnergy> energy =
+          CoarseEnergy(fine, coarse, h.cluster[i], options);
+      if (!positions.empty()) PullBackToValid(*energy, h.fixed[i], positions);
+      ReconstructionResult r = SolveLevel(
+          *energy, h.fixed[i], positions.empty() ? nullptr : &positions,
+          LevelOptions(options, count - 2 - i, count, coarse.num_vertices()),
+          started, positions.empty() ? 0 : options.level_sigma_gain,
+          &radius);
+      AddWork(r.report, work);
+      reports.push_back(LevelOf(r.report, coarse.num_vertices(), level_start));
+      solved = std::move(r.mesh.positions);
+    }
+    positions =
+        i > 0 ? CarryDown(h.levels[i - 1].mesh,
+                          BuildTopology(h.levels[i - 1].mesh), h.levels[i],
+                          solved, h.fixed[i - 1])
+              : CarryDown(mesh, fine.topology(), h.levels[0], solved, fixed);
+  }
+  PullBackToValid(fine, fixed, positions);
+  const Clock::time_point level_start = Clock::now();
+  ReconstructionResult result = SolveLevel(
+      fine, fixed, &positions,
+      LevelOptions(options, count - 1, count, mesh.num_vertices()), started,
+      options.level_sigma_gain, &radius);
+  reports.push_back(
+      LevelOf(result.report, mesh.num_vertices(), level_start));
+  AddWork(work, result.report);
+  result.report.levels = std::move(reports);
+  return result;
+}
+
+}  // namespace
+
+ReconstructionResult Reconstruct(const Mesh& mesh,
+                                 const MultiScaleTargets& given,
+                                 const std::vector<bool>& fixed,
+                                 const ReconstructionOptions& options) {
+  const Clock::time_point start = Clock::now();
+  CheckArguments(mesh, fixed, options);
+  MultiScaleTargets targets = FixedTargetsOf(mesh, given, fixed, options);
+  const ShapeEnergy energy(mesh, std::move(targets), options);
+  const int levels = LevelCount(mesh.num_vertices(), options);
+  if (levels <= 1) return SolveLevel(energy, fixed, nullptr, options, start);
+  return SolveOnLevels(energy, fixed, levels, options, start);
 }
 
 }  // namespace cdsp

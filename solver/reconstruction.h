@@ -53,6 +53,22 @@ enum class FixedTargets {
   kEdited,
 };
 
+/// How each Levenberg–Marquardt step's linear system is solved.
+enum class LinearSolver {
+  /// Sparse Cholesky of JᵀJ + D (CHOLMOD, supernodal): exact steps, the
+  /// factor's memory (the largest part of a large solve's).
+  kSparseCholesky,
+  /// Conjugate gradients on the normal equations (Ceres' CGNR) with the
+  /// block-Jacobi preconditioner: inexact steps, the memory of J alone.
+  kConjugateGradients,
+};
+
+template <>
+struct EnumNames<LinearSolver> {
+  static constexpr std::pair<LinearSolver, const char*> kTable[] = {
+      {LinearSolver::kSparseCholesky, "sparse_cholesky"},
+      {LinearSolver::kConjugateGradients, "cgnr"}};
+};
 template <>
 struct EnumNames<FixedTargets> {
   static constexpr std::pair<FixedTargets, const char*> kTable[] = {
@@ -94,6 +110,11 @@ struct ProgressEvent {
   double step_norm = 0;
   double sigma = 0;    ///< overall σ after the outer iteration (outer events)
   double seconds = 0;  ///< since the start of the reconstruction
+  /// The level being solved (ReconstructionOptions::levels), counted from
+  /// the coarsest (0) to the input (levels − 1), and its vertices.
+  int level = 0;
+  int levels = 1;
+  int level_vertices = 0;
 };
 
 /// How the reconstruction runs: the energy's terms and weights
@@ -127,6 +148,25 @@ struct ReconstructionOptions : ShapeEnergyOptions {
   /// past the bound, whatever σ the next outer iteration would have had
   /// (docs/solver.md, "Spikes").
   double shape_bound = kSpikeLevel;
+
+  /// The coarse-to-fine solve (docs/solver.md, "Levels"): the mesh is
+  /// decimated to `levels` − 1 coarser meshes, down to `coarsest_vertices`
+  /// (each at most kLevelRatio, 8, times smaller than the next finer one);
+  /// the coarsest is solved first, for targets that ask of each coarse
+  /// vertex the change the input's targets ask of the vertices it stands
+  /// for, and each level's solution, carried to the next finer mesh, is
+  /// where that level's solve starts. Every level runs the metric
+  /// evolution with these options; the finest, the input, then needs few
+  /// iterations. 1: the input alone. 0: as many levels as the mesh's size
+  /// asks (1 up to coarsest_vertices).
+  /// The coarsest level runs the metric evolution to its end as a solve on
+  /// one level does; each finer level ends at its first outer iteration
+  /// that gains less σ than `level_sigma_gain` (without the metric
+  /// continuation): its outer iterations cost more than the coarsest
+  /// level's whole solve, and it starts where the coarser evolution ended.
+  int levels = 1;
+  int coarsest_vertices = 50000;
+  double level_sigma_gain = 0.01;
 
   /// Levenberg–Marquardt per outer iteration, at most `max_lm_iterations`
   /// (rejected trial steps included), with the convergence test of Eq. 14
@@ -193,6 +233,10 @@ struct ReconstructionOptions : ShapeEnergyOptions {
   /// InsufficientMemoryError instead of being killed.
   double memory_limit_mb = 0;
   FillOrdering ordering = FillOrdering::kNestedDissection;
+  /// The steps' linear solver (LinearSolver), and with conjugate gradients
+  /// the most iterations per step.
+  LinearSolver linear_solver = LinearSolver::kSparseCholesky;
+  int max_cg_iterations = 500;
 
   /// Called for every ProgressEvent when set (the library prints nothing).
   std::function<void(const ProgressEvent&)> progress;
@@ -204,6 +248,21 @@ struct ReconstructionOptions : ShapeEnergyOptions {
   /// last accepted iterate and returns the best shape so far with
   /// `report.interrupted` set (a program's Ctrl-C handling sets it).
   std::function<bool()> interrupted;
+};
+
+/// One level of a solve on several levels (ReconstructionOptions::levels).
+struct LevelReport {
+  int vertices = 0;
+  int outer_iterations = 0;
+  int lm_iterations = 0;
+  int factorizations = 0;
+  /// σ of the shape the level started at (the coarser level's solution
+  /// carried to it; 0 for the coarsest) and of its result, both against
+  /// the level's own targets.
+  double start_sigma = 0;
+  double sigma = 0;
+  double seconds = 0;  ///< the level's solve, with its set-up
+  double estimated_memory_mb = 0;
 };
 
 /// What happened, for the report.
@@ -301,6 +360,11 @@ struct ReconstructionReport {
   /// The loop ended because the next outer iteration broke
   /// ReconstructionOptions::shape_bound (and was undone).
   bool stopped_at_shape_bound = false;
+  /// With several levels, each one, coarsest first (empty for one). The
+  /// report's counts of work and its times (LM iterations, rejected steps,
+  /// factorizations, evaluations, seconds) are summed over the levels;
+  /// everything else describes the finest level's solve and its result.
+  std::vector<LevelReport> levels;
 };
 
 struct ReconstructionResult {

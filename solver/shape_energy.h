@@ -229,6 +229,8 @@ class ShapeEnergy {
   const MeshTopology& topology() const { return *topology_; }
   const MultiScaleTargets& targets() const { return targets_; }
   const ShapeEnergyOptions& options() const { return options_; }
+  /// The mesh's own curvatures at each target scale (σ's originals).
+  const std::vector<CurvatureField>& originals() const { return original_; }
   /// The mesh's smallest-scale areas (σ's weights).
   const std::vector<double>& areas() const { return areas_; }
   /// Each face's floor angles (radians), corner by corner, as the angle

@@ -38,6 +38,7 @@ set(suites
   residuals_test.cc
   shape_energy_test.cc
   mesh_topology_test.cc
+  multilevel_test.cc
   regions_test.cc
   statistics_test.cc
   score_test.cc
@@ -53,7 +54,7 @@ if(CDSP_BUILD_EXAMPLES)
 endif()
 add_executable(cdsp_tests ${suites})
 cdsp_openmesh_sources(real_meshes_test.cc mesh_statistics_test.cc curvature_real_meshes_test.cc
-  denoising_comparison_test.cc openmesh_conversion_test.cc)
+  denoising_comparison_test.cc openmesh_conversion_test.cc multilevel_test.cc)
 target_link_libraries(cdsp_tests PRIVATE
   cdsp::cdsp cdsp_test_support GTest::gtest_main cdsp_warnings)
 target_compile_definitions(cdsp_tests PRIVATE
