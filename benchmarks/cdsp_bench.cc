@@ -197,6 +197,16 @@ std::vector<Case> AllCases() {
          return PercentileClamp(
              Sqrt3Subdivide(ReadMesh(cgal + "/bunny00.off"), 2));
        }});
+  // Above a million vertices: one level does not fit this machine's
+  // memory; run it with --levels=0 (docs/solver.md, "Levels").
+  cases.push_back(
+      {"bunny00_sqrt3x3",
+       "bunny00 after three √3 subdivisions (1.02 M vertices), clamp to "
+       "[p5(κ2), p95(κ1)]",
+       [cgal] {
+         return PercentileClamp(
+             Sqrt3Subdivide(ReadMesh(cgal + "/bunny00.off"), 3));
+       }});
   return cases;
 }
 
