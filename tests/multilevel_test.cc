@@ -38,7 +38,7 @@ TEST(Multilevel, LevelCountFollowsTheMeshSize) {
   EXPECT_EQ(LevelCount(400000, options), 2);
   EXPECT_EQ(LevelCount(400001, options), 3);
   EXPECT_EQ(LevelCount(339338, options), 2);
-  EXPECT_EQ(LevelCount(1019818, options), 3);
+  EXPECT_EQ(LevelCount(1018010, options), 3);
   options.levels = 2;
   EXPECT_EQ(LevelCount(1000, options), 2);
 }
