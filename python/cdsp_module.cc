@@ -328,6 +328,9 @@ py::tuple PyReconstruct(const py::array& vertices, const py::array& faces,
       event["cost"] = e.cost;
       event["sigma"] = e.sigma;
       event["seconds"] = e.seconds;
+      event["level"] = e.level;
+      event["levels"] = e.levels;
+      event["level_vertices"] = e.level_vertices;
       try {
         progress(event);
       } catch (py::error_already_set&) {

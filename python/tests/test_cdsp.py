@@ -280,6 +280,24 @@ def test_progress_is_called_and_its_exceptions_stop_the_solve(elephant):
         cdsp.reconstruct(V, F, 0.8 * c.k1, 0.8 * c.k2, progress=stop)
 
 
+def test_a_solve_on_two_levels_reports_each_level(elephant):
+    V, F = elephant
+    c = cdsp.principal_curvatures(V, F)
+    events = []
+    V2, report = cdsp.reconstruct(V, F, 0.8 * c.k1, 0.8 * c.k2, levels=2,
+                                  coarsest_vertices=len(V) // 8,
+                                  max_outer_iterations=2, threads=1,
+                                  progress=events.append)
+    assert [level["vertices"] for level in report["levels"]] == \
+        [len(V) // 8, len(V)]
+    assert report["lm_iterations"] == sum(
+        level["lm_iterations"] for level in report["levels"])
+    outer = [e for e in events if e["outer"]]
+    assert outer[0]["level"] == 0 and outer[0]["levels"] == 2
+    assert outer[-1]["level"] == 1 and outer[-1]["level_vertices"] == len(V)
+    assert V2.shape == V.shape and report["sigma"] > 0
+
+
 def test_ctrl_c_stops_a_solve_that_runs_without_the_gil(elephant):
     V, F = elephant
     c = cdsp.principal_curvatures(V, F)
