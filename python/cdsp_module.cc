@@ -331,6 +331,7 @@ py::tuple PyReconstruct(const py::array& vertices, const py::array& faces,
       event["level"] = e.level;
       event["levels"] = e.levels;
       event["level_vertices"] = e.level_vertices;
+      event["seconds_left"] = e.seconds_left;
       try {
         progress(event);
       } catch (py::error_already_set&) {

@@ -504,6 +504,7 @@ struct Evolution {
   // A level of a solve on several levels ends at its first outer iteration
   // gaining less than this (0: the one-level rule).
   double level_gain = 0;
+  double last_gain = 0;  // the last outer iteration's
 };
 
 // One outer iteration: a solve from `evolution.current` as the reference.
@@ -611,7 +612,27 @@ struct EvolutionInputs {
   const ReconstructionOptions& options;
   Clock::time_point start;
   const ShapeSanityMeter* sanity;  // with a shape bound, else null
+  Clock::time_point level_start;   // this mesh's solve's
 };
+
+// The time this mesh's evolution has left, from its pace so far and its
+// gains: each outer iteration gaining the share of the one before that
+// the last gained, until the stopping rule's gain. −1 without two gains.
+double SecondsLeft(int outer, double gain, const EvolutionInputs& in,
+                   const Evolution& evolution) {
+  if (outer < 1 || !(evolution.last_gain > 0) || !(gain > 0)) return -1;
+  const ReconstructionOptions& options = in.options;
+  const bool level = evolution.level_gain > 0;
+  const double threshold = level ? evolution.level_gain : options.min_sigma_gain;
+  int left = level ? 0 : 1;  // the one-level rule wants two slow ones
+  if (gain >= threshold) {
+    const double shrink = std::clamp(gain / evolution.last_gain, 0.1, 0.9);
+    left += static_cast<int>(
+        std::ceil(std::log(threshold / gain) / std::log(shrink)));
+  }
+  left = std::max(0, std::min(left, options.max_outer_iterations - outer - 1));
+  return Seconds(in.level_start) / (outer + 1) * left;
+}
 
 // Ends outer iteration `outer` at the shape `x`, which scores `score`:
 // keeps it unless σ fell, reports it, and says whether the evolution goes
@@ -648,11 +669,13 @@ bool EndOuterIteration(int outer, const Score& score,
     event.cost = cost;
     event.sigma = sigma;
     event.seconds = Seconds(in.start);
+    event.seconds_left = SecondsLeft(outer, gain, in, evolution);
     if (defer_to != nullptr)
       defer_to->Defer(event);
     else
       options.progress(event);
   }
+  evolution.last_gain = gain;
   return KeepEvolving(outer, gain, options, evolution);
 }
 
@@ -776,6 +799,7 @@ ReconstructionResult SolveLevel(const ShapeEnergy& energy,
                                 Clock::time_point started,
                                 double level_gain = 0,
                                 double* trust_radius = nullptr) {
+  const Clock::time_point level_start = Clock::now();
   const Mesh& mesh = energy.mesh();
   const FreeVertices free = FindFreeVertices(energy.referenced(), fixed);
   if (free.count == 0)
@@ -810,9 +834,13 @@ ReconstructionResult SolveLevel(const ShapeEnergy& energy,
     return options.interrupted && options.interrupted();
   };
   const ShapeSanityMeter sanity(mesh, energy.topology());
-  const EvolutionInputs in{energy,  fixed,   free,
-                           options, started, options.shape_bound > 0 ? &sanity
-                                                                     : nullptr};
+  const EvolutionInputs in{energy,
+                           fixed,
+                           free,
+                           options,
+                           started,
+                           options.shape_bound > 0 ? &sanity : nullptr,
+                           level_start};
   if (options.single_solve) {
     int outer = 0;
     while (outer < options.max_outer_iterations && !interrupted() &&
@@ -841,18 +869,36 @@ ReconstructionResult SolveLevel(const ShapeEnergy& energy,
   return {std::move(evolution.current), report, energy.targets()};
 }
 
-// The options of level `level` of `levels` (`vertices` vertices): its
-// progress events say which level they are from.
+// Outer iterations a finer level takes, its set-up included (three to
+// four on the 339k bunny and the README's, measured): for the estimate of
+// the time left.
+constexpr double kFinerLevelOuterIterations = 4;
+
+// The options of level `level` of `levels` (`vertices` vertices, started
+// `level_start` seconds into the solve): its progress events say which
+// level they are from, and their time left counts the finer levels
+// (`finer`: their vertices), each at this level's pace per outer
+// iteration scaled as an LM iteration's cost grows (n^1.16,
+// docs/benchmarks.md).
 ReconstructionOptions LevelOptions(const ReconstructionOptions& options,
-                                   int level, int levels, int vertices) {
+                                   int level, int levels, int vertices,
+                                   std::vector<int> finer,
+                                   double level_start) {
   ReconstructionOptions level_options = options;
   if (options.progress)
-    level_options.progress = [&options, level, levels,
-                              vertices](const ProgressEvent& event) {
+    level_options.progress = [&options, level, levels, vertices, finer,
+                              level_start](const ProgressEvent& event) {
       ProgressEvent told = event;
       told.level = level;
       told.levels = levels;
       told.level_vertices = vertices;
+      if (told.outer && told.seconds_left >= 0) {
+        const double pace =
+            (told.seconds - level_start) / (told.outer_iteration + 1);
+        for (int n : finer)
+          told.seconds_left += kFinerLevelOuterIterations * pace *
+                               std::pow(double(n) / vertices, 1.16);
+      }
       options.progress(told);
     };
   return level_options;
@@ -947,6 +993,14 @@ Hierarchy BuildHierarchy(const Mesh& mesh, const std::vector<bool>& fixed,
   return h;
 }
 
+// The vertices of the levels finer than coarse level `i`, and the input's.
+std::vector<int> FinerSizes(const Hierarchy& h, const Mesh& mesh, int i) {
+  std::vector<int> finer;
+  for (int j = i - 1; j >= 0; --j) finer.push_back(h.levels[j].mesh.num_vertices());
+  finer.push_back(mesh.num_vertices());
+  return finer;
+}
+
 // The coarse-to-fine solve (ReconstructionOptions::levels): each coarse
 // level from the coarsest up, each starting where the coarser one's
 // solution, carried to it, puts it; then the input from the finest coarse
@@ -974,7 +1028,8 @@ ReconstructionResult SolveOnLevels(const ShapeEnergy& fine,
       if (!positions.empty()) PullBackToValid(*energy, h.fixed[i], positions);
       ReconstructionResult r = SolveLevel(
           *energy, h.fixed[i], positions.empty() ? nullptr : &positions,
-          LevelOptions(options, count - 2 - i, count, coarse.num_vertices()),
+          LevelOptions(options, count - 2 - i, count, coarse.num_vertices(),
+                       FinerSizes(h, mesh, i), Seconds(started)),
           started, positions.empty() ? 0 : options.level_sigma_gain,
           &radius);
       AddWork(r.report, work);
@@ -991,7 +1046,9 @@ ReconstructionResult SolveOnLevels(const ShapeEnergy& fine,
   const Clock::time_point level_start = Clock::now();
   ReconstructionResult result = SolveLevel(
       fine, fixed, &positions,
-      LevelOptions(options, count - 1, count, mesh.num_vertices()), started,
+      LevelOptions(options, count - 1, count, mesh.num_vertices(), {},
+                   Seconds(started)),
+      started,
       options.level_sigma_gain, &radius);
   reports.push_back(
       LevelOf(result.report, mesh.num_vertices(), level_start));

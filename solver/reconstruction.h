@@ -115,6 +115,12 @@ struct ProgressEvent {
   int level = 0;
   int levels = 1;
   int level_vertices = 0;
+  /// Outer events: an estimate of the seconds the reconstruction has left,
+  /// from the pace and the shrinking gains of the outer iterations so far
+  /// (and, on several levels, the finer levels' sizes); −1 where it
+  /// cannot be made (each level's first outer iteration, or one that
+  /// gained nothing). A guess, not a bound: the stopping rule decides.
+  double seconds_left = -1;
 };
 
 /// How the reconstruction runs: the energy's terms and weights

@@ -228,10 +228,11 @@ TEST(Multilevel, TwoLevelsReachTheOneLevelSigmaAndKeepTheFixedVertices) {
   // Here better than one level, in fewer fine iterations: the coarse level
   // makes the slow part of the evolution.
   EXPECT_GT(two.report.sigma, one.report.sigma);
-  for (int v = 0; v < c.mesh.num_vertices(); ++v)
-    if (c.fixed[v])
-      for (int k = 0; k < 3; ++k)
-        ASSERT_EQ(two.mesh.positions[3 * v + k], c.mesh.positions[3 * v + k]);
+  for (int v = 0; v < c.mesh.num_vertices(); ++v) {
+    if (!c.fixed[v]) continue;
+    for (int k = 0; k < 3; ++k)
+      ASSERT_EQ(two.mesh.positions[3 * v + k], c.mesh.positions[3 * v + k]);
+  }
   ASSERT_EQ(two.report.levels.size(), 2u);
   const LevelReport& coarse = two.report.levels[0];
   const LevelReport& fine = two.report.levels[1];
@@ -254,6 +255,21 @@ TEST(Multilevel, TwoLevelsReachTheOneLevelSigmaAndKeepTheFixedVertices) {
   EXPECT_EQ(events.front().level_vertices, 320);
   EXPECT_EQ(events.back().level, 1);
   EXPECT_EQ(events.back().level_vertices, c.mesh.num_vertices());
+  // The time left: none at a level's first outer iteration; on the coarse
+  // level, at least the fine level's share of it.
+  int estimates = 0;
+  for (const ProgressEvent& e : events) {
+    if (e.outer_iteration == 0) {
+      EXPECT_EQ(e.seconds_left, -1);
+    }
+    if (e.seconds_left < 0) continue;
+    ++estimates;
+    EXPECT_TRUE(std::isfinite(e.seconds_left));
+    if (e.level == 0) {
+      EXPECT_GT(e.seconds_left, 0);
+    }
+  }
+  EXPECT_GT(estimates, 2);
   // The default, one level, has no level list.
   EXPECT_TRUE(one.report.levels.empty());
 }
