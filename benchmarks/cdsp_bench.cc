@@ -318,7 +318,8 @@ json RunCase(const Case& c) {
   ReconstructionOptions options = program::SolverOptionsFromFlags();
   options.progress = [](const ProgressEvent& e) {
     if (e.outer)
-      std::fprintf(stderr, "  level %d/%d (%d vertices) outer %d: σ %.4f (%.1f s)\n",
+      std::fprintf(stderr,
+                   "  level %d/%d (%d vertices) outer %d: σ %.4f (%.1f s)\n",
                    e.level + 1, e.levels, e.level_vertices,
                    e.outer_iteration + 1, e.sigma, e.seconds);
   };

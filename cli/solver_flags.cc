@@ -113,10 +113,9 @@ void PrintProgress(const ProgressEvent& e) {
     std::printf("level %d/%d (%d vertices) ", e.level + 1, e.levels,
                 e.level_vertices);
   if (e.outer) {
-    std::printf("outer %d: sigma %.4f, cost %.6g, %.1f s", e.outer_iteration + 1,
-                e.sigma, e.cost, e.seconds);
-    if (e.seconds_left >= 0)
-      std::printf(", about %.0f s left", e.seconds_left);
+    std::printf("outer %d: sigma %.4f, cost %.6g, %.1f s",
+                e.outer_iteration + 1, e.sigma, e.cost, e.seconds);
+    if (e.seconds_left >= 0) std::printf(", about %.0f s left", e.seconds_left);
     std::printf("\n");
   } else if (FLAGS_verbose) {
     std::printf("  lm %d: cost %.6g, step %.3g, %.1f s\n", e.lm_iteration,

@@ -16,9 +16,9 @@ namespace cdsp {
 int LevelCount(int vertices, const ReconstructionOptions& options) {
   if (options.levels > 0) return options.levels;
   if (vertices <= options.coarsest_vertices) return 1;
-  const double steps = std::log(static_cast<double>(vertices) /
-                                options.coarsest_vertices) /
-                       std::log(kLevelRatio);
+  const double steps =
+      std::log(static_cast<double>(vertices) / options.coarsest_vertices) /
+      std::log(kLevelRatio);
   return 1 + static_cast<int>(std::ceil(steps - 1e-9));
 }
 
@@ -28,13 +28,14 @@ std::vector<int> LevelSizes(int vertices, int coarsest, int levels) {
   // Each level must be well below the one above it: a level count too
   // large for the mesh and `coarsest` (less than half per level) is served
   // with kLevelRatio per level instead.
-  const double smallest = std::max(
-      4.0, vertices >= std::pow(2.0, levels - 1) * coarsest
-               ? coarsest
-               : vertices / std::pow(kLevelRatio, levels - 1));
+  const double smallest =
+      std::max(4.0, vertices >= std::pow(2.0, levels - 1) * coarsest
+                        ? coarsest
+                        : vertices / std::pow(kLevelRatio, levels - 1));
   const double ratio = std::pow(smallest / vertices, 1.0 / (levels - 1));
   for (int i = 1; i < levels; ++i)
-    sizes.push_back(static_cast<int>(std::lround(vertices * std::pow(ratio, i))));
+    sizes.push_back(
+        static_cast<int>(std::lround(vertices * std::pow(ratio, i))));
   return sizes;
 }
 
@@ -106,7 +107,33 @@ MultiScaleTargets CoarseTargets(
 }
 
 namespace {
+
+// The harmonic fill has a kink at every kept vertex, which the fine mesh's
+// curvature sees as noise: rounds of averaging each free vertex's
+// displacement with its neighbours' smooth it at the clusters' scale (a
+// few edges).
 constexpr int kCarrySmoothingRounds = 10;
+
+void SmoothDisplacement(const MeshTopology& topology,
+                        const std::vector<bool>& fixed,
+                        Eigen::MatrixX3d& displacement) {
+  const int n = static_cast<int>(displacement.rows());
+  for (int round = 0; round < kCarrySmoothingRounds; ++round) {
+    Eigen::MatrixX3d sum = Eigen::MatrixX3d::Zero(n, 3);
+    Eigen::VectorXd count = Eigen::VectorXd::Zero(n);
+    for (const TopologyEdge& e : topology.edges) {
+      sum.row(e.from) += displacement.row(e.to);
+      sum.row(e.to) += displacement.row(e.from);
+      count(e.from) += 1;
+      count(e.to) += 1;
+    }
+    for (int v = 0; v < n; ++v)
+      if (!fixed[v] && count(v) > 0)
+        displacement.row(v) =
+            0.5 * displacement.row(v) + 0.5 * sum.row(v) / count(v);
+  }
+}
+
 }  // namespace
 
 std::vector<double> CarryDown(const Mesh& fine, const MeshTopology& topology,
@@ -125,7 +152,8 @@ std::vector<double> CarryDown(const Mesh& fine, const MeshTopology& topology,
     kept[v] = true;
     if (fixed[v]) continue;
     for (int k = 0; k < 3; ++k)
-      displacement(v, k) = coarse_positions[3 * c + k] - fine.positions[3 * v + k];
+      displacement(v, k) =
+          coarse_positions[3 * c + k] - fine.positions[3 * v + k];
   }
   int unknowns = 0;
   for (const TopologyEdge& e : topology.edges)
@@ -153,8 +181,7 @@ std::vector<double> CarryDown(const Mesh& fine, const MeshTopology& topology,
   }
   for (int v = 0; v < n; ++v)
     if (!known[v])
-      start.row(unknown[v]) =
-          displacement.row(level.kept[level.cluster[v]]);
+      start.row(unknown[v]) = displacement.row(level.kept[level.cluster[v]]);
   Eigen::SparseMatrix<double> laplacian(unknowns, unknowns);
   laplacian.setFromTriplets(entries.begin(), entries.end());
   Eigen::ConjugateGradient<Eigen::SparseMatrix<double>,
@@ -164,28 +191,13 @@ std::vector<double> CarryDown(const Mesh& fine, const MeshTopology& topology,
   solver.compute(laplacian);
   for (int k = 0; k < 3; ++k) {
     const Eigen::VectorXd solved =
-        unknowns > 0 ? Eigen::VectorXd(solver.solveWithGuess(
-                           rhs.col(k), start.col(k)))
-                     : Eigen::VectorXd();
+        unknowns > 0
+            ? Eigen::VectorXd(solver.solveWithGuess(rhs.col(k), start.col(k)))
+            : Eigen::VectorXd();
     for (int v = 0; v < n; ++v)
       if (!known[v]) displacement(v, k) = solved(unknown[v]);
   }
-  // The harmonic fill has a kink at every kept vertex, which the fine
-  // mesh's curvature sees as noise: rounds of averaging over the
-  // neighbours smooth it at the clusters' scale (a few edges).
-  for (int round = 0; round < kCarrySmoothingRounds; ++round) {
-    Eigen::MatrixX3d sum = Eigen::MatrixX3d::Zero(n, 3);
-    Eigen::VectorXd count = Eigen::VectorXd::Zero(n);
-    for (const TopologyEdge& e : topology.edges) {
-      sum.row(e.from) += displacement.row(e.to);
-      sum.row(e.to) += displacement.row(e.from);
-      count(e.from) += 1;
-      count(e.to) += 1;
-    }
-    for (int v = 0; v < n; ++v)
-      if (!fixed[v] && count(v) > 0)
-        displacement.row(v) = 0.5 * displacement.row(v) + 0.5 * sum.row(v) / count(v);
-  }
+  SmoothDisplacement(topology, fixed, displacement);
   std::vector<double> positions = fine.positions;
   for (int v = 0; v < n; ++v)
     for (int k = 0; k < 3; ++k) positions[3 * v + k] += displacement(v, k);

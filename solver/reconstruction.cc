@@ -623,7 +623,8 @@ double SecondsLeft(int outer, double gain, const EvolutionInputs& in,
   if (outer < 1 || !(evolution.last_gain > 0) || !(gain > 0)) return -1;
   const ReconstructionOptions& options = in.options;
   const bool level = evolution.level_gain > 0;
-  const double threshold = level ? evolution.level_gain : options.min_sigma_gain;
+  const double threshold =
+      level ? evolution.level_gain : options.min_sigma_gain;
   int left = level ? 0 : 1;  // the one-level rule wants two slow ones
   if (gain >= threshold) {
     const double shrink = std::clamp(gain / evolution.last_gain, 0.1, 0.9);
@@ -834,13 +835,10 @@ ReconstructionResult SolveLevel(const ShapeEnergy& energy,
     return options.interrupted && options.interrupted();
   };
   const ShapeSanityMeter sanity(mesh, energy.topology());
-  const EvolutionInputs in{energy,
-                           fixed,
-                           free,
-                           options,
-                           started,
-                           options.shape_bound > 0 ? &sanity : nullptr,
-                           level_start};
+  const EvolutionInputs in{
+      energy,     fixed,   free,
+      options,    started, options.shape_bound > 0 ? &sanity : nullptr,
+      level_start};
   if (options.single_solve) {
     int outer = 0;
     while (outer < options.max_outer_iterations && !interrupted() &&
@@ -882,8 +880,7 @@ constexpr double kFinerLevelOuterIterations = 4;
 // docs/benchmarks.md).
 ReconstructionOptions LevelOptions(const ReconstructionOptions& options,
                                    int level, int levels, int vertices,
-                                   std::vector<int> finer,
-                                   double level_start) {
+                                   std::vector<int> finer, double level_start) {
   ReconstructionOptions level_options = options;
   if (options.progress)
     level_options.progress = [&options, level, levels, vertices, finer,
@@ -906,10 +903,9 @@ ReconstructionOptions LevelOptions(const ReconstructionOptions& options,
 
 // A coarse level's energy: its mesh, and targets that ask of each coarse
 // vertex what `fine`'s ask of its cluster (CoarseTargets).
-std::unique_ptr<ShapeEnergy> CoarseEnergy(const ShapeEnergy& fine,
-                                          const Mesh& coarse,
-                                          const std::vector<int>& cluster,
-                                          const ReconstructionOptions& options) {
+std::unique_ptr<ShapeEnergy> CoarseEnergy(
+    const ShapeEnergy& fine, const Mesh& coarse,
+    const std::vector<int>& cluster, const ReconstructionOptions& options) {
   const MeshTopology topology = BuildTopology(coarse);
   std::vector<CurvatureField> original;
   for (const TargetField& t : fine.targets())
@@ -967,8 +963,8 @@ Hierarchy BuildHierarchy(const Mesh& mesh, const std::vector<bool>& fixed,
                          int count, const ReconstructionOptions& options) {
   Hierarchy h;
   try {
-    h.levels = BuildLevels(
-        mesh, LevelSizes(mesh.num_vertices(), options.coarsest_vertices, count));
+    h.levels = BuildLevels(mesh, LevelSizes(mesh.num_vertices(),
+                                            options.coarsest_vertices, count));
   } catch (const InvalidInputError& e) {
     throw InvalidInputError(
         std::string("reconstruction: the mesh cannot be decimated for a "
@@ -984,8 +980,8 @@ Hierarchy BuildHierarchy(const Mesh& mesh, const std::vector<bool>& fixed,
       level_fixed[c] = fixed[input_vertex[c]];
     }
     for (int v = 0; v < mesh.num_vertices(); ++v)
-      cluster[v] = i == 0 ? level.cluster[v]
-                          : level.cluster[h.cluster[i - 1][v]];
+      cluster[v] =
+          i == 0 ? level.cluster[v] : level.cluster[h.cluster[i - 1][v]];
     h.input_vertex.push_back(std::move(input_vertex));
     h.cluster.push_back(std::move(cluster));
     h.fixed.push_back(std::move(level_fixed));
@@ -996,7 +992,8 @@ Hierarchy BuildHierarchy(const Mesh& mesh, const std::vector<bool>& fixed,
 // The vertices of the levels finer than coarse level `i`, and the input's.
 std::vector<int> FinerSizes(const Hierarchy& h, const Mesh& mesh, int i) {
   std::vector<int> finer;
-  for (int j = i - 1; j >= 0; --j) finer.push_back(h.levels[j].mesh.num_vertices());
+  for (int j = i - 1; j >= 0; --j)
+    finer.push_back(h.levels[j].mesh.num_vertices());
   finer.push_back(mesh.num_vertices());
   return finer;
 }
@@ -1021,7 +1018,8 @@ ReconstructionResult SolveOnLevels(const ShapeEnergy& fine,
   for (int i = count - 2; i >= 0; --i) {
     const Clock::time_point level_start = Clock::now();
     const Mesh& coarse = h.levels[i].mesh;
-    std::vector<double> solved = positions.empty() ? coarse.positions : positions;
+    std::vector<double> solved =
+        positions.empty() ? coarse.positions : positions;
     if (!(options.interrupted && options.interrupted())) {
       const std::unique_ptr<ShapeEnergy> energy =
           CoarseEnergy(fine, coarse, h.cluster[i], options);
@@ -1030,8 +1028,7 @@ ReconstructionResult SolveOnLevels(const ShapeEnergy& fine,
           *energy, h.fixed[i], positions.empty() ? nullptr : &positions,
           LevelOptions(options, count - 2 - i, count, coarse.num_vertices(),
                        FinerSizes(h, mesh, i), Seconds(started)),
-          started, positions.empty() ? 0 : options.level_sigma_gain,
-          &radius);
+          started, positions.empty() ? 0 : options.level_sigma_gain, &radius);
       AddWork(r.report, work);
       reports.push_back(LevelOf(r.report, coarse.num_vertices(), level_start));
       solved = std::move(r.mesh.positions);
@@ -1044,14 +1041,12 @@ ReconstructionResult SolveOnLevels(const ShapeEnergy& fine,
   }
   PullBackToValid(fine, fixed, positions);
   const Clock::time_point level_start = Clock::now();
-  ReconstructionResult result = SolveLevel(
-      fine, fixed, &positions,
-      LevelOptions(options, count - 1, count, mesh.num_vertices(), {},
-                   Seconds(started)),
-      started,
-      options.level_sigma_gain, &radius);
-  reports.push_back(
-      LevelOf(result.report, mesh.num_vertices(), level_start));
+  ReconstructionResult result =
+      SolveLevel(fine, fixed, &positions,
+                 LevelOptions(options, count - 1, count, mesh.num_vertices(),
+                              {}, Seconds(started)),
+                 started, options.level_sigma_gain, &radius);
+  reports.push_back(LevelOf(result.report, mesh.num_vertices(), level_start));
   AddWork(work, result.report);
   result.report.levels = std::move(reports);
   return result;

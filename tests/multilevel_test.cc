@@ -79,8 +79,7 @@ TEST(Multilevel, CoarseTargetsAskTheChangeTheFineTargetsAsk) {
   const DecimatedMesh coarse = DecimateKeeping(sphere, 400);
   const MultiScaleTargets unchanged = {MeshCurvatureTargets(sphere)};
   const std::vector<CurvatureField> fine = FieldsAt(sphere, unchanged);
-  const std::vector<CurvatureField> original =
-      FieldsAt(coarse.mesh, unchanged);
+  const std::vector<CurvatureField> original = FieldsAt(coarse.mesh, unchanged);
   const std::vector<double>& areas = fine[0].area;
   // Nothing asked: the coarse mesh's own curvatures.
   MultiScaleTargets same =
@@ -150,8 +149,7 @@ TEST(Multilevel, CarryingDownMovesWithTheCoarseMeshAndKeepsFixedVertices) {
     }
     // Near the fixed cap the stretch is held back, as it should be.
     if (sphere.vertex(v).z() < -0.5) continue;
-    EXPECT_NEAR(bent[3 * v + 2], 1.2 * sphere.positions[3 * v + 2],
-                0.1 * edge);
+    EXPECT_NEAR(bent[3 * v + 2], 1.2 * sphere.positions[3 * v + 2], 0.1 * edge);
   }
 }
 
@@ -244,7 +242,8 @@ TEST(Multilevel, TwoLevelsReachTheOneLevelSigmaAndKeepTheFixedVertices) {
   EXPECT_EQ(fine.sigma, two.report.sigma);
   EXPECT_EQ(two.report.initial_sigma, fine.start_sigma);
   // ...and the report's work is both levels'.
-  EXPECT_EQ(two.report.lm_iterations, coarse.lm_iterations + fine.lm_iterations);
+  EXPECT_EQ(two.report.lm_iterations,
+            coarse.lm_iterations + fine.lm_iterations);
   EXPECT_EQ(two.report.factorizations,
             coarse.factorizations + fine.factorizations);
   EXPECT_EQ(two.report.outer_iterations, fine.outer_iterations);
@@ -279,7 +278,8 @@ TEST(Multilevel, ThreeLevelsAndTwoScalesAtOnce) {
   const MeshTopology topology = BuildTopology(c.mesh);
   TargetField coarse_scale = TargetsFromField(ComputeCurvatureField(
       c.mesh, topology,
-      BuildRegions(c.mesh, topology, 3 * AverageOneRingRadius(c.mesh, topology))));
+      BuildRegions(c.mesh, topology,
+                   3 * AverageOneRingRadius(c.mesh, topology))));
   ScaleCurvature(coarse_scale, 0.9);
   MultiScaleTargets targets = c.targets;
   targets.push_back(coarse_scale);
