@@ -625,13 +625,17 @@ double SecondsLeft(int outer, double gain, const EvolutionInputs& in,
   const bool level = evolution.level_gain > 0;
   const double threshold =
       level ? evolution.level_gain : options.min_sigma_gain;
+  const int most = options.max_outer_iterations - outer - 1;
   int left = level ? 0 : 1;  // the one-level rule wants two slow ones
-  if (gain >= threshold) {
+  if (!(threshold > 0)) {
+    left = most;  // no gain ends it: the iteration limit does
+  } else if (gain >= threshold) {
     const double shrink = std::clamp(gain / evolution.last_gain, 0.1, 0.9);
-    left += static_cast<int>(
-        std::ceil(std::log(threshold / gain) / std::log(shrink)));
+    const double more =
+        std::ceil(std::log(threshold / gain) / std::log(shrink));
+    left += static_cast<int>(std::min<double>(more, most));
   }
-  left = std::max(0, std::min(left, options.max_outer_iterations - outer - 1));
+  left = std::max(0, std::min(left, most));
   return Seconds(in.level_start) / (outer + 1) * left;
 }
 

@@ -319,5 +319,34 @@ TEST(Multilevel, AnInterruptDuringACoarseLevelStillGivesAFineShape) {
   EXPECT_NE(stopped.mesh.positions, c.mesh.positions);
 }
 
+TEST(Multilevel, TheTimeLeftIsFiniteWhenNoGainEndsTheEvolution) {
+  // min_sigma_gain 0: only the iteration limit ends it, which is what the
+  // estimate then counts.
+  const Mesh sphere = Icosphere(3, 1).mesh;
+  TargetField targets = MeshCurvatureTargets(sphere);
+  SetCurvature(targets, 0.5);
+  ReconstructionOptions options;
+  options.min_sigma_gain = 0;
+  options.max_outer_iterations = 5;
+  std::vector<ProgressEvent> events;
+  options.progress = [&](const ProgressEvent& e) {
+    if (e.outer) events.push_back(e);
+  };
+  Reconstruct(sphere, {targets}, std::vector<bool>(sphere.num_vertices()),
+              options);
+  ASSERT_EQ(events.size(), 5u);
+  for (const ProgressEvent& e : events) {
+    if (e.outer_iteration == 0 || e.seconds_left < 0) continue;
+    EXPECT_TRUE(std::isfinite(e.seconds_left));
+    // At most the outer iterations left at the pace so far.
+    EXPECT_LE(
+        e.seconds_left,
+        (4 - e.outer_iteration) * e.seconds / (e.outer_iteration + 1) + 1e-9);
+  }
+  // Three outer iterations are left after the second: time is left.
+  EXPECT_GT(events[1].seconds_left, 0);
+  EXPECT_EQ(events.back().seconds_left, 0);
+}
+
 }  // namespace
 }  // namespace cdsp
