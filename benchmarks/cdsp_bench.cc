@@ -73,6 +73,12 @@ DEFINE_bool(floor, true,
 DEFINE_int32(floor_alternatives_max_vertices, 100000,
              "Largest case whose floor is also timed with CHOLMOD's AMD and "
              "METIS orderings.");
+DEFINE_string(input_mesh, "",
+              "Write each case's input mesh to this file (.off, .obj, .ply; "
+              "with one case), to edit or look at it elsewhere.");
+DEFINE_string(result_mesh, "",
+              "Write each case's result mesh (the analytic solve's) to this "
+              "file (with one case), to look at it.");
 DEFINE_string(
     run_case, "",
     "(internal) run this one case in this process and print its JSON.");
@@ -339,8 +345,11 @@ json RunCase(const Case& c) {
       system.radius = inspection.trust_region_radius;
     };
   }
+  if (!FLAGS_input_mesh.empty()) WriteMesh(FLAGS_input_mesh, p.mesh);
   const ReconstructionResult result =
       Reconstruct(p.mesh, p.targets, p.fixed, options);
+  if (!FLAGS_result_mesh.empty() && options.jacobian == JacobianMode::kAnalytic)
+    WriteMesh(FLAGS_result_mesh, result.mesh);
   const ReconstructionReport& r = result.report;
   json row;
   row["case"] = c.name;
@@ -666,9 +675,17 @@ int Main() {
     std::fprintf(stderr, "cdsp_bench: --numeric must be all, small or none\n");
     return 1;
   }
+  const std::vector<Case> selected = Selected(all);
+  if ((!FLAGS_input_mesh.empty() || !FLAGS_result_mesh.empty()) &&
+      (selected.size() != 1 || FLAGS_repetitions != 1)) {
+    std::fprintf(stderr,
+                 "cdsp_bench: --input_mesh and --result_mesh need one case "
+                 "and one repetition\n");
+    return 1;
+  }
   std::vector<json> rows;
   bool failed = false;
-  for (const Case& c : Selected(all)) {
+  for (const Case& c : selected) {
     json row = RunRepeated(c.name, "analytic");
     const bool numeric =
         FLAGS_numeric == "all" ||

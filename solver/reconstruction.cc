@@ -795,15 +795,26 @@ MultiScaleTargets FixedTargetsOf(const Mesh& mesh,
 
 namespace {
 
-// The metric evolution on one mesh (`energy`'s), from its own shape or
-// from `start` (3 doubles per vertex, the fixed ones where they are).
+// How a level of a solve on several levels starts, and what it hands on.
+struct LevelStart {
+  // The coarser level's solution carried to this one (3 doubles per
+  // vertex, the fixed ones where they are).
+  const std::vector<double>* positions = nullptr;
+  double level_gain = 0;  // ReconstructionOptions::level_sigma_gain
+  double trust_radius = 0;  // in: the coarser level's last; out: this one's
+  double carried_sigma = 0;  // out: σ of `positions`
+  // Start at `positions` even when their σ < 0 (see SolveOnLevels).
+  bool keep_any_start = false;
+  bool kept = false;  // out: whether the level started at `positions`
+};
+
+// The metric evolution on one mesh (`energy`'s), from its own shape or,
+// on a level of several, from `level->positions`.
 ReconstructionResult SolveLevel(const ShapeEnergy& energy,
                                 const std::vector<bool>& fixed,
-                                const std::vector<double>* start,
                                 const ReconstructionOptions& options,
                                 Clock::time_point started,
-                                double level_gain = 0,
-                                double* trust_radius = nullptr) {
+                                LevelStart* level = nullptr) {
   const Clock::time_point level_start = Clock::now();
   const Mesh& mesh = energy.mesh();
   const FreeVertices free = FindFreeVertices(energy.referenced(), fixed);
@@ -819,11 +830,16 @@ ReconstructionResult SolveLevel(const ShapeEnergy& energy,
   evolution.sigma_per_scale.assign(energy.targets().size(), 0);
   // A start that meets the targets worse than the mesh itself (σ < 0) is
   // no start.
+  const std::vector<double>* start =
+      level != nullptr ? level->positions : nullptr;
   const Score score =
       start != nullptr ? energy.Evaluate(start->data()) : Score();
-  if (start != nullptr && score.overall.sigma() >= 0) {
+  if (start != nullptr) level->carried_sigma = score.overall.sigma();
+  if (start != nullptr &&
+      (score.overall.sigma() >= 0 ||
+       (level->keep_any_start && std::isfinite(score.overall.sigma())))) {
     evolution.current.positions = *start;
-    evolution.from_start = true;
+    evolution.from_start = level->kept = true;
     evolution.sigma = report.initial_sigma = score.overall.sigma();
     evolution.sigma_per_scale.clear();
     for (const auto& scale : score.per_scale)
@@ -832,9 +848,9 @@ ReconstructionResult SolveLevel(const ShapeEnergy& energy,
                           : std::numeric_limits<double>::quiet_NaN());
   }
   evolution.radius = options.initial_trust_radius;
-  if (trust_radius != nullptr && *trust_radius > 0)
-    evolution.radius = std::min(*trust_radius, evolution.radius);
-  evolution.level_gain = level_gain;
+  if (level != nullptr && level->trust_radius > 0)
+    evolution.radius = std::min(level->trust_radius, evolution.radius);
+  if (level != nullptr) evolution.level_gain = level->level_gain;
   auto interrupted = [&options] {
     return options.interrupted && options.interrupted();
   };
@@ -864,7 +880,7 @@ ReconstructionResult SolveLevel(const ShapeEnergy& energy,
   }
   report.sigma = evolution.sigma;
   report.sigma_per_scale = evolution.sigma_per_scale;
-  if (trust_radius != nullptr) *trust_radius = evolution.radius;
+  if (level != nullptr) level->trust_radius = evolution.radius;
   MeasureShape(energy, evolution.current, free, sanity, report);
   report.total_seconds = Seconds(started);
   report.peak_memory_mb = PeakMemoryMb();
@@ -941,13 +957,16 @@ void AddWork(const ReconstructionReport& level, ReconstructionReport& total) {
 }
 
 LevelReport LevelOf(const ReconstructionReport& r, int vertices,
+                    const LevelStart& start, int pulled_back,
                     Clock::time_point level_start) {
   LevelReport level;
   level.vertices = vertices;
   level.outer_iterations = r.outer_iterations;
   level.lm_iterations = r.lm_iterations;
   level.factorizations = r.factorizations;
-  level.start_sigma = r.initial_sigma;
+  level.start_sigma = start.carried_sigma;
+  level.start_kept = start.kept;
+  level.pulled_back = pulled_back;
   level.sigma = r.sigma;
   level.seconds = Seconds(level_start);
   level.estimated_memory_mb = r.estimated_memory_mb;
@@ -1016,8 +1035,8 @@ ReconstructionResult SolveOnLevels(const ShapeEnergy& fine,
   ReconstructionReport work;
   std::vector<LevelReport> reports;
   std::vector<double> positions;  // where the next level starts
-  // Each level starts at the trust radius the coarser one ended with (with
-  // carry_trust_radius): the levels' problems are alike.
+  // Each level starts at the trust radius the coarser one ended with: the
+  // levels' problems are alike.
   double radius = 0;
   for (int i = count - 2; i >= 0; --i) {
     const Clock::time_point level_start = Clock::now();
@@ -1027,14 +1046,22 @@ ReconstructionResult SolveOnLevels(const ShapeEnergy& fine,
     if (!(options.interrupted && options.interrupted())) {
       const std::unique_ptr<ShapeEnergy> energy =
           CoarseEnergy(fine, coarse, h.cluster[i], options);
-      if (!positions.empty()) PullBackToValid(*energy, h.fixed[i], positions);
+      LevelStart start;
+      int pulled = 0;
+      if (!positions.empty()) {
+        pulled = PullBackToValid(*energy, h.fixed[i], positions);
+        start = {&positions, options.level_sigma_gain, radius};
+        start.keep_any_start = true;
+      }
       ReconstructionResult r = SolveLevel(
-          *energy, h.fixed[i], positions.empty() ? nullptr : &positions,
+          *energy, h.fixed[i],
           LevelOptions(options, count - 2 - i, count, coarse.num_vertices(),
                        FinerSizes(h, mesh, i), Seconds(started)),
-          started, positions.empty() ? 0 : options.level_sigma_gain, &radius);
+          started, &start);
+      radius = start.trust_radius;
       AddWork(r.report, work);
-      reports.push_back(LevelOf(r.report, coarse.num_vertices(), level_start));
+      reports.push_back(
+          LevelOf(r.report, coarse.num_vertices(), start, pulled, level_start));
       solved = std::move(r.mesh.positions);
     }
     positions =
@@ -1043,14 +1070,16 @@ ReconstructionResult SolveOnLevels(const ShapeEnergy& fine,
                           solved, h.fixed[i - 1])
               : CarryDown(mesh, fine.topology(), h.levels[0], solved, fixed);
   }
-  PullBackToValid(fine, fixed, positions);
+  const int pulled = PullBackToValid(fine, fixed, positions);
   const Clock::time_point level_start = Clock::now();
+  LevelStart start{&positions, options.level_sigma_gain, radius};
   ReconstructionResult result =
-      SolveLevel(fine, fixed, &positions,
+      SolveLevel(fine, fixed,
                  LevelOptions(options, count - 1, count, mesh.num_vertices(),
                               {}, Seconds(started)),
-                 started, options.level_sigma_gain, &radius);
-  reports.push_back(LevelOf(result.report, mesh.num_vertices(), level_start));
+                 started, &start);
+  reports.push_back(LevelOf(result.report, mesh.num_vertices(), start, pulled,
+                            level_start));
   AddWork(work, result.report);
   result.report.levels = std::move(reports);
   return result;
@@ -1067,7 +1096,7 @@ ReconstructionResult Reconstruct(const Mesh& mesh,
   MultiScaleTargets targets = FixedTargetsOf(mesh, given, fixed, options);
   const ShapeEnergy energy(mesh, std::move(targets), options);
   const int levels = LevelCount(mesh.num_vertices(), options);
-  if (levels <= 1) return SolveLevel(energy, fixed, nullptr, options, start);
+  if (levels <= 1) return SolveLevel(energy, fixed, options, start);
   return SolveOnLevels(energy, fixed, levels, options, start);
 }
 

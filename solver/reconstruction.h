@@ -264,8 +264,14 @@ struct LevelReport {
   int factorizations = 0;
   /// σ of the shape the level started at (the coarser level's solution
   /// carried to it; 0 for the coarsest) and of its result, both against
-  /// the level's own targets.
+  /// the level's own targets. A carried shape with σ < 0 meets them worse
+  /// than the level's own shape: the level starts from its own instead
+  /// (`start_kept` false).
   double start_sigma = 0;
+  bool start_kept = false;
+  /// Carried vertices moved back toward the level's own shape so that no
+  /// face starts past the sliver wall or folded.
+  int pulled_back = 0;
   double sigma = 0;
   double seconds = 0;  ///< the level's solve, with its set-up
   double estimated_memory_mb = 0;

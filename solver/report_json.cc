@@ -69,6 +69,8 @@ nlohmann::ordered_json ReportToJson(const ReconstructionReport& r) {
            {"lm_iterations", level.lm_iterations},
            {"factorizations", level.factorizations},
            {"start_sigma", level.start_sigma},
+           {"start_kept", level.start_kept},
+           {"pulled_back", level.pulled_back},
            {"sigma", level.sigma},
            {"seconds", level.seconds},
            {"estimated_memory_mb", level.estimated_memory_mb}});

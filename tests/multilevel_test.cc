@@ -237,8 +237,12 @@ TEST(Multilevel, TwoLevelsReachTheOneLevelSigmaAndKeepTheFixedVertices) {
   EXPECT_EQ(coarse.vertices, 320);
   EXPECT_EQ(fine.vertices, c.mesh.num_vertices());
   EXPECT_EQ(coarse.start_sigma, 0);
+  EXPECT_FALSE(coarse.start_kept);
+  EXPECT_EQ(coarse.pulled_back, 0);
   // The coarse solution is a start far better than the input...
   EXPECT_GT(fine.start_sigma, 0.5);
+  EXPECT_TRUE(fine.start_kept);
+  EXPECT_LT(fine.pulled_back, c.mesh.num_vertices() / 10);
   EXPECT_EQ(fine.sigma, two.report.sigma);
   EXPECT_EQ(two.report.initial_sigma, fine.start_sigma);
   // ...and the report's work is both levels'.
