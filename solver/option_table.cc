@@ -190,8 +190,9 @@ std::vector<OptionDefinition> SolverRows() {
             "(0: what the machine has available)."),
       Choice("linear_solver", &R::linear_solver,
              "The steps' linear solver: sparse_cholesky (CHOLMOD, exact "
-             "steps) or cgnr (conjugate gradients, inexact steps, no "
-             "factor's memory)."),
+             "steps), cgnr (conjugate gradients, inexact steps, no "
+             "factor's memory), or auto (sparse_cholesky where its memory "
+             "estimate fits, else cgnr; chosen per level)."),
       Value("max_cg_iterations", &R::max_cg_iterations, kAtLeastOne,
             "Most conjugate-gradient iterations per step (with cgnr)."),
       Choice("ordering", &R::ordering,

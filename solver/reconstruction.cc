@@ -216,10 +216,25 @@ std::vector<int> PlanFactorization(const OuterProblem& outer,
       BuildCouplingGraph(free.count, coupling.offsets, coupling.vertices);
   double factor_nonzeros = 0;
   std::vector<int> positions;
-  if (options.linear_solver == LinearSolver::kSparseCholesky)
-    positions = NestedDissectionPositions(graph, &factor_nonzeros);
-  CheckMemory(graph, coupling.jacobian_nonzeros, factor_nonzeros,
-              options.memory_limit_mb, report);
+  report.linear_solver = options.linear_solver;
+  if (options.linear_solver == LinearSolver::kConjugateGradients) {
+    CheckMemory(graph, coupling.jacobian_nonzeros, 0, options.memory_limit_mb,
+                report);
+    return positions;
+  }
+  positions = NestedDissectionPositions(graph, &factor_nonzeros);
+  report.linear_solver = LinearSolver::kSparseCholesky;
+  try {
+    CheckMemory(graph, coupling.jacobian_nonzeros, factor_nonzeros,
+                options.memory_limit_mb, report);
+  } catch (const InsufficientMemoryError&) {
+    if (options.linear_solver != LinearSolver::kAuto) throw;
+    // The factor does not fit: conjugate gradients need J alone.
+    report.linear_solver = LinearSolver::kConjugateGradients;
+    CheckMemory(graph, coupling.jacobian_nonzeros, 0, options.memory_limit_mb,
+                report);
+    positions.clear();
+  }
   return positions;
 }
 
@@ -242,11 +257,12 @@ std::shared_ptr<ceres::ParameterBlockOrdering> EliminationOrdering(
 // Ceres' options for one solve: the strategy, the linear solver, and the
 // convergence test of Eq. 14 (see ReconstructionOptions::max_lm_iterations).
 ceres::Solver::Options SolverOptions(const ReconstructionOptions& options,
+                                     LinearSolver linear_solver,
                                      double radius) {
   ceres::Solver::Options solver;
   solver.linear_solver_type = ceres::SPARSE_NORMAL_CHOLESKY;
   solver.sparse_linear_algebra_library_type = ceres::SUITE_SPARSE;
-  if (options.linear_solver == LinearSolver::kConjugateGradients) {
+  if (linear_solver == LinearSolver::kConjugateGradients) {
     // Inexact steps: CG on the normal equations, ended at Ceres' forcing
     // sequence (eta), preconditioned by JᵀJ's 3 × 3 diagonal blocks.
     solver.linear_solver_type = ceres::CGNR;
@@ -393,7 +409,7 @@ void AddSolveStatistics(const ceres::Solver::Summary& summary,
     report.lm_iterations_per_outer_iteration.push_back(lm_iterations);
   report.rejected_lm_steps += summary.num_unsuccessful_steps;
   report.factorizations +=
-      options.linear_solver == LinearSolver::kConjugateGradients ? 0
+      report.linear_solver == LinearSolver::kConjugateGradients ? 0
       : options.strategy == StepStrategy::kDogleg
           ? summary.num_successful_steps + (lm_iterations > 0 ? 1 : 0)
           : lm_iterations;
@@ -539,9 +555,10 @@ ceres::Solver::Summary Solve(int outer, OuterProblem& problem,
                              const ReconstructionOptions& options,
                              SolveMonitor& monitor, Evolution& evolution,
                              ReconstructionReport& report) {
-  ceres::Solver::Options solver = SolverOptions(options, evolution.radius);
+  ceres::Solver::Options solver =
+      SolverOptions(options, report.linear_solver, evolution.radius);
   if (options.ordering == FillOrdering::kNestedDissection &&
-      options.linear_solver == LinearSolver::kSparseCholesky)
+      report.linear_solver == LinearSolver::kSparseCholesky)
     solver.linear_solver_ordering =
         EliminationOrdering(problem, free, evolution.elimination_positions);
   solver.callbacks.push_back(&monitor);
@@ -970,6 +987,7 @@ LevelReport LevelOf(const ReconstructionReport& r, int vertices,
   level.sigma = r.sigma;
   level.seconds = Seconds(level_start);
   level.estimated_memory_mb = r.estimated_memory_mb;
+  level.linear_solver = r.linear_solver;
   return level;
 }
 

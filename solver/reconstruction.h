@@ -61,13 +61,17 @@ enum class LinearSolver {
   /// Conjugate gradients on the normal equations (Ceres' CGNR) with the
   /// block-Jacobi preconditioner: inexact steps, the memory of J alone.
   kConjugateGradients,
+  /// Sparse Cholesky where its memory estimate fits (memory_limit_mb),
+  /// else conjugate gradients: chosen per solve, so per level.
+  kAuto,
 };
 
 template <>
 struct EnumNames<LinearSolver> {
   static constexpr std::pair<LinearSolver, const char*> kTable[] = {
       {LinearSolver::kSparseCholesky, "sparse_cholesky"},
-      {LinearSolver::kConjugateGradients, "cgnr"}};
+      {LinearSolver::kConjugateGradients, "cgnr"},
+      {LinearSolver::kAuto, "auto"}};
 };
 template <>
 struct EnumNames<FixedTargets> {
@@ -275,6 +279,7 @@ struct LevelReport {
   double sigma = 0;
   double seconds = 0;  ///< the level's solve, with its set-up
   double estimated_memory_mb = 0;
+  LinearSolver linear_solver = LinearSolver::kSparseCholesky;  ///< used
 };
 
 /// What happened, for the report.
@@ -364,6 +369,9 @@ struct ReconstructionReport {
   /// estimate; and the scalar non-zeros of the factor it counts.
   double estimated_memory_mb = 0;
   double factor_nonzeros = 0;
+  /// The linear solver the steps used: linear_solver, or under kAuto the
+  /// one it chose.
+  LinearSolver linear_solver = LinearSolver::kSparseCholesky;
   int fixed_vertices = 0;
   int free_vertices = 0;
   /// `options.interrupted` stopped the reconstruction early: the result is

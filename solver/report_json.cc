@@ -2,6 +2,7 @@
 
 #include <string>
 
+#include "cdsp/core/enum_names.h"
 #include "cdsp/core/errors.h"
 #include "cdsp/solver/option_table.h"
 
@@ -29,6 +30,7 @@ nlohmann::ordered_json ReportToJson(const ReconstructionReport& r) {
   j["unknowns"] = r.unknowns;
   j["jacobian_nonzeros"] = r.jacobian_nonzeros;
   j["factor_nonzeros"] = r.factor_nonzeros;
+  j["linear_solver"] = NameOf(r.linear_solver);
   j["fixed_vertices"] = r.fixed_vertices;
   j["free_vertices"] = r.free_vertices;
   for (const auto& [name, energy] : r.energy_before)
@@ -73,7 +75,8 @@ nlohmann::ordered_json ReportToJson(const ReconstructionReport& r) {
            {"pulled_back", level.pulled_back},
            {"sigma", level.sigma},
            {"seconds", level.seconds},
-           {"estimated_memory_mb", level.estimated_memory_mb}});
+           {"estimated_memory_mb", level.estimated_memory_mb},
+           {"linear_solver", NameOf(level.linear_solver)}});
   }
   return j;
 }
