@@ -15,7 +15,9 @@ namespace cdsp {
 
 int LevelCount(int vertices, const ReconstructionOptions& options) {
   if (options.levels > 0) return options.levels;
-  if (vertices <= options.coarsest_vertices) return 1;
+  if (vertices <= std::max(options.single_level_vertices,
+                           options.coarsest_vertices))
+    return 1;
   const double steps =
       std::log(static_cast<double>(vertices) / options.coarsest_vertices) /
       std::log(kLevelRatio);

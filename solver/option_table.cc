@@ -132,8 +132,12 @@ std::vector<OptionDefinition> SolverRows() {
              "gives them; sigma's bound is then below 1)."),
       Value("levels", &R::levels, kCount,
             "Meshes the solve runs on, coarse to fine (1: the input alone; "
-            "0: as many as bring the coarsest to coarsest_vertices, at most "
-            "8 times fewer vertices per level)."),
+            "0: one up to single_level_vertices, above that as many as bring "
+            "the coarsest to coarsest_vertices, at most 8 times fewer "
+            "vertices per level)."),
+      Value("single_level_vertices", &R::single_level_vertices, kCount,
+            "With levels=0, meshes up to this many vertices are solved on "
+            "one level."),
       Value("coarsest_vertices", &R::coarsest_vertices,
             {"a whole number ≥ 100", [](double x) { return x >= 100; }},
             "Vertices of the coarsest level of a solve on several levels."),

@@ -167,15 +167,17 @@ struct ReconstructionOptions : ShapeEnergyOptions {
   /// for, and each level's solution, carried to the next finer mesh, is
   /// where that level's solve starts. Every level runs the metric
   /// evolution with these options; the finest, the input, then needs few
-  /// iterations. 1: the input alone. 0: as many levels as the mesh's size
-  /// asks (1 up to coarsest_vertices).
+  /// iterations. 1: the input alone. 0 (the default): as many levels as
+  /// the mesh's size asks: one up to `single_level_vertices`, above that
+  /// one more for every kLevelRatio times `coarsest_vertices`.
   /// The coarsest level runs the metric evolution to its end as a solve on
   /// one level does; each finer level ends at its first outer iteration
   /// that gains less σ than `level_sigma_gain` (without the metric
   /// continuation): its outer iterations cost more than the coarsest
   /// level's whole solve, and it starts where the coarser evolution ended.
-  int levels = 1;
-  int coarsest_vertices = 50000;
+  int levels = 0;
+  int single_level_vertices = 50000;
+  int coarsest_vertices = 8000;
   double level_sigma_gain = 0.01;
 
   /// Levenberg–Marquardt per outer iteration, at most `max_lm_iterations`
@@ -245,7 +247,7 @@ struct ReconstructionOptions : ShapeEnergyOptions {
   FillOrdering ordering = FillOrdering::kNestedDissection;
   /// The steps' linear solver (LinearSolver), and with conjugate gradients
   /// the most iterations per step.
-  LinearSolver linear_solver = LinearSolver::kSparseCholesky;
+  LinearSolver linear_solver = LinearSolver::kAuto;
   int max_cg_iterations = 500;
 
   /// Called for every ProgressEvent when set (the library prints nothing).

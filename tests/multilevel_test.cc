@@ -8,6 +8,7 @@
 #include <cmath>
 
 #include "cdsp/core/discrete_geometry.h"
+#include "cdsp/core/errors.h"
 #include "cdsp/core/mesh_geometry.h"
 #include "cdsp/core/mesh_topology.h"
 #include "cdsp/core/procedural_shapes.h"
@@ -30,17 +31,26 @@ std::vector<CurvatureField> FieldsAt(const Mesh& mesh,
 }
 
 TEST(Multilevel, LevelCountFollowsTheMeshSize) {
-  ReconstructionOptions options;
-  EXPECT_EQ(LevelCount(339338, options), 1);  // the default: one level
-  options.levels = 0;
+  ReconstructionOptions options;  // levels 0: the size decides
+  EXPECT_EQ(LevelCount(37706, options), 1);
   EXPECT_EQ(LevelCount(50000, options), 1);
   EXPECT_EQ(LevelCount(50001, options), 2);
-  EXPECT_EQ(LevelCount(400000, options), 2);
-  EXPECT_EQ(LevelCount(400001, options), 3);
-  EXPECT_EQ(LevelCount(339338, options), 2);
-  EXPECT_EQ(LevelCount(1018010, options), 3);
+  EXPECT_EQ(LevelCount(64000, options), 2);
+  EXPECT_EQ(LevelCount(64001, options), 3);
+  EXPECT_EQ(LevelCount(133388, options), 3);
+  EXPECT_EQ(LevelCount(339338, options), 3);
+  EXPECT_EQ(LevelCount(512000, options), 3);
+  EXPECT_EQ(LevelCount(512001, options), 4);
+  EXPECT_EQ(LevelCount(1018010, options), 4);
+  options.single_level_vertices = 0;
+  EXPECT_EQ(LevelCount(8000, options), 1);
+  EXPECT_EQ(LevelCount(8001, options), 2);
+  EXPECT_EQ(LevelCount(64000, options), 2);
+  EXPECT_EQ(LevelCount(64001, options), 3);
   options.levels = 2;
   EXPECT_EQ(LevelCount(1000, options), 2);
+  options.levels = 1;
+  EXPECT_EQ(LevelCount(1018010, options), 1);
 }
 
 TEST(Multilevel, LevelSizesAreGeometricAndNeverAboveTheRatio) {
@@ -350,6 +360,44 @@ TEST(Multilevel, TheTimeLeftIsFiniteWhenNoGainEndsTheEvolution) {
   // Three outer iterations are left after the second: time is left.
   EXPECT_GT(events[1].seconds_left, 0);
   EXPECT_EQ(events.back().seconds_left, 0);
+}
+
+TEST(Multilevel, TheAutoLinearSolverFallsBackToConjugateGradientsPerLevel) {
+  const Mesh sphere = Icosphere(5, 1).mesh;
+  TargetField targets = MeshCurvatureTargets(sphere);
+  SetCurvature(targets, 0.5);
+  const std::vector<bool> none(sphere.num_vertices(), false);
+  ReconstructionOptions options;
+  options.max_outer_iterations = 1;
+  options.max_lm_iterations = 1;
+  options.levels = 2;
+  options.coarsest_vertices = 640;
+  auto solve = [&](LinearSolver solver, double limit_mb) {
+    options.linear_solver = solver;
+    options.memory_limit_mb = limit_mb;
+    return Reconstruct(sphere, {targets}, none, options).report;
+  };
+  const ReconstructionReport cholesky =
+      solve(LinearSolver::kSparseCholesky, 0);
+  const ReconstructionReport cgnr =
+      solve(LinearSolver::kConjugateGradients, 0);
+  // The fine level's factor is what the limit leaves out.
+  const double fine_cholesky = cholesky.levels[1].estimated_memory_mb;
+  const double fine_cgnr = cgnr.levels[1].estimated_memory_mb;
+  const double limit = 0.5 * (fine_cholesky + fine_cgnr);
+  EXPECT_THROW(solve(LinearSolver::kSparseCholesky, limit),
+               InsufficientMemoryError);
+  const ReconstructionReport chosen = solve(LinearSolver::kAuto, limit);
+  ASSERT_EQ(chosen.levels.size(), 2u);
+  EXPECT_EQ(chosen.levels[0].linear_solver, LinearSolver::kSparseCholesky);
+  EXPECT_GT(chosen.levels[0].factorizations, 0);
+  EXPECT_EQ(chosen.levels[1].linear_solver, LinearSolver::kConjugateGradients);
+  EXPECT_EQ(chosen.levels[1].factorizations, 0);
+  EXPECT_EQ(chosen.linear_solver, LinearSolver::kConjugateGradients);
+  EXPECT_GT(chosen.sigma, 0);
+  // Without a limit it needs, auto is sparse Cholesky.
+  EXPECT_EQ(solve(LinearSolver::kAuto, 0).linear_solver,
+            LinearSolver::kSparseCholesky);
 }
 
 }  // namespace

@@ -23,6 +23,7 @@ TEST(ReportJson, SigmaFirstEveryFieldUnderItsNameAndNanAsNull) {
   report.flagged_vertices = {3, 17};
   report.stopped_at_shape_bound = true;
   report.similarity_scale = 2.5;
+  report.linear_solver = LinearSolver::kConjugateGradients;
   const nlohmann::ordered_json j = ReportToJson(report);
   EXPECT_EQ(j.begin().key(), "sigma");
   EXPECT_EQ(j["sigma"], 0.75);
@@ -43,7 +44,30 @@ TEST(ReportJson, SigmaFirstEveryFieldUnderItsNameAndNanAsNull) {
             (std::vector<int>{3, 17}));
   EXPECT_EQ(j["stopped_at_shape_bound"], true);
   EXPECT_EQ(j["similarity_scale"], 2.5);
-  EXPECT_EQ(j.size(), 49u);  // one key per field of the report
+  EXPECT_EQ(j["linear_solver"], "cgnr");
+  EXPECT_EQ(j.size(), 50u);  // one key per field of the report
+}
+
+TEST(ReportJson, EachLevelOfASolveOnSeveralLevels) {
+  ReconstructionReport report;
+  EXPECT_FALSE(ReportToJson(report).contains("levels"));  // one level
+  LevelReport coarse, fine;
+  coarse.vertices = 8000;
+  fine.vertices = 52103;
+  fine.start_sigma = -0.18;
+  fine.start_kept = true;
+  fine.pulled_back = 3;
+  fine.linear_solver = LinearSolver::kConjugateGradients;
+  report.levels = {coarse, fine};
+  const nlohmann::ordered_json j = ReportToJson(report)["levels"];
+  ASSERT_EQ(j.size(), 2u);
+  EXPECT_EQ(j[0]["vertices"], 8000);
+  EXPECT_EQ(j[0]["start_kept"], false);
+  EXPECT_EQ(j[0]["linear_solver"], "sparse_cholesky");
+  EXPECT_EQ(j[1]["start_sigma"], -0.18);
+  EXPECT_EQ(j[1]["start_kept"], true);
+  EXPECT_EQ(j[1]["pulled_back"], 3);
+  EXPECT_EQ(j[1]["linear_solver"], "cgnr");
 }
 
 TEST(ReportJson, OptionsByTheirNames) {
