@@ -196,7 +196,8 @@ std::vector<OptionDefinition> SolverRows() {
              "The steps' linear solver: sparse_cholesky (CHOLMOD, exact "
              "steps), cgnr (conjugate gradients, inexact steps, no "
              "factor's memory), or auto (sparse_cholesky where its memory "
-             "estimate fits, else cgnr; chosen per level)."),
+             "estimate fits memory_limit_mb, or half the machine's memory "
+             "without one, else cgnr; chosen per level)."),
       Value("max_cg_iterations", &R::max_cg_iterations, kAtLeastOne,
             "Most conjugate-gradient iterations per step (with cgnr)."),
       Choice("ordering", &R::ordering,

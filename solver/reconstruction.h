@@ -61,8 +61,9 @@ enum class LinearSolver {
   /// Conjugate gradients on the normal equations (Ceres' CGNR) with the
   /// block-Jacobi preconditioner: inexact steps, the memory of J alone.
   kConjugateGradients,
-  /// Sparse Cholesky where its memory estimate fits (memory_limit_mb),
-  /// else conjugate gradients: chosen per solve, so per level.
+  /// Sparse Cholesky where its memory estimate fits memory_limit_mb (or
+  /// without a limit half of the memory the machine has), else conjugate
+  /// gradients: chosen per solve, so per level.
   kAuto,
 };
 
