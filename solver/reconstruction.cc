@@ -187,16 +187,23 @@ void CheckMemory(const CouplingGraph& graph, long jacobian_nonzeros,
   report.factor_nonzeros = scalar_factor;
   const double limit = limit_mb > 0 ? limit_mb : AvailableMemoryMb() + held_mb;
   if (limit > 0 && report.estimated_memory_mb > limit) {
+    char matrices[120];
+    if (factor)
+      std::snprintf(matrices, sizeof matrices,
+                    "%.3g M Jacobian and %.3g M factor non-zeros",
+                    jacobian_nonzeros / 1e6, scalar_factor / 1e6);
+    else
+      std::snprintf(matrices, sizeof matrices,
+                    "%.3g M Jacobian non-zeros, conjugate gradients",
+                    jacobian_nonzeros / 1e6);
     char message[400];
     std::snprintf(message, sizeof message,
                   "reconstruction: the solve needs about %.0f MB more (%.0f "
-                  "free vertices: %.3g M Jacobian and "
-                  "%.3g M factor non-zeros) on top of the %.0f MB in use, but "
+                  "free vertices: %s) on top of the %.0f MB in use, but "
                   "%s %.0f MB; use a coarser mesh, fix "
                   "more vertices, or raise the limit",
-                  needed_mb, free, jacobian_nonzeros / 1e6, scalar_factor / 1e6,
-                  held_mb, limit_mb > 0 ? "the limit is" : "the machine has",
-                  limit);
+                  needed_mb, free, matrices, held_mb,
+                  limit_mb > 0 ? "the limit is" : "the machine has", limit);
     throw InsufficientMemoryError(message);
   }
 }
