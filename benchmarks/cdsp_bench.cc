@@ -38,6 +38,7 @@
 #include "cdsp/curvature/curvature_field.h"
 #include "cdsp/curvature/regions.h"
 #include "cdsp/io/file_access.h"
+#include "cdsp/io/io_errors.h"
 #include "cdsp/io/mesh_io.h"
 #include "cdsp/io/mesh_statistics.h"
 #include "cdsp/openmesh/openmesh_conversion.h"
@@ -54,6 +55,10 @@ DEFINE_bool(list, false, "List the cases and exit.");
 DEFINE_string(plot, "",
               "Write an SVG of time per LM iteration and peak memory against "
               "vertices to this file.");
+DEFINE_string(plot_from, "",
+              "Instead of running cases, read the rows of these "
+              "comma-separated --json files and print and plot them together "
+              "(runs of one size each, for instance).");
 DEFINE_string(json, "",
               "Write the results as a JSON list of case objects to this file.");
 DEFINE_string(
@@ -596,27 +601,33 @@ std::string LogLogSvg(const std::vector<Series>& series,
 void ReportScaling(const std::vector<json>& rows) {
   Series lm{"seconds per LM iteration", "#1f77b4", {}, {}},
       factor{"bare factorization, seconds", "#2ca02c", {}, {}},
+      solve{"whole solve, seconds", "#9467bd", {}, {}},
       memory{"peak RSS, MB", "#d62728", {}, {}};
   for (const json& row : rows) {
     if (row.contains("error") || row["case"] == "demo") continue;
     const double v = row["vertices"].get<double>();
-    lm.x.push_back(v),
-        lm.y.push_back(row["lm_iteration_seconds"].get<double>());
+    // On several levels the LM iterations are of meshes of every size.
+    if (!row.contains("levels"))
+      lm.x.push_back(v),
+          lm.y.push_back(row["lm_iteration_seconds"].get<double>());
+    solve.x.push_back(v), solve.y.push_back(row["total_seconds"].get<double>());
     memory.x.push_back(v), memory.y.push_back(row["peak_rss_mb"].get<double>());
     if (row.contains("factorization_seconds"))
       factor.x.push_back(v),
           factor.y.push_back(row["factorization_seconds"].get<double>());
   }
-  if (lm.x.size() < 2) return;
+  if (solve.x.size() < 2) return;
   std::printf(
       "\nscaling over %zu cases: time per LM iteration ~ n^%.2f, bare "
-      "factorization ~ n^%.2f, peak RSS ~ n^%.2f\n",
-      lm.x.size(), PowerLawExponent(lm.x, lm.y),
-      PowerLawExponent(factor.x, factor.y),
+      "factorization ~ n^%.2f, whole solve ~ n^%.2f, peak RSS ~ n^%.2f\n",
+      solve.x.size(), PowerLawExponent(lm.x, lm.y),
+      PowerLawExponent(factor.x, factor.y), PowerLawExponent(solve.x, solve.y),
       PowerLawExponent(memory.x, memory.y));
+  std::vector<Series> shown;
+  for (const Series* s : {&lm, &factor, &solve, &memory})
+    if (!s->x.empty()) shown.push_back(*s);
   if (!FLAGS_plot.empty())
-    WriteFileAtomically(FLAGS_plot,
-                        LogLogSvg({lm, factor, memory}, "seconds / MB"));
+    WriteFileAtomically(FLAGS_plot, LogLogSvg(shown, "seconds / MB"));
 }
 
 // The median row of --repetitions runs of one case (stops at a failed run).
@@ -660,6 +671,26 @@ int Main() {
   if (FLAGS_list) {
     for (const Case& c : all)
       std::printf("%-18s %s\n", c.name.c_str(), c.description.c_str());
+    return 0;
+  }
+  if (!FLAGS_plot_from.empty()) {
+    std::vector<json> rows;
+    std::stringstream files(FLAGS_plot_from);
+    for (std::string file; std::getline(files, file, ',');) {
+      try {
+        for (const json& row : json::parse(ReadFileContent(file)))
+          rows.push_back(row);
+      } catch (const IoError& e) {  // names the file
+        std::fprintf(stderr, "cdsp_bench: --plot_from: %s\n", e.what());
+        return 1;
+      } catch (const std::exception& e) {  // not a --json file
+        std::fprintf(stderr, "cdsp_bench: --plot_from: %s: %s\n", file.c_str(),
+                     e.what());
+        return 1;
+      }
+    }
+    PrintTable(rows);
+    ReportScaling(rows);
     return 0;
   }
   if (!FLAGS_run_case.empty()) {

@@ -15,8 +15,8 @@ namespace cdsp {
 
 int LevelCount(int vertices, const ReconstructionOptions& options) {
   if (options.levels > 0) return options.levels;
-  if (vertices <= std::max(options.single_level_vertices,
-                           options.coarsest_vertices))
+  if (vertices <=
+      std::max(options.single_level_vertices, options.coarsest_vertices))
     return 1;
   const double steps =
       std::log(static_cast<double>(vertices) / options.coarsest_vertices) /

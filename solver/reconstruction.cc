@@ -838,8 +838,8 @@ struct LevelStart {
   // The coarser level's solution carried to this one (3 doubles per
   // vertex, the fixed ones where they are).
   const std::vector<double>* positions = nullptr;
-  double level_gain = 0;  // ReconstructionOptions::level_sigma_gain
-  double trust_radius = 0;  // in: the coarser level's last; out: this one's
+  double level_gain = 0;     // ReconstructionOptions::level_sigma_gain
+  double trust_radius = 0;   // in: the coarser level's last; out: this one's
   double carried_sigma = 0;  // out: σ of `positions`
   // Start at `positions` even when their σ < 0 (see SolveOnLevels).
   bool keep_any_start = false;
@@ -1117,8 +1117,8 @@ ReconstructionResult SolveOnLevels(const ShapeEnergy& fine,
                  LevelOptions(options, count - 1, count, mesh.num_vertices(),
                               {}, Seconds(started)),
                  started, &start);
-  reports.push_back(LevelOf(result.report, mesh.num_vertices(), start, pulled,
-                            level_start));
+  reports.push_back(
+      LevelOf(result.report, mesh.num_vertices(), start, pulled, level_start));
   AddWork(work, result.report);
   result.report.levels = std::move(reports);
   return result;

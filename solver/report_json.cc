@@ -65,18 +65,17 @@ nlohmann::ordered_json ReportToJson(const ReconstructionReport& r) {
   if (!r.levels.empty()) {
     j["levels"] = nlohmann::ordered_json::array();
     for (const LevelReport& level : r.levels)
-      j["levels"].push_back(
-          {{"vertices", level.vertices},
-           {"outer_iterations", level.outer_iterations},
-           {"lm_iterations", level.lm_iterations},
-           {"factorizations", level.factorizations},
-           {"start_sigma", level.start_sigma},
-           {"start_kept", level.start_kept},
-           {"pulled_back", level.pulled_back},
-           {"sigma", level.sigma},
-           {"seconds", level.seconds},
-           {"estimated_memory_mb", level.estimated_memory_mb},
-           {"linear_solver", NameOf(level.linear_solver)}});
+      j["levels"].push_back({{"vertices", level.vertices},
+                             {"outer_iterations", level.outer_iterations},
+                             {"lm_iterations", level.lm_iterations},
+                             {"factorizations", level.factorizations},
+                             {"start_sigma", level.start_sigma},
+                             {"start_kept", level.start_kept},
+                             {"pulled_back", level.pulled_back},
+                             {"sigma", level.sigma},
+                             {"seconds", level.seconds},
+                             {"estimated_memory_mb", level.estimated_memory_mb},
+                             {"linear_solver", NameOf(level.linear_solver)}});
   }
   return j;
 }

@@ -43,4 +43,39 @@ file(READ "${WORK_DIR}/plot.svg" plot)
 if(NOT plot MATCHES "exponent")
   message(FATAL_ERROR "the plot has no fitted exponents")
 endif()
+if(NOT plot MATCHES "whole solve, seconds")
+  message(FATAL_ERROR "the plot has no whole-solve series")
+endif()
+# The rows of earlier runs, plotted together without running anything.
+execute_process(
+  COMMAND "${CDSP_BENCH}" --plot_from=${json_file},${json_file} --plot=${WORK_DIR}/again.svg
+  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status EQUAL 0 OR NOT out MATCHES "icosphere_10242" OR NOT EXISTS "${WORK_DIR}/again.svg")
+  message(FATAL_ERROR "--plot_from failed (${status}):\n${out}\n${err}")
+endif()
+execute_process(
+  COMMAND "${CDSP_BENCH}" --plot_from=${WORK_DIR}/absent.json
+  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(status EQUAL 0 OR NOT err MATCHES "absent.json: cannot open")
+  message(FATAL_ERROR "an absent --plot_from file: ${status}, ${err}")
+endif()
+# One case's input and result meshes, written for a look.
+execute_process(
+  COMMAND "${CDSP_BENCH}" --case=icosphere_2562 --numeric=none --floor=false --max_outer_iterations=2
+          --input_mesh=${WORK_DIR}/in.off --result_mesh=${WORK_DIR}/out.off
+  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT status EQUAL 0 OR NOT EXISTS "${WORK_DIR}/in.off" OR NOT EXISTS "${WORK_DIR}/out.off")
+  message(FATAL_ERROR "--input_mesh/--result_mesh failed (${status}):\n${err}")
+endif()
+file(SHA256 "${WORK_DIR}/in.off" in_hash)
+file(SHA256 "${WORK_DIR}/out.off" out_hash)
+if(in_hash STREQUAL out_hash)
+  message(FATAL_ERROR "the result mesh is the input")
+endif()
+execute_process(
+  COMMAND "${CDSP_BENCH}" --case=icosphere_2562,icosphere_10242 --result_mesh=${WORK_DIR}/two.off
+  RESULT_VARIABLE status OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(status EQUAL 0 OR NOT err MATCHES "need one case")
+  message(FATAL_ERROR "--result_mesh with two cases: ${status}, ${err}")
+endif()
 message(STATUS "cdsp_bench: σ ${sigma}, ${lm_iterations} LM iterations, floor ×${floor_ratio}, Jacobian ×${jacobian_speedup}")

@@ -377,10 +377,8 @@ TEST(Multilevel, TheAutoLinearSolverFallsBackToConjugateGradientsPerLevel) {
     options.memory_limit_mb = limit_mb;
     return Reconstruct(sphere, {targets}, none, options).report;
   };
-  const ReconstructionReport cholesky =
-      solve(LinearSolver::kSparseCholesky, 0);
-  const ReconstructionReport cgnr =
-      solve(LinearSolver::kConjugateGradients, 0);
+  const ReconstructionReport cholesky = solve(LinearSolver::kSparseCholesky, 0);
+  const ReconstructionReport cgnr = solve(LinearSolver::kConjugateGradients, 0);
   // The fine level's factor is what the limit leaves out.
   const double fine_cholesky = cholesky.levels[1].estimated_memory_mb;
   const double fine_cgnr = cgnr.levels[1].estimated_memory_mb;
