@@ -666,6 +666,28 @@ std::vector<Case> Selected(const std::vector<Case>& all) {
   return chosen;
 }
 
+// --plot_from: prints and plots the rows of earlier --json files.
+int PlotFrom(const std::string& list) {
+  std::vector<json> rows;
+  std::stringstream files(list);
+  for (std::string file; std::getline(files, file, ',');) {
+    try {
+      for (const json& row : json::parse(ReadFileContent(file)))
+        rows.push_back(row);
+    } catch (const IoError& e) {  // names the file
+      std::fprintf(stderr, "cdsp_bench: --plot_from: %s\n", e.what());
+      return 1;
+    } catch (const std::exception& e) {  // not a --json file
+      std::fprintf(stderr, "cdsp_bench: --plot_from: %s: %s\n", file.c_str(),
+                   e.what());
+      return 1;
+    }
+  }
+  PrintTable(rows);
+  ReportScaling(rows);
+  return 0;
+}
+
 int Main() {
   const std::vector<Case> all = AllCases();
   if (FLAGS_list) {
@@ -673,26 +695,7 @@ int Main() {
       std::printf("%-18s %s\n", c.name.c_str(), c.description.c_str());
     return 0;
   }
-  if (!FLAGS_plot_from.empty()) {
-    std::vector<json> rows;
-    std::stringstream files(FLAGS_plot_from);
-    for (std::string file; std::getline(files, file, ',');) {
-      try {
-        for (const json& row : json::parse(ReadFileContent(file)))
-          rows.push_back(row);
-      } catch (const IoError& e) {  // names the file
-        std::fprintf(stderr, "cdsp_bench: --plot_from: %s\n", e.what());
-        return 1;
-      } catch (const std::exception& e) {  // not a --json file
-        std::fprintf(stderr, "cdsp_bench: --plot_from: %s: %s\n", file.c_str(),
-                     e.what());
-        return 1;
-      }
-    }
-    PrintTable(rows);
-    ReportScaling(rows);
-    return 0;
-  }
+  if (!FLAGS_plot_from.empty()) return PlotFrom(FLAGS_plot_from);
   if (!FLAGS_run_case.empty()) {
     const auto found = std::find_if(all.begin(), all.end(), [](const Case& c) {
       return c.name == FLAGS_run_case;
