@@ -56,4 +56,10 @@ double PeakMemoryMb() {
   return usage.ru_maxrss / 1024.0;  // kilobytes on Linux
 }
 
+double AutoCholeskyLimitMb(double limit_mb, double available_mb,
+                           double held_mb) {
+  if (limit_mb > 0) return limit_mb;
+  return available_mb > 0 ? 0.5 * (available_mb + held_mb) : 0;
+}
+
 }  // namespace cdsp

@@ -208,17 +208,6 @@ void CheckMemory(const CouplingGraph& graph, long jacobian_nonzeros,
   }
 }
 
-// The memory sparse Cholesky may take under LinearSolver::kAuto: the
-// limit, or without one half of what the machine has (the available
-// memory and this process's), since a factor that fills the machine
-// leaves nothing to anything else on it (the million-vertex bunny's took
-// 19.8 GB of 24; conjugate gradients 6.9 GB, in 37 % more time).
-double AutoCholeskyLimitMb(const ReconstructionOptions& options) {
-  if (options.memory_limit_mb > 0) return options.memory_limit_mb;
-  const double available = AvailableMemoryMb();
-  return available > 0 ? 0.5 * (available + CurrentMemoryMb()) : 0;
-}
-
 // The elimination position of each free vertex (nested dissection of the
 // coupling graph), after the memory check its factor's size allows. The
 // residuals' structure is the same in every outer iteration but for the
@@ -243,11 +232,13 @@ std::vector<int> PlanFactorization(const OuterProblem& outer,
   positions = NestedDissectionPositions(graph, &factor_nonzeros);
   report.linear_solver = LinearSolver::kSparseCholesky;
   try {
-    CheckMemory(graph, coupling.jacobian_nonzeros, factor_nonzeros,
-                options.linear_solver == LinearSolver::kAuto
-                    ? AutoCholeskyLimitMb(options)
-                    : options.memory_limit_mb,
-                report);
+    CheckMemory(
+        graph, coupling.jacobian_nonzeros, factor_nonzeros,
+        options.linear_solver == LinearSolver::kAuto
+            ? AutoCholeskyLimitMb(options.memory_limit_mb, AvailableMemoryMb(),
+                                  CurrentMemoryMb())
+            : options.memory_limit_mb,
+        report);
   } catch (const InsufficientMemoryError&) {
     if (options.linear_solver != LinearSolver::kAuto) throw;
     // The factor does not fit: conjugate gradients need J alone.

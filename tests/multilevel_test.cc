@@ -6,6 +6,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <string>
 
 #include "cdsp/core/discrete_geometry.h"
 #include "cdsp/core/errors.h"
@@ -14,6 +15,7 @@
 #include "cdsp/core/procedural_shapes.h"
 #include "cdsp/curvature/curvature_field.h"
 #include "cdsp/curvature/regions.h"
+#include "cdsp/solver/process_memory.h"
 #include "cdsp/solver/reconstruction.h"
 #include "cdsp/solver/shape_energy.h"
 
@@ -362,7 +364,11 @@ TEST(Multilevel, TheTimeLeftIsFiniteWhenNoGainEndsTheEvolution) {
   EXPECT_EQ(events.back().seconds_left, 0);
 }
 
-TEST(Multilevel, TheAutoLinearSolverFallsBackToConjugateGradientsPerLevel) {
+TEST(Multilevel, TheAutoLinearSolverFallsBackToConjugateGradients) {
+  // The memory estimates count what the process holds, which differs from
+  // run to run (by more than a small mesh's factor under
+  // AddressSanitizer): the choice is checked where it cannot depend on
+  // that, at a limit nothing fits and at none.
   const Mesh sphere = Icosphere(5, 1).mesh;
   TargetField targets = MeshCurvatureTargets(sphere);
   SetCurvature(targets, 0.5);
@@ -372,30 +378,43 @@ TEST(Multilevel, TheAutoLinearSolverFallsBackToConjugateGradientsPerLevel) {
   options.max_lm_iterations = 1;
   options.levels = 2;
   options.coarsest_vertices = 640;
-  auto solve = [&](LinearSolver solver, double limit_mb) {
+  auto message = [&](LinearSolver solver) {
     options.linear_solver = solver;
-    options.memory_limit_mb = limit_mb;
-    return Reconstruct(sphere, {targets}, none, options).report;
+    options.memory_limit_mb = 1;
+    try {
+      Reconstruct(sphere, {targets}, none, options);
+    } catch (const InsufficientMemoryError& e) {
+      return std::string(e.what());
+    }
+    return std::string("no refusal");
   };
-  const ReconstructionReport cholesky = solve(LinearSolver::kSparseCholesky, 0);
-  const ReconstructionReport cgnr = solve(LinearSolver::kConjugateGradients, 0);
-  // The fine level's factor is what the limit leaves out.
-  const double fine_cholesky = cholesky.levels[1].estimated_memory_mb;
-  const double fine_cgnr = cgnr.levels[1].estimated_memory_mb;
-  const double limit = 0.5 * (fine_cholesky + fine_cgnr);
-  EXPECT_THROW(solve(LinearSolver::kSparseCholesky, limit),
-               InsufficientMemoryError);
-  const ReconstructionReport chosen = solve(LinearSolver::kAuto, limit);
-  ASSERT_EQ(chosen.levels.size(), 2u);
-  EXPECT_EQ(chosen.levels[0].linear_solver, LinearSolver::kSparseCholesky);
-  EXPECT_GT(chosen.levels[0].factorizations, 0);
-  EXPECT_EQ(chosen.levels[1].linear_solver, LinearSolver::kConjugateGradients);
-  EXPECT_EQ(chosen.levels[1].factorizations, 0);
-  EXPECT_EQ(chosen.linear_solver, LinearSolver::kConjugateGradients);
-  EXPECT_GT(chosen.sigma, 0);
-  // Without a limit it needs, auto is sparse Cholesky.
-  EXPECT_EQ(solve(LinearSolver::kAuto, 0).linear_solver,
-            LinearSolver::kSparseCholesky);
+  // Sparse Cholesky alone refuses with its factor; auto tries conjugate
+  // gradients after it, and refuses only when they do not fit either.
+  EXPECT_NE(message(LinearSolver::kSparseCholesky).find("factor non-zeros"),
+            std::string::npos);
+  EXPECT_NE(message(LinearSolver::kAuto).find("conjugate gradients"),
+            std::string::npos);
+  options.linear_solver = LinearSolver::kAuto;
+  options.memory_limit_mb = 0;
+  const ReconstructionReport fits =
+      Reconstruct(sphere, {targets}, none, options).report;
+  ASSERT_EQ(fits.levels.size(), 2u);
+  for (const LevelReport& level : fits.levels) {
+    EXPECT_EQ(level.linear_solver, LinearSolver::kSparseCholesky);
+    EXPECT_GT(level.factorizations, 0);
+  }
+  options.linear_solver = LinearSolver::kConjugateGradients;
+  const ReconstructionReport cgnr =
+      Reconstruct(sphere, {targets}, none, options).report;
+  EXPECT_EQ(cgnr.linear_solver, LinearSolver::kConjugateGradients);
+  EXPECT_EQ(cgnr.factorizations, 0);
+  EXPECT_GT(cgnr.sigma, 0);
+}
+
+TEST(Multilevel, AutoGivesSparseCholeskyHalfTheMachineWithoutALimit) {
+  EXPECT_EQ(AutoCholeskyLimitMb(1000, 8000, 2000), 1000);  // the limit
+  EXPECT_EQ(AutoCholeskyLimitMb(0, 8000, 2000), 5000);
+  EXPECT_EQ(AutoCholeskyLimitMb(0, 0, 2000), 0);  // unknown: no limit
 }
 
 }  // namespace
