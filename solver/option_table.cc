@@ -123,13 +123,9 @@ std::vector<OptionDefinition> EnergyRows() {
   };
 }
 
-// ReconstructionOptions' own.
-std::vector<OptionDefinition> SolverRows() {
+// The solve on several levels' (docs/solver.md, "Levels").
+std::vector<OptionDefinition> LevelRows() {
   return {
-      Choice("fixed_targets", &R::fixed_targets,
-             "The fixed vertices' targets: original (their own curvatures: "
-             "the edit asks nothing of what is held) or edited (as the edit "
-             "gives them; sigma's bound is then below 1)."),
       Value("levels", &R::levels, kCount,
             "Meshes the solve runs on, coarse to fine (1: the input alone; "
             "0: one up to single_level_vertices, above that as many as bring "
@@ -145,6 +141,12 @@ std::vector<OptionDefinition> SolverRows() {
             {"a number in (0, 1)", [](double x) { return x > 0 && x < 1; }},
             "On several levels, end each level above the coarsest at its "
             "first outer iteration that gains less sigma than this."),
+  };
+}
+
+// The metric evolution's and each of its solves'.
+std::vector<OptionDefinition> EvolutionRows() {
+  return {
       Choice("strategy", &R::strategy,
              "Trust-region strategy: levenberg_marquardt or dogleg (re-uses a "
              "factorization after a rejected step)."),
@@ -205,6 +207,19 @@ std::vector<OptionDefinition> SolverRows() {
              "nested_dissection (METIS) or solver_default (Ceres' minimum "
              "degree)."),
   };
+}
+
+// ReconstructionOptions' own: the fixed vertices' targets, the levels,
+// then the evolution.
+std::vector<OptionDefinition> SolverRows() {
+  std::vector<OptionDefinition> rows{Choice(
+      "fixed_targets", &R::fixed_targets,
+      "The fixed vertices' targets: original (their own curvatures: the edit "
+      "asks nothing of what is held) or edited (as the edit gives them; "
+      "sigma's bound is then below 1).")};
+  for (OptionDefinition& row : LevelRows()) rows.push_back(std::move(row));
+  for (OptionDefinition& row : EvolutionRows()) rows.push_back(std::move(row));
+  return rows;
 }
 
 // The energy's options, each term's weight (EnergyTerm::weight_option)

@@ -209,7 +209,9 @@ void CheckMemory(const CouplingGraph& graph, long jacobian_nonzeros,
 }
 
 // The elimination position of each free vertex (nested dissection of the
-// coupling graph), after the memory check its factor's size allows. The
+// coupling graph), after the memory check its factor's size allows; none
+// with conjugate gradients, which LinearSolver::kAuto chooses (in
+// report.linear_solver) where the factor does not fit. The
 // residuals' structure is the same in every outer iteration but for the
 // hinge barriers, whose vertices the curvature terms mostly couple already.
 std::vector<int> PlanFactorization(const OuterProblem& outer,
@@ -221,33 +223,30 @@ std::vector<int> PlanFactorization(const OuterProblem& outer,
   report.jacobian_nonzeros = coupling.jacobian_nonzeros;
   const CouplingGraph graph =
       BuildCouplingGraph(free.count, coupling.offsets, coupling.vertices);
-  double factor_nonzeros = 0;
-  std::vector<int> positions;
-  report.linear_solver = options.linear_solver;
-  if (options.linear_solver == LinearSolver::kConjugateGradients) {
-    CheckMemory(graph, coupling.jacobian_nonzeros, 0, options.memory_limit_mb,
-                report);
-    return positions;
+  if (options.linear_solver != LinearSolver::kConjugateGradients) {
+    double factor_nonzeros = 0;
+    std::vector<int> positions =
+        NestedDissectionPositions(graph, &factor_nonzeros);
+    report.linear_solver = LinearSolver::kSparseCholesky;
+    if (options.linear_solver == LinearSolver::kSparseCholesky) {
+      CheckMemory(graph, coupling.jacobian_nonzeros, factor_nonzeros,
+                  options.memory_limit_mb, report);
+      return positions;
+    }
+    try {
+      CheckMemory(graph, coupling.jacobian_nonzeros, factor_nonzeros,
+                  AutoCholeskyLimitMb(options.memory_limit_mb,
+                                      AvailableMemoryMb(), CurrentMemoryMb()),
+                  report);
+      return positions;
+    } catch (const InsufficientMemoryError&) {
+      // kAuto: the factor does not fit; conjugate gradients need J alone.
+    }
   }
-  positions = NestedDissectionPositions(graph, &factor_nonzeros);
-  report.linear_solver = LinearSolver::kSparseCholesky;
-  try {
-    CheckMemory(
-        graph, coupling.jacobian_nonzeros, factor_nonzeros,
-        options.linear_solver == LinearSolver::kAuto
-            ? AutoCholeskyLimitMb(options.memory_limit_mb, AvailableMemoryMb(),
-                                  CurrentMemoryMb())
-            : options.memory_limit_mb,
-        report);
-  } catch (const InsufficientMemoryError&) {
-    if (options.linear_solver != LinearSolver::kAuto) throw;
-    // The factor does not fit: conjugate gradients need J alone.
-    report.linear_solver = LinearSolver::kConjugateGradients;
-    CheckMemory(graph, coupling.jacobian_nonzeros, 0, options.memory_limit_mb,
-                report);
-    positions.clear();
-  }
-  return positions;
+  report.linear_solver = LinearSolver::kConjugateGradients;
+  CheckMemory(graph, coupling.jacobian_nonzeros, 0, options.memory_limit_mb,
+              report);
+  return {};
 }
 
 // One ordering group per free vertex, numbered in elimination order: Ceres
@@ -834,7 +833,8 @@ struct LevelStart {
   double carried_sigma = 0;  // out: σ of `positions`
   // Start at `positions` even when their σ < 0 (see SolveOnLevels).
   bool keep_any_start = false;
-  bool kept = false;  // out: whether the level started at `positions`
+  bool kept = false;    // out: whether the level started at `positions`
+  int pulled_back = 0;  // vertices PullBackToValid moved in `positions`
 };
 
 // The metric evolution on one mesh (`energy`'s), from its own shape or,
@@ -858,7 +858,7 @@ ReconstructionResult SolveLevel(const ShapeEnergy& energy,
   evolution.current = mesh;
   evolution.sigma_per_scale.assign(energy.targets().size(), 0);
   // A start that meets the targets worse than the mesh itself (σ < 0) is
-  // no start.
+  // no start, unless the level keeps any start.
   const std::vector<double>* start =
       level != nullptr ? level->positions : nullptr;
   const Score score =
@@ -986,8 +986,7 @@ void AddWork(const ReconstructionReport& level, ReconstructionReport& total) {
 }
 
 LevelReport LevelOf(const ReconstructionReport& r, int vertices,
-                    const LevelStart& start, int pulled_back,
-                    Clock::time_point level_start) {
+                    const LevelStart& start, Clock::time_point level_start) {
   LevelReport level;
   level.vertices = vertices;
   level.outer_iterations = r.outer_iterations;
@@ -995,7 +994,7 @@ LevelReport LevelOf(const ReconstructionReport& r, int vertices,
   level.factorizations = r.factorizations;
   level.start_sigma = start.carried_sigma;
   level.start_kept = start.kept;
-  level.pulled_back = pulled_back;
+  level.pulled_back = start.pulled_back;
   level.sigma = r.sigma;
   level.seconds = Seconds(level_start);
   level.estimated_memory_mb = r.estimated_memory_mb;
@@ -1077,11 +1076,10 @@ ReconstructionResult SolveOnLevels(const ShapeEnergy& fine,
       const std::unique_ptr<ShapeEnergy> energy =
           CoarseEnergy(fine, coarse, h.cluster[i], options);
       LevelStart start;
-      int pulled = 0;
       if (!positions.empty()) {
-        pulled = PullBackToValid(*energy, h.fixed[i], positions);
         start = {&positions, options.level_sigma_gain, radius};
         start.keep_any_start = true;
+        start.pulled_back = PullBackToValid(*energy, h.fixed[i], positions);
       }
       ReconstructionResult r = SolveLevel(
           *energy, h.fixed[i],
@@ -1091,7 +1089,7 @@ ReconstructionResult SolveOnLevels(const ShapeEnergy& fine,
       radius = start.trust_radius;
       AddWork(r.report, work);
       reports.push_back(
-          LevelOf(r.report, coarse.num_vertices(), start, pulled, level_start));
+          LevelOf(r.report, coarse.num_vertices(), start, level_start));
       solved = std::move(r.mesh.positions);
     }
     positions =
@@ -1100,16 +1098,16 @@ ReconstructionResult SolveOnLevels(const ShapeEnergy& fine,
                           solved, h.fixed[i - 1])
               : CarryDown(mesh, fine.topology(), h.levels[0], solved, fixed);
   }
-  const int pulled = PullBackToValid(fine, fixed, positions);
   const Clock::time_point level_start = Clock::now();
   LevelStart start{&positions, options.level_sigma_gain, radius};
+  start.pulled_back = PullBackToValid(fine, fixed, positions);
   ReconstructionResult result =
       SolveLevel(fine, fixed,
                  LevelOptions(options, count - 1, count, mesh.num_vertices(),
                               {}, Seconds(started)),
                  started, &start);
   reports.push_back(
-      LevelOf(result.report, mesh.num_vertices(), start, pulled, level_start));
+      LevelOf(result.report, mesh.num_vertices(), start, level_start));
   AddWork(work, result.report);
   result.report.levels = std::move(reports);
   return result;
