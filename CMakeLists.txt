@@ -31,12 +31,13 @@ add_subdirectory(render)
 add_subdirectory(openmesh)
 add_subdirectory(residuals)
 add_subdirectory(solver)
+add_subdirectory(web)
 
 # Umbrella target: everything the library offers.
 add_library(cdsp INTERFACE)
 add_library(cdsp::cdsp ALIAS cdsp)
 target_link_libraries(cdsp INTERFACE
-  cdsp::core cdsp::curvature cdsp::io cdsp::render cdsp::openmesh cdsp::residuals cdsp::solver)
+  cdsp::core cdsp::curvature cdsp::io cdsp::render cdsp::openmesh cdsp::residuals cdsp::solver cdsp::web)
 install(TARGETS cdsp EXPORT cdspTargets)
 
 if(CDSP_BUILD_EXAMPLES OR CDSP_BUILD_BENCHMARKS)

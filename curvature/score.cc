@@ -1,5 +1,6 @@
 #include "cdsp/curvature/score.h"
 
+#include <cmath>
 #include <string>
 
 #include "cdsp/core/errors.h"
@@ -47,6 +48,24 @@ Score ComputeScore(const MultiScaleTargets& targets,
     score.per_scale.push_back(scale);
   }
   return score;
+}
+
+std::vector<double> TargetErrors(const TargetField& targets,
+                                 const CurvatureField& achieved) {
+  if (achieved.size() != targets.size())
+    throw InvalidInputError("target errors: " + std::to_string(targets.size()) +
+                            " targets for " + std::to_string(achieved.size()) +
+                            " vertices");
+  std::vector<double> errors(targets.size(), 0.0);
+  for (int v = 0; v < targets.size(); ++v) {
+    double squared = 0;
+    if (targets.mask[v] & kTargetK1)
+      squared += std::pow(targets.k1[v] - achieved.k1[v], 2);
+    if (targets.mask[v] & kTargetK2)
+      squared += std::pow(targets.k2[v] - achieved.k2[v], 2);
+    errors[v] = std::sqrt(squared);
+  }
+  return errors;
 }
 
 }  // namespace cdsp

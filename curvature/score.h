@@ -41,6 +41,13 @@ Score ComputeScore(const MultiScaleTargets& targets,
                    const std::vector<CurvatureField>& achieved,
                    const std::vector<double>& vertex_areas);
 
+/// Each vertex's distance from its targets, the term σ sums (without the
+/// area): sqrt((κ̂1 − κ'1)² + (κ̂2 − κ'2)²) over the curvatures it has
+/// targets for, 0 where it has none. `achieved` is at the targets' scale.
+/// Throws InvalidInputError when the sizes differ.
+std::vector<double> TargetErrors(const TargetField& targets,
+                                 const CurvatureField& achieved);
+
 }  // namespace cdsp
 
 #endif  // CDSP_CURVATURE_SCORE_H_

@@ -42,6 +42,7 @@
 #include "cdsp/solver/edit_spec.h"
 #include "cdsp/solver/reconstruction.h"
 #include "cdsp/solver/report_json.h"
+#include "cdsp/web/viewer_page.h"
 #include "cli/edit_flags.h"
 #include "cli/program_support.h"
 #include "cli/solver_flags.h"
@@ -56,6 +57,10 @@ DEFINE_string(plots, "",
               "mean curvature of the "
               "original, target and result (PNG and colored PLY), and "
               "NAME_strip.png with all of them.");
+DEFINE_string(html, "",
+              "Viewer page to write (optional): one HTML file that opens in a "
+              "browser from disk, with the input and the result to turn, "
+              "colored by their curvatures (docs/studio.md).");
 DEFINE_double(plot_azimuth, 0,
               "--plots view: turn about the vertical (y) axis, degrees.");
 DEFINE_double(
@@ -153,6 +158,14 @@ std::vector<bool> FixedVertices(const Mesh& mesh,
   return SelectVertices(mesh, topology, selection);
 }
 
+// What the pictures and the page are titled: the input, the edit, σ.
+std::string ResultTitle(const std::string& op, double sigma) {
+  char title[256];
+  std::snprintf(title, sizeof title, "%s: %s, σ %.3f",
+                program::FileStem(FLAGS_input).c_str(), op.c_str(), sigma);
+  return title;
+}
+
 // The paper's Figure 5 (render/edit_figure.h) for the first scale's
 // targets, measured at that scale.
 void AddPlots(const Mesh& mesh, const ReconstructionResult& result,
@@ -166,11 +179,7 @@ void AddPlots(const Mesh& mesh, const ReconstructionResult& result,
   figure.view.azimuth_degrees = FLAGS_plot_azimuth;
   figure.view.elevation_degrees = FLAGS_plot_elevation;
   figure.panel_size = FLAGS_plot_size;
-  char title[256];
-  std::snprintf(title, sizeof title, "%s: %s, σ %.3f",
-                program::FileStem(FLAGS_input).c_str(), op.c_str(),
-                result.report.sigma);
-  figure.title = title;
+  figure.title = ResultTitle(op, result.report.sigma);
   const CurvatureField before =
       ComputeCurvatureField(mesh, topology, regions, options.principal_rule);
   const CurvatureField after = ComputeCurvatureField(
@@ -212,7 +221,7 @@ void CheckOutputs() {
   if (!FLAGS_save_interrupted.empty())
     MeshFormatFromPath(FLAGS_save_interrupted);
   for (const std::string* path :
-       {&FLAGS_output, &FLAGS_report, &FLAGS_save_interrupted})
+       {&FLAGS_output, &FLAGS_report, &FLAGS_html, &FLAGS_save_interrupted})
     if (!path->empty()) RequireWritableLocation(*path);
   if (!FLAGS_plots.empty()) RequireWritableFolder(FLAGS_plots);
   if (FLAGS_plot_size < 16 || FLAGS_plot_size > 4096)
@@ -248,14 +257,16 @@ std::vector<bool> EditRegion(const Mesh& mesh) {
                            "the region (--region_center, --region_radius)");
 }
 
-// The targets of --spec, or of --op at --scale; `op` names them.
-MultiScaleTargets BuildTargets(const EditContext& c, std::string* op) {
+// The targets of --spec, or of --op at --scale; `op` names them, `region`
+// is the edit's region (empty: none).
+MultiScaleTargets BuildTargets(const EditContext& c, std::string* op,
+                               std::vector<bool>* region) {
   if (!FLAGS_spec.empty()) {
     *op = "spec";
     return TargetsFromSpecFile(FLAGS_spec, c);
   }
   EditRequest edit = program::EditFromFlags(FLAGS_op, FLAGS_which);
-  edit.selection = EditRegion(c.mesh);
+  edit.selection = *region = EditRegion(c.mesh);
   TargetField targets = TargetsFromField(ComputeCurvatureField(
       c.mesh, c.topology,
       BuildRegions(c.mesh, c.topology, FLAGS_scale * c.one_ring, c.reach),
@@ -285,9 +296,10 @@ int ReportInterruption(const ReconstructionResult& result) {
 }
 
 // The solver's report (solver/report_json.h) and what this run was.
-std::string ReportFile(const ReconstructionReport& r,
-                       const ReconstructionOptions& options, const Mesh& mesh,
-                       const std::string& op, double one_ring) {
+nlohmann::ordered_json ReportJson(const ReconstructionReport& r,
+                                  const ReconstructionOptions& options,
+                                  const Mesh& mesh, const std::string& op,
+                                  double one_ring) {
   nlohmann::ordered_json j = ReportToJson(r);
   j["input"] = FLAGS_input;
   j["output"] = FLAGS_output;
@@ -312,7 +324,7 @@ std::string ReportFile(const ReconstructionReport& r,
                 {"lowest_percent", FLAGS_fix_lowest},
                 {"boundary", FLAGS_fix_boundary},
                 {"vertices_file", FLAGS_fix_vertices}};
-  return j.dump() + "\n";
+  return j;
 }
 
 // What the shape sanity found: a warning where a measure passes the spike
@@ -387,9 +399,10 @@ int Edit() {
   const MeshTopology topology = BuildTopology(mesh);
   const double one_ring = AverageOneRingRadius(mesh, topology);
   std::string op;
+  std::vector<bool> region;
   const MultiScaleTargets targets = BuildTargets(
       {mesh, topology, one_ring, options.principal_rule, options.region_reach},
-      &op);
+      &op, &region);
   const std::vector<bool> fixed = FixedVertices(mesh, topology);
   if (!FLAGS_quiet) {
     std::printf("%s: %d vertices (%d fixed), op %s, scale %g (radius %.4g)\n",
@@ -407,9 +420,14 @@ int Edit() {
   files.push_back({FLAGS_output, MeshFileContent(FLAGS_output, result.mesh)});
   if (!FLAGS_plots.empty())
     AddPlots(mesh, result, result.targets[0], op, options, files);
-  if (!FLAGS_report.empty())
+  const nlohmann::ordered_json report =
+      ReportJson(result.report, options, mesh, op, one_ring);
+  if (!FLAGS_report.empty()) files.push_back({FLAGS_report, report.dump() + "\n"});
+  if (!FLAGS_html.empty())
     files.push_back(
-        {FLAGS_report, ReportFile(result.report, options, mesh, op, one_ring)});
+        {FLAGS_html,
+         ViewerHtml(EditViewerPage(
+             ResultTitle(op, result.report.sigma), mesh, result, result.targets[0], fixed, region, options, report))});
   program::WriteOutputs(files);
   PrintResult(result.report, mesh);
   return program::kExitOk;

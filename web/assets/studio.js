@@ -1,0 +1,1 @@
+window.CdspStudio = {start: function () {}};
