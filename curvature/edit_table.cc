@@ -212,6 +212,8 @@ const EditDefinition& FindEdit(const std::string& name) {
                           ", not '" + name + "'");
 }
 
+const char* EditValueKindText(EditValueKind kind) { return KindText(kind); }
+
 const EditParameter* FindEditParameter(const std::string& name) {
   for (const EditParameter& parameter : EditParameters())
     if (parameter.name == name) return &parameter;

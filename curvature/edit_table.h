@@ -77,6 +77,10 @@ const EditDefinition& FindEdit(const std::string& name);
 /// The parameter called `name`, or null.
 const EditParameter* FindEditParameter(const std::string& name);
 
+/// What a parameter of `kind` accepts, in words ("a positive finite
+/// number"): the refusals, the docs and the studio's form say it so.
+const char* EditValueKindText(EditValueKind kind);
+
 /// Throws InvalidInputError, with a message that names the edit and the
 /// parameter, for an unknown edit, a parameter it does not take, or a value
 /// its kind refuses.

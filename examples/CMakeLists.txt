@@ -25,3 +25,18 @@ target_link_libraries(cdsp_reproduce PRIVATE
   cdsp_edit_flags cdsp_solver_flags cdsp::openmesh cdsp::render nlohmann_json::nlohmann_json)
 target_compile_definitions(cdsp_reproduce PRIVATE
   CDSP_CGAL_MESH_DIR="${CDSP_CGAL_MESH_DIR}")
+
+# The studio: a local web server (cpp-httplib, built with the compile
+# definitions of Debian's shared library) around web/studio.h.
+find_package(PkgConfig QUIET)
+if(PkgConfig_FOUND)
+  pkg_check_modules(CDSP_HTTPLIB QUIET IMPORTED_TARGET cpp-httplib)
+endif()
+if(NOT CDSP_HTTPLIB_FOUND)
+  message(FATAL_ERROR "cdsp_studio needs cpp-httplib (Debian package "
+    "libcpp-httplib-dev), which was not found. Run scripts/setup.sh, or "
+    "install libcpp-httplib-dev.")
+endif()
+cdsp_add_program(cdsp_studio)
+target_link_libraries(cdsp_studio PRIVATE
+  cdsp_solver_flags cdsp::io cdsp::web PkgConfig::CDSP_HTTPLIB Threads::Threads)

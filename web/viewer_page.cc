@@ -121,7 +121,8 @@ std::string Page(const std::string& title, const std::string& data_json,
   std::string html =
       "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta "
       "charset=\"utf-8\">\n<meta name=\"viewport\" "
-      "content=\"width=device-width, initial-scale=1\">\n<title>" +
+      "content=\"width=device-width, initial-scale=1\">\n<link rel=\"icon\" "
+      "href=\"data:,\">\n<title>" +
       HtmlEscaped(title) + "</title>\n<style>\n" + web_assets::kViewerCss +
       "</style>\n</head>\n<body>\n<div id=\"cdsp-app\"></div>\n";
   if (!data_json.empty())

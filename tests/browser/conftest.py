@@ -32,7 +32,7 @@ def program(name):
 
 
 def mesh(name):
-    return str(pathlib.Path(os.environ["CDSP_CGAL_MESH_DIR"]) / name)
+    return str((pathlib.Path(os.environ["CDSP_CGAL_MESH_DIR"]) / name).resolve())
 
 
 def screenshot(driver, name):

@@ -15,9 +15,9 @@ def edit(tmp_path_factory):
     """A small edit with fixed vertices and a region, its page and report."""
     out = tmp_path_factory.mktemp("viewer")
     subprocess.run(
-        [program("CDSP_EDIT"), "--input=" + mesh("blobby.off"),
-         "--op=scale", "--factor=1.5", "--fix_below=y:-0.15",
-         "--region_center=0.2,0,0", "--region_radius=0.15",
+        [program("CDSP_EDIT"), "--input=" + mesh("elephant.off"),
+         "--op=scale", "--factor=2", "--fix_below=y:-0.38",
+         "--region_center=0.25,0.2,0", "--region_radius=0.2",
          "--output=" + str(out / "result.off"),
          "--report=" + str(out / "report.json"),
          "--html=" + str(out / "page.html"), "--quiet"], check=True)
@@ -78,6 +78,8 @@ def test_the_numbers_shown_equal_the_report(page):
     assert f"({report['fixed_vertices']})" in fixed
     region = browser.find_element(By.ID, "cdsp-mark-count-region").text
     assert "(0)" not in region
+    flagged = browser.find_element(By.ID, "cdsp-mark-count-flagged").text
+    assert f"({len(report['flagged_vertices'])})" in flagged
 
 
 def test_layout_and_marks_toggle(page):

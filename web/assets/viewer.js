@@ -419,5 +419,5 @@
     return viewer;
   }
 
-  global.CdspViewer = {Viewer, start, formatNumber};
+  global.CdspViewer = {Viewer, start, formatNumber, element};
 })(window);
