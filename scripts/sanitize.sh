@@ -18,7 +18,8 @@ root_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 fuzz_seconds=${CDSP_FUZZ_SECONDS:-60}
 what=${1:-all}
 
-"$root_dir/scripts/setup.sh" --deps clang libclang-rt-14-dev
+"$root_dir/scripts/setup.sh" --deps clang libclang-rt-14-dev chromium chromium-driver \
+  python3-selenium
 
 # Eigen turns to its own aligned allocator under AddressSanitizer, which
 # cannot free matrices Ceres (built without it) allocated; glibc's malloc is

@@ -3,6 +3,8 @@
 # configures and builds cdsp in Release into build/ (or $CDSP_BUILD_DIR).
 #
 #   scripts/setup.sh            install what is missing, configure, build
+#   scripts/setup.sh --tests    the same, with what the tests need beyond the
+#                               build: headless Chromium for tests/browser
 #   scripts/setup.sh --deps [PACKAGE...]
 #                               install what is missing only (and PACKAGEs)
 #
@@ -16,9 +18,13 @@ packages=(
   libgflags-dev libopenmesh-dev libgtest-dev libgmock-dev libbenchmark-dev
   libopenblas-dev libmetis-dev libosmesa6-dev libpng-dev nlohmann-json3-dev
   libcgal-demo pybind11-dev python3-dev python3-numpy python3-pytest
+  libjs-three libcpp-httplib-dev
 )
+# The browser tests drive Chromium: only the tests need it.
+test_packages=(chromium chromium-driver python3-selenium)
 
 if [[ "${1:-}" == "--deps" ]]; then packages+=("${@:2}"); fi
+if [[ "${1:-}" == "--tests" ]]; then packages+=("${test_packages[@]}"); fi
 
 root_dir=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
 build_dir=${CDSP_BUILD_DIR:-"$root_dir/build"}

@@ -60,6 +60,10 @@ EditRequest SpecEdit(const nlohmann::json& item, const Mesh& mesh,
       throw InvalidInputError(where + ": unknown key '" + key + "'");
     } else if (value.is_null() && parameter->kind == EditValueKind::kBound) {
       e.values[key] = parameter->default_value;
+    } else if (!value.is_number()) {
+      throw InvalidInputError(where + "." + key + " must be " +
+                              EditValueKindText(parameter->kind) + ", not " +
+                              value.dump());
     } else {
       e.values[key] = value.get<double>();
     }

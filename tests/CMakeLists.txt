@@ -48,7 +48,8 @@ set(suites
   format_test.cc
   text_scanner_test.cc
   disjoint_sets_test.cc
-  reference_resets_test.cc)
+  reference_resets_test.cc
+  web_test.cc)
 if(CDSP_BUILD_EXAMPLES)
   list(APPEND suites programs_test.cc robustness_test.cc)
 endif()
@@ -136,3 +137,16 @@ function(cdsp_doc_snippet name doc)
     WORKING_DIRECTORY ${CDSP_CGAL_MESH_DIR})
 endfunction()
 cdsp_doc_snippet(curvature ${PROJECT_SOURCE_DIR}/docs/curvature.md)
+
+# The viewer page and the studio in headless Chromium (tests/browser;
+# scripts/setup.sh --tests installs chromium, chromium-driver and
+# python3-selenium), with Debian's python3 and its numpy.
+if(CDSP_BUILD_EXAMPLES)
+  find_program(CDSP_TEST_PYTHON python3 PATHS /usr/bin NO_DEFAULT_PATH)
+  find_program(CDSP_TEST_PYTHON python3)
+  add_test(NAME browser_tests
+    COMMAND ${CDSP_TEST_PYTHON} -m pytest -q -p no:cacheprovider
+            ${CMAKE_CURRENT_SOURCE_DIR}/browser)
+  set_tests_properties(browser_tests PROPERTIES COST 500 ENVIRONMENT
+    "CDSP_EDIT=$<TARGET_FILE:cdsp_edit>;CDSP_STUDIO=$<TARGET_FILE:cdsp_studio>;CDSP_CGAL_MESH_DIR=${CDSP_CGAL_MESH_DIR};CDSP_SCREENSHOTS=${CMAKE_CURRENT_BINARY_DIR}/browser_screenshots;${CDSP_TEST_ENVIRONMENT}")
+endif()

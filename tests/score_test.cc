@@ -12,6 +12,25 @@
 namespace cdsp {
 namespace {
 
+TEST(Score, TargetErrorsAreEachVertexsDistanceFromItsTargets) {
+  TargetField t;
+  t.k1 = {2, 2, 2, 5};
+  t.k2 = {0, 0, 0, 1};
+  t.mask = {kTargetK1 | kTargetK2, kTargetK1, 0, kTargetK2};
+  CurvatureField achieved;
+  achieved.k1 = {5, 1, 9, 9};
+  achieved.k2 = {4, 7, 9, 4};
+  const std::vector<double> errors = TargetErrors(t, achieved);
+  ASSERT_EQ(errors.size(), 4u);
+  EXPECT_DOUBLE_EQ(errors[0], 5);  // sqrt(3² + 4²)
+  EXPECT_DOUBLE_EQ(errors[1], 1);  // κ2 has no target there
+  EXPECT_EQ(errors[2], 0);         // no target at all
+  EXPECT_DOUBLE_EQ(errors[3], 3);
+  achieved.k1.pop_back();
+  achieved.k2.pop_back();
+  EXPECT_THROW(TargetErrors(t, achieved), InvalidInputError);
+}
+
 TEST(Score, Equation16) {
   TargetField t;
   t.k1 = {2, 2, 2};

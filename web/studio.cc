@@ -93,6 +93,12 @@ nlohmann::json SpecOfRequest(const nlohmann::json& request) {
   return {{"scales", {{{"scale", scale}, {"edits", {edit}}}}}};
 }
 
+// "64 MB", "512 kB".
+std::string SizeText(std::size_t bytes) {
+  return bytes >= (1u << 20) ? std::to_string(bytes >> 20) + " MB"
+                             : std::to_string(bytes >> 10) + " kB";
+}
+
 std::string Stem(const std::string& name) {
   const std::size_t dot = name.rfind('.');
   return dot == std::string::npos || dot == 0 ? name : name.substr(0, dot);
@@ -165,8 +171,7 @@ StudioResponse Studio::Route(const StudioRequest& r) {
   if (post && r.path != "/api/input" &&
       r.body.size() > limits_.max_request_bytes)
     return Refusal(413, "the request is larger than the limit of " +
-                            std::to_string(limits_.max_request_bytes >> 20) +
-                            " MB");
+                            SizeText(limits_.max_request_bytes));
   if (get && r.path == "/")
     return {200, "text/html; charset=utf-8", StudioHtml(), ""};
   if (get && r.path == "/api/edits") return {200, "application/json",
@@ -192,8 +197,7 @@ StudioResponse Studio::Upload(const StudioRequest& r) {
   if (r.body.size() > limits_.max_upload_bytes)
     return Refusal(413, "the upload is " + std::to_string(r.body.size()) +
                             " bytes, more than the limit of " +
-                            std::to_string(limits_.max_upload_bytes >> 20) +
-                            " MB");
+                            SizeText(limits_.max_upload_bytes));
   const auto name = r.query.find("name");
   CheckUploadName(name == r.query.end() ? "" : name->second);
   {

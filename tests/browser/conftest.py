@@ -3,11 +3,24 @@ kept, one browser per test module."""
 import os
 import pathlib
 
+import shutil
+
 import pytest
-from selenium import webdriver
+
+try:
+    from selenium import webdriver
+except ImportError:  # the message below says what to install
+    webdriver = None
 
 
 def _chrome():
+    missing = [name for name, present in (
+        ("python3-selenium", webdriver is not None),
+        ("chromium", shutil.which("chromium")),
+        ("chromium-driver", shutil.which("chromedriver"))) if not present]
+    if missing:
+        pytest.fail("the browser tests need " + ", ".join(missing) +
+                    ": scripts/setup.sh --tests installs them")
     options = webdriver.ChromeOptions()
     for argument in ("--headless=new", "--use-angle=swiftshader",
                      "--enable-unsafe-swiftshader", "--no-sandbox",

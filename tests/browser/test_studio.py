@@ -17,7 +17,6 @@ from selenium.webdriver.common.action_chains import ActionChains
 from selenium.webdriver.common.by import By
 from selenium.webdriver.support.ui import Select, WebDriverWait
 
-import cdsp
 from conftest import console_errors, mesh, program, screenshot
 
 # Under the sanitizers every solve is several times slower.
@@ -109,6 +108,16 @@ def download(studio, browser, name):
         return response.read()
 
 
+def read_off(path):
+    """(vertices, faces) of an OFF file, the digits as written."""
+    words = open(path).read().split()
+    vertices, faces = int(words[1]), int(words[2])
+    numbers = words[4:4 + 3 * vertices]
+    rows = words[4 + 3 * vertices:4 + 3 * vertices + 4 * faces]
+    return (np.array(numbers, dtype=float).reshape(-1, 3),
+            np.array(rows, dtype=int).reshape(-1, 4))
+
+
 def test_a_brushed_edit_streams_and_equals_cdsp_edit(studio, browser,
                                                       tmp_path):
     open_studio(browser, studio.url)
@@ -133,7 +142,7 @@ def test_a_brushed_edit_streams_and_equals_cdsp_edit(studio, browser,
     assert "done" in browser.find_element(By.ID, "cdsp-message").text
     assert f"{report['sigma']:.4f}" in browser.find_element(
         By.ID, "cdsp-message").text
-    for name in ("result.ply", "region.txt", "fixed.txt"):
+    for name in ("result.off", "region.txt", "fixed.txt"):
         (tmp_path / name).write_bytes(download(studio, browser, name))
     assert len((tmp_path / "region.txt").read_text().split()) == region
     assert len((tmp_path / "fixed.txt").read_text().split()) == fixed
@@ -143,15 +152,17 @@ def test_a_brushed_edit_streams_and_equals_cdsp_edit(studio, browser,
         [program("CDSP_EDIT"), "--input=" + mesh("elephant.off"), "--op=scale",
          "--factor=2", "--region_vertices=" + str(tmp_path / "region.txt"),
          "--fix_vertices=" + str(tmp_path / "fixed.txt"),
-         "--output=" + str(tmp_path / "edit.ply"),
+         "--output=" + str(tmp_path / "edit.off"),
          "--report=" + str(tmp_path / "edit.json"), "--quiet"], check=True)
     expected = json.loads((tmp_path / "edit.json").read_text())
     assert report["sigma"] == expected["sigma"]
     assert report["fixed_vertices"] == expected["fixed_vertices"] == fixed
-    studio_vertices, studio_faces = cdsp.read_mesh(str(tmp_path / "result.ply"))
-    edit_vertices, edit_faces = cdsp.read_mesh(str(tmp_path / "edit.ply"))
+    studio_vertices, studio_faces = read_off(tmp_path / "result.off")
+    edit_vertices, edit_faces = read_off(tmp_path / "edit.off")
     assert np.array_equal(studio_faces, edit_faces)
     assert np.max(np.abs(studio_vertices - edit_vertices)) <= 1e-12
+    moved = np.max(np.abs(studio_vertices - read_off(mesh("elephant.off"))[0]))
+    assert moved > 1e-3  # the comparison is of an edit that did something
     assert console_errors(browser) == []
 
 
