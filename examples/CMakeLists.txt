@@ -22,7 +22,7 @@ target_link_libraries(embed_in_problem PRIVATE cdsp::blas cdsp::io cdsp::solver 
 cdsp_add_program(cdsp_reproduce)
 cdsp_openmesh_sources(cdsp_reproduce.cc)
 target_link_libraries(cdsp_reproduce PRIVATE
-  cdsp_edit_flags cdsp_solver_flags cdsp::openmesh cdsp::render nlohmann_json::nlohmann_json)
+  cdsp_edit_flags cdsp_solver_flags cdsp::openmesh cdsp::render cdsp::web nlohmann_json::nlohmann_json)
 target_compile_definitions(cdsp_reproduce PRIVATE
   CDSP_CGAL_MESH_DIR="${CDSP_CGAL_MESH_DIR}")
 

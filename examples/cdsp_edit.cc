@@ -61,11 +61,13 @@ DEFINE_string(html, "",
               "Viewer page to write (optional): one HTML file that opens in a "
               "browser from disk, with the input and the result to turn, "
               "colored by their curvatures (docs/studio.md).");
-DEFINE_double(plot_azimuth, 0,
-              "--plots view: turn about the vertical (y) axis, degrees.");
+DEFINE_double(
+    plot_azimuth, 0,
+    "--plots and --html view: turn about the vertical (y) axis, degrees.");
 DEFINE_double(
     plot_elevation, 0,
-    "--plots view: then turn about the horizontal (x) axis, degrees.");
+    "--plots and --html view: then turn about the horizontal (x) axis, "
+    "degrees.");
 DEFINE_int32(plot_size, 320,
              "--plots: side of each picture in NAME_strip.png, in pixels.");
 DEFINE_string(op, "", cdsp::program::EditFlagHelp());
@@ -423,11 +425,15 @@ int Edit() {
   const nlohmann::ordered_json report =
       ReportJson(result.report, options, mesh, op, one_ring);
   if (!FLAGS_report.empty()) files.push_back({FLAGS_report, report.dump() + "\n"});
-  if (!FLAGS_html.empty())
-    files.push_back(
-        {FLAGS_html,
-         ViewerHtml(EditViewerPage(
-             ResultTitle(op, result.report.sigma), mesh, result, result.targets[0], fixed, region, options, report))});
+  if (!FLAGS_html.empty()) {
+    ViewerPage page = EditViewerPage(
+        ResultTitle(op, result.report.sigma), mesh, result.mesh,
+        &result.targets[0], fixed, region, result.report.flagged_vertices,
+        options, report);
+    page.azimuth_degrees = FLAGS_plot_azimuth;
+    page.elevation_degrees = FLAGS_plot_elevation;
+    files.push_back({FLAGS_html, ViewerHtml(page)});
+  }
   program::WriteOutputs(files);
   PrintResult(result.report, mesh);
   return program::kExitOk;

@@ -47,6 +47,7 @@
 #include "cdsp/render/mesh_render.h"
 #include "cdsp/solver/reconstruction.h"
 #include "cdsp/solver/report_json.h"
+#include "cdsp/web/viewer_page.h"
 #include "cli/program_support.h"
 #include "cli/solver_flags.h"
 
@@ -67,6 +68,9 @@ DEFINE_int32(strip_size, 320,
              "Side of each picture in NAME_strip.png (every render and plot in "
              "a row), in pixels.");
 DEFINE_bool(list, false, "List the experiments and exit.");
+DEFINE_bool(html, false,
+            "Also write a viewer page per experiment (NAME.html: input and "
+            "result to turn, colored by their curvatures) and index.html.");
 DEFINE_string(cgal_meshes, CDSP_CGAL_MESH_DIR,
               "Folder of the libcgal-demo meshes.");
 namespace cdsp {
@@ -579,6 +583,46 @@ void AddPictures(const Experiment& x, const Setup& s, const Mesh& original,
   files.insert(files.end(), pictures.begin(), pictures.end());
 }
 
+// NAME.html: the experiment's viewer page at its edited (coarsest) scale.
+FileContent ViewerPageFile(const Experiment& x, const Mesh& mesh,
+                           const ReconstructionResult& result,
+                           const std::vector<bool>& fixed,
+                           const ReconstructionOptions& options) {
+  nlohmann::ordered_json report = {{"name", x.name},
+                                   {"figure", x.figure},
+                                   {"edit", x.description},
+                                   {"paper_sigma", x.paper_sigma}};
+  report.update(ReportToJson(result.report));
+  const std::string title = x.name + " (" + x.figure + "): " + x.description +
+                            ", σ " + Fixed3(result.report.sigma);
+  ViewerPage page = EditViewerPage(title, mesh, result.mesh,
+                                   &result.targets.back(), fixed, {},
+                                   result.report.flagged_vertices, options,
+                                   report);
+  page.azimuth_degrees = x.azimuth;
+  page.elevation_degrees = x.elevation;
+  return {FLAGS_out + "/" + x.name + ".html", ViewerHtml(page)};
+}
+
+// index.html: every experiment run, linking its page and strip.
+FileContent IndexFile(const std::vector<const Experiment*>& run,
+                      const std::vector<Outcome>& outcomes) {
+  std::vector<IndexEntry> entries;
+  for (std::size_t i = 0; i < run.size(); ++i) {
+    const Experiment& x = *run[i];
+    IndexEntry entry{x.name + " (" + x.figure + ")", x.description,
+                     x.name + ".html", x.name + "_strip.png", {}};
+    entry.figures = {{"σ", Fixed3(outcomes[i].report.sigma)},
+                     {"paper σ", std::isfinite(x.paper_sigma)
+                                     ? Fixed3(x.paper_sigma)
+                                     : std::string("–")},
+                     {"vertices", std::to_string(outcomes[i].vertices)}};
+    entries.push_back(std::move(entry));
+  }
+  return {FLAGS_out + "/index.html",
+          IndexHtml("cdsp: the paper's experiments", entries)};
+}
+
 Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
   std::string mesh_name;
   const Mesh original =
@@ -619,6 +663,7 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
   AddPictures(x, setup, original, result.targets, result,
               statistics.edge_length_mean, o, files);
   if (x.k2_histogram) files.push_back(K2Histogram(x, setup, result.mesh));
+  if (FLAGS_html) files.push_back(ViewerPageFile(x, mesh, result, fixed, options));
   const std::string ply = FLAGS_out + "/" + x.name + ".ply";
   files.push_back({ply, MeshFileContent(ply, result.mesh)});
   o.report = result.report;
@@ -740,7 +785,9 @@ int Reproduce() {
                                     {"experiments", nlohmann::json::array()}};
   std::vector<FileContent> files;
   Tables tables;
-  for (const Experiment* x : Selected(experiments)) {
+  const std::vector<const Experiment*> run = Selected(experiments);
+  std::vector<Outcome> outcomes;
+  for (const Experiment* x : run) {
     const Outcome o = Run(*x, files);
     if (program::interrupts::Interrupted()) {
       std::fprintf(stderr, "cdsp_reproduce: stopped in %s; nothing written\n",
@@ -749,7 +796,9 @@ int Reproduce() {
     }
     tables.Add(*x, o);
     summary["experiments"].push_back(ExperimentJson(*x, o));
+    outcomes.push_back(o);
   }
+  if (FLAGS_html) files.push_back(IndexFile(run, outcomes));
   files.push_back({FLAGS_out + "/summary.json", summary.dump() + "\n"});
   program::WriteOutputs(files);
   tables.Print();

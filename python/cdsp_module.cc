@@ -8,6 +8,7 @@
 
 #include <cmath>
 #include <exception>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +33,7 @@
 #include "cdsp/solver/reconstruction.h"
 #include "cdsp/solver/report_json.h"
 #include "cdsp/solver/solver_errors.h"
+#include "cdsp/web/viewer_page.h"
 
 namespace py = pybind11;
 
@@ -396,6 +398,52 @@ void PyWritePng(const std::string& path, const py::array& pixels) {
   WriteFileAtomically(path, EncodePng(image));
 }
 
+// The viewer page (web/viewer_page.h) of V and, when given, V2 with the
+// targets, marks and report, written atomically to `path`.
+void PyWriteHtml(const std::string& path, const py::array& vertices,
+                 const py::array& faces, const py::object& result,
+                 const py::object& report, const py::object& k1,
+                 const py::object& k2, double scale, const py::object& radius,
+                 const py::object& fixed, const py::object& region,
+                 const std::string& title, const py::kwargs& option_values) {
+  const Mesh mesh = MeshOf(vertices, faces);
+  const ReconstructionOptions options =
+      OptionsFromJson(OptionsJson(option_values));
+  nlohmann::ordered_json report_json = nlohmann::ordered_json::object();
+  if (!report.is_none()) {
+    const std::string text = py::module_::import("json")
+                                 .attr("dumps")(report)
+                                 .cast<std::string>();
+    report_json = nlohmann::ordered_json::parse(text, nullptr, false);
+    if (report_json.is_discarded() || !report_json.is_object())
+      throw py::value_error(
+          "report must be a dict of JSON values, as reconstruct returns");
+  }
+  auto flags = [&mesh](const py::object& given, const char* name) {
+    return given.is_none()
+               ? std::vector<bool>()
+               : PerVertexFlags(AsArray(given, name), mesh.num_vertices(), name);
+  };
+  ViewerPage page;
+  if (result.is_none()) {
+    page = InputViewerPage(title, mesh, options);
+  } else {
+    const Mesh after = MeshOf(AsArray(result, "V2"), faces);
+    std::optional<TargetField> targets;
+    if (k1.is_none() != k2.is_none())
+      throw py::value_error("give both k1 and k2, or neither");
+    if (!k1.is_none())
+      targets = TargetsOf(mesh, k1, k2, RadiusOf(mesh, scale, radius));
+    page = EditViewerPage(
+        title, mesh, after, targets ? &*targets : nullptr,
+        flags(fixed, "fixed"), flags(region, "region"),
+        report_json.value("flagged_vertices", std::vector<int>()), options,
+        report_json);
+  }
+  page.report = report_json;
+  WriteFileAtomically(path, ViewerHtml(page));
+}
+
 void RegisterErrors(py::module_& m) {
   py::register_exception_translator([](std::exception_ptr error) {
     try {
@@ -612,6 +660,20 @@ void DefinePictures(py::module_& m) {
         "±half_range (0: the 95th percentile of |field|).");
   m.def("write_png", &PyWritePng, py::arg("path"), py::arg("picture"),
         "Writes an (h, w, 3) uint8 picture as PNG, atomically.");
+  m.def("write_html", &PyWriteHtml, py::arg("path"), py::arg("V"),
+        py::arg("F"), py::arg("V2") = py::none(),
+        py::arg("report") = py::none(), py::arg("k1") = py::none(),
+        py::arg("k2") = py::none(), py::arg("scale") = 0.0,
+        py::arg("radius") = py::none(), py::arg("fixed") = py::none(),
+        py::arg("region") = py::none(), py::arg("title") = "cdsp",
+        "Writes the viewer page: one HTML file that opens in a browser from "
+        "disk, with V (and the result V2, same faces F) to turn and compare, "
+        "colored by κ1, κ2, H, K and, with the targets k1, k2 (as "
+        "reconstruct takes them), the target H and |target - achieved|; the "
+        "fixed and region vertices (bool arrays) and the report's flagged "
+        "vertices marked, σ per outer iteration and the report's figures. "
+        "principal_rule and region_reach as keywords, as reconstruct takes "
+        "them (docs/studio.md).");
 }
 
 }  // namespace

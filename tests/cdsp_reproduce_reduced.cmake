@@ -3,7 +3,8 @@
 # checks that each experiment ran, left no flipped, degenerate or sliver
 # face, reported a factorization per LM iteration, and reached at least its
 # bound below; that the denoising experiments bring the normals closer to
-# the clean mesh's than the noise left them; and that every render exists.
+# the clean mesh's than the noise left them; and that every render exists,
+# with a viewer page per experiment (--html) and the index linking them.
 # The bounds sit about 0.1 under what the reduced run reaches, so a change
 # that costs an experiment that much σ fails here; docs/reproduction.md has
 # the full run's values. The multi-scale terrain edits move slowly, so they
@@ -26,7 +27,7 @@ set(only_flag "")
 if(ONLY)
   set(only_flag "--only=${ONLY}")
 endif()
-execute_process(COMMAND "${PROGRAM}" --reduced "--out=${WORK_DIR}" ${only_flag} RESULT_VARIABLE result
+execute_process(COMMAND "${PROGRAM}" --reduced --html "--out=${WORK_DIR}" ${only_flag} RESULT_VARIABLE result
                 OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT result EQUAL 0)
   message(FATAL_ERROR "cdsp_reproduce --reduced failed (${result}):\n${out}\n${err}")
@@ -86,6 +87,14 @@ foreach(i RANGE ${last})
       message(FATAL_ERROR "${name}: no ${image} render")
     endif()
   endforeach()
+  file(READ "${WORK_DIR}/${name}.html" page LIMIT 200000)
+  if(NOT page MATCHES "id=\"cdsp-data\">{\"title\":\"${name} ")
+    message(FATAL_ERROR "${name}: no viewer page with its data")
+  endif()
+  file(READ "${WORK_DIR}/index.html" index)
+  if(NOT index MATCHES "href=\"${name}.html\"")
+    message(FATAL_ERROR "${name}: index.html does not link its page")
+  endif()
   if(name STREQUAL "fig7_one_sided_clamp" AND NOT EXISTS "${WORK_DIR}/${name}_k2_histogram.svg")
     message(FATAL_ERROR "${name}: no κ2 histogram")
   endif()

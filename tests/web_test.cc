@@ -118,16 +118,14 @@ TEST(ViewerPage, NoTextCanEndItsScriptEarly) {
 
 TEST(ViewerPage, AnEditsPageHasEveryFieldAtTheTargetsScale) {
   const Mesh mesh = Ellipsoid(2, 1, 0.8, 0.6).mesh;
-  ReconstructionResult result;
-  result.mesh = mesh;
   TargetField targets = MeshCurvatureTargets(mesh);
   std::vector<bool> region(mesh.num_vertices(), false);
   region[3] = true;
   targets.k1[3] += 2;
   targets.mask[4] = 0;
   const ViewerPage page = EditViewerPage(
-      "e", mesh, result, targets, std::vector<bool>(mesh.num_vertices()),
-      region, {}, {{"sigma", 0.5}});
+      "e", mesh, mesh, &targets, std::vector<bool>(mesh.num_vertices()),
+      region, {7}, {}, {{"sigma", 0.5}});
   std::vector<std::string> names;
   for (const ViewerField& f : page.fields) names.push_back(f.name);
   EXPECT_EQ(names, (std::vector<std::string>{"k1", "k2", "H", "K", "target_H",
@@ -138,6 +136,11 @@ TEST(ViewerPage, AnEditsPageHasEveryFieldAtTheTargetsScale) {
   EXPECT_NEAR(page.fields[4].before[3], page.fields[2].before[3] + 1, 1e-12);
   EXPECT_EQ(page.fields[4].half_range, page.fields[2].half_range);
   EXPECT_EQ(page.marks[1].vertices, std::vector<int>{3});
+  EXPECT_EQ(page.marks[2].vertices, std::vector<int>{7});
+  // Without targets: the curvatures only.
+  EXPECT_EQ(EditViewerPage("e", mesh, mesh, nullptr, {}, {}, {}, {}, {})
+                .fields.size(),
+            4u);
 }
 
 StudioRequest Request(const std::string& method, const std::string& path,

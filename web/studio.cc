@@ -297,8 +297,9 @@ void Studio::Run(std::shared_ptr<Solve> solve) {
                   solve->request.value("op", std::string()).c_str(),
                   result.report.sigma);
     const ViewerPage page =
-        EditViewerPage(title, *solve->mesh, result, result.targets[0],
-                       solve->fixed, solve->region, options_, report);
+        EditViewerPage(title, *solve->mesh, result.mesh, &result.targets[0],
+                       solve->fixed, solve->region,
+                       result.report.flagged_vertices, options_, report);
     std::string viewer_json = ViewerData(page).dump();
     std::string page_html = ViewerHtml(page);
     std::lock_guard<std::mutex> lock(mutex_);

@@ -184,6 +184,34 @@ std::vector<int> SelectedVertices(const std::vector<bool>& selection) {
   return vertices;
 }
 
+std::string IndexHtml(const std::string& title,
+                      const std::vector<IndexEntry>& entries) {
+  std::string html =
+      "<!DOCTYPE html>\n<html lang=\"en\">\n<head>\n<meta charset=\"utf-8\">\n"
+      "<link rel=\"icon\" href=\"data:,\">\n<title>" +
+      HtmlEscaped(title) +
+      "</title>\n<style>\nbody { font: 14px/1.4 system-ui, sans-serif; "
+      "margin: 16px; }\ntable { border-collapse: collapse; }\ntd, th { "
+      "padding: 4px 10px; border-bottom: 1px solid #ddd; text-align: left; "
+      "vertical-align: top; }\nimg { max-height: 90px; }\n</style>\n"
+      "</head>\n<body>\n<h1>" +
+      HtmlEscaped(title) + "</h1>\n<table>\n";
+  for (const IndexEntry& e : entries) {
+    html += "<tr><td><a href=\"" + HtmlEscaped(e.page) + "\">" +
+            HtmlEscaped(e.name) + "</a><br>" + HtmlEscaped(e.description) +
+            "</td><td>";
+    for (const auto& [label, value] : e.figures)
+      html += HtmlEscaped(label) + " " + HtmlEscaped(value) + "<br>";
+    html += "</td><td>";
+    if (!e.picture.empty())
+      html += "<a href=\"" + HtmlEscaped(e.page) + "\"><img src=\"" +
+              HtmlEscaped(e.picture) + "\" alt=\"" + HtmlEscaped(e.name) +
+              "\"></a>";
+    html += "</td></tr>\n";
+  }
+  return html + "</table>\n</body>\n</html>\n";
+}
+
 nlohmann::ordered_json ViewerData(const ViewerPage& page) {
   const int vertices = page.before.num_vertices();
   const bool has_after = page.after.num_vertices() > 0;
@@ -195,6 +223,8 @@ nlohmann::ordered_json ViewerData(const ViewerPage& page) {
   nlohmann::ordered_json j = {{"title", page.title},
                               {"before", MeshJson(page.before, true)}};
   j["after"] = has_after ? MeshJson(page.after, false) : nlohmann::ordered_json();
+  j["view"] = {{"azimuth_degrees", page.azimuth_degrees},
+               {"elevation_degrees", page.elevation_degrees}};
   j["color_stops"] = ColorStops();
   nlohmann::ordered_json& fields = j["fields"] = nlohmann::ordered_json::array();
   for (const ViewerField& field : page.fields)
@@ -228,30 +258,36 @@ std::string StudioHtml() {
 }
 
 ViewerPage EditViewerPage(const std::string& title, const Mesh& input,
-                          const ReconstructionResult& result,
-                          const TargetField& targets,
+                          const Mesh& result, const TargetField* targets,
                           const std::vector<bool>& fixed,
                           const std::vector<bool>& region,
+                          const std::vector<int>& flagged,
                           const ReconstructionOptions& options,
                           nlohmann::ordered_json report) {
   const MeshTopology topology = BuildTopology(input);
   const RegionSet regions =
-      BuildRegions(input, topology, targets.radius, options.region_reach);
+      BuildRegions(input, topology, targets != nullptr ? targets->radius : 0,
+                   options.region_reach);
   const CurvatureField before =
       ComputeCurvatureField(input, topology, regions, options.principal_rule);
-  const CurvatureField after = ComputeCurvatureField(
-      result.mesh, topology, regions, options.principal_rule);
-  ViewerPage page{title, input, result.mesh, CurvatureFields(before, &after),
-                  Marks(fixed, region, result.report.flagged_vertices),
-                  std::move(report)};
+  const CurvatureField after =
+      ComputeCurvatureField(result, topology, regions, options.principal_rule);
+  ViewerPage page;
+  page.title = title;
+  page.before = input;
+  page.after = result;
+  page.fields = CurvatureFields(before, &after);
+  page.marks = Marks(fixed, region, flagged);
+  page.report = std::move(report);
   std::vector<double> h_both = page.fields[2].before;
   h_both.insert(h_both.end(), page.fields[2].after.begin(),
                 page.fields[2].after.end());
   page.fields[2].half_range = FieldRange(h_both);  // H and target H alike
+  if (targets == nullptr) return page;
   page.fields.push_back({"target_H", "target H",
                          "the mean curvature the targets ask for (on the "
                          "input; its own where a vertex has none)",
-                         TargetMeanCurvatures(targets, before),
+                         TargetMeanCurvatures(*targets, before),
                          {},
                          true,
                          page.fields[2].half_range});
@@ -259,7 +295,7 @@ ViewerPage EditViewerPage(const std::string& title, const Mesh& input,
                          "distance of the result's κ1, κ2 from their targets: "
                          "where σ was lost",
                          {},
-                         TargetErrors(targets, after),
+                         TargetErrors(*targets, after),
                          false,
                          0});
   return page;
@@ -270,7 +306,11 @@ ViewerPage InputViewerPage(const std::string& title, const Mesh& input,
   const MeshTopology topology = BuildTopology(input);
   const CurvatureField field = ComputeCurvatureField(
       input, topology, BuildRegions(input, topology, 0), options.principal_rule);
-  return {title, input, Mesh(), CurvatureFields(field, nullptr), {}, {}};
+  ViewerPage page;
+  page.title = title;
+  page.before = input;
+  page.fields = CurvatureFields(field, nullptr);
+  return page;
 }
 
 }  // namespace cdsp

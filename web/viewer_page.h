@@ -11,6 +11,7 @@
 
 #include <nlohmann/json.hpp>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "cdsp/core/mesh.h"
@@ -45,6 +46,10 @@ struct ViewerPage {
   Mesh after;  ///< same faces as `before`; no vertices: only `before` shown
   std::vector<ViewerField> fields;
   std::vector<ViewerMarks> marks;
+  /// The first view, as the renders turn (RenderOptions): about the
+  /// vertical (y) axis, then about the horizontal (x) axis, in degrees.
+  double azimuth_degrees = 0;
+  double elevation_degrees = 0;
   /// The report as the program wrote it (ReportToJson and its own keys);
   /// the page shows its key figures and "sigma_per_outer_iteration".
   nlohmann::ordered_json report = nlohmann::ordered_json::object();
@@ -61,19 +66,34 @@ std::string ViewerHtml(const ViewerPage& page);
 /// server's API, docs/studio.md).
 std::string StudioHtml();
 
+/// One row of an index page: a page, its picture and its figures.
+struct IndexEntry {
+  std::string name;
+  std::string description;
+  std::string page;     ///< link to the entry's viewer page (relative)
+  std::string picture;  ///< image shown for it (relative; "" for none)
+  std::vector<std::pair<std::string, std::string>> figures;  ///< label, value
+};
+
+/// A plain HTML page listing `entries` (cdsp_reproduce --html's index).
+std::string IndexHtml(const std::string& title,
+                      const std::vector<IndexEntry>& entries);
+
 /// The vertices set in `selection` (one flag per vertex), ascending.
 std::vector<int> SelectedVertices(const std::vector<bool>& selection);
 
-/// The page of one reconstruction of `input`: κ1, κ2, H and K before and
-/// after, the target H (on the input) and |target − achieved| (on the
-/// result; TargetErrors), all at the scale of `targets` by `options`'
+/// The page of one reconstruction of `input` into `result` (same faces):
+/// κ1, κ2, H and K before and after, and with `targets` (null: none) the
+/// target H (on the input) and |target − achieved| (on the result;
+/// TargetErrors), all at the targets' scale (0 without) by `options`'
 /// principal rule and region reach; the fixed vertices, the edit's
-/// `region` (empty: none) and the shape sanity's flagged vertices marked.
+/// `region` and the shape sanity's `flagged` vertices marked (either
+/// selection may be empty).
 ViewerPage EditViewerPage(const std::string& title, const Mesh& input,
-                          const ReconstructionResult& result,
-                          const TargetField& targets,
+                          const Mesh& result, const TargetField* targets,
                           const std::vector<bool>& fixed,
                           const std::vector<bool>& region,
+                          const std::vector<int>& flagged,
                           const ReconstructionOptions& options,
                           nlohmann::ordered_json report);
 

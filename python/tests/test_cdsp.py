@@ -115,6 +115,49 @@ def test_a_numpy_clamp_rebuilds_to_cdsp_edits_sigma(tmp_path, elephant):
     assert np.array_equal(V2[fixed], V[fixed])
 
 
+def page_data(path):
+    """The data of a viewer page (web/viewer_page.h)."""
+    html = path.read_text()
+    start = html.index('<script type="application/json" id="cdsp-data">')
+    start = html.index(">", start) + 1
+    return json.loads(html[start:html.index("</script>", start)])
+
+
+def test_write_html_shows_what_cdsp_edit_html_shows(tmp_path, elephant):
+    V, F = elephant
+    subprocess.run([CDSP_EDIT, "--input=" + ELEPHANT, "--op=clamp",
+                    "--min=-10", "--max=10", "--fix_below=y:-0.45",
+                    "--output=" + str(tmp_path / "out.ply"),
+                    "--html=" + str(tmp_path / "edit.html"), "--quiet"],
+                   check=True, capture_output=True)
+    c = cdsp.principal_curvatures(V, F)
+    k1, k2 = np.clip(c.k1, -10, 10), np.clip(c.k2, -10, 10)
+    fixed = V[:, 1] < -0.45
+    V2, report = cdsp.reconstruct(V, F, k1, k2, fixed=fixed)
+    cdsp.write_html(str(tmp_path / "python.html"), V, F, V2, report, k1=k1,
+                    k2=k2, fixed=fixed, title="elephant")
+    ours, theirs = page_data(tmp_path / "python.html"), page_data(
+        tmp_path / "edit.html")
+    assert ours["before"] == theirs["before"]
+    assert ours["after"] == theirs["after"]
+    names = [f["name"] for f in ours["fields"]]
+    assert names == ["k1", "k2", "H", "K", "target_H", "error"]
+    assert ours["fields"][:4] == theirs["fields"][:4]
+    assert ours["marks"][0] == theirs["marks"][0]  # the fixed vertices
+    assert ours["marks"][0]["vertices"] == list(np.flatnonzero(fixed))
+    assert ours["report"]["sigma"] == report["sigma"]
+    # Only the input: its curvatures, no result.
+    cdsp.write_html(str(tmp_path / "input.html"), V, F)
+    alone = page_data(tmp_path / "input.html")
+    assert alone["after"] is None and len(alone["fields"]) == 4
+    with pytest.raises(ValueError, match="fixed"):
+        cdsp.write_html(str(tmp_path / "bad.html"), V, F, V2,
+                        fixed=fixed[:-1])
+    with pytest.raises(ValueError, match="report"):
+        cdsp.write_html(str(tmp_path / "bad.html"), V, F, V2, report=[1])
+    assert not (tmp_path / "bad.html").exists()
+
+
 SPEC = """{"scales": [
     {"scale": 0, "edits": [{"op": "clamp", "min": -10, "max": 10,
                             "region": {"center": [0, 0.3, 0], "radius": 0.3}}]},

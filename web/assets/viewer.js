@@ -185,8 +185,16 @@
       const aspect = Math.min(1, width / Math.max(1, this.view.clientHeight));
       const half = Math.atan(Math.tan(Math.PI * 15 / 180) * aspect);
       const distance = sphere.radius / Math.sin(half) * 1.02;
-      this.camera.position.copy(sphere.center)
-          .add(new THREE.Vector3(0, 0, distance));
+      // The renders turn the model about y, then about x: the camera turns
+      // the other way.
+      const view = this.data.view || {};
+      const degrees = Math.PI / 180;
+      const offset = new THREE.Vector3(0, 0, distance)
+          .applyAxisAngle(new THREE.Vector3(1, 0, 0),
+                          -(view.elevation_degrees || 0) * degrees)
+          .applyAxisAngle(new THREE.Vector3(0, 1, 0),
+                          -(view.azimuth_degrees || 0) * degrees);
+      this.camera.position.copy(sphere.center).add(offset);
       this.camera.near = distance / 100;
       this.camera.far = distance * 10;
       this.camera.updateProjectionMatrix();
