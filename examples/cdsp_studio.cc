@@ -141,8 +141,9 @@ int Serve() {
                               : -1);
   if (port < 0) {
     std::fprintf(stderr,
-                 "cdsp_studio: error: cannot listen on %s:%d (is the port in "
-                 "use? --port=0 takes a free one)\n",
+                 "cdsp_studio: error: cannot listen on %s:%d (the port is in "
+                 "use, or the address is not this machine's; --port=0 takes "
+                 "a free port)\n",
                  FLAGS_listen.c_str(), FLAGS_port);
     return program::kExitFileSystem;
   }

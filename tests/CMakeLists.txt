@@ -68,10 +68,12 @@ if(CDSP_BUILD_EXAMPLES)
     CDSP_CURVATURE="$<TARGET_FILE:cdsp_curvature>"
     CDSP_EDIT="$<TARGET_FILE:cdsp_edit>"
     CDSP_REPRODUCE="$<TARGET_FILE:cdsp_reproduce>"
+    CDSP_STUDIO="$<TARGET_FILE:cdsp_studio>"
     CDSP_VERSION="${PROJECT_VERSION}"
     CDSP_ROBUSTNESS_DOC="${PROJECT_SOURCE_DIR}/docs/robustness.md"
     CDSP_ROBUSTNESS_INPUTS="${CMAKE_CURRENT_SOURCE_DIR}/robustness")
-  add_dependencies(cdsp_tests cdsp_check cdsp_curvature cdsp_edit cdsp_reproduce)
+  add_dependencies(cdsp_tests cdsp_check cdsp_curvature cdsp_edit cdsp_reproduce
+    cdsp_studio)
 endif()
 gtest_discover_tests(cdsp_tests DISCOVERY_TIMEOUT 60 NO_PRETTY_VALUES
   PROPERTIES ENVIRONMENT "${CDSP_TEST_ENVIRONMENT}")

@@ -105,7 +105,8 @@ const std::map<std::string, std::string>& Programs() {
       {"cdsp_check", CDSP_CHECK},
       {"cdsp_curvature", CDSP_CURVATURE},
       {"cdsp_edit", CDSP_EDIT},
-      {"cdsp_reproduce", CDSP_REPRODUCE}};
+      {"cdsp_reproduce", CDSP_REPRODUCE},
+      {"cdsp_studio", CDSP_STUDIO}};
   return programs;
 }
 

@@ -93,6 +93,8 @@ def test_layout_and_marks_toggle(page):
     assert browser.execute_script(CANVAS_PIXELS)[1] != after
     browser.find_element(By.ID, "cdsp-mark-fixed").click()
     Select(browser.find_element(By.ID, "cdsp-layout")).select_by_value("split")
+    Select(browser.find_element(By.ID, "cdsp-field")).select_by_value("error")
+    screenshot(browser, "viewer_error.png")
     Select(browser.find_element(By.ID, "cdsp-field")).select_by_value("H")
     screenshot(browser, "viewer.png")
     assert console_errors(browser) == []

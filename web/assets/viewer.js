@@ -107,7 +107,7 @@
       for (const node of [
              this.titleNode, this.extra, row('color by', this.fieldMenu),
              row('show', this.layoutMenu), this.colorBar, this.rangeLabels,
-             row('half range', this.rangeInput), this.fieldHelp,
+             row('range', this.rangeInput), this.fieldHelp,
              element('h2', {text: 'marked vertices'}), this.marksNode,
              element('h2', {text: 'σ per outer iteration'}), this.sigmaPlot,
              element('h2', {text: 'report'}), this.figures])
