@@ -59,8 +59,8 @@ std::pair<BilateralOptions, RegionSet> BilateralSetup(const EditRequest& r,
   options.spatial_sigma = r.value("spatial_sigma") * c.one_ring;
   options.range_sigma = r.value("range_sigma");  // 0: the median |H|
   options.iterations = static_cast<int>(r.value("filter_iterations"));
-  return {options, BuildRegions(c.mesh, c.topology, 2 * options.spatial_sigma,
-                                c.reach)};
+  return {options,
+          BuildRegions(c.mesh, c.topology, 2 * options.spatial_sigma, c.reach)};
 }
 
 void Bilateral(const EditRequest& r, const EditContext& c, TargetField& t,

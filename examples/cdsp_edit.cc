@@ -424,12 +424,13 @@ int Edit() {
     AddPlots(mesh, result, result.targets[0], op, options, files);
   const nlohmann::ordered_json report =
       ReportJson(result.report, options, mesh, op, one_ring);
-  if (!FLAGS_report.empty()) files.push_back({FLAGS_report, report.dump() + "\n"});
+  if (!FLAGS_report.empty())
+    files.push_back({FLAGS_report, report.dump() + "\n"});
   if (!FLAGS_html.empty()) {
-    ViewerPage page = EditViewerPage(
-        ResultTitle(op, result.report.sigma), mesh, result.mesh,
-        &result.targets[0], fixed, region, result.report.flagged_vertices,
-        options, report);
+    ViewerPage page =
+        EditViewerPage(ResultTitle(op, result.report.sigma), mesh, result.mesh,
+                       &result.targets[0], fixed, region,
+                       result.report.flagged_vertices, options, report);
     page.azimuth_degrees = FLAGS_plot_azimuth;
     page.elevation_degrees = FLAGS_plot_elevation;
     files.push_back({FLAGS_html, ViewerHtml(page)});

@@ -595,10 +595,9 @@ FileContent ViewerPageFile(const Experiment& x, const Mesh& mesh,
   report.update(ReportToJson(result.report));
   const std::string title = x.name + " (" + x.figure + "): " + x.description +
                             ", σ " + Fixed3(result.report.sigma);
-  ViewerPage page = EditViewerPage(title, mesh, result.mesh,
-                                   &result.targets.back(), fixed, {},
-                                   result.report.flagged_vertices, options,
-                                   report);
+  ViewerPage page =
+      EditViewerPage(title, mesh, result.mesh, &result.targets.back(), fixed,
+                     {}, result.report.flagged_vertices, options, report);
   page.azimuth_degrees = x.azimuth;
   page.elevation_degrees = x.elevation;
   return {FLAGS_out + "/" + x.name + ".html", ViewerHtml(page)};
@@ -610,13 +609,16 @@ FileContent IndexFile(const std::vector<const Experiment*>& run,
   std::vector<IndexEntry> entries;
   for (std::size_t i = 0; i < run.size(); ++i) {
     const Experiment& x = *run[i];
-    IndexEntry entry{x.name + " (" + x.figure + ")", x.description,
-                     x.name + ".html", x.name + "_strip.png", {}};
-    entry.figures = {{"σ", Fixed3(outcomes[i].report.sigma)},
-                     {"paper σ", std::isfinite(x.paper_sigma)
-                                     ? Fixed3(x.paper_sigma)
-                                     : std::string("–")},
-                     {"vertices", std::to_string(outcomes[i].vertices)}};
+    IndexEntry entry{x.name + " (" + x.figure + ")",
+                     x.description,
+                     x.name + ".html",
+                     x.name + "_strip.png",
+                     {}};
+    entry.figures = {
+        {"σ", Fixed3(outcomes[i].report.sigma)},
+        {"paper σ", std::isfinite(x.paper_sigma) ? Fixed3(x.paper_sigma)
+                                                 : std::string("–")},
+        {"vertices", std::to_string(outcomes[i].vertices)}};
     entries.push_back(std::move(entry));
   }
   return {FLAGS_out + "/index.html",
@@ -663,7 +665,8 @@ Outcome Run(const Experiment& x, std::vector<FileContent>& files) {
   AddPictures(x, setup, original, result.targets, result,
               statistics.edge_length_mean, o, files);
   if (x.k2_histogram) files.push_back(K2Histogram(x, setup, result.mesh));
-  if (FLAGS_html) files.push_back(ViewerPageFile(x, mesh, result, fixed, options));
+  if (FLAGS_html)
+    files.push_back(ViewerPageFile(x, mesh, result, fixed, options));
   const std::string ply = FLAGS_out + "/" + x.name + ".ply";
   files.push_back({ply, MeshFileContent(ply, result.mesh)});
   o.report = result.report;

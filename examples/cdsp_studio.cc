@@ -74,23 +74,24 @@ void Answer(const StudioResponse& answer, httplib::Response& response) {
   response.set_header("Cache-Control", "no-store");
   response.set_header("X-Content-Type-Options", "nosniff");
   if (!answer.download_name.empty())
-    response.set_header("Content-Disposition",
-                        "attachment; filename=\"" + answer.download_name + "\"");
+    response.set_header("Content-Disposition", "attachment; filename=\"" +
+                                                   answer.download_name + "\"");
 }
 
 void Configure(httplib::Server& server, Studio& studio, bool check_host,
                std::size_t max_upload_bytes) {
   server.set_payload_max_length(max_upload_bytes);
   server.set_read_timeout(30);
-  server.set_pre_routing_handler(
-      [check_host](const httplib::Request& request, httplib::Response& response) {
-        if (!check_host || HostAllowed(request))
-          return httplib::Server::HandlerResponse::Unhandled;
-        Answer(Studio::Refusal(403, "the studio answers only requests to "
-                                    "127.0.0.1 or localhost"),
-               response);
-        return httplib::Server::HandlerResponse::Handled;
-      });
+  server.set_pre_routing_handler([check_host](const httplib::Request& request,
+                                              httplib::Response& response) {
+    if (!check_host || HostAllowed(request))
+      return httplib::Server::HandlerResponse::Unhandled;
+    Answer(Studio::Refusal(403,
+                           "the studio answers only requests to "
+                           "127.0.0.1 or localhost"),
+           response);
+    return httplib::Server::HandlerResponse::Handled;
+  });
   const auto handle = [&studio](const httplib::Request& request,
                                 httplib::Response& response) {
     Answer(studio.Handle(ToStudio(request)), response);
@@ -134,11 +135,10 @@ int Serve() {
                 program::SolverOptionsFromFlags(), limits);
   httplib::Server server;
   Configure(server, studio, Loopback(FLAGS_listen), limits.max_upload_bytes);
-  const int port = FLAGS_port == 0
-                       ? server.bind_to_any_port(FLAGS_listen)
-                       : (server.bind_to_port(FLAGS_listen, FLAGS_port)
-                              ? FLAGS_port
-                              : -1);
+  const int port =
+      FLAGS_port == 0
+          ? server.bind_to_any_port(FLAGS_listen)
+          : (server.bind_to_port(FLAGS_listen, FLAGS_port) ? FLAGS_port : -1);
   if (port < 0) {
     std::fprintf(stderr,
                  "cdsp_studio: error: cannot listen on %s:%d (the port is in "
@@ -157,6 +157,7 @@ int Serve() {
   std::thread watcher([&] {
     while (!done && !program::interrupts::Interrupted())
       std::this_thread::sleep_for(std::chrono::milliseconds(100));
+    studio.Close();  // no request waits for a status change any more
     server.stop();
   });
   server.listen_after_bind();

@@ -411,18 +411,17 @@ void PyWriteHtml(const std::string& path, const py::array& vertices,
       OptionsFromJson(OptionsJson(option_values));
   nlohmann::ordered_json report_json = nlohmann::ordered_json::object();
   if (!report.is_none()) {
-    const std::string text = py::module_::import("json")
-                                 .attr("dumps")(report)
-                                 .cast<std::string>();
+    const std::string text =
+        py::module_::import("json").attr("dumps")(report).cast<std::string>();
     report_json = nlohmann::ordered_json::parse(text, nullptr, false);
     if (report_json.is_discarded() || !report_json.is_object())
       throw py::value_error(
           "report must be a dict of JSON values, as reconstruct returns");
   }
   auto flags = [&mesh](const py::object& given, const char* name) {
-    return given.is_none()
-               ? std::vector<bool>()
-               : PerVertexFlags(AsArray(given, name), mesh.num_vertices(), name);
+    return given.is_none() ? std::vector<bool>()
+                           : PerVertexFlags(AsArray(given, name),
+                                            mesh.num_vertices(), name);
   };
   ViewerPage page;
   if (result.is_none()) {
@@ -660,12 +659,12 @@ void DefinePictures(py::module_& m) {
         "±half_range (0: the 95th percentile of |field|).");
   m.def("write_png", &PyWritePng, py::arg("path"), py::arg("picture"),
         "Writes an (h, w, 3) uint8 picture as PNG, atomically.");
-  m.def("write_html", &PyWriteHtml, py::arg("path"), py::arg("V"),
-        py::arg("F"), py::arg("V2") = py::none(),
-        py::arg("report") = py::none(), py::arg("k1") = py::none(),
-        py::arg("k2") = py::none(), py::arg("scale") = 0.0,
-        py::arg("radius") = py::none(), py::arg("fixed") = py::none(),
-        py::arg("region") = py::none(), py::arg("title") = "cdsp",
+  m.def("write_html", &PyWriteHtml, py::arg("path"), py::arg("V"), py::arg("F"),
+        py::arg("V2") = py::none(), py::arg("report") = py::none(),
+        py::arg("k1") = py::none(), py::arg("k2") = py::none(),
+        py::arg("scale") = 0.0, py::arg("radius") = py::none(),
+        py::arg("fixed") = py::none(), py::arg("region") = py::none(),
+        py::arg("title") = "cdsp",
         "Writes the viewer page: one HTML file that opens in a browser from "
         "disk, with V (and the result V2, same faces F) to turn and compare, "
         "colored by κ1, κ2, H, K and, with the targets k1, k2 (as "

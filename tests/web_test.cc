@@ -30,10 +30,10 @@ std::vector<std::uint8_t> FromBase64(const std::string& text) {
   };
   std::vector<std::uint8_t> bytes;
   for (std::size_t i = 0; i + 3 < text.size(); i += 4) {
-    const std::uint32_t chunk = digit(text[i]) << 18 |
-                                digit(text[i + 1]) << 12 |
-                                (text[i + 2] == '=' ? 0 : digit(text[i + 2]) << 6) |
-                                (text[i + 3] == '=' ? 0 : digit(text[i + 3]));
+    const std::uint32_t chunk =
+        digit(text[i]) << 18 | digit(text[i + 1]) << 12 |
+        (text[i + 2] == '=' ? 0 : digit(text[i + 2]) << 6) |
+        (text[i + 3] == '=' ? 0 : digit(text[i + 3]));
     bytes.push_back(chunk >> 16 & 255);
     if (text[i + 2] != '=') bytes.push_back(chunk >> 8 & 255);
     if (text[i + 3] != '=') bytes.push_back(chunk & 255);
@@ -123,9 +123,9 @@ TEST(ViewerPage, AnEditsPageHasEveryFieldAtTheTargetsScale) {
   region[3] = true;
   targets.k1[3] += 2;
   targets.mask[4] = 0;
-  const ViewerPage page = EditViewerPage(
-      "e", mesh, mesh, &targets, std::vector<bool>(mesh.num_vertices()),
-      region, {7}, {}, {{"sigma", 0.5}});
+  const ViewerPage page = EditViewerPage("e", mesh, mesh, &targets,
+                                         std::vector<bool>(mesh.num_vertices()),
+                                         region, {7}, {}, {{"sigma", 0.5}});
   std::vector<std::string> names;
   for (const ViewerField& f : page.fields) names.push_back(f.name);
   EXPECT_EQ(names, (std::vector<std::string>{"k1", "k2", "H", "K", "target_H",
@@ -217,8 +217,8 @@ TEST_F(StudioTest, ServesThePageAndTheEditTable) {
 TEST_F(StudioTest, SolvesLikeReconstructAndOffersTheResult) {
   EXPECT_EQ(studio_.Handle(Get("/api/result")).status, 404);
   EXPECT_EQ(studio_.Handle(Get("/download/result.ply")).status, 404);
-  const StudioResponse started = studio_.Handle(Post(
-      "/api/solve", R"({"op": "scale", "factor": 1.5, "fixed": [0, 1]})"));
+  const StudioResponse started = studio_.Handle(
+      Post("/api/solve", R"({"op": "scale", "factor": 1.5, "fixed": [0, 1]})"));
   ASSERT_EQ(started.status, 202) << started.body;
   const nlohmann::json status = Finished();
   EXPECT_EQ(status["solve"]["state"], "done");
@@ -237,8 +237,8 @@ TEST_F(StudioTest, SolvesLikeReconstructAndOffersTheResult) {
   EXPECT_EQ(mesh.download_name, "sphere_1_result.ply");
   EXPECT_EQ(ParseMesh("result.ply", mesh.body).positions,
             expected.mesh.positions);
-  const nlohmann::json report = nlohmann::json::parse(
-      studio_.Handle(Get("/download/report.json")).body);
+  const nlohmann::json report =
+      nlohmann::json::parse(studio_.Handle(Get("/download/report.json")).body);
   EXPECT_EQ(report["sigma"].get<double>(), expected.report.sigma);
   EXPECT_EQ(studio_.Handle(Get("/download/fixed.txt")).body, "0\n1\n");
   EXPECT_EQ(studio_.Handle(Get("/download/../report.json")).status, 404);
@@ -258,7 +258,8 @@ TEST_F(StudioTest, RefusesBadRequestsWithTheirReason) {
   unmarked.headers.clear();
   const std::vector<Case> cases = {
       {unmarked, 403, "X-Cdsp"},
-      {Request("PUT", "/api/solve", R"({"op": "negate"})"), 405, "GET and POST"},
+      {Request("PUT", "/api/solve", R"({"op": "negate"})"), 405,
+       "GET and POST"},
       {Post("/api/solve", R"({"op": )"), 400, "malformed"},
       {Post("/api/solve", R"([1])"), 400, "object"},
       {Post("/api/solve", R"({"factor": 2})"), 400, "no 'op'"},
@@ -269,8 +270,7 @@ TEST_F(StudioTest, RefusesBadRequestsWithTheirReason) {
        "spatial_sigma"},
       {Post("/api/solve", R"({"op": "negate", "fixed": [162]})"), 400, "162"},
       {Post("/api/solve", R"({"op": "negate", "region": [-1]})"), 400, "-1"},
-      {Post("/api/solve", R"({"op": "negate", "scale": "big"})"), 400,
-       "scale"},
+      {Post("/api/solve", R"({"op": "negate", "scale": "big"})"), 400, "scale"},
       {Post("/api/input", "OFF\n"), 400, "file name"},
       {Upload("../a.off", ""), 400, "plain name"},
       {Upload("a.txt", "x"), 422, ".txt"},

@@ -1,8 +1,8 @@
 #include "cdsp/web/studio.h"
 
 #include <chrono>
-#include <cstdlib>
 #include <cmath>
+#include <cstdlib>
 #include <exception>
 
 #include "cdsp/core/errors.h"
@@ -47,8 +47,8 @@ void CheckUploadName(const std::string& name) {
         "gives the format");
   if (name.find_first_of("/\\") != std::string::npos || name[0] == '.' ||
       name.size() > 255)
-    throw InvalidInputError("the file name must be a plain name, not a path: '" +
-                            name + "'");
+    throw InvalidInputError(
+        "the file name must be a plain name, not a path: '" + name + "'");
   MeshFormatFromPath(name);  // throws IoError naming the extensions
 }
 
@@ -143,6 +143,13 @@ Studio::Studio(Mesh input, std::string name, ReconstructionOptions options,
   input_json_ = data.dump();
 }
 
+void Studio::Close() {
+  std::lock_guard<std::mutex> lock(mutex_);
+  closing_ = true;
+  stop_ = true;
+  changed_.notify_all();
+}
+
 Studio::~Studio() {
   stop_ = true;
   if (worker_.joinable()) worker_.join();
@@ -174,8 +181,8 @@ StudioResponse Studio::Route(const StudioRequest& r) {
                             SizeText(limits_.max_request_bytes));
   if (get && r.path == "/")
     return {200, "text/html; charset=utf-8", StudioHtml(), ""};
-  if (get && r.path == "/api/edits") return {200, "application/json",
-                                             EditTableJson().dump(), ""};
+  if (get && r.path == "/api/edits")
+    return {200, "application/json", EditTableJson().dump(), ""};
   if (get && r.path == "/api/input") return InputData();
   if (get && r.path == "/api/status") return Status(r);
   if (get && r.path == "/api/result") return ResultData();
@@ -184,7 +191,8 @@ StudioResponse Studio::Route(const StudioRequest& r) {
   if (post && r.path == "/api/input") return Upload(r);
   if (post && r.path == "/api/solve") return StartSolve(r);
   if (post && r.path == "/api/stop") return Stop();
-  if (!get && !post) return Refusal(405, "the studio answers GET and POST only");
+  if (!get && !post)
+    return Refusal(405, "the studio answers GET and POST only");
   return Refusal(404, "no such page: " + r.path);
 }
 
@@ -239,7 +247,8 @@ StudioResponse Studio::StartSolve(const StudioRequest& r) {
   }
   const Mesh& mesh = *solve->mesh;
   const MeshTopology topology = BuildTopology(mesh);
-  const EditContext context{mesh, topology, AverageOneRingRadius(mesh, topology),
+  const EditContext context{mesh, topology,
+                            AverageOneRingRadius(mesh, topology),
                             options_.principal_rule, options_.region_reach};
   solve->targets =
       TargetsFromSpec(SpecOfRequest(request).dump(), context, "the request");
@@ -253,8 +262,9 @@ StudioResponse Studio::StartSolve(const StudioRequest& r) {
     return Refusal(409, "solve " + std::to_string(solve_->id) +
                             " is running; wait for it to end or stop it");
   if (solve->mesh != input_)
-    return Refusal(409, "the mesh changed while the request was read; send "
-                        "it again");
+    return Refusal(409,
+                   "the mesh changed while the request was read; send "
+                   "it again");
   if (worker_.joinable()) worker_.join();  // the last solve, ended
   solve->id = ++solves_;
   solve_ = solve;
@@ -296,10 +306,9 @@ void Studio::Run(std::shared_ptr<Solve> solve) {
     std::snprintf(title, sizeof title, "%s: %s, σ %.3f", solve->name.c_str(),
                   solve->request.value("op", std::string()).c_str(),
                   result.report.sigma);
-    const ViewerPage page =
-        EditViewerPage(title, *solve->mesh, result.mesh, &result.targets[0],
-                       solve->fixed, solve->region,
-                       result.report.flagged_vertices, options_, report);
+    const ViewerPage page = EditViewerPage(
+        title, *solve->mesh, result.mesh, &result.targets[0], solve->fixed,
+        solve->region, result.report.flagged_vertices, options_, report);
     std::string viewer_json = ViewerData(page).dump();
     std::string page_html = ViewerHtml(page);
     std::lock_guard<std::mutex> lock(mutex_);
@@ -360,7 +369,7 @@ StudioResponse Studio::Status(const StudioRequest& r) {
     const long seen = std::strtol(after->second.c_str(), nullptr, 10);
     changed_.wait_for(
         lock, std::chrono::duration<double>(limits_.status_wait_seconds),
-        [&] { return version_ != seen; });
+        [&] { return version_ != seen || closing_; });
   }
   return {200, "application/json", StatusJson().dump(), ""};
 }
@@ -400,8 +409,8 @@ StudioResponse Studio::Download(const std::string& file) {
     return {200, "text/html; charset=utf-8", solve->page_html, stem + file};
   if (file == "region.txt" || file == "fixed.txt") {
     std::string ids;
-    for (int v : SelectedVertices(file == "fixed.txt" ? solve->fixed
-                                                      : solve->region))
+    for (int v :
+         SelectedVertices(file == "fixed.txt" ? solve->fixed : solve->region))
       ids += std::to_string(v) + "\n";
     return {200, "text/plain", ids, stem + file};
   }

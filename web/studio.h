@@ -26,7 +26,7 @@
 namespace cdsp {
 
 struct StudioLimits {
-  std::size_t max_upload_bytes = 64u << 20;  ///< a mesh file
+  std::size_t max_upload_bytes = 64u << 20;   ///< a mesh file
   std::size_t max_request_bytes = 16u << 20;  ///< any other request body
   double status_wait_seconds = 10;  ///< longest wait of GET /api/status
 };
@@ -62,6 +62,10 @@ class Studio {
   /// {"error": message}.
   StudioResponse Handle(const StudioRequest& request);
 
+  /// Ends the waits of the status requests and stops a running solve at
+  /// its next iteration: the server is about to end.
+  void Close();
+
   /// The JSON of a refusal, for answers the HTTP layer makes itself.
   static StudioResponse Refusal(int status, const std::string& message);
 
@@ -85,11 +89,12 @@ class Studio {
   std::condition_variable changed_;
   std::shared_ptr<const Mesh> input_;
   std::string name_;
-  int generation_ = 0;  ///< counts inputs: uploads replace the mesh
-  std::string input_json_;  ///< ViewerData of the input, made once
+  int generation_ = 0;            ///< counts inputs: uploads replace the mesh
+  std::string input_json_;        ///< ViewerData of the input, made once
   std::shared_ptr<Solve> solve_;  ///< the running or the last solve
   int solves_ = 0;
   long version_ = 0;  ///< counts changes of the status
+  bool closing_ = false;
   std::atomic<bool> stop_{false};
   std::thread worker_;
 };

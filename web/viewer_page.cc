@@ -23,9 +23,9 @@ std::string Base64(const void* data, std::size_t size) {
   std::string out;
   out.reserve((size + 2) / 3 * 4);
   for (std::size_t i = 0; i < size; i += 3) {
-    const std::uint32_t chunk =
-        bytes[i] << 16 | (i + 1 < size ? bytes[i + 1] << 8 : 0) |
-        (i + 2 < size ? bytes[i + 2] : 0);
+    const std::uint32_t chunk = bytes[i] << 16 |
+                                (i + 1 < size ? bytes[i + 1] << 8 : 0) |
+                                (i + 2 < size ? bytes[i + 2] : 0);
     out += kDigits[chunk >> 18 & 63];
     out += kDigits[chunk >> 12 & 63];
     out += i + 1 < size ? kDigits[chunk >> 6 & 63] : '=';
@@ -53,16 +53,21 @@ nlohmann::ordered_json MeshJson(const Mesh& mesh, bool with_faces) {
   return j;
 }
 
+// Both sides' values, for a range that fits both.
+std::vector<double> BothSides(const ViewerField& field) {
+  std::vector<double> both = field.before;
+  both.insert(both.end(), field.after.begin(), field.after.end());
+  return both;
+}
+
 nlohmann::ordered_json FieldJson(const ViewerField& field, int vertices) {
   for (const auto* side : {&field.before, &field.after})
     if (!side->empty() && static_cast<int>(side->size()) != vertices)
       throw InvalidInputError("viewer page: field '" + field.name + "' has " +
                               std::to_string(side->size()) + " values for " +
                               std::to_string(vertices) + " vertices");
-  std::vector<double> both = field.before;
-  both.insert(both.end(), field.after.begin(), field.after.end());
   const double half_range =
-      field.half_range > 0 ? field.half_range : FieldRange(both);
+      field.half_range > 0 ? field.half_range : FieldRange(BothSides(field));
   nlohmann::ordered_json j = {{"name", field.name},
                               {"label", field.label},
                               {"help", field.help},
@@ -92,11 +97,20 @@ std::string HtmlEscaped(const std::string& text) {
   std::string out;
   for (char c : text) {
     switch (c) {
-      case '&': out += "&amp;"; break;
-      case '<': out += "&lt;"; break;
-      case '>': out += "&gt;"; break;
-      case '"': out += "&quot;"; break;
-      default: out += c;
+      case '&':
+        out += "&amp;";
+        break;
+      case '<':
+        out += "&lt;";
+        break;
+      case '>':
+        out += "&gt;";
+        break;
+      case '"':
+        out += "&quot;";
+        break;
+      default:
+        out += c;
     }
   }
   return out;
@@ -150,17 +164,15 @@ std::vector<ViewerField> CurvatureFields(const CurvatureField& before,
   };
   const char* names[] = {"k1", "k2", "H", "K"};
   const char* labels[] = {"κ1", "κ2", "H", "K"};
-  const char* helps[] = {"the larger principal curvature",
-                         "the smaller principal curvature",
-                         "mean curvature (κ1 + κ2) / 2",
-                         "Gaussian curvature κ1 κ2"};
+  const char* helps[] = {
+      "the larger principal curvature", "the smaller principal curvature",
+      "mean curvature (κ1 + κ2) / 2", "Gaussian curvature κ1 κ2"};
   std::vector<ViewerField> fields;
   for (int which = 0; which < 4; ++which)
-    fields.push_back({names[which], labels[which], helps[which],
-                      of(before, which),
-                      after != nullptr ? of(*after, which)
-                                       : std::vector<double>(),
-                      true, 0});
+    fields.push_back(
+        {names[which], labels[which], helps[which], of(before, which),
+         after != nullptr ? of(*after, which) : std::vector<double>(), true,
+         0});
   return fields;
 }
 
@@ -170,7 +182,8 @@ std::vector<ViewerMarks> Marks(const std::vector<bool>& fixed,
   std::vector<ViewerMarks> marks;
   marks.push_back(
       {"fixed", "fixed vertices", "#2a9d3f", SelectedVertices(fixed)});
-  marks.push_back({"region", "edit region", "#e0a000", SelectedVertices(region)});
+  marks.push_back(
+      {"region", "edit region", "#e0a000", SelectedVertices(region)});
   marks.push_back({"flagged", "flagged by shape sanity", "#d00000", flagged});
   return marks;
 }
@@ -222,11 +235,13 @@ nlohmann::ordered_json ViewerData(const ViewerPage& page) {
         "faces");
   nlohmann::ordered_json j = {{"title", page.title},
                               {"before", MeshJson(page.before, true)}};
-  j["after"] = has_after ? MeshJson(page.after, false) : nlohmann::ordered_json();
+  j["after"] =
+      has_after ? MeshJson(page.after, false) : nlohmann::ordered_json();
   j["view"] = {{"azimuth_degrees", page.azimuth_degrees},
                {"elevation_degrees", page.elevation_degrees}};
   j["color_stops"] = ColorStops();
-  nlohmann::ordered_json& fields = j["fields"] = nlohmann::ordered_json::array();
+  nlohmann::ordered_json& fields = j["fields"] =
+      nlohmann::ordered_json::array();
   for (const ViewerField& field : page.fields)
     fields.push_back(FieldJson(field, vertices));
   nlohmann::ordered_json& marks = j["marks"] = nlohmann::ordered_json::array();
@@ -279,19 +294,19 @@ ViewerPage EditViewerPage(const std::string& title, const Mesh& input,
   page.fields = CurvatureFields(before, &after);
   page.marks = Marks(fixed, region, flagged);
   page.report = std::move(report);
-  std::vector<double> h_both = page.fields[2].before;
-  h_both.insert(h_both.end(), page.fields[2].after.begin(),
-                page.fields[2].after.end());
-  page.fields[2].half_range = FieldRange(h_both);  // H and target H alike
+  // H and the target H on one range.
+  page.fields[2].half_range = FieldRange(BothSides(page.fields[2]));
   if (targets == nullptr) return page;
-  page.fields.push_back({"target_H", "target H",
+  page.fields.push_back({"target_H",
+                         "target H",
                          "the mean curvature the targets ask for (on the "
                          "input; its own where a vertex has none)",
                          TargetMeanCurvatures(*targets, before),
                          {},
                          true,
                          page.fields[2].half_range});
-  page.fields.push_back({"error", "|target − achieved|",
+  page.fields.push_back({"error",
+                         "|target − achieved|",
                          "distance of the result's κ1, κ2 from their targets: "
                          "where σ was lost",
                          {},
@@ -304,8 +319,9 @@ ViewerPage EditViewerPage(const std::string& title, const Mesh& input,
 ViewerPage InputViewerPage(const std::string& title, const Mesh& input,
                            const ReconstructionOptions& options) {
   const MeshTopology topology = BuildTopology(input);
-  const CurvatureField field = ComputeCurvatureField(
-      input, topology, BuildRegions(input, topology, 0), options.principal_rule);
+  const CurvatureField field =
+      ComputeCurvatureField(input, topology, BuildRegions(input, topology, 0),
+                            options.principal_rule);
   ViewerPage page;
   page.title = title;
   page.before = input;

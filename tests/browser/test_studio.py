@@ -118,6 +118,30 @@ def read_off(path):
             np.array(rows, dtype=int).reshape(-1, 4))
 
 
+def test_the_form_is_the_edit_table(studio, browser):
+    open_studio(browser, studio.url)
+    status, table = studio.request("GET", "/api/edits")
+    assert status == 200
+    menu = Select(browser.find_element(By.ID, "cdsp-edit"))
+    assert [o.get_attribute("value") for o in menu.options] == [
+        e["name"] for e in table["edits"]]
+    for edit in table["edits"]:
+        menu.select_by_value(edit["name"])
+        inputs = browser.find_elements(By.CSS_SELECTOR, "#cdsp-params input")
+        assert [i.get_attribute("id") for i in inputs] == [
+            "cdsp-param-" + p for p in edit["parameters"]]
+        for name, field in zip(edit["parameters"], inputs):
+            parameter = table["parameters"][name]
+            shown = field.get_attribute("value")
+            if parameter["default"] is None:
+                assert shown == ""  # an open bound
+            else:
+                assert float(shown) == parameter["default"]
+            hint = browser.find_element(By.ID, "cdsp-param-help-" + name).text
+            assert parameter["accepts"] in hint and parameter["help"] in hint
+    assert console_errors(browser) == []
+
+
 def test_a_brushed_edit_streams_and_equals_cdsp_edit(studio, browser,
                                                       tmp_path):
     open_studio(browser, studio.url)

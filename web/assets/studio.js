@@ -129,6 +129,9 @@
         this.parameters.appendChild(element('label', {class: 'cdsp-param',
                                                       title: input.title},
             [element('span', {text: name}), input]));
+        this.parameters.appendChild(element('div', {
+          class: 'cdsp-help', id: 'cdsp-param-help-' + name,
+          text: p.help + ' (' + p.accepts + ')'}));
       }
     }
 
