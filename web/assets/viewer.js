@@ -356,9 +356,11 @@
     }
 
     // The σ plot: one point per outer iteration.
-    setSigmaSeries(series) {
+    setSigmaSeries(values) {
+      // A σ that is 0/0 comes as null: no point.
+      const series = values.map((s) => (s === null ? NaN : s));
       const width = 240, height = 110, left = 34, bottom = 18, top = 8;
-      const low = Math.min(0, ...series.filter((s) => s !== null));
+      const low = Math.min(0, ...series.filter((s) => isFinite(s)));
       const n = Math.max(series.length, 1);
       const x = (i) => left + (width - left - 8) * (n === 1 ? 0.5 : i / (n - 1));
       const y = (s) => top + (height - top - bottom) * (1 - (s - low) / (1 - low));
@@ -375,11 +377,13 @@
       svg += '<text x="' + ((width + left) / 2) + '" y="' + (height - 4) +
              '" text-anchor="middle" font-size="10">outer iteration (' +
              series.length + ')</text>';
-      const points = series.map((s, i) => x(i) + ',' + y(s)).join(' ');
+      const points = series.map((s, i) => (isFinite(s) ? x(i) + ',' + y(s) : ''))
+          .filter((p) => p).join(' ');
       if (series.length)
         svg += '<polyline fill="none" stroke="#b40426" stroke-width="1.5" ' +
                'points="' + points + '"/>';
       series.forEach((s, i) => {
+        if (!isFinite(s)) return;
         svg += '<circle cx="' + x(i) + '" cy="' + y(s) +
                '" r="2.5" fill="#b40426"><title>' + (i + 1) + ': σ ' +
                s.toFixed(4) + '</title></circle>';
