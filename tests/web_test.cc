@@ -307,5 +307,25 @@ TEST_F(StudioTest, AnUploadReplacesTheInputAndItsResult) {
   EXPECT_EQ(status["vertices"], 42);
 }
 
+TEST_F(StudioTest, AResultCanBecomeTheNextInput) {
+  EXPECT_EQ(studio_.Handle(Post("/api/keep", "{}")).status, 404);
+  ASSERT_EQ(
+      studio_.Handle(Post("/api/solve", R"({"op": "scale", "factor": 2})"))
+          .status,
+      202);
+  Finished();
+  const Mesh result =
+      ParseMesh("r.ply", studio_.Handle(Get("/download/result.ply")).body);
+  const StudioResponse kept = studio_.Handle(Post("/api/keep", "{}"));
+  ASSERT_EQ(kept.status, 200) << kept.body;
+  const nlohmann::json input =
+      nlohmann::json::parse(studio_.Handle(Get("/api/input")).body);
+  EXPECT_EQ(input["title"], "sphere_1");
+  EXPECT_EQ(input["generation"], 1);
+  EXPECT_EQ(Decode<float>(input["before"]["positions"].get<std::string>())[0],
+            static_cast<float>(result.positions[0]));
+  EXPECT_EQ(studio_.Handle(Get("/api/result")).status, 404);
+}
+
 }  // namespace
 }  // namespace cdsp

@@ -191,6 +191,7 @@ StudioResponse Studio::Route(const StudioRequest& r) {
   if (post && r.path == "/api/input") return Upload(r);
   if (post && r.path == "/api/solve") return StartSolve(r);
   if (post && r.path == "/api/stop") return Stop();
+  if (post && r.path == "/api/keep") return KeepResult();
   if (!get && !post)
     return Refusal(405, "the studio answers GET and POST only");
   return Refusal(404, "no such page: " + r.path);
@@ -213,17 +214,38 @@ StudioResponse Studio::Upload(const StudioRequest& r) {
     if (solve_ && solve_->state == "running")
       return Refusal(409, "a solve is running; upload when it has ended");
   }
-  auto mesh = std::make_shared<const Mesh>(ParseMesh(name->second, r.body));
+  return ReplaceInput(
+      std::make_shared<const Mesh>(ParseMesh(name->second, r.body)),
+      Stem(name->second));
+}
+
+StudioResponse Studio::KeepResult() {
+  std::shared_ptr<const Mesh> result;
+  std::string name;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (!solve_ || solve_->report_json.empty())
+      return Refusal(404, "there is no result to edit further yet");
+    result = std::make_shared<const Mesh>(solve_->result);
+    name = solve_->name + "_" + std::to_string(solve_->id);
+  }
+  return ReplaceInput(result, name);
+}
+
+// `mesh` becomes the input: every tab reloads it, and the last result goes
+// (it belongs to the old input).
+StudioResponse Studio::ReplaceInput(std::shared_ptr<const Mesh> mesh,
+                                    const std::string& name) {
   nlohmann::ordered_json data =
-      ViewerData(InputViewerPage(Stem(name->second), *mesh, options_));
+      ViewerData(InputViewerPage(name, *mesh, options_));
   std::lock_guard<std::mutex> lock(mutex_);
   if (solve_ && solve_->state == "running")
-    return Refusal(409, "a solve is running; upload when it has ended");
+    return Refusal(409, "a solve is running; wait for it to end or stop it");
   input_ = mesh;
-  name_ = Stem(name->second);
+  name_ = name;
   data["generation"] = ++generation_;
   input_json_ = data.dump();
-  solve_.reset();  // its result belongs to the old mesh
+  solve_.reset();
   Changed();
   return {200, "application/json",
           nlohmann::json({{"name", name_},

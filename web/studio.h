@@ -73,6 +73,9 @@ class Studio {
   struct Solve;
   StudioResponse Route(const StudioRequest& request);
   StudioResponse Upload(const StudioRequest& request);
+  StudioResponse KeepResult();
+  StudioResponse ReplaceInput(std::shared_ptr<const Mesh> mesh,
+                              const std::string& name);
   StudioResponse StartSolve(const StudioRequest& request);
   StudioResponse Status(const StudioRequest& request);
   StudioResponse Stop();

@@ -187,6 +187,13 @@ def test_a_brushed_edit_streams_and_equals_cdsp_edit(studio, browser,
     assert np.max(np.abs(studio_vertices - edit_vertices)) <= 1e-12
     moved = np.max(np.abs(studio_vertices - read_off(mesh("elephant.off"))[0]))
     assert moved > 1e-3  # the comparison is of an edit that did something
+    # The result becomes the next edit's input.
+    browser.find_element(By.ID, "cdsp-keep").click()
+    WebDriverWait(browser, 60).until(lambda d: "elephant_1" in d.find_element(
+        By.ID, "cdsp-input-name").text)
+    WebDriverWait(browser, 60).until(lambda d: state(d) == "idle")
+    layouts = Select(browser.find_element(By.ID, "cdsp-layout")).options
+    assert [o.get_attribute("value") for o in layouts] == ["before"]
     assert console_errors(browser) == []
 
 

@@ -306,6 +306,21 @@
         this.downloads.appendChild(element('a', {
           href: '/download/' + file, download: '', id: 'cdsp-download-' +
               file.replace('.', '-'), text: file}));
+      const keep = element('button', {id: 'cdsp-keep',
+                                      text: 'edit this result further'});
+      keep.addEventListener('click', () => this.keepResult());
+      this.downloads.appendChild(keep);
+    }
+
+    // The result becomes the input of the next edit.
+    async keepResult() {
+      try {
+        const answer = await post('/api/keep', '{}');
+        await this.loadInput();
+        this.say('editing ' + answer.name + ', the last result');
+      } catch (e) {
+        this.say(e.message, true);
+      }
     }
 
     container() { return this.viewer.container; }
