@@ -6,6 +6,7 @@
 
 #include "cdsp/core/errors.h"
 #include "cdsp/core/mesh_topology.h"
+#include "cdsp/core/shape_sanity.h"
 #include "cdsp/curvature/curvature_field.h"
 #include "cdsp/curvature/regions.h"
 #include "cdsp/curvature/score.h"
@@ -240,6 +241,10 @@ nlohmann::ordered_json ViewerData(const ViewerPage& page) {
   j["view"] = {{"azimuth_degrees", page.azimuth_degrees},
                {"elevation_degrees", page.elevation_degrees}};
   j["color_stops"] = ColorStops();
+  // What the page warns about (core/shape_sanity.h): σ does not see it.
+  j["sanity"] = {{"stretch_contrast_limit", kStretchContrastLimit},
+                 {"roughness_limit", kRoughnessLimit},
+                 {"spike_level", kSpikeLevel}};
   nlohmann::ordered_json& fields = j["fields"] =
       nlohmann::ordered_json::array();
   for (const ViewerField& field : page.fields)

@@ -82,6 +82,24 @@ def test_the_numbers_shown_equal_the_report(page):
     assert f"({len(report['flagged_vertices'])})" in flagged
 
 
+def test_the_shape_sanity_is_said_where_sigma_cannot_see_it(page):
+    browser, report = page
+    warning = browser.find_element(By.ID, "cdsp-warning")
+    flagged = len(report["flagged_vertices"])
+    if report["stretched_edges"] or report["rough_vertices"]:
+        assert f"note: {flagged} vertices flagged" in warning.text
+    else:
+        assert not warning.is_displayed()
+    # A result past the spike level (as the report of one would say).
+    browser.execute_script(
+        "cdspViewer.showWarning({max_stretch_contrast: 14.2, "
+        "max_displacement_roughness: 2, stretched_edges: 9, "
+        "rough_vertices: 0, flagged_vertices: [1, 2, 3]})")
+    assert warning.text.startswith("warning: the result has spikes")
+    assert "14.2" in warning.text
+    browser.execute_script("cdspViewer.showWarning(cdspViewer.data.report)")
+
+
 def test_layout_and_marks_toggle(page):
     browser, _ = page
     Select(browser.find_element(By.ID, "cdsp-field")).select_by_value("H")

@@ -101,6 +101,7 @@
       this.marksNode = element('div', {id: 'cdsp-marks'});
       this.sigmaPlot = element('div', {id: 'cdsp-sigma-plot'});
       this.figures = element('table', {id: 'cdsp-figures'});
+      this.warning = element('p', {id: 'cdsp-warning', class: 'cdsp-warning'});
       this.extra = element('div', {id: 'cdsp-extra'});
       const row = (label, control) => element('label', {class: 'cdsp-row'},
           [element('span', {text: label}), control]);
@@ -110,7 +111,7 @@
              row('range', this.rangeInput), this.fieldHelp,
              element('h2', {text: 'marked vertices'}), this.marksNode,
              element('h2', {text: 'σ per outer iteration'}), this.sigmaPlot,
-             element('h2', {text: 'report'}), this.figures])
+             element('h2', {text: 'report'}), this.warning, this.figures])
         this.panel.appendChild(node);
       this.container.classList.add('cdsp-app');
       this.container.appendChild(view);
@@ -342,6 +343,7 @@
 
     showReport(report) {
       this.figures.innerHTML = '';
+      this.showWarning(report);
       for (const [key, label, digits, scale] of kFigures) {
         if (!(key in report)) continue;
         const raw = report[key];
@@ -353,6 +355,27 @@
                          'data-scale': String(scale)})]));
       }
       this.setSigmaSeries(report.sigma_per_outer_iteration || []);
+    }
+
+    // A line above the figures where the shape sanity found what σ cannot
+    // see: spikes, flung vertices (docs/solver.md, "Spikes").
+    showWarning(report) {
+      const limits = this.data.sanity || {};
+      const contrast = report.max_stretch_contrast;
+      const roughness = report.max_displacement_roughness;
+      let text = '';
+      if (contrast > limits.spike_level || roughness > limits.spike_level) {
+        text = 'warning: the result has spikes or flung vertices (stretch ' +
+               'contrast ' + formatNumber(contrast, 1) + ', roughness ' +
+               formatNumber(roughness, 1) + ', past ' + limits.spike_level +
+               '): see the flagged vertices';
+      } else if (report.stretched_edges > 0 || report.rough_vertices > 0) {
+        text = 'note: ' + (report.flagged_vertices || []).length +
+               ' vertices flagged by the shape sanity, below the spike level';
+      }
+      this.warning.textContent = text;
+      this.warning.style.display = text ? 'block' : 'none';
+      this.warning.classList.toggle('cdsp-spikes', text.startsWith('warning'));
     }
 
     // The σ plot: one point per outer iteration.
