@@ -85,22 +85,6 @@ void Laplacian(const EditRequest& r, const EditContext& c, TargetField& t,
                      static_cast<int>(r.value("filter_iterations")), scope);
 }
 
-const char* KindText(EditValueKind kind) {
-  switch (kind) {
-    case EditValueKind::kNumber:
-      return "a finite number";
-    case EditValueKind::kBound:
-      return "a number or +-inf (no bound)";
-    case EditValueKind::kPositive:
-      return "a positive finite number";
-    case EditValueKind::kNonNegative:
-      return "a finite number >= 0";
-    case EditValueKind::kCount:
-      return "a whole number >= 0";
-  }
-  return "";
-}
-
 bool Accepts(EditValueKind kind, double x) {
   switch (kind) {
     case EditValueKind::kNumber:
@@ -212,7 +196,21 @@ const EditDefinition& FindEdit(const std::string& name) {
                           ", not '" + name + "'");
 }
 
-const char* EditValueKindText(EditValueKind kind) { return KindText(kind); }
+const char* EditValueKindText(EditValueKind kind) {
+  switch (kind) {
+    case EditValueKind::kNumber:
+      return "a finite number";
+    case EditValueKind::kBound:
+      return "a number or +-inf (no bound)";
+    case EditValueKind::kPositive:
+      return "a positive finite number";
+    case EditValueKind::kNonNegative:
+      return "a finite number >= 0";
+    case EditValueKind::kCount:
+      return "a whole number >= 0";
+  }
+  return "";
+}
 
 const EditParameter* FindEditParameter(const std::string& name) {
   for (const EditParameter& parameter : EditParameters())
@@ -232,7 +230,7 @@ void CheckEditRequest(const EditRequest& request) {
     const EditParameter& parameter = *FindEditParameter(name);
     if (!Accepts(parameter.kind, x))
       throw InvalidInputError(edit.name + ": " + name + " must be " +
-                              KindText(parameter.kind) + ", not " +
+                              EditValueKindText(parameter.kind) + ", not " +
                               FormatNumber(x));
   }
 }
@@ -258,7 +256,7 @@ std::string EditTableMarkdown() {
   text += "\n| parameter | default | accepts | meaning |\n|---|---|---|---|\n";
   for (const EditParameter& p : EditParameters())
     text += "| `" + p.name + "` | " + FormatNumber(p.default_value) + " | " +
-            KindText(p.kind) + " | " + Cell(p.help) + " |\n";
+            EditValueKindText(p.kind) + " | " + Cell(p.help) + " |\n";
   return text;
 }
 

@@ -160,14 +160,6 @@ std::vector<bool> FixedVertices(const Mesh& mesh,
   return SelectVertices(mesh, topology, selection);
 }
 
-// What the pictures and the page are titled: the input, the edit, σ.
-std::string ResultTitle(const std::string& op, double sigma) {
-  char title[256];
-  std::snprintf(title, sizeof title, "%s: %s, σ %.3f",
-                program::FileStem(FLAGS_input).c_str(), op.c_str(), sigma);
-  return title;
-}
-
 // The paper's Figure 5 (render/edit_figure.h) for the first scale's
 // targets, measured at that scale.
 void AddPlots(const Mesh& mesh, const ReconstructionResult& result,
@@ -181,7 +173,8 @@ void AddPlots(const Mesh& mesh, const ReconstructionResult& result,
   figure.view.azimuth_degrees = FLAGS_plot_azimuth;
   figure.view.elevation_degrees = FLAGS_plot_elevation;
   figure.panel_size = FLAGS_plot_size;
-  figure.title = ResultTitle(op, result.report.sigma);
+  figure.title =
+      EditTitle(program::FileStem(FLAGS_input), op, result.report.sigma);
   const CurvatureField before =
       ComputeCurvatureField(mesh, topology, regions, options.principal_rule);
   const CurvatureField after = ComputeCurvatureField(
@@ -427,10 +420,10 @@ int Edit() {
   if (!FLAGS_report.empty())
     files.push_back({FLAGS_report, report.dump() + "\n"});
   if (!FLAGS_html.empty()) {
-    ViewerPage page =
-        EditViewerPage(ResultTitle(op, result.report.sigma), mesh, result.mesh,
-                       &result.targets[0], fixed, region,
-                       result.report.flagged_vertices, options, report);
+    ViewerPage page = EditViewerPage(
+        EditTitle(program::FileStem(FLAGS_input), op, result.report.sigma),
+        mesh, result.mesh, &result.targets[0], fixed, region,
+        result.report.flagged_vertices, options, report);
     page.azimuth_degrees = FLAGS_plot_azimuth;
     page.elevation_degrees = FLAGS_plot_elevation;
     files.push_back({FLAGS_html, ViewerHtml(page)});

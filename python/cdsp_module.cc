@@ -426,6 +426,7 @@ void PyWriteHtml(const std::string& path, const py::array& vertices,
   ViewerPage page;
   if (result.is_none()) {
     page = InputViewerPage(title, mesh, options);
+    page.report = report_json;
   } else {
     const Mesh after = MeshOf(AsArray(result, "V2"), faces);
     std::optional<TargetField> targets;
@@ -439,7 +440,6 @@ void PyWriteHtml(const std::string& path, const py::array& vertices,
         report_json.value("flagged_vertices", std::vector<int>()), options,
         report_json);
   }
-  page.report = report_json;
   WriteFileAtomically(path, ViewerHtml(page));
 }
 

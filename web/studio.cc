@@ -121,9 +121,13 @@ nlohmann::ordered_json EditTableJson() {
         {"accepts", EditValueKindText(p.kind)},
         {"integer", p.kind == EditValueKind::kCount},
         {"help", p.help}};
+  nlohmann::ordered_json which = nlohmann::ordered_json::array();
+  for (const auto& [value, name] : EnumNames<Which>::kTable)
+    which.push_back(name);
   return {{"edits", edits},
           {"parameters", parameters},
-          {"which", {"both", "k1", "k2"}}};
+          {"which", which},
+          {"which_default", NameOf(EditRequest().which)}};
 }
 
 StudioResponse Studio::Refusal(int status, const std::string& message) {
@@ -211,8 +215,7 @@ StudioResponse Studio::Upload(const StudioRequest& r) {
   CheckUploadName(name == r.query.end() ? "" : name->second);
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (solve_ && solve_->state == "running")
-      return Refusal(409, "a solve is running; upload when it has ended");
+    if (Running()) return Busy();  // before parsing what would be refused
   }
   return ReplaceInput(
       std::make_shared<const Mesh>(ParseMesh(name->second, r.body)),
@@ -224,7 +227,7 @@ StudioResponse Studio::KeepResult() {
   std::string name;
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (!solve_ || solve_->report_json.empty())
+    if (!HasResult())
       return Refusal(404, "there is no result to edit further yet");
     result = std::make_shared<const Mesh>(solve_->result);
     name = solve_->name + "_" + std::to_string(solve_->id);
@@ -239,8 +242,7 @@ StudioResponse Studio::ReplaceInput(std::shared_ptr<const Mesh> mesh,
   nlohmann::ordered_json data =
       ViewerData(InputViewerPage(name, *mesh, options_));
   std::lock_guard<std::mutex> lock(mutex_);
-  if (solve_ && solve_->state == "running")
-    return Refusal(409, "a solve is running; wait for it to end or stop it");
+  if (Running()) return Busy();
   input_ = mesh;
   name_ = name;
   data["generation"] = ++generation_;
@@ -261,9 +263,7 @@ StudioResponse Studio::StartSolve(const StudioRequest& r) {
   auto solve = std::make_shared<Solve>();
   {
     std::lock_guard<std::mutex> lock(mutex_);
-    if (solve_ && solve_->state == "running")
-      return Refusal(409, "solve " + std::to_string(solve_->id) +
-                              " is running; wait for it to end or stop it");
+    if (Running()) return Busy();
     solve->mesh = input_;
     solve->name = name_;
   }
@@ -280,9 +280,7 @@ StudioResponse Studio::StartSolve(const StudioRequest& r) {
                               mesh.num_vertices(), "region");
   solve->request = request;
   std::lock_guard<std::mutex> lock(mutex_);
-  if (solve_ && solve_->state == "running")
-    return Refusal(409, "solve " + std::to_string(solve_->id) +
-                            " is running; wait for it to end or stop it");
+  if (Running()) return Busy();
   if (solve->mesh != input_)
     return Refusal(409,
                    "the mesh changed while the request was read; send "
@@ -324,15 +322,14 @@ void Studio::Run(std::shared_ptr<Solve> solve) {
     report["faces"] = solve->mesh->num_faces();
     report["request"] = solve->request;
     report["options"] = OptionsToJson(options_);
-    char title[256];
-    std::snprintf(title, sizeof title, "%s: %s, σ %.3f", solve->name.c_str(),
-                  solve->request.value("op", std::string()).c_str(),
-                  result.report.sigma);
     const ViewerPage page = EditViewerPage(
-        title, *solve->mesh, result.mesh, &result.targets[0], solve->fixed,
+        EditTitle(solve->name, solve->request.value("op", std::string()),
+                  result.report.sigma),
+        *solve->mesh, result.mesh, &result.targets[0], solve->fixed,
         solve->region, result.report.flagged_vertices, options_, report);
-    std::string viewer_json = ViewerData(page).dump();
-    std::string page_html = ViewerHtml(page);
+    const nlohmann::ordered_json data = ViewerData(page);
+    std::string viewer_json = data.dump();
+    std::string page_html = ViewerHtml(page.title, data);
     std::lock_guard<std::mutex> lock(mutex_);
     solve->result = result.mesh;
     solve->report_json = report.dump() + "\n";
@@ -376,6 +373,17 @@ nlohmann::ordered_json Studio::StatusJson() const {
   return j;
 }
 
+bool Studio::Running() const { return solve_ && solve_->state == "running"; }
+
+bool Studio::HasResult() const {
+  return solve_ && (solve_->state == "done" || solve_->state == "stopped");
+}
+
+StudioResponse Studio::Busy() const {
+  return Refusal(409, "solve " + std::to_string(solve_->id) +
+                          " is running; wait for it to end or stop it");
+}
+
 void Studio::Changed() {
   ++version_;
   changed_.notify_all();
@@ -398,8 +406,7 @@ StudioResponse Studio::Status(const StudioRequest& r) {
 
 StudioResponse Studio::Stop() {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!solve_ || solve_->state != "running")
-    return Refusal(409, "no solve is running");
+  if (!Running()) return Refusal(409, "no solve is running");
   stop_ = true;
   return {200, "application/json",
           nlohmann::json({{"stopping", solve_->id}}).dump(), ""};
@@ -407,16 +414,14 @@ StudioResponse Studio::Stop() {
 
 StudioResponse Studio::ResultData() {
   std::lock_guard<std::mutex> lock(mutex_);
-  if (!solve_ || solve_->viewer_json.empty())
-    return Refusal(404, "there is no result yet");
+  if (!HasResult()) return Refusal(404, "there is no result yet");
   return {200, "application/json", solve_->viewer_json, ""};
 }
 
 StudioResponse Studio::Download(const std::string& file) {
   std::lock_guard<std::mutex> lock(mutex_);
+  if (!HasResult()) return Refusal(404, "there is no result to download yet");
   const std::shared_ptr<Solve> solve = solve_;
-  if (!solve || solve->report_json.empty())
-    return Refusal(404, "there is no result to download yet");
   const std::string stem = solve->name + "_" + std::to_string(solve->id) + "_";
   for (const char* mesh_file : kResultFiles)
     if (file == mesh_file) {

@@ -84,7 +84,11 @@ class Studio {
   StudioResponse ResultData();
   nlohmann::ordered_json StatusJson() const;  // with mutex_ held
   void Run(std::shared_ptr<Solve> solve);
-  void Changed();  // with mutex_ held: a new version for the long polls
+  // With mutex_ held:
+  void Changed();  // a new version for the long polls
+  bool Running() const;
+  bool HasResult() const;  // the last solve's result is there (done or stopped)
+  StudioResponse Busy() const;  // the refusal while one runs
 
   const ReconstructionOptions options_;
   const StudioLimits limits_;

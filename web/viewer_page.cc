@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <cstdint>
+#include <cstdio>
 #include <cstring>
 
 #include "cdsp/core/errors.h"
@@ -266,10 +267,22 @@ nlohmann::ordered_json ViewerData(const ViewerPage& page) {
 }
 
 std::string ViewerHtml(const ViewerPage& page) {
-  return Page(page.title, ScriptSafeJson(ViewerData(page)),
+  return ViewerHtml(page.title, ViewerData(page));
+}
+
+std::string ViewerHtml(const std::string& title,
+                       const nlohmann::ordered_json& data) {
+  return Page(title, ScriptSafeJson(data),
               "CdspViewer.start(document.getElementById('cdsp-app'), "
               "JSON.parse(document.getElementById('cdsp-data').textContent));",
               false);
+}
+
+std::string EditTitle(const std::string& input, const std::string& op,
+                      double sigma) {
+  char text[64];
+  std::snprintf(text, sizeof text, ", σ %.3f", sigma);
+  return input + ": " + op + text;
 }
 
 std::string StudioHtml() {

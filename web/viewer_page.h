@@ -61,6 +61,15 @@ nlohmann::ordered_json ViewerData(const ViewerPage& page);
 
 /// The whole page: scripts, styles and data in one HTML file.
 std::string ViewerHtml(const ViewerPage& page);
+/// The same from the page's data as ViewerData made it (made once when a
+/// caller needs both).
+std::string ViewerHtml(const std::string& title,
+                       const nlohmann::ordered_json& data);
+
+/// "elephant: scale, σ 0.995": how the pages and strips of an edit are
+/// titled.
+std::string EditTitle(const std::string& input, const std::string& op,
+                      double sigma);
 
 /// The studio's page (served by cdsp_studio; its data comes from the
 /// server's API, docs/studio.md).

@@ -111,6 +111,7 @@
       for (const which of this.table.which)
         this.whichMenu.appendChild(element('option', {value: which,
                                                       text: which}));
+      this.whichMenu.value = this.table.which_default;
       this.showParameters();
     }
 
