@@ -208,6 +208,16 @@ std::vector<Case> AllCases() {
          return PercentileClamp(
              Sqrt3Subdivide(ReadMesh(cgal + "/bunny00.off"), 2));
        }});
+  // The resolution ladder (docs/solver.md, "The ladder"): one figure at
+  // 44k, 133k and 399k vertices, each rung clamped to its own percentiles.
+  for (int steps = 2; steps <= 4; ++steps)
+    cases.push_back({"homer_sqrt3x" + std::to_string(steps),
+                     "homer after " + std::to_string(steps) +
+                         " √3 subdivisions, clamp to [p5(κ2), p95(κ1)]",
+                     [cgal, steps] {
+                       return PercentileClamp(Sqrt3Subdivide(
+                           ReadMesh(cgal + "/homer.off"), steps));
+                     }});
   // Above a million vertices: one level does not fit this machine's
   // memory; run it with --levels=0 (docs/solver.md, "Levels").
   cases.push_back(

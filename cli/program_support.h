@@ -21,6 +21,9 @@ enum ExitCode {
   kExitInternal = 4,    ///< out of memory (or refused as too large), a library
                         ///< failure outside the solve, or a bug
   kExitSolverFailed = 5,  ///< the reconstruction produced no usable shape
+  /// --strict: the result was written, but fell far short of its targets
+  /// (ReconstructionReport::shortfall)
+  kExitShortfall = 6,
 };
 
 /// "VERSION\nBLAS (dgemm_): LIBRARY": what every program's --version prints

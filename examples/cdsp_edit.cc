@@ -98,6 +98,10 @@ DEFINE_string(save_interrupted, "",
               "reached so far to this file (never to "
               "--output; the other outputs are not written).");
 DEFINE_bool(quiet, false, "Print only the result line.");
+DEFINE_bool(strict, false,
+            "Exit with code 6 when the result falls far short of its targets "
+            "(sigma below half of its bound, or a level far below the coarser "
+            "one); the outputs are written either way.");
 
 namespace cdsp {
 namespace {
@@ -350,6 +354,24 @@ void PrintShapeSanity(const ReconstructionReport& r, const Mesh& mesh) {
       kSpikeLevel);
 }
 
+// The report's shortfall, with what to try.
+void PrintShortfall(const ReconstructionReport& r) {
+  if (r.shortfall.empty()) return;
+  std::printf("warning: the solve fell short: %s\n", r.shortfall.c_str());
+  if (2 * r.rejected_by_guard > r.lm_iterations)
+    std::printf(
+        "  most steps would have folded faces: the targets may ask for more "
+        "than these triangles can carry; try a coarser --scale, a milder "
+        "edit, or a remeshed input\n");
+  if (!r.levels.empty())
+    std::printf(
+        "  a finer level fell short of its coarser one: try "
+        "--level_sigma_gain=0.001 or --levels=1\n");
+  if (r.stop_reason == StopReason::kOuterIterationLimit)
+    std::printf(
+        "  it was still gaining: try a larger --max_outer_iterations\n");
+}
+
 void PrintResult(const ReconstructionReport& r, const Mesh& mesh) {
   std::printf(
       "sigma %.4f, %d outer and %d LM iterations (%d rejected), %.1f s; wrote "
@@ -379,6 +401,7 @@ void PrintResult(const ReconstructionReport& r, const Mesh& mesh) {
         "--shape_bound, docs/solver.md \"Spikes\")\n",
         r.outer_iterations);
   PrintShapeSanity(r, mesh);
+  PrintShortfall(r);
 }
 
 int Edit() {
@@ -430,6 +453,8 @@ int Edit() {
   }
   program::WriteOutputs(files);
   PrintResult(result.report, mesh);
+  if (FLAGS_strict && !result.report.shortfall.empty())
+    return program::kExitShortfall;
   return program::kExitOk;
 }
 

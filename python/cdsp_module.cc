@@ -349,6 +349,10 @@ py::tuple PyReconstruct(const py::array& vertices, const py::array& faces,
   if (stopped) std::rethrow_exception(stopped);
   const py::object loads = py::module_::import("json").attr("loads");
   const py::object report = loads(ReportToJson(result.report).dump());
+  if (!result.report.shortfall.empty())
+    py::module_::import("warnings")
+        .attr("warn")("the solve fell short: " + result.report.shortfall,
+                      py::module_::import("builtins").attr("RuntimeWarning"));
   return py::make_tuple(MeshArrays(result.mesh)[0], report);
 }
 

@@ -161,6 +161,13 @@ std::vector<OptionDefinition> EvolutionRows() {
             "gains less than 10 × min_sigma_gain, a third of the weight, down "
             "to metric_weight times this (1: off).",
             {"metric_continuation"}),
+      Value("max_metric_stiffening", &R::max_metric_stiffening,
+            {"a finite number ≥ 1",
+             [](double x) { return x >= 1 && std::isfinite(x); }},
+            "After an outer iteration with a refused step (a fold or a "
+            "sliver), the metric weight triples, up to metric_weight times "
+            "this; after one without, it falls by √2, down to metric_weight "
+            "(1: off)."),
       Value("shape_bound", &R::shape_bound,
             {"0 or a finite number > 1",
              [](double x) { return x == 0 || (x > 1 && std::isfinite(x)); }},

@@ -326,13 +326,17 @@ class SolveMonitor : public ceres::IterationCallback {
   ceres::CallbackReturnType operator()(
       const ceres::IterationSummary& summary) override {
     const int refusals = guard_refusals_.load();
+    bool refused = false;  // by the fold guard or a wall
     if (summary.iteration > 0 && !summary.step_is_successful) {
+      refused = true;
       if (refusals > refusals_seen_)
         ++report_.rejected_by_guard;
       else if (!summary.step_is_valid || !(std::abs(summary.cost) < 1e300))
         ++report_.rejected_non_finite;
-      else
+      else {
+        refused = false;
         ++report_.rejected_cost_increase;
+      }
     }
     refusals_seen_ = refusals;
     last_iteration_ = summary.iteration;
@@ -359,19 +363,30 @@ class SolveMonitor : public ceres::IterationCallback {
       }
     }
     has_deferred_ = false;
+    // The radius is kept before a reset can end the solve: the next
+    // problem starts from it (a solve that ended at its one accepted step
+    // otherwise restarted at the initial radius and refused its way down
+    // again).
+    if (summary.iteration > 0 && summary.step_is_successful)
+      last_accepted_radius_ = summary.trust_region_radius;
     // Eq. 14's gradient test, relative to the solve's initial cost, which
     // only iteration 0 knows (evaluating it beforehand cost a full pass).
     if (summary.iteration == 0)
       gradient_tolerance_ =
           options_.epsilon * options_.epsilon * (1 + last_cost_);
     if (summary.iteration == 0 || summary.step_is_successful) {
-      if (summary.gradient_max_norm <= gradient_tolerance_)
+      if (summary.gradient_max_norm <= gradient_tolerance_) {
+        converged_ = true;
         return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+      }
     }
     if (resets_ != nullptr && resets_->finished())
       return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    if (refused && stop_at_refusal_ && summary.iteration == 1) {
+      stopped_at_refusal_ = true;
+      return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
+    }
     if (summary.iteration > 0 && summary.step_is_successful) {
-      last_accepted_radius_ = summary.trust_region_radius;
       if (resets_ == nullptr && options_.max_lm_steps > 0 &&
           ++accepted_ >= options_.max_lm_steps)
         return ceres::SOLVER_TERMINATE_SUCCESSFULLY;
@@ -381,6 +396,15 @@ class SolveMonitor : public ceres::IterationCallback {
     return ceres::SOLVER_CONTINUE;
   }
 
+  /// Ends the solve when its first step is refused by the fold guard or a
+  /// wall, and says so (stopped_at_refusal): a new problem with a stiffer
+  /// metric term costs less than the refused steps in a row that would
+  /// shrink a fresh problem's trust radius instead (five of them from the
+  /// initial radius on a 133k-vertex mesh, each a factorization).
+  void StopAtRefusal() { stop_at_refusal_ = true; }
+  bool stopped_at_refusal() const { return stopped_at_refusal_; }
+  /// Whether Eq. 14's gradient test ended the solve.
+  bool converged() const { return converged_; }
   /// The radius after the last accepted step; 0 when none was accepted.
   double last_accepted_radius() const { return last_accepted_radius_; }
   /// The last iteration seen (0: the solve's start), and the cost of the
@@ -409,6 +433,9 @@ class SolveMonitor : public ceres::IterationCallback {
   int accepted_ = 0;
   double last_accepted_radius_ = 0;
   double gradient_tolerance_ = 0;
+  bool converged_ = false;
+  bool stop_at_refusal_ = false;
+  bool stopped_at_refusal_ = false;
 };
 
 void AddSolveStatistics(const ceres::Solver::Summary& summary,
@@ -518,21 +545,62 @@ void MeasureShape(const ShapeEnergy& energy, const Mesh& result,
 
 // The metric evolution's state between solves.
 struct Evolution {
-  Mesh current;
+  Mesh current;  // where the evolution is: the next reference
+  // The best shape so far (empty: `current`), its σ and σ per scale: the
+  // result. An outer iteration that lowers σ moves `current` on but not
+  // these.
+  std::vector<double> best;
   double sigma = 0;
   std::vector<double> sigma_per_scale;
   std::vector<int> elimination_positions;
   double radius = 0;
   double metric_scale = 1;  // the continuation's (metric_continuation_floor)
+  double stiffening = 1;    // on refusals (max_metric_stiffening)
+  int refusals_seen = 0;    // the report's refusals at the last outer end
+  bool planned = false;     // the first problem's bookkeeping is done
   int slow_outer_iterations = 0;  // in a row, gaining under min_sigma_gain
-  // Started at a given shape (a coarser level's): its σ is the one to beat
-  // from the first outer iteration on.
-  bool from_start = false;
   // A level of a solve on several levels ends at its first outer iteration
-  // gaining less than this (0: the one-level rule).
+  // gaining less than this (0: the one-level rule), once its σ is within
+  // kLevelShortfall of `promised`, the σ the coarser level reached.
   double level_gain = 0;
+  double promised = -std::numeric_limits<double>::infinity();
   double last_gain = 0;  // the last outer iteration's
+  StopReason stop = StopReason::kOuterIterationLimit;
 };
+
+// Below the coarser level's σ by more than this, a level is far from what
+// it was promised: the one-level stopping rule applies to it, and a result
+// that ends there says so (ReconstructionReport::shortfall).
+constexpr double kLevelShortfall = 0.05;
+
+// The metric weight's factor for the next solve or reference.
+double MetricScale(const Evolution& evolution) {
+  return evolution.metric_scale * evolution.stiffening;
+}
+
+// After an outer iteration: a stiffer metric term if a step was refused
+// by the fold guard or a wall since the last one, else a lighter one.
+void Stiffen(const ReconstructionOptions& options,
+             const ReconstructionReport& report, Evolution& evolution) {
+  const int refusals = report.rejected_by_guard + report.rejected_non_finite;
+  evolution.stiffening =
+      refusals > evolution.refusals_seen
+          ? std::min(3 * evolution.stiffening, options.max_metric_stiffening)
+          : std::max(1.0, evolution.stiffening / std::sqrt(2.0));
+  evolution.refusals_seen = refusals;
+}
+
+// `score` (at `x`) becomes the best shape.
+void KeepBest(const Score& score, const std::vector<double>& x,
+              Evolution& evolution) {
+  evolution.best = x;
+  evolution.sigma = score.overall.sigma();
+  evolution.sigma_per_scale.clear();
+  for (const auto& scale : score.per_scale)
+    evolution.sigma_per_scale.push_back(
+        scale.defined() ? scale.sigma()
+                        : std::numeric_limits<double>::quiet_NaN());
+}
 
 // One outer iteration: a solve from `evolution.current` as the reference.
 // Returns false when the metric evolution should stop.
@@ -618,7 +686,12 @@ Score ScoreOf(int outer, const ShapeEnergy& energy,
 // ten times that.
 bool KeepEvolving(int outer, double gain, const ReconstructionOptions& options,
                   Evolution& evolution) {
-  if (evolution.level_gain > 0) return gain >= evolution.level_gain;
+  if (evolution.level_gain > 0 &&
+      evolution.sigma >= evolution.promised - kLevelShortfall) {
+    if (gain >= evolution.level_gain) return true;
+    evolution.stop = StopReason::kLevelGain;
+    return false;
+  }
   if (outer == 0) return true;
   const double lighter = evolution.metric_scale / 3;
   if (gain < 10 * options.min_sigma_gain &&
@@ -629,7 +702,9 @@ bool KeepEvolving(int outer, double gain, const ReconstructionOptions& options,
   }
   evolution.slow_outer_iterations =
       gain < options.min_sigma_gain ? evolution.slow_outer_iterations + 1 : 0;
-  return evolution.slow_outer_iterations < 2;
+  if (evolution.slow_outer_iterations < 2) return true;
+  evolution.stop = StopReason::kSlowGains;
+  return false;
 }
 
 // What every outer iteration reads.
@@ -677,24 +752,27 @@ bool EndOuterIteration(int outer, const Score& score,
                        SolveMonitor* defer_to = nullptr) {
   const ReconstructionOptions& options = in.options;
   const double sigma = score.overall.sigma();
-  if ((outer > 0 || evolution.from_start) && sigma < evolution.sigma)
-    return false;  // never lower σ: keep the previous shape
   if (in.sanity != nullptr &&
       in.sanity->Worst(x.data()) > options.shape_bound) {
     report.stopped_at_shape_bound = true;
-    return false;  // nor grow a spike: keep the previous shape
+    evolution.stop = StopReason::kShapeBound;
+    return false;  // never grow a spike: keep the best shape
   }
+  // An outer iteration that lowers σ is not kept, but need not end the
+  // evolution: it counts as one that gained nothing, and the next goes on
+  // from it (σ scores against the original's areas what each solve fits
+  // at its reference's, so a small dip is no sign of the end; ending at
+  // the first cost the 44k-vertex ladder rung σ 0.95 where it reached 0.98).
   const double gain = sigma - evolution.sigma;
   evolution.current.positions = x;
-  evolution.sigma = sigma;
-  evolution.sigma_per_scale.clear();
-  for (const auto& scale : score.per_scale)
-    evolution.sigma_per_scale.push_back(
-        scale.defined() ? scale.sigma()
-                        : std::numeric_limits<double>::quiet_NaN());
+  if (gain >= 0) KeepBest(score, x, evolution);
   report.sigma_per_outer_iteration.push_back(sigma);
   report.outer_iterations = outer + 1;
   report.metric_scale = evolution.metric_scale;
+  report.metric_stiffening = evolution.stiffening;
+  report.max_metric_stiffening_reached =
+      std::max(report.max_metric_stiffening_reached, evolution.stiffening);
+  Stiffen(options, report, evolution);
   if (options.progress) {
     ProgressEvent event;
     event.outer = true;
@@ -717,11 +795,12 @@ bool EndOuterIteration(int outer, const Score& score,
 OuterProblem StartProblem(int outer, const EvolutionInputs& in,
                           Evolution& evolution, ReconstructionReport& report) {
   OuterProblem problem = BuildProblem(in.energy, evolution.current, in.fixed,
-                                      evolution.metric_scale, in.options);
-  if (outer == 0) {
+                                      MetricScale(evolution), in.options);
+  if (outer == 0 && !evolution.planned) {
     report.energy_before = TermCosts(*problem.problem, problem.terms);
     evolution.elimination_positions =
         PlanFactorization(problem, in.free, in.options, report);
+    evolution.planned = true;
   }
   return problem;
 }
@@ -771,6 +850,8 @@ bool EvolveInOneSolve(int& outer, const EvolutionInputs& in,
                           monitor.last_accepted_cost(), in, evolution, report,
                           inside ? &monitor : nullptr);
     ++outer;
+    if (go_on && outer >= options.max_outer_iterations)
+      evolution.stop = StopReason::kOuterIterationLimit;
     return go_on && outer < options.max_outer_iterations &&
            !(options.interrupted && options.interrupted());
   };
@@ -778,10 +859,31 @@ bool EvolveInOneSolve(int& outer, const EvolutionInputs& in,
   // monitor sees it.
   problem.resets->set_end_outer([&] {
     return ResetDecision{end_outer(monitor.last_iteration() + 1, true),
-                         evolution.metric_scale};
+                         MetricScale(evolution)};
   });
-  Solve(outer, problem, in.free, options, monitor, evolution, report);
+  if (evolution.stiffening < options.max_metric_stiffening)
+    monitor.StopAtRefusal();
+  const ceres::Solver::Summary summary =
+      Solve(outer, problem, in.free, options, monitor, evolution, report);
   problem.resets->RethrowAnyError();
+  if (monitor.stopped_at_refusal()) {
+    // The same point again, with a stiffer metric term.
+    evolution.stiffening =
+        std::min(3 * evolution.stiffening, options.max_metric_stiffening);
+    evolution.refusals_seen =
+        report.rejected_by_guard + report.rejected_non_finite;
+    report.max_metric_stiffening_reached =
+        std::max(report.max_metric_stiffening_reached, evolution.stiffening);
+    report.energy_after = TermCosts(*problem.problem, problem.terms);
+    return problem.resets->accepted_since_reset() == 0 ||
+           end_outer(monitor.last_iteration(), false);
+  }
+  // Ended by Ceres itself: Eq. 14's tests, or its own limits.
+  if (!problem.resets->finished())
+    evolution.stop =
+        monitor.converged() || summary.termination_type == ceres::CONVERGENCE
+            ? StopReason::kConverged
+            : StopReason::kSolverEnded;
   // Steps after the last reset end one more outer iteration.
   if (!problem.resets->finished() && problem.resets->accepted_since_reset() > 0)
     end_outer(monitor.last_iteration(), false);
@@ -830,7 +932,10 @@ struct LevelStart {
   const std::vector<double>* positions = nullptr;
   double level_gain = 0;     // ReconstructionOptions::level_sigma_gain
   double trust_radius = 0;   // in: the coarser level's last; out: this one's
+  double stiffening = 1;     // likewise, the metric's (max_metric_stiffening)
   double carried_sigma = 0;  // out: σ of `positions`
+  // The σ the coarser level reached, which this one should come near.
+  double promised_sigma = -std::numeric_limits<double>::infinity();
   // Start at `positions` even when their σ < 0 (see SolveOnLevels).
   bool keep_any_start = false;
   bool kept = false;    // out: whether the level started at `positions`
@@ -857,6 +962,7 @@ ReconstructionResult SolveLevel(const ShapeEnergy& energy,
   Evolution evolution;
   evolution.current = mesh;
   evolution.sigma_per_scale.assign(energy.targets().size(), 0);
+  if (level != nullptr) evolution.promised = level->promised_sigma;
   // A start that meets the targets worse than the mesh itself (σ < 0) is
   // no start, unless the level keeps any start.
   const std::vector<double>* start =
@@ -868,18 +974,17 @@ ReconstructionResult SolveLevel(const ShapeEnergy& energy,
       (score.overall.sigma() >= 0 ||
        (level->keep_any_start && std::isfinite(score.overall.sigma())))) {
     evolution.current.positions = *start;
-    evolution.from_start = level->kept = true;
-    evolution.sigma = report.initial_sigma = score.overall.sigma();
-    evolution.sigma_per_scale.clear();
-    for (const auto& scale : score.per_scale)
-      evolution.sigma_per_scale.push_back(
-          scale.defined() ? scale.sigma()
-                          : std::numeric_limits<double>::quiet_NaN());
+    level->kept = true;
+    KeepBest(score, *start, evolution);
+    report.initial_sigma = evolution.sigma;
   }
   evolution.radius = options.initial_trust_radius;
   if (level != nullptr && level->trust_radius > 0)
     evolution.radius = std::min(level->trust_radius, evolution.radius);
-  if (level != nullptr) evolution.level_gain = level->level_gain;
+  if (level != nullptr) {
+    evolution.level_gain = level->level_gain;
+    evolution.stiffening = level->stiffening;
+  }
   auto interrupted = [&options] {
     return options.interrupted && options.interrupted();
   };
@@ -899,6 +1004,10 @@ ReconstructionResult SolveLevel(const ShapeEnergy& energy,
       if (!OuterIteration(outer, in, evolution, report)) break;
   }
   report.interrupted = interrupted();
+  if (report.interrupted) evolution.stop = StopReason::kInterrupted;
+  report.stop_reason = evolution.stop;
+  evolution.current.positions =
+      evolution.best.empty() ? mesh.positions : std::move(evolution.best);
 
   CountBadFaces(energy, evolution.current, &report.flipped_faces,
                 &report.degenerate_faces);
@@ -909,7 +1018,10 @@ ReconstructionResult SolveLevel(const ShapeEnergy& energy,
   }
   report.sigma = evolution.sigma;
   report.sigma_per_scale = evolution.sigma_per_scale;
-  if (level != nullptr) level->trust_radius = evolution.radius;
+  if (level != nullptr) {
+    level->trust_radius = evolution.radius;
+    level->stiffening = evolution.stiffening;
+  }
   MeasureShape(energy, evolution.current, free, sanity, report);
   report.total_seconds = Seconds(started);
   report.peak_memory_mb = PeakMemoryMb();
@@ -996,6 +1108,7 @@ LevelReport LevelOf(const ReconstructionReport& r, int vertices,
   level.start_kept = start.kept;
   level.pulled_back = start.pulled_back;
   level.sigma = r.sigma;
+  level.stop_reason = r.stop_reason;
   level.seconds = Seconds(level_start);
   level.estimated_memory_mb = r.estimated_memory_mb;
   level.linear_solver = r.linear_solver;
@@ -1067,6 +1180,8 @@ ReconstructionResult SolveOnLevels(const ShapeEnergy& fine,
   // Each level starts at the trust radius the coarser one ended with: the
   // levels' problems are alike.
   double radius = 0;
+  double promised = -std::numeric_limits<double>::infinity();
+  double stiffening = 1;
   for (int i = count - 2; i >= 0; --i) {
     const Clock::time_point level_start = Clock::now();
     const Mesh& coarse = h.levels[i].mesh;
@@ -1078,6 +1193,8 @@ ReconstructionResult SolveOnLevels(const ShapeEnergy& fine,
       LevelStart start;
       if (!positions.empty()) {
         start = {&positions, options.level_sigma_gain, radius};
+        start.promised_sigma = promised;
+        start.stiffening = stiffening;
         start.keep_any_start = true;
         start.pulled_back = PullBackToValid(*energy, h.fixed[i], positions);
       }
@@ -1087,6 +1204,8 @@ ReconstructionResult SolveOnLevels(const ShapeEnergy& fine,
                        FinerSizes(h, mesh, i), Seconds(started)),
           started, &start);
       radius = start.trust_radius;
+      stiffening = start.stiffening;
+      promised = r.report.sigma;
       AddWork(r.report, work);
       reports.push_back(
           LevelOf(r.report, coarse.num_vertices(), start, level_start));
@@ -1100,6 +1219,8 @@ ReconstructionResult SolveOnLevels(const ShapeEnergy& fine,
   }
   const Clock::time_point level_start = Clock::now();
   LevelStart start{&positions, options.level_sigma_gain, radius};
+  start.promised_sigma = promised;
+  start.stiffening = stiffening;
   start.pulled_back = PullBackToValid(fine, fixed, positions);
   ReconstructionResult result =
       SolveLevel(fine, fixed,
@@ -1113,6 +1234,58 @@ ReconstructionResult SolveOnLevels(const ShapeEnergy& fine,
   return result;
 }
 
+// σ below this share of its bound is far from what the solve promised.
+constexpr double kShortfallShare = 0.5;
+
+std::string StopReasonText(StopReason reason) {
+  switch (reason) {
+    case StopReason::kSlowGains:
+      return "two outer iterations in a row gained less than min_sigma_gain";
+    case StopReason::kLevelGain:
+      return "an outer iteration gained less than level_sigma_gain";
+    case StopReason::kShapeBound:
+      return "the next outer iteration passed the shape bound";
+    case StopReason::kOuterIterationLimit:
+      return "max_outer_iterations was reached";
+    case StopReason::kConverged:
+      return "the solve converged (Eq. 14)";
+    case StopReason::kSolverEnded:
+      return "the solver ended at its own limits";
+    case StopReason::kInterrupted:
+      return "it was interrupted";
+  }
+  return "";
+}
+
+std::string Decimal(double value) {
+  char text[32];
+  std::snprintf(text, sizeof text, "%.3f", value);
+  return text;
+}
+
+// ReconstructionReport::shortfall: empty when the result is near what the
+// bound and the coarser levels promised.
+std::string Shortfall(const ReconstructionReport& r) {
+  std::string what;
+  if (r.sigma < kShortfallShare * r.sigma_bound)
+    what = "sigma " + Decimal(r.sigma) + " is below half of its bound " +
+           Decimal(r.sigma_bound);
+  for (std::size_t i = 1; i < r.levels.size() && what.empty(); ++i)
+    if (r.levels[i].sigma < r.levels[i - 1].sigma - kLevelShortfall)
+      what = "level " + std::to_string(i + 1) + " (" +
+             std::to_string(r.levels[i].vertices) + " vertices) ended at " +
+             "sigma " + Decimal(r.levels[i].sigma) + ", the coarser level at " +
+             Decimal(r.levels[i - 1].sigma);
+  if (what.empty()) return what;
+  return what + "; " + std::to_string(r.rejected_lm_steps) + " of " +
+         std::to_string(r.lm_iterations) + " LM steps were rejected (" +
+         std::to_string(r.rejected_by_guard) + " by the fold guard, " +
+         std::to_string(r.rejected_non_finite) + " not evaluable, " +
+         std::to_string(r.rejected_cost_increase) +
+         " raising the cost); the evolution ended because " +
+         StopReasonText(r.stop_reason);
+}
+
 }  // namespace
 
 ReconstructionResult Reconstruct(const Mesh& mesh,
@@ -1124,8 +1297,11 @@ ReconstructionResult Reconstruct(const Mesh& mesh,
   MultiScaleTargets targets = FixedTargetsOf(mesh, given, fixed, options);
   const ShapeEnergy energy(mesh, std::move(targets), options);
   const int levels = LevelCount(mesh.num_vertices(), options);
-  if (levels <= 1) return SolveLevel(energy, fixed, options, start);
-  return SolveOnLevels(energy, fixed, levels, options, start);
+  ReconstructionResult result =
+      levels <= 1 ? SolveLevel(energy, fixed, options, start)
+                  : SolveOnLevels(energy, fixed, levels, options, start);
+  result.report.shortfall = Shortfall(result.report);
+  return result;
 }
 
 }  // namespace cdsp

@@ -138,8 +138,8 @@ struct ReconstructionOptions : ShapeEnergyOptions {
   /// single_solve its share of one) the reference angles, lengths,
   /// positions and areas are reset to the new shape, up to this many outer
   /// iterations, stopping early after two in a row in which σ gains less
-  /// than `min_sigma_gain`. An outer iteration that lowers σ is undone and
-  /// ends the loop.
+  /// than `min_sigma_gain`. An outer iteration that lowers σ counts as one
+  /// that gained nothing, and the result is the best shape of all.
   int max_outer_iterations = 60;
   double min_sigma_gain = 1e-3;
   /// Continuation of the metric weight: when an outer iteration gains less
@@ -152,6 +152,17 @@ struct ReconstructionOptions : ShapeEnergyOptions {
   /// the evolution crawls (Table 1's blob, docs/solver.md) it is what keeps
   /// it evolving. 1 (the default): no continuation.
   double metric_continuation_floor = 1;
+  /// Stiffening of the metric weight on refusals: after an outer iteration
+  /// in which the fold guard or a wall (sliver, collapse) refused a step,
+  /// the metric weight is tripled, up to metric_weight × this; after one
+  /// without, it falls by √2, down to metric_weight (the continuation's).
+  /// A problem whose first step is refused starts again, stiffer, instead
+  /// of letting the refusals shrink its fresh trust radius (five in a row
+  /// on a 133k-vertex mesh). The metric term resets with every reference, so
+  /// a stiffer one only shortens the steps, and where the targets ask for
+  /// changes at the triangles' own scale (sharp creases on a fine mesh) it
+  /// keeps them from sliding the small triangles over each other. 1: off.
+  double max_metric_stiffening = 30;
   /// The shape bound (0: none): an outer iteration after which the shape's
   /// largest stretch contrast or displacement roughness against the input
   /// (core/shape_sanity.h) exceeds this is undone and ends the loop, as one
@@ -263,6 +274,38 @@ struct ReconstructionOptions : ShapeEnergyOptions {
   std::function<bool()> interrupted;
 };
 
+/// Why the metric evolution ended (ReconstructionReport::stop_reason).
+enum class StopReason {
+  /// Two outer iterations in a row gained less than min_sigma_gain (an
+  /// outer iteration that lowers σ counts as one that gained nothing).
+  kSlowGains,
+  /// A finer level's outer iteration gained less than level_sigma_gain.
+  kLevelGain,
+  /// The next outer iteration passed shape_bound and was undone.
+  kShapeBound,
+  /// max_outer_iterations.
+  kOuterIterationLimit,
+  /// Eq. 14's tests: the gradient or the step vanished.
+  kConverged,
+  /// Ceres ended the solve by its own limits (iterations, the trust
+  /// radius at its minimum).
+  kSolverEnded,
+  /// ReconstructionOptions::interrupted.
+  kInterrupted,
+};
+
+template <>
+struct EnumNames<StopReason> {
+  static constexpr std::pair<StopReason, const char*> kTable[] = {
+      {StopReason::kSlowGains, "slow_gains"},
+      {StopReason::kLevelGain, "level_gain"},
+      {StopReason::kShapeBound, "shape_bound"},
+      {StopReason::kOuterIterationLimit, "outer_iteration_limit"},
+      {StopReason::kConverged, "converged"},
+      {StopReason::kSolverEnded, "solver_ended"},
+      {StopReason::kInterrupted, "interrupted"}};
+};
+
 /// One level of a solve on several levels (ReconstructionOptions::levels).
 struct LevelReport {
   int vertices = 0;
@@ -280,6 +323,7 @@ struct LevelReport {
   /// face starts past the sliver wall or folded.
   int pulled_back = 0;
   double sigma = 0;
+  StopReason stop_reason = StopReason::kOuterIterationLimit;
   double seconds = 0;  ///< the level's solve, with its set-up
   double estimated_memory_mb = 0;
   LinearSolver linear_solver = LinearSolver::kSparseCholesky;  ///< used
@@ -297,6 +341,10 @@ struct ReconstructionReport {
   /// The metric weight of the last solve over metric_weight: below 1 after
   /// continuation (metric_continuation_floor).
   double metric_scale = 1;
+  /// The stiffening of the metric weight the last solve had
+  /// (max_metric_stiffening), and the largest any had.
+  double metric_stiffening = 1;
+  double max_metric_stiffening_reached = 1;
   int lm_iterations = 0;  ///< successful and unsuccessful steps, all solves
   /// The unsuccessful ones, and why: the fold guard refused the step (a
   /// face would have folded over its neighbours), a term's evaluation
@@ -383,6 +431,13 @@ struct ReconstructionReport {
   /// The loop ended because the next outer iteration broke
   /// ReconstructionOptions::shape_bound (and was undone).
   bool stopped_at_shape_bound = false;
+  /// Why the (finest level's) evolution ended.
+  StopReason stop_reason = StopReason::kOuterIterationLimit;
+  /// Empty, or why the result is far from what the solve promised: σ
+  /// below half of its bound, or a level more than 0.05 below the coarser
+  /// level's σ. It names the rejected steps by reason and the stopping
+  /// rule; programs print it as a warning (cdsp_edit's --strict fails).
+  std::string shortfall;
   /// With several levels, each one, coarsest first (empty for one). The
   /// report's counts of work and its times (LM iterations, rejected steps,
   /// factorizations, evaluations, seconds) are summed over the levels;

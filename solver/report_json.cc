@@ -18,6 +18,8 @@ nlohmann::ordered_json ReportToJson(const ReconstructionReport& r) {
   j["unreachable_targets"] = r.unreachable_targets;
   j["outer_iterations"] = r.outer_iterations;
   j["metric_scale"] = r.metric_scale;
+  j["metric_stiffening"] = r.metric_stiffening;
+  j["max_metric_stiffening_reached"] = r.max_metric_stiffening_reached;
   j["lm_iterations"] = r.lm_iterations;
   j["lm_iterations_per_outer_iteration"] = r.lm_iterations_per_outer_iteration;
   j["rejected_lm_steps"] = r.rejected_lm_steps;
@@ -62,6 +64,8 @@ nlohmann::ordered_json ReportToJson(const ReconstructionReport& r) {
   j["estimated_memory_mb"] = r.estimated_memory_mb;
   j["interrupted"] = r.interrupted;
   j["stopped_at_shape_bound"] = r.stopped_at_shape_bound;
+  j["stop_reason"] = NameOf(r.stop_reason);
+  j["shortfall"] = r.shortfall;
   if (!r.levels.empty()) {
     j["levels"] = nlohmann::ordered_json::array();
     for (const LevelReport& level : r.levels)
@@ -73,6 +77,7 @@ nlohmann::ordered_json ReportToJson(const ReconstructionReport& r) {
                              {"start_kept", level.start_kept},
                              {"pulled_back", level.pulled_back},
                              {"sigma", level.sigma},
+                             {"stop_reason", NameOf(level.stop_reason)},
                              {"seconds", level.seconds},
                              {"estimated_memory_mb", level.estimated_memory_mb},
                              {"linear_solver", NameOf(level.linear_solver)}});

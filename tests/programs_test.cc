@@ -290,6 +290,33 @@ TEST(CdspEdit, ClampsAnElephantEndToEnd) {
   EXPECT_NE(before_render.pixels, after_render.pixels);
 }
 
+TEST(CdspEdit, AResultFarShortOfItsTargetsIsAWarningAndWithStrictAnExitCode) {
+  testing::ScratchFolder folder;
+  const std::string input = testing::CgalMesh("elephant.off");
+  // One outer iteration of tiny steps: σ stays near 0.
+  const std::string args = "--input=" + Quote(input) +
+                           " --output=" + Quote(folder.File("out.off")) +
+                           " --report=" + Quote(folder.File("report.json")) +
+                           " --op=scale --factor=0.5 --max_outer_iterations=1"
+                           " --initial_trust_radius=1e-6 --threads=1";
+  const ProgramRun lenient = RunProgram(CDSP_EDIT, args);
+  ASSERT_EQ(lenient.exit_code, 0) << lenient.out << lenient.err;
+  EXPECT_TRUE(Contains(lenient.out, "warning: the solve fell short: sigma "))
+      << lenient.out;
+  EXPECT_TRUE(Contains(FileBytes(folder.File("report.json")),
+                       "\"shortfall\":\"sigma "));
+  const ProgramRun strict = RunProgram(CDSP_EDIT, args + " --strict");
+  EXPECT_EQ(strict.exit_code, program::kExitShortfall) << strict.out;
+  EXPECT_TRUE(testing::FileExists(folder.File("out.off")));
+  // A solve that reaches its targets passes --strict.
+  const ProgramRun reached = RunProgram(
+      CDSP_EDIT, "--input=" + Quote(input) +
+                     " --output=" + Quote(folder.File("out.off")) +
+                     " --op=scale --factor=0.5 --threads=1 --strict");
+  EXPECT_EQ(reached.exit_code, 0) << reached.out << reached.err;
+  EXPECT_FALSE(Contains(reached.out, "fell short")) << reached.out;
+}
+
 // The option table's rows are the solving programs' flags, with their
 // earlier names; an earlier name sets the option as its own does.
 TEST(CdspEdit, EveryOptionIsAFlagAndTheEarlierNamesStillWork) {

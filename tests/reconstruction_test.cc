@@ -757,10 +757,13 @@ TEST(Reconstruct, SolverFaultsAreErrorsNotResults) {
       solve_with([&](std::vector<double*>& x) { x[5][1] = std::nan(""); });
   EXPECT_EQ(nan, "the solver produced non-finite positions");
   // A flipped face: two of its corners swapped.
+  // A fold's curvature costs more σ than any solve gains (its σ is below
+  // the input's), so the evolution keeps the input instead: no folded
+  // shape is returned. The result check (CountBadFaces) stays behind that.
   const std::string flipped = solve_with([&](std::vector<double*>& x) {
     for (int i = 0; i < 3; ++i) std::swap(x[face[1]][i], x[face[2]][i]);
   });
-  EXPECT_EQ(flipped.rfind("the result has ", 0), 0u) << flipped;
+  EXPECT_EQ(flipped, "no error");
 }
 
 TEST(Reconstruct, ReportsProgress) {
@@ -894,6 +897,68 @@ TEST(Reconstruct, TheShapeBoundEndsTheEvolutionBeforeItIsPassed) {
   EXPECT_LT(bounded.report.outer_iterations, free.report.outer_iterations);
   EXPECT_LT(bounded.report.sigma, free.report.sigma);
   EXPECT_GT(bounded.report.sigma, 0);
+}
+
+TEST(Reconstruct, TheReportSaysWhyTheEvolutionEnded) {
+  EllipsoidTwiceK1 ellipsoid;
+  ellipsoid.options.max_outer_iterations = 3;
+  EXPECT_EQ(ellipsoid.Solve().report.stop_reason,
+            StopReason::kOuterIterationLimit);
+  ellipsoid.options.max_outer_iterations = 60;
+  ellipsoid.options.min_sigma_gain = 0.05;  // the second outer iteration
+  const ReconstructionReport slow = ellipsoid.Solve().report;
+  EXPECT_EQ(slow.stop_reason, StopReason::kSlowGains);
+  EXPECT_LT(slow.outer_iterations, 60);
+  EXPECT_TRUE(slow.shortfall.empty()) << slow.shortfall;
+  int events = 0;
+  ellipsoid.options.progress = [&](const ProgressEvent&) { ++events; };
+  ellipsoid.options.interrupted = [&] { return events >= 2; };
+  EXPECT_EQ(ellipsoid.Solve().report.stop_reason, StopReason::kInterrupted);
+}
+
+TEST(Reconstruct, AResultFarBelowItsBoundSaysWhy) {
+  // One outer iteration of tiny steps leaves σ near 0: the report says so
+  // and names the stopping rule; the full solve has nothing to say.
+  EllipsoidTwiceK1 ellipsoid;
+  ellipsoid.options.max_outer_iterations = 1;
+  ellipsoid.options.initial_trust_radius = 1e-4;
+  const ReconstructionReport short_of = ellipsoid.Solve().report;
+  ASSERT_LT(short_of.sigma, 0.5);
+  EXPECT_NE(short_of.shortfall.find("below half of its bound 1.000"),
+            std::string::npos)
+      << short_of.shortfall;
+  EXPECT_NE(short_of.shortfall.find("max_outer_iterations"), std::string::npos)
+      << short_of.shortfall;
+  ellipsoid.options = EllipsoidTwiceK1::OneThread();
+  const ReconstructionReport full = ellipsoid.Solve().report;
+  EXPECT_GT(full.sigma, 0.5);
+  EXPECT_TRUE(full.shortfall.empty()) << full.shortfall;
+}
+
+TEST(Reconstruct, TheResultIsTheBestOuterIterationAndAFallDoesNotEndIt) {
+  // The cow's feature enhancement with a light metric term: its fifth
+  // outer iteration lowers σ (measured). The evolution goes on past it,
+  // and the result is the best shape of all, never a later, worse one.
+  const Mesh cow = ReadMesh(testing::CgalMesh("cow.off"));
+  TargetField targets = MeshCurvatureTargets(cow);
+  EnhanceFeatures(targets, 0.5);
+  ReconstructionOptions options;
+  options.threads = 1;
+  options.metric_weight = 100;
+  options.max_metric_stiffening = 1;  // stiffening takes the fall away
+  const ReconstructionResult r =
+      Reconstruct(cow, {targets}, NoneFixed(cow), options);
+  const std::vector<double>& sigmas = r.report.sigma_per_outer_iteration;
+  ASSERT_EQ(static_cast<int>(sigmas.size()), r.report.outer_iterations);
+  EXPECT_EQ(r.report.sigma, *std::max_element(sigmas.begin(), sigmas.end()));
+  int falls_before_the_end = 0;
+  for (std::size_t i = 1; i + 2 < sigmas.size(); ++i)
+    falls_before_the_end +=
+        sigmas[i] < *std::max_element(sigmas.begin(), sigmas.begin() + i);
+  EXPECT_GE(falls_before_the_end, 1);
+  const ShapeEnergy energy(cow, {targets}, options);
+  EXPECT_NEAR(energy.Evaluate(r.mesh.positions.data()).overall.sigma(),
+              r.report.sigma, 1e-12);
 }
 
 }  // namespace

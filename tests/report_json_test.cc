@@ -24,6 +24,10 @@ TEST(ReportJson, SigmaFirstEveryFieldUnderItsNameAndNanAsNull) {
   report.stopped_at_shape_bound = true;
   report.similarity_scale = 2.5;
   report.linear_solver = LinearSolver::kConjugateGradients;
+  report.stop_reason = StopReason::kShapeBound;
+  report.shortfall = "sigma 0.1 is below half of its bound 1";
+  report.metric_stiffening = 3;
+  report.max_metric_stiffening_reached = 9;
   const nlohmann::ordered_json j = ReportToJson(report);
   EXPECT_EQ(j.begin().key(), "sigma");
   EXPECT_EQ(j["sigma"], 0.75);
@@ -45,7 +49,11 @@ TEST(ReportJson, SigmaFirstEveryFieldUnderItsNameAndNanAsNull) {
   EXPECT_EQ(j["stopped_at_shape_bound"], true);
   EXPECT_EQ(j["similarity_scale"], 2.5);
   EXPECT_EQ(j["linear_solver"], "cgnr");
-  EXPECT_EQ(j.size(), 50u);  // one key per field of the report
+  EXPECT_EQ(j["stop_reason"], "shape_bound");
+  EXPECT_EQ(j["shortfall"], "sigma 0.1 is below half of its bound 1");
+  EXPECT_EQ(j["metric_stiffening"], 3);
+  EXPECT_EQ(j["max_metric_stiffening_reached"], 9);
+  EXPECT_EQ(j.size(), 54u);  // one key per field of the report
 }
 
 TEST(ReportJson, EachLevelOfASolveOnSeveralLevels) {
@@ -58,6 +66,7 @@ TEST(ReportJson, EachLevelOfASolveOnSeveralLevels) {
   fine.start_kept = true;
   fine.pulled_back = 3;
   fine.linear_solver = LinearSolver::kConjugateGradients;
+  fine.stop_reason = StopReason::kLevelGain;
   report.levels = {coarse, fine};
   const nlohmann::ordered_json j = ReportToJson(report)["levels"];
   ASSERT_EQ(j.size(), 2u);
@@ -68,6 +77,8 @@ TEST(ReportJson, EachLevelOfASolveOnSeveralLevels) {
   EXPECT_EQ(j[1]["start_kept"], true);
   EXPECT_EQ(j[1]["pulled_back"], 3);
   EXPECT_EQ(j[1]["linear_solver"], "cgnr");
+  EXPECT_EQ(j[0]["stop_reason"], "outer_iteration_limit");
+  EXPECT_EQ(j[1]["stop_reason"], "level_gain");
 }
 
 TEST(ReportJson, OptionsByTheirNames) {

@@ -97,6 +97,15 @@ def test_the_shape_sanity_is_said_where_sigma_cannot_see_it(page):
         "rough_vertices: 0, flagged_vertices: [1, 2, 3]})")
     assert warning.text.startswith("warning: the result has spikes")
     assert "14.2" in warning.text
+    # A result far short of its targets says so first.
+    browser.execute_script(
+        "cdspViewer.showWarning({max_stretch_contrast: 1, "
+        "max_displacement_roughness: 1, stretched_edges: 0, "
+        "rough_vertices: 0, flagged_vertices: [], "
+        "shortfall: 'sigma 0.111 is below half of its bound 1.000'})")
+    assert warning.is_displayed()
+    assert warning.text == ("warning: the solve fell short: sigma 0.111 is "
+                            "below half of its bound 1.000")
     browser.execute_script("cdspViewer.showWarning(cdspViewer.data.report)")
 
 

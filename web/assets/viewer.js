@@ -357,8 +357,9 @@
       this.setSigmaSeries(report.sigma_per_outer_iteration || []);
     }
 
-    // A line above the figures where the shape sanity found what σ cannot
-    // see: spikes, flung vertices (docs/solver.md, "Spikes").
+    // A line above the figures where the solve fell short of its targets
+    // (docs/solver.md, "A solve that falls short") or the shape sanity found
+    // what σ cannot see: spikes, flung vertices ("Spikes").
     showWarning(report) {
       const limits = this.data.sanity || {};
       const contrast = report.max_stretch_contrast;
@@ -372,6 +373,10 @@
       } else if (report.stretched_edges > 0 || report.rough_vertices > 0) {
         text = 'note: ' + (report.flagged_vertices || []).length +
                ' vertices flagged by the shape sanity, below the spike level';
+      }
+      if (report.shortfall) {
+        text = 'warning: the solve fell short: ' + report.shortfall +
+               (text ? '. ' + text : '');
       }
       this.warning.textContent = text;
       this.warning.style.display = text ? 'block' : 'none';
