@@ -239,6 +239,18 @@ def test_nan_targets_are_no_targets(elephant):
     assert 0 < report["sigma"] <= 1
 
 
+def test_a_result_far_short_of_its_targets_warns(elephant):
+    V, F = elephant
+    c = cdsp.principal_curvatures(V, F)
+    with pytest.warns(RuntimeWarning, match="the solve fell short: sigma "):
+        _, report = cdsp.reconstruct(V, F, 0.5 * c.k1, 0.5 * c.k2,
+                                     max_outer_iterations=1,
+                                     initial_trust_radius=1e-6, threads=1)
+    assert report["sigma"] < 0.5
+    assert report["shortfall"].startswith("sigma ")
+    assert report["stop_reason"] == "outer_iteration_limit"
+
+
 def test_edits_come_from_the_library_table(elephant):
     c = cdsp.principal_curvatures(*elephant)
     names = [e["name"] for e in cdsp.edit_table()]
