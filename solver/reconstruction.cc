@@ -942,6 +942,36 @@ struct LevelStart {
   int pulled_back = 0;  // vertices PullBackToValid moved in `positions`
 };
 
+// The evolution's start: the mesh, or on a level of several the carried
+// shape, with what the coarser level hands on.
+Evolution StartEvolution(const ShapeEnergy& energy,
+                         const ReconstructionOptions& options,
+                         LevelStart* level) {
+  Evolution evolution;
+  evolution.current = energy.mesh();
+  evolution.sigma_per_scale.assign(energy.targets().size(), 0);
+  evolution.radius = options.initial_trust_radius;
+  if (level == nullptr) return evolution;
+  evolution.promised = level->promised_sigma;
+  evolution.level_gain = level->level_gain;
+  evolution.stiffening = level->stiffening;
+  if (level->trust_radius > 0)
+    evolution.radius = std::min(level->trust_radius, evolution.radius);
+  // A start that meets the targets worse than the mesh itself (σ < 0) is
+  // no start, unless the level keeps any start.
+  const std::vector<double>* start = level->positions;
+  if (start == nullptr) return evolution;
+  const Score score = energy.Evaluate(start->data());
+  level->carried_sigma = score.overall.sigma();
+  if (score.overall.sigma() >= 0 ||
+      (level->keep_any_start && std::isfinite(score.overall.sigma()))) {
+    evolution.current.positions = *start;
+    level->kept = true;
+    KeepBest(score, *start, evolution);
+  }
+  return evolution;
+}
+
 // The metric evolution on one mesh (`energy`'s), from its own shape or,
 // on a level of several, from `level->positions`.
 ReconstructionResult SolveLevel(const ShapeEnergy& energy,
@@ -959,32 +989,8 @@ ReconstructionResult SolveLevel(const ShapeEnergy& energy,
   ReconstructionReport report;
   report.sigma_bound =
       energy.BestScore(fixed, &report.unreachable_targets).overall.sigma();
-  Evolution evolution;
-  evolution.current = mesh;
-  evolution.sigma_per_scale.assign(energy.targets().size(), 0);
-  if (level != nullptr) evolution.promised = level->promised_sigma;
-  // A start that meets the targets worse than the mesh itself (σ < 0) is
-  // no start, unless the level keeps any start.
-  const std::vector<double>* start =
-      level != nullptr ? level->positions : nullptr;
-  const Score score =
-      start != nullptr ? energy.Evaluate(start->data()) : Score();
-  if (start != nullptr) level->carried_sigma = score.overall.sigma();
-  if (start != nullptr &&
-      (score.overall.sigma() >= 0 ||
-       (level->keep_any_start && std::isfinite(score.overall.sigma())))) {
-    evolution.current.positions = *start;
-    level->kept = true;
-    KeepBest(score, *start, evolution);
-    report.initial_sigma = evolution.sigma;
-  }
-  evolution.radius = options.initial_trust_radius;
-  if (level != nullptr && level->trust_radius > 0)
-    evolution.radius = std::min(level->trust_radius, evolution.radius);
-  if (level != nullptr) {
-    evolution.level_gain = level->level_gain;
-    evolution.stiffening = level->stiffening;
-  }
+  Evolution evolution = StartEvolution(energy, options, level);
+  report.initial_sigma = evolution.sigma;
   auto interrupted = [&options] {
     return options.interrupted && options.interrupted();
   };
