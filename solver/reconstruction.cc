@@ -863,8 +863,7 @@ bool EvolveInOneSolve(int& outer, const EvolutionInputs& in,
   });
   if (evolution.stiffening < options.max_metric_stiffening)
     monitor.StopAtRefusal();
-  const ceres::Solver::Summary summary =
-      Solve(outer, problem, in.free, options, monitor, evolution, report);
+  Solve(outer, problem, in.free, options, monitor, evolution, report);
   problem.resets->RethrowAnyError();
   if (monitor.stopped_at_refusal()) {
     // The same point again, with a stiffer metric term.
@@ -878,12 +877,10 @@ bool EvolveInOneSolve(int& outer, const EvolutionInputs& in,
     return problem.resets->accepted_since_reset() == 0 ||
            end_outer(monitor.last_iteration(), false);
   }
-  // Ended by Ceres itself: Eq. 14's tests, or its own limits.
+  // Ended by Ceres itself: Eq. 14's gradient test, or its own tests.
   if (!problem.resets->finished())
     evolution.stop =
-        monitor.converged() || summary.termination_type == ceres::CONVERGENCE
-            ? StopReason::kConverged
-            : StopReason::kSolverEnded;
+        monitor.converged() ? StopReason::kConverged : StopReason::kSolverEnded;
   // Steps after the last reset end one more outer iteration.
   if (!problem.resets->finished() && problem.resets->accepted_since_reset() > 0)
     end_outer(monitor.last_iteration(), false);
@@ -1254,9 +1251,11 @@ std::string StopReasonText(StopReason reason) {
     case StopReason::kOuterIterationLimit:
       return "max_outer_iterations was reached";
     case StopReason::kConverged:
-      return "the solve converged (Eq. 14)";
+      return "the gradient vanished (Eq. 14)";
     case StopReason::kSolverEnded:
-      return "the solver ended at its own limits";
+      return "the solver ended by its own tests (refused steps had shrunk "
+             "the trust radius until the steps vanished, or its iteration "
+             "limit)";
     case StopReason::kInterrupted:
       return "it was interrupted";
   }

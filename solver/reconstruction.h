@@ -285,10 +285,10 @@ enum class StopReason {
   kShapeBound,
   /// max_outer_iterations.
   kOuterIterationLimit,
-  /// Eq. 14's tests: the gradient or the step vanished.
+  /// Eq. 14's gradient test.
   kConverged,
-  /// Ceres ended the solve by its own limits (iterations, the trust
-  /// radius at its minimum).
+  /// Ceres ended the solve by its own tests: the steps vanished (refused
+  /// steps shrink the trust radius until they do), its iteration limit.
   kSolverEnded,
   /// ReconstructionOptions::interrupted.
   kInterrupted,
