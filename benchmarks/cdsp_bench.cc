@@ -49,7 +49,8 @@
 
 DEFINE_string(case, "suite",
               "What to run: demo (the README's command), scaling (icospheres), "
-              "suite (everything), "
+              "ladder (one figure at three resolutions), suite (everything "
+              "but the ladder), "
               "or a comma-separated list of case names (--list shows them).");
 DEFINE_bool(list, false, "List the cases and exit.");
 DEFINE_string(plot, "",
@@ -114,6 +115,7 @@ struct Case {
   std::string description;
   std::function<CaseInput()> make;
   bool in_scaling = false;
+  bool in_ladder = false;  // --case=ladder, not the suite
 };
 
 TargetField SmallestScaleTargets(const Mesh& mesh) {
@@ -217,7 +219,8 @@ std::vector<Case> AllCases() {
                      [cgal, steps] {
                        return PercentileClamp(Sqrt3Subdivide(
                            ReadMesh(cgal + "/homer.off"), steps));
-                     }});
+                     },
+                     false, true});
   // Above a million vertices: one level does not fit this machine's
   // memory; run it with --levels=0 (docs/solver.md, "Levels").
   cases.push_back(
@@ -656,10 +659,11 @@ json RunRepeated(const std::string& name, const std::string& mode) {
 std::vector<Case> Selected(const std::vector<Case>& all) {
   std::vector<Case> chosen;
   const std::string& want = FLAGS_case;
-  if (want == "suite") return all;
-  if (want == "scaling") {
+  if (want == "suite" || want == "scaling" || want == "ladder") {
     for (const Case& c : all)
-      if (c.in_scaling) chosen.push_back(c);
+      if (want == "suite" ? !c.in_ladder
+                          : (want == "scaling" ? c.in_scaling : c.in_ladder))
+        chosen.push_back(c);
     return chosen;
   }
   std::stringstream list(want);
@@ -771,7 +775,7 @@ int main(int argc, char** argv) {
       "Benchmarks the reconstruction: time, iterations, memory, σ, analytic "
       "against numeric Jacobians and the "
       "distance to a bare sparse Cholesky factorization.\nUsage: cdsp_bench "
-      "[--case=demo|scaling|suite|NAME,...] "
+      "[--case=demo|scaling|ladder|suite|NAME,...] "
       "[--json=FILE] [--repetitions=N] [solver flags: "
       "--helpmatch=solver_flags]");
   cdsp::g_arguments.assign(argv, argv + argc);
