@@ -149,6 +149,36 @@ CaseInput ScaledCurvatures(Mesh mesh, double factor) {
   return p;
 }
 
+// libcgal-demo meshes after √3 subdivisions (OpenMesh), each clamped to its
+// own [p5(κ2), p95(κ1)]: the large cases and the resolution ladder.
+void AddSubdividedCases(const std::string& cgal, std::vector<Case>& cases) {
+  const auto subdivided = [&](const std::string& name, const std::string& file,
+                              int steps, const std::string& description,
+                              bool ladder) {
+    cases.push_back({name, description + ", clamp to [p5(κ2), p95(κ1)]",
+                     [path = cgal + "/" + file, steps] {
+                       return PercentileClamp(
+                           Sqrt3Subdivide(ReadMesh(path), steps));
+                     },
+                     false, ladder});
+  };
+  subdivided("refined_elephant_sqrt3", "refined_elephant.off", 1,
+             "refined_elephant after one √3 subdivision (133k vertices)",
+             false);
+  subdivided("bunny00_sqrt3x2", "bunny00.off", 2,
+             "bunny00 after two √3 subdivisions", false);
+  // The resolution ladder (docs/solver.md, "The ladder"): one figure at
+  // 44k, 133k and 399k vertices.
+  for (int steps = 2; steps <= 4; ++steps)
+    subdivided("homer_sqrt3x" + std::to_string(steps), "homer.off", steps,
+               "homer after " + std::to_string(steps) + " √3 subdivisions",
+               true);
+  // Above a million vertices: one level does not fit this machine's
+  // memory; run it with --levels=0 (docs/solver.md, "Levels").
+  subdivided("bunny00_sqrt3x3", "bunny00.off", 3,
+             "bunny00 after three √3 subdivisions (1.02 M vertices)", false);
+}
+
 std::vector<Case> AllCases() {
   const std::string cgal = CDSP_CGAL_MESH_DIR;
   std::vector<Case> cases;
@@ -196,41 +226,7 @@ std::vector<Case> AllCases() {
   };
   halved_case("dragon_halved", "ChineseDragon-10kv.off");
   halved_case("mannequin_halved", "mannequin-devil.off");
-  cases.push_back(
-      {"refined_elephant_sqrt3",
-       "refined_elephant after one √3 subdivision (133k vertices), clamp to "
-       "[p5(κ2), p95(κ1)]",
-       [cgal] {
-         return PercentileClamp(
-             Sqrt3Subdivide(ReadMesh(cgal + "/refined_elephant.off"), 1));
-       }});
-  cases.push_back(
-      {"bunny00_sqrt3x2",
-       "bunny00 after two √3 subdivisions, clamp to [p5(κ2), p95(κ1)]", [cgal] {
-         return PercentileClamp(
-             Sqrt3Subdivide(ReadMesh(cgal + "/bunny00.off"), 2));
-       }});
-  // The resolution ladder (docs/solver.md, "The ladder"): one figure at
-  // 44k, 133k and 399k vertices, each rung clamped to its own percentiles.
-  for (int steps = 2; steps <= 4; ++steps)
-    cases.push_back({"homer_sqrt3x" + std::to_string(steps),
-                     "homer after " + std::to_string(steps) +
-                         " √3 subdivisions, clamp to [p5(κ2), p95(κ1)]",
-                     [cgal, steps] {
-                       return PercentileClamp(Sqrt3Subdivide(
-                           ReadMesh(cgal + "/homer.off"), steps));
-                     },
-                     false, true});
-  // Above a million vertices: one level does not fit this machine's
-  // memory; run it with --levels=0 (docs/solver.md, "Levels").
-  cases.push_back(
-      {"bunny00_sqrt3x3",
-       "bunny00 after three √3 subdivisions (1.02 M vertices), clamp to "
-       "[p5(κ2), p95(κ1)]",
-       [cgal] {
-         return PercentileClamp(
-             Sqrt3Subdivide(ReadMesh(cgal + "/bunny00.off"), 3));
-       }});
+  AddSubdividedCases(cgal, cases);
   return cases;
 }
 

@@ -328,13 +328,13 @@ class SolveMonitor : public ceres::IterationCallback {
     const int refusals = guard_refusals_.load();
     bool refused = false;  // by the fold guard or a wall
     if (summary.iteration > 0 && !summary.step_is_successful) {
-      refused = true;
-      if (refusals > refusals_seen_)
+      if (refusals > refusals_seen_) {
         ++report_.rejected_by_guard;
-      else if (!summary.step_is_valid || !(std::abs(summary.cost) < 1e300))
+        refused = true;
+      } else if (!summary.step_is_valid || !(std::abs(summary.cost) < 1e300)) {
         ++report_.rejected_non_finite;
-      else {
-        refused = false;
+        refused = true;
+      } else {
         ++report_.rejected_cost_increase;
       }
     }
@@ -546,9 +546,9 @@ void MeasureShape(const ShapeEnergy& energy, const Mesh& result,
 // The metric evolution's state between solves.
 struct Evolution {
   Mesh current;  // where the evolution is: the next reference
-  // The best shape so far (empty: `current`), its σ and σ per scale: the
-  // result. An outer iteration that lowers σ moves `current` on but not
-  // these.
+  // The best shape so far (empty: the start, `energy`'s mesh), its σ and
+  // σ per scale: the result. An outer iteration that lowers σ moves `current`
+  // on but not these.
   std::vector<double> best;
   double sigma = 0;
   std::vector<double> sigma_per_scale;
@@ -867,12 +867,7 @@ bool EvolveInOneSolve(int& outer, const EvolutionInputs& in,
   problem.resets->RethrowAnyError();
   if (monitor.stopped_at_refusal()) {
     // The same point again, with a stiffer metric term.
-    evolution.stiffening =
-        std::min(3 * evolution.stiffening, options.max_metric_stiffening);
-    evolution.refusals_seen =
-        report.rejected_by_guard + report.rejected_non_finite;
-    report.max_metric_stiffening_reached =
-        std::max(report.max_metric_stiffening_reached, evolution.stiffening);
+    Stiffen(options, report, evolution);
     report.energy_after = TermCosts(*problem.problem, problem.terms);
     return problem.resets->accepted_since_reset() == 0 ||
            end_outer(monitor.last_iteration(), false);
