@@ -37,6 +37,17 @@ double AngleBetween(const Eigen::Vector3d& u, const Eigen::Vector3d& w) {
   return std::atan2(u.cross(w).norm(), u.dot(w));
 }
 
+double SmallestAngleDegrees(const Mesh& mesh) {
+  double smallest = kPi;
+  for (const auto& f : mesh.faces)
+    for (int c = 0; c < 3; ++c) {
+      const Eigen::Vector3d p = mesh.vertex(f[c]);
+      smallest = std::min(smallest, AngleBetween(mesh.vertex(f[(c + 1) % 3]) - p,
+                                                 mesh.vertex(f[(c + 2) % 3]) - p));
+    }
+  return smallest * kDegreesPerRadian;
+}
+
 Eigen::AlignedBox3d UsedBoundingBox(const Mesh& mesh) {
   Eigen::AlignedBox3d box;
   for (const auto& f : mesh.faces)

@@ -38,6 +38,9 @@ bool IsZeroAreaFace(const Mesh& mesh, int f);
 /// The angle between u and w in [0, π], by atan2 (accurate near 0 and π).
 double AngleBetween(const Eigen::Vector3d& u, const Eigen::Vector3d& w);
 
+/// The smallest inner angle of any face, in degrees (180 without faces).
+double SmallestAngleDegrees(const Mesh& mesh);
+
 /// The bounding box of the vertices that faces use (unreferenced vertices
 /// are not part of the shape); empty for a mesh without faces.
 Eigen::AlignedBox3d UsedBoundingBox(const Mesh& mesh);

@@ -9,7 +9,7 @@ cdsp_add_program(cdsp_curvature)
 target_link_libraries(cdsp_curvature PRIVATE cdsp::render cdsp::solver)
 cdsp_add_program(cdsp_edit)
 target_link_libraries(cdsp_edit PRIVATE
-  cdsp_solver_flags cdsp_edit_flags cdsp::render cdsp::web nlohmann_json::nlohmann_json)
+  cdsp_solver_flags cdsp_edit_flags cdsp::cgal cdsp::render cdsp::web nlohmann_json::nlohmann_json)
 
 # cdsp's energy in a Ceres problem of the program's own (the embedding API,
 # solver/shape_energy.h); the package test builds it against the installed

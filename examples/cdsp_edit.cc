@@ -19,12 +19,15 @@
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
+#include <functional>
 #include <limits>
 #include <nlohmann/json.hpp>
 #include <sstream>
 #include <string>
 
+#include "cdsp/cgal/isotropic_remeshing.h"
 #include "cdsp/core/errors.h"
+#include "cdsp/core/mesh_geometry.h"
 #include "cdsp/core/mesh_topology.h"
 #include "cdsp/core/shape_sanity.h"
 #include "cdsp/core/vertex_selection.h"
@@ -97,6 +100,15 @@ DEFINE_string(save_interrupted, "",
               "When interrupted (Ctrl-C, SIGTERM), write the best shape "
               "reached so far to this file (never to "
               "--output; the other outputs are not written).");
+DEFINE_string(remesh, "auto",
+              "Solve on a well-shaped remeshed copy of the input (the output "
+              "then has its vertices and faces): on, off, or auto (when a "
+              "solve on the input stalls because its triangles refuse most "
+              "steps, solve again on the remeshed copy). Never with vertex "
+              "ids (--fix_vertices, --region_vertices, a spec's vertices).");
+DEFINE_double(remesh_edge_length, 0,
+              "The remeshed copy's edge length (0: the input's mean edge "
+              "length).");
 DEFINE_bool(quiet, false, "Print only the result line.");
 DEFINE_bool(strict, false,
             "Exit with code 6 when the result falls far short of its targets "
@@ -205,6 +217,16 @@ std::string UsageProblem() {
     return "--output is the input file; cdsp_edit never overwrites its input";
   if (!FLAGS_region_center.empty() && !FLAGS_region_vertices.empty())
     return "give --region_center or --region_vertices, not both";
+  if (FLAGS_remesh != "on" && FLAGS_remesh != "off" && FLAGS_remesh != "auto")
+    return "--remesh must be on, off or auto, not '" + FLAGS_remesh + "'";
+  if (FLAGS_remesh == "on" &&
+      (!FLAGS_fix_vertices.empty() || !FLAGS_region_vertices.empty()))
+    return "--remesh=on changes the vertices, so --fix_vertices and "
+           "--region_vertices cannot name them; select by position "
+           "(--fix_below, --region_center) or give --remesh=off";
+  if (!(FLAGS_remesh_edge_length >= 0) ||
+      !std::isfinite(FLAGS_remesh_edge_length))
+    return "--remesh_edge_length must be a finite number, not negative";
   if (!FLAGS_save_interrupted.empty() &&
       (SameFile(FLAGS_save_interrupted, FLAGS_input) ||
        SameFile(FLAGS_save_interrupted, FLAGS_output)))
@@ -404,6 +426,113 @@ void PrintResult(const ReconstructionReport& r, const Mesh& mesh) {
   PrintShortfall(r);
 }
 
+// One solve of the request on `mesh` (the input, or its remeshed copy),
+// with what the outputs need.
+struct Solved {
+  Mesh mesh;
+  double one_ring = 0;
+  std::string op;
+  std::vector<bool> region, fixed;
+  ReconstructionResult result;
+};
+
+Solved SolveOn(Mesh mesh, ReconstructionOptions options) {
+  Solved s;
+  s.mesh = std::move(mesh);
+  const MeshTopology topology = BuildTopology(s.mesh);
+  s.one_ring = AverageOneRingRadius(s.mesh, topology);
+  const MultiScaleTargets targets =
+      BuildTargets({s.mesh, topology, s.one_ring, options.principal_rule,
+                    options.region_reach},
+                   &s.op, &s.region);
+  s.fixed = FixedVertices(s.mesh, topology);
+  if (!FLAGS_quiet) {
+    std::printf(
+        "%s: %d vertices (%d fixed), op %s, scale %g (radius %.4g)\n",
+        FLAGS_input.c_str(), s.mesh.num_vertices(),
+        static_cast<int>(std::count(s.fixed.begin(), s.fixed.end(), true)),
+        s.op.c_str(), FLAGS_scale, FLAGS_scale * s.one_ring);
+    options.progress = program::PrintProgress;
+  }
+  options.interrupted = [] { return program::interrupts::Interrupted(); };
+  s.result = Reconstruct(s.mesh, targets, s.fixed, options);
+  return s;
+}
+
+// Whether the request names vertices by id, which a remeshed copy does not
+// have: --fix_vertices, --region_vertices, or a spec's "vertices" region.
+bool NamesVertexIds() {
+  if (!FLAGS_fix_vertices.empty() || !FLAGS_region_vertices.empty())
+    return true;
+  if (FLAGS_spec.empty()) return false;
+  const std::function<bool(const nlohmann::json&)> has_ids =
+      [&has_ids](const nlohmann::json& j) {
+        if (j.is_object())
+          for (const auto& [key, value] : j.items())
+            if (key == "vertices" || has_ids(value)) return true;
+        if (j.is_array())
+          for (const auto& value : j)
+            if (has_ids(value)) return true;
+        return false;
+      };
+  return has_ids(
+      nlohmann::json::parse(ReadFileContent(FLAGS_spec), nullptr, false));
+}
+
+// The remeshed copy of `input`, and what the report says of it.
+Mesh RemeshedInput(const Mesh& input, nlohmann::ordered_json& note) {
+  RemeshOptions remeshing;
+  remeshing.edge_length = FLAGS_remesh_edge_length > 0
+                              ? FLAGS_remesh_edge_length
+                              : MeanEdgeLength(input);
+  Mesh working = RemeshIsotropic(input, remeshing);
+  note["used"] = true;
+  note["edge_length"] = remeshing.edge_length;
+  note["vertices"] = working.num_vertices();
+  note["smallest_angle_degrees"] = SmallestAngleDegrees(working);
+  if (!FLAGS_quiet)
+    std::printf(
+        "remeshed the input: %d vertices, smallest angle %.2f degrees (the "
+        "input's %d vertices: %.2f), edge length %.4g\n",
+        working.num_vertices(), SmallestAngleDegrees(working),
+        input.num_vertices(), SmallestAngleDegrees(input),
+        remeshing.edge_length);
+  return working;
+}
+
+// --remesh: on the input, on its remeshed copy, or (auto) on the copy when
+// the input's triangles stalled the solve. `note` is the report's "remesh".
+Solved SolveRequest(const Mesh& input, const ReconstructionOptions& options,
+                    nlohmann::ordered_json& note) {
+  note = {{"mode", FLAGS_remesh},
+          {"used", false},
+          {"input_vertices", input.num_vertices()},
+          {"input_smallest_angle_degrees", SmallestAngleDegrees(input)}};
+  if (FLAGS_remesh == "on")
+    return SolveOn(RemeshedInput(input, note), options);
+  Solved s = SolveOn(input, options);
+  const ReconstructionReport& first = s.result.report;
+  if (FLAGS_remesh == "off" || !first.stalled_by_triangles ||
+      program::interrupts::Interrupted())
+    return s;
+  if (NamesVertexIds()) {
+    std::printf(
+        "note: the input's triangles stalled the solve, but the request "
+        "names vertex ids, which a remeshed copy does not have: not "
+        "remeshed\n");
+    return s;
+  }
+  note["first_sigma"] = first.sigma;
+  note["first_lm_iterations"] = first.lm_iterations;
+  note["first_rejected_lm_steps"] = first.rejected_lm_steps;
+  std::printf(
+      "note: the input's triangles stalled the solve (sigma %.4f, %d of %d "
+      "LM steps refused): solving again on a remeshed copy (--remesh=off "
+      "keeps the input's)\n",
+      first.sigma, first.rejected_lm_steps, first.lm_iterations);
+  return SolveOn(RemeshedInput(input, note), options);
+}
+
 int Edit() {
   const std::string usage = UsageProblem();
   if (!usage.empty()) {
@@ -412,47 +541,32 @@ int Edit() {
   }
   CheckOutputs();
   program::interrupts::SetWaitForProgram(!FLAGS_save_interrupted.empty());
-  ReconstructionOptions options = program::SolverOptionsFromFlags();
-  const Mesh mesh = ReadMesh(FLAGS_input);
-  const MeshTopology topology = BuildTopology(mesh);
-  const double one_ring = AverageOneRingRadius(mesh, topology);
-  std::string op;
-  std::vector<bool> region;
-  const MultiScaleTargets targets = BuildTargets(
-      {mesh, topology, one_ring, options.principal_rule, options.region_reach},
-      &op, &region);
-  const std::vector<bool> fixed = FixedVertices(mesh, topology);
-  if (!FLAGS_quiet) {
-    std::printf("%s: %d vertices (%d fixed), op %s, scale %g (radius %.4g)\n",
-                FLAGS_input.c_str(), mesh.num_vertices(),
-                static_cast<int>(std::count(fixed.begin(), fixed.end(), true)),
-                op.c_str(), FLAGS_scale, FLAGS_scale * one_ring);
-    options.progress = program::PrintProgress;
-  }
-  options.interrupted = [] { return program::interrupts::Interrupted(); };
-  const ReconstructionResult result =
-      Reconstruct(mesh, targets, fixed, options);
+  const ReconstructionOptions options = program::SolverOptionsFromFlags();
+  nlohmann::ordered_json remesh_note;
+  const Solved s = SolveRequest(ReadMesh(FLAGS_input), options, remesh_note);
+  const ReconstructionResult& result = s.result;
   if (program::interrupts::Interrupted()) return ReportInterruption(result);
 
   std::vector<FileContent> files;
   files.push_back({FLAGS_output, MeshFileContent(FLAGS_output, result.mesh)});
   if (!FLAGS_plots.empty())
-    AddPlots(mesh, result, result.targets[0], op, options, files);
-  const nlohmann::ordered_json report =
-      ReportJson(result.report, options, mesh, op, one_ring);
+    AddPlots(s.mesh, result, result.targets[0], s.op, options, files);
+  nlohmann::ordered_json report =
+      ReportJson(result.report, options, s.mesh, s.op, s.one_ring);
+  report["remesh"] = remesh_note;
   if (!FLAGS_report.empty())
     files.push_back({FLAGS_report, report.dump() + "\n"});
   if (!FLAGS_html.empty()) {
     ViewerPage page = EditViewerPage(
-        EditTitle(program::FileStem(FLAGS_input), op, result.report.sigma),
-        mesh, result.mesh, &result.targets[0], fixed, region,
+        EditTitle(program::FileStem(FLAGS_input), s.op, result.report.sigma),
+        s.mesh, result.mesh, &result.targets[0], s.fixed, s.region,
         result.report.flagged_vertices, options, report);
     page.azimuth_degrees = FLAGS_plot_azimuth;
     page.elevation_degrees = FLAGS_plot_elevation;
     files.push_back({FLAGS_html, ViewerHtml(page)});
   }
   program::WriteOutputs(files);
-  PrintResult(result.report, mesh);
+  PrintResult(result.report, s.mesh);
   if (FLAGS_strict && !result.report.shortfall.empty())
     return program::kExitShortfall;
   return program::kExitOk;

@@ -17,7 +17,7 @@ packages=(
   libceres-dev libeigen3-dev libsuitesparse-dev libgoogle-glog-dev
   libgflags-dev libopenmesh-dev libgtest-dev libgmock-dev libbenchmark-dev
   libopenblas-dev libmetis-dev libosmesa6-dev libpng-dev nlohmann-json3-dev
-  libcgal-demo pybind11-dev python3-dev python3-numpy python3-pytest
+  libcgal-dev libcgal-demo pybind11-dev python3-dev python3-numpy python3-pytest
   libjs-three libcpp-httplib-dev
 )
 # The browser tests drive Chromium: only the tests need it.

@@ -1300,7 +1300,11 @@ ReconstructionResult Reconstruct(const Mesh& mesh,
   ReconstructionResult result =
       levels <= 1 ? SolveLevel(energy, fixed, options, start)
                   : SolveOnLevels(energy, fixed, levels, options, start);
-  result.report.shortfall = Shortfall(result.report);
+  ReconstructionReport& r = result.report;
+  r.shortfall = Shortfall(r);
+  r.stalled_by_triangles =
+      !r.shortfall.empty() &&
+      2 * (r.rejected_by_guard + r.rejected_non_finite) >= r.lm_iterations;
   return result;
 }
 

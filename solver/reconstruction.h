@@ -438,6 +438,11 @@ struct ReconstructionReport {
   /// level's σ. It names the rejected steps by reason and the stopping
   /// rule; programs print it as a warning (cdsp_edit's --strict fails).
   std::string shortfall;
+  /// The result fell short (`shortfall`) and at least half of its LM steps
+  /// were refused by the fold guard or a wall: the input's triangles, not
+  /// the targets, held the solve. A remeshed input then reaches its targets
+  /// (docs/solver.md, "Poor meshes"; cdsp_edit --remesh).
+  bool stalled_by_triangles = false;
   /// With several levels, each one, coarsest first (empty for one). The
   /// report's counts of work and its times (LM iterations, rejected steps,
   /// factorizations, evaluations, seconds) are summed over the levels;

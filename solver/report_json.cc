@@ -66,6 +66,7 @@ nlohmann::ordered_json ReportToJson(const ReconstructionReport& r) {
   j["stopped_at_shape_bound"] = r.stopped_at_shape_bound;
   j["stop_reason"] = NameOf(r.stop_reason);
   j["shortfall"] = r.shortfall;
+  j["stalled_by_triangles"] = r.stalled_by_triangles;
   if (!r.levels.empty()) {
     j["levels"] = nlohmann::ordered_json::array();
     for (const LevelReport& level : r.levels)

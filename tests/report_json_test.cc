@@ -27,6 +27,7 @@ TEST(ReportJson, SigmaFirstEveryFieldUnderItsNameAndNanAsNull) {
   report.stop_reason = StopReason::kShapeBound;
   report.shortfall = "sigma 0.1 is below half of its bound 1";
   report.metric_stiffening = 3;
+  report.stalled_by_triangles = true;
   report.max_metric_stiffening_reached = 9;
   const nlohmann::ordered_json j = ReportToJson(report);
   EXPECT_EQ(j.begin().key(), "sigma");
@@ -53,7 +54,8 @@ TEST(ReportJson, SigmaFirstEveryFieldUnderItsNameAndNanAsNull) {
   EXPECT_EQ(j["shortfall"], "sigma 0.1 is below half of its bound 1");
   EXPECT_EQ(j["metric_stiffening"], 3);
   EXPECT_EQ(j["max_metric_stiffening_reached"], 9);
-  EXPECT_EQ(j.size(), 54u);  // one key per field of the report
+  EXPECT_EQ(j["stalled_by_triangles"], true);
+  EXPECT_EQ(j.size(), 55u);  // one key per field of the report
 }
 
 TEST(ReportJson, EachLevelOfASolveOnSeveralLevels) {
