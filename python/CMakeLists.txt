@@ -21,7 +21,7 @@ set_target_properties(cdsp_python PROPERTIES
   OUTPUT_NAME cdsp LIBRARY_OUTPUT_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
   BUILD_WITH_INSTALL_RPATH ON)
 target_link_libraries(cdsp_python PRIVATE
-  cdsp::blas cdsp::io cdsp::render cdsp::solver cdsp::web cdsp_warnings)
+  cdsp::blas cdsp::cgal cdsp::io cdsp::render cdsp::solver cdsp::web cdsp_warnings)
 
 if(CDSP_BUILD_TESTS)
   add_test(NAME python_tests

@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "cdsp/cgal/isotropic_remeshing.h"
 #include "cdsp/core/errors.h"
 #include "cdsp/core/mesh_topology.h"
 #include "cdsp/core/shape_sanity.h"
@@ -474,6 +475,28 @@ namespace {
 
 // read_mesh, write_mesh.
 void DefineMeshFiles(py::module_& m) {
+  m.def(
+      "remesh",
+      [](const py::array& vertices, const py::array& faces,
+         double edge_length, int iterations) {
+        RemeshOptions options;
+        options.edge_length = edge_length;
+        options.iterations = iterations;
+        const Mesh input = MeshOf(vertices, faces);
+        Mesh remeshed;
+        {
+          py::gil_scoped_release release;
+          remeshed = RemeshIsotropic(input, options);
+        }
+        return MeshArrays(remeshed);
+      },
+      py::arg("V"), py::arg("F"), py::arg("edge_length") = 0.0,
+      py::arg("iterations") = 5,
+      "A well-shaped copy of the surface (CGAL's isotropic remeshing at "
+      "edge_length, 0: the mean edge length; borders kept, holes shorter "
+      "around than three edge lengths closed): what to edit and solve "
+      "where the input's slivers stall the solve (a report's "
+      "stalled_by_triangles). Returns (V, F), new vertices and faces.");
   m.def(
       "read_mesh",
       [](const std::string& path) { return MeshArrays(ReadMesh(path)); },

@@ -25,6 +25,7 @@ set(suites
   edit_table_test.cc
   enum_names_test.cc
   mesh_geometry_test.cc
+  isotropic_remeshing_test.cc
   mesh_io_test.cc
   mesh_statistics_test.cc
   mesh_validation_test.cc

@@ -74,5 +74,16 @@ TEST(MeshGeometry, TheBoundingBoxHoldsOnlyUsedVertices) {
   EXPECT_EQ(box.max(), Eigen::Vector3d(1, 2, 0));
 }
 
+TEST(MeshGeometry, SmallestAngleIsTheThinnestCornerOfAnyFace) {
+  Mesh mesh;
+  mesh.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0, 0.5, -0.01, 0};
+  mesh.faces = {{0, 1, 2}};
+  EXPECT_NEAR(SmallestAngleDegrees(mesh), 45, 1e-12);
+  mesh.faces.push_back({0, 3, 1});  // a cap: atan(0.02) at 0 and at 1
+  EXPECT_NEAR(SmallestAngleDegrees(mesh),
+              std::atan(0.02) * kDegreesPerRadian, 1e-9);
+  EXPECT_EQ(SmallestAngleDegrees(Mesh{}), 180);
+}
+
 }  // namespace
 }  // namespace cdsp

@@ -5,6 +5,7 @@
 #include <cctype>
 #include <cstdlib>
 #include <iterator>
+#include <nlohmann/json.hpp>
 #include <string>
 
 #include "cdsp/core/errors.h"
@@ -315,6 +316,50 @@ TEST(CdspEdit, AResultFarShortOfItsTargetsIsAWarningAndWithStrictAnExitCode) {
                      " --op=scale --factor=0.5 --threads=1 --strict");
   EXPECT_EQ(reached.exit_code, 0) << reached.out << reached.err;
   EXPECT_FALSE(Contains(reached.out, "fell short")) << reached.out;
+}
+
+// A poor mesh (a corner of 0.07°): on its own triangles the fold guard and
+// the walls refuse nearly every step; auto solves again on a remeshed copy,
+// and says so.
+TEST(CdspEdit, AnInputWhoseTrianglesStallTheSolveIsSolvedAgainRemeshed) {
+  testing::ScratchFolder folder;
+  const std::string input = testing::CgalMesh("ChineseDragon-10kv.off");
+  const std::string args = "--input=" + Quote(input) +
+                           " --output=" + Quote(folder.File("out.off")) +
+                           " --report=" + Quote(folder.File("report.json")) +
+                           " --op=enhance --max_outer_iterations=4 --threads=1";
+  const ProgramRun kept = RunProgram(CDSP_EDIT, args + " --remesh=off");
+  ASSERT_EQ(kept.exit_code, 0) << kept.out << kept.err;
+  const nlohmann::json stalled =
+      nlohmann::json::parse(FileBytes(folder.File("report.json")));
+  EXPECT_TRUE(stalled["stalled_by_triangles"].get<bool>());
+  EXPECT_LT(stalled["sigma"].get<double>(), 0.5);
+  EXPECT_FALSE(stalled["remesh"]["used"].get<bool>());
+  EXPECT_EQ(ReadMesh(folder.File("out.off")).num_vertices(),
+            ReadMesh(input).num_vertices());
+
+  const ProgramRun remeshed = RunProgram(CDSP_EDIT, args);  // auto
+  ASSERT_EQ(remeshed.exit_code, 0) << remeshed.out << remeshed.err;
+  EXPECT_TRUE(Contains(remeshed.out, "stalled the solve")) << remeshed.out;
+  const nlohmann::json report =
+      nlohmann::json::parse(FileBytes(folder.File("report.json")));
+  EXPECT_TRUE(report["remesh"]["used"].get<bool>());
+  EXPECT_LT(report["remesh"]["first_sigma"].get<double>(), 0.5);
+  EXPECT_GT(report["remesh"]["smallest_angle_degrees"].get<double>(), 20);
+  EXPECT_GT(report["sigma"].get<double>(), 0.9);
+  EXPECT_FALSE(report["stalled_by_triangles"].get<bool>());
+  // The output is the remeshed copy's shape.
+  EXPECT_EQ(ReadMesh(folder.File("out.off")).num_vertices(),
+            report["remesh"]["vertices"].get<int>());
+  EXPECT_EQ(report["vertices"], report["remesh"]["vertices"]);
+
+  // Vertex ids do not survive remeshing.
+  const std::string ids = folder.Write("ids.txt", "1 2 3\n");
+  const ProgramRun refused =
+      RunProgram(CDSP_EDIT, args + " --remesh=on --fix_vertices=" + Quote(ids));
+  EXPECT_EQ(refused.exit_code, program::kExitUsage) << refused.out;
+  EXPECT_TRUE(Contains(refused.err, "--remesh=on changes the vertices"))
+      << refused.err;
 }
 
 // The option table's rows are the solving programs' flags, with their

@@ -251,6 +251,33 @@ def test_a_result_far_short_of_its_targets_warns(elephant):
     assert report["stop_reason"] == "outer_iteration_limit"
 
 
+def smallest_angle_degrees(V, F):
+    smallest = 180.0
+    for k in range(3):
+        u = V[F[:, (k + 1) % 3]] - V[F[:, k]]
+        w = V[F[:, (k + 2) % 3]] - V[F[:, k]]
+        angle = np.arctan2(np.linalg.norm(np.cross(u, w), axis=1),
+                           np.sum(u * w, axis=1))
+        smallest = min(smallest, np.degrees(angle.min()))
+    return smallest
+
+
+def test_remesh_gives_a_poor_mesh_triangles_a_solve_can_move():
+    V, F = cdsp.read_mesh(os.path.join(MESHES, "ChineseDragon-10kv.off"))
+    assert smallest_angle_degrees(V, F) < 0.1
+    W, G = cdsp.remesh(V, F)
+    assert W.dtype == np.float64 and G.shape[1] == 3
+    assert smallest_angle_degrees(W, G) > 20
+    assert len(V) / 2 < len(W) < 2 * len(V)
+    c = cdsp.principal_curvatures(W, G)
+    _, report = cdsp.reconstruct(W, G, 0.5 * c.k1, 0.5 * c.k2,
+                                 max_outer_iterations=3, threads=1)
+    assert report["sigma"] > 0.9
+    assert not report["stalled_by_triangles"]
+    with pytest.raises(ValueError, match="iterations must be at least 1"):
+        cdsp.remesh(V, F, iterations=0)
+
+
 def test_edits_come_from_the_library_table(elephant):
     c = cdsp.principal_curvatures(*elephant)
     names = [e["name"] for e in cdsp.edit_table()]
