@@ -102,9 +102,9 @@ DEFINE_string(save_interrupted, "",
               "--output; the other outputs are not written).");
 DEFINE_string(remesh, "auto",
               "Solve on a well-shaped remeshed copy of the input (the output "
-              "then has its vertices and faces): on, off, or auto (when a "
-              "solve on the input stalls because its triangles refuse most "
-              "steps, solve again on the remeshed copy). Never with vertex "
+              "then has its vertices and faces): on, off, or auto (when the "
+              "input has a corner under 1 degree and its triangles stalled "
+              "the solve, solve again on the remeshed copy). Not with vertex "
               "ids (--fix_vertices, --region_vertices, a spec's vertices).");
 DEFINE_double(remesh_edge_length, 0,
               "The remeshed copy's edge length (0: the input's mean edge "
@@ -500,6 +500,11 @@ Mesh RemeshedInput(const Mesh& input, nlohmann::ordered_json& note) {
   return working;
 }
 
+// --remesh=auto remeshes a stalled solve's input only when it has a corner
+// this thin (degrees): well-shaped triangles that stall (fine meshes with
+// sharp creases) stall remeshed too, at the cost of a second solve.
+constexpr double kPoorMeshAngleDegrees = 1;
+
 // --remesh: on the input, on its remeshed copy, or (auto) on the copy when
 // the input's triangles stalled the solve. `note` is the report's "remesh".
 Solved SolveRequest(const Mesh& input, const ReconstructionOptions& options,
@@ -513,6 +518,7 @@ Solved SolveRequest(const Mesh& input, const ReconstructionOptions& options,
   Solved s = SolveOn(input, options);
   const ReconstructionReport& first = s.result.report;
   if (FLAGS_remesh == "off" || !first.stalled_by_triangles ||
+      SmallestAngleDegrees(input) >= kPoorMeshAngleDegrees ||
       program::interrupts::Interrupted())
     return s;
   if (NamesVertexIds()) {

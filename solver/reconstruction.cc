@@ -1303,8 +1303,9 @@ ReconstructionResult Reconstruct(const Mesh& mesh,
   ReconstructionReport& r = result.report;
   r.shortfall = Shortfall(r);
   r.stalled_by_triangles =
-      !r.shortfall.empty() &&
-      2 * (r.rejected_by_guard + r.rejected_non_finite) >= r.lm_iterations;
+      r.stop_reason == StopReason::kSolverEnded &&
+      r.sigma < kStalledShare * r.sigma_bound &&
+      4 * (r.rejected_by_guard + r.rejected_non_finite) >= r.lm_iterations;
   return result;
 }
 

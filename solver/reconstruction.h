@@ -329,6 +329,10 @@ struct LevelReport {
   LinearSolver linear_solver = LinearSolver::kSparseCholesky;  ///< used
 };
 
+/// ReconstructionReport::stalled_by_triangles: a solve that the solver
+/// ended below this share of σ's bound.
+inline constexpr double kStalledShare = 0.9;
+
 /// What happened, for the report.
 struct ReconstructionReport {
   /// In the order of the targets; NaN where σ is undefined (the scale's
@@ -438,9 +442,10 @@ struct ReconstructionReport {
   /// level's σ. It names the rejected steps by reason and the stopping
   /// rule; programs print it as a warning (cdsp_edit's --strict fails).
   std::string shortfall;
-  /// The result fell short (`shortfall`) and at least half of its LM steps
-  /// were refused by the fold guard or a wall: the input's triangles, not
-  /// the targets, held the solve. A remeshed input then reaches its targets
+  /// The solver ended by its own tests (StopReason::kSolverEnded) below
+  /// kStalledShare of σ's bound, and the fold guard or a wall refused at
+  /// least a quarter of its steps: the triangles, not the targets, held the
+  /// solve. On a mesh with slivers a remeshed copy then reaches its targets
   /// (docs/solver.md, "Poor meshes"; cdsp_edit --remesh).
   bool stalled_by_triangles = false;
   /// With several levels, each one, coarsest first (empty for one). The
