@@ -135,6 +135,45 @@ ShapeSanityMeter::ShapeSanityMeter(const Mesh& input,
     }
     fit_offsets_.push_back(static_cast<int>(fit_vertices_.size()));
   }
+  for (int e = 0; e < topology.num_edges(); ++e)
+    input_bends_.push_back(Bend(input.positions.data(), e));
+}
+
+double ShapeSanityMeter::Bend(const double* positions, int e) const {
+  const TopologyEdge& edge = topology_.edges[e];
+  if (edge.is_boundary()) return 0;
+  auto normal = [&](int f) {
+    const auto& c = input_.faces[f];
+    const Eigen::Map<const Eigen::Vector3d> a(positions + 3 * c[0]),
+        b(positions + 3 * c[1]), d(positions + 3 * c[2]);
+    return Eigen::Vector3d((b - a).cross(d - a));
+  };
+  return AngleBetween(normal(edge.face0), normal(edge.face1)) *
+         kDegreesPerRadian;
+}
+
+std::vector<char> ShapeSanityMeter::MeasureCreases(
+    const double* positions, ShapeSanity& sanity) const {
+  int interior = 0;
+  std::vector<char> creased(topology_.num_vertices, 0);
+  for (int e = 0; e < topology_.num_edges(); ++e) {
+    const TopologyEdge& edge = topology_.edges[e];
+    if (edge.is_boundary()) continue;
+    ++interior;
+    const double bend = Bend(positions, e);
+    const double growth = bend - input_bends_[e];
+    if (growth > sanity.max_bend_growth_degrees) {
+      sanity.max_bend_growth_degrees = growth;
+      sanity.worst_bend_edge = e;
+    }
+    if (growth > kCreaseGrowthDegrees && bend > kCreaseDegrees) {
+      ++sanity.new_creases;
+      creased[edge.from] = creased[edge.to] = 1;
+    }
+  }
+  sanity.new_crease_share =
+      interior > 0 ? static_cast<double>(sanity.new_creases) / interior : 0;
+  return creased;
 }
 
 std::vector<double> ShapeSanityMeter::Contrasts(const double* positions) const {
@@ -195,9 +234,10 @@ ShapeSanity ShapeSanityMeter::Measure(const double* positions) const {
       sanity.worst_vertex = v;
     }
   }
+  const std::vector<char> creased = MeasureCreases(positions, sanity);
   for (int v = 0; v < n; ++v)
     if (sanity.vertex_contrast[v] > kStretchContrastLimit ||
-        sanity.vertex_roughness[v] > kRoughnessLimit)
+        sanity.vertex_roughness[v] > kRoughnessLimit || creased[v])
       sanity.flagged_vertices.push_back(v);
   return sanity;
 }

@@ -28,7 +28,20 @@ inline constexpr double kRoughnessLimit = 5;
 /// the reconstruction's default shape bound.
 inline constexpr double kSpikeLevel = 10;
 
-/// The two measures, for the report.
+/// An interior edge whose faces turned apart by more than
+/// kCreaseGrowthDegrees, to a bend (the angle between their normals) of
+/// more than kCreaseDegrees, is a new crease (ShapeSanity::new_creases):
+/// a shard, a facet or a torn rim. A smooth deformation bends each edge by
+/// little, however far it goes; an edit that sharpens a crease the input
+/// has bends its edges from where they were.
+inline constexpr double kCreaseGrowthDegrees = 40;
+inline constexpr double kCreaseDegrees = 50;
+/// New creases on more than this share of the interior edges are damage a
+/// close-up shows (frayed ears, faceted heads: 0.8–1.6 % on the results
+/// that showed it, at most 0.16 % on those that did not).
+inline constexpr double kCreaseShareLimit = 0.002;
+
+/// The measures, for the report.
 ///
 /// Stretch contrast of an edge e = (i, j): r_e = |e| in the result / L_e,
 /// L_e the larger of |e| in the input and half the mean input length of the
@@ -51,11 +64,18 @@ struct ShapeSanity {
   double max_roughness = 0;  ///< displacement roughness
   int worst_vertex = -1;     ///< −1: none
   int rough_vertices = 0;    ///< vertices above kRoughnessLimit
+  /// New creases (kCreaseGrowthDegrees), their share of the interior
+  /// edges, and the largest growth of any edge's bend, in degrees, with its
+  /// edge (index into MeshTopology::edges; −1: none grew).
+  int new_creases = 0;
+  double new_crease_share = 0;
+  double max_bend_growth_degrees = 0;
+  int worst_bend_edge = -1;
   /// Per vertex: the largest contrast of its edges, and its roughness (0
   /// for unreferenced vertices): what plots colour.
   std::vector<double> vertex_contrast, vertex_roughness;
-  /// The vertices of stretched edges and the rough vertices, ascending:
-  /// what plots and reports mark.
+  /// The vertices of stretched edges and of new creases, and the rough
+  /// vertices, ascending: what plots and reports mark.
   std::vector<int> flagged_vertices;
 };
 
@@ -76,11 +96,18 @@ class ShapeSanityMeter {
   /// zero.
   std::vector<double> Contrasts(const double* positions) const;
   double Roughness(const double* positions, int v) const;
+  /// Interior edge e's bend at `positions`, in degrees (0 on the boundary
+  /// or beside a face of no area).
+  double Bend(const double* positions, int e) const;
+  /// The new creases into `sanity`; whether each vertex is on one.
+  std::vector<char> MeasureCreases(const double* positions,
+                                   ShapeSanity& sanity) const;
 
   const Mesh& input_;
   const MeshTopology& topology_;
   std::vector<double> mean_lengths_;  ///< per vertex, of its input edges
   std::vector<double> lengths_;       ///< L_e per edge
+  std::vector<double> input_bends_;   ///< Bend per edge, of the input
   /// The edges of each vertex's faces: ring_edges_[ring_offsets_[v] ..].
   std::vector<int> ring_offsets_, ring_edges_;
   /// Vertex v's fit: Σ fit_weights_[k] d(fit_vertices_[k]) over

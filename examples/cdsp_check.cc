@@ -76,6 +76,15 @@ void PrintShapeSanity(const Mesh& mesh) {
   std::printf("  roughness        max %.4g (vertex %d), %d vertices over %g\n",
               s.max_roughness, s.worst_vertex, s.rough_vertices,
               kRoughnessLimit);
+  const TopologyEdge* bent =
+      s.worst_bend_edge < 0 ? nullptr : &topology.edges[s.worst_bend_edge];
+  std::printf(
+      "  new creases      %d (%.2f %% of the interior edges; bends grown "
+      "past %g to over %g degrees), largest growth %.1f degrees (edge "
+      "%d-%d)\n",
+      s.new_creases, 100 * s.new_crease_share, kCreaseGrowthDegrees,
+      kCreaseDegrees, s.max_bend_growth_degrees, bent ? bent->from : -1,
+      bent ? bent->to : -1);
 }
 
 int Check() {

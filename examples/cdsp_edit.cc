@@ -352,6 +352,16 @@ nlohmann::ordered_json ReportJson(const ReconstructionReport& r,
 // level (σ may be high all the same), a note where only some edges or
 // vertices pass the counts' thresholds.
 void PrintShapeSanity(const ReconstructionReport& r, const Mesh& mesh) {
+  if (r.new_creases > 0)
+    std::printf(
+        "%s: %d new creases (%.2f %% of the interior edges: bends grown past "
+        "%g to over %g degrees, largest growth %.0f)%s; --plots marks them\n",
+        r.new_crease_share > kCreaseShareLimit
+            ? "warning: the result has shards, facets or torn rims"
+            : "note: shape sanity",
+        r.new_creases, 100 * r.new_crease_share, kCreaseGrowthDegrees,
+        kCreaseDegrees, r.max_bend_growth_degrees,
+        r.new_crease_share > kCreaseShareLimit ? "" : ", few");
   if (r.stretched_edges == 0 && r.rough_vertices == 0) return;
   auto where = [&mesh](int v) {
     if (v < 0) return std::string("-");
@@ -384,7 +394,7 @@ void PrintShortfall(const ReconstructionReport& r) {
     std::printf(
         "  most steps would have folded faces: the targets may ask for more "
         "than these triangles can carry; try a coarser --scale, a milder "
-        "edit, or a remeshed input\n");
+        "edit, or --remesh=on\n");
   if (!r.levels.empty())
     std::printf(
         "  a finer level fell short of its coarser one: try "
@@ -536,7 +546,17 @@ Solved SolveRequest(const Mesh& input, const ReconstructionOptions& options,
       "LM steps refused): solving again on a remeshed copy (--remesh=off "
       "keeps the input's)\n",
       first.sigma, first.rejected_lm_steps, first.lm_iterations);
-  return SolveOn(RemeshedInput(input, note), options);
+  Solved remeshed = SolveOn(RemeshedInput(input, note), options);
+  if (remeshed.result.report.sigma >= first.sigma ||
+      program::interrupts::Interrupted())
+    return remeshed;
+  std::printf(
+      "note: the remeshed copy reached sigma %.4f, below the input's: kept "
+      "the input's result\n",
+      remeshed.result.report.sigma);
+  note["used"] = false;
+  note["remeshed_sigma"] = remeshed.result.report.sigma;
+  return s;
 }
 
 int Edit() {

@@ -588,6 +588,9 @@ py::dict PyShapeSanity(const py::array& vertices, const py::array& result,
   d["max_displacement_roughness"] = s.max_roughness;
   d["rough_vertices"] = s.rough_vertices;
   d["worst_roughness_vertex"] = s.worst_vertex;
+  d["new_creases"] = s.new_creases;
+  d["new_crease_share"] = s.new_crease_share;
+  d["max_bend_growth_degrees"] = s.max_bend_growth_degrees;
   d["flagged_vertices"] = s.flagged_vertices;
   const ShapeChange change = MeasureShapeChange(input, after.positions.data());
   d["max_shape_change_relative"] = change.max_relative;

@@ -540,6 +540,13 @@ void MeasureShape(const ShapeEnergy& energy, const Mesh& result,
   report.max_displacement_roughness = sanity.max_roughness;
   report.rough_vertices = sanity.rough_vertices;
   report.worst_roughness_vertex = sanity.worst_vertex;
+  report.new_creases = sanity.new_creases;
+  report.new_crease_share = sanity.new_crease_share;
+  report.max_bend_growth_degrees = sanity.max_bend_growth_degrees;
+  report.worst_bend_vertex =
+      sanity.worst_bend_edge >= 0
+          ? energy.topology().edges[sanity.worst_bend_edge].from
+          : -1;
   report.flagged_vertices = sanity.flagged_vertices;
 }
 
@@ -1303,7 +1310,6 @@ ReconstructionResult Reconstruct(const Mesh& mesh,
   ReconstructionReport& r = result.report;
   r.shortfall = Shortfall(r);
   r.stalled_by_triangles =
-      r.stop_reason == StopReason::kSolverEnded &&
       r.sigma < kStalledShare * r.sigma_bound &&
       4 * (r.rejected_by_guard + r.rejected_non_finite) >= r.lm_iterations;
   return result;

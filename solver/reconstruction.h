@@ -329,8 +329,8 @@ struct LevelReport {
   LinearSolver linear_solver = LinearSolver::kSparseCholesky;  ///< used
 };
 
-/// ReconstructionReport::stalled_by_triangles: a solve that the solver
-/// ended below this share of σ's bound.
+/// ReconstructionReport::stalled_by_triangles: a solve that ended below
+/// this share of σ's bound.
 inline constexpr double kStalledShare = 0.9;
 
 /// What happened, for the report.
@@ -405,6 +405,13 @@ struct ReconstructionReport {
   double max_displacement_roughness = 0;
   int rough_vertices = 0;
   int worst_roughness_vertex = -1;
+  /// New creases (edges whose bend grew past kCreaseGrowthDegrees to more
+  /// than kCreaseDegrees), their share of the interior edges, the largest
+  /// growth of a bend in degrees and an endpoint of its edge (−1: none).
+  int new_creases = 0;
+  double new_crease_share = 0;
+  double max_bend_growth_degrees = 0;
+  int worst_bend_vertex = -1;
   std::vector<int> flagged_vertices;
   /// Faces folded over: whose normal is further from more than half of its
   /// edge neighbours' than the fold guard allows (ShapeEnergyOptions::
@@ -442,10 +449,9 @@ struct ReconstructionReport {
   /// level's σ. It names the rejected steps by reason and the stopping
   /// rule; programs print it as a warning (cdsp_edit's --strict fails).
   std::string shortfall;
-  /// The solver ended by its own tests (StopReason::kSolverEnded) below
-  /// kStalledShare of σ's bound, and the fold guard or a wall refused at
-  /// least a quarter of its steps: the triangles, not the targets, held the
-  /// solve. On a mesh with slivers a remeshed copy then reaches its targets
+  /// σ ended below kStalledShare of its bound, and the fold guard or a
+  /// wall refused at least a quarter of the steps: the triangles, not the
+  /// targets, held the solve. On a mesh with slivers a remeshed copy then reaches its targets
   /// (docs/solver.md, "Poor meshes"; cdsp_edit --remesh).
   bool stalled_by_triangles = false;
   /// With several levels, each one, coarsest first (empty for one). The

@@ -52,6 +52,10 @@ nlohmann::ordered_json ReportToJson(const ReconstructionReport& r) {
   j["max_displacement_roughness"] = r.max_displacement_roughness;
   j["rough_vertices"] = r.rough_vertices;
   j["worst_roughness_vertex"] = r.worst_roughness_vertex;
+  j["new_creases"] = r.new_creases;
+  j["new_crease_share"] = r.new_crease_share;
+  j["max_bend_growth_degrees"] = r.max_bend_growth_degrees;
+  j["worst_bend_vertex"] = r.worst_bend_vertex;
   j["flagged_vertices"] = r.flagged_vertices;
   j["flipped_faces"] = r.flipped_faces;
   j["degenerate_faces"] = r.degenerate_faces;

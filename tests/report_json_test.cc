@@ -28,6 +28,8 @@ TEST(ReportJson, SigmaFirstEveryFieldUnderItsNameAndNanAsNull) {
   report.shortfall = "sigma 0.1 is below half of its bound 1";
   report.metric_stiffening = 3;
   report.stalled_by_triangles = true;
+  report.new_creases = 12;
+  report.max_bend_growth_degrees = 61.5;
   report.max_metric_stiffening_reached = 9;
   const nlohmann::ordered_json j = ReportToJson(report);
   EXPECT_EQ(j.begin().key(), "sigma");
@@ -55,7 +57,9 @@ TEST(ReportJson, SigmaFirstEveryFieldUnderItsNameAndNanAsNull) {
   EXPECT_EQ(j["metric_stiffening"], 3);
   EXPECT_EQ(j["max_metric_stiffening_reached"], 9);
   EXPECT_EQ(j["stalled_by_triangles"], true);
-  EXPECT_EQ(j.size(), 55u);  // one key per field of the report
+  EXPECT_EQ(j["new_creases"], 12);
+  EXPECT_EQ(j["max_bend_growth_degrees"], 61.5);
+  EXPECT_EQ(j.size(), 59u);  // one key per field of the report
 }
 
 TEST(ReportJson, EachLevelOfASolveOnSeveralLevels) {

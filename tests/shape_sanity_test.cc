@@ -6,6 +6,8 @@
 
 #include <Eigen/Geometry>
 #include <algorithm>
+#include <cmath>
+#include <vector>
 
 #include "cdsp/core/mesh_geometry.h"
 #include "cdsp/core/mesh_topology.h"
@@ -23,6 +25,8 @@ TEST(ShapeSanity, AnUnchangedMeshIsPerfect) {
   EXPECT_EQ(s.rough_vertices, 0);
   EXPECT_TRUE(s.flagged_vertices.empty());
   EXPECT_EQ(s.vertex_contrast.size(), mesh.positions.size() / 3);
+  EXPECT_EQ(s.new_creases, 0);
+  EXPECT_EQ(s.max_bend_growth_degrees, 0);
 }
 
 TEST(ShapeSanity, LargeSmoothDeformationsStayNearOne) {
@@ -54,7 +58,8 @@ TEST(ShapeSanity, LargeSmoothDeformationsStayNearOne) {
   EXPECT_GT(s.max_roughness, 1e-3);
   EXPECT_LT(s.max_roughness, 1);
   EXPECT_EQ(s.stretched_edges + s.rough_vertices, 0);
-  EXPECT_EQ(s.stretched_edges + s.rough_vertices, 0);
+  EXPECT_EQ(s.new_creases, 0);
+  EXPECT_LT(s.max_bend_growth_degrees, 25);  // well short of a crease
 }
 
 TEST(ShapeSanity, ShapeChangeLooksPastASimilarity) {
@@ -137,6 +142,65 @@ TEST(ShapeSanity, ASliverThatOpensUpIsNotASpike) {
   EXPECT_GT(s.max_stretch_contrast, 3 * kStretchContrastLimit);
   EXPECT_GT(s.max_roughness, kRoughnessLimit);
   EXPECT_EQ(s.worst_vertex, v);
+}
+
+// A strip of two planes meeting along the x axis at a bend of `bend`
+// degrees, four quads long.
+Mesh BentStrip(double bend) {
+  Mesh strip;
+  const double t = bend * kPi / 180;
+  for (int i = 0; i <= 4; ++i) {
+    const double x = i;
+    strip.positions.insert(strip.positions.end(),
+                           {x, -std::cos(t), std::sin(t), x, 0, 0, x, 1, 0});
+  }
+  for (int i = 0; i < 4; ++i)
+    for (int j = 0; j < 2; ++j) {
+      const int a = 3 * i + j, b = a + 1, c = a + 3, d = a + 4;
+      strip.faces.push_back({a, c, b});
+      strip.faces.push_back({b, c, d});
+    }
+  return strip;
+}
+
+TEST(ShapeSanity, NewCreasesAreBendsGrownFarNotCreasesSharpened) {
+  // The input's crease sharpened from 60° to 95°: grown by 35°, not new.
+  const Mesh strip = BentStrip(60);
+  const MeshTopology topology = BuildTopology(strip);
+  ShapeSanity s = MeasureShapeSanity(strip, BentStrip(95), topology);
+  EXPECT_EQ(s.new_creases, 0);
+  EXPECT_NEAR(s.max_bend_growth_degrees, 35, 1e-9);
+  // From 60° to 105°: grown by 45° to over 50°, a new crease on each of the
+  // four edges along the axis.
+  s = MeasureShapeSanity(strip, BentStrip(105), topology);
+  EXPECT_EQ(s.new_creases, 4);
+  EXPECT_NEAR(s.max_bend_growth_degrees, 45, 1e-9);
+  EXPECT_NEAR(s.new_crease_share, 4.0 / 18, 1e-12);  // of 18 interior edges
+  EXPECT_EQ(s.flagged_vertices, (std::vector<int>{1, 4, 7, 10, 13}));
+  // A flat strip bent to 45°: grown past 40° but not to 50°.
+  s = MeasureShapeSanity(BentStrip(0), BentStrip(45), BuildTopology(BentStrip(0)));
+  EXPECT_EQ(s.new_creases, 0);
+}
+
+TEST(ShapeSanity, AShardIsANewCreaseWhereASmoothBumpIsNot) {
+  const Mesh sphere = Icosphere(3, 1).mesh;
+  const MeshTopology topology = BuildTopology(sphere);
+  // One vertex pushed out by two edge lengths: its faces turn steeply.
+  Mesh shard = sphere;
+  shard.vertex(0) *= 1 + 2 * 0.19;
+  ShapeSanity s = MeasureShapeSanity(sphere, shard, topology);
+  EXPECT_GT(s.new_creases, 0);
+  EXPECT_GT(s.max_bend_growth_degrees, 40);
+  EXPECT_TRUE(std::binary_search(s.flagged_vertices.begin(),
+                                 s.flagged_vertices.end(), 0));
+  // A bump as high, spread over the sphere's radius: no crease.
+  Mesh bump = sphere;
+  for (int v = 0; v < bump.num_vertices(); ++v) {
+    const double near = (sphere.vertex(v) - sphere.vertex(0)).squaredNorm();
+    bump.vertex(v) *= 1 + 0.38 * std::exp(-near / 0.5);
+  }
+  s = MeasureShapeSanity(sphere, bump, topology);
+  EXPECT_EQ(s.new_creases, 0);
 }
 
 }  // namespace

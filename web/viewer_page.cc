@@ -245,7 +245,8 @@ nlohmann::ordered_json ViewerData(const ViewerPage& page) {
   // What the page warns about (core/shape_sanity.h): σ does not see it.
   j["sanity"] = {{"stretch_contrast_limit", kStretchContrastLimit},
                  {"roughness_limit", kRoughnessLimit},
-                 {"spike_level", kSpikeLevel}};
+                 {"spike_level", kSpikeLevel},
+                 {"crease_share_limit", kCreaseShareLimit}};
   nlohmann::ordered_json& fields = j["fields"] =
       nlohmann::ordered_json::array();
   for (const ViewerField& field : page.fields)

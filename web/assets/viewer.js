@@ -370,7 +370,14 @@
                'contrast ' + formatNumber(contrast, 1) + ', roughness ' +
                formatNumber(roughness, 1) + ', past ' + limits.spike_level +
                '): see the flagged vertices';
-      } else if (report.stretched_edges > 0 || report.rough_vertices > 0) {
+      } else if (report.new_crease_share > limits.crease_share_limit) {
+        text = 'warning: the result has ' + report.new_creases +
+               ' new creases (' +
+               formatNumber(100 * report.new_crease_share, 2) +
+               ' % of the edges): shards, facets or torn rims; see the ' +
+               'flagged vertices';
+      } else if (report.stretched_edges > 0 || report.rough_vertices > 0 ||
+                 report.new_creases > 0) {
         text = 'note: ' + (report.flagged_vertices || []).length +
                ' vertices flagged by the shape sanity, below the spike level';
       }
