@@ -493,6 +493,27 @@ def numpy_shape_sanity(V, V2, F):
     return contrast.max(), roughness.max()
 
 
+def numpy_new_creases(V, V2, F):
+    """New creases (docs/solver.md, "Spikes") from their definition: interior
+    edges whose faces' normals turned apart by over 40° to over 50°."""
+    faces_of = {}
+    for f, face in enumerate(F):
+        for j in range(3):
+            edge = tuple(sorted((face[j], face[(j + 1) % 3])))
+            faces_of.setdefault(edge, []).append(f)
+    pairs = np.array([fs for fs in faces_of.values() if len(fs) == 2])
+
+    def bends(P):
+        n = np.cross(P[F[:, 1]] - P[F[:, 0]], P[F[:, 2]] - P[F[:, 0]])
+        a, b = n[pairs[:, 0]], n[pairs[:, 1]]
+        return np.degrees(np.arctan2(np.linalg.norm(np.cross(a, b), axis=1),
+                                     np.sum(a * b, axis=1)))
+
+    after = bends(V2)
+    growth = after - bends(V)
+    return int(np.sum((growth > 40) & (after > 50))), growth.max()
+
+
 def test_shape_sanity_in_the_report_and_again_in_numpy(elephant):
     V, F = elephant
     c = cdsp.principal_curvatures(V, F)
@@ -503,6 +524,7 @@ def test_shape_sanity_in_the_report_and_again_in_numpy(elephant):
     assert (sanity["max_displacement_roughness"]
             == report["max_displacement_roughness"])
     assert sanity["flagged_vertices"] == report["flagged_vertices"]
+    assert sanity["new_creases"] == report["new_creases"]
     assert sanity["similarity_scale"] == report["similarity_scale"]
     assert (sanity["max_shape_change_relative"]
             == report["max_shape_change_relative"])
@@ -528,8 +550,13 @@ def test_shape_sanity_in_the_report_and_again_in_numpy(elephant):
                                                                rel=1e-9)
         assert sanity["max_displacement_roughness"] == pytest.approx(
             roughness, rel=1e-6)
+        creases, growth = numpy_new_creases(V, shape, F)
+        assert sanity["new_creases"] == creases
+        assert sanity["max_bend_growth_degrees"] == pytest.approx(growth,
+                                                                  rel=1e-9)
     assert sanity["max_displacement_roughness"] > 8
     assert sanity["max_stretch_contrast"] > 3
+    assert sanity["new_creases"] > 0
     assert v in sanity["flagged_vertices"]
     with pytest.raises(ValueError):
         cdsp.shape_sanity(V, V2[:-1], F)

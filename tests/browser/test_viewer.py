@@ -86,7 +86,10 @@ def test_the_shape_sanity_is_said_where_sigma_cannot_see_it(page):
     browser, report = page
     warning = browser.find_element(By.ID, "cdsp-warning")
     flagged = len(report["flagged_vertices"])
-    if report["stretched_edges"] or report["rough_vertices"]:
+    if report["new_crease_share"] > 0.002:
+        assert "new creases" in warning.text
+    elif (report["stretched_edges"] or report["rough_vertices"]
+          or report["new_creases"]):
         assert f"note: {flagged} vertices flagged" in warning.text
     else:
         assert not warning.is_displayed()
@@ -97,6 +100,14 @@ def test_the_shape_sanity_is_said_where_sigma_cannot_see_it(page):
         "rough_vertices: 0, flagged_vertices: [1, 2, 3]})")
     assert warning.text.startswith("warning: the result has spikes")
     assert "14.2" in warning.text
+    # Frayed: new creases on 1.5 % of the edges.
+    browser.execute_script(
+        "cdspViewer.showWarning({max_stretch_contrast: 2, "
+        "max_displacement_roughness: 2, stretched_edges: 0, "
+        "rough_vertices: 0, new_creases: 458, new_crease_share: 0.0153, "
+        "flagged_vertices: [1, 2, 3]})")
+    assert warning.text.startswith("warning: the result has 458 new creases")
+    assert "1.53 %" in warning.text
     # A result far short of its targets says so first.
     browser.execute_script(
         "cdspViewer.showWarning({max_stretch_contrast: 1, "
