@@ -1,8 +1,8 @@
 #!/usr/bin/env python3
 """The spike matrix: cdsp_edit with its defaults on six meshes the solver's
 tests do not use, times six edits, and each result's σ beside its shape
-sanity (stretch contrast, displacement roughness), smallest angle, how far
-it moved (as it is, and past the best similarity) and cost.
+sanity (stretch contrast, displacement roughness, new creases), smallest
+angle, how far it moved (as it is, and past the best similarity) and cost.
 
     benchmarks/spike_matrix.py --out=DIR [--jobs=2] [--meshes=camel,...]
         [--edits=clamp,...] [--programs=DIR] [-- EXTRA cdsp_edit FLAGS]
@@ -82,10 +82,11 @@ def run(programs, mesh_path, run_dir, flags, extra):
         r = json.load(f)
     keys = ["sigma", "max_stretch_contrast", "stretched_edges",
             "max_displacement_roughness", "rough_vertices",
-            "smallest_angle_degrees", "factorizations", "outer_iterations",
+            "new_creases", "new_crease_share", "smallest_angle_degrees", "factorizations", "outer_iterations",
             "max_displacement_relative", "max_shape_change_relative",
             "similarity_scale", "total_seconds"]
     result = {k: r[k] for k in keys}
+    result["remeshed"] = r["remesh"]["used"]
     result["input_smallest_angle_degrees"] = smallest_input_angle(
         programs, mesh_path)
     return result
@@ -93,19 +94,21 @@ def run(programs, mesh_path, run_dir, flags, extra):
 
 def table(rows):
     lines = ["| mesh | edit | σ | max contrast (> 3) | max roughness (> 5) "
-             "| smallest angle (input's) | factorizations | largest move "
+             "| new creases (share) | smallest angle (input's) "
+             "| factorizations | largest move "
              "| past a similarity (its scale) | s |",
-             "|---|---|---|---|---|---|---|---|---|---|"]
+             "|---|---|---|---|---|---|---|---|---|---|---|"]
     for row in rows:
         r = row["result"]
         if "error" in r:
             lines.append(f"| {row['mesh']} | {row['edit']} | failed: "
-                         f"{r['error'][:80]} ||||||||")
+                         f"{r['error'][:80]} |||||||||")
             continue
         lines.append(
             f"| {row['mesh']} | {row['edit']} | {r['sigma']:.3f} | "
             f"{r['max_stretch_contrast']:.1f} ({r['stretched_edges']}) | "
             f"{r['max_displacement_roughness']:.1f} ({r['rough_vertices']}) | "
+            f"{r['new_creases']} ({100 * r['new_crease_share']:.2f} %) | "
             f"{r['smallest_angle_degrees']:.3g}° "
             f"({r['input_smallest_angle_degrees']:.3g}°) | "
             f"{r['factorizations']} | "

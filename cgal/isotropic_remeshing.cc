@@ -9,23 +9,11 @@
 
 #include "cdsp/cgal/cgal_surface.h"
 #include "cdsp/core/errors.h"
+#include "cdsp/core/mesh_geometry.h"
 
 namespace cdsp {
 
 namespace pmp = CGAL::Polygon_mesh_processing;
-
-double MeanEdgeLength(const Mesh& mesh) {
-  double sum = 0;
-  long count = 0;
-  for (const auto& f : mesh.faces)
-    for (int k = 0; k < 3; ++k) {
-      // Each interior edge is seen twice, a border edge once: the mean over
-      // half-edges weighs them alike enough for a target length.
-      sum += (mesh.vertex(f[k]) - mesh.vertex(f[(k + 1) % 3])).norm();
-      ++count;
-    }
-  return count ? sum / static_cast<double>(count) : 0;
-}
 
 namespace {
 

@@ -7,6 +7,7 @@
 // input's own slivers would stall (docs/solver.md, "Poor meshes").
 
 #include "cdsp/core/mesh.h"
+#include "cdsp/core/mesh_geometry.h"  // MeanEdgeLength, the default length
 
 namespace cdsp {
 
@@ -31,9 +32,6 @@ struct RemeshOptions {
 /// stay where they are. Throws InvalidInputError for a mesh CGAL cannot hold
 /// (a non-manifold vertex or edge) or invalid options.
 Mesh RemeshIsotropic(const Mesh& mesh, const RemeshOptions& options = {});
-
-/// The input's mean edge length (RemeshOptions::edge_length's default).
-double MeanEdgeLength(const Mesh& mesh);
 
 }  // namespace cdsp
 

@@ -37,6 +37,19 @@ double AngleBetween(const Eigen::Vector3d& u, const Eigen::Vector3d& w) {
   return std::atan2(u.cross(w).norm(), u.dot(w));
 }
 
+double MeanEdgeLength(const Mesh& mesh) {
+  double sum = 0;
+  long count = 0;
+  for (const auto& f : mesh.faces)
+    for (int k = 0; k < 3; ++k) {
+      // Each interior edge is seen twice, a border edge once: the mean over
+      // half-edges weighs them alike enough for a target length.
+      sum += (mesh.vertex(f[k]) - mesh.vertex(f[(k + 1) % 3])).norm();
+      ++count;
+    }
+  return count ? sum / static_cast<double>(count) : 0;
+}
+
 double SmallestAngleDegrees(const Mesh& mesh) {
   double smallest = kPi;
   for (const auto& f : mesh.faces)

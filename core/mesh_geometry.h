@@ -38,6 +38,10 @@ bool IsZeroAreaFace(const Mesh& mesh, int f);
 /// The angle between u and w in [0, π], by atan2 (accurate near 0 and π).
 double AngleBetween(const Eigen::Vector3d& u, const Eigen::Vector3d& w);
 
+/// The mean length of the faces' edges (each interior edge counted twice,
+/// a border edge once); 0 without faces.
+double MeanEdgeLength(const Mesh& mesh);
+
 /// The smallest inner angle of any face, in degrees (180 without faces).
 double SmallestAngleDegrees(const Mesh& mesh);
 

@@ -85,5 +85,13 @@ TEST(MeshGeometry, SmallestAngleIsTheThinnestCornerOfAnyFace) {
   EXPECT_EQ(SmallestAngleDegrees(Mesh{}), 180);
 }
 
+TEST(MeshGeometry, MeanEdgeLengthIsOverTheFacesEdges) {
+  Mesh mesh;
+  mesh.positions = {0, 0, 0, 1, 0, 0, 0, 1, 0};
+  mesh.faces = {{0, 1, 2}};
+  EXPECT_NEAR(MeanEdgeLength(mesh), (2 + std::sqrt(2.0)) / 3, 1e-15);
+  EXPECT_EQ(MeanEdgeLength(Mesh{}), 0);
+}
+
 }  // namespace
 }  // namespace cdsp
