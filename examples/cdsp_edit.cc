@@ -44,6 +44,7 @@
 #include "cdsp/render/mesh_render.h"
 #include "cdsp/solver/edit_spec.h"
 #include "cdsp/solver/reconstruction.h"
+#include "cdsp/solver/remesh_choice.h"
 #include "cdsp/solver/report_json.h"
 #include "cdsp/web/viewer_page.h"
 #include "cli/edit_flags.h"
@@ -103,9 +104,10 @@ DEFINE_string(save_interrupted, "",
 DEFINE_string(remesh, "auto",
               "Solve on a well-shaped remeshed copy of the input (the output "
               "then has its vertices and faces): on, off, or auto (when the "
-              "input has a corner under 1 degree and its triangles stalled "
-              "the solve, solve again on the remeshed copy). Not with vertex "
-              "ids (--fix_vertices, --region_vertices, a spec's vertices).");
+              "input has a corner under 1 degree and its solve stalled or "
+              "frayed, solve again on the remeshed copy and keep the better "
+              "result). Not with vertex ids (--fix_vertices, "
+              "--region_vertices, a spec's vertices).");
 DEFINE_double(remesh_edge_length, 0,
               "The remeshed copy's edge length (0: the input's mean edge "
               "length).");
@@ -510,11 +512,6 @@ Mesh RemeshedInput(const Mesh& input, nlohmann::ordered_json& note) {
   return working;
 }
 
-// --remesh=auto remeshes a stalled solve's input only when it has a corner
-// this thin (degrees): well-shaped triangles that stall (fine meshes with
-// sharp creases) stall remeshed too, at the cost of a second solve.
-constexpr double kPoorMeshAngleDegrees = 1;
-
 // --remesh: on the input, on its remeshed copy, or (auto) on the copy when
 // the input's triangles stalled the solve. `note` is the report's "remesh".
 Solved SolveRequest(const Mesh& input, const ReconstructionOptions& options,
@@ -527,35 +524,39 @@ Solved SolveRequest(const Mesh& input, const ReconstructionOptions& options,
     return SolveOn(RemeshedInput(input, note), options);
   Solved s = SolveOn(input, options);
   const ReconstructionReport& first = s.result.report;
-  if (FLAGS_remesh == "off" || !first.stalled_by_triangles ||
-      SmallestAngleDegrees(input) >= kPoorMeshAngleDegrees ||
+  if (FLAGS_remesh == "off" || !WorthRemeshing(input, first) ||
       program::interrupts::Interrupted())
     return s;
+  const char* why = first.stalled_by_triangles
+                        ? "the input's triangles stalled the solve"
+                        : "the result frayed on the input's slivers";
   if (NamesVertexIds()) {
     std::printf(
-        "note: the input's triangles stalled the solve, but the request "
-        "names vertex ids, which a remeshed copy does not have: not "
-        "remeshed\n");
+        "note: %s, but the request names vertex ids, which a remeshed copy "
+        "does not have: not remeshed\n",
+        why);
     return s;
   }
   note["first_sigma"] = first.sigma;
   note["first_lm_iterations"] = first.lm_iterations;
   note["first_rejected_lm_steps"] = first.rejected_lm_steps;
+  note["first_new_creases"] = first.new_creases;
   std::printf(
-      "note: the input's triangles stalled the solve (sigma %.4f, %d of %d "
-      "LM steps refused): solving again on a remeshed copy (--remesh=off "
-      "keeps the input's)\n",
-      first.sigma, first.rejected_lm_steps, first.lm_iterations);
+      "note: %s (sigma %.4f, %d of %d LM steps refused, %d new creases): "
+      "solving again on a remeshed copy (--remesh=off keeps the input's)\n",
+      why, first.sigma, first.rejected_lm_steps, first.lm_iterations,
+      first.new_creases);
   Solved remeshed = SolveOn(RemeshedInput(input, note), options);
-  if (remeshed.result.report.sigma >= first.sigma ||
+  if (KeepRemeshed(first, remeshed.result.report) ||
       program::interrupts::Interrupted())
     return remeshed;
   std::printf(
-      "note: the remeshed copy reached sigma %.4f, below the input's: kept "
+      "note: the remeshed copy reached sigma %.4f with %d new creases: kept "
       "the input's result\n",
-      remeshed.result.report.sigma);
+      remeshed.result.report.sigma, remeshed.result.report.new_creases);
   note["used"] = false;
   note["remeshed_sigma"] = remeshed.result.report.sigma;
+  note["remeshed_new_creases"] = remeshed.result.report.new_creases;
   return s;
 }
 

@@ -33,6 +33,7 @@ set(suites
   real_meshes_test.cc
   reconstruction_test.cc
   report_json_test.cc
+  remesh_choice_test.cc
   option_table_test.cc
   vertex_ordering_test.cc
   vertex_selection_test.cc

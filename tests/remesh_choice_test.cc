@@ -1,0 +1,54 @@
+#include "cdsp/solver/remesh_choice.h"
+
+#include <gtest/gtest.h>
+
+#include "cdsp/core/procedural_shapes.h"
+
+namespace cdsp {
+namespace {
+
+TEST(RemeshChoice, OnlyAPoorMeshThatStalledOrFrayedIsRemeshed) {
+  const Mesh good = Icosphere(2, 1).mesh;
+  Mesh poor = good;  // a cap: a vertex a hair off the first face's edge
+  const auto [a, b, c] = poor.faces[0];
+  const Eigen::Vector3d p = 0.5 * poor.vertex(a) + 0.4999 * poor.vertex(b) +
+                            0.0001 * poor.vertex(c);
+  poor.positions.insert(poor.positions.end(), {p.x(), p.y(), p.z()});
+  const int v = poor.num_vertices() - 1;
+  poor.faces[0] = {a, b, v};
+  poor.faces.push_back({b, c, v});
+  poor.faces.push_back({c, a, v});
+
+  ReconstructionReport fine, stalled, frayed;
+  fine.sigma = 0.95;
+  stalled.sigma = 0.1;
+  stalled.stalled_by_triangles = true;
+  frayed.sigma = 0.95;
+  frayed.new_crease_share = 2 * kCreaseShareLimit;
+  EXPECT_FALSE(WorthRemeshing(poor, fine));
+  EXPECT_TRUE(WorthRemeshing(poor, stalled));
+  EXPECT_TRUE(WorthRemeshing(poor, frayed));
+  // Well-shaped triangles that stall stall remeshed too.
+  EXPECT_FALSE(WorthRemeshing(good, stalled));
+  EXPECT_FALSE(WorthRemeshing(good, frayed));
+}
+
+TEST(RemeshChoice, TheCopyIsKeptWhenItMeetsTheTargetsAsWellOrFraysNoMore) {
+  ReconstructionReport first, copy;
+  first.sigma = 0.9;
+  copy.sigma = 0.95;
+  EXPECT_TRUE(KeepRemeshed(first, copy));
+  copy.sigma = 0.88;
+  EXPECT_FALSE(KeepRemeshed(first, copy));
+  // A frayed first result: a copy that does not fray, a little lower.
+  first.new_crease_share = 0.03;
+  EXPECT_TRUE(KeepRemeshed(first, copy));
+  copy.sigma = first.sigma - 2 * kFrayedSigmaTolerance;
+  EXPECT_FALSE(KeepRemeshed(first, copy));
+  copy.sigma = 0.88;
+  copy.new_crease_share = 0.01;  // frays too
+  EXPECT_FALSE(KeepRemeshed(first, copy));
+}
+
+}  // namespace
+}  // namespace cdsp
