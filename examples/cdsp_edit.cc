@@ -520,8 +520,13 @@ Solved SolveRequest(const Mesh& input, const ReconstructionOptions& options,
           {"used", false},
           {"input_vertices", input.num_vertices()},
           {"input_smallest_angle_degrees", SmallestAngleDegrees(input)}};
-  if (FLAGS_remesh == "on")
+  if (FLAGS_remesh == "on") {
+    if (NamesVertexIds())  // the flags' ids were refused before reading
+      throw InvalidInputError(
+          FLAGS_spec + ": a region names vertices by id, which --remesh=on's "
+          "copy does not have; give it a center and radius, or --remesh=off");
     return SolveOn(RemeshedInput(input, note), options);
+  }
   Solved s = SolveOn(input, options);
   const ReconstructionReport& first = s.result.report;
   if (FLAGS_remesh == "off" || !WorthRemeshing(input, first) ||

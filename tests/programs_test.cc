@@ -360,6 +360,17 @@ TEST(CdspEdit, AnInputWhoseTrianglesStallTheSolveIsSolvedAgainRemeshed) {
   EXPECT_EQ(refused.exit_code, program::kExitUsage) << refused.out;
   EXPECT_TRUE(Contains(refused.err, "--remesh=on changes the vertices"))
       << refused.err;
+  const std::string spec = folder.Write(
+      "spec.json",
+      R"({"edits": [{"op": "scale", "factor": 0.5,
+                     "region": {"vertices": [1, 2, 3]}}]})");
+  const ProgramRun by_spec = RunProgram(
+      CDSP_EDIT, "--input=" + Quote(input) + " --output=" +
+                     Quote(folder.File("out.off")) + " --spec=" + Quote(spec) +
+                     " --remesh=on");
+  EXPECT_EQ(by_spec.exit_code, program::kExitInvalidInput) << by_spec.out;
+  EXPECT_TRUE(Contains(by_spec.err, "a region names vertices by id"))
+      << by_spec.err;
 }
 
 // The option table's rows are the solving programs' flags, with their
