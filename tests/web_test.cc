@@ -327,5 +327,18 @@ TEST_F(StudioTest, AResultCanBecomeTheNextInput) {
   EXPECT_EQ(studio_.Handle(Get("/api/result")).status, 404);
 }
 
+TEST_F(StudioTest, TheInputCanBecomeItsRemeshedCopy) {
+  const StudioResponse r = studio_.Handle(Post("/api/remesh", "{}"));
+  ASSERT_EQ(r.status, 200) << r.body;
+  const nlohmann::json answer = nlohmann::json::parse(r.body);
+  EXPECT_EQ(answer["name"], "sphere_remeshed");
+  const nlohmann::json input =
+      nlohmann::json::parse(studio_.Handle(Get("/api/input")).body);
+  EXPECT_EQ(input["title"], "sphere_remeshed");
+  EXPECT_EQ(input["generation"], 1);
+  EXPECT_EQ(input["before"]["vertices"], answer["vertices"]);
+  EXPECT_EQ(studio_.Handle(Get("/api/result")).status, 404);
+}
+
 }  // namespace
 }  // namespace cdsp

@@ -5,6 +5,7 @@
 #include <cstdlib>
 #include <exception>
 
+#include "cdsp/cgal/isotropic_remeshing.h"
 #include "cdsp/core/errors.h"
 #include "cdsp/core/mesh_topology.h"
 #include "cdsp/curvature/edit_table.h"
@@ -196,6 +197,7 @@ StudioResponse Studio::Route(const StudioRequest& r) {
   if (post && r.path == "/api/solve") return StartSolve(r);
   if (post && r.path == "/api/stop") return Stop();
   if (post && r.path == "/api/keep") return KeepResult();
+  if (post && r.path == "/api/remesh") return RemeshInput();
   if (!get && !post)
     return Refusal(405, "the studio answers GET and POST only");
   return Refusal(404, "no such page: " + r.path);
@@ -233,6 +235,22 @@ StudioResponse Studio::KeepResult() {
     name = solve_->name + "_" + std::to_string(solve_->id);
   }
   return ReplaceInput(result, name);
+}
+
+// The input's remeshed copy becomes the input (docs/solver.md, "Poor
+// meshes"): what a page offers where the input's slivers stall or fray
+// its solves.
+StudioResponse Studio::RemeshInput() {
+  std::shared_ptr<const Mesh> input;
+  std::string name;
+  {
+    std::lock_guard<std::mutex> lock(mutex_);
+    if (Running()) return Busy();
+    input = input_;
+    name = name_;
+  }
+  return ReplaceInput(std::make_shared<const Mesh>(RemeshIsotropic(*input)),
+                      name + "_remeshed");
 }
 
 // `mesh` becomes the input: every tab reloads it, and the last result goes

@@ -74,6 +74,7 @@ class Studio {
   StudioResponse Route(const StudioRequest& request);
   StudioResponse Upload(const StudioRequest& request);
   StudioResponse KeepResult();
+  StudioResponse RemeshInput();
   StudioResponse ReplaceInput(std::shared_ptr<const Mesh> mesh,
                               const std::string& name);
   StudioResponse StartSolve(const StudioRequest& request);

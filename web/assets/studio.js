@@ -311,6 +311,28 @@
                                       text: 'edit this result further'});
       keep.addEventListener('click', () => this.keepResult());
       this.downloads.appendChild(keep);
+      // The input's slivers held the solve, or the result frayed on them:
+      // a remeshed copy of the input is what to edit instead.
+      const limits = data.sanity || {};
+      if (report.stalled_by_triangles ||
+          report.new_crease_share > limits.crease_share_limit) {
+        const remesh = element('button', {id: 'cdsp-remesh',
+                                          text: 'remesh the input'});
+        remesh.addEventListener('click', () => this.remeshInput());
+        this.downloads.appendChild(remesh);
+      }
+    }
+
+    // A well-shaped copy of the input becomes the input.
+    async remeshInput() {
+      try {
+        const answer = await post('/api/remesh', '{}');
+        await this.loadInput();
+        this.say('editing ' + answer.name + ', a remeshed copy of the ' +
+                 'input (' + answer.vertices + ' vertices)');
+      } catch (e) {
+        this.say(e.message, true);
+      }
     }
 
     // The result becomes the input of the next edit.
