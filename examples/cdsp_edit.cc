@@ -104,9 +104,9 @@ DEFINE_string(save_interrupted, "",
 DEFINE_string(remesh, "auto",
               "Solve on a well-shaped remeshed copy of the input (the output "
               "then has its vertices and faces): on, off, or auto (when the "
-              "input has a corner under 1 degree and its solve stalled or "
-              "frayed, solve again on the remeshed copy and keep the better "
-              "result). Not with vertex ids (--fix_vertices, "
+              "input has a corner under 1 degree and its triangles stalled "
+              "the solve, solve again on the remeshed copy and keep the "
+              "better result). Not with vertex ids (--fix_vertices, "
               "--region_vertices, a spec's vertices).");
 DEFINE_double(remesh_edge_length, 0,
               "The remeshed copy's edge length (0: the input's mean edge "
@@ -532,9 +532,7 @@ Solved SolveRequest(const Mesh& input, const ReconstructionOptions& options,
   if (FLAGS_remesh == "off" || !WorthRemeshing(input, first) ||
       program::interrupts::Interrupted())
     return s;
-  const char* why = first.stalled_by_triangles
-                        ? "the input's triangles stalled the solve"
-                        : "the result frayed on the input's slivers";
+  const char* why = "the input's triangles stalled the solve";
   if (NamesVertexIds()) {
     std::printf(
         "note: %s, but the request names vertex ids, which a remeshed copy "

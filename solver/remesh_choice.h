@@ -15,19 +15,16 @@ namespace cdsp {
 /// sharp creases) stall remeshed too.
 inline constexpr double kPoorMeshAngleDegrees = 1;
 
-/// A copy's σ may be this far below a frayed first result's and still be
-/// kept, when the copy does not fray.
-inline constexpr double kFrayedSigmaTolerance = 0.03;
-
 /// Whether `first`, a solve of `input`, is worth solving again on a
 /// remeshed copy: `input` has a corner under kPoorMeshAngleDegrees, and the
-/// solve stalled by its triangles (stalled_by_triangles) or frayed (new
-/// creases on more than kCreaseShareLimit of the edges).
+/// solve stalled by its triangles (stalled_by_triangles). A result that
+/// frayed is not: on the camel's `cross_scale` the copy's result had a
+/// higher σ and fewer new creases, and a close-up showed its thin tail
+/// knotted into lumps no figure of the report sees.
 bool WorthRemeshing(const Mesh& input, const ReconstructionReport& first);
 
 /// Whether the copy's result (`remeshed`) is kept over `first`: its σ is
-/// as high, or `first` frayed, the copy did not, and the copy's σ is within
-/// kFrayedSigmaTolerance.
+/// as high.
 bool KeepRemeshed(const ReconstructionReport& first,
                   const ReconstructionReport& remeshed);
 

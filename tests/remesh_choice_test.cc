@@ -7,7 +7,7 @@
 namespace cdsp {
 namespace {
 
-TEST(RemeshChoice, OnlyAPoorMeshThatStalledOrFrayedIsRemeshed) {
+TEST(RemeshChoice, OnlyAPoorMeshThatStalledIsRemeshed) {
   const Mesh good = Icosphere(2, 1).mesh;
   Mesh poor = good;  // a cap: a vertex a hair off the first face's edge
   const auto [a, b, c] = poor.faces[0];
@@ -27,26 +27,18 @@ TEST(RemeshChoice, OnlyAPoorMeshThatStalledOrFrayedIsRemeshed) {
   frayed.new_crease_share = 2 * kCreaseShareLimit;
   EXPECT_FALSE(WorthRemeshing(poor, fine));
   EXPECT_TRUE(WorthRemeshing(poor, stalled));
-  EXPECT_TRUE(WorthRemeshing(poor, frayed));
-  // Well-shaped triangles that stall stall remeshed too.
+  // A frayed result is not (see WorthRemeshing), nor are well-shaped
+  // triangles that stall: they stall remeshed too.
+  EXPECT_FALSE(WorthRemeshing(poor, frayed));
   EXPECT_FALSE(WorthRemeshing(good, stalled));
-  EXPECT_FALSE(WorthRemeshing(good, frayed));
 }
 
-TEST(RemeshChoice, TheCopyIsKeptWhenItMeetsTheTargetsAsWellOrFraysNoMore) {
+TEST(RemeshChoice, TheCopyIsKeptWhenItMeetsTheTargetsAsWell) {
   ReconstructionReport first, copy;
-  first.sigma = 0.9;
+  first.sigma = 0.6;
   copy.sigma = 0.95;
   EXPECT_TRUE(KeepRemeshed(first, copy));
-  copy.sigma = 0.88;
-  EXPECT_FALSE(KeepRemeshed(first, copy));
-  // A frayed first result: a copy that does not fray, a little lower.
-  first.new_crease_share = 0.03;
-  EXPECT_TRUE(KeepRemeshed(first, copy));
-  copy.sigma = first.sigma - 2 * kFrayedSigmaTolerance;
-  EXPECT_FALSE(KeepRemeshed(first, copy));
-  copy.sigma = 0.88;
-  copy.new_crease_share = 0.01;  // frays too
+  copy.sigma = 0.58;
   EXPECT_FALSE(KeepRemeshed(first, copy));
 }
 

@@ -311,11 +311,9 @@
                                       text: 'edit this result further'});
       keep.addEventListener('click', () => this.keepResult());
       this.downloads.appendChild(keep);
-      // The input's slivers held the solve, or the result frayed on them:
-      // a remeshed copy of the input is what to edit instead.
-      const limits = data.sanity || {};
-      if (report.stalled_by_triangles ||
-          report.new_crease_share > limits.crease_share_limit) {
+      // The input's slivers held the solve: a remeshed copy of the input is
+      // what to edit instead.
+      if (report.stalled_by_triangles) {
         const remesh = element('button', {id: 'cdsp-remesh',
                                           text: 'remesh the input'});
         remesh.addEventListener('click', () => this.remeshInput());
