@@ -554,8 +554,8 @@ Solved SolveRequest(const Mesh& input, const ReconstructionOptions& options,
       program::interrupts::Interrupted())
     return remeshed;
   std::printf(
-      "note: the remeshed copy reached sigma %.4f with %d new creases: kept "
-      "the input's result\n",
+      "note: the remeshed copy reached sigma %.4f with %d new creases, no "
+      "better: kept the input's result\n",
       remeshed.result.report.sigma, remeshed.result.report.new_creases);
   note["used"] = false;
   note["remeshed_sigma"] = remeshed.result.report.sigma;

@@ -24,7 +24,9 @@ inline constexpr double kPoorMeshAngleDegrees = 1;
 bool WorthRemeshing(const Mesh& input, const ReconstructionReport& first);
 
 /// Whether the copy's result (`remeshed`) is kept over `first`: its σ is
-/// as high.
+/// as high, and it did not fray (new creases on more than
+/// kCreaseShareLimit of the edges) where `first` did not: the 10k dragon's
+/// `bilateral` rose from σ 0.62 to 0.94 on its copy, grown into blades.
 bool KeepRemeshed(const ReconstructionReport& first,
                   const ReconstructionReport& remeshed);
 

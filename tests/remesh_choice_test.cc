@@ -33,13 +33,19 @@ TEST(RemeshChoice, OnlyAPoorMeshThatStalledIsRemeshed) {
   EXPECT_FALSE(WorthRemeshing(good, stalled));
 }
 
-TEST(RemeshChoice, TheCopyIsKeptWhenItMeetsTheTargetsAsWell) {
+TEST(RemeshChoice, TheCopyIsKeptWhenItMeetsTheTargetsAsWellAndFraysNoMore) {
   ReconstructionReport first, copy;
   first.sigma = 0.6;
   copy.sigma = 0.95;
   EXPECT_TRUE(KeepRemeshed(first, copy));
   copy.sigma = 0.58;
   EXPECT_FALSE(KeepRemeshed(first, copy));
+  // A copy that frays where the first did not is no better, whatever σ.
+  copy.sigma = 0.95;
+  copy.new_crease_share = 2 * kCreaseShareLimit;
+  EXPECT_FALSE(KeepRemeshed(first, copy));
+  first.new_crease_share = 3 * kCreaseShareLimit;
+  EXPECT_TRUE(KeepRemeshed(first, copy));
 }
 
 }  // namespace
