@@ -50,15 +50,22 @@ double MeanEdgeLength(const Mesh& mesh) {
   return count ? sum / static_cast<double>(count) : 0;
 }
 
-double SmallestAngleDegrees(const Mesh& mesh) {
+double SmallestCornerDegrees(const Mesh& mesh, int f) {
+  const auto& c = mesh.faces[f];
   double smallest = kPi;
-  for (const auto& f : mesh.faces)
-    for (int c = 0; c < 3; ++c) {
-      const Eigen::Vector3d p = mesh.vertex(f[c]);
-      smallest = std::min(smallest, AngleBetween(mesh.vertex(f[(c + 1) % 3]) - p,
-                                                 mesh.vertex(f[(c + 2) % 3]) - p));
-    }
+  for (int k = 0; k < 3; ++k) {
+    const Eigen::Vector3d p = mesh.vertex(c[k]);
+    smallest = std::min(smallest, AngleBetween(mesh.vertex(c[(k + 1) % 3]) - p,
+                                               mesh.vertex(c[(k + 2) % 3]) - p));
+  }
   return smallest * kDegreesPerRadian;
+}
+
+double SmallestAngleDegrees(const Mesh& mesh) {
+  double smallest = 180;
+  for (int f = 0; f < mesh.num_faces(); ++f)
+    smallest = std::min(smallest, SmallestCornerDegrees(mesh, f));
+  return smallest;
 }
 
 Eigen::AlignedBox3d UsedBoundingBox(const Mesh& mesh) {

@@ -42,6 +42,9 @@ double AngleBetween(const Eigen::Vector3d& u, const Eigen::Vector3d& w);
 /// a border edge once); 0 without faces.
 double MeanEdgeLength(const Mesh& mesh);
 
+/// The smallest inner angle of face f, in degrees.
+double SmallestCornerDegrees(const Mesh& mesh, int f);
+
 /// The smallest inner angle of any face, in degrees (180 without faces).
 double SmallestAngleDegrees(const Mesh& mesh);
 

@@ -135,8 +135,14 @@ ShapeSanityMeter::ShapeSanityMeter(const Mesh& input,
     }
     fit_offsets_.push_back(static_cast<int>(fit_vertices_.size()));
   }
-  for (int e = 0; e < topology.num_edges(); ++e)
+  for (int e = 0; e < topology.num_edges(); ++e) {
+    const TopologyEdge& edge = topology.edges[e];
     input_bends_.push_back(Bend(input.positions.data(), e));
+    judged_.push_back(
+        !edge.is_boundary() &&
+        SmallestCornerDegrees(input, edge.face0) >= kCreaseJudgedAngleDegrees &&
+        SmallestCornerDegrees(input, edge.face1) >= kCreaseJudgedAngleDegrees);
+  }
 }
 
 double ShapeSanityMeter::Bend(const double* positions, int e) const {
@@ -158,7 +164,7 @@ std::vector<char> ShapeSanityMeter::MeasureCreases(
   std::vector<char> creased(topology_.num_vertices, 0);
   for (int e = 0; e < topology_.num_edges(); ++e) {
     const TopologyEdge& edge = topology_.edges[e];
-    if (edge.is_boundary()) continue;
+    if (!judged_[e]) continue;
     ++interior;
     const double bend = Bend(positions, e);
     const double growth = bend - input_bends_[e];

@@ -36,6 +36,11 @@ inline constexpr double kSpikeLevel = 10;
 /// has bends its edges from where they were.
 inline constexpr double kCreaseGrowthDegrees = 40;
 inline constexpr double kCreaseDegrees = 50;
+/// Edges beside an input face with a corner under this (degrees) are not
+/// judged: a sliver's normal turns over under any move of its apex (on a
+/// 10k scan with corners of 0.07°, 175 such "creases" in a result a
+/// close-up shows clean).
+inline constexpr double kCreaseJudgedAngleDegrees = 5;
 /// New creases on more than this share of the interior edges are damage a
 /// close-up shows (frayed ears, faceted heads: 0.8–1.6 % on the results
 /// that showed it, at most 0.16 % on those that did not).
@@ -64,9 +69,10 @@ struct ShapeSanity {
   double max_roughness = 0;  ///< displacement roughness
   int worst_vertex = -1;     ///< −1: none
   int rough_vertices = 0;    ///< vertices above kRoughnessLimit
-  /// New creases (kCreaseGrowthDegrees), their share of the interior
-  /// edges, and the largest growth of any edge's bend, in degrees, with its
-  /// edge (index into MeshTopology::edges; −1: none grew).
+  /// New creases (kCreaseGrowthDegrees), their share of the judged edges
+  /// (interior, beside no sliver: kCreaseJudgedAngleDegrees), and the
+  /// largest growth of a judged edge's bend, in degrees, with its edge
+  /// (index into MeshTopology::edges; −1: none grew).
   int new_creases = 0;
   double new_crease_share = 0;
   double max_bend_growth_degrees = 0;
@@ -108,6 +114,7 @@ class ShapeSanityMeter {
   std::vector<double> mean_lengths_;  ///< per vertex, of its input edges
   std::vector<double> lengths_;       ///< L_e per edge
   std::vector<double> input_bends_;   ///< Bend per edge, of the input
+  std::vector<char> judged_;          ///< per edge: interior, beside no sliver
   /// The edges of each vertex's faces: ring_edges_[ring_offsets_[v] ..].
   std::vector<int> ring_offsets_, ring_edges_;
   /// Vertex v's fit: Σ fit_weights_[k] d(fit_vertices_[k]) over

@@ -540,26 +540,28 @@ Solved SolveRequest(const Mesh& input, const ReconstructionOptions& options,
         why);
     return s;
   }
+  const auto flagged = [](const ReconstructionReport& r) {
+    return static_cast<int>(r.flagged_vertices.size());
+  };
   note["first_sigma"] = first.sigma;
   note["first_lm_iterations"] = first.lm_iterations;
   note["first_rejected_lm_steps"] = first.rejected_lm_steps;
-  note["first_new_creases"] = first.new_creases;
+  note["first_flagged_vertices"] = flagged(first);
   std::printf(
-      "note: %s (sigma %.4f, %d of %d LM steps refused, %d new creases): "
-      "solving again on a remeshed copy (--remesh=off keeps the input's)\n",
-      why, first.sigma, first.rejected_lm_steps, first.lm_iterations,
-      first.new_creases);
+      "note: %s (sigma %.4f, %d of %d LM steps refused): solving again on a "
+      "remeshed copy (--remesh=off keeps the input's)\n",
+      why, first.sigma, first.rejected_lm_steps, first.lm_iterations);
   Solved remeshed = SolveOn(RemeshedInput(input, note), options);
-  if (KeepRemeshed(first, remeshed.result.report) ||
-      program::interrupts::Interrupted())
+  const ReconstructionReport& copy = remeshed.result.report;
+  if (KeepRemeshed(first, copy) || program::interrupts::Interrupted())
     return remeshed;
   std::printf(
-      "note: the remeshed copy reached sigma %.4f with %d new creases, no "
-      "better: kept the input's result\n",
-      remeshed.result.report.sigma, remeshed.result.report.new_creases);
+      "note: the remeshed copy reached sigma %.4f with %d flagged vertices "
+      "(the input's: %.4f, %d): kept the input's result\n",
+      copy.sigma, flagged(copy), first.sigma, flagged(first));
   note["used"] = false;
-  note["remeshed_sigma"] = remeshed.result.report.sigma;
-  note["remeshed_new_creases"] = remeshed.result.report.new_creases;
+  note["remeshed_sigma"] = copy.sigma;
+  note["remeshed_flagged_vertices"] = flagged(copy);
   return s;
 }
 

@@ -1,7 +1,6 @@
 #include "cdsp/solver/remesh_choice.h"
 
 #include "cdsp/core/mesh_geometry.h"
-#include "cdsp/core/shape_sanity.h"
 
 namespace cdsp {
 
@@ -10,17 +9,10 @@ bool WorthRemeshing(const Mesh& input, const ReconstructionReport& first) {
          SmallestAngleDegrees(input) < kPoorMeshAngleDegrees;
 }
 
-namespace {
-
-bool Frayed(const ReconstructionReport& r) {
-  return r.new_crease_share > kCreaseShareLimit;
-}
-
-}  // namespace
-
 bool KeepRemeshed(const ReconstructionReport& first,
                   const ReconstructionReport& remeshed) {
-  return remeshed.sigma >= first.sigma && (Frayed(first) || !Frayed(remeshed));
+  return remeshed.sigma >= first.sigma &&
+         remeshed.flagged_vertices.size() <= first.flagged_vertices.size();
 }
 
 }  // namespace cdsp

@@ -24,9 +24,10 @@ inline constexpr double kPoorMeshAngleDegrees = 1;
 bool WorthRemeshing(const Mesh& input, const ReconstructionReport& first);
 
 /// Whether the copy's result (`remeshed`) is kept over `first`: its σ is
-/// as high, and it did not fray (new creases on more than
-/// kCreaseShareLimit of the edges) where `first` did not: the 10k dragon's
-/// `bilateral` rose from σ 0.62 to 0.94 on its copy, grown into blades.
+/// as high, and the shape sanity flags no more of its vertices (stretched,
+/// rough, on new creases): the 10k dragon's `bilateral` rose from σ 0.62
+/// to 0.94 on its copy, grown into blades (289 flagged vertices against
+/// 230, where the copies a close-up showed clean had 0–12).
 bool KeepRemeshed(const ReconstructionReport& first,
                   const ReconstructionReport& remeshed);
 

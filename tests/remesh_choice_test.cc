@@ -33,18 +33,19 @@ TEST(RemeshChoice, OnlyAPoorMeshThatStalledIsRemeshed) {
   EXPECT_FALSE(WorthRemeshing(good, stalled));
 }
 
-TEST(RemeshChoice, TheCopyIsKeptWhenItMeetsTheTargetsAsWellAndFraysNoMore) {
+TEST(RemeshChoice, TheCopyIsKeptWhenItMeetsTheTargetsAsWellAndIsFlaggedNoMore) {
   ReconstructionReport first, copy;
   first.sigma = 0.6;
   copy.sigma = 0.95;
   EXPECT_TRUE(KeepRemeshed(first, copy));
   copy.sigma = 0.58;
   EXPECT_FALSE(KeepRemeshed(first, copy));
-  // A copy that frays where the first did not is no better, whatever σ.
+  // A copy that the shape sanity flags more is no better, whatever σ.
   copy.sigma = 0.95;
-  copy.new_crease_share = 2 * kCreaseShareLimit;
+  copy.flagged_vertices = {1, 2, 3};
+  first.flagged_vertices = {4};
   EXPECT_FALSE(KeepRemeshed(first, copy));
-  first.new_crease_share = 3 * kCreaseShareLimit;
+  first.flagged_vertices = {4, 5, 6, 7};
   EXPECT_TRUE(KeepRemeshed(first, copy));
 }
 
