@@ -495,13 +495,21 @@ def numpy_shape_sanity(V, V2, F):
 
 def numpy_new_creases(V, V2, F):
     """New creases (docs/solver.md, "Spikes") from their definition: interior
-    edges whose faces' normals turned apart by over 40° to over 50°."""
+    edges beside no face with a corner under 5° whose faces' normals turned
+    apart by over 40° to over 50°."""
+    corners = np.stack([np.degrees(np.arctan2(
+        np.linalg.norm(np.cross(V[F[:, (k + 1) % 3]] - V[F[:, k]],
+                                V[F[:, (k + 2) % 3]] - V[F[:, k]]), axis=1),
+        np.sum((V[F[:, (k + 1) % 3]] - V[F[:, k]]) *
+               (V[F[:, (k + 2) % 3]] - V[F[:, k]]), axis=1)))
+        for k in range(3)]).min(axis=0)
     faces_of = {}
     for f, face in enumerate(F):
         for j in range(3):
             edge = tuple(sorted((face[j], face[(j + 1) % 3])))
             faces_of.setdefault(edge, []).append(f)
-    pairs = np.array([fs for fs in faces_of.values() if len(fs) == 2])
+    pairs = np.array([fs for fs in faces_of.values()
+                      if len(fs) == 2 and corners[fs].min() >= 5])
 
     def bends(P):
         n = np.cross(P[F[:, 1]] - P[F[:, 0]], P[F[:, 2]] - P[F[:, 0]])
