@@ -1,6 +1,7 @@
 #include "cdsp/solver/remesh_choice.h"
 
 #include "cdsp/core/mesh_geometry.h"
+#include "cdsp/core/shape_sanity.h"
 
 namespace cdsp {
 
@@ -11,8 +12,10 @@ bool WorthRemeshing(const Mesh& input, const ReconstructionReport& first) {
 
 bool KeepRemeshed(const ReconstructionReport& first,
                   const ReconstructionReport& remeshed) {
+  const bool frayed = remeshed.new_crease_share > kCreaseShareLimit;
   return remeshed.sigma >= first.sigma &&
-         remeshed.flagged_vertices.size() <= first.flagged_vertices.size();
+         (!frayed ||
+          remeshed.flagged_vertices.size() <= first.flagged_vertices.size());
 }
 
 }  // namespace cdsp

@@ -24,10 +24,13 @@ inline constexpr double kPoorMeshAngleDegrees = 1;
 bool WorthRemeshing(const Mesh& input, const ReconstructionReport& first);
 
 /// Whether the copy's result (`remeshed`) is kept over `first`: its σ is
-/// as high, and the shape sanity flags no more of its vertices (stretched,
-/// rough, on new creases): the 10k dragon's `bilateral` rose from σ 0.62
-/// to 0.94 on its copy, grown into blades (289 flagged vertices against
-/// 230, where the copies a close-up showed clean had 0–12).
+/// as high, and it does not fray (new creases on more than
+/// kCreaseShareLimit of the edges) or the shape sanity flags no more of its
+/// vertices than of `first`'s. The 10k dragon's `bilateral` rose from σ
+/// 0.62 to 0.94 on its copy, grown into blades (new creases on 0.74 % of
+/// the edges, 289 flagged vertices against 230); the copies a close-up
+/// showed clean had creases on at most 0.02 %, but more flagged vertices
+/// (0–12) than stalled results that had barely moved (0).
 bool KeepRemeshed(const ReconstructionReport& first,
                   const ReconstructionReport& remeshed);
 

@@ -33,16 +33,20 @@ TEST(RemeshChoice, OnlyAPoorMeshThatStalledIsRemeshed) {
   EXPECT_FALSE(WorthRemeshing(good, stalled));
 }
 
-TEST(RemeshChoice, TheCopyIsKeptWhenItMeetsTheTargetsAsWellAndIsFlaggedNoMore) {
+TEST(RemeshChoice, TheCopyIsKeptWhenItMeetsTheTargetsAsWellAndDoesNotFray) {
   ReconstructionReport first, copy;
   first.sigma = 0.6;
   copy.sigma = 0.95;
   EXPECT_TRUE(KeepRemeshed(first, copy));
   copy.sigma = 0.58;
   EXPECT_FALSE(KeepRemeshed(first, copy));
-  // A copy that the shape sanity flags more is no better, whatever σ.
+  // A few flagged vertices on a copy that does not fray: kept, even over a
+  // stalled first result that barely moved.
   copy.sigma = 0.95;
   copy.flagged_vertices = {1, 2, 3};
+  EXPECT_TRUE(KeepRemeshed(first, copy));
+  // A copy that frays and is flagged more is no better, whatever σ.
+  copy.new_crease_share = 2 * kCreaseShareLimit;
   first.flagged_vertices = {4};
   EXPECT_FALSE(KeepRemeshed(first, copy));
   first.flagged_vertices = {4, 5, 6, 7};
