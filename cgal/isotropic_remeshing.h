@@ -7,7 +7,6 @@
 // input's own slivers would stall (docs/solver.md, "Poor meshes").
 
 #include "cdsp/core/mesh.h"
-#include "cdsp/core/mesh_geometry.h"  // MeanEdgeLength, the default length
 
 namespace cdsp {
 

@@ -160,12 +160,12 @@ double ShapeSanityMeter::Bend(const double* positions, int e) const {
 
 std::vector<char> ShapeSanityMeter::MeasureCreases(
     const double* positions, ShapeSanity& sanity) const {
-  int interior = 0;
+  int judged = 0;
   std::vector<char> creased(topology_.num_vertices, 0);
   for (int e = 0; e < topology_.num_edges(); ++e) {
     const TopologyEdge& edge = topology_.edges[e];
     if (!judged_[e]) continue;
-    ++interior;
+    ++judged;
     const double bend = Bend(positions, e);
     const double growth = bend - input_bends_[e];
     if (growth > sanity.max_bend_growth_degrees) {
@@ -178,7 +178,7 @@ std::vector<char> ShapeSanityMeter::MeasureCreases(
     }
   }
   sanity.new_crease_share =
-      interior > 0 ? static_cast<double>(sanity.new_creases) / interior : 0;
+      judged > 0 ? static_cast<double>(sanity.new_creases) / judged : 0;
   return creased;
 }
 

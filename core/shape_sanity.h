@@ -37,11 +37,10 @@ inline constexpr double kSpikeLevel = 10;
 inline constexpr double kCreaseGrowthDegrees = 40;
 inline constexpr double kCreaseDegrees = 50;
 /// Edges beside an input face with a corner under this (degrees) are not
-/// judged: a sliver's normal turns over under any move of its apex (on a
-/// 10k scan with corners of 0.07°, 175 such "creases" in a result a
-/// close-up shows clean).
+/// judged: a sliver's normal turns over under any move of its apex, a
+/// "crease" no close-up shows.
 inline constexpr double kCreaseJudgedAngleDegrees = 5;
-/// New creases on more than this share of the interior edges are damage a
+/// New creases on more than this share of the judged edges are damage a
 /// close-up shows (frayed ears, faceted heads: 0.8–1.6 % on the results
 /// that showed it, at most 0.16 % on those that did not).
 inline constexpr double kCreaseShareLimit = 0.002;

@@ -79,7 +79,7 @@ void PrintShapeSanity(const Mesh& mesh) {
   const TopologyEdge* bent =
       s.worst_bend_edge < 0 ? nullptr : &topology.edges[s.worst_bend_edge];
   std::printf(
-      "  new creases      %d (%.2f %% of the interior edges; bends grown "
+      "  new creases      %d (%.2f %% of the judged edges; bends grown "
       "past %g to over %g degrees), largest growth %.1f degrees (edge "
       "%d-%d)\n",
       s.new_creases, 100 * s.new_crease_share, kCreaseGrowthDegrees,

@@ -356,7 +356,7 @@ nlohmann::ordered_json ReportJson(const ReconstructionReport& r,
 void PrintShapeSanity(const ReconstructionReport& r, const Mesh& mesh) {
   if (r.new_creases > 0)
     std::printf(
-        "%s: %d new creases (%.2f %% of the interior edges: bends grown past "
+        "%s: %d new creases (%.2f %% of the judged edges: bends grown past "
         "%g to over %g degrees, largest growth %.0f)%s; --plots marks them\n",
         r.new_crease_share > kCreaseShareLimit
             ? "warning: the result has shards, facets or torn rims"

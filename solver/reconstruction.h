@@ -406,7 +406,7 @@ struct ReconstructionReport {
   int rough_vertices = 0;
   int worst_roughness_vertex = -1;
   /// New creases (edges whose bend grew past kCreaseGrowthDegrees to more
-  /// than kCreaseDegrees), their share of the interior edges, the largest
+  /// than kCreaseDegrees), their share of the judged edges, the largest
   /// growth of a bend in degrees and an endpoint of its edge (−1: none).
   int new_creases = 0;
   double new_crease_share = 0;

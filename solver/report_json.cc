@@ -8,6 +8,25 @@
 
 namespace cdsp {
 
+namespace {
+
+nlohmann::ordered_json LevelJson(const LevelReport& level) {
+  return {{"vertices", level.vertices},
+          {"outer_iterations", level.outer_iterations},
+          {"lm_iterations", level.lm_iterations},
+          {"factorizations", level.factorizations},
+          {"start_sigma", level.start_sigma},
+          {"start_kept", level.start_kept},
+          {"pulled_back", level.pulled_back},
+          {"sigma", level.sigma},
+          {"stop_reason", NameOf(level.stop_reason)},
+          {"seconds", level.seconds},
+          {"estimated_memory_mb", level.estimated_memory_mb},
+          {"linear_solver", NameOf(level.linear_solver)}};
+}
+
+}  // namespace
+
 nlohmann::ordered_json ReportToJson(const ReconstructionReport& r) {
   nlohmann::ordered_json j;
   j["sigma"] = r.sigma;
@@ -74,18 +93,7 @@ nlohmann::ordered_json ReportToJson(const ReconstructionReport& r) {
   if (!r.levels.empty()) {
     j["levels"] = nlohmann::ordered_json::array();
     for (const LevelReport& level : r.levels)
-      j["levels"].push_back({{"vertices", level.vertices},
-                             {"outer_iterations", level.outer_iterations},
-                             {"lm_iterations", level.lm_iterations},
-                             {"factorizations", level.factorizations},
-                             {"start_sigma", level.start_sigma},
-                             {"start_kept", level.start_kept},
-                             {"pulled_back", level.pulled_back},
-                             {"sigma", level.sigma},
-                             {"stop_reason", NameOf(level.stop_reason)},
-                             {"seconds", level.seconds},
-                             {"estimated_memory_mb", level.estimated_memory_mb},
-                             {"linear_solver", NameOf(level.linear_solver)}});
+      j["levels"].push_back(LevelJson(level));
   }
   return j;
 }
