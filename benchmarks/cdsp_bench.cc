@@ -49,7 +49,7 @@
 
 DEFINE_string(case, "suite",
               "What to run: demo (the README's command), scaling (icospheres), "
-              "ladder (one figure at three resolutions), suite (everything "
+              "ladder (three figures at four resolutions), suite (everything "
               "but the ladder), "
               "or a comma-separated list of case names (--list shows them).");
 DEFINE_bool(list, false, "List the cases and exit.");
@@ -167,12 +167,20 @@ void AddSubdividedCases(const std::string& cgal, std::vector<Case>& cases) {
              false);
   subdivided("bunny00_sqrt3x2", "bunny00.off", 2,
              "bunny00 after two √3 subdivisions", false);
-  // The resolution ladder (docs/solver.md, "The ladder"): one figure at
-  // 44k, 133k and 399k vertices.
-  for (int steps = 2; steps <= 4; ++steps)
-    subdivided("homer_sqrt3x" + std::to_string(steps), "homer.off", steps,
-               "homer after " + std::to_string(steps) + " √3 subdivisions",
-               true);
+  // The resolution ladder (docs/solver.md, "The ladder"): three figures,
+  // each at about 40k, 130k, 400k and 1.1 M vertices.
+  const struct {
+    const char* name;
+    int first_step;
+  } ladder[] = {{"homer", 2}, {"bear", 1}, {"dino", 2}};
+  for (const auto& figure : ladder)
+    for (int steps = figure.first_step; steps < figure.first_step + 4;
+         ++steps)
+      subdivided(std::string(figure.name) + "_sqrt3x" + std::to_string(steps),
+                 std::string(figure.name) + ".off", steps,
+                 std::string(figure.name) + " after " + std::to_string(steps) +
+                     " √3 subdivisions",
+                 true);
   // Above a million vertices: one level does not fit this machine's
   // memory; run it with --levels=0 (docs/solver.md, "Levels").
   subdivided("bunny00_sqrt3x3", "bunny00.off", 3,

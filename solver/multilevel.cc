@@ -115,12 +115,15 @@ namespace {
 // displacement with its neighbours' smooth it at the clusters' scale (a
 // few edges).
 constexpr int kCarrySmoothingRounds = 10;
+// SmoothCarriedShape's most rounds in all (a diffusion over about 13
+// edges).
+constexpr int kMaxCarrySmoothingRounds = 320;
 
 void SmoothDisplacement(const MeshTopology& topology,
-                        const std::vector<bool>& fixed,
+                        const std::vector<bool>& fixed, int rounds,
                         Eigen::MatrixX3d& displacement) {
   const int n = static_cast<int>(displacement.rows());
-  for (int round = 0; round < kCarrySmoothingRounds; ++round) {
+  for (int round = 0; round < rounds; ++round) {
     Eigen::MatrixX3d sum = Eigen::MatrixX3d::Zero(n, 3);
     Eigen::VectorXd count = Eigen::VectorXd::Zero(n);
     for (const TopologyEdge& e : topology.edges) {
@@ -199,7 +202,7 @@ std::vector<double> CarryDown(const Mesh& fine, const MeshTopology& topology,
     for (int v = 0; v < n; ++v)
       if (!known[v]) displacement(v, k) = solved(unknown[v]);
   }
-  SmoothDisplacement(topology, fixed, displacement);
+  SmoothDisplacement(topology, fixed, kCarrySmoothingRounds, displacement);
   std::vector<double> positions = fine.positions;
   for (int v = 0; v < n; ++v)
     for (int k = 0; k < 3; ++k) positions[3 * v + k] += displacement(v, k);
@@ -264,6 +267,41 @@ int PullBackToValid(const ShapeEnergy& energy, const std::vector<bool>& fixed,
   }
   positions = shape.positions;
   return static_cast<int>(std::count(pulled.begin(), pulled.end(), true));
+}
+
+int SmoothCarriedShape(const ShapeEnergy& energy,
+                       const std::vector<bool>& fixed,
+                       std::vector<double>& positions) {
+  const Mesh& mesh = energy.mesh();
+  const int n = mesh.num_vertices();
+  Eigen::MatrixX3d displacement(n, 3);
+  for (int v = 0; v < n; ++v)
+    for (int k = 0; k < 3; ++k)
+      displacement(v, k) = positions[3 * v + k] - mesh.positions[3 * v + k];
+  auto shape_of = [&mesh, n](const Eigen::MatrixX3d& d) {
+    std::vector<double> shape = mesh.positions;
+    for (int v = 0; v < n; ++v)
+      for (int k = 0; k < 3; ++k) shape[3 * v + k] += d(v, k);
+    return shape;
+  };
+  double best = energy.Evaluate(positions.data()).overall.sigma();
+  int best_rounds = 0;
+  // Doubling the rounds each time: 10 more, then 20, 40, ... (totals 20
+  // to kMaxCarrySmoothingRounds with CarryDown's own).
+  int rounds = 0;
+  for (int more = kCarrySmoothingRounds;
+       kCarrySmoothingRounds + rounds + more <= kMaxCarrySmoothingRounds;
+       more *= 2) {
+    SmoothDisplacement(energy.topology(), fixed, more, displacement);
+    rounds += more;
+    std::vector<double> shape = shape_of(displacement);
+    const double sigma = energy.Evaluate(shape.data()).overall.sigma();
+    if (!(sigma > best)) continue;
+    best = sigma;
+    best_rounds = rounds;
+    positions = std::move(shape);
+  }
+  return best_rounds;
 }
 
 }  // namespace cdsp

@@ -75,6 +75,18 @@ class ShapeEnergy;
 int PullBackToValid(const ShapeEnergy& energy, const std::vector<bool>& fixed,
                     std::vector<double>& positions);
 
+/// Smooths a carried shape (CarryDown's `positions` on `energy`'s mesh)
+/// further where its σ under `energy` says the carry left noise at this
+/// mesh's scale: more rounds of the same averaging of the free vertices'
+/// displacement, doubling (10 more, 20, 40, … to 320 in all), keeping the
+/// rounds whose shape has the highest σ (none if no more round raises
+/// it). The coarser a level's cluster against this mesh's edges, the more
+/// of the coarse solve's own noise the fill carries. Returns the rounds
+/// added.
+int SmoothCarriedShape(const ShapeEnergy& energy,
+                       const std::vector<bool>& fixed,
+                       std::vector<double>& positions);
+
 }  // namespace cdsp
 
 #endif  // CDSP_SOLVER_MULTILEVEL_H_

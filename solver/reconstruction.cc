@@ -939,6 +939,7 @@ struct LevelStart {
   bool keep_any_start = false;
   bool kept = false;    // out: whether the level started at `positions`
   int pulled_back = 0;  // vertices PullBackToValid moved in `positions`
+  int smoothed = 0;     // rounds SmoothCarriedShape added to `positions`
 };
 
 // The evolution's start: the mesh, or on a level of several the carried
@@ -1112,6 +1113,7 @@ LevelReport LevelOf(const ReconstructionReport& r, int vertices,
   level.start_sigma = start.carried_sigma;
   level.start_kept = start.kept;
   level.pulled_back = start.pulled_back;
+  level.carry_smoothing = start.smoothed;
   level.sigma = r.sigma;
   level.stop_reason = r.stop_reason;
   level.seconds = Seconds(level_start);
@@ -1201,6 +1203,7 @@ ReconstructionResult SolveOnLevels(const ShapeEnergy& fine,
         start.promised_sigma = promised;
         start.stiffening = stiffening;
         start.keep_any_start = true;
+        start.smoothed = SmoothCarriedShape(*energy, h.fixed[i], positions);
         start.pulled_back = PullBackToValid(*energy, h.fixed[i], positions);
       }
       ReconstructionResult r = SolveLevel(
@@ -1226,6 +1229,7 @@ ReconstructionResult SolveOnLevels(const ShapeEnergy& fine,
   LevelStart start{&positions, options.level_sigma_gain, radius};
   start.promised_sigma = promised;
   start.stiffening = stiffening;
+  start.smoothed = SmoothCarriedShape(fine, fixed, positions);
   start.pulled_back = PullBackToValid(fine, fixed, positions);
   ReconstructionResult result =
       SolveLevel(fine, fixed,

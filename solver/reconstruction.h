@@ -322,6 +322,9 @@ struct LevelReport {
   /// Carried vertices moved back toward the level's own shape so that no
   /// face starts past the sliver wall or folded.
   int pulled_back = 0;
+  /// Rounds of smoothing the carried displacement got beyond the carry's
+  /// own, chosen by the start's σ (SmoothCarriedShape, multilevel.h).
+  int carry_smoothing = 0;
   double sigma = 0;
   StopReason stop_reason = StopReason::kOuterIterationLimit;
   double seconds = 0;  ///< the level's solve, with its set-up

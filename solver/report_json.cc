@@ -18,6 +18,7 @@ nlohmann::ordered_json LevelJson(const LevelReport& level) {
           {"start_sigma", level.start_sigma},
           {"start_kept", level.start_kept},
           {"pulled_back", level.pulled_back},
+          {"carry_smoothing", level.carry_smoothing},
           {"sigma", level.sigma},
           {"stop_reason", NameOf(level.stop_reason)},
           {"seconds", level.seconds},

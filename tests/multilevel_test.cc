@@ -202,6 +202,42 @@ TEST(Multilevel, PullingBackLeavesNoCornerPastTheWallAndTouchesLittleElse) {
   EXPECT_EQ(again, valid);
 }
 
+TEST(Multilevel, SmoothingACarriedShapeTakesOutNoiseAndKeepsAShapeThatMeetsItsTargets) {
+  // The targets are a sphere 1.2 times as large; the carried shape that
+  // sphere with every vertex pushed in or out by a fifth of an edge, as a
+  // coarse solution's noise rides along a carry.
+  const Mesh sphere = Icosphere(4, 1).mesh;
+  TargetField t = MeshCurvatureTargets(sphere);
+  ScaleCurvature(t, 1 / 1.2);
+  const ShapeEnergy energy(sphere, {t});
+  const std::vector<bool> none(sphere.num_vertices(), false);
+  const double edge = AverageOneRingRadius(sphere, BuildTopology(sphere));
+  std::vector<double> larger = sphere.positions;
+  for (double& x : larger) x *= 1.2;
+  std::vector<double> noisy = larger;
+  for (int v = 0; v < sphere.num_vertices(); ++v)
+    for (int k = 0; k < 3; ++k)
+      noisy[3 * v + k] *= 1 + (v % 2 == 0 ? 0.2 : -0.2) * edge / 1.2;
+  const double before = energy.Evaluate(noisy.data()).overall.sigma();
+  std::vector<double> smoothed = noisy;
+  const int rounds = SmoothCarriedShape(energy, none, smoothed);
+  const double after = energy.Evaluate(smoothed.data()).overall.sigma();
+  EXPECT_GT(rounds, 0);
+  EXPECT_LT(before, 0.5);
+  EXPECT_GT(after, 0.9);
+  // Still the larger sphere, not shrunk back toward the mesh.
+  double radius = 0;
+  for (int v = 0; v < sphere.num_vertices(); ++v)
+    radius += std::sqrt(smoothed[3 * v] * smoothed[3 * v] +
+                        smoothed[3 * v + 1] * smoothed[3 * v + 1] +
+                        smoothed[3 * v + 2] * smoothed[3 * v + 2]);
+  EXPECT_NEAR(radius / sphere.num_vertices(), 1.2, 0.02);
+  // A carried shape that already meets its targets is left as it is.
+  std::vector<double> kept = larger;
+  EXPECT_EQ(SmoothCarriedShape(energy, none, kept), 0);
+  EXPECT_EQ(kept, larger);
+}
+
 // An ellipsoid asked for less curvature the higher it is (κ × 1 at the
 // bottom to κ × 0.7 at the top: an edit at the scale of the shape, which
 // the coarse levels can make), with a bottom cap fixed.

@@ -71,6 +71,7 @@ TEST(ReportJson, EachLevelOfASolveOnSeveralLevels) {
   fine.start_sigma = -0.18;
   fine.start_kept = true;
   fine.pulled_back = 3;
+  fine.carry_smoothing = 150;
   fine.linear_solver = LinearSolver::kConjugateGradients;
   fine.stop_reason = StopReason::kLevelGain;
   report.levels = {coarse, fine};
@@ -82,6 +83,8 @@ TEST(ReportJson, EachLevelOfASolveOnSeveralLevels) {
   EXPECT_EQ(j[1]["start_sigma"], -0.18);
   EXPECT_EQ(j[1]["start_kept"], true);
   EXPECT_EQ(j[1]["pulled_back"], 3);
+  EXPECT_EQ(j[0]["carry_smoothing"], 0);
+  EXPECT_EQ(j[1]["carry_smoothing"], 150);
   EXPECT_EQ(j[1]["linear_solver"], "cgnr");
   EXPECT_EQ(j[0]["stop_reason"], "outer_iteration_limit");
   EXPECT_EQ(j[1]["stop_reason"], "level_gain");
