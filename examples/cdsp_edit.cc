@@ -104,7 +104,7 @@ DEFINE_string(save_interrupted, "",
 DEFINE_string(remesh, "auto",
               "Solve on a well-shaped remeshed copy of the input (the output "
               "then has its vertices and faces): on, off, or auto (when the "
-              "input has a corner under 1 degree and its triangles stalled "
+              "input has a corner under 5 degrees and its triangles stalled "
               "the solve, solve again on the remeshed copy and keep the "
               "better result). Not with vertex ids (--fix_vertices, "
               "--region_vertices, a spec's vertices).");

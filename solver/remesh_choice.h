@@ -10,10 +10,12 @@
 
 namespace cdsp {
 
-/// An input with a corner this thin (degrees) has slivers a solve may
-/// stall or fray on; well-shaped triangles that stall (fine meshes with
-/// sharp creases) stall remeshed too.
-inline constexpr double kPoorMeshAngleDegrees = 1;
+/// An input with a corner this thin (degrees: the sliver angle, where the
+/// angle barrier's wall sits) has slivers a solve may stall on. The scans
+/// of docs/solver.md have corners under 1°; dino after three √3 steps
+/// (106k vertices, smallest corner 1.7°) stalled at σ 0.33 and reached
+/// 0.99 on its copy.
+inline constexpr double kPoorMeshAngleDegrees = kSliverAngleDegrees;
 
 /// Whether `first`, a solve of `input`, is worth solving again on a
 /// remeshed copy: `input` has a corner under kPoorMeshAngleDegrees, and the
