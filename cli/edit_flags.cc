@@ -58,7 +58,7 @@ const char* EditFlagHelp() {
     std::string text = "The edit:";
     for (const EditDefinition& edit : EditDefinitions())
       text += " " + edit.name + (&edit == &EditDefinitions().back() ? "" : ",");
-    return text + " (docs/solver.md lists their parameters).";
+    return text + " (docs/curvature.md lists their parameters).";
   }();
   return help.c_str();
 }

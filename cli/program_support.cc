@@ -16,7 +16,6 @@
 
 #include "cdsp/core/errors.h"
 #include "cdsp/io/io_errors.h"
-#include "cdsp/solver/solver_errors.h"
 
 namespace cdsp::program {
 

@@ -9,6 +9,11 @@ namespace cdsp {
 /// it ("0.5", "1e+03", "nan", "inf"): numbers in messages, labels and SVG.
 std::string FormatNumber(double value, int digits = 6);
 
+/// Appends the shortest decimal text that reads back as exactly `value`:
+/// numbers in files (meshes, CSV).
+void AppendNumber(double value, std::string& out);
+void AppendNumber(long long value, std::string& out);
+
 }  // namespace cdsp
 
 #endif  // CDSP_CORE_FORMAT_H_

@@ -114,6 +114,11 @@ struct EnumNames<PrincipalRule> {
       {PrincipalRule::kSmallestEigenvalue, "smallest_eigenvalue"}};
 };
 
+/// The rules in one sentence, for every front end's option help.
+inline constexpr char kPrincipalRuleHelp[] =
+    "How the principal curvatures are read from the tensor: tangent_plane "
+    "(continuous), normal_eigenvector or smallest_eigenvalue (the paper's).";
+
 /// The principal curvatures in a tensor.
 ///
 /// κ1 ≥ κ2, signed (convex positive with outward normals). In this tensor

@@ -91,7 +91,7 @@ void ApplyEdit(const EditRequest& request, const EditContext& context,
                TargetField& targets);
 
 /// The table as Markdown (edit, parameters with defaults, what it does): the
-/// list in docs/solver.md, which a test compares with this.
+/// list in docs/curvature.md, which a test compares with this.
 std::string EditTableMarkdown();
 
 }  // namespace cdsp

@@ -28,6 +28,12 @@ struct EnumNames<RegionReach> {
       {RegionReach::kGeodesic, "geodesic"}};
 };
 
+/// The reaches in one sentence, for every front end's option help.
+inline constexpr char kRegionReachHelp[] =
+    "How far regions at scales above 0 and the filters' neighbourhoods "
+    "reach: euclidean (within the radius in space, the paper's) or geodesic "
+    "(along the surface).";
+
 /// A face or edge of a region with the part of it that lies inside: a face
 /// counts with fraction hits/3 (1/3, 2/3 or 1), an edge with hits/2 (1/2 or
 /// 1), where `hits` is how many of its vertices are region members. Packed

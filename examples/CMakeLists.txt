@@ -6,7 +6,7 @@ endfunction()
 
 cdsp_add_program(cdsp_check)
 cdsp_add_program(cdsp_curvature)
-target_link_libraries(cdsp_curvature PRIVATE cdsp::render cdsp::solver)
+target_link_libraries(cdsp_curvature PRIVATE cdsp::render)
 cdsp_add_program(cdsp_edit)
 target_link_libraries(cdsp_edit PRIVATE
   cdsp_solver_flags cdsp_edit_flags cdsp::cgal cdsp::render cdsp::web nlohmann_json::nlohmann_json)

@@ -28,7 +28,6 @@
 #include "cdsp/render/curvature_plots.h"
 #include "cdsp/render/image.h"
 #include "cdsp/render/mesh_render.h"
-#include "cdsp/solver/option_table.h"
 #include "cli/program_support.h"
 
 DEFINE_string(input, "", "Mesh to analyse (.obj, .off, .ply, .stl).");
@@ -39,14 +38,12 @@ DEFINE_double(
     "scale is 4).");
 DEFINE_double(radius, 0, "Region radius in mesh units (instead of --scale).");
 DEFINE_string(out, ".", "Folder for the output files (must exist).");
-// The reconstruction's own options, with the option table's defaults and
-// help.
-DEFINE_string(principal_rule,
-              cdsp::NameOf(cdsp::ShapeEnergyOptions{}.principal_rule),
-              cdsp::FindOption("principal_rule")->help.c_str());
-DEFINE_string(region_reach,
-              cdsp::NameOf(cdsp::ShapeEnergyOptions{}.region_reach),
-              cdsp::FindOption("region_reach")->help.c_str());
+// The curvature options the reconstruction has too, with the same defaults
+// and help.
+DEFINE_string(principal_rule, cdsp::NameOf(cdsp::PrincipalRule::kTangentPlane),
+              cdsp::kPrincipalRuleHelp);
+DEFINE_string(region_reach, cdsp::NameOf(cdsp::RegionReach::kEuclidean),
+              cdsp::kRegionReachHelp);
 DEFINE_string(plot, "mean", "What the colors show: k1, k2, mean or gaussian.");
 DEFINE_double(range, 0,
               "Half-width of the symmetric color range; 0: the --percentile-th "

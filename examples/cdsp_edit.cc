@@ -6,7 +6,7 @@
 //             --fix_vertices=FILE]
 //
 // OP is an edit of the library's table (curvature/edit_table.h; --helpshort
-// lists them with one flag per parameter, docs/solver.md explains them), or
+// lists them with one flag per parameter, docs/curvature.md explains them), or
 // --spec=FILE.json gives several scales and regions. --which=k1|k2|both
 // picks the curvature, --region_center=x,y,z with --region_radius=R or
 // --region_vertices=FILE

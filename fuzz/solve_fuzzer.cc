@@ -18,7 +18,6 @@
 #include "cdsp/curvature/regions.h"
 #include "cdsp/io/mesh_io.h"
 #include "cdsp/solver/reconstruction.h"
-#include "cdsp/solver/solver_errors.h"
 
 namespace {
 constexpr int kMaxVertices = 300;

@@ -5,6 +5,7 @@
 #include <string_view>
 #include <vector>
 
+#include "cdsp/core/format.h"
 #include "cdsp/core/mesh.h"
 #include "cdsp/io/mesh_io.h"
 
@@ -41,9 +42,6 @@ void FormatPly(const Mesh& mesh, const VertexAttributes* attributes,
                bool binary, std::string& out);
 void FormatStl(const Mesh& mesh, bool binary, std::string& out);
 
-/// Appends the shortest decimal text that reads back as exactly `value`.
-void AppendNumber(double value, std::string& out);
-void AppendNumber(long long value, std::string& out);
 /// Appends `count` values separated by single spaces.
 void AppendNumbers(const double* values, int count, std::string& out);
 /// Appends a face's three indices plus `offset`, separated by spaces.

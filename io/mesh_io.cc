@@ -2,7 +2,6 @@
 
 #include <algorithm>
 #include <cctype>
-#include <charconv>
 #include <string>
 
 #include "cdsp/io/file_access.h"
@@ -198,18 +197,6 @@ void WriteMesh(const std::string& path, const Mesh& mesh,
 }
 
 namespace internal {
-
-void AppendNumber(double value, std::string& out) {
-  char buffer[32];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.append(buffer, result.ptr);
-}
-
-void AppendNumber(long long value, std::string& out) {
-  char buffer[24];
-  const auto result = std::to_chars(buffer, buffer + sizeof buffer, value);
-  out.append(buffer, result.ptr);
-}
 
 void AppendNumbers(const double* values, int count, std::string& out) {
   for (int k = 0; k < count; ++k) {

@@ -33,7 +33,6 @@
 #include "cdsp/solver/option_table.h"
 #include "cdsp/solver/reconstruction.h"
 #include "cdsp/solver/report_json.h"
-#include "cdsp/solver/solver_errors.h"
 #include "cdsp/web/viewer_page.h"
 
 namespace py = pybind11;

@@ -8,7 +8,6 @@
 
 #include "cdsp/core/errors.h"
 #include "cdsp/core/format.h"
-#include "cdsp/io/mesh_formats.h"
 
 namespace cdsp {
 
@@ -45,17 +44,17 @@ std::vector<std::array<std::uint8_t, 3>> DivergingColors(
 std::string CurvatureCsv(const CurvatureField& field) {
   std::string out = "vertex,k1,k2,H,K,d1x,d1y,d1z,d2x,d2y,d2z,nx,ny,nz\n";
   for (int v = 0; v < field.size(); ++v) {
-    internal::AppendNumber(static_cast<long long>(v), out);
+    AppendNumber(static_cast<long long>(v), out);
     for (double value :
          {field.k1[v], field.k2[v], field.mean(v), field.gaussian(v)}) {
       out += ',';
-      internal::AppendNumber(value, out);
+      AppendNumber(value, out);
     }
     for (const Eigen::Vector3d* vector :
          {&field.d1[v], &field.d2[v], &field.normal[v]}) {
       for (int c = 0; c < 3; ++c) {
         out += ',';
-        internal::AppendNumber((*vector)[c], out);
+        AppendNumber((*vector)[c], out);
       }
     }
     out += '\n';

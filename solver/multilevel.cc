@@ -8,6 +8,7 @@
 
 #include "cdsp/core/discrete_geometry.h"
 #include "cdsp/core/mesh_geometry.h"
+#include "cdsp/solver/metric_evolution.h"
 #include "cdsp/solver/reconstruction.h"
 #include "cdsp/solver/shape_energy.h"
 
@@ -302,6 +303,216 @@ int SmoothCarriedShape(const ShapeEnergy& energy,
     positions = std::move(shape);
   }
   return best_rounds;
+}
+
+namespace {
+
+// Outer iterations a finer level takes, its set-up included (three to
+// four on the 339k bunny and the README's, measured): for the estimate of
+// the time left.
+constexpr double kFinerLevelOuterIterations = 4;
+
+// The options of level `level` of `levels` (`vertices` vertices, started
+// `level_start` seconds into the solve): its progress events say which
+// level they are from, and their time left counts the finer levels
+// (`finer`: their vertices), each at this level's pace per outer
+// iteration scaled as an LM iteration's cost grows (n^1.16,
+// docs/benchmarks.md).
+ReconstructionOptions LevelOptions(const ReconstructionOptions& options,
+                                   int level, int levels, int vertices,
+                                   std::vector<int> finer, double level_start) {
+  ReconstructionOptions level_options = options;
+  if (options.progress)
+    level_options.progress = [&options, level, levels, vertices, finer,
+                              level_start](const ProgressEvent& event) {
+      ProgressEvent told = event;
+      told.level = level;
+      told.levels = levels;
+      told.level_vertices = vertices;
+      if (told.outer && told.seconds_left >= 0) {
+        const double pace =
+            (told.seconds - level_start) / (told.outer_iteration + 1);
+        for (int n : finer)
+          told.seconds_left += kFinerLevelOuterIterations * pace *
+                               std::pow(double(n) / vertices, 1.16);
+      }
+      options.progress(told);
+    };
+  return level_options;
+}
+
+// A coarse level's energy: its mesh, and targets that ask of each coarse
+// vertex what `fine`'s ask of its cluster (CoarseTargets).
+std::unique_ptr<ShapeEnergy> CoarseEnergy(
+    const ShapeEnergy& fine, const Mesh& coarse,
+    const std::vector<int>& cluster, const ReconstructionOptions& options) {
+  const MeshTopology topology = BuildTopology(coarse);
+  std::vector<CurvatureField> original;
+  for (const TargetField& t : fine.targets())
+    original.push_back(ComputeCurvatureField(
+        coarse, topology,
+        BuildRegions(coarse, topology, t.radius, options.region_reach),
+        options.principal_rule));
+  return std::make_unique<ShapeEnergy>(
+      coarse,
+      CoarseTargets(fine.targets(), fine.originals(), fine.areas(), cluster,
+                    original),
+      options);
+}
+
+// The work a level did, added to the report of the whole solve.
+void AddWork(const ReconstructionReport& level, ReconstructionReport& total) {
+  total.lm_iterations += level.lm_iterations;
+  total.rejected_lm_steps += level.rejected_lm_steps;
+  total.rejected_by_guard += level.rejected_by_guard;
+  total.rejected_non_finite += level.rejected_non_finite;
+  total.rejected_cost_increase += level.rejected_cost_increase;
+  total.factorizations += level.factorizations;
+  total.jacobian_evaluations += level.jacobian_evaluations;
+  total.residual_evaluations += level.residual_evaluations;
+  total.jacobian_seconds += level.jacobian_seconds;
+  total.residual_seconds += level.residual_seconds;
+  total.linear_solver_seconds += level.linear_solver_seconds;
+  total.minimizer_seconds += level.minimizer_seconds;
+}
+
+LevelReport LevelOf(const ReconstructionReport& r, int vertices,
+                    const LevelStart& start,
+                    SolveClock::time_point level_start) {
+  LevelReport level;
+  level.vertices = vertices;
+  level.outer_iterations = r.outer_iterations;
+  level.lm_iterations = r.lm_iterations;
+  level.factorizations = r.factorizations;
+  level.start_sigma = start.carried_sigma;
+  level.start_kept = start.kept;
+  level.pulled_back = start.pulled_back;
+  level.carry_smoothing = start.smoothed;
+  level.sigma = r.sigma;
+  level.stop_reason = r.stop_reason;
+  level.seconds = SecondsSince(level_start);
+  level.estimated_memory_mb = r.estimated_memory_mb;
+  level.linear_solver = r.linear_solver;
+  return level;
+}
+
+// The hierarchy below the input: the coarse levels (finest first), each
+// coarse vertex's input vertex, each input vertex's coarse vertex, and the
+// fixed vertices of each level.
+struct Hierarchy {
+  std::vector<DecimatedMesh> levels;
+  std::vector<std::vector<int>> input_vertex, cluster;
+  std::vector<std::vector<bool>> fixed;
+};
+
+Hierarchy BuildHierarchy(const Mesh& mesh, const std::vector<bool>& fixed,
+                         int count, const ReconstructionOptions& options) {
+  Hierarchy h;
+  try {
+    h.levels = BuildLevels(mesh, LevelSizes(mesh.num_vertices(),
+                                            options.coarsest_vertices, count));
+  } catch (const InvalidInputError& e) {
+    throw InvalidInputError(
+        std::string("reconstruction: the mesh cannot be decimated for a "
+                    "solve on several levels (levels=1 solves it alone): ") +
+        e.what());
+  }
+  for (std::size_t i = 0; i < h.levels.size(); ++i) {
+    const DecimatedMesh& level = h.levels[i];
+    std::vector<int> input_vertex = level.kept, cluster(mesh.num_vertices());
+    std::vector<bool> level_fixed(level.kept.size());
+    for (std::size_t c = 0; c < level.kept.size(); ++c) {
+      if (i > 0) input_vertex[c] = h.input_vertex[i - 1][level.kept[c]];
+      level_fixed[c] = fixed[input_vertex[c]];
+    }
+    for (int v = 0; v < mesh.num_vertices(); ++v)
+      cluster[v] =
+          i == 0 ? level.cluster[v] : level.cluster[h.cluster[i - 1][v]];
+    h.input_vertex.push_back(std::move(input_vertex));
+    h.cluster.push_back(std::move(cluster));
+    h.fixed.push_back(std::move(level_fixed));
+  }
+  return h;
+}
+
+// The vertices of the levels finer than coarse level `i`, and the input's.
+std::vector<int> FinerSizes(const Hierarchy& h, const Mesh& mesh, int i) {
+  std::vector<int> finer;
+  for (int j = i - 1; j >= 0; --j)
+    finer.push_back(h.levels[j].mesh.num_vertices());
+  finer.push_back(mesh.num_vertices());
+  return finer;
+}
+
+}  // namespace
+
+ReconstructionResult SolveOnLevels(const ShapeEnergy& fine,
+                                   const std::vector<bool>& fixed, int count,
+                                   const ReconstructionOptions& options,
+                                   SolveClock::time_point started) {
+  const Mesh& mesh = fine.mesh();
+  const Hierarchy h = BuildHierarchy(mesh, fixed, count, options);
+  count = static_cast<int>(h.levels.size()) + 1;
+  ReconstructionReport work;
+  std::vector<LevelReport> reports;
+  std::vector<double> positions;  // where the next level starts
+  // Each level starts at the trust radius the coarser one ended with: the
+  // levels' problems are alike.
+  double radius = 0;
+  double promised = -std::numeric_limits<double>::infinity();
+  double stiffening = 1;
+  for (int i = count - 2; i >= 0; --i) {
+    const SolveClock::time_point level_start = SolveClock::now();
+    const Mesh& coarse = h.levels[i].mesh;
+    std::vector<double> solved =
+        positions.empty() ? coarse.positions : positions;
+    if (!(options.interrupted && options.interrupted())) {
+      const std::unique_ptr<ShapeEnergy> energy =
+          CoarseEnergy(fine, coarse, h.cluster[i], options);
+      LevelStart start;
+      if (!positions.empty()) {
+        start = {&positions, options.level_sigma_gain, radius};
+        start.promised_sigma = promised;
+        start.stiffening = stiffening;
+        start.keep_any_start = true;
+        start.smoothed = SmoothCarriedShape(*energy, h.fixed[i], positions);
+        start.pulled_back = PullBackToValid(*energy, h.fixed[i], positions);
+      }
+      ReconstructionResult r = SolveLevel(
+          *energy, h.fixed[i],
+          LevelOptions(options, count - 2 - i, count, coarse.num_vertices(),
+                       FinerSizes(h, mesh, i), SecondsSince(started)),
+          started, &start);
+      radius = start.trust_radius;
+      stiffening = start.stiffening;
+      promised = r.report.sigma;
+      AddWork(r.report, work);
+      reports.push_back(
+          LevelOf(r.report, coarse.num_vertices(), start, level_start));
+      solved = std::move(r.mesh.positions);
+    }
+    positions =
+        i > 0 ? CarryDown(h.levels[i - 1].mesh,
+                          BuildTopology(h.levels[i - 1].mesh), h.levels[i],
+                          solved, h.fixed[i - 1])
+              : CarryDown(mesh, fine.topology(), h.levels[0], solved, fixed);
+  }
+  const SolveClock::time_point level_start = SolveClock::now();
+  LevelStart start{&positions, options.level_sigma_gain, radius};
+  start.promised_sigma = promised;
+  start.stiffening = stiffening;
+  start.smoothed = SmoothCarriedShape(fine, fixed, positions);
+  start.pulled_back = PullBackToValid(fine, fixed, positions);
+  ReconstructionResult result =
+      SolveLevel(fine, fixed,
+                 LevelOptions(options, count - 1, count, mesh.num_vertices(),
+                              {}, SecondsSince(started)),
+                 started, &start);
+  reports.push_back(
+      LevelOf(result.report, mesh.num_vertices(), start, level_start));
+  AddWork(work, result.report);
+  result.report.levels = std::move(reports);
+  return result;
 }
 
 }  // namespace cdsp

@@ -12,10 +12,10 @@
 #include "cdsp/curvature/curvature_edits.h"
 #include "cdsp/curvature/curvature_field.h"
 #include "cdsp/openmesh/openmesh_conversion.h"
+#include "cdsp/solver/reconstruction.h"
+#include "cdsp/solver/solve_monitor.h"
 
 namespace cdsp {
-
-struct ReconstructionOptions;
 
 /// How many levels a solve of a mesh with `vertices` vertices runs on:
 /// `options.levels`, or with 0 as many as bring the coarsest to at most
@@ -86,6 +86,16 @@ int PullBackToValid(const ShapeEnergy& energy, const std::vector<bool>& fixed,
 int SmoothCarriedShape(const ShapeEnergy& energy,
                        const std::vector<bool>& fixed,
                        std::vector<double>& positions);
+
+/// The coarse-to-fine solve of `fine`'s mesh on `count` levels
+/// (ReconstructionOptions::levels): each coarse level from the coarsest
+/// up, each starting where the coarser one's solution, carried to it, puts
+/// it; then the input from the finest coarse level's. Interrupted, the
+/// levels left are only carried down.
+ReconstructionResult SolveOnLevels(const ShapeEnergy& fine,
+                                   const std::vector<bool>& fixed, int count,
+                                   const ReconstructionOptions& options,
+                                   SolveClock::time_point started);
 
 }  // namespace cdsp
 

@@ -111,14 +111,8 @@ std::vector<OptionDefinition> EnergyRows() {
             "Angle between neighbouring faces' normals, in degrees, that the "
             "fold guard refuses.",
             {"fold_angle"}),
-      Choice("principal_rule", &E::principal_rule,
-             "How the principal curvatures are read from the tensor, for the "
-             "targets and the fit: tangent_plane (continuous), "
-             "normal_eigenvector or smallest_eigenvalue (the paper's)."),
-      Choice("region_reach", &E::region_reach,
-             "How far regions at scales above 0 and the filters' "
-             "neighbourhoods reach: euclidean (within the radius in space, the "
-             "paper's) or geodesic (along the surface)."),
+      Choice("principal_rule", &E::principal_rule, kPrincipalRuleHelp),
+      Choice("region_reach", &E::region_reach, kRegionReachHelp),
       Choice("jacobian", &E::jacobian, "Jacobians: analytic or numeric."),
   };
 }

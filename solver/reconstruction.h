@@ -10,7 +10,6 @@
 #include "cdsp/core/shape_sanity.h"
 #include "cdsp/curvature/curvature_edits.h"
 #include "cdsp/solver/shape_energy.h"
-#include "cdsp/solver/solver_errors.h"
 
 namespace ceres {
 class Problem;

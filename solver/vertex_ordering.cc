@@ -7,7 +7,6 @@
 #include <string>
 
 #include "cdsp/core/errors.h"
-#include "cdsp/solver/solver_errors.h"
 
 namespace cdsp {
 

@@ -40,6 +40,7 @@ set(suites
   residuals_test.cc
   shape_energy_test.cc
   mesh_topology_test.cc
+  module_rules_test.cc
   multilevel_test.cc
   regions_test.cc
   statistics_test.cc
@@ -62,7 +63,8 @@ target_link_libraries(cdsp_tests PRIVATE
   cdsp::cdsp cdsp_test_support GTest::gtest_main cdsp_warnings)
 target_compile_definitions(cdsp_tests PRIVATE
   CDSP_CURVATURE_DOC="${PROJECT_SOURCE_DIR}/docs/curvature.md"
-  CDSP_SOLVER_DOC="${PROJECT_SOURCE_DIR}/docs/solver.md")
+  CDSP_SOLVER_DOC="${PROJECT_SOURCE_DIR}/docs/solver.md"
+  CDSP_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
 if(CDSP_BUILD_EXAMPLES)
   target_link_libraries(cdsp_tests PRIVATE cdsp_program_support)
   target_compile_definitions(cdsp_tests PRIVATE

@@ -13,7 +13,6 @@
 #include "cdsp/io/mesh_io.h"
 #include "cdsp/render/image.h"
 #include "cdsp/solver/option_table.h"
-#include "cdsp/solver/solver_errors.h"
 #include "cli/program_support.h"
 #include "tests/test_support.h"
 

@@ -19,7 +19,6 @@
 #include "cdsp/curvature/curvature_field.h"
 #include "cdsp/io/mesh_io.h"
 #include "cdsp/io/mesh_statistics.h"
-#include "cdsp/solver/solver_errors.h"
 #include "tests/test_support.h"
 
 namespace cdsp {

@@ -3,7 +3,7 @@
 # scripts built into the library as text.
 cdsp_add_module(web
   INTERNAL_HEADERS web_assets.h
-  DEPENDS cdsp::solver cdsp::render cdsp::cgal PRIVATE nlohmann_json::nlohmann_json)
+  DEPENDS cdsp::solver cdsp::render cdsp::cgal nlohmann_json::nlohmann_json)
 
 set(CDSP_THREE_JS_DIR /usr/share/javascript/three CACHE PATH
   "Folder of three.js (three.min.js, examples/js/controls/OrbitControls.js)")
