@@ -360,22 +360,6 @@ std::unique_ptr<ShapeEnergy> CoarseEnergy(
       options);
 }
 
-// The work a level did, added to the report of the whole solve.
-void AddWork(const ReconstructionReport& level, ReconstructionReport& total) {
-  total.lm_iterations += level.lm_iterations;
-  total.rejected_lm_steps += level.rejected_lm_steps;
-  total.rejected_by_guard += level.rejected_by_guard;
-  total.rejected_non_finite += level.rejected_non_finite;
-  total.rejected_cost_increase += level.rejected_cost_increase;
-  total.factorizations += level.factorizations;
-  total.jacobian_evaluations += level.jacobian_evaluations;
-  total.residual_evaluations += level.residual_evaluations;
-  total.jacobian_seconds += level.jacobian_seconds;
-  total.residual_seconds += level.residual_seconds;
-  total.linear_solver_seconds += level.linear_solver_seconds;
-  total.minimizer_seconds += level.minimizer_seconds;
-}
-
 LevelReport LevelOf(const ReconstructionReport& r, int vertices,
                     const LevelStart& start,
                     SolveClock::time_point level_start) {
@@ -453,7 +437,7 @@ ReconstructionResult SolveOnLevels(const ShapeEnergy& fine,
   const Mesh& mesh = fine.mesh();
   const Hierarchy h = BuildHierarchy(mesh, fixed, count, options);
   count = static_cast<int>(h.levels.size()) + 1;
-  ReconstructionReport work;
+  SolveWork work;  // the coarse levels'
   std::vector<LevelReport> reports;
   std::vector<double> positions;  // where the next level starts
   // Each level starts at the trust radius the coarser one ended with: the
@@ -486,7 +470,7 @@ ReconstructionResult SolveOnLevels(const ShapeEnergy& fine,
       radius = start.trust_radius;
       stiffening = start.stiffening;
       promised = r.report.sigma;
-      AddWork(r.report, work);
+      work += r.report;
       reports.push_back(
           LevelOf(r.report, coarse.num_vertices(), start, level_start));
       solved = std::move(r.mesh.positions);
@@ -510,7 +494,7 @@ ReconstructionResult SolveOnLevels(const ShapeEnergy& fine,
                  started, &start);
   reports.push_back(
       LevelOf(result.report, mesh.num_vertices(), start, level_start));
-  AddWork(work, result.report);
+  result.report += work;
   result.report.levels = std::move(reports);
   return result;
 }

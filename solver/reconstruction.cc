@@ -120,6 +120,22 @@ MultiScaleTargets FixedTargetsOf(const Mesh& mesh,
   return kept;
 }
 
+SolveWork& SolveWork::operator+=(const SolveWork& other) {
+  lm_iterations += other.lm_iterations;
+  rejected_lm_steps += other.rejected_lm_steps;
+  rejected_by_guard += other.rejected_by_guard;
+  rejected_non_finite += other.rejected_non_finite;
+  rejected_cost_increase += other.rejected_cost_increase;
+  factorizations += other.factorizations;
+  jacobian_evaluations += other.jacobian_evaluations;
+  residual_evaluations += other.residual_evaluations;
+  jacobian_seconds += other.jacobian_seconds;
+  residual_seconds += other.residual_seconds;
+  linear_solver_seconds += other.linear_solver_seconds;
+  minimizer_seconds += other.minimizer_seconds;
+  return *this;
+}
+
 ReconstructionResult Reconstruct(const Mesh& mesh,
                                  const MultiScaleTargets& given,
                                  const std::vector<bool>& fixed,

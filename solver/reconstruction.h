@@ -335,8 +335,34 @@ struct LevelReport {
 /// this share of σ's bound.
 inline constexpr double kStalledShare = 0.9;
 
-/// What happened, for the report.
-struct ReconstructionReport {
+/// The work of a solve, all of whose counts add up over solves and levels.
+struct SolveWork {
+  int lm_iterations = 0;  ///< successful and unsuccessful steps, all solves
+  /// The unsuccessful ones, and why: the fold guard refused the step (a
+  /// face would have folded over its neighbours), a term's evaluation
+  /// failed (a corner past the angle barrier's wall, a collapsed face or
+  /// region), or the cost did not decrease enough (the trust-region test).
+  int rejected_lm_steps = 0;
+  int rejected_by_guard = 0;
+  int rejected_non_finite = 0;
+  int rejected_cost_increase = 0;
+  /// Sparse Cholesky factorizations, the reconstruction's unit of cost: one
+  /// per Levenberg–Marquardt iteration (rejected ones included); with
+  /// StepStrategy::kDogleg, one per new Jacobian.
+  int factorizations = 0;
+  int jacobian_evaluations = 0;
+  int residual_evaluations = 0;
+  double jacobian_seconds = 0;
+  double residual_seconds = 0;
+  double linear_solver_seconds = 0;
+  double minimizer_seconds = 0;  ///< inside Levenberg–Marquardt, all solves
+
+  SolveWork& operator+=(const SolveWork& other);
+};
+
+/// What happened, for the report: the work (SolveWork, summed over the
+/// levels) and everything else.
+struct ReconstructionReport : SolveWork {
   /// In the order of the targets; NaN where σ is undefined (the scale's
   /// targets equal the original curvatures, as for "keep the fine scale").
   std::vector<double> sigma_per_scale;
@@ -351,22 +377,7 @@ struct ReconstructionReport {
   /// (max_metric_stiffening), and the largest any had.
   double metric_stiffening = 1;
   double max_metric_stiffening_reached = 1;
-  int lm_iterations = 0;  ///< successful and unsuccessful steps, all solves
-  /// The unsuccessful ones, and why: the fold guard refused the step (a
-  /// face would have folded over its neighbours), a term's evaluation
-  /// failed (a corner past the angle barrier's wall, a collapsed face or
-  /// region), or the cost did not decrease enough (the trust-region test).
-  int rejected_lm_steps = 0;
-  int rejected_by_guard = 0;
-  int rejected_non_finite = 0;
-  int rejected_cost_increase = 0;
-  /// Sparse Cholesky factorizations, the reconstruction's unit of cost: one
-  /// per Levenberg–Marquardt iteration (rejected ones included); with
-  /// StepStrategy::kDogleg, one per new Jacobian.
-  int factorizations = 0;
   std::vector<int> lm_iterations_per_outer_iteration;
-  int jacobian_evaluations = 0;
-  int residual_evaluations = 0;
   int unknowns = 0;            ///< 3 × free vertices
   long jacobian_nonzeros = 0;  ///< of the first solve's Jacobian
   /// Energy per term of EnergyBlocks::Terms (½ k Σ, as Ceres' cost), by
@@ -422,10 +433,6 @@ struct ReconstructionReport {
   /// its input orientation without folding: a large smooth deformation does.
   int flipped_faces = 0;
   int degenerate_faces = 0;
-  double jacobian_seconds = 0;
-  double residual_seconds = 0;
-  double linear_solver_seconds = 0;
-  double minimizer_seconds = 0;  ///< inside Levenberg–Marquardt, all solves
   double total_seconds = 0;
   double peak_memory_mb = 0;
   /// The peak memory the solve was admitted with (see memory_limit_mb):
@@ -453,8 +460,8 @@ struct ReconstructionReport {
   std::string shortfall;
   /// σ ended below kStalledShare of its bound, and the fold guard or a
   /// wall refused at least a quarter of the steps: the triangles, not the
-  /// targets, held the solve. On a mesh with slivers a remeshed copy then reaches its targets
-  /// (docs/solver.md, "Poor meshes"; cdsp_edit --remesh).
+  /// targets, held the solve. On a mesh with slivers a remeshed copy then
+  /// reaches its targets (docs/solver.md, "Poor meshes"; cdsp_edit --remesh).
   bool stalled_by_triangles = false;
   /// With several levels, each one, coarsest first (empty for one). The
   /// report's counts of work and its times (LM iterations, rejected steps,
