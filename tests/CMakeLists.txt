@@ -40,6 +40,7 @@ set(suites
   residuals_test.cc
   shape_energy_test.cc
   mesh_topology_test.cc
+  file_access_test.cc
   module_rules_test.cc
   multilevel_test.cc
   regions_test.cc
