@@ -4,9 +4,11 @@
 #include <Eigen/SparseCore>
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <utility>
 
 #include "cdsp/core/discrete_geometry.h"
+#include "cdsp/core/errors.h"
 #include "cdsp/core/mesh_geometry.h"
 #include "cdsp/solver/metric_evolution.h"
 #include "cdsp/solver/reconstruction.h"
@@ -285,7 +287,16 @@ int SmoothCarriedShape(const ShapeEnergy& energy,
       for (int k = 0; k < 3; ++k) shape[3 * v + k] += d(v, k);
     return shape;
   };
-  double best = energy.Evaluate(positions.data()).overall.sigma();
+  // A carried shape may have collapsed faces, which PullBackToValid (after
+  // this) mends: no σ, so any shape with one is better.
+  auto sigma_of = [&energy](const std::vector<double>& shape) {
+    try {
+      return energy.Evaluate(shape.data()).overall.sigma();
+    } catch (const DegenerateGeometryError&) {
+      return -std::numeric_limits<double>::infinity();
+    }
+  };
+  double best = sigma_of(positions);
   int best_rounds = 0;
   // Doubling the rounds each time: 10 more, then 20, 40, ... (totals 20
   // to kMaxCarrySmoothingRounds with CarryDown's own).
@@ -296,7 +307,7 @@ int SmoothCarriedShape(const ShapeEnergy& energy,
     SmoothDisplacement(energy.topology(), fixed, more, displacement);
     rounds += more;
     std::vector<double> shape = shape_of(displacement);
-    const double sigma = energy.Evaluate(shape.data()).overall.sigma();
+    const double sigma = sigma_of(shape);
     if (!(sigma > best)) continue;
     best = sigma;
     best_rounds = rounds;

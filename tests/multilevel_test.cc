@@ -236,6 +236,14 @@ TEST(Multilevel, SmoothingACarriedShapeTakesOutNoiseAndKeepsAShapeThatMeetsItsTa
   std::vector<double> kept = larger;
   EXPECT_EQ(SmoothCarriedShape(energy, none, kept), 0);
   EXPECT_EQ(kept, larger);
+  // One with a collapsed face (no σ of its own) takes any smoothing rather
+  // than failing; PullBackToValid mends what is left.
+  std::vector<double> collapsed = noisy;
+  const int v = sphere.faces[0][0], neighbour = sphere.faces[0][1];
+  for (int k = 0; k < 3; ++k)
+    collapsed[3 * v + k] = collapsed[3 * neighbour + k];
+  EXPECT_THROW(energy.Evaluate(collapsed.data()), DegenerateGeometryError);
+  EXPECT_GT(SmoothCarriedShape(energy, none, collapsed), 0);
 }
 
 // An ellipsoid asked for less curvature the higher it is (κ × 1 at the
