@@ -142,6 +142,15 @@ void SmoothDisplacement(const MeshTopology& topology,
   }
 }
 
+// `mesh`'s positions moved by `displacement` (a row per vertex).
+std::vector<double> Displaced(const Mesh& mesh,
+                              const Eigen::MatrixX3d& displacement) {
+  std::vector<double> positions = mesh.positions;
+  for (int v = 0; v < mesh.num_vertices(); ++v)
+    for (int k = 0; k < 3; ++k) positions[3 * v + k] += displacement(v, k);
+  return positions;
+}
+
 }  // namespace
 
 std::vector<double> CarryDown(const Mesh& fine, const MeshTopology& topology,
@@ -206,10 +215,7 @@ std::vector<double> CarryDown(const Mesh& fine, const MeshTopology& topology,
       if (!known[v]) displacement(v, k) = solved(unknown[v]);
   }
   SmoothDisplacement(topology, fixed, kCarrySmoothingRounds, displacement);
-  std::vector<double> positions = fine.positions;
-  for (int v = 0; v < n; ++v)
-    for (int k = 0; k < 3; ++k) positions[3 * v + k] += displacement(v, k);
-  return positions;
+  return Displaced(fine, displacement);
 }
 
 namespace {
@@ -281,12 +287,6 @@ int SmoothCarriedShape(const ShapeEnergy& energy,
   for (int v = 0; v < n; ++v)
     for (int k = 0; k < 3; ++k)
       displacement(v, k) = positions[3 * v + k] - mesh.positions[3 * v + k];
-  auto shape_of = [&mesh, n](const Eigen::MatrixX3d& d) {
-    std::vector<double> shape = mesh.positions;
-    for (int v = 0; v < n; ++v)
-      for (int k = 0; k < 3; ++k) shape[3 * v + k] += d(v, k);
-    return shape;
-  };
   // A carried shape may have collapsed faces, which PullBackToValid (after
   // this) mends: no σ, so any shape with one is better.
   auto sigma_of = [&energy](const std::vector<double>& shape) {
@@ -306,7 +306,7 @@ int SmoothCarriedShape(const ShapeEnergy& energy,
        more *= 2) {
     SmoothDisplacement(energy.topology(), fixed, more, displacement);
     rounds += more;
-    std::vector<double> shape = shape_of(displacement);
+    std::vector<double> shape = Displaced(mesh, displacement);
     const double sigma = sigma_of(shape);
     if (!(sigma > best)) continue;
     best = sigma;
