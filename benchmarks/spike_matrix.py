@@ -1,5 +1,5 @@
 #!/usr/bin/env python3
-"""The spike matrix: cdsp_edit with its defaults on six meshes the solver's
+"""The spike matrix: cdsp_edit with its defaults on eight meshes the solver's
 tests do not use, times six edits, and each result's σ beside its shape
 sanity (stretch contrast, displacement roughness, new creases), smallest
 angle, how far it moved (as it is, and past the best similarity) and cost.
@@ -12,10 +12,12 @@ from Debian's libcgal-demo (unpacked by the build into
 build/data/cgal/meshes): camel (thin legs and ears, slivers down to 0.23°),
 man (a 17k-vertex scanned figure with slivers down to 0.03°), head (an open
 mesh with three boundary loops), part (a CAD part), knot1 (a good mesh, a
-thin tube) and elephant (thin ears and trunk). Every run writes
+thin tube), elephant (thin ears and trunk), lion-head (an open head with
+thin ear rims) and bear (ears, claws). Every run writes
 DIR/MESH_EDIT/ (mesh, report, plots with the flagged vertices marked); the table goes to standard output and to
 DIR/matrix.json. The targets: every max contrast and max roughness ≤ 10,
-median σ ≥ 0.93 (docs/solver.md, "Spikes").
+median σ ≥ 0.93, new creases on at most 0.2 % of the edges (docs/solver.md,
+"Spikes" and "Thin parts").
 """
 
 import argparse
@@ -28,7 +30,8 @@ import subprocess
 import sys
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
-MESHES = ["camel", "man", "head", "part", "knot1", "elephant"]
+MESHES = ["camel", "man", "head", "part", "knot1", "elephant", "lion-head",
+          "bear"]
 EDITS = {
     "clamp": None,  # [p5 κ2, p95 κ1] of the mesh, filled in per mesh
     "scale": ["--op=scale", "--factor=0.5"],
@@ -38,6 +41,7 @@ EDITS = {
     "negate_k2": ["--op=negate", "--which=k2"],
 }
 BOUND = 10
+CREASE_SHARE = 0.002  # core/shape_sanity.h, kCreaseShareLimit
 
 
 def percentiles(programs, mesh, out):
@@ -63,6 +67,7 @@ def within_bounds(r):
     """The targets of docs/solver.md, "Spikes", for one result."""
     return (r["max_stretch_contrast"] <= BOUND and
             r["max_displacement_roughness"] <= BOUND and
+            r["new_crease_share"] <= CREASE_SHARE and
             r["smallest_angle_degrees"] >=
             min(5, r["input_smallest_angle_degrees"] / 2))
 
@@ -123,8 +128,8 @@ def table(rows):
         lines.append(
             f"median σ {statistics.median(r['sigma'] for r in good):.3f}; "
             f"{within} of {len(rows)} within the bounds (contrast and "
-            f"roughness ≤ {BOUND}, smallest angle ≥ min(5°, half the "
-            f"input's)); "
+            f"roughness ≤ {BOUND}, new creases ≤ {100 * CREASE_SHARE:g} % "
+            f"of the edges, smallest angle ≥ min(5°, half the input's)); "
             f"{sum(r['factorizations'] for r in good)} factorizations")
     return "\n".join(lines)
 

@@ -138,11 +138,14 @@ ShapeSanityMeter::ShapeSanityMeter(const Mesh& input,
   for (int e = 0; e < topology.num_edges(); ++e) {
     const TopologyEdge& edge = topology.edges[e];
     input_bends_.push_back(Bend(input.positions.data(), e));
-    judged_.push_back(
-        !edge.is_boundary() &&
-        SmallestCornerDegrees(input, edge.face0) >= kCreaseJudgedAngleDegrees &&
-        SmallestCornerDegrees(input, edge.face1) >= kCreaseJudgedAngleDegrees);
+    judged_.push_back(JudgedForCreases(input, edge));
   }
+}
+
+bool JudgedForCreases(const Mesh& input, const TopologyEdge& edge) {
+  return !edge.is_boundary() &&
+         SmallestCornerDegrees(input, edge.face0) >= kCreaseJudgedAngleDegrees &&
+         SmallestCornerDegrees(input, edge.face1) >= kCreaseJudgedAngleDegrees;
 }
 
 double ShapeSanityMeter::Bend(const double* positions, int e) const {

@@ -40,6 +40,9 @@ inline constexpr double kCreaseDegrees = 50;
 /// judged: a sliver's normal turns over under any move of its apex, a
 /// "crease" no close-up shows.
 inline constexpr double kCreaseJudgedAngleDegrees = 5;
+/// Whether an edge of `input` is judged for new creases: interior, and
+/// beside no corner under kCreaseJudgedAngleDegrees.
+bool JudgedForCreases(const Mesh& input, const TopologyEdge& edge);
 /// New creases on more than this share of the judged edges are damage a
 /// close-up shows (frayed ears, faceted heads: 0.8–1.6 % on the results
 /// that showed it, at most 0.16 % on those that did not).

@@ -325,36 +325,51 @@ std::unique_ptr<TermBlocks> FoldGuardTerm::AddTo(const TermSetting& s,
 }
 
 // The hinge barrier's onset, before the edge's limit; the bends that need
-// one (within kHingeWatch of the limit), and those a new problem gives one,
-// so that a few outer iterations' bending finds it there.
+// one (within kHingeWatch of the fold limit), and those a new problem gives
+// one, so that a few outer iterations' bending finds it there. The crease
+// limits need every edge: a flat sheet's first step can fold an edge from
+// 0° past 50° (a blade along a ridge of high targets), and an edge with a
+// barrier costs no more in the factorization (its four corners are already
+// coupled through the curvature term).
 constexpr double kHingeOnset = kPi / 6;
 constexpr double kHingeWatch = kPi / 3;
 constexpr double kHingeBuildWatch = kPi / 2;
 
-// The guard lets a single edge of a face pass its limit; such an edge gets
-// a limit beyond its bend in the reference, as the input's sharp edges do.
-double HingeLimit(const TermSetting& s, int edge) {
-  return std::max(
-      s.energy.fold_limits()[edge],
-      FoldLimit(HingeAngle(s.reference, s.energy.topology().edges[edge]), 0));
+// An edge's two limits, the barrier's being the lower. The guard lets a
+// single edge of a face pass its fold limit; such an edge gets a limit
+// beyond its bend in the reference, as the input's sharp edges do. The
+// crease limit moves only for a reference already past it (a carried
+// start): moved whenever the reference neared it, it would creep outwards
+// by an outer iteration's bending each time.
+struct HingeLimits {
+  double fold, crease;
+  double barrier() const { return std::min(fold, crease); }
+};
+HingeLimits LimitsOf(const TermSetting& s, int edge) {
+  const double bend = HingeAngle(s.reference, s.energy.topology().edges[edge]);
+  const double crease = s.energy.crease_limits()[edge];
+  return {std::max(s.energy.fold_limits()[edge], FoldLimit(bend, 0)),
+          bend < crease ? crease : FoldLimit(bend, 0)};
 }
 
-// The edges the reference bends within `watch` of their fold limit. A
-// problem gives a hinge barrier to those within 90°; the others cannot
-// reach the barrier's onset, 30° before the limit, in a few outer
-// iterations' steps, and leaving them out keeps the Jacobian as it is on a
-// mesh with no sharp bends. A reference that bends an edge within 60° of
-// its limit needs a barrier there (CanMoveTo). Edges whose limit is a full
-// fold (the input is folded there) have nothing to keep away from.
+// The edges with a crease limit, and those the reference bends within
+// `watch` of their fold limit. A problem gives a hinge barrier to those
+// within kHingeBuildWatch; the others cannot reach the barrier's onset, 30°
+// before the limit, in a few outer iterations' steps, and leaving them out
+// keeps the Jacobian as it is on a mesh with no sharp bends. A reference
+// that bends an edge within kHingeWatch needs a barrier there (CanMoveTo).
+// Edges whose limit is a full fold (the input is folded there) have nothing
+// to keep away from.
 std::vector<int> HingeEdges(const TermSetting& s, double watch) {
   std::vector<int> hinges;
   if (!(s.weight > 0)) return hinges;
   const auto& edges = s.energy.topology().edges;
   for (std::size_t i = 0; i < edges.size(); ++i) {
     if (edges[i].is_boundary()) continue;
-    const double limit = HingeLimit(s, static_cast<int>(i));
-    if (limit >= kPi * (1 - 1e-9) ||
-        !(HingeAngle(s.reference, edges[i]) > limit - watch))
+    const HingeLimits limits = LimitsOf(s, static_cast<int>(i));
+    if (limits.barrier() >= kPi * (1 - 1e-9) ||
+        !(limits.crease < kPi ||
+          HingeAngle(s.reference, edges[i]) > limits.fold - watch))
       continue;
     hinges.push_back(static_cast<int>(i));
   }
@@ -401,12 +416,12 @@ std::unique_ptr<TermBlocks> HingeBarrierTerm::AddTo(const TermSetting& s,
   const double w = std::sqrt(s.weight);
   for (const int edge : HingeEdges(s, kHingeBuildWatch)) {
     const TopologyEdge& e = s.energy.topology().edges[edge];
-    const double limit = HingeLimit(s, edge);
+    const HingeLimits limits = LimitsOf(s, edge);
     HingeBarrierCostFunction* kept = nullptr;
     ceres::CostFunction* cost =
         Choose(s.energy.options().jacobian,
-               std::make_unique<HingeBarrierCostFunction>(limit - kHingeOnset,
-                                                          limit, w),
+               std::make_unique<HingeBarrierCostFunction>(
+                   limits.barrier() - kHingeOnset, limits.barrier(), w),
                &kept);
     blocks->hinges.emplace_back(edge, kept);
     blocks->ids.push_back(
@@ -434,8 +449,8 @@ void HingeBarrierTerm::Blocks::MoveTo(const TermSetting& s,
     const TopologyEdge& e = s.energy.topology().edges[edge];
     const std::vector<int> corners = {e.from, e.to, e.opposite0, e.opposite1};
     if (cost_change != nullptr) *cost_change -= CostAt(*cost, at, corners);
-    const double limit = HingeLimit(s, edge);
-    cost->SetRange(limit - kHingeOnset, limit);
+    const HingeLimits limits = LimitsOf(s, edge);
+    cost->SetRange(limits.barrier() - kHingeOnset, limits.barrier());
     if (cost_change != nullptr) *cost_change += CostAt(*cost, at, corners);
   }
 }

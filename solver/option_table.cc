@@ -111,6 +111,9 @@ std::vector<OptionDefinition> EnergyRows() {
             "Angle between neighbouring faces' normals, in degrees, that the "
             "fold guard refuses.",
             {"fold_angle"}),
+      Value("crease_barrier", &E::crease_barrier, kAnySwitch,
+            "Keep every edge from bending into a new crease (40 degrees "
+            "past its input bend and past 50) with a hinge barrier."),
       Choice("principal_rule", &E::principal_rule, kPrincipalRuleHelp),
       Choice("region_reach", &E::region_reach, kRegionReachHelp),
       Choice("jacobian", &E::jacobian, "Jacobians: analytic or numeric."),

@@ -11,6 +11,7 @@
 
 #include "cdsp/core/discrete_geometry.h"
 #include "cdsp/core/mesh_geometry.h"
+#include "cdsp/core/shape_sanity.h"
 #include "cdsp/residuals/fold_guard.h"
 #include "cdsp/solver/option_table.h"
 
@@ -52,6 +53,13 @@ double FoldLimit(double input_angle, double fold_angle) {
   // Never below what the input already has: a mesh folded there (a scan's
   // spike) must still be a valid start.
   return std::min(std::max(fold_angle, input_angle + kPi / 18), kPi);
+}
+
+double CreaseLimit(double input_angle) {
+  constexpr double kDegree = kPi / 180;
+  return std::min(std::max(input_angle + kCreaseGrowthDegrees * kDegree,
+                           kCreaseDegrees * kDegree),
+                  kPi);
 }
 
 ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets,
@@ -111,8 +119,13 @@ void ShapeEnergy::SetFoldLimits() {
   const double fold = options_.fold_angle_degrees * kPi / 180;
   face_hinges_.assign(mesh_.faces.size(), FaceHinges{});
   for (const TopologyEdge& e : topology_->edges) {
-    fold_limits_.push_back(
-        e.is_boundary() ? kPi : FoldLimit(HingeAngle(mesh_, e), fold));
+    const double bend = e.is_boundary() ? 0 : HingeAngle(mesh_, e);
+    fold_limits_.push_back(e.is_boundary() ? kPi : FoldLimit(bend, fold));
+    // Beside a sliver an edge's bend turns over under any move of the
+    // sliver's apex: no crease is judged there, and none is barred.
+    crease_limits_.push_back(
+        options_.crease_barrier && JudgedForCreases(mesh_, e) ? CreaseLimit(bend)
+                                                              : kPi);
     if (e.is_boundary()) continue;
     // Each face's corner j runs edge (j, j + 1): face0 runs from → to.
     for (const auto& [face, apex, start] :

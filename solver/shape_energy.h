@@ -111,11 +111,18 @@ struct ShapeEnergyOptions {
   bool fold_guard = true;
   double fold_angle_degrees = 150;
   /// The hinge barrier's weight (0: none): per interior edge that the
-  /// reference has bent within 90° of its fold limit, a smooth cost from
-  /// 30° before the limit on (HingeBarrierCostFunction), weighted by
-  /// hinge_barrier_weight / E (E interior edges), so that a step nears the
-  /// fold guard's wall at a rising cost instead of being refused at it.
+  /// reference has bent within 90° of its fold limit (and with
+  /// crease_barrier per judged edge, its limit the lower of the two), a
+  /// smooth cost from 30° before the limit on (HingeBarrierCostFunction),
+  /// weighted by hinge_barrier_weight / E (E interior edges), so that a
+  /// step nears the wall at a rising cost instead of being refused at it.
   double hinge_barrier_weight = 1000;
+  /// The crease barrier: every edge the shape sanity judges for new creases
+  /// (JudgedForCreases) gets a hinge barrier whose limit is at most the
+  /// bend at which it would be one (CreaseLimit: kCreaseGrowthDegrees past
+  /// the input's bend, and past kCreaseDegrees), so that no edge folds
+  /// into a shard, a facet or a torn rim (docs/solver.md, "Thin parts").
+  bool crease_barrier = true;
 };
 
 /// A corner thinner than this (or than half the mesh's smallest inner
@@ -245,6 +252,9 @@ class ShapeEnergy {
   /// Each edge's fold limit (radians), as the fold guard uses it; π on the
   /// boundary.
   const std::vector<double>& fold_limits() const { return fold_limits_; }
+  /// Each edge's crease limit (radians): the bend at which it would be a
+  /// new crease (CreaseLimit), π without options().crease_barrier.
+  const std::vector<double>& crease_limits() const { return crease_limits_; }
   /// The vertices that belong to a face.
   const std::vector<bool>& referenced() const { return referenced_; }
   /// Per face, per corner j: the apex of the face across edge (j, j + 1)
@@ -287,6 +297,7 @@ class ShapeEnergy {
   std::vector<std::array<double, 3>> floor_angles_;   ///< per face, radians
   std::vector<std::array<double, 3>> sliver_angles_;  ///< per face, radians
   std::vector<double> fold_limits_;                   ///< per edge, radians
+  std::vector<double> crease_limits_;                 ///< per edge, radians
   std::vector<FaceHinges> face_hinges_;
   /// EnergyTermList's terms and their weights k (EnergyTerm::Weight).
   std::vector<std::shared_ptr<const EnergyTerm>> terms_;
@@ -302,6 +313,10 @@ double HingeAngle(const Mesh& mesh, const TopologyEdge& edge);
 /// own angle where that is larger, at most 180° (no limit: an edge the
 /// input already folds).
 double FoldLimit(double input_angle, double fold_angle);
+
+/// The bend at which an edge the input bends by `input_angle` would be a
+/// new crease (core/shape_sanity.h), radians, at most π.
+double CreaseLimit(double input_angle);
 
 /// Ceres' cost (½ Σ of squared residuals) of `blocks` at the problem's
 /// current parameter values; 0 for no blocks, infinity where a block's

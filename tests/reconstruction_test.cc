@@ -600,8 +600,12 @@ TEST(Reconstruct, TheReportCountsFactorizationsAndWhyStepsWereRejected) {
   options.max_lm_steps = 0;  // one solve to convergence
   options.threads = 1;
   // The feet's targets negated too: the free vertices next to them are
-  // pulled both ways, a run with rejected steps of both kinds.
+  // pulled both ways, a run with rejected steps of both kinds. (The crease
+  // barrier keeps every edge far from its fold limit, so that the guard
+  // refuses nothing here: its wall refuses as a cost that cannot be
+  // evaluated.)
   options.fixed_targets = FixedTargets::kEdited;
+  options.crease_barrier = false;
   const ReconstructionReport r =
       Reconstruct(elephant, {targets}, FixedBelowY(elephant, -0.45), options)
           .report;
@@ -898,6 +902,37 @@ TEST(Reconstruct, TheShapeBoundEndsTheEvolutionBeforeItIsPassed) {
   EXPECT_GT(bounded.report.sigma, 0);
 }
 
+TEST(Reconstruct, TheCreaseBarrierKeepsARidgeFromFoldingIntoABlade) {
+  // A flat sheet asked for κ1 = 40 (the edges' own length is 1/8: a bend of
+  // several radians per edge) on the vertices of its middle line, its
+  // border held: the fit folds that line into a blade. With the crease
+  // barrier no edge bends past a new crease (50° here), and the ridge still
+  // rises.
+  const Mesh sheet = HeightField(GaussianBump(0, 1), 1, 16).mesh;
+  TargetField targets = MeshCurvatureTargets(sheet);
+  std::vector<bool> ridge(sheet.num_vertices(), false);
+  for (int v = 0; v < sheet.num_vertices(); ++v)
+    ridge[v] = std::abs(sheet.vertex(v).x()) < 1e-9;
+  SetCurvature(targets, 40, {Which::kK1, &ridge});
+  std::vector<bool> fixed(sheet.num_vertices(), false);
+  const MeshTopology topology = BuildTopology(sheet);
+  for (int v = 0; v < sheet.num_vertices(); ++v)
+    fixed[v] = topology.boundary_vertex[v];
+  ReconstructionOptions options;
+  options.threads = 1;
+  options.shape_bound = 0;
+  options.crease_barrier = false;
+  const ReconstructionResult free =
+      Reconstruct(sheet, {targets}, fixed, options);
+  options.crease_barrier = true;
+  const ReconstructionResult barred =
+      Reconstruct(sheet, {targets}, fixed, options);
+  EXPECT_GT(free.report.new_creases, 0);
+  EXPECT_EQ(barred.report.new_creases, 0);
+  EXPECT_LE(barred.report.max_bend_growth_degrees, kCreaseDegrees);
+  EXPECT_GT(barred.report.sigma, barred.report.initial_sigma);
+}
+
 TEST(Reconstruct, TheReportSaysWhyTheEvolutionEnded) {
   EllipsoidTwiceK1 ellipsoid;
   ellipsoid.options.max_outer_iterations = 3;
@@ -944,7 +979,8 @@ TEST(Reconstruct, TheResultIsTheBestOuterIterationAndAFallDoesNotEndIt) {
   ReconstructionOptions options;
   options.threads = 1;
   options.metric_weight = 100;
-  options.max_metric_stiffening = 1;  // stiffening takes the fall away
+  options.max_metric_stiffening = 1;  // stiffening takes the fall away,
+  options.crease_barrier = false;     // and so does the crease barrier
   const ReconstructionResult r =
       Reconstruct(cow, {targets}, NoneFixed(cow), options);
   const std::vector<double>& sigmas = r.report.sigma_per_outer_iteration;

@@ -8,10 +8,12 @@
 #include <cmath>
 #include <limits>
 #include <random>
+#include <set>
 
 #include "cdsp/core/discrete_geometry.h"
 #include "cdsp/core/mesh_geometry.h"
 #include "cdsp/core/procedural_shapes.h"
+#include "cdsp/core/shape_sanity.h"
 #include "cdsp/solver/reconstruction.h"
 #include "tests/test_support.h"
 
@@ -41,7 +43,9 @@ TEST(ShapeEnergy, BlocksCoverTheTermsOverTheirVertices) {
   EXPECT_EQ(blocks.Of("angle_barrier").size(), static_cast<std::size_t>(f));
   EXPECT_EQ(blocks.Of("fold_guard").size(), static_cast<std::size_t>(f));
   EXPECT_EQ(blocks.Of("displacement").size(), static_cast<std::size_t>(n));
-  EXPECT_EQ(problem.NumResidualBlocks(), 2 * n + 3 * f);
+  // The crease barrier: every edge of the closed sphere (3f / 2).
+  EXPECT_EQ(blocks.Of("hinge_barrier").size(), static_cast<std::size_t>(3 * f / 2));
+  EXPECT_EQ(problem.NumResidualBlocks(), 2 * n + 3 * f + 3 * f / 2);
   // Face terms depend on their face's three corners, in order.
   for (const auto* term : {&blocks.Of("metric"), &blocks.Of("angle_barrier"),
                            &blocks.Of("fold_guard")}) {
@@ -58,6 +62,7 @@ TEST(ShapeEnergy, BlocksCoverTheTermsOverTheirVertices) {
   }
   // An icosphere's angles are all above the 15° floor: the barrier is zero.
   EXPECT_EQ(BlocksCost(problem, blocks.Of("angle_barrier")), 0);
+  EXPECT_EQ(BlocksCost(problem, blocks.Of("hinge_barrier")), 0);
   // At the mesh itself with its own curvatures every term is zero, and σ
   // has nothing to achieve.
   EXPECT_NEAR(BlocksCost(problem, blocks.Of("curvature")), 0, 1e-20);
@@ -171,6 +176,7 @@ TEST(ShapeEnergy, TheBarrierKeepsTheInputsOwnSlivers) {
   ceres::Problem problem;
   const EnergyBlocks blocks = energy.AddTo(problem, x.data());
   EXPECT_EQ(BlocksCost(problem, blocks.Of("angle_barrier")), 0);
+  EXPECT_EQ(BlocksCost(problem, blocks.Of("hinge_barrier")), 0);
   const Mesh thinner = squeezed(0.91);
   std::copy(thinner.positions.begin(), thinner.positions.end(),
             x.begin());  // the problem's buffer
@@ -384,6 +390,33 @@ Mesh FoldedSheet(double degrees) {
   return sheet;
 }
 
+TEST(ShapeEnergy, TheCreaseLimitIsWhereTheSanityCountsANewCrease) {
+  const double degree = kPi / 180;
+  EXPECT_DOUBLE_EQ(CreaseLimit(0), kCreaseDegrees * degree);
+  EXPECT_DOUBLE_EQ(CreaseLimit(30 * degree), 70 * degree);
+  EXPECT_DOUBLE_EQ(CreaseLimit(170 * degree), kPi);
+  // A sheet folded by 30°: 70° on the fold, 50° on the flat edges, none on
+  // the border; all π (no limit) without the barrier.
+  const Mesh sheet = FoldedSheet(30);
+  const MeshTopology topology = BuildTopology(sheet);
+  ShapeEnergyOptions options;
+  for (const bool on : {true, false}) {
+    options.crease_barrier = on;
+    const ShapeEnergy energy(sheet, {MeshCurvatureTargets(sheet)}, options);
+    std::set<long> limits;
+    for (int e = 0; e < topology.num_edges(); ++e) {
+      const double limit = energy.crease_limits()[e];
+      if (topology.edges[e].is_boundary() || !on)
+        EXPECT_EQ(limit, kPi);
+      else
+        limits.insert(std::lround(limit / degree));
+    }
+    const std::set<long> expected =
+        on ? std::set<long>{50, 70} : std::set<long>{};
+    EXPECT_EQ(limits, expected);
+  }
+}
+
 TEST(ShapeEnergy, SetReferenceCountsTheHingeBarriersInTheCostChange) {
   // Folded by 125°, the sheet's fold limit is 150° and its barrier starts at
   // 120°: it pushes already. A reference folded by 145° moves the limit to
@@ -449,10 +482,13 @@ TEST(ShapeEnergy, EveryTermsJacobiansMatchNumericDifferentiation) {
 TEST(ShapeEnergy, SetReferenceRefusesAReferenceThatNeedsOtherHingeBarriers) {
   // A flat sheet has no edge near its fold limit; folded by 120° along
   // x = 0, the edges of the fold are within 60° of it and would get hinge
-  // barriers: that needs a new problem, and nothing may change.
+  // barriers: that needs a new problem, and nothing may change. (The crease
+  // barrier, off here, gives every edge a barrier from the start.)
   const Mesh sheet =
       HeightField(GaussianBump(0, 1), 1, 8).mesh;  // flat: height 0
-  const ShapeEnergy energy(sheet, {MeshCurvatureTargets(sheet)});
+  ShapeEnergyOptions options;
+  options.crease_barrier = false;
+  const ShapeEnergy energy(sheet, {MeshCurvatureTargets(sheet)}, options);
   Mesh folded = sheet;
   const double turn = 2 * kPi / 3;
   for (int v = 0; v < sheet.num_vertices(); ++v) {
