@@ -342,13 +342,14 @@ constexpr double kHingeBuildWatch = kPi / 2;
 // start): moved whenever the reference neared it, it would creep outwards
 // by an outer iteration's bending each time.
 struct HingeLimits {
+  double bend;  ///< in the reference
   double fold, crease;
   double barrier() const { return std::min(fold, crease); }
 };
 HingeLimits LimitsOf(const TermSetting& s, int edge) {
   const double bend = HingeAngle(s.reference, s.energy.topology().edges[edge]);
   const double crease = s.energy.crease_limits()[edge];
-  return {std::max(s.energy.fold_limits()[edge], FoldLimit(bend, 0)),
+  return {bend, std::max(s.energy.fold_limits()[edge], FoldLimit(bend, 0)),
           bend < crease ? crease : FoldLimit(bend, 0)};
 }
 
@@ -367,11 +368,10 @@ std::vector<int> HingeEdges(const TermSetting& s, double watch) {
   for (std::size_t i = 0; i < edges.size(); ++i) {
     if (edges[i].is_boundary()) continue;
     const HingeLimits limits = LimitsOf(s, static_cast<int>(i));
-    if (limits.barrier() >= kPi * (1 - 1e-9) ||
-        !(limits.crease < kPi ||
-          HingeAngle(s.reference, edges[i]) > limits.fold - watch))
-      continue;
-    hinges.push_back(static_cast<int>(i));
+    const bool watched =
+        limits.crease < kPi || limits.bend > limits.fold - watch;
+    if (watched && limits.barrier() < kPi * (1 - 1e-9))
+      hinges.push_back(static_cast<int>(i));
   }
   return hinges;
 }

@@ -56,10 +56,9 @@ double FoldLimit(double input_angle, double fold_angle) {
 }
 
 double CreaseLimit(double input_angle) {
-  constexpr double kDegree = kPi / 180;
-  return std::min(std::max(input_angle + kCreaseGrowthDegrees * kDegree,
-                           kCreaseDegrees * kDegree),
-                  kPi);
+  const double growth = kCreaseGrowthDegrees / kDegreesPerRadian;
+  const double least = kCreaseDegrees / kDegreesPerRadian;
+  return std::min(std::max(input_angle + growth, least), kPi);
 }
 
 ShapeEnergy::ShapeEnergy(const Mesh& mesh, MultiScaleTargets targets,
@@ -123,9 +122,8 @@ void ShapeEnergy::SetFoldLimits() {
     fold_limits_.push_back(e.is_boundary() ? kPi : FoldLimit(bend, fold));
     // Beside a sliver an edge's bend turns over under any move of the
     // sliver's apex: no crease is judged there, and none is barred.
-    crease_limits_.push_back(
-        options_.crease_barrier && JudgedForCreases(mesh_, e) ? CreaseLimit(bend)
-                                                              : kPi);
+    const bool barred = options_.crease_barrier && JudgedForCreases(mesh_, e);
+    crease_limits_.push_back(barred ? CreaseLimit(bend) : kPi);
     if (e.is_boundary()) continue;
     // Each face's corner j runs edge (j, j + 1): face0 runs from → to.
     for (const auto& [face, apex, start] :
